@@ -1,0 +1,360 @@
+"""Render captured per-pixel values as labelled false-colour heatmap images."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+from PIL import Image, ImageDraw, ImageFont
+
+from .decode import State
+
+# Viridis sampled at t = 0, 1/8, ..., 1 (matplotlib's values); linear interpolation
+# between these nine anchors stays within a few RGB levels of the full 256-entry table.
+VIRIDIS_ANCHORS = np.array(
+    [
+        (68, 1, 84), (71, 44, 122), (59, 81, 139), (44, 113, 142), (33, 145, 140),
+        (40, 174, 128), (94, 201, 98), (173, 220, 48), (253, 231, 37),
+    ],
+    dtype=np.float64,
+)
+
+# Special colours are achromatic or magenta, so none can be read as a viridis value.
+NAN_RGB = (255, 0, 255)
+POS_INF_RGB = (255, 255, 255)
+NEG_INF_RGB = (0, 0, 0)
+UNREACHED_RGB = (128, 128, 128)
+NOT_RENDERED_RGB = (42, 48, 60)
+DISCARD_GREY = (192, 192, 192)  # checker cells laid over a discarded pixel's own colour
+
+BACKGROUND = (232, 232, 232)
+TEXT_RGB = (20, 20, 20)
+FRAME_RGB = (90, 90, 90)
+
+MARGIN = 12
+GAP_X = 24
+GAP_Y = 14
+BAR_GAP = 8
+BAR_W = 14
+BAR_MIN_H = 72  # room for three tick labels even when the frame is only a few rows tall
+TICK_LEN = 4
+TARGET_PANEL_W = 256
+MAX_UPSCALED = 1024  # keep tall, narrow frames from growing without bound
+NO_UPSCALE_FROM = 512
+
+_MATRIX_SHAPES = {4: (2, 2), 6: (2, 3), 8: (2, 4), 9: (3, 3), 12: (3, 4), 16: (4, 4)}
+
+
+def colormap(t: np.ndarray) -> np.ndarray:
+    """Map normalised values to viridis colours.
+
+    Args:
+        t: array of floats in [0, 1] (values outside are clamped).
+
+    Returns:
+        uint8 array of shape ``t.shape + (3,)``; t=0 and t=1 give the exact end anchors.
+    """
+    t = np.clip(np.asarray(t, dtype=np.float64), 0.0, 1.0)
+    pos = t * (len(VIRIDIS_ANCHORS) - 1)
+    # Clamping the lower index keeps t=1 inside the last segment at frac=1.
+    i = np.minimum(np.floor(pos).astype(np.intp), len(VIRIDIS_ANCHORS) - 2)
+    frac = (pos - i)[..., None]
+    rgb = VIRIDIS_ANCHORS[i] * (1.0 - frac) + VIRIDIS_ANCHORS[i + 1] * frac
+    return np.rint(rgb).astype(np.uint8)
+
+
+def default_component_names(count: int) -> list[str]:
+    """Name the components of a captured variable.
+
+    Args:
+        count: number of components C.
+
+    Returns:
+        ``x y z w`` for C <= 4; ``[col][row]`` in GLSL's column-major order for
+        matrix sizes 6, 8, 9, 12, 16 (non-square sizes are read as matCxR with
+        fewer columns, e.g. 6 -> mat2x3); ``[k]`` otherwise.
+    """
+    if count <= 4:
+        return list("xyzw"[:count])
+    if count in _MATRIX_SHAPES:
+        cols, rows = _MATRIX_SHAPES[count]
+        return [f"[{k // rows}][{k % rows}]" for k in range(count)]
+    return [f"[{k}]" for k in range(count)]
+
+
+def _grid_cells(count: int, matrix: bool) -> tuple[list[tuple[int, int]], int, int]:
+    """(row, col) of each component, plus the grid's column and row counts."""
+    if matrix:
+        # Lay matrices out as written on paper: grid row = matrix row, so m[c][r] sits at (r, c).
+        cols, rows = _MATRIX_SHAPES[count]
+        return [(k % rows, k // rows) for k in range(count)], cols, rows
+    ncols = min(count, 4)
+    return [(k // ncols, k % ncols) for k in range(count)], ncols, math.ceil(count / ncols)
+
+
+def _auto_scale(h: int, w: int) -> int:
+    if max(h, w) >= NO_UPSCALE_FROM:
+        return 1
+    return max(1, min(math.ceil(TARGET_PANEL_W / w), MAX_UPSCALED // max(h, w)))
+
+
+def _font(size: int) -> ImageFont.ImageFont | ImageFont.FreeTypeFont:
+    try:
+        return ImageFont.load_default(size=size)
+    except (TypeError, OSError, ImportError):  # Pillow < 10.1 or built without FreeType
+        return ImageFont.load_default()
+
+
+def _tick_labels(lo: float, hi: float) -> list[str]:
+    """Labels for max, mid, min; adds digits until distinct values read distinctly."""
+    mid = lo / 2 + hi / 2  # halves first so extreme ranges cannot overflow
+    for digits in range(6, 18):
+        labels = [f"{v:.{digits}g}" for v in (hi, mid, lo)]
+        if len(set(labels)) == 3:
+            break
+    return labels  # 17 digits round-trip any float64, so the loop always ends distinct or exact
+
+
+def _normalise(v: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    # Halving avoids inf spans for ranges near the float64 limits.
+    span = hi / 2 - lo / 2
+    return (v / 2 - lo / 2) / span
+
+
+def _panel_pixels(v: np.ndarray, st: np.ndarray, s: int) -> tuple[np.ndarray, float | None, float | None]:
+    """Upscaled RGB for one component (already flipped), with its finite range."""
+    shown = (st == State.OK) | (st == State.DISCARDED)
+    finite = shown & np.isfinite(v)
+    rgb = np.empty(v.shape + (3,), dtype=np.uint8)
+    lo = hi = None
+    if finite.any():
+        lo, hi = float(v[finite].min()), float(v[finite].max())
+        if lo == hi:
+            rgb[finite] = colormap(np.array(0.5))
+        else:
+            rgb[finite] = colormap(_normalise(v[finite], lo, hi))
+    rgb[shown & np.isnan(v)] = NAN_RGB
+    rgb[shown & (v == np.inf)] = POS_INF_RGB
+    rgb[shown & (v == -np.inf)] = NEG_INF_RGB
+    rgb[st == State.UNREACHED] = UNREACHED_RGB
+    rgb[st == State.NOT_RENDERED] = NOT_RENDERED_RGB
+    out = np.repeat(np.repeat(rgb, s, axis=0), s, axis=1)
+    discarded = np.repeat(np.repeat(st == State.DISCARDED, s, axis=0), s, axis=1)
+    # Cells of half a source pixel put both colours inside every discarded pixel once s >= 2.
+    cell = max(1, s // 2)
+    yy, xx = np.indices(out.shape[:2])
+    out[discarded & (((yy // cell + xx // cell) % 2) == 1)] = DISCARD_GREY
+    return out, lo, hi
+
+
+def _text_w(font, text: str) -> int:
+    left, _, right, _ = font.getbbox(text)
+    return right - left
+
+
+def _line_h(font) -> int:
+    _, top, _, bottom = font.getbbox("Ag[]|")
+    return bottom - top
+
+
+def _draw_text(draw: ImageDraw.ImageDraw, xy: tuple[float, float], text: str, font) -> None:
+    # Offsetting by the ink box puts the text's visible top-left exactly at xy, for any font.
+    left, top, _, _ = font.getbbox("Ag[]|")
+    draw.text((xy[0] - left, xy[1] - top), text, fill=TEXT_RGB, font=font)
+
+
+def _swatch(kind: str, size: int) -> Image.Image:
+    colours = {"nan": NAN_RGB, "+inf": POS_INF_RGB, "-inf": NEG_INF_RGB,
+               "unreached": UNREACHED_RGB, "not_rendered": NOT_RENDERED_RGB}
+    if kind == "discarded":
+        # Checker over a sample viridis colour: "hatched over whatever value it had".
+        yy, xx = np.indices((size, size))
+        sw = np.where((((yy // 3 + xx // 3) % 2) == 1)[..., None],
+                      np.array(DISCARD_GREY, np.uint8), colormap(np.array(0.5)))
+        return Image.fromarray(sw.astype(np.uint8), "RGB")
+    return Image.new("RGB", (size, size), colours[kind])
+
+
+def heatmap(
+    values: np.ndarray,
+    states: np.ndarray,
+    *,
+    title: str = "",
+    component_names: Sequence[str] | None = None,
+    scale: int | None = None,
+) -> Image.Image:
+    """Draw one false-colour panel per component, with colour bars and a legend.
+
+    Args:
+        values: float array (H, W, C), or (H, W) for a scalar; row 0 is GL's bottom row.
+        states: int array (H, W) of ``State`` codes.
+        title: text drawn at the top.
+        component_names: one label per component; defaults to ``default_component_names(C)``.
+            With the default names, matrices are laid out as written (grid row = matrix row).
+        scale: integer nearest-neighbour upscale; by default small frames grow to about
+            256 px per panel and frames of 512 px or more stay 1:1.
+
+    Returns:
+        An RGB image. ``image.info["panels"]`` holds each component's panel box
+        ``(left, top, right, bottom)`` (right/bottom exclusive) and ``image.info["scale"]``
+        the scale used, so callers can map image pixels back to GL pixels.
+    """
+    values = np.asarray(values)
+    if values.ndim == 2:
+        values = values[..., None]
+    states = np.asarray(states)
+    if values.ndim != 3 or values.shape[2] < 1 or states.shape != values.shape[:2]:
+        raise ValueError(f"values {values.shape} must be (H, W, C) and states {states.shape} (H, W)")
+    h, w, count = values.shape
+    if h == 0 or w == 0:
+        raise ValueError("empty frame")
+    unknown = ~np.isin(states, [int(s) for s in State])
+    if unknown.any():
+        raise ValueError(f"unknown state codes: {sorted(set(np.unique(states[unknown]).tolist()))}")
+    matrix = component_names is None and count > 4 and count in _MATRIX_SHAPES
+    names = list(component_names) if component_names is not None else default_component_names(count)
+    if len(names) != count:
+        raise ValueError(f"{len(names)} component names for {count} components")
+    s = _auto_scale(h, w) if scale is None else int(scale)
+    if s < 1:
+        raise ValueError("scale must be >= 1")
+
+    # GL window coordinates start at the bottom-left; images start at the top-left.
+    values = values[::-1].astype(np.float64)
+    states = states[::-1]
+
+    title_font, label_font, tick_font, legend_font = _font(18), _font(14), _font(12), _font(13)
+    panels = []
+    for k in range(count):
+        pixels, lo, hi = _panel_pixels(values[..., k], states, s)
+        if lo is None:
+            ticks = ["no finite", "values"]
+        elif lo == hi:
+            ticks = [f"{lo:.6g}"]
+        else:
+            ticks = _tick_labels(lo, hi)
+        panels.append((pixels, lo, hi, ticks))
+
+    pw, ph = w * s, h * s
+    tick_w = max(_text_w(tick_font, t) for p in panels for t in p[3])
+    label_h, tick_h = _line_h(label_font), _line_h(tick_font)
+    bar_h = max(ph, BAR_MIN_H)
+    cell_w = max(pw + BAR_GAP + BAR_W + TICK_LEN + 3 + tick_w,
+                 max(_text_w(label_font, n) for n in names))
+    cell_h = label_h + 5 + bar_h
+    cells, ncols, nrows = _grid_cells(count, matrix)
+    grid_w = ncols * cell_w + (ncols - 1) * GAP_X
+    grid_h = nrows * cell_h + (nrows - 1) * GAP_Y
+
+    caption = f"{w}x{h} px shown at {s}x; GL pixel (0,0) is bottom-left"
+    header = [(title, title_font)] if title else []
+    header.append((caption, tick_font))
+    header_h = sum(_line_h(f) + 6 for _, f in header) + 4
+
+    # Legend lists only what occurs: state counts are pixels, value counts are pixel-components.
+    shown = (states == State.OK) | (states == State.DISCARDED)
+    items = []
+    for kind, label, test in (("nan", "NaN", np.isnan), ("+inf", "+Inf", lambda a: a == np.inf),
+                              ("-inf", "-Inf", lambda a: a == -np.inf)):
+        per = [int(np.count_nonzero(shown & test(values[..., k]))) for k in range(count)]
+        if sum(per):
+            text = f"{label} {sum(per)}"
+            if count > 1:
+                text += " (" + ", ".join(f"{n}: {c}" for n, c in zip(names, per) if c) + ")"
+            items.append((kind, text))
+    for kind, state, label in (("discarded", State.DISCARDED, "discarded"),
+                               ("unreached", State.UNREACHED, "unreached"),
+                               ("not_rendered", State.NOT_RENDERED, "not rendered")):
+        n = int(np.count_nonzero(states == state))
+        if n:
+            note = " (checker over its last value)" if state == State.DISCARDED else ""
+            items.append((kind, f"{label} {n}{note}"))
+    sw = _line_h(legend_font) + 4
+    legend_w_limit = max(grid_w, 360)
+    lines: list[list[tuple[str, str, int]]] = []
+    x = 0
+    for kind, text in items:
+        item_w = sw + 6 + _text_w(legend_font, text)
+        if not lines or (x > 0 and x + item_w > legend_w_limit):
+            lines.append([])
+            x = 0
+        lines[-1].append((kind, text, x))
+        x += item_w + 20
+    legend_used_w = max((it[2] + sw + 6 + _text_w(legend_font, it[1]) for ln in lines for it in ln), default=0)
+    legend_h = len(lines) * (sw + 6) + (10 if lines else 0)
+
+    width = 2 * MARGIN + max([grid_w, legend_used_w] + [_text_w(f, t) for t, f in header])
+    height = 2 * MARGIN + header_h + grid_h + legend_h
+    img = Image.new("RGB", (width, height), BACKGROUND)
+    draw = ImageDraw.Draw(img)
+
+    y = MARGIN
+    for text, font in header:
+        _draw_text(draw, (MARGIN, y), text, font)
+        y += _line_h(font) + 6
+    grid_top = MARGIN + header_h
+
+    boxes = []
+    for k, (pixels, lo, hi, ticks) in enumerate(panels):
+        r, c = cells[k]
+        cx = MARGIN + c * (cell_w + GAP_X)
+        cy = grid_top + r * (cell_h + GAP_Y)
+        _draw_text(draw, (cx, cy), names[k], label_font)
+        px, py = cx, cy + label_h + 5
+        # Frame sits outside the panel so edge pixels (white +Inf especially) stay visible.
+        draw.rectangle((px - 1, py - 1, px + pw, py + ph), outline=FRAME_RGB)
+        img.paste(Image.fromarray(pixels, "RGB"), (px, py))
+        boxes.append((px, py, px + pw, py + ph))
+
+        bx = px + pw + BAR_GAP
+        tx = bx + BAR_W + TICK_LEN + 3
+        if lo is None:
+            for i, t in enumerate(ticks):
+                _draw_text(draw, (bx, py + i * (tick_h + 3)), t, tick_font)
+            continue
+        if lo == hi:
+            bar = np.broadcast_to(colormap(np.array(0.5)), (bar_h, BAR_W, 3))
+            tick_ys = [py + (bar_h - 1) / 2]
+        else:
+            ramp = colormap(np.linspace(1.0, 0.0, bar_h))  # top of the bar is the maximum
+            bar = np.broadcast_to(ramp[:, None, :], (bar_h, BAR_W, 3))
+            tick_ys = [py, py + (bar_h - 1) / 2, py + bar_h - 1]
+        img.paste(Image.fromarray(np.ascontiguousarray(bar), "RGB"), (bx, py))
+        draw.rectangle((bx - 1, py - 1, bx + BAR_W, py + bar_h), outline=FRAME_RGB)
+        for ty, t in zip(tick_ys, ticks):
+            draw.line((bx + BAR_W, ty, bx + BAR_W + TICK_LEN, ty), fill=FRAME_RGB)
+            # Keep end labels inside the bar's height so they never touch the row above or below.
+            label_y = min(max(ty - tick_h / 2, py), py + bar_h - tick_h)
+            _draw_text(draw, (tx, label_y), t, tick_font)
+
+    ly = grid_top + grid_h + 10
+    for line in lines:
+        for kind, text, x in line:
+            img.paste(_swatch(kind, sw), (MARGIN + x, ly))
+            draw.rectangle((MARGIN + x - 1, ly - 1, MARGIN + x + sw, ly + sw), outline=FRAME_RGB)
+            _draw_text(draw, (MARGIN + x + sw + 6, ly + (sw - _line_h(legend_font)) / 2), text, legend_font)
+        ly += sw + 6
+
+    img.info["panels"] = boxes
+    img.info["scale"] = s
+    return img
+
+
+def save_heatmap(path: str | Path, values: np.ndarray, states: np.ndarray, **kw) -> Path:
+    """Render ``heatmap(values, states, **kw)`` and write it as a PNG.
+
+    Args:
+        path: output file; missing parent folders are created.
+        values: as for ``heatmap``.
+        states: as for ``heatmap``.
+        **kw: ``title``, ``component_names``, ``scale``.
+
+    Returns:
+        The path written, as a ``Path``.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    heatmap(values, states, **kw).save(path, format="PNG")
+    return path

@@ -1,0 +1,373 @@
+"""Rewrite a fragment shader so that one probe's value becomes its output: new source + capture plan.
+
+The rewrite keeps every user line where it was: the capture runtime is put
+before the user's declarations between ``#line`` directives (source string 1),
+the new ``main`` after them (source string 2), and every edit inside the user's
+code stays on its line. So a driver message about source string 0 is about the
+user's own line.
+"""
+
+from __future__ import annotations
+
+import re
+import string
+from dataclasses import dataclass, field
+
+from . import resources
+from .decode import Encoding, GlslType, glsl_type
+from .errors import BadValue, NoStatement, NotCapturable, NotInScope, UnknownVariable, UsageError
+from .parse import JUMP_TYPES, ShaderInfo, Site, Variable
+
+USER_MAIN = "_sdbg_user_main"
+SOURCE_RUNTIME, SOURCE_WRAPPER = 1, 2
+
+_PATH_RE = re.compile(r"^\s*([A-Za-z_]\w*)((?:\s*(?:\.\s*[A-Za-z_]\w*|\[\s*\w+\s*\]))*)\s*$")
+_PART_RE = re.compile(r"\.\s*([A-Za-z_]\w*)|\[\s*(\w+)\s*\]")
+_SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
+_HELD = {"in", "uniform"}
+
+
+@dataclass(frozen=True)
+class Probe:
+    """What to capture, and when.
+
+    Attributes:
+        expression: a variable, a GLSL path (``u_lights[1].color``, ``n.xy``) or any expression.
+        line: capture right after the statement on this line has run; None: after
+            every assignment of the variable (the last one the fragment ran wins).
+        hit: keep the hit-th time the site runs (1-based); None keeps the last.
+        function: the function the variable lives in, when its name is declared in several.
+    """
+
+    expression: str
+    line: int | None = None
+    hit: int | None = None
+    function: str | None = None
+
+
+@dataclass
+class CapturePlan:
+    """Where the probe is captured and what the parse knows of its type."""
+
+    probe: Probe
+    variable: Variable | None        # the base variable of a path, when known
+    declared_type: GlslType | None   # the path's type as declared (the GL compiler's word comes back)
+    sites: list[Site]
+    when: str                        # in words, for the report
+
+
+@dataclass
+class Instrumented:
+    """An instrumented fragment shader."""
+
+    source: str
+    plan: CapturePlan
+    held: dict[str, str] = field(default_factory=dict)     # input/uniform path -> uniform holding it
+    swept: dict[str, str] = field(default_factory=dict)    # input/uniform path -> texture sweeping it
+    renamed: dict[str, str] = field(default_factory=dict)  # user uniform -> its new name
+
+
+def plan_capture(info: ShaderInfo, probe: Probe) -> CapturePlan:
+    """Decide where a probe is captured.
+
+    Args:
+        info: the parsed shader.
+        probe: what to capture.
+
+    Returns:
+        The capture plan.
+
+    Raises:
+        UnknownVariable, NotInScope, NoStatement, NotCapturable, UsageError: a probe that
+            cannot be placed, saying why and what to do instead.
+    """
+    if probe.hit is not None and probe.hit < 1:
+        raise BadValue(f"--hit must be 1 or more (got {probe.hit}).")
+    path = _PATH_RE.match(probe.expression)
+    if probe.line is not None:
+        return _plan_at_line(info, probe, path)
+    if path is None:
+        return _plan_expression(info, probe)
+    var = _choose_variable(info, path.group(1), probe.function)
+    gtype = path_type(info, var, path.group(1), path.group(2)) if var else None
+    if var is None:  # a built-in such as gl_FragCoord
+        return CapturePlan(probe, None, None, [_entry_site()], "on entry to main")
+    if var.storage in _HELD or var.storage in ("const", "global"):
+        sites = [_entry_site()] + var.assignments
+        when = "on entry to main" if len(sites) == 1 else "on entry, then after each assignment"
+    else:
+        sites = list(var.assignments)
+        when = "after each assignment (the last one run wins)"
+    if not sites:
+        raise UsageError(f"'{var.name}' ({var.where}, line {var.line}) is never assigned; "
+                         f"choose a --line to capture it at.")
+    return CapturePlan(probe, var, gtype, sites, when)
+
+
+def _entry_site() -> Site:
+    return Site("entry", 0, 0, 0, "main")
+
+
+def _plan_at_line(info: ShaderInfo, probe: Probe, path) -> CapturePlan:
+    statements = info.statements_on(probe.line)
+    if not statements:
+        lines = sorted({s.line for s in info.statements})
+        near = sorted(lines, key=lambda n: abs(n - probe.line))[:2]
+        text = info.line_text(probe.line).strip()
+        shown = f" ('{text}')" if text else ""
+        raise NoStatement(f"line {probe.line}{shown} holds no statement to capture after; "
+                          f"nearest statements are on lines {', '.join(map(str, sorted(near)))}.")
+    name = path.group(1) if path else None
+    # several statements may start on one line (a loop and its body): take the outermost
+    # one after which the variable is still in scope
+    stmt = next((s for s in statements if name is None or name.startswith("gl_")
+                 or info.visible(name, _probe_point(s)) is not None), statements[0])
+    before = stmt.type in JUMP_TYPES
+    if before:
+        kind = "before" if stmt.in_list else "wrap-before"
+        when = f"just before line {probe.line} ({stmt.type.split('_')[0]})"
+    else:
+        kind, when = ("after" if stmt.in_list else "wrap"), f"after line {probe.line}"
+    site = Site(kind, stmt.start, stmt.end, probe.line, stmt.function)
+    var, gtype = None, None
+    if name is not None:
+        var = info.visible(name, _probe_point(stmt))
+        if var is None and not name.startswith("gl_"):
+            declared = info.named(name)
+            if declared:
+                where = "; ".join(f"{v.where} line {v.line}" for v in declared)
+                raise NotInScope(f"'{name}' is not in scope at line {probe.line} "
+                                 f"(in {stmt.function}()); it is declared in {where}.")
+            raise UnknownVariable(name, [v.name for v in info.variables])
+        if var is not None:
+            gtype = path_type(info, var, name, path.group(2))
+    return CapturePlan(probe, var, gtype, [site], when)
+
+
+def _probe_point(stmt) -> int:
+    """The byte offset at which a capture for this statement runs."""
+    return stmt.start if stmt.type in JUMP_TYPES else stmt.end
+
+
+def _plan_expression(info: ShaderInfo, probe: Probe) -> CapturePlan:
+    names = set(re.findall(r"(?<![.\w])([A-Za-z_]\w*)\b(?!\s*\()", probe.expression))
+    held = {v.name for v in info.globals if v.storage in _HELD | {"const"}}
+    unknown = {n for n in names if n not in held and not n.startswith("gl_")
+               and n not in ("true", "false") and glsl_type(n) is None}
+    if unknown:
+        raise UsageError(f"the expression '{probe.expression}' uses {', '.join(sorted(unknown))}: "
+                         f"choose a --line where they hold the values you want.")
+    return CapturePlan(probe, None, None, [_entry_site()], "on entry to main")
+
+
+def _choose_variable(info: ShaderInfo, name: str, function: str | None) -> Variable | None:
+    found = info.named(name)
+    if function is not None:
+        found = [v for v in found if v.function == function]
+    if not found:
+        if name.startswith("gl_"):
+            return None
+        raise UnknownVariable(name, [v.name for v in info.variables]
+                              + [f"{v.name}.{f[0]}" for v in info.globals for f in info.structs.get(v.type, [])])
+    if len(found) > 1:
+        where = "; ".join(f"{v.where} line {v.line}" for v in found)
+        raise UsageError(f"'{name}' is declared {len(found)} times ({where}); "
+                         f"pick one with --line or --function.")
+    return found[0]
+
+
+def path_type(info: ShaderInfo, var: Variable, name: str, rest: str) -> GlslType | None:
+    """The type of ``name`` + ``rest`` (``.field``, ``[i]``, swizzles) as declared.
+
+    Returns:
+        The capturable type, or None when it cannot be told from the declarations.
+
+    Raises:
+        NotCapturable: the path ends on a struct, an array or a sampler.
+    """
+    type_name, array, shown = var.type, list(var.array), name
+    for field_name, index in _PART_RE.findall(rest):
+        if index:
+            shown += f"[{index}]"
+            if array:
+                array.pop(0)
+                continue
+            t = glsl_type(type_name)
+            if t is None:
+                return None
+            if t.is_matrix:
+                type_name = f"vec{t.rows}"
+            elif t.rows > 1:
+                type_name = t.kind
+            else:
+                raise NotCapturable(f"'{shown}' indexes a scalar of type {t.name}.")
+            continue
+        shown += f".{field_name}"
+        if array:
+            raise NotCapturable(f"'{shown[: -len(field_name) - 1]}' is an array of {array[0]} {type_name}; "
+                                f"name an element first.")
+        if type_name in info.structs:
+            fields = {f[0]: f for f in info.structs[type_name]}
+            if field_name not in fields:
+                raise UnknownVariable(field_name, list(fields), what=f"field of struct {type_name}")
+            _, type_name, arr = fields[field_name]
+            array = list(arr)
+            continue
+        t = glsl_type(type_name)
+        if t is None or t.is_matrix:
+            return None
+        if not any(set(field_name) <= set(s[: t.rows]) for s in _SWIZZLE_SETS) or len(field_name) > 4:
+            raise NotCapturable(f"'{field_name}' is not a swizzle of {t.name} '{shown[: -len(field_name) - 1]}'.")
+        prefix = {"float": "", "int": "i", "uint": "u", "bool": "b"}[t.kind]
+        type_name = t.kind if len(field_name) == 1 else f"{prefix}vec{len(field_name)}"
+    if array:
+        n = array[0]
+        last = f"{shown}[{int(n) - 1}]" if n.isdigit() else f"{shown}[{n} - 1]"
+        raise NotCapturable(f"'{shown}' is an array of {n or '?'} {type_name}; name an element: "
+                            f"{shown}[0] … {last}.")
+    if type_name in info.structs:
+        fields = ", ".join(f"{shown}.{f[0]}" for f in info.structs[type_name])
+        raise NotCapturable(f"'{shown}' is a struct {type_name}; name a field: {fields}.")
+    if "sampler" in type_name or "image" in type_name:
+        raise NotCapturable(f"'{shown}' is a {type_name}; capture a lookup instead, "
+                            f"e.g. \"texture({shown}, uv)\" at a --line.")
+    return glsl_type(type_name)
+
+
+def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[str] = ()) -> Instrumented:
+    """Build the instrumented fragment shader for a capture plan.
+
+    Args:
+        info: the parsed shader (GLSL 3.30 or later).
+        plan: from ``plan_capture``.
+        enc: the encoding that writes the captured value.
+        sweep: input and uniform paths that vary per pixel (read from textures).
+
+    Returns:
+        The instrumented source, with the names of the uniforms and textures that feed it.
+    """
+    if info.version is None or info.version < 330:
+        found = f"#version {info.version}" if info.version else "no #version"
+        raise UsageError(f"the shader declares {found}; shaderdbg needs GLSL 3.30 or later "
+                         f"(#version 330 core).")
+    data = info.source.encode()
+    edits: list[tuple[int, int, str]] = []
+    main = info.function("main")
+    if main is None:
+        raise UsageError("the shader has no main() function.")
+    edits.append((*main.name_span, USER_MAIN))
+    out = Instrumented("", plan)
+    inputs = _wire_inputs(info, sweep, edits, out)
+    for start, end, function in info.discards:
+        func = info.function(function)
+        tail = " return;" if func is not None and func.return_type == "void" else ""
+        edits.append((start, end, "{ _sdbg_discard();" + tail + " }"))
+    capture = f"if (_sdbg_take()) _sdbg_capture({' '.join(plan.probe.expression.split())});"
+    entry = []
+    for site in plan.sites:
+        if site.kind == "entry":
+            entry.append("    " + capture)
+        elif site.kind == "after":
+            edits.append((site.end, site.end, " " + capture))
+        elif site.kind == "before":
+            edits.append((site.start, site.start, capture + " "))
+        elif site.kind == "wrap":
+            edits.extend([(site.start, site.start, "{ "), (site.end, site.end, " " + capture + " }")])
+        elif site.kind == "wrap-before":
+            edits.extend([(site.start, site.start, "{ " + capture + " "), (site.end, site.end, " }")])
+        elif site.kind == "body":
+            if data[site.start:site.start + 1] == b"{":
+                edits.append((site.start + 1, site.start + 1, " " + capture))
+            else:
+                edits.extend([(site.start, site.start, "{ " + capture + " "), (site.end, site.end, " }")])
+    body = _apply(data, edits)
+    runtime = "\n".join([resources.glsl("capture"), resources.glsl(enc.glsl), *inputs["declarations"]])
+    cut = _line_start(data, info.first_declaration)
+    first_line = data[:cut].count(b"\n") + 1
+    head, tail = body[:cut].decode(), body[cut:].decode()
+    wrapper = string.Template(resources.glsl("main_wrapper")).substitute(
+        inputs="\n".join(inputs["statements"]), entry="\n".join(entry))
+    out.source = (f"{head}#line 1 {SOURCE_RUNTIME}\n{runtime}\n#line {first_line} 0\n{tail}"
+                  f"\n#line 1 {SOURCE_WRAPPER}\n{wrapper}")
+    return out
+
+
+def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented) -> dict[str, list[str]]:
+    """Turn inputs into globals fed by uniforms (held) or textures (swept); outputs into globals."""
+    declarations, statements = [], []
+    sweep = list(sweep)
+    swept_roots = {re.split(r"[.\[]", p, maxsplit=1)[0] for p in sweep}
+    tex_index = 0
+
+    def sweep_path(path: str, type_name: str) -> None:
+        nonlocal tex_index
+        t = glsl_type(type_name)
+        if t is None or t.is_matrix:
+            raise BadValue(f"cannot sweep '{path}' of type {type_name}: only scalars and vectors vary.")
+        tex = f"_sdbg_tex{tex_index}"
+        tex_index += 1
+        sampler = {"float": "sampler2D", "int": "isampler2D"}.get(t.kind, "usampler2D")
+        declarations.append(f"uniform {sampler} {tex};")
+        swz = "xyzw"[: t.rows]
+        statements.append(f"    {path} = {t.name}(texelFetch({tex}, ivec2(gl_FragCoord.xy), 0).{swz});")
+        out.swept[path] = tex
+
+    for var in info.globals:
+        if var.storage == "in":
+            if var.array:
+                raise UsageError(f"input '{var.name}' (line {var.line}) is an array; not supported yet.")
+            _strip_qualifier(var, edits, info)
+            if var.name in swept_roots:
+                sweep_path(var.name, var.type)
+            else:
+                held = f"_sdbg_in_{var.name}"
+                declarations.append(f"uniform {var.type} {held};")
+                statements.append(f"    {var.name} = {held};")
+                out.held[var.name] = held
+        elif var.storage == "out":
+            _strip_qualifier(var, edits, info)
+        elif var.storage == "uniform" and var.name in swept_roots:
+            renamed = f"_sdbg_u_{var.name}"
+            edits.append((*var.name_span, renamed))
+            edits.append((var.decl[1], var.decl[1], f" {var.full_type.split('[')[0]} {var.name}"
+                          + "".join(f"[{a}]" for a in var.array) + ";"))
+            statements.append(f"    {var.name} = {renamed};")
+            out.renamed[var.name] = renamed
+            for path in sweep:
+                if re.split(r"[.\[]", path, maxsplit=1)[0] == var.name:
+                    m = _PATH_RE.match(path)
+                    t = path_type(info, var, var.name, m.group(2) if m else "")
+                    sweep_path(path, t.name if t else "?")
+    known = {v.name for v in info.globals if v.storage in _HELD}
+    for path in sweep:
+        if re.split(r"[.\[]", path, maxsplit=1)[0] not in known:
+            raise UnknownVariable(path, sorted(known), what="input or uniform to vary")
+    return {"declarations": declarations, "statements": statements}
+
+
+def _strip_qualifier(var: Variable, edits, info: ShaderInfo) -> None:
+    """Drop in/out/layout/interpolation qualifiers (keep precision) so the name is a plain global."""
+    if var.qualifier_span is None or any(e[0] == var.qualifier_span[0] for e in edits):
+        return
+    keep = [w for w in re.sub(r"layout\s*\([^)]*\)", " ", var.qualifier).split()
+            if w in ("highp", "mediump", "lowp", "const")]
+    edits.append((*var.qualifier_span, " ".join(keep)))
+
+
+def _apply(data: bytes, edits: list[tuple[int, int, str]]) -> bytes:
+    """Apply non-overlapping edits; inserts at one offset keep the order they were made in."""
+    order = sorted(range(len(edits)), key=lambda i: (edits[i][0], edits[i][1], i))
+    out, pos = [], 0
+    for i in order:
+        start, end, text = edits[i]
+        if start < pos:
+            raise AssertionError(f"overlapping edits at byte {start}")
+        out.append(data[pos:start])
+        out.append(text.encode())
+        pos = end
+    out.append(data[pos:])
+    return b"".join(out)
+
+
+def _line_start(data: bytes, offset: int) -> int:
+    return data.rfind(b"\n", 0, offset) + 1

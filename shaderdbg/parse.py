@@ -1,0 +1,460 @@
+"""GLSL source to a syntax tree: which variables exist, their types, scopes and assignments.
+
+The grammar is tree-sitter-glsl-spec (measured against tree-sitter-glsl on the
+corpus in ``bench/grammar_corpus``; see ``bench/grammars.py``). The parse never has
+the last word, the GL compiler does: a syntax error far from a probe is recorded
+in ``ShaderInfo.errors`` and otherwise ignored.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+import warnings
+from dataclasses import dataclass, field
+
+import tree_sitter
+import tree_sitter_glsl_spec
+
+#: built-in functions with out parameters, by name -> the argument positions they write
+BUILTIN_OUT_ARGS = {
+    "modf": (1,), "frexp": (1,), "uaddCarry": (2,), "usubBorrow": (2,),
+    "umulExtended": (2, 3), "imulExtended": (2, 3),
+}
+
+STATEMENT_TYPES = {
+    "expression_statement", "local_declaration", "if_statement", "for_statement",
+    "while_statement", "do_statement", "switch_statement", "return_statement",
+    "discard_statement", "break_statement", "continue_statement", "compound_statement",
+    "demote_statement", "terminate_invocation_statement",
+}
+#: statements after which nothing runs: a probe on their line captures just before them
+JUMP_TYPES = {"return_statement", "discard_statement", "break_statement",
+              "continue_statement", "demote_statement", "terminate_invocation_statement"}
+
+STORAGE_WORDS = {"in", "out", "inout", "uniform", "const", "attribute", "varying", "buffer",
+                 "shared", "centroid", "sample", "patch"}
+
+
+@functools.cache
+def _parser() -> tree_sitter.Parser:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        language = tree_sitter.Language(tree_sitter_glsl_spec.language())
+    return tree_sitter.Parser(language)
+
+
+@dataclass
+class Site:
+    """A place in the source where a capture can run.
+
+    kind: "after" (insert after the statement), "before" (insert before it),
+    "wrap" (the statement is a lone body of an if/loop: wrap it in braces),
+    "body" (at the start of a function or loop body), "entry" (before the
+    user's main, for globals).
+    """
+
+    kind: str
+    start: int          # byte offsets of the statement (or body) the site belongs to
+    end: int
+    line: int           # the user's line the site stands for
+    function: str | None
+
+
+@dataclass
+class Variable:
+    """One declared name.
+
+    storage: "in", "out", "uniform", "const", "global", "local" or "param".
+    """
+
+    name: str
+    type: str
+    array: tuple[str, ...]
+    storage: str
+    function: str | None
+    line: int
+    scope: tuple[int, int]          # byte range in which the name is visible
+    qualifier: str = ""             # the full qualifier text, e.g. "layout(location = 0) out"
+    param_mode: str = ""            # "in", "out" or "inout" for parameters
+    decl: tuple[int, int] = (0, 0)  # byte range of the whole declaration
+    qualifier_span: tuple[int, int] | None = None
+    name_span: tuple[int, int] = (0, 0)
+    assignments: list[Site] = field(default_factory=list)
+
+    @property
+    def full_type(self) -> str:
+        return self.type + "".join(f"[{a}]" for a in self.array)
+
+    @property
+    def where(self) -> str:
+        return f"{self.function}()" if self.function else "global scope"
+
+
+@dataclass
+class Function:
+    name: str
+    return_type: str
+    params: list[Variable]
+    line: int
+    body: tuple[int, int]          # byte range of the compound statement
+    name_span: tuple[int, int]
+
+
+@dataclass
+class Statement:
+    type: str
+    start: int
+    end: int
+    line: int
+    end_line: int
+    function: str
+    in_list: bool                  # a direct child of a block (else a lone if/loop body)
+
+
+@dataclass
+class ShaderInfo:
+    """What the parse learned about one shader."""
+
+    source: str
+    version: int | None
+    version_profile: str
+    structs: dict[str, list[tuple[str, str, tuple[str, ...]]]]
+    globals: list[Variable]
+    functions: list[Function]
+    locals: list[Variable]
+    statements: list[Statement]
+    discards: list[tuple[int, int, str]]          # byte range and function of each discard
+    errors: list[tuple[int, str]]                 # (line, text) of each parse gap
+    first_declaration: int                        # byte offset where user declarations begin
+
+    @property
+    def variables(self) -> list[Variable]:
+        return self.globals + [p for f in self.functions for p in f.params] + self.locals
+
+    def named(self, name: str) -> list[Variable]:
+        """Every declaration of `name` (globals, parameters, locals)."""
+        return [v for v in self.variables if v.name == name]
+
+    def function(self, name: str) -> Function | None:
+        return next((f for f in self.functions if f.name == name), None)
+
+    def visible(self, name: str, at: int) -> Variable | None:
+        """The declaration `name` resolves to at byte offset `at` (innermost scope wins)."""
+        best = None
+        for v in self.variables:
+            if v.name == name and v.scope[0] <= at < v.scope[1]:
+                if best is None or v.scope[1] - v.scope[0] < best.scope[1] - best.scope[0]:
+                    best = v
+        return best
+
+    def statements_on(self, line: int) -> list[Statement]:
+        """Statements that start on `line`, outermost first; else those that end on it."""
+        starting = [s for s in self.statements if s.line == line]
+        chosen = starting or [s for s in self.statements if s.end_line == line]
+        return sorted(chosen, key=lambda s: (s.start, -s.end))
+
+    def line_text(self, line: int) -> str:
+        lines = self.source.splitlines()
+        return lines[line - 1] if 1 <= line <= len(lines) else ""
+
+
+def parse(source: str) -> ShaderInfo:
+    """Parse GLSL source.
+
+    Args:
+        source: the shader's text.
+
+    Returns:
+        A ShaderInfo. Syntax errors become entries of ``errors``, never exceptions.
+    """
+    return _parse_cached(source)
+
+
+@functools.lru_cache(maxsize=64)
+def _parse_cached(source: str) -> ShaderInfo:
+    data = source.encode()
+    tree = _parser().parse(data)
+    return _Walker(source, data).run(tree.root_node)
+
+
+_VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(\w*)", re.M)
+
+
+class _Walker:
+    """One pass over the tree collecting declarations, statements and assignments."""
+
+    def __init__(self, source: str, data: bytes):
+        self.source, self.data = source, data
+        self.structs: dict[str, list] = {}
+        self.globals: list[Variable] = []
+        self.functions: list[Function] = []
+        self.locals: list[Variable] = []
+        self.statements: list[Statement] = []
+        self.discards: list[tuple[int, int, str]] = []
+        self.errors: list[tuple[int, str]] = []
+        self.calls: list[tuple[tree_sitter.Node, str]] = []
+        self.assigns: list[tuple[tree_sitter.Node, tree_sitter.Node, str]] = []
+        self.inits: list[tuple[Variable, tree_sitter.Node, str]] = []
+
+    def text(self, node) -> str:
+        return self.data[node.start_byte:node.end_byte].decode()
+
+    def run(self, root) -> ShaderInfo:
+        first_decl = len(self.data)
+        for child in root.children:
+            if child.type in ("declaration", "function_definition") and first_decl == len(self.data):
+                first_decl = child.start_byte
+            self.top_level(child)
+        self.find_errors(root)
+        self.resolve_assignments()
+        match = _VERSION_RE.search(self.source)
+        return ShaderInfo(
+            source=self.source,
+            version=int(match.group(1)) if match else None,
+            version_profile=match.group(2) if match else "",
+            structs=self.structs, globals=self.globals, functions=self.functions,
+            locals=self.locals, statements=self.statements, discards=self.discards,
+            errors=self.errors, first_declaration=first_decl,
+        )
+
+    # -- declarations -----------------------------------------------------------------
+
+    def top_level(self, node) -> None:
+        if node.type == "declaration":
+            for var in self.declaration(node, function=None, scope=(node.end_byte, len(self.data))):
+                self.globals.append(var)
+        elif node.type == "function_definition":
+            self.function_definition(node)
+        elif node.type.startswith("preproc_") and node.type not in ("preproc_version",):
+            # conditional blocks hold declarations and functions too
+            for child in node.children:
+                if child.type in ("declaration", "function_definition") or child.type.startswith("preproc_"):
+                    self.top_level(child)
+
+    def declaration(self, node, function, scope) -> list[Variable]:
+        """Variables declared by a `declaration`/`local_declaration` node."""
+        out = []
+        dlist = next((c for c in node.children if c.type == "declarator_list"), None)
+        for struct in _descendants(node, "struct_specifier"):
+            self.struct(struct)
+        if dlist is None:
+            return out
+        base_type, qualifier, qual_node = "", "", None
+        for decl in (c for c in dlist.children if c.type == "declarator"):
+            type_node = next((c for c in decl.children if c.type == "type"), None)
+            if type_node is not None:
+                base_type, qualifier, qual_node = self.type_of(type_node)
+            name = decl.child_by_field_name("name")
+            if name is None:
+                continue
+            array = tuple(self.array_dims(c) for c in decl.children if c.type == "array_specifier")
+            storage = self.storage_of(qualifier, function)
+            var = Variable(
+                name=self.text(name), type=_strip_array(base_type), array=_type_array(base_type) + array,
+                storage=storage, function=function, line=decl.start_point[0] + 1,
+                scope=(decl.end_byte, scope[1]) if function else scope, qualifier=qualifier,
+                decl=(node.start_byte, node.end_byte),
+                qualifier_span=(qual_node.start_byte, qual_node.end_byte) if qual_node else None,
+                name_span=(name.start_byte, name.end_byte),
+            )
+            out.append(var)
+            if decl.child_by_field_name("value") is not None and function is not None:
+                self.inits.append((var, node, function))
+        return out
+
+    def type_of(self, type_node) -> tuple[str, str, object]:
+        """(type name with any array suffix, qualifier text, qualifier node) of a `type` node."""
+        qual = next((c for c in type_node.children if c.type == "type_qualifier"), None)
+        spec = next((c for c in type_node.children if c.type == "type_specifier"), None)
+        type_name = ""
+        if spec is not None:
+            struct = next((c for c in spec.children if c.type == "struct_specifier"), None)
+            if struct is not None:
+                type_name = self.text(struct.child_by_field_name("name")) if struct.child_by_field_name("name") else ""
+            else:
+                type_name = re.sub(r"\s+", "", self.text(spec))
+        return type_name, self.text(qual) if qual is not None else "", qual
+
+    def array_dims(self, node) -> str:
+        return self.text(node).strip()[1:-1].strip()
+
+    def storage_of(self, qualifier: str, function: str | None) -> str:
+        words = set(re.sub(r"layout\s*\([^)]*\)", " ", qualifier).split())
+        for word in ("uniform", "in", "out", "const", "buffer"):
+            if word in words:
+                return word
+        if {"attribute", "varying"} & words:
+            return "in"
+        return "local" if function else "global"
+
+    def struct(self, node) -> None:
+        name = node.child_by_field_name("name")
+        fields_node = next((c for c in node.children if c.type == "field_declaration_list"), None)
+        if name is None or fields_node is None:
+            return
+        fields = []
+        for fdecl in (c for c in fields_node.children if c.type == "field_declaration"):
+            spec = next((c for c in fdecl.children if c.type == "type_specifier"), None)
+            ftype = re.sub(r"\s+", "", self.text(spec)) if spec is not None else ""
+            for fd in _descendants(fdecl, "field_declarator"):
+                fname = fd.child_by_field_name("name")
+                arr = tuple(self.array_dims(c) for c in fd.children if c.type == "array_specifier")
+                fields.append((self.text(fname), _strip_array(ftype), _type_array(ftype) + arr))
+        self.structs[self.text(name)] = fields
+
+    def function_definition(self, node) -> None:
+        fdecl = next((c for c in node.children if c.type == "function_declarator"), None)
+        body = next((c for c in node.children if c.type == "compound_statement"), None)
+        if fdecl is None or body is None:
+            return
+        name_node = fdecl.child_by_field_name("name")
+        fname = self.text(name_node)
+        ret = fdecl.child_by_field_name("return_type")
+        params = []
+        plist = fdecl.child_by_field_name("parameters")
+        for p in (c for c in plist.children if c.type == "parameter_declaration") if plist else ():
+            pname = p.child_by_field_name("name")
+            if pname is None:
+                continue
+            qual = next((c for c in p.children if c.type == "type_qualifier"), None)
+            words = self.text(qual).split() if qual is not None else []
+            mode = "inout" if "inout" in words else "out" if "out" in words else "in"
+            ptype = re.sub(r"\s+", "", self.text(p.child_by_field_name("type")))
+            arr = tuple(self.array_dims(c) for c in p.children if c.type == "array_specifier")
+            params.append(Variable(
+                name=self.text(pname), type=_strip_array(ptype), array=_type_array(ptype) + arr,
+                storage="param", function=fname, line=p.start_point[0] + 1,
+                scope=(body.start_byte, body.end_byte), qualifier=self.text(qual) if qual else "",
+                param_mode=mode, decl=(p.start_byte, p.end_byte), name_span=(pname.start_byte, pname.end_byte),
+            ))
+        func = Function(fname, self.text(ret) if ret else "void", params, node.start_point[0] + 1,
+                        (body.start_byte, body.end_byte), (name_node.start_byte, name_node.end_byte))
+        self.functions.append(func)
+        for p in params:
+            if p.param_mode != "out":
+                p.assignments.append(Site("body", body.start_byte, body.end_byte, p.line, fname))
+        self.body(body, fname, (body.start_byte, body.end_byte))
+
+    # -- statements -------------------------------------------------------------------
+
+    def body(self, node, function: str, scope: tuple[int, int]) -> None:
+        """Walk everything inside a function body."""
+        for child in node.children:
+            self.visit(child, function, scope, parent=node)
+
+    def visit(self, node, function, scope, parent) -> None:
+        t = node.type
+        in_for_header = parent.type == "for_statement" and node != parent.child_by_field_name("body")
+        if t in STATEMENT_TYPES and not in_for_header:
+            self.statements.append(Statement(
+                t, node.start_byte, node.end_byte, node.start_point[0] + 1, node.end_point[0] + 1,
+                function, in_list=parent.type == "statement_list"))
+        if t == "discard_statement":
+            self.discards.append((node.start_byte, node.end_byte, function))
+        if t == "local_declaration":
+            block_end = scope[1]
+            self.locals.extend(self.declaration(node, function, (node.start_byte, block_end)))
+        elif t in ("assignment_expression", "update_expression"):
+            target = node.child_by_field_name("left") or node.child_by_field_name("argument")
+            if target is not None:
+                self.assigns.append((target, node, function))
+        elif t == "function_call":
+            self.calls.append((node, function))
+        if t == "compound_statement":
+            scope = (node.start_byte, node.end_byte)
+        elif t == "for_statement":
+            scope = (node.start_byte, node.end_byte)
+        for child in node.children:
+            if t == "local_declaration" and child.type == "declarator_list":
+                # initialisers may hold calls and assignments; declarators are done
+                for sub in _descendants(child, "function_call"):
+                    self.calls.append((sub, function))
+                continue
+            self.visit(child, function, scope, parent=node)
+
+    def find_errors(self, root) -> None:
+        for node in _descendants(root, "ERROR"):
+            self.errors.append((node.start_point[0] + 1, self.text(node)[:60]))
+        stack = [root]
+        while stack:
+            n = stack.pop()
+            if n.is_missing:
+                self.errors.append((n.start_point[0] + 1, f"missing {n.type}"))
+            stack.extend(n.children)
+
+    # -- assignments ------------------------------------------------------------------
+
+    def resolve_assignments(self) -> None:
+        """Attach every assignment (=, op=, ++, declarations, out arguments) to its variable."""
+        info = ShaderInfo(self.source, None, "", self.structs, self.globals, self.functions,
+                          self.locals, self.statements, [], [], 0)
+        for var, node, function in self.inits:
+            self.add_site(var, self.site_of(node, function))
+        for target, node, function in self.assigns:
+            self.attach(info, target, node, function)
+        functions = {f.name: f for f in self.functions}
+        for call, function in self.calls:
+            callee = call.child_by_field_name("function")
+            args = call.child_by_field_name("arguments")
+            if callee is None or args is None:
+                continue
+            name = self.text(callee)
+            arg_nodes = [c for c in args.children if c.is_named and c.type != "comment"]
+            if name in functions:
+                positions = [i for i, p in enumerate(functions[name].params) if p.param_mode != "in"]
+            else:
+                positions = list(BUILTIN_OUT_ARGS.get(name, ()))
+            for i in positions:
+                if i < len(arg_nodes):
+                    self.attach(info, arg_nodes[i], call, function)
+
+    def attach(self, info: ShaderInfo, target, node, function) -> None:
+        base = _base_identifier(target)
+        if base is None:
+            return
+        var = info.visible(self.text(base), base.start_byte)
+        if var is not None:
+            self.add_site(var, self.site_of(node, function))
+
+    @staticmethod
+    def add_site(var: Variable, site: Site | None) -> None:
+        if site is not None and all((s.kind, s.start) != (site.kind, site.start) for s in var.assignments):
+            var.assignments.append(site)
+
+    def site_of(self, node, function) -> Site | None:
+        """Where a capture goes to see the effect of the expression `node`."""
+        child, parent = node, node.parent
+        while parent is not None:
+            if parent.type == "for_statement" and child != parent.child_by_field_name("body"):
+                body = parent.child_by_field_name("body")
+                return Site("body", body.start_byte, body.end_byte, node.start_point[0] + 1, function)
+            if child.type in STATEMENT_TYPES and child.type != "compound_statement":
+                kind = "after" if parent.type == "statement_list" else "wrap"
+                return Site(kind, child.start_byte, child.end_byte, child.start_point[0] + 1, function)
+            child, parent = parent, parent.parent
+        return None
+
+
+def _descendants(node, type_name: str):
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if n.type == type_name:
+            yield n
+        stack.extend(reversed(n.children))
+
+
+def _base_identifier(node):
+    while node is not None and node.type in ("field_expression", "subscript_expression",
+                                              "parenthesized_expression"):
+        node = node.child_by_field_name("argument") or (node.named_children[0] if node.named_children else None)
+    return node if node is not None and node.type == "identifier" else None
+
+
+def _strip_array(type_name: str) -> str:
+    return type_name.split("[", 1)[0]
+
+
+def _type_array(type_name: str) -> tuple[str, ...]:
+    return tuple(m.strip() for m in re.findall(r"\[([^\]]*)\]", type_name))

@@ -1,0 +1,225 @@
+"""The only module that talks to moderngl: one headless context, cached programs and targets, draw, readback."""
+
+from __future__ import annotations
+
+import collections
+import os
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import NoContext
+
+RENDERERS = ("llvmpipe", "softpipe")
+RENDERER_ENV = "SHADERDBG_RENDERER"
+
+_context = None
+_context_renderer: str | None = None
+
+
+def context(renderer: str | None = None):
+    """The process's one headless OpenGL context, made on first use (EGL, no display).
+
+    This is the only place a GL context is created.
+
+    Args:
+        renderer: "llvmpipe" or "softpipe" (Mesa's software rasterizers), or None for
+            $SHADERDBG_RENDERER, else whatever EGL gives (the GPU's driver where there is one).
+
+    Raises:
+        NoContext: EGL or a driver is missing, or a different renderer was asked for
+            after the context was made.
+    """
+    global _context, _context_renderer
+    renderer = renderer or os.environ.get(RENDERER_ENV) or None
+    if renderer is not None and renderer not in RENDERERS:
+        from .errors import BadValue
+        raise BadValue(f"unknown renderer '{renderer}' (known: {', '.join(RENDERERS)}).")
+    if _context is not None:
+        if renderer is not None and renderer != _context_renderer:
+            raise NoContext(f"this process already renders with {_context_renderer or 'the default driver'}; "
+                            f"a second renderer needs a new process.")
+        return _context
+    if renderer is not None:
+        # Mesa reads the driver choice when EGL initialises, so it must be set first
+        os.environ["GALLIUM_DRIVER"] = renderer
+    try:
+        import moderngl
+        ctx = moderngl.create_context(standalone=True, backend="egl", require=330)
+    except Exception as e:  # moderngl raises plain Exceptions for missing libraries
+        raise NoContext(f"{type(e).__name__}: {e}") from None
+    _context, _context_renderer = ctx, renderer or _detect(ctx)
+    return ctx
+
+
+def _detect(ctx) -> str | None:
+    name = ctx.info.get("GL_RENDERER", "")
+    return next((r for r in RENDERERS if r in name), None)
+
+
+def describe(ctx) -> str:
+    """'llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6'."""
+    return f"{ctx.info.get('GL_RENDERER', '?')}, OpenGL {ctx.info.get('GL_VERSION', '?')}"
+
+
+@dataclass
+class DriverLog:
+    """A compile or link failure, as the driver said it."""
+
+    stage: str
+    log: str
+
+    def lines(self) -> list[tuple[int, int, str]]:
+        """(source string, line, message) for each located message (Mesa: ``0:12(5): error: ...``)."""
+        found = []
+        for m in re.finditer(r"^\s*(\d+):(\d+)\((\d+)\):\s*(.*)$", self.log, re.M):
+            found.append((int(m.group(1)), int(m.group(2)), m.group(4)))
+        return found
+
+
+class ShaderFailed(Exception):
+    """The driver refused a shader; carries its log for the caller to map to the user's lines."""
+
+    def __init__(self, failure: DriverLog):
+        super().__init__(failure.log)
+        self.failure = failure
+
+
+@dataclass(frozen=True)
+class Region:
+    """A rectangle of pixels in GL window coordinates (origin bottom-left)."""
+
+    x: int
+    y: int
+    width: int
+    height: int
+
+
+class Renderer:
+    """Draws full-screen passes into float/integer targets and reads them back.
+
+    Programs are cached by source (least recently used ones released past
+    ``max_programs``), framebuffers by (size, layout), input textures by shape.
+    """
+
+    def __init__(self, ctx, max_programs: int = 64):
+        self.ctx = ctx
+        self.max_programs = max_programs
+        self._programs: collections.OrderedDict = collections.OrderedDict()
+        self._framebuffers: dict = {}
+        self._textures: dict = {}
+        self._vaos: dict = {}
+        self.compiles = 0
+
+    def program(self, vertex: str, fragment: str):
+        """A linked program for these sources (cached).
+
+        Raises:
+            ShaderFailed: compile or link error, with the driver's log.
+        """
+        key = (vertex, fragment)
+        prog = self._programs.get(key)
+        if prog is not None:
+            self._programs.move_to_end(key)
+            return prog
+        import moderngl
+        try:
+            prog = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment)
+        except moderngl.Error as e:
+            raise ShaderFailed(_failure(str(e))) from None
+        self.compiles += 1
+        self._programs[key] = prog
+        while len(self._programs) > self.max_programs:
+            _, old = self._programs.popitem(last=False)
+            vao = self._vaos.pop(id(old), None)
+            if vao is not None:
+                vao.release()
+            old.release()
+        return prog
+
+    def framebuffer(self, size: tuple[int, int], layout: tuple[str, ...]):
+        """A framebuffer of RGBA targets of the given dtypes (``"u4"``, ``"f4"``), reused by (size, layout)."""
+        key = (size, layout)
+        fbo = self._framebuffers.get(key)
+        if fbo is None:
+            attachments = [self.ctx.texture(size, 4, dtype=d) for d in layout]
+            fbo = self.ctx.framebuffer(color_attachments=attachments)
+            self._framebuffers[key] = fbo
+        return fbo
+
+    def input_texture(self, slot: str, data: np.ndarray):
+        """A texture holding `data` (H, W, C) exactly: float32, int32 or uint32 texels, nearest."""
+        h, w, c = data.shape
+        dtype = {"f": "f4", "i": "i4", "u": "u4"}[data.dtype.kind if data.dtype.kind != "b" else "u"]
+        key = (slot, w, h, c, dtype)
+        tex = self._textures.get(key)
+        if tex is None:
+            tex = self.ctx.texture((w, h), c, dtype=dtype)
+            tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
+            self._textures[key] = tex
+        tex.write(np.ascontiguousarray(data.astype(_NUMPY[dtype])).tobytes())
+        return tex
+
+    def image_texture(self, key, pixels: np.ndarray):
+        """A texture from an 8-bit RGBA image (H, W, 4), row 0 at the bottom (GL's order), linear filtering."""
+        tex = self._textures.get(("image", key))
+        if tex is None:
+            h, w, _ = pixels.shape
+            tex = self.ctx.texture((w, h), 4, np.ascontiguousarray(pixels, dtype=np.uint8).tobytes())
+            tex.filter = (self.ctx.LINEAR, self.ctx.LINEAR)
+            self._textures[("image", key)] = tex
+        return tex
+
+    def draw(self, prog, fbo, uniforms: dict, textures: dict, regions: list[Region] | None) -> None:
+        """Draw one full-screen triangle into `fbo` (only `regions`, when given).
+
+        Args:
+            prog: from ``program``.
+            fbo: from ``framebuffer``.
+            uniforms: GL name -> value (a number, or a flat tuple for vectors and matrices).
+            textures: sampler uniform name -> texture.
+            regions: rectangles to rasterize; None draws the whole frame.
+        """
+        for name, value in uniforms.items():
+            member = prog.get(name, None) if hasattr(prog, "get") else None
+            if member is not None:
+                member.value = value
+        for unit, (name, tex) in enumerate(textures.items()):
+            member = prog.get(name, None)
+            if member is not None:
+                member.value = unit
+                tex.use(location=unit)
+        vao = self._vaos.get(id(prog))
+        if vao is None:
+            vao = self.ctx.vertex_array(prog, [])
+            self._vaos[id(prog)] = vao
+        fbo.use()
+        self.ctx.disable(self.ctx.BLEND | self.ctx.DEPTH_TEST | self.ctx.CULL_FACE)
+        if regions is None:
+            self.ctx.scissor = None
+            vao.render(mode=self.ctx.TRIANGLES, vertices=3)
+        else:
+            for r in regions:
+                self.ctx.scissor = (r.x, r.y, r.width, r.height)
+                vao.render(mode=self.ctx.TRIANGLES, vertices=3)
+            self.ctx.scissor = None
+
+    @staticmethod
+    def read(fbo, attachment: int, dtype: str, region: Region | None = None) -> np.ndarray:
+        """Read one RGBA target back as an (H, W, 4) array (row 0 at the bottom)."""
+        w, h = fbo.size
+        viewport = (region.x, region.y, region.width, region.height) if region else (0, 0, w, h)
+        data = fbo.read(viewport=viewport, components=4, attachment=attachment, dtype=dtype)
+        return np.frombuffer(data, dtype=_NUMPY[dtype]).reshape(viewport[3], viewport[2], 4)
+
+
+_NUMPY = {"f4": np.float32, "u4": np.uint32, "i4": np.int32}
+
+
+def _failure(message: str) -> DriverLog:
+    """Split moderngl's error text into the failing stage and the driver log."""
+    lower = message.lower()
+    stage = next((n for n in ("vertex", "fragment") if f"{n}_shader" in lower), "link")
+    body = re.sub(r"^.*?(vertex|fragment)_shader\s*=+\s*", "", message, flags=re.S | re.I)
+    return DriverLog(stage, body.strip())

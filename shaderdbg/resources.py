@@ -1,0 +1,60 @@
+"""Files that ship inside the package: the capture GLSL and the bundled shaders."""
+
+from __future__ import annotations
+
+import functools
+from importlib import resources
+from pathlib import Path
+
+from .errors import ShaderNotFound
+
+SHADER_SUFFIXES = (".frag", ".vert")
+
+
+@functools.cache
+def glsl(name: str) -> str:
+    """The text of `shaderdbg/glsl/<name>.glsl` (read once, then cached)."""
+    return resources.files("shaderdbg.glsl").joinpath(f"{name}.glsl").read_text()
+
+
+def bundled_shaders() -> dict[str, str]:
+    """Bundled fragment shaders by name (file stem) -> file name."""
+    root = resources.files("shaderdbg.shaders")
+    return {Path(f.name).stem: f.name for f in root.iterdir() if f.name.endswith(".frag")}
+
+
+def bundled_text(filename: str) -> str | None:
+    """The text of a bundled file (e.g. a shader's default scene), or None if absent."""
+    f = resources.files("shaderdbg.shaders").joinpath(filename)
+    return f.read_text() if f.is_file() else None
+
+
+def load_shader(spec: str | Path) -> tuple[str, str, bool]:
+    """Find a shader by path or by bundled name.
+
+    Args:
+        spec: a file path, or the name of a bundled shader (``blinn_phong``).
+
+    Returns:
+        (display name, source text, whether it is bundled).
+
+    Raises:
+        ShaderNotFound: neither a readable file nor a bundled name.
+    """
+    path = Path(spec)
+    if path.is_file():
+        try:
+            return str(spec), path.read_text(), False
+        except (OSError, UnicodeDecodeError) as e:
+            raise ShaderNotFound(f"cannot read shader file '{spec}': {e}") from None
+    bundled = bundled_shaders()
+    name = str(spec)
+    if name in bundled:
+        return name, bundled_text(bundled[name]), True
+    if path.suffix in SHADER_SUFFIXES or "/" in name:
+        raise ShaderNotFound(f"shader file '{spec}' does not exist.")
+    from .errors import close_matches
+    near = close_matches(name, list(bundled))
+    hint = f" Did you mean {', '.join(near)}?" if near else ""
+    raise ShaderNotFound(f"'{spec}' is neither a shader file nor a bundled shader "
+                         f"({', '.join(sorted(bundled))}).{hint}")
