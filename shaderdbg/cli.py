@@ -1,0 +1,173 @@
+"""The command line: parses options, calls the library, prints; errors become messages and exit codes."""
+
+from __future__ import annotations
+
+import json
+import sys
+
+import click
+from rich.console import Console
+from rich.syntax import Syntax
+
+from . import report, resources
+from .errors import CompileError, ShaderDbgError, UsageError
+from .scene import parse_assignment, parse_point
+from .session import Inspector, load
+
+DEFAULT_SHADER = "blinn_phong"
+EXIT_CODES = {0: "ok", 1: "a check did not hold", 2: "usage: a bad option, name, value or file",
+              3: "no GL context could be made", 4: "the shader is at fault (does not compile or link)"}
+
+
+def _console(stderr: bool = False) -> Console:
+    return Console(stderr=stderr, highlight=False, soft_wrap=False)
+
+
+def _fail(err: ShaderDbgError) -> None:
+    out = _console(stderr=True)
+    out.print(f"[bold red]error:[/] {err.message}", markup=True, highlight=False)
+    if isinstance(err, CompileError) and err.line:
+        source = _source_of(err.path)
+        if source:
+            out.print(Syntax(source, "glsl", line_numbers=True, highlight_lines={err.line},
+                             line_range=(max(1, err.line - 2), err.line + 2)))
+    if err.detail:
+        out.print(err.detail, markup=False, highlight=False)
+    sys.exit(err.exit_code)
+
+
+def _source_of(path: str) -> str | None:
+    try:
+        return resources.load_shader(path)[1]
+    except ShaderDbgError:
+        return None
+
+
+class _Group(click.Group):
+    """Runs a command and turns library errors into one-line messages with their exit codes."""
+
+    def invoke(self, ctx):
+        try:
+            return super().invoke(ctx)
+        except ShaderDbgError as e:
+            _fail(e)
+
+
+@click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="shaderdbg")
+def cli():
+    """Make GLSL fragment shaders show their numbers.
+
+    Every command takes a shader as a file path or a bundled shader's name
+    (see `shaderdbg shaders`). Exit codes: 0 ok, 1 a check did not hold,
+    2 usage, 3 no GL context, 4 the shader is at fault.
+    """
+
+
+def _pairs(items: tuple[str, ...], option: str) -> dict[str, str]:
+    out = {}
+    for item in items:
+        name, value = parse_assignment(item, option)
+        if name in out:
+            raise UsageError(f"{option} {name} is given twice.")
+        out[name] = value
+    return out
+
+
+@cli.command()
+@click.argument("variable")
+@click.option("--shader", "-s", default=DEFAULT_SHADER, show_default=True,
+              help="Fragment shader: a file, or a bundled shader's name.")
+@click.option("--line", "-l", type=int, help="Capture right after the statement on this line has run.")
+@click.option("--hit", "-k", type=int, help="Keep the K-th time the capture runs (loops); default the last.")
+@click.option("--function", "function", help="The function VARIABLE lives in, if several declare it.")
+@click.option("--set", "sets", multiple=True, metavar="NAME=VALUE",
+              help="Hold an input or uniform: 0.5, 0,0,1, true, a GLSL path (u_lights[1].color=1,0,0).")
+@click.option("--vary", multiple=True, metavar="NAME=A:B", help="Sweep an input or uniform across x.")
+@click.option("--vary-y", multiple=True, metavar="NAME=A:B", help="Sweep an input or uniform across y.")
+@click.option("--texture", multiple=True, metavar="NAME=FILE", help="Bind an image file to a sampler2D.")
+@click.option("--size", default=None, metavar="WxH", help="Frame size (default 64x64).")
+@click.option("--at", "at", multiple=True, metavar="X,Y",
+              help="Pixels to report (GL window coordinates, origin bottom-left). Only these are drawn.")
+@click.option("--image", type=click.Path(dir_okay=False), help="Write a heatmap PNG of the whole frame.")
+@click.option("--force", is_flag=True, help="Let --image replace a file that shaderdbg did not write.")
+@click.option("--encoding", "-e", default="float32", show_default=True, type=click.Choice(["float32", "bits"]),
+              help="How values leave the shader: float32 targets, or raw bits (bit-exact).")
+@click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
+              help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
+def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, size, at, image, force,
+            encoding, renderer, as_json):
+    """Show VARIABLE's value at every pixel, every other input held constant.
+
+    VARIABLE is a variable, a GLSL path (u_lights[1].color, n.xy) or an
+    expression ("dot(n, l)", with --line when it uses locals).
+
+    Example:
+
+        shaderdbg inspect diffuse
+
+        shaderdbg inspect n_dot_l --set v_normal=0,0,1 --at 0,0 --json
+
+        shaderdbg inspect half_vector --vary v_normal=-1,0,1:1,0,1 --image half.png
+    """
+    points = [parse_point(p) for p in at]
+    if image:
+        report.check_writable(image, force)
+    insp = Inspector(renderer).inspect(
+        shader, variable, line=line, hit=hit, function=function, set=_pairs(sets, "--set"),
+        vary={k: v for k, v in _pairs(vary, "--vary").items()},
+        vary_y={k: v for k, v in _pairs(vary_y, "--vary-y").items()},
+        textures=_pairs(texture, "--texture"), size=size, at=None if (image or not points) else points,
+        encoding=encoding)
+    pixels = points or report.default_pixels(insp.size)
+    if image:
+        written = report.write_heatmap(insp, image)
+        _console(stderr=True).print(f"heatmap written to {written}", highlight=False)
+    if as_json:
+        click.echo(json.dumps(report.to_json(insp, pixels)))
+    else:
+        report.print_inspection(_console(), insp, pixels)
+
+
+@cli.command(name="vars")
+@click.option("--shader", "-s", default=DEFAULT_SHADER, show_default=True,
+              help="Fragment shader: a file, or a bundled shader's name.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a table.")
+def vars_command(shader, as_json):
+    """List every inspectable name: inputs, uniforms (with struct fields), locals.
+
+    Shows each name's kind, declared type, the function it lives in and the
+    lines where it is assigned.
+
+    Example:
+
+        shaderdbg vars --shader blinn_phong
+    """
+    sh = load(shader)
+    if as_json:
+        click.echo(json.dumps({"shader": sh.name, "variables": report.vars_rows(sh.info),
+                               "parse_gaps": [{"line": l, "text": t} for l, t in sh.info.errors]}))
+    else:
+        report.vars_table(_console(), sh.info, sh.name)
+
+
+@cli.command()
+@click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a list.")
+def shaders(as_json):
+    """List the bundled shaders, by the names that --shader takes.
+
+    Example:
+
+        shaderdbg shaders
+    """
+    names = sorted(resources.bundled_shaders())
+    if as_json:
+        click.echo(json.dumps(names))
+    else:
+        for name in names:
+            click.echo(name)
+
+
+def main() -> None:
+    cli()

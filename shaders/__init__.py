@@ -1,0 +1,1 @@
+"""The bundled lab shaders (installed as the package shaderdbg.shaders)."""
