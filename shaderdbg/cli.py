@@ -20,7 +20,8 @@ EXIT_CODES = {0: "ok", 1: "a check did not hold", 2: "usage: a bad option, name,
 
 
 def _console(stderr: bool = False) -> Console:
-    return Console(stderr=stderr, highlight=False, soft_wrap=False)
+    # messages on stderr never hard-wrap, so that a long path or line stays greppable
+    return Console(stderr=stderr, highlight=False, soft_wrap=stderr)
 
 
 def _fail(err: ShaderDbgError) -> None:

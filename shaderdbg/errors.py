@@ -41,7 +41,13 @@ class UnknownVariable(UsageError):
     def __init__(self, name: str, known: list[str], what: str = "variable"):
         self.name = name
         self.matches = close_matches(name, known)
-        hint = f" Did you mean {', '.join(self.matches)}?" if self.matches else ""
+        names = sorted(set(known))
+        if self.matches:
+            hint = f" Did you mean {', '.join(self.matches)}?"
+        elif names:
+            hint = f" Known: {', '.join(names[:10])}{', …' if len(names) > 10 else ''}."
+        else:
+            hint = ""
         super().__init__(f"unknown {what} '{name}'.{hint}")
 
 
@@ -71,12 +77,12 @@ class CompileError(ShaderDbgError):
     exit_code = 4
 
     def __init__(self, stage: str, log: str, path: str = "<shader>",
-                 line: int | None = None, source_line: str | None = None):
+                 line: int | None = None, source_line: str | None = None, first: str | None = None):
         self.stage, self.log, self.path = stage, log, path
         self.line, self.source_line = line, source_line
         where = f"{path}:{line}" if line else path
-        super().__init__(f"{where}: {stage} shader does not compile: {first_error_line(log)}",
-                         log.strip())
+        verb = "does not link" if stage == "link" else f"{stage} shader does not compile"
+        super().__init__(f"{where}: {verb}: {first or first_error_line(log)}", log.strip())
 
 
 class NoContext(ShaderDbgError):

@@ -187,8 +187,7 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         f", hit {insp.plan.probe.hit}" if insp.plan.probe.hit else ""))
     console.print(Text(f"encoding {insp.encoding.name}: {insp.encoding.promise}", style="dim"))
 
-    table = Table(box=box.SIMPLE_HEAD, title="pixels (GL window coordinates, origin bottom-left)",
-                  title_justify="left")
+    table = Table(box=box.SIMPLE_HEAD)
     for col in ("x", "y", "state", "value", "hits"):
         table.add_column(col, justify="right" if col in ("x", "y", "hits") else "left")
     if insp.encoding.name == "bits":
@@ -202,7 +201,7 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         table.add_row(*row)
 
     s = stats(insp)
-    st = Table(box=box.SIMPLE_HEAD, title=f"over {s['ok']} ok pixels", title_justify="left")
+    st = Table(box=box.SIMPLE_HEAD)
     for col in ("component", "min", "max", "mean", "NaN", "Inf"):
         st.add_column(col, justify="left" if col == "component" else "right")
     for c in s["components"]:
@@ -210,12 +209,15 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
     counts = Text(f"ok {s['ok']}  discarded {s['discarded']}  unreached {s['unreached']}"
                   + (f"  not rendered {s['not_rendered']}" if s["not_rendered"] else ""))
 
-    held = Table(box=box.SIMPLE_HEAD, title="held constant / swept", title_justify="left")
+    held = Table(box=box.SIMPLE_HEAD)
     for col in ("name", "type", "value"):
         held.add_column(col)
     for name, entry in inputs(insp).items():
         held.add_row(name, entry["type"], Text(_describe_input(entry)))
-    console.print(Group(table, st, counts, held))
+    console.print(Group(
+        Text("pixels (GL window coordinates, origin bottom-left)", style="bold"), table,
+        Text(f"statistics over the {s['ok']} ok pixels", style="bold"), st, counts, Text(""),
+        Text("held constant / swept", style="bold"), held))
     console.print(Text(f"{insp.size[0]}x{insp.size[1]} on {insp.renderer}", style="dim"))
 
 

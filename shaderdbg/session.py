@@ -230,24 +230,25 @@ class Inspector:
             raise self._compile_error(sh, inst, e.failure) from None
 
     def _compile_error(self, sh: Shader, inst: Instrumented, failure: render.DriverLog) -> Exception:
-        """Say whose fault a failed compile is: the user's line, or a probe that cannot be captured."""
-        located = failure.lines()
-        user = [(line, msg) for src, line, msg in located if src == 0]
-        ours = [(src, line, msg) for src, line, msg in located if src in (SOURCE_RUNTIME, SOURCE_WRAPPER)]
+        """Say whose fault a failed compile is: the user's line, or a probe that cannot be captured.
+
+        Warnings are dropped: instrumented inputs look uninitialised to the compiler.
+        """
+        errors = [(src, line, msg) for src, line, msg in failure.lines() if msg.startswith("error")]
         log = "\n".join(f"{sh.name}:{line}: {msg}" if src == 0 else f"<shaderdbg>: {msg}"
-                        for src, line, msg in located) or failure.log
+                        for src, line, msg in errors) or failure.log
+        user = [(line, msg) for src, line, msg in errors if src == 0]
         probe_lines = {s.line for s in inst.plan.sites}
-        if user and not (set(l for l, _ in user) <= probe_lines and _mentions_capture(user)):
-            line, _ = user[0]
-            return CompileError(failure.stage, log, sh.name, line, sh.info.line_text(line))
-        if ours or user:
-            msg = (user or [(0, ours[0][2])])[0][1] if user else ours[0][2]
-            return NotCapturable(f"'{inst.plan.probe.expression}' cannot be captured: {_tidy(msg)}")
+        blames_probe = bool(errors) and all("_sdbg" in msg or (src == 0 and line in probe_lines)
+                                            for src, line, msg in errors)
+        if user and not blames_probe:
+            line, msg = user[0]
+            return CompileError(failure.stage, log, sh.name, line, sh.info.line_text(line),
+                                first=_tidy(msg.removeprefix("error:").strip()))
+        if errors:
+            msg = errors[0][2].removeprefix("error:").strip()
+            return NotCapturable(f"'{inst.plan.probe.expression}' cannot be captured here: {_tidy(msg)}")
         return CompileError(failure.stage, log, sh.name)
-
-
-def _mentions_capture(user) -> bool:
-    return all("_sdbg" in msg for _, msg in user)
 
 
 def _tidy(msg: str) -> str:
