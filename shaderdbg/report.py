@@ -109,7 +109,8 @@ def inputs(insp: Inspection) -> dict[str, dict]:
         name -> {"type", "how", "value"}; a sweep's value is {"from", "to", "along"}.
     """
     out = {}
-    for path, b in insp.scene.bindings.items():
+    ordered = sorted(insp.scene.bindings.items(), key=lambda kv: (kv[1].variable.line, kv[0]))
+    for path, b in ordered:
         entry = {"type": b.gtype.name, "how": b.how, "storage": b.variable.storage}
         if b.swept:
             a, z = b.ends
@@ -161,7 +162,7 @@ def _describe_input(entry: dict) -> str:
     if entry["how"] == "default":
         text += " (default)"
     elif entry["how"] == "shader":
-        text += " (shader's own)"
+        text += " (not set)"
     return text + (f"  ({entry['note']})" if "note" in entry else "")
 
 

@@ -247,17 +247,16 @@ def resolve(info: ShaderInfo, spec: SceneSpec) -> Scene:
                 bindings[elem_path] = Binding(elem_path, var, gtype, sweep(a, b, (w, h), along_x),
                                               "vary-x" if along_x else "vary-y", (a, b))
     for var in holdable.values():
-        if "sampler" in var.type or var.name in bindings:
+        if "sampler" in var.type:
             continue
-        if any(p.split(".")[0].split("[")[0] == var.name for p in bindings):
-            continue  # some of its fields or elements are given
-        gtype = _basic_type(info, var)
-        if gtype is None:
-            continue
-        if var.storage == "in":
-            bindings[var.name] = Binding(var.name, var, gtype, np.zeros(gtype.components, KIND_DTYPES[gtype.kind]), "default")
-        else:
-            bindings[var.name] = Binding(var.name, var, gtype, None, "shader")
+        for path, gtype in leaf_paths(info, var):
+            if path in bindings:
+                continue
+            if var.storage == "in":
+                zero = np.zeros(gtype.components, KIND_DTYPES[gtype.kind])
+                bindings[path] = Binding(path, var, gtype, zero, "default")
+            else:
+                bindings[path] = Binding(path, var, gtype, None, "shader")
     return Scene((w, h), bindings, _textures(info, spec))
 
 
@@ -300,11 +299,46 @@ def _array_elements(info, var, rest) -> list[GlslType] | None:
     return [t] * int(var.array[0]) if t is not None else None
 
 
-def _basic_type(info, var) -> GlslType | None:
-    try:
-        return path_type(info, var, var.name, "")
-    except NotCapturable:
-        return None
+def leaf_paths(info: ShaderInfo, var: Variable, limit: int = 256) -> list[tuple[str, GlslType]]:
+    """Every scalar/vector/matrix path inside a variable: struct fields and array elements spelled out.
+
+    Arrays whose size is not a number literal are left out (their size is the compiler's).
+    """
+    out: list[tuple[str, GlslType]] = []
+
+    def walk(path: str, rest: str) -> None:
+        if len(out) >= limit:
+            return
+        try:
+            gtype = path_type(info, var, var.name, rest)
+        except NotCapturable:
+            gtype = None
+            dims, type_name = _shape_at(info, var, rest)
+            if dims:
+                if dims[0].isdigit():
+                    for i in range(int(dims[0])):
+                        walk(f"{path}[{i}]", f"{rest}[{i}]")
+            elif type_name in info.structs:
+                for fname, _, _ in info.structs[type_name]:
+                    walk(f"{path}.{fname}", f"{rest}.{fname}")
+            return
+        if gtype is not None:
+            out.append((path, gtype))
+
+    walk(var.name, "")
+    return out
+
+
+def _shape_at(info: ShaderInfo, var: Variable, rest: str) -> tuple[list[str], str]:
+    """(remaining array dims, type name) at a path made of struct fields and array indices."""
+    dims, type_name = list(var.array), var.type
+    for field_name, index in re.findall(r"\.([A-Za-z_]\w*)|\[(\w+)\]", rest):
+        if index:
+            dims.pop(0)
+        else:
+            _, type_name, arr = next(f for f in info.structs[type_name] if f[0] == field_name)
+            dims = list(arr)
+    return dims, type_name
 
 
 def sweep(a: np.ndarray, b: np.ndarray, size: tuple[int, int], along_x: bool) -> np.ndarray:
