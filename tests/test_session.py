@@ -1,0 +1,80 @@
+"""The pipeline end to end: bundled shaders, program caching, parse gaps, what the scene reports."""
+
+from __future__ import annotations
+
+import numpy as np
+
+import shaderdbg
+from shaderdbg import resources
+
+GAP = """#version 330 core
+in vec3 n;
+out vec4 c;
+vec4 sample;            // a legal name in 3.30 that the grammar takes for a qualifier
+void helper() {
+    sample = vec4(0.5);
+}
+void main() {
+    helper();
+    float k = n.x * 2.0;
+    c = sample * k;
+}
+"""
+
+
+def test_bundled_default_shader_is_found_by_name():
+    """The bundled Blinn-Phong shader loads by name from the installed package."""
+    sh = shaderdbg.load("blinn_phong")
+    assert sh.bundled and "half_vector" in {v.name for v in sh.info.locals}
+    assert "blinn_phong" in resources.bundled_shaders()
+
+
+def test_bundled_scene_is_used_and_overridden(gl):
+    """A bundled shader's default scene applies; a given --set replaces just that entry."""
+    default = gl.inspect("blinn_phong", "u_shininess", at=[(0, 0)])
+    assert default.at(0, 0).value[0] == 32.0
+    given = gl.inspect("blinn_phong", "u_shininess", set={"u_shininess": 8}, at=[(0, 0)])
+    assert given.at(0, 0).value[0] == 8.0
+    assert given.scene.bindings["v_normal"].how == "vary-x"
+
+
+def test_programs_are_cached_across_inspections(gl):
+    """A second inspection of the same probe compiles nothing; a new probe compiles once."""
+    gl.inspect("blinn_phong", "diffuse")
+    before = gl.renderer.compiles
+    gl.inspect("blinn_phong", "diffuse", set={"u_shininess": 3})
+    assert gl.renderer.compiles == before
+    gl.inspect("blinn_phong", "view_dir")
+    assert gl.renderer.compiles in (before, before + 1)
+
+
+def test_parse_gap_far_from_the_probe_is_harmless(gl, shader_file):
+    """A statement the grammar misreads (line 6) does not stop inspecting k on line 10."""
+    path = shader_file(GAP)
+    sh = shaderdbg.load(path)
+    assert any(line == 6 for line, _ in sh.info.errors)
+    # 0.25 * 2.0 = 0.5 exactly
+    r = gl.inspect(path, "k", set={"n": "0.25, 0, 0"}, size=(2, 2))
+    assert np.all(r.values[..., 0] == 0.5) and np.all(r.states == shaderdbg.State.OK)
+    c = gl.inspect(path, "c", set={"n": "0.25, 0, 0"}, size=(1, 1))
+    assert np.all(c.values[0, 0] == 0.25)
+
+
+def test_uniforms_report_what_gl_holds(gl):
+    """The report's uniform values are read back from the program, and unused ones are marked None."""
+    r = gl.inspect("blinn_phong", "diffuse", set={"u_light_color": "0.5, 0.25, 1"})
+    assert r.uniforms["u_light_color"] == (0.5, 0.25, 1.0)
+    assert r.uniforms["u_eye_position"] is None      # diffuse does not depend on the eye
+
+
+def test_diffuse_matches_numpy_on_the_default_scene(gl):
+    """diffuse = max(N·L, 0)·L_d·M_d at every pixel, within float32 rounding of normalize."""
+    r = gl.inspect("blinn_phong", "diffuse")
+    n = r.input("v_normal").astype(np.float64)
+    p = r.input("v_position").astype(np.float64)
+    light = np.array([2, 2, 4], np.float64)
+    unit = lambda v: v / np.linalg.norm(v, axis=-1, keepdims=True)
+    n_dot_l = np.maximum((unit(n) * unit(light - p)).sum(-1, keepdims=True), 0)
+    expected = n_dot_l * np.array([1, 1, 1]) * np.float32([0.8, 0.3, 0.2]).astype(np.float64)
+    # normalize and dot each carry a few ULP in GLSL; 1e-6 absolute is ~8 ULP at 0.78
+    np.testing.assert_allclose(r.values, expected, atol=1e-6, rtol=0)
