@@ -124,8 +124,8 @@ class Encoding:
 
 ENCODINGS = {
     "float32": Encoding("float32", "encode_float32", "f4", exact=True,
-                        promise="exact float32 (the target may flush subnormals to 0); "
-                                "integers exact below 2^24"),
+                        promise="the float32 value (NaN payloads not promised; a target may flush "
+                                "subnormals); integers exact below 2^24"),
     "bits": Encoding("bits", "encode_bits", "u4", exact=True,
                      promise="bit-exact: raw IEEE patterns, NaN payloads and -0.0 kept"),
 }

@@ -6,7 +6,7 @@ uniform float u_k;
 out vec4 frag_color;
 
 void scale(in vec3 v, in float k, out vec3 result, inout float acc) {
-    vec3 scaled = v * k;      // a local of the helper
+    vec3 scaled = v * k;      // @scaled: a local of the helper
     result = scaled + 1.0;
     acc += scaled.x;
 }
