@@ -379,6 +379,27 @@ mark("import moderngl (lazy in render.context)")
 moderngl.create_context(standalone=True, backend='egl')
 mark("context (EGL, llvmpipe)")
 """ + _PHASE_TAIL
+#: what-if experiments, NOT shaderdbg's behaviour: the console script's work (cli() in-process,
+#: same argv and output) ending in os._exit (no interpreter finalization, no EGL teardown),
+#: optionally with the modules the default `inspect` never uses stubbed out (PIL: heatmaps
+#: only; rich.syntax: compile-error excerpts only) to price making those imports lazy
+WHAT_IF = r"""
+import os, sys, types
+if {stub}:
+    syn = types.ModuleType("rich.syntax"); syn.Syntax = None; sys.modules["rich.syntax"] = syn
+    pil = types.ModuleType("PIL"); pil.__path__ = []; sys.modules["PIL"] = pil
+    for sub in ("Image", "ImageDraw", "ImageFont"):
+        m = types.ModuleType("PIL." + sub); setattr(pil, sub, m); sys.modules["PIL." + sub] = m
+sys.argv = ["shaderdbg", "inspect", "diffuse"]
+from shaderdbg.cli import cli
+code = 0
+try:
+    cli()
+except SystemExit as e:
+    code = e.code or 0
+sys.stdout.flush(); sys.stderr.flush()
+os._exit(code)
+"""
 STARTUP, EXIT, TOTAL = "interpreter startup (spawn..first line)", "exit (GL/EGL teardown, interpreter)", "total"
 
 
@@ -445,9 +466,13 @@ def bench_cold(args) -> dict:
         f"PYTHONPYCACHEPREFIX={'<tmp>' if e.get('PYTHONPYCACHEPREFIX') else ''!r}" for k, e in envs.items()))
     cmds = {"cli": [str(BIN / "shaderdbg"), "inspect", "diffuse"],
             "floor": [sys.executable, "-c", FLOOR_CODE],
-            "bare": [sys.executable, "-c", "pass"]}
+            "bare": [sys.executable, "-c", "pass"],
+            "exit": [sys.executable, "-c", WHAT_IF.format(stub=False)],
+            "exit+lazy": [sys.executable, "-c", WHAT_IF.format(stub=True)]}
     label = {"cli": "shaderdbg inspect diffuse", "floor": "python + moderngl context (floor)",
-             "bare": "python -c pass (reference)"}
+             "bare": "python -c pass (reference)",
+             "exit": "what-if: same CLI, os._exit after flush",
+             "exit+lazy": "what-if: + PIL, rich.syntax not imported"}
     jobs = [(e, c) for e in envs for c in cmds]
     for e, c in jobs:                # warm the page cache and the bytecode cache; not counted
         _run_timed(cmds[c], envs[e])
@@ -466,6 +491,12 @@ def bench_cold(args) -> dict:
         out["ratio"][e], out["net_ratio"][e] = ratio, net
         print(f"[{e}] cli / floor (medians): {ratio:.2f}x -> target <= {COLD_TARGET}x {verdict(ratio, COLD_TARGET)}"
               f"   (net of bare interpreter startup: {net:.2f}x)")
+
+    for e in envs:
+        print(f"[{e}] what-if ratios: " + ", ".join(
+            f"{label[w][9:]}: {med[(e, w)] / med[(e, 'floor')]:.2f}x" for w in ("exit", "exit+lazy")))
+    out["what_if_ratio"] = {f"{e}: {label[w]}": med[(e, w)] / med[(e, "floor")]
+                            for e in envs for w in ("exit", "exit+lazy")}
 
     print(f"\nwhere the time goes: each phase replayed in a fresh process, medians of {args.cold_reps} "
           f"(the replay calls the library directly, without click):")

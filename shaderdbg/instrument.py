@@ -121,7 +121,7 @@ def _plan_at_line(info: ShaderInfo, probe: Probe, path) -> CapturePlan:
     # several statements may start on one line (a loop and its body): take the outermost
     # one after which the variable is still in scope
     stmt = next((s for s in statements if name is None or name.startswith("gl_")
-                 or info.visible(name, _probe_point(s)) is not None), statements[0])
+                 or _visible_at(info, name, s) is not None), statements[0])
     before = stmt.type in JUMP_TYPES
     if before:
         kind = "before" if stmt.in_list else "wrap-before"
@@ -131,7 +131,7 @@ def _plan_at_line(info: ShaderInfo, probe: Probe, path) -> CapturePlan:
     site = Site(kind, stmt.start, stmt.end, probe.line, stmt.function)
     var, gtype = None, None
     if name is not None:
-        var = info.visible(name, _probe_point(stmt))
+        var = _visible_at(info, name, stmt)
         if var is None and not name.startswith("gl_"):
             declared = info.named(name)
             if declared:
@@ -144,9 +144,9 @@ def _plan_at_line(info: ShaderInfo, probe: Probe, path) -> CapturePlan:
     return CapturePlan(probe, var, gtype, [site], when)
 
 
-def _probe_point(stmt) -> int:
-    """The byte offset at which a capture for this statement runs."""
-    return stmt.start if stmt.type in JUMP_TYPES else stmt.end
+def _visible_at(info: ShaderInfo, name: str, stmt) -> Variable | None:
+    """What `name` means where the capture for `stmt` runs (before a jump, else after)."""
+    return info.visible(name, stmt.start) if stmt.type in JUMP_TYPES else info.visible_after(name, stmt)
 
 
 def _plan_expression(info: ShaderInfo, probe: Probe) -> CapturePlan:
@@ -351,7 +351,8 @@ def _strip_qualifier(var: Variable, edits, info: ShaderInfo) -> None:
         return
     keep = [w for w in re.sub(r"layout\s*\([^)]*\)", " ", var.qualifier).split()
             if w in ("highp", "mediump", "lowp", "const")]
-    edits.append((*var.qualifier_span, " ".join(keep)))
+    # a qualifier may span lines; keep its newlines so later user lines stay put
+    edits.append((*var.qualifier_span, " ".join(keep) + "\n" * var.qualifier.count("\n")))
 
 
 def _apply(data: bytes, edits: list[tuple[int, int, str]]) -> bytes:

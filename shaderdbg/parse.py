@@ -148,6 +148,18 @@ class ShaderInfo:
                     best = v
         return best
 
+    def visible_after(self, name: str, stmt: "Statement") -> Variable | None:
+        """The declaration `name` resolves to where a capture placed after `stmt` runs.
+
+        A lone loop or if body is wrapped in braces, so its capture runs inside the
+        parent statement; a name declared inside `stmt` (a for-loop's variable, a
+        block's local) is gone after it.
+        """
+        var = self.visible(name, stmt.end if stmt.in_list else stmt.end - 1)
+        if var is not None and stmt.type != "local_declaration" and stmt.start <= var.scope[0] < stmt.end:
+            return None
+        return var
+
     def statements_on(self, line: int) -> list[Statement]:
         """Statements that start on `line`, outermost first; else those that end on it."""
         starting = [s for s in self.statements if s.line == line]
@@ -251,7 +263,7 @@ class _Walker:
             array = tuple(self.array_dims(c) for c in decl.children if c.type == "array_specifier")
             storage = self.storage_of(qualifier, function)
             var = Variable(
-                name=self.text(name), type=_strip_array(base_type), array=_type_array(base_type) + array,
+                name=self.text(name), type=_strip_array(base_type), array=array + _type_array(base_type),
                 storage=storage, function=function, line=decl.start_point[0] + 1,
                 scope=(decl.end_byte, scope[1]) if function else scope, qualifier=qualifier,
                 decl=(node.start_byte, node.end_byte),
@@ -300,7 +312,7 @@ class _Walker:
             for fd in _descendants(fdecl, "field_declarator"):
                 fname = fd.child_by_field_name("name")
                 arr = tuple(self.array_dims(c) for c in fd.children if c.type == "array_specifier")
-                fields.append((self.text(fname), _strip_array(ftype), _type_array(ftype) + arr))
+                fields.append((self.text(fname), _strip_array(ftype), arr + _type_array(ftype)))
         self.structs[self.text(name)] = fields
 
     def function_definition(self, node) -> None:
@@ -323,7 +335,7 @@ class _Walker:
             ptype = re.sub(r"\s+", "", self.text(p.child_by_field_name("type")))
             arr = tuple(self.array_dims(c) for c in p.children if c.type == "array_specifier")
             params.append(Variable(
-                name=self.text(pname), type=_strip_array(ptype), array=_type_array(ptype) + arr,
+                name=self.text(pname), type=_strip_array(ptype), array=arr + _type_array(ptype),
                 storage="param", function=fname, line=p.start_point[0] + 1,
                 scope=(body.start_byte, body.end_byte), qualifier=self.text(qual) if qual else "",
                 param_mode=mode, decl=(p.start_byte, p.end_byte), name_span=(pname.start_byte, pname.end_byte),

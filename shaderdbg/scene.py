@@ -229,13 +229,19 @@ def resolve(info: ShaderInfo, spec: SceneSpec) -> Scene:
     w, h = spec.size
     holdable = {v.name: v for v in info.globals if v.storage in ("in", "uniform")}
     bindings: dict[str, Binding] = {}
-    seen: dict[str, str] = {}
+    seen: dict[str, str] = {}       # as given -> option
+    elements: dict[str, str] = {}   # as expanded -> what gave it
     for option, table in (("--set", spec.set), ("--vary", spec.vary), ("--vary-y", spec.vary_y)):
         for path, raw in table.items():
+            path = path.replace(" ", "")
             if path in seen:
                 raise BadValue(f"'{path}' is given by both {seen[path]} and {option}; give it once.")
             seen[path] = option
             for elem_path, var, gtype, elem_raw in _expand(info, holdable, path, raw, option):
+                if elem_path in bindings:
+                    raise BadValue(f"'{elem_path}' is given by both {elements[elem_path]} and {option}; "
+                                   f"give it once.")
+                elements[elem_path] = f"{option} {path}" if elem_path != path else option
                 if gtype.kind == "bool" and option != "--set":
                     raise BadValue(f"cannot sweep bool '{elem_path}'; hold it with --set.")
                 if option == "--set":

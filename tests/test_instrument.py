@@ -348,7 +348,7 @@ def test_uniform_captured_at_entry_after_inputs_are_set():
     wrapper = part(out.source, 2)
     at = wrapper.index(cap("u_lights[1].color"))
     assert wrapper.index("v_mask = _sdbg_in_v_mask;") < at < wrapper.index(f"{USER_MAIN}();")
-    assert "_sdbg_capture" not in user_text(out).replace("_sdbg_capture(y)", "")
+    assert "_sdbg_capture(" not in user_text(out)
 
 
 def test_global_captured_at_entry_and_after_assignments():
@@ -376,6 +376,18 @@ def test_loop_and_body_on_one_line(expression, chosen):
     (site,) = plan_capture(info, Probe(expression, line=n)).sites
     assert SRC.encode()[site.start:site.end].decode() == chosen
     assert site.kind == ("after" if expression == "y" else "wrap")
+
+
+def test_loop_variable_at_a_braced_loop_line():
+    """`i` probed on a `for (...) {` line is captured inside the loop, where it is in scope."""
+    src = ("#version 330 core\nout vec4 o;\nvoid main() {\n    float y = 0.0;\n"
+           "    for (int i = 0; i < 2; i++) {\n        y += float(i);\n    }\n    o = vec4(y);\n}\n")
+    info = parse(src)
+    (site,) = plan_capture(info, Probe("i", line=5)).sites
+    loop = next(s for s in info.statements_on(5) if s.type == "for_statement")
+    body = src.encode()[site.start:site.end].decode()
+    assert loop.start < site.start and site.end <= loop.end
+    assert body.startswith("{") and "y += float(i);" in body
 
 
 def test_line_probe_of_a_builtin():

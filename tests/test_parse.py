@@ -267,7 +267,7 @@ def test_assignment_sites(name, expected):
 def test_uninitialised_declaration_is_not_an_assignment():
     """`float b;` and the uninitialised name of `float a = 1.0, b;` record no site."""
     assert one(parse(DECLS), "b", "main").assignments == []
-    assert one(parse(ASSIGN), "ip", "main").assignments[0].line != line_of(ASSIGN, "float ip;")
+    assert ("after", line_of(ASSIGN, "float b;")) not in sites(one(parse(ASSIGN), "b", "main"))
 
 
 def test_for_header_site_is_the_loop_body():
