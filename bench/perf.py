@@ -368,8 +368,9 @@ result = insp.inspect("blinn_phong", "diffuse")
 mark("inspect, program cached (1st draw: llvmpipe JIT)")
 import os
 from rich.console import Console
+from shaderdbg import tables
 with open(os.devnull, "w") as devnull:
-    report.print_inspection(Console(file=devnull, highlight=False, soft_wrap=False), result,
+    tables.print_inspection(Console(file=devnull, highlight=False, soft_wrap=False), result,
                             report.default_pixels(result.size))
 mark("report printing (rich)")
 """ + _PHASE_TAIL

@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import json
+import os
 import sys
 
 import click
-from rich.console import Console
-from rich.syntax import Syntax
 
 from . import report, resources
 from .errors import CompileError, ShaderDbgError, UsageError
@@ -19,7 +18,9 @@ EXIT_CODES = {0: "ok", 1: "a check did not hold", 2: "usage: a bad option, name,
               3: "no GL context could be made", 4: "the shader is at fault (does not compile or link)"}
 
 
-def _console(stderr: bool = False) -> Console:
+def _console(stderr: bool = False):
+    # rich is imported only for people: --json output never pays for it
+    from rich.console import Console
     # messages on stderr never hard-wrap, so that a long path or line stays greppable
     return Console(stderr=stderr, highlight=False, soft_wrap=stderr)
 
@@ -30,6 +31,7 @@ def _fail(err: ShaderDbgError) -> None:
     if isinstance(err, CompileError) and err.line:
         source = _source_of(err.path)
         if source:
+            from rich.syntax import Syntax
             out.print(Syntax(source, "glsl", line_numbers=True, highlight_lines={err.line},
                              line_range=(max(1, err.line - 2), err.line + 2)))
     if err.detail:
@@ -128,7 +130,8 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     if as_json:
         click.echo(json.dumps(report.to_json(insp, pixels)))
     else:
-        report.print_inspection(_console(), insp, pixels)
+        from . import tables
+        tables.print_inspection(_console(), insp, pixels)
 
 
 @cli.command(name="vars")
@@ -150,7 +153,8 @@ def vars_command(shader, as_json):
         click.echo(json.dumps({"shader": sh.name, "variables": report.vars_rows(sh.info),
                                "parse_gaps": [{"line": l, "text": t} for l, t in sh.info.errors]}))
     else:
-        report.vars_table(_console(), sh.info, sh.name)
+        from . import tables
+        tables.vars_table(_console(), sh.info, sh.name)
 
 
 @cli.command()
@@ -171,4 +175,21 @@ def shaders(as_json):
 
 
 def main() -> None:
-    cli()
+    """The console script. Exits without tearing down the interpreter and the GL context
+    (a third of a cold run's time); output is flushed first."""
+    try:
+        cli(standalone_mode=False)
+        code = 0
+    except click.exceptions.Exit as e:
+        code = e.exit_code
+    except click.ClickException as e:
+        e.show()
+        code = e.exit_code
+    except click.Abort:
+        click.echo("Aborted!", err=True)
+        code = 1
+    except SystemExit as e:
+        code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)

@@ -1,4 +1,4 @@
-"""Inspections for people and programs: rich tables, JSON, statistics, heatmap PNGs."""
+"""Inspections as data: statistics, JSON, value formatting, heatmap PNGs (terminal tables are in tables.py)."""
 
 from __future__ import annotations
 
@@ -6,14 +6,8 @@ import math
 from pathlib import Path
 
 import numpy as np
-from rich import box
-from rich.console import Console, Group
-from rich.table import Table
-from rich.text import Text
-
 from .decode import GlslType, State
 from .errors import UsageError
-from .heatmap import heatmap
 from .parse import ShaderInfo
 from .session import Inspection, PixelValue
 
@@ -154,7 +148,7 @@ def _short(v, kind: str) -> str:
     return str(np.float32(v))
 
 
-def _describe_input(entry: dict) -> str:
+def describe_input(entry: dict) -> str:
     value = entry["value"]
     if entry["how"].startswith("vary"):
         return (f"{_list(value['from'])} → {_list(value['to'])} across {value['along']}")
@@ -167,63 +161,12 @@ def _describe_input(entry: dict) -> str:
 
 
 def _list(items) -> str:
-    return ", ".join(_fmt(i) for i in items) if isinstance(items, list) else _fmt(items)
+    return ", ".join(format_number(i) for i in items) if isinstance(items, list) else format_number(items)
 
 
-def _fmt(v) -> str:
+def format_number(v) -> str:
     """Floats as their shortest float32 spelling (the value GL holds)."""
     return str(np.float32(v)) if isinstance(v, float) else str(v)
-
-
-_STATE_STYLE = {State.OK: "green", State.DISCARDED: "yellow", State.UNREACHED: "red",
-                State.NOT_RENDERED: "dim"}
-
-
-def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int, int]]) -> None:
-    """The terminal report: chosen pixels, per-component statistics, held inputs."""
-    gtype = insp.gtype
-    type_name = gtype.name if gtype else "unknown (no pixel reached it)"
-    console.print(Text.assemble(
-        (insp.variable, "bold"), f"  {type_name}  in {insp.shader}, captured {insp.plan.when}",
-        f", hit {insp.plan.probe.hit}" if insp.plan.probe.hit else ""))
-    console.print(Text(f"encoding {insp.encoding.name}: {insp.encoding.promise}", style="dim"))
-
-    table = Table(box=box.SIMPLE_HEAD)
-    for col in ("x", "y", "state", "value", "hits"):
-        table.add_column(col, justify="right" if col in ("x", "y", "hits") else "left")
-    if insp.encoding.name == "bits":
-        table.add_column("bits")
-    for x, y in pixels:
-        p = insp.at(x, y)
-        row = [str(x), str(y), Text(p.state.label, style=_STATE_STYLE[p.state]),
-               format_value(p.value, gtype), str(p.hits)]
-        if insp.encoding.name == "bits":
-            row.append(" ".join(f"{int(b):08x}" for b in p.bits) if p.bits is not None else "—")
-        table.add_row(*row)
-
-    s = stats(insp)
-    st = Table(box=box.SIMPLE_HEAD)
-    for col in ("component", "min", "max", "mean", "NaN", "Inf"):
-        st.add_column(col, justify="left" if col == "component" else "right")
-    for c in s["components"]:
-        st.add_row(c["name"], *(_stat(c[k]) for k in ("min", "max", "mean")), str(c["nan"]), str(c["inf"]))
-    counts = Text(f"ok {s['ok']}  discarded {s['discarded']}  unreached {s['unreached']}"
-                  + (f"  not rendered {s['not_rendered']}" if s["not_rendered"] else ""))
-
-    held = Table(box=box.SIMPLE_HEAD)
-    for col in ("name", "type", "value"):
-        held.add_column(col)
-    for name, entry in inputs(insp).items():
-        held.add_row(name, entry["type"], Text(_describe_input(entry)))
-    console.print(Group(
-        Text("pixels (GL window coordinates, origin bottom-left)", style="bold"), table,
-        Text(f"statistics over the {s['ok']} ok pixels", style="bold"), st, counts, Text(""),
-        Text("held constant / swept", style="bold"), held))
-    console.print(Text(f"{insp.size[0]}x{insp.size[1]} on {insp.renderer}", style="dim"))
-
-
-def _stat(v) -> str:
-    return "—" if v is None else (str(np.float32(v)) if isinstance(v, float) else str(v))
 
 
 PNG_MARK = ("Software", "shaderdbg")
@@ -269,6 +212,8 @@ def write_heatmap(insp: Inspection, path: str | Path) -> Path:
         names = [n or gtype.name for n in gtype.component_names()]
     title = f"{insp.variable} ({gtype.name if gtype else '?'}) in {insp.shader}"
     from PIL.PngImagePlugin import PngInfo
+
+    from .heatmap import heatmap   # Pillow only when an image is asked for
     image = heatmap(values, insp.states, title=title, component_names=names)
     meta = PngInfo()
     meta.add_text(*PNG_MARK)
@@ -276,20 +221,6 @@ def write_heatmap(insp: Inspection, path: str | Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     image.save(path, pnginfo=meta)
     return path
-
-
-def vars_table(console: Console, info: ShaderInfo, name: str) -> None:
-    """Every inspectable name of a shader: kind, type, function, declaration and assignment lines."""
-    table = Table(box=box.SIMPLE_HEAD, title=f"inspectable names in {name}", title_justify="left")
-    for col in ("name", "kind", "type", "function", "declared", "assigned on"):
-        table.add_column(col)
-    for row in vars_rows(info):
-        table.add_row(row["name"], row["kind"], row["type"], row["function"] or "",
-                      str(row["line"]), ", ".join(map(str, row["assigned"])))
-    console.print(table)
-    if info.errors:
-        console.print(Text(f"parse gaps (the GL compiler decides): "
-                           + ", ".join(f"line {l}" for l, _ in info.errors), style="yellow"))
 
 
 def vars_rows(info: ShaderInfo) -> list[dict]:

@@ -54,7 +54,10 @@ def _bundled_scene(name: str) -> SceneSpec:
 
 
 def load(shader: str | Path | Shader) -> Shader:
-    """A shader by path or bundled name (see ``resources.load_shader``)."""
+    """A shader by path or bundled name (see ``resources.load_shader``).
+
+    A file is read again at every call (it may have been edited); a bundled shader once.
+    """
     if isinstance(shader, Shader):
         return shader
     name, source, bundled = resources.load_shader(shader)
@@ -198,8 +201,9 @@ class Inspector:
         fbo = r.framebuffer(scene.size, (META_DTYPE,) + (enc.texture_dtype,) * VALUE_TARGETS)
         r.draw(prog, fbo, uniforms, textures, regions)
         meta, rendered = self._read(fbo, 0, META_DTYPE, regions, scene.size)
-        codes = np.unique(meta[..., 1][(meta[..., 3] != 0) & rendered])
-        gtype = type_by_code(int(codes[0])) if codes.size else inst.plan.declared_type
+        codes = meta[..., 1][(meta[..., 3] != 0) & rendered]
+        # one expression has one type: every captured pixel carries the same code
+        gtype = type_by_code(int(codes.min())) if codes.size else inst.plan.declared_type
         raw = None
         if codes.size and gtype is not None:
             n = -(-gtype.components // 4)

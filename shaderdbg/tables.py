@@ -1,0 +1,77 @@
+"""Inspections for people: rich tables in the terminal."""
+
+from __future__ import annotations
+
+from rich import box
+from rich.console import Console, Group
+from rich.table import Table
+from rich.text import Text
+
+from . import report
+from .decode import State
+from .parse import ShaderInfo
+from .session import Inspection
+
+_STATE_STYLE = {State.OK: "green", State.DISCARDED: "yellow", State.UNREACHED: "red",
+                State.NOT_RENDERED: "dim"}
+
+
+def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int, int]]) -> None:
+    """The terminal report: chosen pixels, per-component statistics, held inputs."""
+    gtype = insp.gtype
+    type_name = gtype.name if gtype else "unknown (no pixel reached it)"
+    console.print(Text.assemble(
+        (insp.variable, "bold"), f"  {type_name}  in {insp.shader}, captured {insp.plan.when}",
+        f", hit {insp.plan.probe.hit}" if insp.plan.probe.hit else ""))
+    console.print(Text(f"encoding {insp.encoding.name}: {insp.encoding.promise}", style="dim"))
+
+    table = Table(box=box.SIMPLE_HEAD)
+    for col in ("x", "y", "state", "value", "hits"):
+        table.add_column(col, justify="right" if col in ("x", "y", "hits") else "left")
+    if insp.encoding.name == "bits":
+        table.add_column("bits")
+    for x, y in pixels:
+        p = insp.at(x, y)
+        row = [str(x), str(y), Text(p.state.label, style=_STATE_STYLE[p.state]),
+               report.format_value(p.value, gtype), str(p.hits)]
+        if insp.encoding.name == "bits":
+            row.append(" ".join(f"{int(b):08x}" for b in p.bits) if p.bits is not None else "—")
+        table.add_row(*row)
+
+    s = report.stats(insp)
+    st = Table(box=box.SIMPLE_HEAD)
+    for col in ("component", "min", "max", "mean", "NaN", "Inf"):
+        st.add_column(col, justify="left" if col == "component" else "right")
+    for c in s["components"]:
+        st.add_row(c["name"], *(_stat(c[k]) for k in ("min", "max", "mean")), str(c["nan"]), str(c["inf"]))
+    counts = Text(f"ok {s['ok']}  discarded {s['discarded']}  unreached {s['unreached']}"
+                  + (f"  not rendered {s['not_rendered']}" if s["not_rendered"] else ""))
+
+    held = Table(box=box.SIMPLE_HEAD)
+    for col in ("name", "type", "value"):
+        held.add_column(col)
+    for name, entry in report.inputs(insp).items():
+        held.add_row(name, entry["type"], Text(report.describe_input(entry)))
+    console.print(Group(
+        Text("pixels (GL window coordinates, origin bottom-left)", style="bold"), table,
+        Text(f"statistics over the {s['ok']} ok pixels", style="bold"), st, counts, Text(""),
+        Text("held constant / swept", style="bold"), held))
+    console.print(Text(f"{insp.size[0]}x{insp.size[1]} on {insp.renderer}", style="dim"))
+
+
+def _stat(v) -> str:
+    return "—" if v is None else report.format_number(v)
+
+
+def vars_table(console: Console, info: ShaderInfo, name: str) -> None:
+    """Every inspectable name of a shader: kind, type, function, declaration and assignment lines."""
+    table = Table(box=box.SIMPLE_HEAD, title=f"inspectable names in {name}", title_justify="left")
+    for col in ("name", "kind", "type", "function", "declared", "assigned on"):
+        table.add_column(col)
+    for row in report.vars_rows(info):
+        table.add_row(row["name"], row["kind"], row["type"], row["function"] or "",
+                      str(row["line"]), ", ".join(map(str, row["assigned"])))
+    console.print(table)
+    if info.errors:
+        console.print(Text(f"parse gaps (the GL compiler decides): "
+                           + ", ".join(f"line {l}" for l, _ in info.errors), style="yellow"))
