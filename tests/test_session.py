@@ -78,3 +78,39 @@ def test_diffuse_matches_numpy_on_the_default_scene(gl):
     expected = n_dot_l * np.array([1, 1, 1]) * np.float32([0.8, 0.3, 0.2]).astype(np.float64)
     # normalize and dot each carry a few ULP in GLSL; 1e-6 absolute is ~8 ULP at 0.78
     np.testing.assert_allclose(r.values, expected, atol=1e-6, rtol=0)
+
+
+TEXTURED = """#version 330 core
+in vec2 uv;
+uniform sampler2D u_tex;
+uniform sampler2D u_unbound;
+out vec4 c;
+void main() {
+    vec4 texel = texture(u_tex, uv);
+    vec4 white = texture(u_unbound, uv);
+    c = texel * white;
+}
+"""
+
+
+def test_texture_from_an_image_file(gl, shader_file, tmp_path):
+    """--texture binds a PNG the right way up; sampling a texel centre returns that texel exactly."""
+    from PIL import Image
+    image = tmp_path / "t.png"
+    # top row red, bottom row blue (as the file is seen); GL's t = 0 is the bottom row
+    Image.fromarray(np.array([[[255, 0, 0, 255], [255, 0, 0, 255]],
+                              [[0, 0, 255, 255], [0, 0, 255, 255]]], np.uint8)).save(image)
+    path = shader_file(TEXTURED)
+    # (0.25, 0.25) and (0.25, 0.75) are texel centres: linear filtering returns the texel itself
+    bottom = gl.inspect(path, "texel", set={"uv": "0.25, 0.25"}, textures={"u_tex": str(image)}, size=(1, 1))
+    top = gl.inspect(path, "texel", set={"uv": "0.25, 0.75"}, textures={"u_tex": str(image)}, size=(1, 1))
+    assert bottom.values[0, 0].tolist() == [0.0, 0.0, 1.0, 1.0]
+    assert top.values[0, 0].tolist() == [1.0, 0.0, 0.0, 1.0]
+
+
+def test_unbound_sampler_reads_opaque_white(gl, shader_file):
+    """A sampler given no image reads (1, 1, 1, 1), and the report says so."""
+    path = shader_file(TEXTURED)
+    r = gl.inspect(path, "white", set={"uv": "0.3, 0.6"}, size=(1, 1))
+    assert r.values[0, 0].tolist() == [1.0, 1.0, 1.0, 1.0]
+    assert "white (default)" in r.scene.textures["u_unbound"][0]
