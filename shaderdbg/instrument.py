@@ -19,7 +19,7 @@ from .errors import BadValue, NoStatement, NotCapturable, NotInScope, UnknownVar
 from .parse import JUMP_TYPES, ShaderInfo, Site, Variable
 
 USER_MAIN = "_sdbg_user_main"
-SOURCE_RUNTIME, SOURCE_WRAPPER = 1, 2
+SOURCE_USER, SOURCE_RUNTIME, SOURCE_WRAPPER = 0, 1, 2   # GLSL source-string numbers
 
 _PATH_RE = re.compile(r"^\s*([A-Za-z_]\w*)((?:\s*(?:\.\s*[A-Za-z_]\w*|\[\s*\w+\s*\]))*)\s*$")
 _PART_RE = re.compile(r"\.\s*([A-Za-z_]\w*)|\[\s*(\w+)\s*\]")
@@ -287,62 +287,144 @@ def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[s
     head, tail = body[:cut].decode(), body[cut:].decode()
     wrapper = string.Template(resources.glsl("main_wrapper")).substitute(
         inputs="\n".join(inputs["statements"]), entry="\n".join(entry))
-    out.source = (f"{head}#line 1 {SOURCE_RUNTIME}\n{runtime}\n#line {first_line} 0\n{tail}"
+    out.source = (f"{head}#line 1 {SOURCE_RUNTIME}\n{runtime}\n#line {first_line} {SOURCE_USER}\n{tail}"
                   f"\n#line 1 {SOURCE_WRAPPER}\n{wrapper}")
     return out
 
 
 def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented) -> dict[str, list[str]]:
-    """Turn inputs into globals fed by uniforms (held) or textures (swept); outputs into globals."""
+    """Turn inputs into globals fed by uniforms (held) or textures (swept); outputs into globals.
+
+    Interface blocks become plain declarations (a struct for a named instance), so
+    their members are held, swept and set like any other input or uniform.
+    """
     declarations, statements = [], []
     sweep = list(sweep)
-    swept_roots = {re.split(r"[.\[]", p, maxsplit=1)[0] for p in sweep}
-    tex_index = 0
+    swept_roots = {_root(p) for p in sweep}
+    known = {v.name for v in info.globals if v.storage in _HELD}
+    for path in sweep:
+        if _root(path) not in known:
+            raise UnknownVariable(path, sorted(known), what="input or uniform to vary")
 
-    def sweep_path(path: str, type_name: str) -> None:
-        nonlocal tex_index
-        t = glsl_type(type_name)
-        if t is None or t.is_matrix:
-            raise BadValue(f"cannot sweep '{path}' of type {type_name}: only scalars and vectors vary.")
-        tex = f"_sdbg_tex{tex_index}"
-        tex_index += 1
-        sampler = {"float": "sampler2D", "int": "isampler2D"}.get(t.kind, "usampler2D")
+    def feed(path: str, gtype: GlslType) -> None:
+        if path not in sweep:
+            held = "_sdbg_in_" + re.sub(r"\W", "_", path)
+            declarations.append(f"uniform {gtype.name} {held};")
+            statements.append(f"    {path} = {held};")
+            out.held[path] = held
+            return
+        if gtype.is_matrix:
+            raise BadValue(f"cannot sweep '{path}' of type {gtype.name}: only scalars and vectors vary.")
+        tex = f"_sdbg_tex{len(out.swept)}"
+        sampler = {"float": "sampler2D", "int": "isampler2D"}.get(gtype.kind, "usampler2D")
         declarations.append(f"uniform {sampler} {tex};")
-        swz = "xyzw"[: t.rows]
-        statements.append(f"    {path} = {t.name}(texelFetch({tex}, ivec2(gl_FragCoord.xy), 0).{swz});")
+        swizzle = "xyzw"[: gtype.rows]
+        statements.append(f"    {path} = {gtype.name}(texelFetch({tex}, ivec2(gl_FragCoord.xy), 0).{swizzle});")
         out.swept[path] = tex
 
+    for block in info.blocks:
+        edits.append((*block.span, _plain_block(block, info, swept_roots)))
     for var in info.globals:
         if var.storage == "in":
-            if var.array:
-                raise UsageError(f"input '{var.name}' (line {var.line}) is an array; not supported yet.")
-            _strip_qualifier(var, edits, info)
-            if var.name in swept_roots:
-                sweep_path(var.name, var.type)
-            else:
-                held = f"_sdbg_in_{var.name}"
-                declarations.append(f"uniform {var.type} {held};")
-                statements.append(f"    {var.name} = {held};")
-                out.held[var.name] = held
-        elif var.storage == "out":
+            if var.block is None:
+                _strip_qualifier(var, edits, info)
+            for path, gtype in leaf_paths(info, var):
+                feed(path, gtype)
+        elif var.storage == "out" and var.block is None:
             _strip_qualifier(var, edits, info)
         elif var.storage == "uniform" and var.name in swept_roots:
             renamed = f"_sdbg_u_{var.name}"
-            edits.append((*var.name_span, renamed))
-            edits.append((var.decl[1], var.decl[1], f" {var.full_type.split('[')[0]} {var.name}"
-                          + "".join(f"[{a}]" for a in var.array) + ";"))
+            if var.block is None:
+                edits.append((*var.name_span, renamed))
+                edits.append((var.decl[1], var.decl[1], f" {_declare(var.type, var.name, var.array)};"))
             statements.append(f"    {var.name} = {renamed};")
             out.renamed[var.name] = renamed
-            for path in sweep:
-                if re.split(r"[.\[]", path, maxsplit=1)[0] == var.name:
-                    m = _PATH_RE.match(path)
-                    t = path_type(info, var, var.name, m.group(2) if m else "")
-                    sweep_path(path, t.name if t else "?")
-    known = {v.name for v in info.globals if v.storage in _HELD}
-    for path in sweep:
-        if re.split(r"[.\[]", path, maxsplit=1)[0] not in known:
-            raise UnknownVariable(path, sorted(known), what="input or uniform to vary")
+            for path in (p for p in sweep if _root(p) == var.name):
+                m = _PATH_RE.match(path)
+                feed(path, path_type(info, var, var.name, m.group(2) if m else "") or _no_type(path))
     return {"declarations": declarations, "statements": statements}
+
+
+def _root(path: str) -> str:
+    return re.split(r"[.\[]", path, maxsplit=1)[0]
+
+
+def _declare(type_name: str, name: str, array) -> str:
+    return f"{type_name} {name}" + "".join(f"[{a}]" for a in array)
+
+
+def _no_type(path: str):
+    raise BadValue(f"cannot tell the type of '{path}' from the shader's declarations.")
+
+
+def _plain_block(block, info: ShaderInfo, swept_roots) -> str:
+    """An interface block as plain declarations, on as many lines as it had.
+
+    ``in B { vec3 n; } b;`` becomes ``struct B { vec3 n; }; B b;``; an anonymous
+    block's members become globals; ``uniform`` stays on uniforms (a swept one
+    is renamed, with a plain global of the user's name beside it).
+    """
+    data = info.source.encode()
+    newlines = data[block.span[0]:block.span[1]].count(b"\n")
+    uniform = block.storage == "uniform"
+    if block.instance is not None:
+        fields = " ".join(dict.fromkeys(f[3] for f in block.fields))   # `vec3 a, b;` declares two
+        text = f"struct {block.name} {{ {fields} }};"
+        if uniform and block.instance in swept_roots:
+            text += f" uniform {_declare(block.name, '_sdbg_u_' + block.instance, block.array)};"
+            text += f" {_declare(block.name, block.instance, block.array)};"
+        else:
+            text += f" {'uniform ' if uniform else ''}{_declare(block.name, block.instance, block.array)};"
+    else:
+        parts = []
+        for fname, ftype, farr, _ in block.fields:
+            if uniform and fname in swept_roots:
+                parts.append(f"uniform {_declare(ftype, '_sdbg_u_' + fname, farr)}; {_declare(ftype, fname, farr)};")
+            else:
+                parts.append(f"{'uniform ' if uniform else ''}{_declare(ftype, fname, farr)};")
+        text = " ".join(parts)
+    return text + "\n" * newlines
+
+
+def leaf_paths(info: ShaderInfo, var: Variable, limit: int = 256) -> list[tuple[str, GlslType]]:
+    """Every scalar/vector/matrix path inside a variable: struct fields and array elements spelled out.
+
+    Arrays whose size is not a number literal are left out (their size is the compiler's).
+    """
+    out: list[tuple[str, GlslType]] = []
+
+    def walk(path: str, rest: str) -> None:
+        if len(out) >= limit:
+            return
+        try:
+            gtype = path_type(info, var, var.name, rest)
+        except NotCapturable:
+            dims, type_name = _shape_at(info, var, rest)
+            if dims:
+                if dims[0].isdigit():
+                    for i in range(int(dims[0])):
+                        walk(f"{path}[{i}]", f"{rest}[{i}]")
+            elif type_name in info.structs:
+                for fname, _, _ in info.structs[type_name]:
+                    walk(f"{path}.{fname}", f"{rest}.{fname}")
+            return
+        if gtype is not None:
+            out.append((path, gtype))
+
+    walk(var.name, "")
+    return out
+
+
+def _shape_at(info: ShaderInfo, var: Variable, rest: str) -> tuple[list[str], str]:
+    """(remaining array dims, type name) at a path made of struct fields and array indices."""
+    dims, type_name = list(var.array), var.type
+    for field_name, index in _PART_RE.findall(rest):
+        if index:
+            dims.pop(0)
+        else:
+            _, type_name, arr = next(f for f in info.structs[type_name] if f[0] == field_name)
+            dims = list(arr)
+    return dims, type_name
 
 
 def _strip_qualifier(var: Variable, edits, info: ShaderInfo) -> None:

@@ -80,6 +80,7 @@ class Variable:
     decl: tuple[int, int] = (0, 0)  # byte range of the whole declaration
     qualifier_span: tuple[int, int] | None = None
     name_span: tuple[int, int] = (0, 0)
+    block: str | None = None        # the interface block it belongs to
     assignments: list[Site] = field(default_factory=list)
 
     @property
@@ -89,6 +90,18 @@ class Variable:
     @property
     def where(self) -> str:
         return f"{self.function}()" if self.function else "global scope"
+
+
+@dataclass
+class Block:
+    """An interface block: its members are inputs, outputs or uniforms like any other."""
+
+    name: str
+    storage: str
+    instance: str | None                # None: the members are globals of their own
+    array: tuple[str, ...]
+    fields: list[tuple[str, str, tuple[str, ...], str]]   # name, type, dims, plain declaration
+    span: tuple[int, int]
 
 
 @dataclass
@@ -127,6 +140,7 @@ class ShaderInfo:
     discards: list[tuple[int, int, str]]          # byte range and function of each discard
     errors: list[tuple[int, str]]                 # (line, text) of each parse gap
     first_declaration: int                        # byte offset where user declarations begin
+    blocks: list[Block] = field(default_factory=list)
 
     @property
     def variables(self) -> list[Variable]:
@@ -205,6 +219,7 @@ class _Walker:
         self.statements: list[Statement] = []
         self.discards: list[tuple[int, int, str]] = []
         self.errors: list[tuple[int, str]] = []
+        self.blocks: list[Block] = []
         self.calls: list[tuple[tree_sitter.Node, str]] = []
         self.assigns: list[tuple[tree_sitter.Node, tree_sitter.Node, str]] = []
         self.inits: list[tuple[Variable, tree_sitter.Node, str]] = []
@@ -227,7 +242,7 @@ class _Walker:
             version_profile=match.group(2) if match else "",
             structs=self.structs, globals=self.globals, functions=self.functions,
             locals=self.locals, statements=self.statements, discards=self.discards,
-            errors=self.errors, first_declaration=first_decl,
+            errors=self.errors, first_declaration=first_decl, blocks=self.blocks,
         )
 
     # -- declarations -----------------------------------------------------------------
@@ -251,6 +266,9 @@ class _Walker:
         for struct in _descendants(node, "struct_specifier"):
             self.struct(struct)
         if dlist is None:
+            if function is None and node.child_by_field_name("name") is not None and any(
+                    c.type == "field_declaration_list" for c in node.children):
+                self.block(node)
             return out
         base_type, qualifier, qual_node = "", "", None
         for decl in (c for c in dlist.children if c.type == "declarator"):
@@ -305,15 +323,46 @@ class _Walker:
         fields_node = next((c for c in node.children if c.type == "field_declaration_list"), None)
         if name is None or fields_node is None:
             return
-        fields = []
+        self.structs[self.text(name)] = [f[:3] for f in self.fields(fields_node)]
+
+    def fields(self, fields_node) -> list[tuple[str, str, tuple[str, ...], str]]:
+        """(name, type, array dims, declaration text without qualifiers) of each field."""
+        out = []
         for fdecl in (c for c in fields_node.children if c.type == "field_declaration"):
             spec = next((c for c in fdecl.children if c.type == "type_specifier"), None)
             ftype = re.sub(r"\s+", "", self.text(spec)) if spec is not None else ""
+            dlist = next((c for c in fdecl.children if c.type == "field_declarator_list"), None)
+            plain = f"{self.text(spec)} {self.text(dlist)};" if spec is not None and dlist is not None else ""
             for fd in _descendants(fdecl, "field_declarator"):
                 fname = fd.child_by_field_name("name")
                 arr = tuple(self.array_dims(c) for c in fd.children if c.type == "array_specifier")
-                fields.append((self.text(fname), _strip_array(ftype), arr + _type_array(ftype)))
-        self.structs[self.text(name)] = fields
+                out.append((self.text(fname), _strip_array(ftype), arr + _type_array(ftype), plain))
+        return out
+
+    def block(self, node) -> None:
+        """An interface block (``in VS_OUT { vec3 n; } fs_in;``, ``uniform Block { ... };``)."""
+        name = node.child_by_field_name("name")
+        fields_node = next(c for c in node.children if c.type == "field_declaration_list")
+        qual = next((c for c in node.children if c.type == "type_qualifier"), None)
+        qualifier = self.text(qual) if qual is not None else ""
+        storage = self.storage_of(qualifier, None)
+        instance = node.child_by_field_name("instance_name")
+        fields = self.fields(fields_node)
+        arrays = tuple(self.array_dims(c) for c in node.children if c.type == "array_specifier")
+        block = Block(self.text(name), storage, self.text(instance) if instance else None, arrays,
+                      fields, (node.start_byte, node.end_byte))
+        self.blocks.append(block)
+        scope = (node.end_byte, len(self.data))
+        line = node.start_point[0] + 1
+        if instance is not None:
+            self.structs[block.name] = [f[:3] for f in fields]
+            self.globals.append(Variable(block.instance, block.name, arrays, storage, None, line, scope,
+                                         qualifier, decl=block.span, block=block.name,
+                                         name_span=(instance.start_byte, instance.end_byte)))
+        else:
+            for fname, ftype, farr, _ in fields:
+                self.globals.append(Variable(fname, ftype, farr, storage, None, line, scope, qualifier,
+                                             decl=block.span, block=block.name))
 
     def function_definition(self, node) -> None:
         fdecl = next((c for c in node.children if c.type == "function_declarator"), None)

@@ -10,7 +10,7 @@ import numpy as np
 
 from .decode import KIND_DTYPES, GlslType
 from .errors import BadValue, NotCapturable, UnknownVariable
-from .instrument import path_type
+from .instrument import leaf_paths, path_type
 from .parse import ShaderInfo, Variable
 
 DEFAULT_SIZE = (64, 64)
@@ -303,48 +303,6 @@ def _array_elements(info, var, rest) -> list[GlslType] | None:
     except NotCapturable:
         return None
     return [t] * int(var.array[0]) if t is not None else None
-
-
-def leaf_paths(info: ShaderInfo, var: Variable, limit: int = 256) -> list[tuple[str, GlslType]]:
-    """Every scalar/vector/matrix path inside a variable: struct fields and array elements spelled out.
-
-    Arrays whose size is not a number literal are left out (their size is the compiler's).
-    """
-    out: list[tuple[str, GlslType]] = []
-
-    def walk(path: str, rest: str) -> None:
-        if len(out) >= limit:
-            return
-        try:
-            gtype = path_type(info, var, var.name, rest)
-        except NotCapturable:
-            gtype = None
-            dims, type_name = _shape_at(info, var, rest)
-            if dims:
-                if dims[0].isdigit():
-                    for i in range(int(dims[0])):
-                        walk(f"{path}[{i}]", f"{rest}[{i}]")
-            elif type_name in info.structs:
-                for fname, _, _ in info.structs[type_name]:
-                    walk(f"{path}.{fname}", f"{rest}.{fname}")
-            return
-        if gtype is not None:
-            out.append((path, gtype))
-
-    walk(var.name, "")
-    return out
-
-
-def _shape_at(info: ShaderInfo, var: Variable, rest: str) -> tuple[list[str], str]:
-    """(remaining array dims, type name) at a path made of struct fields and array indices."""
-    dims, type_name = list(var.array), var.type
-    for field_name, index in re.findall(r"\.([A-Za-z_]\w*)|\[(\w+)\]", rest):
-        if index:
-            dims.pop(0)
-        else:
-            _, type_name, arr = next(f for f in info.structs[type_name] if f[0] == field_name)
-            dims = list(arr)
-    return dims, type_name
 
 
 def sweep(a: np.ndarray, b: np.ndarray, size: tuple[int, int], along_x: bool) -> np.ndarray:

@@ -12,7 +12,7 @@ import numpy as np
 from . import render, resources
 from .decode import Encoding, Frame, GlslType, State, decode_frame, encoding, type_by_code
 from .errors import CompileError, NotCapturable, UsageError
-from .instrument import SOURCE_RUNTIME, SOURCE_WRAPPER, CapturePlan, Instrumented, Probe, instrument, plan_capture
+from .instrument import SOURCE_USER, CapturePlan, Instrumented, Probe, instrument, plan_capture
 from .parse import ShaderInfo, parse
 from .scene import Scene, SceneSpec, parse_point, parse_size, resolve
 
@@ -239,11 +239,11 @@ class Inspector:
         Warnings are dropped: instrumented inputs look uninitialised to the compiler.
         """
         errors = [(src, line, msg) for src, line, msg in failure.lines() if msg.startswith("error")]
-        log = "\n".join(f"{sh.name}:{line}: {msg}" if src == 0 else f"<shaderdbg>: {msg}"
+        log = "\n".join(f"{sh.name}:{line}: {msg}" if src == SOURCE_USER else f"<shaderdbg>: {msg}"
                         for src, line, msg in errors) or failure.log
-        user = [(line, msg) for src, line, msg in errors if src == 0]
+        user = [(line, msg) for src, line, msg in errors if src == SOURCE_USER]
         probe_lines = {s.line for s in inst.plan.sites}
-        blames_probe = bool(errors) and all("_sdbg" in msg or (src == 0 and line in probe_lines)
+        blames_probe = bool(errors) and all("_sdbg" in msg or (src == SOURCE_USER and line in probe_lines)
                                             for src, line, msg in errors)
         if user and not blames_probe:
             line, msg = user[0]

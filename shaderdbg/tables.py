@@ -73,5 +73,5 @@ def vars_table(console: Console, info: ShaderInfo, name: str) -> None:
                       str(row["line"]), ", ".join(map(str, row["assigned"])))
     console.print(table)
     if info.errors:
-        console.print(Text(f"parse gaps (the GL compiler decides): "
+        console.print(Text("parse gaps (the GL compiler decides): "
                            + ", ".join(f"line {l}" for l, _ in info.errors), style="yellow"))

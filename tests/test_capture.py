@@ -27,7 +27,7 @@ F32 = np.float32
 
 
 def shader(name: str) -> str:
-    return str(SHADERS / name)
+    return str(SHADERS / (name if name.endswith(".frag") else name + ".frag"))
 
 
 def line_of(name: str, marker: str) -> int:
@@ -585,3 +585,35 @@ def test_integers_are_exact(gl, variable, value, encoding):
     insp = gl.inspect(shader(INTEGERS), variable, set={uniform: value}, size=(1, 1), encoding=encoding)
     assert insp.gtype.name == {"i": "int", "u": "uint"}[variable]
     assert_values(insp, np.array([value], dtype))
+
+
+# --- interface blocks ---------------------------------------------------------------
+
+BLOCK_SCENE = {"fs_in.n": "1, 2, 3", "fs_in.k": 2, "w": "5, 6", "mats.m": 1}
+
+
+def test_block_members_are_held_and_swept_like_inputs(gl):
+    """Members of named and anonymous input blocks are held (fs_in.n) or swept (uv) by path."""
+    r = gl.inspect(shader("capture_blocks"), "t", set={**BLOCK_SCENE, "tint": "1, 1, 1, 1"},
+                   vary={"uv": ("0, 0", "1, 1")}, size=(2, 1))
+    uv = ramp(0.0, 1.0, 2)
+    # n·k = (2, 4, 6), tint 1: sums of small binary fractions, exact in float32
+    expected = np.stack([2 + uv, 4 + uv, np.full(2, 12.0), np.ones(2)], -1).astype(np.float32)
+    np.testing.assert_array_equal(r.values[0], expected)
+
+
+def test_uniform_block_member_can_be_swept(gl):
+    """A member of an anonymous uniform block sweeps like a plain uniform."""
+    r = gl.inspect(shader("capture_blocks"), "t", set=BLOCK_SCENE, vary={"tint": ("0,0,0,0", "1,1,1,1")},
+                   size=(2, 1))
+    tint = ramp(0.0, 1.0, 2)[:, None]
+    # uv is held at 0, w[1] = 6: t = (2, 4, 6, 1)·tint + (0, 0, 6, 0)
+    expected = (np.float32([2, 4, 6, 1]) * tint + np.float32([0, 0, 6, 0])).astype(np.float32)
+    np.testing.assert_array_equal(r.values[0], expected)
+
+
+def test_named_uniform_block_member_is_set_by_path(gl):
+    """mats.m of a named uniform block takes --set like a struct uniform (one number: a diagonal)."""
+    r = gl.inspect(shader("capture_blocks"), "mats.m", set={"mats.m": 2}, size=(1, 1))
+    assert r.gtype.name == "mat3"
+    np.testing.assert_array_equal(r.values[0, 0], np.float32([2, 0, 0, 0, 2, 0, 0, 0, 2]))

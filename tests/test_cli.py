@@ -12,7 +12,6 @@ import pytest
 from click.testing import CliRunner
 from PIL import Image
 
-import shaderdbg
 from shaderdbg.cli import cli
 
 BAD = """#version 330 core
