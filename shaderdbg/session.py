@@ -332,6 +332,12 @@ def default_inspector() -> Inspector:
     return _default
 
 
+def set_default_inspector(inspector: Inspector) -> None:
+    """Make `inspector` the shared one (the pytest plugin does, for --shaderdbg-renderer)."""
+    global _default
+    _default = inspector
+
+
 def inspect(shader, variable: str, **kw) -> Inspection:
     """``Inspector.inspect`` on the process's shared inspector."""
     return default_inspector().inspect(shader, variable, **kw)

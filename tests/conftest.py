@@ -1,4 +1,5 @@
-"""Shared fixtures: one GL context for the session, a GL error check around each test that uses it."""
+"""Shared fixtures. GL comes from shaderdbg's own pytest plugin (shaderdbg/pytest_plugin.py):
+one context and one Inspector for the session, a GL-error check around each test."""
 
 from __future__ import annotations
 
@@ -6,33 +7,15 @@ from pathlib import Path
 
 import pytest
 
-import shaderdbg
-from shaderdbg import render
+pytest_plugins = ["pytester"]
 
 SHADERS = Path(__file__).parent / "shaders"
 
 
-@pytest.fixture(scope="session")
-def gl_context():
-    """The process's headless context; tests that need GL skip with the reason when there is none."""
-    try:
-        return render.context()
-    except shaderdbg.NoContext as e:
-        pytest.skip(f"no headless GL context: {e.message} {e.detail}")
-
-
-@pytest.fixture(scope="session")
-def inspector(gl_context):
-    """A session-wide Inspector, so programs compile once across tests."""
-    return shaderdbg.default_inspector()
-
-
 @pytest.fixture
-def gl(gl_context, inspector):
-    """The inspector, with a check that the test leaves no GL error behind."""
-    assert gl_context.error == "GL_NO_ERROR"
-    yield inspector
-    assert gl_context.error == "GL_NO_ERROR"
+def gl(shaderdbg):
+    """The session's Inspector (programs cached across tests); skips where there is no GL context."""
+    return shaderdbg
 
 
 @pytest.fixture

@@ -1,0 +1,294 @@
+"""Assertion helpers for shader values in pytest: the value of a variable, its states, its finiteness.
+
+    from shaderdbg.testing import assert_var
+    def test_diffuse_is_zero_facing_away():
+        assert_var("blinn_phong", "n_dot_l", 0.0, set={"v_normal": "0, 0, -1"})
+
+Pixels are GL window coordinates (origin bottom-left), as everywhere in shaderdbg.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .decode import State
+from .errors import NoContext, UsageError
+from .session import Inspection, Inspector, default_inspector
+
+#: where heatmaps of failed assertions go (the pytest plugin's --shaderdbg-failures sets it)
+FAILURE_DIR = Path(".shaderdbg/failures")
+#: what a float comparison allows when no tolerance is given
+DEFAULT_ULPS = 4
+DEFAULT_ATOL = 1e-6
+SHOWN_PIXELS = 5
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """A pixel passes when any one bound holds (NaN matches NaN, an infinity the same infinity)."""
+
+    ulps: float | None = None
+    atol: float | None = None
+    rtol: float | None = None
+
+    @classmethod
+    def of(cls, ulps, atol, rtol, kind: str) -> "Tolerance":
+        if ulps is None and atol is None and rtol is None:
+            return cls() if kind != "float" else cls(DEFAULT_ULPS, DEFAULT_ATOL)
+        return cls(ulps, atol, rtol)
+
+    def __str__(self) -> str:
+        parts = [f"{self.ulps:g} ULP" if self.ulps is not None else None,
+                 f"{self.atol:g} absolute" if self.atol is not None else None,
+                 f"{self.rtol:g} relative" if self.rtol is not None else None]
+        text = " or ".join(p for p in parts if p)
+        return text or "exact"
+
+
+def ulp_distance(actual: np.ndarray, expected: np.ndarray) -> np.ndarray:
+    """How many float32 values lie between actual and expected (0 when equal; inf for NaN vs number).
+
+    Args:
+        actual, expected: arrays of the same shape.
+
+    Returns:
+        float64 array of ULP distances, exact (computed on the ordered bit patterns).
+    """
+    a = np.atleast_1d(np.asarray(actual, np.float32))
+    e = np.atleast_1d(np.asarray(expected, np.float32))
+    ordered = [np.where(x.view(np.int32) < 0, np.int64(-0x80000000) - x.view(np.int32), x.view(np.int32))
+               .astype(np.int64) for x in (a, e)]
+    dist = np.abs(ordered[0] - ordered[1]).astype(np.float64)
+    nan_a, nan_e = np.isnan(a), np.isnan(e)
+    dist[nan_a != nan_e] = np.inf
+    dist[nan_a & nan_e] = 0
+    return dist.reshape(np.broadcast(np.asarray(actual), np.asarray(expected)).shape)
+
+
+def _inspector(inspector: Inspector | None) -> Inspector:
+    return inspector or default_inspector()
+
+
+def _run(shader, variable, inspector, **kw) -> Inspection:
+    """Inspect, skipping the calling test (with the reason) where no GL context can be made."""
+    try:
+        return _inspector(inspector).inspect(shader, variable, **kw)
+    except NoContext as e:
+        import pytest
+        pytest.skip(f"shaderdbg: {e.message} {e.detail.splitlines()[0] if e.detail else ''}".strip())
+
+
+def _pixels(insp: Inspection, at) -> list[tuple[int, int]]:
+    if at is None:
+        ys, xs = np.nonzero(insp.states != State.NOT_RENDERED)
+        return list(zip(xs.tolist(), ys.tolist()))
+    return [tuple(p) for p in at]
+
+
+def assert_var(shader, variable: str, expected, *, line: int | None = None, hit: int | None = None,
+               function: str | None = None, set: dict | None = None, vary: dict | None = None,
+               vary_y: dict | None = None, textures: dict | None = None, size=None, at=None,
+               ulps: float | None = None, atol: float | None = None, rtol: float | None = None,
+               encoding: str = "float32", inspector: Inspector | None = None) -> Inspection:
+    """Assert that `variable` has the expected value at every pixel (or the `at` pixels).
+
+    Args:
+        shader: a path or a bundled shader's name.
+        variable: a variable, GLSL path or expression (see ``shaderdbg.inspect``).
+        expected: a scalar or sequence (the same at every pixel); an array (H, W) or
+            (H, W, C); or a callable that receives the inputs and uniforms as per-pixel
+            arrays ({name: (H, W) for scalars, (H, W, C) for vectors}) and returns one.
+        line, hit, function, set, vary, vary_y, textures, size, at, encoding: as for
+            ``shaderdbg.inspect``; `at` pixels are GL window coordinates.
+        ulps, atol, rtol: a pixel passes when any one given bound holds. None of them:
+            4 ULP or 1e-6 absolute for floats, exact for ints and bools.
+        inspector: the Inspector to use (default: the shared one, one program cache).
+
+    Returns:
+        The Inspection, for further checks.
+
+    Raises:
+        AssertionError: with the mismatched pixels, the largest error, the held inputs
+            and the paths of heatmaps of actual, expected and error.
+    """
+    __tracebackhide__ = True
+    insp = _run(shader, variable, inspector, line=line, hit=hit, function=function, set=set, vary=vary,
+                vary_y=vary_y, textures=textures, size=size, at=at, encoding=encoding)
+    if insp.gtype is None:
+        raise AssertionError(f"`{variable}` in {insp.shader} was reached at no pixel; "
+                             f"states: {_state_counts(insp)}")
+    want = _expected_array(expected, insp)
+    tol = Tolerance.of(ulps, atol, rtol, insp.gtype.kind)
+    compare(insp, want, tol, _pixels(insp, at))
+    return insp
+
+
+def compare(insp: Inspection, expected: np.ndarray, tol: Tolerance, pixels: list[tuple[int, int]],
+            what: str = "") -> None:
+    """Compare an inspection with an expected (H, W, C) array at `pixels`; raise with a report.
+
+    The one comparison behind ``assert_var`` (and any helper that brings its own
+    expected values, such as a paper reference).
+
+    Raises:
+        AssertionError: numpy.testing-style, see ``assert_var``.
+    """
+    __tracebackhide__ = True
+    actual = insp.values
+    has_value = insp.frame.captured
+    xs = np.array([p[0] for p in pixels], int)
+    ys = np.array([p[1] for p in pixels], int)
+    a, e = actual[ys, xs].astype(np.float64), expected[ys, xs].astype(np.float64)
+    ok_value = has_value[ys, xs]
+    abs_err = np.abs(a - e)
+    same_special = (np.isnan(a) & np.isnan(e)) | (np.isinf(a) & (a == e))
+    abs_err = np.where(same_special, 0.0, abs_err)
+    passes = same_special | (a == e)
+    if tol.atol is not None:
+        passes |= abs_err <= tol.atol
+    if tol.rtol is not None:
+        passes |= abs_err <= tol.rtol * np.abs(e)
+    ulp = ulp_distance(a, e) if insp.gtype.kind == "float" else abs_err
+    if tol.ulps is not None:
+        passes |= ulp <= tol.ulps
+    pixel_ok = passes.all(axis=-1) & ok_value
+    if pixel_ok.all():
+        return
+    lines = [f"Not equal to tolerance ({tol}) for `{insp.variable}`{what} in {insp.shader}",
+             f"Mismatched pixels: {np.count_nonzero(~pixel_ok)} / {len(pixels)} "
+             f"({100 * np.count_nonzero(~pixel_ok) / len(pixels):.1f}%)  [x, y: GL window coordinates]"]
+    from .report import format_value
+    bad = np.nonzero(~pixel_ok)[0]
+    for i in bad[:SHOWN_PIXELS]:
+        x, y = pixels[i]
+        if not ok_value[i]:
+            lines.append(f" ({x}, {y}): {State(int(insp.states[y, x])).label}, no value (ACTUAL), "
+                         f"{format_value(expected[y, x], insp.gtype)} (EXPECTED)")
+            continue
+        lines.append(f" ({x}, {y}): {format_value(actual[y, x], insp.gtype)} (ACTUAL), "
+                     f"{format_value(expected[y, x].astype(actual.dtype), insp.gtype)} (EXPECTED), "
+                     f"{_error_text(ulp[i].max(), abs_err[i].max(), insp.gtype.kind)}")
+    if len(bad) > SHOWN_PIXELS:
+        lines.append(f" ... and {len(bad) - SHOWN_PIXELS} more")
+    valued = bad[ok_value[bad]]
+    if valued.size:
+        lines.append(f"Max error among mismatches: "
+                     f"{_error_text(ulp[valued].max(), abs_err[valued].max(), insp.gtype.kind)}")
+    lines.append("Held inputs: " + _held_text(insp))
+    lines.append(f"Heatmaps written to {_write_failure_maps(insp, expected)}")
+    raise AssertionError("\n".join(lines))
+
+
+def _error_text(ulp: float, absolute: float, kind: str) -> str:
+    if kind != "float":
+        return f"{absolute:g} apart"
+    return f"{ulp:.0f} ULP ({absolute:.2g} absolute)" if np.isfinite(ulp) else "NaN vs number"
+
+
+def assert_finite(shader, variable: str, *, inspector: Inspector | None = None, at=None, **kw) -> Inspection:
+    """Assert that `variable` is neither NaN nor ±Inf at any pixel where it was captured.
+
+    Args:
+        shader, variable, at, **kw: as for ``assert_var`` (scene, line, hit, size, encoding…).
+
+    Returns:
+        The Inspection.
+    """
+    __tracebackhide__ = True
+    insp = _run(shader, variable, inspector, at=at, **kw)
+    pixels = _pixels(insp, at)
+    bad = [(x, y) for x, y in pixels if insp.frame.captured[y, x]
+           and not np.all(np.isfinite(insp.values[y, x].astype(np.float64)))]
+    if bad:
+        from .report import format_value
+        lines = [f"`{variable}` in {insp.shader} is not finite at {len(bad)} / {len(pixels)} pixels"]
+        lines += [f" ({x}, {y}): {format_value(insp.values[y, x], insp.gtype)}" for x, y in bad[:SHOWN_PIXELS]]
+        lines.append("Held inputs: " + _held_text(insp))
+        raise AssertionError("\n".join(lines))
+    return insp
+
+
+def assert_state(shader, variable: str, state: str, *, at=None, inspector: Inspector | None = None,
+                 **kw) -> Inspection:
+    """Assert the probe's state ("ok", "discarded" or "unreached") at every pixel (or the `at` pixels).
+
+    Returns:
+        The Inspection.
+    """
+    __tracebackhide__ = True
+    names = {s.label: s for s in (State.OK, State.DISCARDED, State.UNREACHED)}
+    if state not in names:
+        raise UsageError(f"unknown state '{state}' (known: {', '.join(names)}).")
+    insp = _run(shader, variable, inspector, at=at, **kw)
+    pixels = _pixels(insp, at)
+    bad = [(x, y) for x, y in pixels if insp.states[y, x] != names[state]]
+    if bad:
+        lines = [f"`{variable}` in {insp.shader} is not {state} at {len(bad)} / {len(pixels)} pixels"]
+        lines += [f" ({x}, {y}): {State(int(insp.states[y, x])).label}" for x, y in bad[:SHOWN_PIXELS]]
+        lines.append("Held inputs: " + _held_text(insp))
+        raise AssertionError("\n".join(lines))
+    return insp
+
+
+def inputs_per_pixel(insp: Inspection) -> dict[str, np.ndarray]:
+    """Every input and uniform as a per-pixel float64 array: (H, W) for scalars, (H, W, C) else."""
+    out = {}
+    for path in insp.scene.bindings:
+        arr = insp.scene.per_pixel(path)
+        b = insp.scene.bindings[path]
+        if b.value is None and path in insp.uniforms and insp.uniforms[path] is not None:
+            arr = np.broadcast_to(np.atleast_1d(np.asarray(insp.uniforms[path], np.float64)), arr.shape)
+        arr = arr.astype(np.float64)
+        out[path] = arr[..., 0] if arr.shape[-1] == 1 else arr
+    return out
+
+
+def _expected_array(expected, insp: Inspection) -> np.ndarray:
+    """Broadcast what the test gave into (H, W, C), checking its shape first."""
+    __tracebackhide__ = True
+    h, w = insp.states.shape
+    c = insp.gtype.components
+    if callable(expected):
+        expected = expected(inputs_per_pixel(insp))
+    arr = np.asarray(expected, dtype=np.float64)
+    if arr.ndim <= 1 and arr.size in (1, c):
+        return np.broadcast_to(arr.reshape(-1), (h, w, c))
+    if arr.shape == (h, w) and c == 1:
+        return arr[..., None]
+    if arr.shape == (h, w, c):
+        return arr
+    raise AssertionError(f"expected value for `{insp.variable}` ({insp.gtype.name}, {c} components) "
+                         f"has shape {arr.shape}; give a scalar, {c} numbers, or an array "
+                         f"({h}, {w}{', ' + str(c) if c > 1 else ''})")
+
+
+def _held_text(insp: Inspection) -> str:
+    from .report import describe_input, inputs
+    return "; ".join(f"{name} = {describe_input(entry)}" for name, entry in inputs(insp).items()) or "none"
+
+
+def _state_counts(insp: Inspection) -> str:
+    return ", ".join(f"{s.label} {n}" for s in State if (n := int(np.count_nonzero(insp.states == s))))
+
+
+def _write_failure_maps(insp: Inspection, expected: np.ndarray) -> str:
+    """Heatmaps of actual, expected and |error| for a failed assertion; returns the glob written."""
+    from .heatmap import save_heatmap
+    test = os.environ.get("PYTEST_CURRENT_TEST", "shaderdbg").split(" ")[0]
+    stem = re.sub(r"[^\w.-]+", "_", f"{test.split('::')[-1]}-{insp.variable}")[:120]
+    names = [n or insp.gtype.name for n in insp.gtype.component_names()]
+    actual = insp.values.astype(np.float64)
+    error = np.abs(actual - expected)
+    for label, values in (("actual", actual), ("expected", expected), ("error", error)):
+        save_heatmap(FAILURE_DIR / f"{stem}-{label}.png", values, insp.states,
+                     title=f"{insp.variable} {label} ({insp.shader})", component_names=names)
+    return str(FAILURE_DIR.resolve() / f"{stem}-*.png")
+
+
+__all__ = ["assert_var", "assert_finite", "assert_state", "compare", "inputs_per_pixel",
+           "ulp_distance", "Tolerance", "FAILURE_DIR"]
