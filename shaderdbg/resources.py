@@ -17,12 +17,14 @@ def glsl(name: str) -> str:
     return resources.files("shaderdbg.glsl").joinpath(f"{name}.glsl").read_text()
 
 
+@functools.cache
 def bundled_shaders() -> dict[str, str]:
     """Bundled fragment shaders by name (file stem) -> file name."""
     root = resources.files("shaderdbg.shaders")
     return {Path(f.name).stem: f.name for f in root.iterdir() if f.name.endswith(".frag")}
 
 
+@functools.cache
 def bundled_text(filename: str) -> str | None:
     """The text of a bundled file (e.g. a shader's default scene), or None if absent."""
     f = resources.files("shaderdbg.shaders").joinpath(filename)

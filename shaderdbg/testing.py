@@ -83,11 +83,12 @@ def _run(shader, variable, inspector, **kw) -> Inspection:
         pytest.skip(f"shaderdbg: {e.message} {e.detail.splitlines()[0] if e.detail else ''}".strip())
 
 
-def _pixels(insp: Inspection, at) -> list[tuple[int, int]]:
+def _pixels(insp: Inspection, at) -> tuple[np.ndarray, np.ndarray]:
+    """(ys, xs) of the pixels to check: the `at` pixels, or every rendered one."""
     if at is None:
-        ys, xs = np.nonzero(insp.states != State.NOT_RENDERED)
-        return list(zip(xs.tolist(), ys.tolist()))
-    return [tuple(p) for p in at]
+        return np.nonzero(insp.states != State.NOT_RENDERED)
+    points = np.array([tuple(p) for p in at], int).reshape(-1, 2)
+    return points[:, 1], points[:, 0]
 
 
 def assert_var(shader, variable: str, expected, *, line: int | None = None, hit: int | None = None,
@@ -128,9 +129,9 @@ def assert_var(shader, variable: str, expected, *, line: int | None = None, hit:
     return insp
 
 
-def compare(insp: Inspection, expected: np.ndarray, tol: Tolerance, pixels: list[tuple[int, int]],
+def compare(insp: Inspection, expected: np.ndarray, tol: Tolerance, pixels: tuple[np.ndarray, np.ndarray],
             what: str = "") -> None:
-    """Compare an inspection with an expected (H, W, C) array at `pixels`; raise with a report.
+    """Compare an inspection with an expected (H, W, C) array at `pixels` (ys, xs); raise with a report.
 
     The one comparison behind ``assert_var`` (and any helper that brings its own
     expected values, such as a paper reference).
@@ -141,31 +142,39 @@ def compare(insp: Inspection, expected: np.ndarray, tol: Tolerance, pixels: list
     __tracebackhide__ = True
     actual = insp.values
     has_value = insp.frame.captured
-    xs = np.array([p[0] for p in pixels], int)
-    ys = np.array([p[1] for p in pixels], int)
-    a, e = actual[ys, xs].astype(np.float64), expected[ys, xs].astype(np.float64)
-    ok_value = has_value[ys, xs]
-    abs_err = np.abs(a - e)
-    same_special = (np.isnan(a) & np.isnan(e)) | (np.isinf(a) & (a == e))
-    abs_err = np.where(same_special, 0.0, abs_err)
-    passes = same_special | (a == e)
+    ys, xs = pixels
+    c = actual.shape[-1]
+    if len(xs) == actual.shape[0] * actual.shape[1]:   # the whole frame, in row order: no gather
+        a, e, ok_value = actual.reshape(-1, c), expected.reshape(-1, c), has_value.reshape(-1)
+    else:
+        a, e, ok_value = actual[ys, xs], expected[ys, xs], has_value[ys, xs]
+    a, e = a.astype(np.float64), e.astype(np.float64, copy=False)
+    with np.errstate(invalid="ignore"):      # inf - inf: handled as "same special" below
+        abs_err = np.abs(a - e)
+    passes = a == e                            # also equal infinities
     if tol.atol is not None:
         passes |= abs_err <= tol.atol
     if tol.rtol is not None:
         passes |= abs_err <= tol.rtol * np.abs(e)
-    ulp = ulp_distance(a, e) if insp.gtype.kind == "float" else abs_err
-    if tol.ulps is not None:
+    if not passes.all():
+        passes |= np.isnan(a) & np.isnan(e)
+    # ULP distances are exact but dearer: only where the cheaper bounds did not settle it
+    ulp = None
+    if tol.ulps is not None and not passes.all():
+        ulp = _ulps(a, e, insp.gtype.kind)
         passes |= ulp <= tol.ulps
     pixel_ok = passes.all(axis=-1) & ok_value
     if pixel_ok.all():
         return
+    abs_err = np.where(passes & ~np.isfinite(abs_err), 0.0, abs_err)
+    ulp = _ulps(a, e, insp.gtype.kind) if ulp is None else ulp
     lines = [f"Not equal to tolerance ({tol}) for `{insp.variable}`{what} in {insp.shader}",
-             f"Mismatched pixels: {np.count_nonzero(~pixel_ok)} / {len(pixels)} "
-             f"({100 * np.count_nonzero(~pixel_ok) / len(pixels):.1f}%)  [x, y: GL window coordinates]"]
+             f"Mismatched pixels: {np.count_nonzero(~pixel_ok)} / {len(xs)} "
+             f"({100 * np.count_nonzero(~pixel_ok) / len(xs):.1f}%)  [x, y: GL window coordinates]"]
     from .report import format_value
     bad = np.nonzero(~pixel_ok)[0]
     for i in bad[:SHOWN_PIXELS]:
-        x, y = pixels[i]
+        x, y = int(xs[i]), int(ys[i])
         if not ok_value[i]:
             lines.append(f" ({x}, {y}): {State(int(insp.states[y, x])).label}, no value (ACTUAL), "
                          f"{format_value(expected[y, x], insp.gtype)} (EXPECTED)")
@@ -182,6 +191,10 @@ def compare(insp: Inspection, expected: np.ndarray, tol: Tolerance, pixels: list
     lines.append("Held inputs: " + _held_text(insp))
     lines.append(f"Heatmaps written to {_write_failure_maps(insp, expected)}")
     raise AssertionError("\n".join(lines))
+
+
+def _ulps(a: np.ndarray, e: np.ndarray, kind: str) -> np.ndarray:
+    return ulp_distance(a, e) if kind == "float" else np.abs(a - e)
 
 
 def _error_text(ulp: float, absolute: float, kind: str) -> str:
@@ -201,12 +214,12 @@ def assert_finite(shader, variable: str, *, inspector: Inspector | None = None, 
     """
     __tracebackhide__ = True
     insp = _run(shader, variable, inspector, at=at, **kw)
-    pixels = _pixels(insp, at)
-    bad = [(x, y) for x, y in pixels if insp.frame.captured[y, x]
-           and not np.all(np.isfinite(insp.values[y, x].astype(np.float64)))]
+    ys, xs = _pixels(insp, at)
+    finite = np.isfinite(insp.values[ys, xs].astype(np.float64)).all(axis=-1)
+    bad = [(int(x), int(y)) for x, y, f, c in zip(xs, ys, finite, insp.frame.captured[ys, xs]) if c and not f]
     if bad:
         from .report import format_value
-        lines = [f"`{variable}` in {insp.shader} is not finite at {len(bad)} / {len(pixels)} pixels"]
+        lines = [f"`{variable}` in {insp.shader} is not finite at {len(bad)} / {len(xs)} pixels"]
         lines += [f" ({x}, {y}): {format_value(insp.values[y, x], insp.gtype)}" for x, y in bad[:SHOWN_PIXELS]]
         lines.append("Held inputs: " + _held_text(insp))
         raise AssertionError("\n".join(lines))
@@ -225,10 +238,11 @@ def assert_state(shader, variable: str, state: str, *, at=None, inspector: Inspe
     if state not in names:
         raise UsageError(f"unknown state '{state}' (known: {', '.join(names)}).")
     insp = _run(shader, variable, inspector, at=at, **kw)
-    pixels = _pixels(insp, at)
-    bad = [(x, y) for x, y in pixels if insp.states[y, x] != names[state]]
+    ys, xs = _pixels(insp, at)
+    wrong = insp.states[ys, xs] != names[state]
+    bad = list(zip(xs[wrong].tolist(), ys[wrong].tolist()))
     if bad:
-        lines = [f"`{variable}` in {insp.shader} is not {state} at {len(bad)} / {len(pixels)} pixels"]
+        lines = [f"`{variable}` in {insp.shader} is not {state} at {len(bad)} / {len(xs)} pixels"]
         lines += [f" ({x}, {y}): {State(int(insp.states[y, x])).label}" for x, y in bad[:SHOWN_PIXELS]]
         lines.append("Held inputs: " + _held_text(insp))
         raise AssertionError("\n".join(lines))
