@@ -11,7 +11,9 @@ import click
 from . import report, resources
 from .errors import CompileError, ShaderDbgError, UsageError
 from .scene import parse_assignment, parse_point
+from .geometry import MESHES
 from .session import Inspector, load
+from .vertexstage import VertexInspection, default_vertices, parse_vertex_option
 
 DEFAULT_SHADER = "blinn_phong"
 EXIT_CODES = {0: "ok", 1: "a check did not hold", 2: "usage: a bad option, name, value or file",
@@ -79,8 +81,8 @@ def _pairs(items: tuple[str, ...], option: str) -> dict[str, str]:
 
 @cli.command()
 @click.argument("variable")
-@click.option("--shader", "-s", default=DEFAULT_SHADER, show_default=True,
-              help="Fragment shader: a file, or a bundled shader's name.")
+@click.option("--shader", "-s", default=None,
+              help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
 @click.option("--line", "-l", type=int, help="Capture right after the statement on this line has run.")
 @click.option("--hit", "-k", type=int, help="Keep the K-th time the capture runs (loops); default the last.")
 @click.option("--function", "function", help="The function VARIABLE lives in, if several declare it.")
@@ -98,9 +100,18 @@ def _pairs(items: tuple[str, ...], option: str) -> dict[str, str]:
               help="How values leave the shader: float32 targets, or raw bits (bit-exact).")
 @click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
               help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
+@click.option("--vert", help="Your vertex shader: the scene becomes a mesh and fragment inputs are "
+              "interpolated from it; --set/--vary also take its attributes and uniforms.")
+@click.option("--mesh", type=click.Choice(MESHES), help="The mesh with --vert (default quad).")
+@click.option("--detail", type=int, help="Subdivisions of the plane and the sphere (default 16).")
+@click.option("--vertex", "vertex_lists", multiple=True, metavar="NAME=V1;V2;V3",
+              help="Give an attribute per vertex (three vertices make a triangle).")
+@click.option("--stage", type=click.Choice(["vertex", "fragment"]),
+              help="Which shader VARIABLE is in, when both declare it.")
+@click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
 def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, size, at, image, force,
-            encoding, renderer, as_json):
+            encoding, renderer, vert, mesh, detail, vertex_lists, stage, scene_file, as_json):
     """Show VARIABLE's value at every pixel, every other input held constant.
 
     VARIABLE is a variable, a GLSL path (u_lights[1].color, n.xy) or an
@@ -113,16 +124,24 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         shaderdbg inspect n_dot_l --set v_normal=0,0,1 --at 0,0 --json
 
         shaderdbg inspect half_vector --vary v_normal=-1,0,1:1,0,1 --image half.png
+
+        shaderdbg inspect lambert --shader g.frag --vert g.vert --mesh sphere --json
     """
     points = [parse_point(p) for p in at]
     if image:
         report.check_writable(image, force)
+    if shader is None and scene_file is None:
+        shader = DEFAULT_SHADER
+    with_mesh = vert is not None or scene_file is not None
     insp = Inspector(renderer).inspect(
         shader, variable, line=line, hit=hit, function=function, set=_pairs(sets, "--set"),
-        vary={k: v for k, v in _pairs(vary, "--vary").items()},
-        vary_y={k: v for k, v in _pairs(vary_y, "--vary-y").items()},
-        textures=_pairs(texture, "--texture"), size=size, at=None if (image or not points) else points,
-        encoding=encoding)
+        vary=_pairs(vary, "--vary"), vary_y=_pairs(vary_y, "--vary-y"),
+        textures=_pairs(texture, "--texture"), size=size,
+        at=None if (image or not points or with_mesh) else points, encoding=encoding, vert=vert,
+        mesh=mesh, detail=detail, vertices=parse_vertex_option(vertex_lists), stage=stage, scene=scene_file)
+    if isinstance(insp, VertexInspection):
+        _report_vertices(insp, as_json)
+        return
     pixels = points or report.default_pixels(insp.size)
     if image:
         written = report.write_heatmap(insp, image)
@@ -132,6 +151,15 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     else:
         from . import tables
         tables.print_inspection(_console(), insp, pixels)
+
+
+def _report_vertices(insp: VertexInspection, as_json: bool) -> None:
+    indices = default_vertices(len(insp.states))
+    if as_json:
+        click.echo(json.dumps(report.vertices_json(insp, None)))
+    else:
+        from . import tables
+        tables.print_vertices(_console(), insp, indices)
 
 
 @cli.command(name="vars")

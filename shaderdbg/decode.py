@@ -7,7 +7,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import BadValue
 
 
 class State(enum.IntEnum):
@@ -82,67 +81,6 @@ def type_by_code(code: int) -> GlslType | None:
 KIND_DTYPES = {"float": np.float32, "int": np.int32, "uint": np.uint32, "bool": np.bool_}
 
 
-@dataclass(frozen=True)
-class Encoding:
-    """How a captured value leaves the shader and comes back as numbers.
-
-    One object owns both halves: the GLSL that writes the value (``glsl``, a
-    resource in ``shaderdbg/glsl``) and the numpy that reads it back (``decode``),
-    plus what it promises.
-    """
-
-    name: str
-    glsl: str                 # resource name of the GLSL half
-    texture_dtype: str        # moderngl texture dtype of the value targets
-    exact: bool
-    promise: str
-
-    def decode(self, raw: np.ndarray, gtype: GlslType) -> tuple[np.ndarray, np.ndarray]:
-        """Raw target texels to (values, bit patterns).
-
-        Args:
-            raw: (H, W, 16) array of the value targets' texels, in this encoding's dtype.
-            gtype: the captured type.
-
-        Returns:
-            values (H, W, C) in the kind's numpy dtype, and their 32-bit patterns (H, W, C) uint32.
-        """
-        raw = raw[..., : gtype.components]
-        dtype = KIND_DTYPES[gtype.kind]
-        if self.texture_dtype == "u4":
-            bits = raw.astype(np.uint32)
-            if gtype.kind == "bool":
-                return bits != 0, bits
-            return bits.view(dtype), bits
-        # float targets: floats are themselves; integers were converted to float in the shader
-        floats = raw.astype(np.float32)
-        if gtype.kind == "float":
-            return floats, floats.view(np.uint32)
-        values = floats != 0 if gtype.kind == "bool" else floats.astype(dtype)
-        return values, values.astype(dtype if gtype.kind != "bool" else np.uint32).view(np.uint32)
-
-
-ENCODINGS = {
-    "float32": Encoding("float32", "encode_float32", "f4", exact=True,
-                        promise="the float32 value (NaN payloads not promised; a target may flush "
-                                "subnormals); integers exact below 2^24"),
-    "bits": Encoding("bits", "encode_bits", "u4", exact=True,
-                     promise="bit-exact: raw IEEE patterns, NaN payloads and -0.0 kept"),
-}
-
-
-def encoding(name: str) -> Encoding:
-    """The encoding called `name`.
-
-    Raises:
-        BadValue: no such encoding.
-    """
-    try:
-        return ENCODINGS[name]
-    except KeyError:
-        raise BadValue(f"unknown encoding '{name}' (known: {', '.join(ENCODINGS)}).") from None
-
-
 @dataclass
 class Frame:
     """A decoded capture.
@@ -154,6 +92,8 @@ class Frame:
         hits: (H, W) how many times the probe's site ran at each pixel.
         captured: (H, W) whether a value was captured (also at discarded pixels).
         gtype: the captured type (None when no pixel reached the probe).
+        flags: (H, W, C) ``encodings.Flag`` codes: how each component broke the encoding's
+            promise, 0 where it held.
     """
 
     values: np.ndarray
@@ -162,25 +102,30 @@ class Frame:
     hits: np.ndarray
     captured: np.ndarray
     gtype: GlslType | None
+    flags: np.ndarray | None = None
 
 
-def decode_frame(meta: np.ndarray, raw: np.ndarray | None, enc: Encoding,
-                 gtype: GlslType | None, rendered: np.ndarray | None = None) -> Frame:
+def decode_frame(meta: np.ndarray, raw: np.ndarray | None, enc: "Encoding",
+                 gtype: GlslType | None, rendered: np.ndarray | None = None,
+                 flag_raw: np.ndarray | None = None) -> Frame:
     """Turn the meta target and the value targets into a Frame.
 
     Args:
-        meta: (H, W, 4) uint32: state, type code, hits, captured.
-        raw: (H, W, 16) value texels, or None when nothing was captured.
+        meta: (H, W, 4) uint32: state, type code, hits, and in the last channel bit 0
+            "captured", bit 1 "some component is flagged".
+        raw: (H, W, 4·T) value texels, or None when nothing was captured.
         enc: the encoding the value targets were written with.
         gtype: the captured type (from the meta target's type codes, or the declared type).
         rendered: (H, W) bool mask of the pixels that were drawn; None means all.
+        flag_raw: (H, W, 4) uint16 texels of the flags target (4 bits per component), or
+            None when no pixel is flagged.
 
     Returns:
         The Frame; components of pixels without a value are NaN (floats) or 0.
     """
     h, w = meta.shape[:2]
     states = meta[..., 0].astype(np.uint8)
-    captured = meta[..., 3] != 0
+    captured = (meta[..., 3] & CAPTURED_BIT) != 0
     if rendered is not None:
         states = np.where(rendered, states, np.uint8(State.NOT_RENDERED))
         captured &= rendered
@@ -193,6 +138,25 @@ def decode_frame(meta: np.ndarray, raw: np.ndarray | None, enc: Encoding,
         bits = np.zeros(values.shape, np.uint32)
     else:
         values, bits = enc.decode(raw, gtype)
+    flags = np.zeros(values.shape, np.uint8)
+    if flag_raw is not None:
+        flags = np.where(captured[..., None], enc.flags(unpack_flags(flag_raw, gtype.components), values), 0)
     if gtype.kind == "float":
         values = np.where(captured[..., None], values, np.float32(np.nan))
-    return Frame(values, bits, states, hits, captured, gtype)
+    return Frame(values, bits, states, hits, captured, gtype, flags.astype(np.uint8))
+
+
+#: bits of the meta target's last channel
+CAPTURED_BIT, FLAGGED_BIT = 1, 2
+
+
+def unpack_flags(flag_raw: np.ndarray, components: int) -> np.ndarray:
+    """(H, W, 4) uint16 flags texels -> (H, W, components) codes: 4 bits each, component 4i+j
+    in channel i at bits 4j..4j+3 (as ``glsl/flags.glsl`` packs them)."""
+    texels = flag_raw.astype(np.uint32)
+    codes = np.stack([(texels[..., i // 4] >> (4 * (i % 4))) & 0xF for i in range(components)], axis=-1)
+    return codes.reshape(flag_raw.shape[:-1] + (components,)).astype(np.uint8)
+
+
+# the encodings live in their own module; imported here last, as they build on the types above
+from .encodings import ENCODINGS, Encoding, encoding  # noqa: E402

@@ -25,6 +25,8 @@ _PATH_RE = re.compile(r"^\s*([A-Za-z_]\w*)((?:\s*(?:\.\s*[A-Za-z_]\w*|\[\s*\w+\s
 _PART_RE = re.compile(r"\.\s*([A-Za-z_]\w*)|\[\s*(\w+)\s*\]")
 _SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
 _HELD = {"in", "uniform"}
+#: built-ins that the shader writes: captured when main returns
+BUILTIN_OUTPUTS = {"gl_Position", "gl_PointSize", "gl_ClipDistance", "gl_FragDepth"}
 
 
 @dataclass(frozen=True)
@@ -54,6 +56,22 @@ class CapturePlan:
     declared_type: GlslType | None   # the path's type as declared (the GL compiler's word comes back)
     sites: list[Site]
     when: str                        # in words, for the report
+
+
+@dataclass
+class Extension:
+    """More instrumentation laid over a capture (the hazard map, ``shaderdbg.hazards``).
+
+    Attributes:
+        edits: (start, end, text) byte edits inside the user's code; like every edit
+            here, their text holds no newline, so user lines stay where they were.
+        runtime: GLSL placed after the capture runtime and the encoding.
+        finish: GLSL statements the wrapper ``main`` runs after writing the capture.
+    """
+
+    edits: list[tuple[int, int, str]] = field(default_factory=list)
+    runtime: str = ""
+    finish: str = ""
 
 
 @dataclass
@@ -90,7 +108,9 @@ def plan_capture(info: ShaderInfo, probe: Probe) -> CapturePlan:
         return _plan_expression(info, probe)
     var = _choose_variable(info, path.group(1), probe.function)
     gtype = path_type(info, var, path.group(1), path.group(2)) if var else None
-    if var is None:  # a built-in such as gl_FragCoord
+    if var is None:  # a built-in: inputs (gl_FragCoord) on entry, outputs (gl_Position) on exit
+        if path.group(1) in BUILTIN_OUTPUTS:
+            return CapturePlan(probe, None, None, [Site("exit", 0, 0, 0, "main")], "when main returns")
         return CapturePlan(probe, None, None, [_entry_site()], "on entry to main")
     if var.storage in _HELD or var.storage in ("const", "global"):
         sites = [_entry_site()] + var.assignments
@@ -234,14 +254,21 @@ def path_type(info: ShaderInfo, var: Variable, name: str, rest: str) -> GlslType
     return glsl_type(type_name)
 
 
-def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[str] = ()) -> Instrumented:
-    """Build the instrumented fragment shader for a capture plan.
+def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[str] = (),
+               stage: str = "fragment", fed_inputs: bool = True,
+               extension: Extension | None = None) -> Instrumented:
+    """Build the instrumented shader for a capture plan.
 
     Args:
         info: the parsed shader (GLSL 3.30 or later).
         plan: from ``plan_capture``.
-        enc: the encoding that writes the captured value.
+        enc: the encoding that writes the captured value (a vertex stage: ``bits``,
+            read back by transform feedback).
         sweep: input and uniform paths that vary per pixel (read from textures).
+        stage: "fragment" or "vertex".
+        fed_inputs: hold or sweep the fragment inputs here (no vertex stage of the
+            user's); False keeps them as inputs, interpolated from the user's vertex stage.
+        extension: more edits, runtime and closing statements (the hazard map).
 
     Returns:
         The instrumented source, with the names of the uniforms and textures that feed it.
@@ -257,43 +284,71 @@ def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[s
         raise UsageError("the shader has no main() function.")
     edits.append((*main.name_span, USER_MAIN))
     out = Instrumented("", plan)
-    inputs = _wire_inputs(info, sweep, edits, out)
+    vertex = stage == "vertex"
+    inputs = _wire_inputs(info, sweep, edits, out, feed=fed_inputs and not vertex, demote=not vertex)
     for start, end, function in info.discards:
         func = info.function(function)
         tail = " return;" if func is not None and func.return_type == "void" else ""
         edits.append((start, end, "{ _sdbg_discard();" + tail + " }"))
     capture = f"if (_sdbg_take()) _sdbg_capture({' '.join(plan.probe.expression.split())});"
-    entry = []
+    entry, exit_ = [], []
     for site in plan.sites:
         if site.kind == "entry":
             entry.append("    " + capture)
-        elif site.kind == "after":
-            edits.append((site.end, site.end, " " + capture))
-        elif site.kind == "before":
-            edits.append((site.start, site.start, capture + " "))
-        elif site.kind == "wrap":
-            edits.extend([(site.start, site.start, "{ "), (site.end, site.end, " " + capture + " }")])
-        elif site.kind == "wrap-before":
-            edits.extend([(site.start, site.start, "{ " + capture + " "), (site.end, site.end, " }")])
-        elif site.kind == "body":
-            if data[site.start:site.start + 1] == b"{":
-                edits.append((site.start + 1, site.start + 1, " " + capture))
-            else:
-                edits.extend([(site.start, site.start, "{ " + capture + " "), (site.end, site.end, " }")])
+        elif site.kind == "exit":
+            exit_.append("    " + capture)
+        else:
+            edits.extend(site_edits(site, capture, data))
+    if extension is not None:
+        edits.extend(extension.edits)
     body = _apply(data, edits)
-    runtime = "\n".join([resources.glsl("capture"), resources.glsl(enc.glsl), *inputs["declarations"]])
+    stage_define = ["#define SDBG_VERTEX"] if vertex else []
+    runtime = "\n".join([*stage_define, resources.glsl("capture"), enc.source(),
+                         *([extension.runtime] if extension else []), *inputs["declarations"]])
     cut = _line_start(data, info.first_declaration)
     first_line = data[:cut].count(b"\n") + 1
     head, tail = body[:cut].decode(), body[cut:].decode()
     wrapper = string.Template(resources.glsl("main_wrapper")).substitute(
-        inputs="\n".join(inputs["statements"]), entry="\n".join(entry))
+        inputs="\n".join(inputs["statements"]), entry="\n".join(entry), exit="\n".join(exit_),
+        finish=extension.finish if extension else "")
     out.source = (f"{head}#line 1 {SOURCE_RUNTIME}\n{runtime}\n#line {first_line} {SOURCE_USER}\n{tail}"
                   f"\n#line 1 {SOURCE_WRAPPER}\n{wrapper}")
     return out
 
 
-def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented) -> dict[str, list[str]]:
+def site_edits(site: Site, statement: str, data: bytes) -> list[tuple[int, int, str]]:
+    """The edits that run `statement` at a site ("after", "before", "wrap", "wrap-before",
+    "body"), each on the site's own line.
+
+    Args:
+        site: where (from the parse or a capture plan); "entry" sites are the wrapper's.
+        statement: GLSL statement(s) without newlines.
+        data: the user's source as bytes (a "body" site looks at its first byte).
+
+    Returns:
+        (start, end, text) edits.
+    """
+    if site.kind == "after":
+        return [(site.end, site.end, " " + statement)]
+    if site.kind == "before":
+        return [(site.start, site.start, statement + " ")]
+    if site.kind == "wrap":
+        return [(site.start, site.start, "{ "), (site.end, site.end, " " + statement + " }")]
+    if site.kind == "wrap-before":
+        return [(site.start, site.start, "{ " + statement + " "), (site.end, site.end, " }")]
+    if site.kind == "body":
+        if data[site.start:site.start + 1] == b"{":
+            return [(site.start + 1, site.start + 1, " " + statement)]
+        return [(site.start, site.start, "{ " + statement + " "), (site.end, site.end, " }")]
+    return []
+
+
+def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented, feed: bool = True,
+                 demote: bool = True) -> dict[str, list[str]]:
     """Turn inputs into globals fed by uniforms (held) or textures (swept); outputs into globals.
+
+    `feed` False leaves the inputs to a vertex stage; `demote` False leaves the outputs
+    (a vertex stage's are the next stage's inputs).
 
     Interface blocks become plain declarations (a struct for a named instance), so
     their members are held, swept and set like any other input or uniform.
@@ -306,7 +361,7 @@ def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented) -> dict[str,
         if _root(path) not in known:
             raise UnknownVariable(path, sorted(known), what="input or uniform to vary")
 
-    def feed(path: str, gtype: GlslType) -> None:
+    def feed_path(path: str, gtype: GlslType) -> None:
         if path not in sweep:
             held = "_sdbg_in_" + re.sub(r"\W", "_", path)
             declarations.append(f"uniform {gtype.name} {held};")
@@ -323,15 +378,20 @@ def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented) -> dict[str,
         out.swept[path] = tex
 
     for block in info.blocks:
+        if (block.storage == "in" and not feed) or (block.storage == "out" and not demote):
+            continue
         edits.append((*block.span, _plain_block(block, info, swept_roots)))
     for var in info.globals:
         if var.storage == "in":
+            if not feed:
+                continue
             if var.block is None:
                 _strip_qualifier(var, edits, info)
             for path, gtype in leaf_paths(info, var):
-                feed(path, gtype)
-        elif var.storage == "out" and var.block is None:
-            _strip_qualifier(var, edits, info)
+                feed_path(path, gtype)
+        elif var.storage == "out":
+            if demote and var.block is None:
+                _strip_qualifier(var, edits, info)
         elif var.storage == "uniform" and var.name in swept_roots:
             renamed = f"_sdbg_u_{var.name}"
             if var.block is None:
@@ -341,7 +401,7 @@ def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented) -> dict[str,
             out.renamed[var.name] = renamed
             for path in (p for p in sweep if _root(p) == var.name):
                 m = _PATH_RE.match(path)
-                feed(path, path_type(info, var, var.name, m.group(2) if m else "") or _no_type(path))
+                feed_path(path, path_type(info, var, var.name, m.group(2) if m else "") or _no_type(path))
     return {"declarations": declarations, "statements": statements}
 
 

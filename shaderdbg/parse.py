@@ -200,8 +200,14 @@ def parse(source: str) -> ShaderInfo:
 @functools.lru_cache(maxsize=64)
 def _parse_cached(source: str) -> ShaderInfo:
     data = source.encode()
-    tree = _parser().parse(data)
-    return _Walker(source, data).run(tree.root_node)
+    return _Walker(source, data).run(syntax_tree(source).root_node)
+
+
+@functools.lru_cache(maxsize=64)
+def syntax_tree(source: str) -> tree_sitter.Tree:
+    """The tree-sitter tree of `source` (byte offsets index ``source.encode()``), for stages
+    that look at expressions, such as the hazard map's calls."""
+    return _parser().parse(source.encode())
 
 
 _VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(\w*)", re.M)

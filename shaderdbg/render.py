@@ -110,41 +110,56 @@ class Renderer:
         self._framebuffers: dict = {}
         self._textures: dict = {}
         self._vaos: dict = {}
+        self._buffers: dict = {}
         self.compiles = 0
 
-    def program(self, vertex: str, fragment: str):
-        """A linked program for these sources (cached).
+    def program(self, vertex: str, fragment: str | None, varyings: tuple[str, ...] = ()):
+        """A linked program for these sources (cached). Without a fragment shader, `varyings`
+        are captured by transform feedback.
 
         Raises:
             ShaderFailed: compile or link error, with the driver's log.
         """
-        key = (vertex, fragment)
+        key = (vertex, fragment, varyings)
         prog = self._programs.get(key)
         if prog is not None:
             self._programs.move_to_end(key)
             return prog
         import moderngl
         try:
-            prog = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment)
+            prog = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment, varyings=varyings)
         except moderngl.Error as e:
             raise ShaderFailed(_failure(str(e))) from None
         self.compiles += 1
         self._programs[key] = prog
         while len(self._programs) > self.max_programs:
-            _, old = self._programs.popitem(last=False)
-            vao = self._vaos.pop(id(old), None)
-            if vao is not None:
-                vao.release()
-            old.release()
+            self._release(self._programs.popitem(last=False)[1])
         return prog
 
-    def framebuffer(self, size: tuple[int, int], layout: tuple[str, ...]):
-        """A framebuffer of RGBA targets of the given dtypes (``"u4"``, ``"f4"``), reused by (size, layout)."""
-        key = (size, layout)
+    def forget_programs(self) -> None:
+        """Release every cached program, so that the next draw of each compiles and links again
+        (``shaderdbg bench`` times inspections with the compile in)."""
+        while self._programs:
+            self._release(self._programs.popitem()[1])
+
+    def _release(self, prog) -> None:
+        vao = self._vaos.pop(id(prog), None)
+        if vao is not None:
+            vao.release()
+        prog.release()
+
+    def framebuffer(self, size: tuple[int, int], layout: tuple[str, ...], depth: bool = False):
+        """A framebuffer of RGBA targets of the given dtypes (``"u4"``, ``"f4"``), reused by (size, layout).
+
+        Args:
+            depth: with a depth buffer (mesh scenes, where triangles may overlap).
+        """
+        key = (size, layout, depth)
         fbo = self._framebuffers.get(key)
         if fbo is None:
             attachments = [self.ctx.texture(size, 4, dtype=d) for d in layout]
-            fbo = self.ctx.framebuffer(color_attachments=attachments)
+            depth_buffer = self.ctx.depth_renderbuffer(size) if depth else None
+            fbo = self.ctx.framebuffer(color_attachments=attachments, depth_attachment=depth_buffer)
             self._framebuffers[key] = fbo
         return fbo
 
@@ -181,15 +196,7 @@ class Renderer:
             textures: sampler uniform name -> texture.
             regions: rectangles to rasterize; None draws the whole frame.
         """
-        for name, value in uniforms.items():
-            member = prog.get(name, None) if hasattr(prog, "get") else None
-            if member is not None:
-                member.value = value
-        for unit, (name, tex) in enumerate(textures.items()):
-            member = prog.get(name, None)
-            if member is not None:
-                member.value = unit
-                tex.use(location=unit)
+        self._bind(prog, uniforms, textures)
         vao = self._vaos.get(id(prog))
         if vao is None:
             vao = self.ctx.vertex_array(prog, [])
@@ -205,6 +212,89 @@ class Renderer:
                 vao.render(mode=self.ctx.TRIANGLES, vertices=3)
             self.ctx.scissor = None
 
+    def draw_mesh(self, prog, fbo, uniforms: dict, textures: dict, attributes: dict[str, np.ndarray],
+                  indices: np.ndarray) -> None:
+        """Clear `fbo` (all zeros: "no fragment") and draw indexed triangles with depth testing.
+
+        Args:
+            attributes: vertex attribute name -> (N, C) float32/int32/uint32 array; names the
+                compiler dropped are skipped.
+            indices: (M, 3) triangle indices.
+        """
+        self._bind(prog, uniforms, textures)
+        vao = self._mesh_vao(prog, attributes, indices)
+        fbo.use()
+        fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        self.ctx.disable(self.ctx.BLEND | self.ctx.CULL_FACE)
+        self.ctx.enable(self.ctx.DEPTH_TEST)
+        self.ctx.scissor = None
+        try:
+            vao.render(mode=self.ctx.TRIANGLES)
+        finally:
+            self.ctx.disable(self.ctx.DEPTH_TEST)
+            vao.release()
+
+    def transform(self, prog, uniforms: dict, attributes: dict[str, np.ndarray], count: int,
+                  outputs: int) -> np.ndarray:
+        """Run a vertex program once per vertex with transform feedback (no rasterization).
+
+        Args:
+            prog: a program made with ``program(vertex, None, varyings)``.
+            attributes: as for ``draw_mesh``.
+            count: number of vertices.
+            outputs: uvec4 varyings captured per vertex.
+
+        Returns:
+            (count, outputs * 4) uint32.
+        """
+        self._bind(prog, uniforms, {})
+        vao = self._mesh_vao(prog, attributes, None)
+        out = self._buffer("feedback", count * outputs * 16)
+        # a surfaceless EGL context has no default framebuffer, and Mesa skips draws
+        # (transform feedback too) while the bound one is incomplete
+        self.framebuffer((1, 1), ("u4",)).use()
+        try:
+            vao.transform(out, mode=self.ctx.POINTS, vertices=count)
+        finally:
+            vao.release()
+        return np.frombuffer(out.read(size=count * outputs * 16), np.uint32).reshape(count, outputs * 4)
+
+    def _bind(self, prog, uniforms: dict, textures: dict) -> None:
+        for name, value in uniforms.items():
+            member = prog.get(name, None)
+            if member is not None:
+                member.value = value
+        for unit, (name, tex) in enumerate(textures.items()):
+            member = prog.get(name, None)
+            if member is not None:
+                member.value = unit
+                tex.use(location=unit)
+
+    def _mesh_vao(self, prog, attributes: dict[str, np.ndarray], indices):
+        content = []
+        for name, data in attributes.items():
+            if prog.get(name, None) is None:
+                continue  # declared but unused: the compiler dropped it
+            data = np.ascontiguousarray(data)
+            kind = {"f": "f", "i": "i", "u": "u"}[data.dtype.kind]
+            content.append((self._buffer(f"attr:{name}", data.nbytes, data), f"{data.shape[1]}{kind}", name))
+        ibo = None
+        if indices is not None:
+            ibo = self._buffer("indices", indices.nbytes, np.ascontiguousarray(indices, np.uint32))
+        return self.ctx.vertex_array(prog, content, index_buffer=ibo, index_element_size=4)
+
+    def _buffer(self, slot: str, nbytes: int, data: np.ndarray | None = None):
+        """A GL buffer for `slot`, reused while its size fits; filled with `data` when given."""
+        buf = self._buffers.get(slot)
+        if buf is None or buf.size != nbytes:
+            if buf is not None:
+                buf.release()
+            buf = self.ctx.buffer(reserve=max(nbytes, 4))
+            self._buffers[slot] = buf
+        if data is not None:
+            buf.write(data.tobytes())
+        return buf
+
     @staticmethod
     def read(fbo, attachment: int, dtype: str, region: Region | None = None) -> np.ndarray:
         """Read one RGBA target back as an (H, W, 4) array (row 0 at the bottom)."""
@@ -214,7 +304,9 @@ class Renderer:
         return np.frombuffer(data, dtype=_NUMPY[dtype]).reshape(viewport[3], viewport[2], 4)
 
 
-_NUMPY = {"f4": np.float32, "u4": np.uint32, "i4": np.int32}
+#: numpy dtype of each moderngl texel dtype ("f1" is 8-bit UNORM, read back as its bytes)
+NUMPY_DTYPES = _NUMPY = {"f4": np.float32, "u4": np.uint32, "i4": np.int32,
+                         "f2": np.float16, "f1": np.uint8, "u2": np.uint16}
 
 
 def _failure(message: str) -> DriverLog:

@@ -91,9 +91,18 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
         "size": [w, h],
         "inputs": {name: held["value"] for name, held in inputs(insp).items()},
         "held": inputs(insp),
-        "pixels": [pixel_json(insp.at(x, y)) for x, y in pixels],
+        "pixels": [_with_received(pixel_json(insp.at(x, y)), insp) for x, y in pixels],
         "stats": stats(insp),
     }
+
+
+def _with_received(entry: dict, insp: Inspection) -> dict:
+    """With a vertex stage: what each fragment input was, as interpolated, at this pixel."""
+    if insp.received:
+        x, y = entry["x"], entry["y"]
+        entry["received"] = {n: None if entry["state"] == State.NOT_RENDERED.label else
+                             [number(v) for v in a[y, x]] for n, a in insp.received.items()}
+    return entry
 
 
 def inputs(insp: Inspection) -> dict[str, dict]:
@@ -101,11 +110,23 @@ def inputs(insp: Inspection) -> dict[str, dict]:
 
     Returns:
         name -> {"type", "how", "value"}; a sweep's value is {"from", "to", "along"}.
+        With a vertex stage, its attributes, uniforms and matrices too.
     """
+    out = _binding_entries(insp.scene, insp.uniforms)
+    for name, (desc, pixels) in insp.scene.textures.items():
+        out[name] = {"type": "sampler2D", "how": "texture", "storage": "uniform",
+                     "value": f"{desc} ({pixels.shape[1]}x{pixels.shape[0]})"}
+    if insp.stage is not None:
+        out.update(stage_inputs(insp.stage))
+    return out
+
+
+def _binding_entries(scene, reported: dict | None) -> dict[str, dict]:
     out = {}
-    ordered = sorted(insp.scene.bindings.items(), key=lambda kv: (kv[1].variable.line, kv[0]))
+    ordered = sorted(scene.bindings.items(), key=lambda kv: (kv[1].variable.line, kv[0]))
     for path, b in ordered:
         entry = {"type": b.gtype.name, "how": b.how, "storage": b.variable.storage}
+        gl = reported.get(path) if reported is not None else None
         if b.swept:
             a, z = b.ends
             entry["value"] = {"from": [number(v) for v in a], "to": [number(v) for v in z],
@@ -113,15 +134,55 @@ def inputs(insp: Inspection) -> dict[str, dict]:
         elif b.value is not None:
             entry["value"] = _flat(b.value)
         else:
-            gl = insp.uniforms.get(path)
             entry["value"] = _flat(np.atleast_1d(np.array(gl, dtype=np.float64))) if gl is not None else 0
-        if b.variable.storage == "uniform" and not b.swept and insp.uniforms.get(path) is None:
+        if reported is not None and b.variable.storage == "uniform" and not b.swept and gl is None:
             entry["note"] = "not used by the compiled probe"
         out[path] = entry
-    for name, (desc, pixels) in insp.scene.textures.items():
-        out[name] = {"type": "sampler2D", "how": "texture", "storage": "uniform",
-                     "value": f"{desc} ({pixels.shape[1]}x{pixels.shape[0]})"}
     return out
+
+
+def stage_inputs(stage) -> dict[str, dict]:
+    """A vertex stage's feed for the report: each attribute's source, its uniforms, its matrices."""
+    out = {}
+    mesh = stage.mesh
+    for name, data in mesh.attributes.items():
+        how = mesh.sources[name]
+        value = _flat(data[0]) if how == "held" else f"{how} ({len(data)} vertices of the {mesh.mesh.name})"
+        out[name] = {"type": _attribute_type(stage, name), "how": how, "storage": "attribute", "value": value}
+    out.update(_binding_entries(stage.uniforms, None))
+    for name, (value, role, how) in mesh.matrices.items():
+        note = f"{role} matrix" + (", derived from model-view" if how == "derived" else "")
+        out[name] = {"type": _attribute_type(stage, name), "how": how, "storage": "uniform",
+                     "value": _flat(value), "note": note}
+    return out
+
+
+def _attribute_type(stage, name: str) -> str:
+    return next((v.full_type for v in stage.info.globals if v.name == name), "?")
+
+
+def vertices_json(insp, indices: list[int] | None = None) -> dict:
+    """A vertex-stage inspection as a JSON-ready dict: `vertices` instead of `pixels`.
+
+    Args:
+        insp: a ``vertexstage.VertexInspection``.
+        indices: which vertices to list; None lists all.
+    """
+    indices = range(len(insp.states)) if indices is None else indices
+    rows = []
+    for i in indices:
+        v = insp.at(i)
+        rows.append({"index": i, "state": v["state"].label,
+                     "value": None if v["value"] is None else [number(x) for x in v["value"]],
+                     "bits": None if v["bits"] is None else [f"0x{int(b):08x}" for b in v["bits"]],
+                     "hits": v["hits"], "attributes": {n: _flat(a) for n, a in v["attributes"].items()}})
+    plan = insp.plan
+    return {"shader": insp.shader, "stage": "vertex", "variable": insp.variable,
+            "type": insp.gtype.name if insp.gtype else None, "line": plan.probe.line,
+            "hit": plan.probe.hit if plan.probe.hit is not None else "last", "when": plan.when,
+            "encoding": "bits", "renderer": insp.renderer, "mesh": insp.stage.mesh.mesh.name,
+            "count": len(insp.states), "inputs": {n: e["value"] for n, e in stage_inputs(insp.stage).items()},
+            "held": stage_inputs(insp.stage), "vertices": rows}
 
 
 def _flat(value: np.ndarray):

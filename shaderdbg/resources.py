@@ -24,6 +24,11 @@ def bundled_shaders() -> dict[str, str]:
     return {Path(f.name).stem: f.name for f in root.iterdir() if f.name.endswith(".frag")}
 
 
+def bundled_folder() -> Path:
+    """The folder the bundled shaders are installed in (their scenes' paths start there)."""
+    return Path(str(resources.files("shaderdbg.shaders")))
+
+
 @functools.cache
 def bundled_text(filename: str) -> str | None:
     """The text of a bundled file (e.g. a shader's default scene), or None if absent."""

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import re
 from dataclasses import dataclass
@@ -9,17 +10,13 @@ from pathlib import Path
 
 import numpy as np
 
-from . import render, resources
-from .decode import Encoding, Frame, GlslType, State, decode_frame, encoding, type_by_code
+from . import render, resources, vertexstage
+from .decode import ENCODINGS, Encoding, Frame, GlslType, State, decode_frame, encoding, type_by_code
 from .errors import CompileError, NotCapturable, UsageError
 from .instrument import SOURCE_USER, CapturePlan, Instrumented, Probe, instrument, plan_capture
 from .parse import ShaderInfo, parse
 from .scene import Scene, SceneSpec, parse_point, parse_size, resolve
-
-try:
-    import tomllib
-except ModuleNotFoundError:  # Python 3.10
-    import tomli as tomllib
+from .scenefile import load_scene, parse_scene
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
 META_DTYPE = "u4"
@@ -47,10 +44,7 @@ def _bundled_scene(name: str) -> SceneSpec:
     text = resources.bundled_text(f"{name}.toml")
     if not text:
         return SceneSpec()
-    data = tomllib.loads(text)
-    size = parse_size(data["size"]) if "size" in data else SceneSpec().size
-    return SceneSpec(data.get("set", {}), data.get("vary", {}), data.get("vary_y", {}),
-                     data.get("textures", {}), size)
+    return parse_scene(text, f"{name}.toml", resources.bundled_folder()).spec
 
 
 def load(shader: str | Path | Shader) -> Shader:
@@ -89,6 +83,8 @@ class Inspection:
         uniforms: the value GL reports for each uniform after setting (None: optimised out).
         encoding: how the value left the shader.
         renderer: the GL renderer and version.
+        stage: the user's vertex stage (mesh, attributes, matrices), when there is one.
+        received: with a vertex stage, each fragment input as interpolated, (H, W, C) per input.
     """
 
     shader: str
@@ -99,6 +95,8 @@ class Inspection:
     uniforms: dict
     encoding: Encoding
     renderer: str
+    stage: "vertexstage.VertexStage | None" = None
+    received: dict = dataclasses.field(default_factory=dict)
 
     @property
     def variable(self) -> str:
@@ -151,7 +149,9 @@ class Inspector:
     def inspect(self, shader, variable: str, *, line: int | None = None, hit: int | None = None,
                 function: str | None = None, set: dict | None = None, vary: dict | None = None,
                 vary_y: dict | None = None, textures: dict | None = None, size=None,
-                at=None, encoding: str = "float32") -> Inspection:
+                at=None, encoding: str = "float32", vert=None, mesh: str | None = None,
+                detail: int | None = None, vertices: dict | None = None, stage: str | None = None,
+                scene=None):
         """Capture `variable` at every pixel of a scene.
 
         Args:
@@ -167,27 +167,96 @@ class Inspector:
             size: (W, H) or "WxH"; default 64x64 (or the bundled shader's scene).
             at: pixels (x, y) to draw; None draws the whole frame. Other pixels are NOT_RENDERED.
             encoding: "float32" or "bits".
+            vert: the user's vertex shader (path or bundled name); then the scene is a mesh,
+                fragment inputs are interpolated from it, and `set`/`vary` also take its
+                attributes and uniforms.
+            mesh, detail: the mesh ("triangle", "quad", "plane", "cube", "sphere") and its subdivisions.
+            vertices: attribute -> explicit per-vertex values ("v;v;v" or a list).
+            stage: "vertex" or "fragment", when the name is declared in both.
+            scene: a scene file (TOML, see ``scenefile``); what is given here wins over it.
 
         Returns:
-            The Inspection.
+            The Inspection (a VertexInspection for a vertex-stage variable).
 
         Raises:
             ShaderDbgError: any bad input, a shader that does not compile, no GL context.
         """
+        given = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}))
+        if scene is not None:
+            sf = load_scene(scene)
+            shader, vert, mesh = shader or sf.shader, vert or sf.vert, mesh or sf.mesh
+            detail = detail or sf.detail
+            vertices = {**sf.vertices, **(vertices or {})}
+            size = size or (sf.spec.size if sf.sized else None)
+            given = given.merged_over(sf.spec)
+        if shader is None:
+            raise UsageError("no shader given (name one, or give a scene file that does).")
         sh = load(shader)
         enc = _encoding(encoding)
-        spec = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}),
-                         _size(size, sh))
-        spec = spec.merged_over(sh.default_scene) if sh.bundled else spec
+        given.size = _size(size, sh)
+        spec = given.merged_over(sh.default_scene) if sh.bundled else given
+        mesh, detail = mesh or "quad", detail or 16
+        probe = Probe(variable, line, hit, function)
+        if vert is not None:
+            return self._inspect_staged(sh, load(vert), probe, spec, enc, mesh, detail, vertices, stage)
         scene = resolve(sh.info, spec)
-        plan = plan_capture(sh.info, Probe(variable, line, hit, function))
+        plan = plan_capture(sh.info, probe)
         inst = instrument(sh.info, plan, enc, scene.swept_paths)
         regions = _regions(at, scene.size)
         return self._run(sh, inst, enc, scene, regions)
 
-    def _run(self, sh: Shader, inst: Instrumented, enc: Encoding, scene: Scene, regions) -> Inspection:
+    def _inspect_staged(self, sh: Shader, vsh: Shader, probe: Probe, spec: SceneSpec, enc: Encoding,
+                        mesh: str, detail: int, vertices, stage: str | None):
+        """An inspection in a scene with the user's vertex stage, of either stage's variable."""
+        which = stage or _stage_of(probe.expression, sh.info, vsh.info)
+        if which not in ("vertex", "fragment"):
+            raise UsageError(f"unknown stage '{which}' (known: vertex, fragment).")
+        vstage, f_spec = vertexstage.prepare(vsh, sh.info, spec, mesh, detail, vertices, sh.name)
+        if which == "vertex":
+            plan = plan_capture(vsh.info, probe)
+            inst = instrument(vsh.info, plan, ENCODINGS["bits"], stage="vertex")
+            return self._run_vertex(vsh, inst, vstage)
+        scene = resolve(sh.info, f_spec)
+        for path in [p for p, b in scene.bindings.items() if b.variable.storage == "in"]:
+            del scene.bindings[path]    # interpolated from the vertex stage, not held
+        plan = plan_capture(sh.info, probe)
+        inst = instrument(sh.info, plan, enc, scene.swept_paths, fed_inputs=False)
+        insp = self._run(sh, inst, enc, scene, None, vstage)
+        insp.stage = vstage
+        insp.received = self._received(sh, enc, scene, vstage)
+        return insp
+
+    def _received(self, sh: Shader, enc: Encoding, scene: Scene, vstage) -> dict[str, np.ndarray]:
+        """Each fragment input as the rasterizer delivered it, per pixel (one capture per input)."""
+        out = {}
+        for var in (v for v in sh.info.globals if v.storage == "in"):
+            plan = plan_capture(sh.info, Probe(var.name))
+            inst = instrument(sh.info, plan, enc, scene.swept_paths, fed_inputs=False)
+            out[var.name] = self._run(sh, inst, enc, scene, None, vstage).values
+        return out
+
+    def _run_vertex(self, vsh: Shader, inst: Instrumented, vstage) -> "vertexstage.VertexInspection":
+        """Run an instrumented vertex shader once per mesh vertex; decode the capture per vertex."""
         r = self.renderer
-        prog = self._program(sh, inst)
+        try:
+            prog = r.program(inst.source, None, vertexstage.VARYINGS)
+        except render.ShaderFailed as e:
+            raise self._compile_error(vsh, inst, e.failure) from None
+        uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0, **_stage_uniforms(vstage)}
+        _set_arrays(prog, uniforms)
+        raw = r.transform(prog, uniforms, vstage.mesh.attributes, vstage.mesh.count, len(vertexstage.VARYINGS))
+        meta, values = raw[None, :, :4], raw[None, :, 4:]
+        codes = meta[..., 1][meta[..., 3] != 0]
+        gtype = type_by_code(int(codes.min())) if codes.size else inst.plan.declared_type
+        frame = decode_frame(meta, values if codes.size else None, ENCODINGS["bits"], gtype)
+        return vertexstage.VertexInspection(vsh.name, inst.plan, gtype, frame.values[0], frame.bits[0],
+                                            frame.states[0], frame.hits[0], frame.captured[0], vstage,
+                                            render.describe(r.ctx))
+
+    def _run(self, sh: Shader, inst: Instrumented, enc: Encoding, scene: Scene, regions,
+             vstage=None) -> Inspection:
+        r = self.renderer
+        prog = self._program(sh, inst, vstage)
         uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0}
         textures = {}
         for path, b in scene.bindings.items():
@@ -197,10 +266,19 @@ class Inspector:
                 uniforms[_gl_name(inst, path)] = _gl_value(b.value)
         for name, (_, pixels) in scene.textures.items():
             textures[name] = r.image_texture((sh.name, name, pixels.tobytes()), pixels)
+        if vstage is not None:
+            uniforms.update(_stage_uniforms(vstage))
         _set_arrays(prog, uniforms)
-        fbo = r.framebuffer(scene.size, (META_DTYPE,) + (enc.texture_dtype,) * VALUE_TARGETS)
-        r.draw(prog, fbo, uniforms, textures, regions)
-        meta, rendered = self._read(fbo, 0, META_DTYPE, regions, scene.size)
+        layout = (META_DTYPE,) + (enc.texture_dtype,) * VALUE_TARGETS
+        if vstage is None:
+            fbo = r.framebuffer(scene.size, layout)
+            r.draw(prog, fbo, uniforms, textures, regions)
+            meta, rendered = self._read(fbo, 0, META_DTYPE, regions, scene.size)
+        else:
+            fbo = r.framebuffer(scene.size, layout, depth=True)
+            r.draw_mesh(prog, fbo, uniforms, textures, vstage.mesh.attributes, vstage.mesh.mesh.indices)
+            meta, _ = self._read(fbo, 0, META_DTYPE, None, scene.size)
+            rendered = meta.any(axis=-1)      # all zeros: no fragment of the mesh here
         codes = meta[..., 1][(meta[..., 3] != 0) & rendered]
         # one expression has one type: every captured pixel carries the same code
         gtype = type_by_code(int(codes.min())) if codes.size else inst.plan.declared_type
@@ -209,7 +287,8 @@ class Inspector:
             n = -(-gtype.components // 4)
             raw = np.concatenate([self._read(fbo, 1 + i, enc.texture_dtype, regions, scene.size)[0]
                                   for i in range(n)], axis=-1)
-        frame = decode_frame(meta, raw, enc, gtype, None if regions is None else rendered)
+        partial = regions is not None or vstage is not None
+        frame = decode_frame(meta, raw, enc, gtype, rendered if partial else None)
         reported = {path: _read_uniform(prog, _gl_name(inst, path)) for path, b in scene.bindings.items()
                     if b.variable.storage == "uniform" and not b.swept}
         return Inspection(sh.name, inst.plan, gtype, frame, scene, reported, enc, render.describe(r.ctx))
@@ -226,11 +305,13 @@ class Inspector:
             mask[reg.y:reg.y + reg.height, reg.x:reg.x + reg.width] = True
         return out, mask
 
-    def _program(self, sh: Shader, inst: Instrumented):
-        vertex = resources.glsl("fullscreen_vert")
+    def _program(self, sh: Shader, inst: Instrumented, vstage=None):
+        vertex = resources.glsl("fullscreen_vert") if vstage is None else vstage.source
         try:
             return self.renderer.program(vertex, inst.source)
         except render.ShaderFailed as e:
+            if vstage is not None and e.failure.stage == "vertex":
+                raise _vertex_error(vstage, e.failure) from None
             raise self._compile_error(sh, inst, e.failure) from None
 
     def _compile_error(self, sh: Shader, inst: Instrumented, failure: render.DriverLog) -> Exception:
@@ -253,6 +334,36 @@ class Inspector:
             msg = errors[0][2].removeprefix("error:").strip()
             return NotCapturable(f"'{inst.plan.probe.expression}' cannot be captured here: {_tidy(msg)}")
         return CompileError(failure.stage, log, sh.name)
+
+
+def _vertex_error(vstage, failure: render.DriverLog) -> CompileError:
+    """The user's vertex shader failed as written: its own line."""
+    errors = [(line, msg) for src, line, msg in failure.lines() if msg.startswith("error")]
+    line, msg = errors[0] if errors else (None, failure.log)
+    text = vstage.info.line_text(line) if line else None
+    log = "\n".join(f"{vstage.name}:{l}: {m}" for l, m in errors) or failure.log
+    return CompileError("vertex", log, vstage.name, line, text, first=msg.removeprefix("error:").strip())
+
+
+def _stage_of(expression: str, finfo: ShaderInfo, vinfo: ShaderInfo) -> str:
+    """Which stage a probe belongs to: where its base name is declared (fragment when unsure)."""
+    name = re.match(r"\s*([A-Za-z_]\w*)", expression)
+    base = name.group(1) if name else ""
+    if base in ("gl_Position", "gl_VertexID", "gl_InstanceID", "gl_PointSize"):
+        return "vertex"
+    in_f = any(v.name == base for v in finfo.variables)
+    in_v = any(v.name == base for v in vinfo.variables)
+    if in_f and in_v:
+        raise UsageError(f"'{base}' is declared in both the vertex and the fragment shader; "
+                         f"pick one with --stage vertex or --stage fragment.")
+    return "vertex" if in_v else "fragment"
+
+
+def _stage_uniforms(vstage) -> dict:
+    """The vertex stage's uniforms: held ones and its matrices (defaults and derived included)."""
+    out = {p: _gl_value(b.value) for p, b in vstage.uniforms.bindings.items() if b.value is not None}
+    out.update({name: _gl_value(value) for name, (value, _, _) in vstage.mesh.matrices.items()})
+    return out
 
 
 def _tidy(msg: str) -> str:

@@ -7,6 +7,8 @@ from rich.console import Console, Group
 from rich.table import Table
 from rich.text import Text
 
+import numpy as np
+
 from . import report
 from .decode import State
 from .parse import ShaderInfo
@@ -30,12 +32,17 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         table.add_column(col, justify="right" if col in ("x", "y", "hits") else "left")
     if insp.encoding.name == "bits":
         table.add_column("bits")
+    for name in insp.received:          # with a vertex stage: what the rasterizer delivered
+        table.add_column(f"{name} (received)")
     for x, y in pixels:
         p = insp.at(x, y)
         row = [str(x), str(y), Text(p.state.label, style=_STATE_STYLE[p.state]),
                report.format_value(p.value, gtype), str(p.hits)]
         if insp.encoding.name == "bits":
             row.append(" ".join(f"{int(b):08x}" for b in p.bits) if p.bits is not None else "—")
+        for values in insp.received.values():
+            covered = p.state != State.NOT_RENDERED
+            row.append(report.format_value(values[y, x], _float_type(values.shape[-1])) if covered else "—")
         table.add_row(*row)
 
     s = report.stats(insp)
@@ -57,6 +64,37 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         Text(f"statistics over the {s['ok']} ok pixels", style="bold"), st, counts, Text(""),
         Text("held constant / swept", style="bold"), held))
     console.print(Text(f"{insp.size[0]}x{insp.size[1]} on {insp.renderer}", style="dim"))
+
+
+def _float_type(components: int):
+    from .decode import glsl_type
+    return glsl_type("float" if components == 1 else f"vec{components}")
+
+
+def print_vertices(console: Console, insp, indices: list[int]) -> None:
+    """The terminal report of a vertex-stage inspection: chosen vertices with their attributes."""
+    gtype = insp.gtype
+    type_name = gtype.name if gtype else "unknown (no vertex reached it)"
+    console.print(Text.assemble((insp.variable, "bold"), f"  {type_name}  in {insp.shader} (vertex stage), "
+                                f"captured {insp.plan.when}, on the {insp.stage.mesh.mesh.name} "
+                                f"({len(insp.states)} vertices)"))
+    table = Table(box=box.SIMPLE_HEAD)
+    attributes = list(insp.stage.mesh.attributes)
+    for col in ("vertex", "state", "value", "hits", *attributes):
+        table.add_column(col, justify="right" if col in ("vertex", "hits") else "left")
+    for i in indices:
+        v = insp.at(i)
+        row = [str(i), Text(v["state"].label, style=_STATE_STYLE[v["state"]]),
+               report.format_value(v["value"], gtype), str(v["hits"])]
+        row += [report.format_value(np.atleast_1d(a), _float_type(np.size(a))) for a in v["attributes"].values()]
+        table.add_row(*row)
+    held = Table(box=box.SIMPLE_HEAD)
+    for col in ("name", "type", "value"):
+        held.add_column(col)
+    for name, entry in report.stage_inputs(insp.stage).items():
+        held.add_row(name, entry["type"], Text(report.describe_input(entry)))
+    console.print(Group(table, Text("fed / held constant", style="bold"), held))
+    console.print(Text(f"transform feedback on {insp.renderer}", style="dim"))
 
 
 def _stat(v) -> str:

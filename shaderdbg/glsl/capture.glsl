@@ -3,7 +3,11 @@
 // chosen encoding (encode_*.glsl) decides how it leaves the shader.
 // Type codes are 1 + the index in shaderdbg.decode.GLSL_TYPES.
 
+#ifdef SDBG_VERTEX
+flat out uvec4 _sdbg_meta;                    // per vertex, read back by transform feedback
+#else
 layout(location = 0) out uvec4 _sdbg_meta;   // (state, type code, hits, captured)
+#endif
 
 uniform uint _sdbg_hit;                       // which hit of the probe to keep; 0 = the last
 

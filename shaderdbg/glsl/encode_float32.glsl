@@ -1,20 +1,22 @@
-// Encoding float32: each component as a 32-bit float in RGBA32F targets.
+// Encoding float32: each component as a 32-bit float in RGBA32F targets (float_targets.glsl).
 // Floats are written as they are; ints, uints and bools converted (exact below 2^24).
-layout(location = 1) out vec4 _sdbg_out0;
-layout(location = 2) out vec4 _sdbg_out1;
-layout(location = 3) out vec4 _sdbg_out2;
-layout(location = 4) out vec4 _sdbg_out3;
+vec4 _sdbg_map(vec4 v) { return v; }
 
-vec4 _sdbg_encode(uvec4 bits) {
-    uint kind = _sdbg_kind();
-    if (kind == 0u) return uintBitsToFloat(bits);
-    if (kind == 1u) return vec4(ivec4(bits));
-    return vec4(bits);
+// An integer magnitude that a float32 holds exactly: at most 24 significant bits
+// (trailing zeros shifted out; no findMSB in GLSL 3.30).
+bool _sdbg_fits_float(uint m) {
+    for (int i = 0; i < 8 && m >= (1u << 24) && (m & 1u) == 0u; i++) m >>= 1u;
+    return m < (1u << 24);
 }
 
-void _sdbg_emit() {
-    _sdbg_out0 = _sdbg_encode(_sdbg_slot(0));
-    _sdbg_out1 = _sdbg_encode(_sdbg_slot(1));
-    _sdbg_out2 = _sdbg_encode(_sdbg_slot(2));
-    _sdbg_out3 = _sdbg_encode(_sdbg_slot(3));
+uint _sdbg_flag(uint bits, uint kind) {
+    if (kind == 0u) {
+        if (_sdbg_is_nan(bits)) return _SDBG_CHECK_NAN;
+        if (_sdbg_is_inf(bits)) return _SDBG_CHECK_INF;
+        if (_sdbg_is_subnormal(bits)) return _SDBG_CHECK_ZERO;
+        return 0u;
+    }
+    if (kind == 3u) return 0u;
+    uint magnitude = (kind == 1u && int(bits) < 0) ? ~bits + 1u : bits;   // |INT_MIN| = 2^31 fits
+    return _sdbg_fits_float(magnitude) ? 0u : _SDBG_ROUNDED;
 }

@@ -4,5 +4,7 @@ void main() {
 $inputs
 $entry
     _sdbg_user_main();
+$exit
     _sdbg_end();
+$finish
 }

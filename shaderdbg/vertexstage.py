@@ -1,0 +1,183 @@
+"""Inspections with the user's vertex stage: the scene split between the stages, per-vertex captures."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from .decode import GlslType, State
+from .errors import BadValue, UnknownVariable, UsageError
+from .instrument import CapturePlan
+from .meshscene import VertexScene, attributes_of, resolve_vertex
+from .parse import ShaderInfo
+from .scene import Scene, SceneSpec, resolve
+
+#: the capture's transform-feedback varyings, in the order they come back
+VARYINGS = ("_sdbg_meta", "_sdbg_out0", "_sdbg_out1", "_sdbg_out2", "_sdbg_out3")
+
+
+@dataclass
+class VertexStage:
+    """The user's vertex shader with everything it is fed.
+
+    Attributes:
+        name: the shader's name (path or bundled name).
+        source: its text, compiled as it is for fragment inspections.
+        info: its parse.
+        mesh: the mesh, attributes and matrices (``meshscene.VertexScene``).
+        uniforms: its other uniforms, held (``scene.Scene``).
+    """
+
+    name: str
+    source: str
+    info: ShaderInfo
+    mesh: VertexScene
+    uniforms: Scene
+
+
+def _root(path: str) -> str:
+    return re.split(r"[.\[]", path, maxsplit=1)[0]
+
+
+def split_scene(spec: SceneSpec, finfo: ShaderInfo, vinfo: ShaderInfo) -> tuple[SceneSpec, SceneSpec, SceneSpec]:
+    """Share --set/--vary names out between the stages.
+
+    Returns:
+        (fragment uniforms, vertex uniforms, vertex attributes) specs; a uniform both
+        stages declare goes to both.
+
+    Raises:
+        BadValue: a fragment input named (it is interpolated from the vertex stage), or a
+            vertex uniform swept.
+        UnknownVariable: a name neither stage declares.
+    """
+    f_uniforms = {v.name for v in finfo.globals if v.storage == "uniform"}
+    f_inputs = {v.name for v in finfo.globals if v.storage == "in"}
+    v_uniforms = {v.name for v in vinfo.globals if v.storage == "uniform"}
+    attrs = {v.name for v in attributes_of(vinfo)}
+    parts = [SceneSpec(size=spec.size, textures=spec.textures) for _ in range(3)]
+    for option, attr in (("--set", "set"), ("--vary", "vary"), ("--vary-y", "vary_y")):
+        for path, value in getattr(spec, attr).items():
+            root = _root(path)
+            homes = [i for i, names in enumerate((f_uniforms, v_uniforms, attrs)) if root in names]
+            if not homes:
+                if root in f_inputs:
+                    raise BadValue(f"'{path}' is a fragment input: with --vert it is interpolated from the "
+                                   f"vertex stage; set the attribute it comes from instead.")
+                raise UnknownVariable(path, sorted(f_uniforms | v_uniforms | attrs),
+                                      what=f"attribute or uniform for {option}")
+            if 1 in homes and attr != "set":
+                raise BadValue(f"cannot sweep vertex-stage uniform '{path}'; sweep an attribute instead.")
+            for i in homes:
+                getattr(parts[i], attr)[path] = value
+    return tuple(parts)
+
+
+def check_interface(finfo: ShaderInfo, vinfo: ShaderInfo, fname: str, vname: str) -> None:
+    """Every fragment input must be a vertex output of the same type.
+
+    Raises:
+        UsageError: naming the fragment shader's line.
+    """
+    outputs = {v.name: v for v in vinfo.globals if v.storage == "out"}
+    for var in finfo.globals:
+        if var.storage != "in" or var.name.startswith("gl_"):
+            continue
+        out = outputs.get(var.name)
+        if out is None:
+            raise UsageError(f"{fname}:{var.line}: fragment input '{var.name}' is not an output of {vname} "
+                             f"(its outputs: {', '.join(outputs) or 'none'}).")
+        if out.full_type != var.full_type:
+            raise UsageError(f"{fname}:{var.line}: fragment input '{var.name}' is {var.full_type} but "
+                             f"{vname}:{out.line} writes {out.full_type}.")
+
+
+def prepare(vert, finfo: ShaderInfo | None, spec: SceneSpec, mesh: str, detail: int,
+            vertices: dict | None, fname: str = "") -> tuple[VertexStage, SceneSpec]:
+    """Resolve a vertex stage's scene.
+
+    Args:
+        vert: the loaded vertex shader (``session.Shader``).
+        finfo: the fragment shader's parse (None for a vertex-only inspection).
+        spec: the whole scene as given.
+        mesh, detail, vertices: the geometry (see ``meshscene.resolve_vertex``).
+        fname: the fragment shader's name, for messages.
+
+    Returns:
+        The VertexStage, and the spec left for the fragment stage.
+    """
+    empty = ShaderInfo("", 330, "", {}, [], [], [], [], [], [], 0)
+    if finfo is not None:
+        check_interface(finfo, vert.info, fname, vert.name)
+    f_spec, v_spec, a_spec = split_scene(spec, finfo or empty, vert.info)
+    mesh_scene = resolve_vertex(vert.info, a_spec, mesh, detail, vertices, vert.name)
+    uniforms = resolve(vert.info, SceneSpec(set={k: v for k, v in v_spec.set.items()
+                                                 if k not in mesh_scene.matrices}, size=spec.size))
+    for name in mesh_scene.matrices:
+        uniforms.bindings.pop(name, None)
+    for name in [p for p, b in uniforms.bindings.items() if b.variable.storage == "in"]:
+        del uniforms.bindings[name]    # attributes live in the mesh scene
+    return VertexStage(vert.name, vert.source, vert.info, mesh_scene, uniforms), f_spec
+
+
+@dataclass
+class VertexInspection:
+    """The value of one vertex-stage probe at every vertex.
+
+    Attributes:
+        shader: the vertex shader's name.
+        plan: where it was captured.
+        gtype: the GL compiler's type (or the declared one when no vertex reached it).
+        values: (N, C) per vertex; bits: (N, C) uint32; states: (N,); hits: (N,).
+        stage: the mesh, attributes and uniforms it ran on.
+    """
+
+    shader: str
+    plan: CapturePlan
+    gtype: GlslType | None
+    values: np.ndarray
+    bits: np.ndarray
+    states: np.ndarray
+    hits: np.ndarray
+    captured: np.ndarray
+    stage: VertexStage
+    renderer: str
+
+    @property
+    def variable(self) -> str:
+        return self.plan.probe.expression
+
+    def at(self, index: int) -> dict:
+        """One vertex: its state, value, bits, hits and attributes."""
+        if not 0 <= index < len(self.states):
+            raise UsageError(f"vertex {index} does not exist (the mesh has {len(self.states)}).")
+        has = self.gtype is not None and bool(self.captured[index])
+        return {"index": index, "state": State(int(self.states[index])),
+                "value": self.values[index] if has else None, "bits": self.bits[index] if has else None,
+                "hits": int(self.hits[index]),
+                "attributes": {n: a[index] for n, a in self.stage.mesh.attributes.items()}}
+
+
+def default_vertices(count: int, limit: int = 8) -> list[int]:
+    """Which vertices a report lists by default: all of a small mesh, else spread ones."""
+    if count <= limit:
+        return list(range(count))
+    return sorted({int(round(i * (count - 1) / (limit - 1))) for i in range(limit)})
+
+
+def parse_vertex_option(items) -> dict[str, str]:
+    """--vertex NAME=v;v;v (repeatable) -> {NAME: "v;v;v"}.
+
+    Raises:
+        BadValue: no '=' or nothing after it.
+    """
+    out = {}
+    for item in items:
+        name, sep, value = str(item).partition("=")
+        if not sep or not name.strip() or not value.strip():
+            raise BadValue(f"malformed --vertex '{item}': expected NAME=V1;V2;V3, "
+                           f"e.g. --vertex a_color=1,0,0;0,1,0;0,0,1.")
+        out[name.strip()] = value.strip()
+    return out
