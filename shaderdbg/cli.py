@@ -130,7 +130,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     points = [parse_point(p) for p in at]
     if image:
         report.check_writable(image, force)
-    if shader is None and scene_file is None:
+    if shader is None and scene_file is None and vert is None:
         shader = DEFAULT_SHADER
     with_mesh = vert is not None or scene_file is not None
     insp = Inspector(renderer).inspect(

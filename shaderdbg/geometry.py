@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -46,8 +47,9 @@ class Mesh:
                 "uv": lambda: self.uvs, "tangent": lambda: self.tangents}[name]()
 
 
+@functools.lru_cache(maxsize=16)
 def mesh(name: str, detail: int = 16) -> Mesh:
-    """A generated mesh by name.
+    """A generated mesh by name (cached: its arrays are read-only).
 
     Args:
         name: "triangle" (one, covering the lower-left half of the frame), "quad" (the whole
@@ -64,7 +66,10 @@ def mesh(name: str, detail: int = 16) -> Mesh:
                 "cube": _cube, "sphere": _sphere}
     if name not in builders:
         raise BadValue(f"unknown mesh '{name}' (known: {', '.join(MESHES)}).")
-    return builders[name](detail)
+    m = builders[name](detail)
+    for array in (m.positions, m.normals, m.uvs, m.indices):
+        array.setflags(write=False)
+    return m
 
 
 def _triangle(_detail) -> Mesh:
@@ -163,11 +168,13 @@ def vertex_tangents(positions, normals, uvs, indices) -> np.ndarray:
 
 
 def interpolate(clip: np.ndarray, indices: np.ndarray, values: np.ndarray, size: tuple[int, int],
-                mode: str = "smooth", provoking: str = "last") -> tuple[np.ndarray, np.ndarray]:
+                mode: str = "smooth", provoking: str = "last", strict: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """What GL's rasterizer hands the fragment stage, worked out on paper.
 
     Pixel centres are tested against each triangle in window space; the last triangle
-    that covers a pixel wins (as with no depth test).
+    that covers a pixel wins (as with no depth test). A centre exactly on an edge is
+    the implementation's choice in GL (one triangle gets it): `strict` leaves such
+    pixels out, otherwise they count as inside.
 
     Args:
         clip: (N, 4) clip-space positions (gl_Position).
@@ -194,7 +201,7 @@ def interpolate(clip: np.ndarray, indices: np.ndarray, values: np.ndarray, size:
         l1 = ((c[0] - b[0]) * (ys - b[1]) - (c[1] - b[1]) * (xs - b[0])) / area
         l2 = ((a[0] - c[0]) * (ys - c[1]) - (a[1] - c[1]) * (xs - c[0])) / area
         l3 = 1 - l1 - l2
-        inside = (l1 >= 0) & (l2 >= 0) & (l3 >= 0)
+        inside = (l1 > 0) & (l2 > 0) & (l3 > 0) if strict else (l1 >= 0) & (l2 >= 0) & (l3 >= 0)
         lam = np.stack([l1, l2, l3], -1)
         if mode == "smooth":
             lam = lam / clip[tri, 3]

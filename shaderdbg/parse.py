@@ -197,6 +197,18 @@ def parse(source: str) -> ShaderInfo:
     return _parse_cached(source)
 
 
+def syntax_tree(source: str) -> tree_sitter.Tree:
+    """The tree-sitter tree of GLSL source, for passes that rewrite it (legacy.py).
+
+    Args:
+        source: the shader's text.
+
+    Returns:
+        The tree; byte offsets are into ``source.encode()``.
+    """
+    return _parser().parse(source.encode())
+
+
 @functools.lru_cache(maxsize=64)
 def _parse_cached(source: str) -> ShaderInfo:
     data = source.encode()

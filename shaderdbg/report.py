@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 from .decode import GlslType, State
+from .encodings import Flag
 from .errors import UsageError
 from .parse import ShaderInfo
 from .session import Inspection, PixelValue
@@ -36,17 +37,24 @@ def number(x) -> float | int | bool | str:
 def stats(insp: Inspection) -> dict:
     """Per-component statistics over the pixels where the probe ran (state ok).
 
+    min, max and mean are over the values that kept the encoding's promise: a flagged
+    component (clamped, saturated, ...) is counted under ``flags`` instead.
+
     Returns:
-        {"components": [{name, min, max, mean, nan, inf}], "ok", "discarded", "unreached", "not_rendered"}.
+        {"components": [{name, min, max, mean, nan, inf, flags {label: count}}], "flagged" (pixels),
+        "ok", "discarded", "unreached", "not_rendered"}.
     """
     st = insp.states
     counts = {s.name.lower(): int(np.count_nonzero(st == s)) for s in State}
     comps = []
+    flagged = 0
     if insp.gtype is not None:
         ok = insp.values[st == State.OK]
+        codes = _flags(insp)[st == State.OK]
+        flagged = int(np.count_nonzero(codes.any(axis=-1)))
         for i, name in enumerate(insp.gtype.component_names()):
             col = ok[:, i].astype(np.float64)
-            finite = col[np.isfinite(col)]
+            finite = col[np.isfinite(col) & (codes[:, i] == 0)]
             comps.append({
                 "name": name or insp.gtype.name,
                 "min": number(finite.min()) if finite.size else None,
@@ -54,8 +62,20 @@ def stats(insp: Inspection) -> dict:
                 "mean": number(finite.mean()) if finite.size else None,
                 "nan": int(np.count_nonzero(np.isnan(col))),
                 "inf": int(np.count_nonzero(np.isinf(col))),
+                "flags": {Flag(f).label: int(np.count_nonzero(codes[:, i] == f))
+                          for f in np.unique(codes[:, i]) if f},
             })
-    return {"components": comps, **counts}
+    return {"components": comps, "flagged": flagged, **counts}
+
+
+def _flags(insp: Inspection) -> np.ndarray:
+    f = insp.frame.flags
+    return f if f is not None else np.zeros(insp.values.shape, np.uint8)
+
+
+def flag_labels(codes) -> list[str]:
+    """The distinct flags among a pixel's component codes, by name (empty: the promise held)."""
+    return sorted({Flag(int(c)).label for c in np.ravel(codes) if c})
 
 
 def pixel_json(p: PixelValue) -> dict:
@@ -64,6 +84,8 @@ def pixel_json(p: PixelValue) -> dict:
         "value": None if p.value is None else [number(v) for v in p.value],
         "bits": None if p.bits is None else [f"0x{int(b):08x}" for b in p.bits],
         "hits": p.hits,
+        "flags": [] if p.flags is None else flag_labels(p.flags),
+        "component_flags": None if p.flags is None else [[Flag(int(c)).label] if c else [] for c in p.flags],
     }
 
 
@@ -87,13 +109,20 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
         "when": plan.when,
         "encoding": insp.encoding.name,
         "promise": insp.encoding.promise,
+        **insp.encoding.promise_json(),
         "renderer": insp.renderer,
         "size": [w, h],
         "inputs": {name: held["value"] for name, held in inputs(insp).items()},
         "held": inputs(insp),
         "pixels": [_with_received(pixel_json(insp.at(x, y)), insp) for x, y in pixels],
         "stats": stats(insp),
+        **({"hazards": _hazard_json(insp)} if insp.hazards is not None else {}),
     }
+
+
+def _hazard_json(insp: Inspection) -> list[dict]:
+    from .hazard_report import sites_json
+    return sites_json(insp.hazards)
 
 
 def _with_received(entry: dict, insp: Inspection) -> dict:
@@ -190,15 +219,27 @@ def _flat(value: np.ndarray):
     return items[0] if len(items) == 1 else items
 
 
-def format_value(value: np.ndarray | None, gtype: GlslType | None) -> str:
-    """A value as GLSL would write it: ``0.5``, ``(0.5, 1, 0)``, a matrix by columns."""
+def format_value(value: np.ndarray | None, gtype: GlslType | None, flags=None) -> str:
+    """A value as GLSL would write it: ``0.5``, ``(0.5, 1, 0)``, a matrix by columns.
+
+    A component whose encoding broke its promise (``flags``, Flag codes) is shown as
+    what broke, e.g. ``clamped-high (> 1.0)``, never as a number that looks right.
+    """
     if value is None or gtype is None:
         return "—"
-    items = [_short(v, gtype.kind) for v in value]
+    codes = np.zeros(len(value), np.uint8) if flags is None else flags
+    items = [_flagged(v, c, gtype.kind) if c else _short(v, gtype.kind) for v, c in zip(value, codes)]
     if gtype.is_matrix:
         cols = [items[c * gtype.rows:(c + 1) * gtype.rows] for c in range(gtype.columns)]
         return " ".join("[" + ", ".join(c) + "]" for c in cols)
     return items[0] if len(items) == 1 else "(" + ", ".join(items) + ")"
+
+
+def _flagged(v, code, kind: str) -> str:
+    read, flag = _short(v, kind), Flag(int(code))
+    bound = {Flag.CLAMPED_LOW: f"< {read}", Flag.CLAMPED_HIGH: f"> {read}", Flag.FLUSHED: "≠ 0",
+             Flag.SATURATED: f"{'>' if v > 0 else '<'} {read}", Flag.ROUNDED: f"≈ {read}"}.get(flag)
+    return f"{flag.label} ({bound})" if bound else flag.label
 
 
 def _short(v, kind: str) -> str:
@@ -233,8 +274,11 @@ def format_number(v) -> str:
 PNG_MARK = ("Software", "shaderdbg")
 
 
-def check_writable(path: str | Path, force: bool = False) -> None:
+def check_writable(path: str | Path, force: bool = False, option: str = "--image") -> None:
     """Refuse to replace a file that shaderdbg did not write (unless forced).
+
+    Args:
+        option: the option that named the file, for the message.
 
     Raises:
         UsageError: the file exists and is not a shaderdbg PNG, or its folder is missing.
@@ -242,7 +286,7 @@ def check_writable(path: str | Path, force: bool = False) -> None:
     from PIL import Image
     p = Path(path)
     if p.suffix.lower() != ".png":
-        raise UsageError(f"--image '{path}': the heatmap is a PNG; name the file *.png.")
+        raise UsageError(f"{option} '{path}': the image is a PNG; name the file *.png.")
     if not p.exists() or force:
         return
     try:
@@ -272,10 +316,16 @@ def write_heatmap(insp: Inspection, path: str | Path) -> Path:
         values = insp.values.astype(np.float64)
         names = [n or gtype.name for n in gtype.component_names()]
     title = f"{insp.variable} ({gtype.name if gtype else '?'}) in {insp.shader}"
-    from PIL.PngImagePlugin import PngInfo
-
+    flagged = int(np.count_nonzero(_flags(insp)))
+    if flagged:
+        title += f" — {insp.encoding.name}: {flagged} components flagged (shown as read back)"
     from .heatmap import heatmap   # Pillow only when an image is asked for
-    image = heatmap(values, insp.states, title=title, component_names=names)
+    return save_png(heatmap(values, insp.states, title=title, component_names=names), path)
+
+
+def save_png(image, path: str | Path) -> Path:
+    """Save a Pillow image as a PNG marked "Software: shaderdbg" (see ``check_writable``)."""
+    from PIL.PngImagePlugin import PngInfo
     meta = PngInfo()
     meta.add_text(*PNG_MARK)
     path = Path(path)

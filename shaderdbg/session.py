@@ -10,8 +10,10 @@ from pathlib import Path
 
 import numpy as np
 
+from . import hazards as hazard_map
 from . import render, resources, vertexstage
-from .decode import ENCODINGS, Encoding, Frame, GlslType, State, decode_frame, encoding, type_by_code
+from .decode import (CAPTURED_BIT, ENCODINGS, FLAGGED_BIT, Encoding, Frame, GlslType, State, decode_frame,
+                     encoding, type_by_code)
 from .errors import CompileError, NotCapturable, UsageError
 from .instrument import SOURCE_USER, CapturePlan, Instrumented, Probe, instrument, plan_capture
 from .parse import ShaderInfo, parse
@@ -20,6 +22,8 @@ from .scenefile import load_scene, parse_scene
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
 META_DTYPE = "u4"
+FLAGS_TARGET, FLAGS_DTYPE = 1 + VALUE_TARGETS, "u2"    # the flags side channel (encodings.Flag codes)
+HAZARD_DTYPE = "u4"      # targets 6 and 7 with --hazards (hazards.py)
 
 
 @dataclass
@@ -68,6 +72,7 @@ class PixelValue:
     value: np.ndarray | None      # (C,) or None where nothing was captured
     bits: np.ndarray | None
     hits: int
+    flags: np.ndarray | None = None   # (C,) encodings.Flag codes, 0 where the promise held
 
 
 @dataclass
@@ -85,6 +90,7 @@ class Inspection:
         renderer: the GL renderer and version.
         stage: the user's vertex stage (mesh, attributes, matrices), when there is one.
         received: with a vertex stage, each fragment input as interpolated, (H, W, C) per input.
+        hazards: with ``hazards=True``, where each hazard site fired.
     """
 
     shader: str
@@ -97,6 +103,7 @@ class Inspection:
     renderer: str
     stage: "vertexstage.VertexStage | None" = None
     received: dict = dataclasses.field(default_factory=dict)
+    hazards: "hazard_map.HazardMap | None" = None
 
     @property
     def variable(self) -> str:
@@ -122,7 +129,8 @@ class Inspection:
         state = State(int(self.frame.states[y, x]))
         has_value = self.gtype is not None and bool(self.frame.captured[y, x])
         return PixelValue(x, y, state, self.frame.values[y, x] if has_value else None,
-                          self.frame.bits[y, x] if has_value else None, int(self.frame.hits[y, x]))
+                          self.frame.bits[y, x] if has_value else None, int(self.frame.hits[y, x]),
+                          self.frame.flags[y, x] if has_value and self.frame.flags is not None else None)
 
     def input(self, path: str) -> np.ndarray:
         """The per-pixel (H, W, C) value an input or uniform was held at or swept over."""
@@ -149,7 +157,7 @@ class Inspector:
     def inspect(self, shader, variable: str, *, line: int | None = None, hit: int | None = None,
                 function: str | None = None, set: dict | None = None, vary: dict | None = None,
                 vary_y: dict | None = None, textures: dict | None = None, size=None,
-                at=None, encoding: str = "float32", vert=None, mesh: str | None = None,
+                at=None, encoding: str = "float32", range=None, hazards: bool = False, vert=None, mesh: str | None = None,
                 detail: int | None = None, vertices: dict | None = None, stage: str | None = None,
                 scene=None):
         """Capture `variable` at every pixel of a scene.
@@ -166,7 +174,9 @@ class Inspector:
             textures: sampler -> image file.
             size: (W, H) or "WxH"; default 64x64 (or the bundled shader's scene).
             at: pixels (x, y) to draw; None draws the whole frame. Other pixels are NOT_RENDERED.
-            encoding: "float32" or "bits".
+            encoding: "float32", "bits", "half", "rgba8" or "rgba8-packed" (see ``encodings``).
+            range: (LO, HI) mapped onto 0..255 by ``rgba8`` (default (0, 1)).
+            hazards: also map where the calls GLSL leaves undefined fired (``Inspection.hazards``).
             vert: the user's vertex shader (path or bundled name); then the scene is a mesh,
                 fragment inputs are interpolated from it, and `set`/`vary` also take its
                 attributes and uniforms.
@@ -189,29 +199,50 @@ class Inspector:
             vertices = {**sf.vertices, **(vertices or {})}
             size = size or (sf.spec.size if sf.sized else None)
             given = given.merged_over(sf.spec)
-        if shader is None:
+        if shader is None and vert is None:
             raise UsageError("no shader given (name one, or give a scene file that does).")
+        if shader is None:     # a vertex shader alone: its variables, per vertex
+            vsh = load(vert)
+            spec = dataclasses.replace(given, size=_size(size, vsh))
+            return self._inspect_staged(None, vsh, Probe(variable, line, hit, function), spec,
+                                        ENCODINGS["bits"], mesh or "quad", detail or 16, vertices, "vertex")
         sh = load(shader)
-        enc = _encoding(encoding)
+        enc = _encoding(encoding, range)
         given.size = _size(size, sh)
         spec = given.merged_over(sh.default_scene) if sh.bundled else given
         mesh, detail = mesh or "quad", detail or 16
         probe = Probe(variable, line, hit, function)
         if vert is not None:
+            if hazards:
+                raise UsageError("the hazard map runs without --vert (a full-screen scene).")
             return self._inspect_staged(sh, load(vert), probe, spec, enc, mesh, detail, vertices, stage)
         scene = resolve(sh.info, spec)
         plan = plan_capture(sh.info, probe)
-        inst = instrument(sh.info, plan, enc, scene.swept_paths)
+        watch = hazard_map.plan(sh.info) if hazards else None
+        inst = instrument(sh.info, plan, enc, scene.swept_paths, extension=watch.extension if watch else None)
         regions = _regions(at, scene.size)
-        return self._run(sh, inst, enc, scene, regions)
+        return self._run(sh, inst, enc, scene, regions, watch=watch)
 
-    def _inspect_staged(self, sh: Shader, vsh: Shader, probe: Probe, spec: SceneSpec, enc: Encoding,
+    def hazard_map(self, shader, **scene) -> Inspection:
+        """Map where the calls GLSL leaves undefined fire, and where NaN or Inf enter a variable.
+
+        Args:
+            shader: a path, a bundled shader's name, or a loaded Shader.
+            **scene: ``set``, ``vary``, ``vary_y``, ``textures``, ``size``, ``at``, ``scene`` as for ``inspect``.
+
+        Returns:
+            An Inspection whose ``hazards`` holds the map (its value is ``gl_FragCoord``).
+        """
+        return self.inspect(shader, hazard_map.PROBE, encoding="bits", hazards=True, **scene)
+
+    def _inspect_staged(self, sh: Shader | None, vsh: Shader, probe: Probe, spec: SceneSpec, enc: Encoding,
                         mesh: str, detail: int, vertices, stage: str | None):
         """An inspection in a scene with the user's vertex stage, of either stage's variable."""
         which = stage or _stage_of(probe.expression, sh.info, vsh.info)
         if which not in ("vertex", "fragment"):
             raise UsageError(f"unknown stage '{which}' (known: vertex, fragment).")
-        vstage, f_spec = vertexstage.prepare(vsh, sh.info, spec, mesh, detail, vertices, sh.name)
+        vstage, f_spec = vertexstage.prepare(vsh, sh.info if sh else None, spec, mesh, detail, vertices,
+                                             sh.name if sh else "")
         if which == "vertex":
             plan = plan_capture(vsh.info, probe)
             inst = instrument(vsh.info, plan, ENCODINGS["bits"], stage="vertex")
@@ -254,7 +285,7 @@ class Inspector:
                                             render.describe(r.ctx))
 
     def _run(self, sh: Shader, inst: Instrumented, enc: Encoding, scene: Scene, regions,
-             vstage=None) -> Inspection:
+             vstage=None, watch: "hazard_map.HazardPlan | None" = None) -> Inspection:
         r = self.renderer
         prog = self._program(sh, inst, vstage)
         uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0}
@@ -268,8 +299,9 @@ class Inspector:
             textures[name] = r.image_texture((sh.name, name, pixels.tobytes()), pixels)
         if vstage is not None:
             uniforms.update(_stage_uniforms(vstage))
+        uniforms.update(enc.uniforms())
         _set_arrays(prog, uniforms)
-        layout = (META_DTYPE,) + (enc.texture_dtype,) * VALUE_TARGETS
+        layout = _layout(enc, watch is not None)
         if vstage is None:
             fbo = r.framebuffer(scene.size, layout)
             r.draw(prog, fbo, uniforms, textures, regions)
@@ -279,26 +311,51 @@ class Inspector:
             r.draw_mesh(prog, fbo, uniforms, textures, vstage.mesh.attributes, vstage.mesh.mesh.indices)
             meta, _ = self._read(fbo, 0, META_DTYPE, None, scene.size)
             rendered = meta.any(axis=-1)      # all zeros: no fragment of the mesh here
-        codes = meta[..., 1][(meta[..., 3] != 0) & rendered]
+        codes = meta[..., 1][((meta[..., 3] & CAPTURED_BIT) != 0) & rendered]
         # one expression has one type: every captured pixel carries the same code
         gtype = type_by_code(int(codes.min())) if codes.size else inst.plan.declared_type
+        flag_raw = None
+        if enc.flagged and (meta[..., 3] & FLAGGED_BIT).any():     # the flags target only where needed
+            flag_raw = self._read(fbo, FLAGS_TARGET, FLAGS_DTYPE, regions, scene.size)[0]
+        fired = [self._read(fbo, hazard_map.FIRST_TARGET + i, HAZARD_DTYPE, regions, scene.size)[0]
+                 for i in range(-(-len(watch.sites) // 128))] if watch else []
         raw = None
         if codes.size and gtype is not None:
-            n = -(-gtype.components // 4)
-            raw = np.concatenate([self._read(fbo, 1 + i, enc.texture_dtype, regions, scene.size)[0]
-                                  for i in range(n)], axis=-1)
+            raw = self._values(fbo, enc, gtype, regions, scene.size,
+                               lambda group: self._redraw(prog, fbo, {**uniforms, "_sdbg_group": group},
+                                                          textures, regions, vstage))
         partial = regions is not None or vstage is not None
-        frame = decode_frame(meta, raw, enc, gtype, rendered if partial else None)
+        frame = decode_frame(meta, raw, enc, gtype, rendered if partial else None, flag_raw)
         reported = {path: _read_uniform(prog, _gl_name(inst, path)) for path, b in scene.bindings.items()
                     if b.variable.storage == "uniform" and not b.swept}
-        return Inspection(sh.name, inst.plan, gtype, frame, scene, reported, enc, render.describe(r.ctx))
+        hazards = hazard_map.decode(watch.sites, fired, frame.states) if watch else None
+        return Inspection(sh.name, inst.plan, gtype, frame, scene, reported, enc, render.describe(r.ctx),
+                          hazards=hazards)
+
+    def _values(self, fbo, enc: Encoding, gtype: GlslType, regions, size, redraw) -> np.ndarray:
+        """The value texels, (H, W, 4·T): one value target each, 4 targets per draw; a later
+        group of 4 (``rgba8-packed``'s matrices) is drawn again with ``_sdbg_group`` set."""
+        parts = []
+        for i in range(enc.texels(gtype)):
+            group, target = divmod(i, VALUE_TARGETS)
+            if group and not target:
+                redraw(group)
+            parts.append(self._read(fbo, 1 + target, enc.texture_dtype, regions, size)[0])
+        return np.concatenate(parts, axis=-1)
+
+    def _redraw(self, prog, fbo, uniforms, textures, regions, vstage) -> None:
+        if vstage is None:
+            self.renderer.draw(prog, fbo, uniforms, textures, regions)
+        else:
+            self.renderer.draw_mesh(prog, fbo, uniforms, textures, vstage.mesh.attributes,
+                                    vstage.mesh.mesh.indices)
 
     def _read(self, fbo, attachment, dtype, regions, size):
         """Read a target whole, or just the drawn regions; returns (H, W, 4) and the drawn mask."""
         w, h = size
         if regions is None:
             return render.Renderer.read(fbo, attachment, dtype), np.ones((h, w), bool)
-        out = np.zeros((h, w, 4), {"u4": np.uint32, "f4": np.float32}[dtype])
+        out = np.zeros((h, w, 4), render.NUMPY_DTYPES[dtype])
         mask = np.zeros((h, w), bool)
         for reg in regions:
             out[reg.y:reg.y + reg.height, reg.x:reg.x + reg.width] = render.Renderer.read(fbo, attachment, dtype, reg)
@@ -370,8 +427,18 @@ def _tidy(msg: str) -> str:
     return re.sub(r"`?_sdbg_capture'?", "capture", msg)
 
 
-def _encoding(name) -> Encoding:
-    return name if isinstance(name, Encoding) else encoding(name)
+def _encoding(name, range=None) -> Encoding:
+    if isinstance(name, Encoding):
+        return name if range is None else encoding(name.name, range)
+    return encoding(name, range)
+
+
+def _layout(enc: Encoding, hazards: bool) -> tuple[str, ...]:
+    """The framebuffer: meta, 4 value targets, the flags target, the hazard targets (locations 0-7)."""
+    layout = (META_DTYPE,) + (enc.texture_dtype,) * VALUE_TARGETS
+    if enc.flagged or hazards:
+        layout += (FLAGS_DTYPE,)
+    return layout + ((HAZARD_DTYPE,) * hazard_map.TARGETS if hazards else ())
 
 
 def _size(size, sh: Shader) -> tuple[int, int]:

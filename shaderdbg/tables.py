@@ -25,7 +25,8 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
     console.print(Text.assemble(
         (insp.variable, "bold"), f"  {type_name}  in {insp.shader}, captured {insp.plan.when}",
         f", hit {insp.plan.probe.hit}" if insp.plan.probe.hit else ""))
-    console.print(Text(f"encoding {insp.encoding.name}: {insp.encoding.promise}", style="dim"))
+    console.print(Text(f"encoding {insp.encoding.name} ({insp.encoding.describe()}): {insp.encoding.promise}",
+                       style="dim"))
 
     table = Table(box=box.SIMPLE_HEAD)
     for col in ("x", "y", "state", "value", "hits"):
@@ -37,7 +38,8 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
     for x, y in pixels:
         p = insp.at(x, y)
         row = [str(x), str(y), Text(p.state.label, style=_STATE_STYLE[p.state]),
-               report.format_value(p.value, gtype), str(p.hits)]
+               Text(report.format_value(p.value, gtype, p.flags), style="bold red" if _broke(p) else ""),
+               str(p.hits)]
         if insp.encoding.name == "bits":
             row.append(" ".join(f"{int(b):08x}" for b in p.bits) if p.bits is not None else "—")
         for values in insp.received.values():
@@ -47,12 +49,15 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
 
     s = report.stats(insp)
     st = Table(box=box.SIMPLE_HEAD)
-    for col in ("component", "min", "max", "mean", "NaN", "Inf"):
-        st.add_column(col, justify="left" if col == "component" else "right")
+    for col in ("component", "min", "max", "mean", "NaN", "Inf", "flagged"):
+        st.add_column(col, justify="left" if col in ("component", "flagged") else "right")
     for c in s["components"]:
-        st.add_row(c["name"], *(_stat(c[k]) for k in ("min", "max", "mean")), str(c["nan"]), str(c["inf"]))
+        st.add_row(c["name"], *(_stat(c[k]) for k in ("min", "max", "mean")), str(c["nan"]), str(c["inf"]),
+                   Text(", ".join(f"{k} {n}" for k, n in c["flags"].items()) or "—",
+                        style="bold red" if c["flags"] else ""))
     counts = Text(f"ok {s['ok']}  discarded {s['discarded']}  unreached {s['unreached']}"
-                  + (f"  not rendered {s['not_rendered']}" if s["not_rendered"] else ""))
+                  + (f"  not rendered {s['not_rendered']}" if s["not_rendered"] else "")
+                  + (f"  flagged {s['flagged']} (min/max/mean leave them out)" if s["flagged"] else ""))
 
     held = Table(box=box.SIMPLE_HEAD)
     for col in ("name", "type", "value"):
@@ -63,7 +68,14 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         Text("pixels (GL window coordinates, origin bottom-left)", style="bold"), table,
         Text(f"statistics over the {s['ok']} ok pixels", style="bold"), st, counts, Text(""),
         Text("held constant / swept", style="bold"), held))
+    if insp.hazards is not None:
+        from .hazard_report import print_hazards
+        print_hazards(console, insp.hazards)
     console.print(Text(f"{insp.size[0]}x{insp.size[1]} on {insp.renderer}", style="dim"))
+
+
+def _broke(p) -> bool:
+    return p.flags is not None and bool(p.flags.any())
 
 
 def _float_type(components: int):

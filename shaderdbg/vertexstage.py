@@ -112,7 +112,9 @@ def prepare(vert, finfo: ShaderInfo | None, spec: SceneSpec, mesh: str, detail: 
     if finfo is not None:
         check_interface(finfo, vert.info, fname, vert.name)
     f_spec, v_spec, a_spec = split_scene(spec, finfo or empty, vert.info)
-    mesh_scene = resolve_vertex(vert.info, a_spec, mesh, detail, vertices, vert.name)
+    # matrices are vertex uniforms that resolve_vertex gives defaults (identity, derived)
+    fed = SceneSpec({**a_spec.set, **v_spec.set}, a_spec.vary, a_spec.vary_y, size=spec.size)
+    mesh_scene = resolve_vertex(vert.info, fed, mesh, detail, vertices, vert.name)
     uniforms = resolve(vert.info, SceneSpec(set={k: v for k, v in v_spec.set.items()
                                                  if k not in mesh_scene.matrices}, size=spec.size))
     for name in mesh_scene.matrices:
