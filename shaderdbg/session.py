@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from . import hazards as hazard_map
-from . import render, resources, vertexstage
+from . import legacy, render, resources, vertexstage
 from .decode import (CAPTURED_BIT, ENCODINGS, FLAGGED_BIT, Encoding, Frame, GlslType, State, decode_frame,
                      encoding, type_by_code)
 from .errors import CompileError, NotCapturable, UsageError
@@ -34,6 +34,7 @@ class Shader:
     source: str
     info: ShaderInfo
     bundled: bool
+    legacy: "legacy.Translation | None" = None    # a GLSL 1.x shader's translation (info is its parse)
 
     @property
     def default_scene(self) -> SceneSpec:
@@ -59,7 +60,8 @@ def load(shader: str | Path | Shader) -> Shader:
     if isinstance(shader, Shader):
         return shader
     name, source, bundled = resources.load_shader(shader)
-    return Shader(name, source, parse(source), bundled)
+    info, translation = legacy.parsed(source, name, "vertex" if name.endswith(".vert") else "fragment")
+    return Shader(name, source, info, bundled, translation)
 
 
 @dataclass
@@ -104,10 +106,11 @@ class Inspection:
     stage: "vertexstage.VertexStage | None" = None
     received: dict = dataclasses.field(default_factory=dict)
     hazards: "hazard_map.HazardMap | None" = None
+    legacy: "legacy.LegacyState | None" = None     # a GLSL 1.x shader: what was translated, its state
 
     @property
     def variable(self) -> str:
-        return self.plan.probe.expression
+        return self.legacy.probe if self.legacy else self.plan.probe.expression
 
     @property
     def values(self) -> np.ndarray:
@@ -134,7 +137,7 @@ class Inspection:
 
     def input(self, path: str) -> np.ndarray:
         """The per-pixel (H, W, C) value an input or uniform was held at or swept over."""
-        return self.scene.per_pixel(path)
+        return self.scene.per_pixel(self.legacy.translation.core_path(path) if self.legacy else path)
 
 
 class Inspector:
@@ -207,21 +210,24 @@ class Inspector:
             return self._inspect_staged(None, vsh, Probe(variable, line, hit, function), spec,
                                         ENCODINGS["bits"], mesh or "quad", detail or 16, vertices, "vertex")
         sh = load(shader)
-        enc = _encoding(encoding, range)
-        given.size = _size(size, sh)
-        spec = given.merged_over(sh.default_scene) if sh.bundled else given
-        mesh, detail = mesh or "quad", detail or 16
-        probe = Probe(variable, line, hit, function)
-        if vert is not None:
-            if hazards:
-                raise UsageError("the hazard map runs without --vert (a full-screen scene).")
-            return self._inspect_staged(sh, load(vert), probe, spec, enc, mesh, detail, vertices, stage)
-        scene = resolve(sh.info, spec)
-        plan = plan_capture(sh.info, probe)
-        watch = hazard_map.plan(sh.info) if hazards else None
-        inst = instrument(sh.info, plan, enc, scene.swept_paths, extension=watch.extension if watch else None)
-        regions = _regions(at, scene.size)
-        return self._run(sh, inst, enc, scene, regions, watch=watch)
+        with legacy.own_names(sh.legacy):
+            enc = _encoding(encoding, range)
+            given.size = _size(size, sh)
+            spec = given.merged_over(sh.default_scene) if sh.bundled else given
+            spec, variable, held = legacy.prepare(sh.legacy, spec, variable, vertex_stage=vert is not None)
+            mesh, detail = mesh or "quad", detail or 16
+            probe = Probe(variable, line, hit, function)
+            if vert is not None:
+                if hazards:
+                    raise UsageError("the hazard map runs without --vert (a full-screen scene).")
+                return legacy.attach(self._inspect_staged(sh, load(vert), probe, spec, enc, mesh, detail,
+                                                          vertices, stage), held)
+            scene = resolve(sh.info, spec)
+            plan = plan_capture(sh.info, probe)
+            watch = hazard_map.plan(sh.info) if hazards else None
+            inst = instrument(sh.info, plan, enc, scene.swept_paths, extension=watch.extension if watch else None)
+            regions = _regions(at, scene.size)
+            return legacy.attach(self._run(sh, inst, enc, scene, regions, watch=watch), held)
 
     def hazard_map(self, shader, **scene) -> Inspection:
         """Map where the calls GLSL leaves undefined fire, and where NaN or Inf enter a variable.
@@ -365,7 +371,7 @@ class Inspector:
     def _program(self, sh: Shader, inst: Instrumented, vstage=None):
         vertex = resources.glsl("fullscreen_vert") if vstage is None else vstage.source
         try:
-            return self.renderer.program(vertex, inst.source)
+            return self.renderer.program(vertex, (sh.legacy.preamble if sh.legacy else "") + inst.source)
         except render.ShaderFailed as e:
             if vstage is not None and e.failure.stage == "vertex":
                 raise _vertex_error(vstage, e.failure) from None
