@@ -9,6 +9,8 @@ import sys
 import click
 
 from . import report, resources
+from .decode import ENCODINGS
+from .encodings import parse_range
 from .errors import CompileError, ShaderDbgError, UsageError
 from .scene import parse_assignment, parse_point
 from .geometry import MESHES
@@ -79,6 +81,26 @@ def _pairs(items: tuple[str, ...], option: str) -> dict[str, str]:
     return out
 
 
+def scene_options(command):
+    """The scene options that inspect and hazards share: --set, --vary, --vary-y, --texture, --size."""
+    for option in reversed([
+        click.option("--set", "sets", multiple=True, metavar="NAME=VALUE",
+                     help="Hold an input or uniform: 0.5, 0,0,1, true, a GLSL path (u_lights[1].color=1,0,0)."),
+        click.option("--vary", multiple=True, metavar="NAME=A:B", help="Sweep an input or uniform across x."),
+        click.option("--vary-y", multiple=True, metavar="NAME=A:B", help="Sweep an input or uniform across y."),
+        click.option("--texture", multiple=True, metavar="NAME=FILE", help="Bind an image file to a sampler2D."),
+        click.option("--size", default=None, metavar="WxH", help="Frame size (default 64x64)."),
+    ]):
+        command = option(command)
+    return command
+
+
+def scene_kwargs(sets, vary, vary_y, texture, size) -> dict:
+    """The scene options as ``Inspector.inspect`` keywords."""
+    return {"set": _pairs(sets, "--set"), "vary": _pairs(vary, "--vary"), "vary_y": _pairs(vary_y, "--vary-y"),
+            "textures": _pairs(texture, "--texture"), "size": size}
+
+
 @cli.command()
 @click.argument("variable")
 @click.option("--shader", "-s", default=None,
@@ -86,18 +108,17 @@ def _pairs(items: tuple[str, ...], option: str) -> dict[str, str]:
 @click.option("--line", "-l", type=int, help="Capture right after the statement on this line has run.")
 @click.option("--hit", "-k", type=int, help="Keep the K-th time the capture runs (loops); default the last.")
 @click.option("--function", "function", help="The function VARIABLE lives in, if several declare it.")
-@click.option("--set", "sets", multiple=True, metavar="NAME=VALUE",
-              help="Hold an input or uniform: 0.5, 0,0,1, true, a GLSL path (u_lights[1].color=1,0,0).")
-@click.option("--vary", multiple=True, metavar="NAME=A:B", help="Sweep an input or uniform across x.")
-@click.option("--vary-y", multiple=True, metavar="NAME=A:B", help="Sweep an input or uniform across y.")
-@click.option("--texture", multiple=True, metavar="NAME=FILE", help="Bind an image file to a sampler2D.")
-@click.option("--size", default=None, metavar="WxH", help="Frame size (default 64x64).")
+@scene_options
 @click.option("--at", "at", multiple=True, metavar="X,Y",
               help="Pixels to report (GL window coordinates, origin bottom-left). Only these are drawn.")
 @click.option("--image", type=click.Path(dir_okay=False), help="Write a heatmap PNG of the whole frame.")
 @click.option("--force", is_flag=True, help="Let --image replace a file that shaderdbg did not write.")
-@click.option("--encoding", "-e", default="float32", show_default=True, type=click.Choice(["float32", "bits"]),
-              help="How values leave the shader: float32 targets, or raw bits (bit-exact).")
+@click.option("--encoding", "-e", default="float32", show_default=True, type=click.Choice(list(ENCODINGS)),
+              help="How values leave the shader (README: Encodings); flagged where the promise breaks.")
+@click.option("--range", "range_text", metavar="LO:HI", help="With --encoding rgba8: the values mapped onto "
+              "0..255 (default 0:1).")
+@click.option("--hazards", is_flag=True, help="Also map where calls GLSL leaves undefined fired "
+              "(pow, sqrt, log, normalize, /, ...) and NaN/Inf entered a variable.")
 @click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
               help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
 @click.option("--vert", help="Your vertex shader: the scene becomes a mesh and fragment inputs are "
@@ -109,9 +130,11 @@ def _pairs(items: tuple[str, ...], option: str) -> dict[str, str]:
 @click.option("--stage", type=click.Choice(["vertex", "fragment"]),
               help="Which shader VARIABLE is in, when both declare it.")
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
+@click.option("--paper", is_flag=True, help="Set the paper's value (a bundled shader's) beside the GPU's.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
 def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, size, at, image, force,
-            encoding, renderer, vert, mesh, detail, vertex_lists, stage, scene_file, as_json):
+            encoding, range_text, hazards, renderer, vert, mesh, detail, vertex_lists, stage, scene_file,
+            paper, as_json):
     """Show VARIABLE's value at every pixel, every other input held constant.
 
     VARIABLE is a variable, a GLSL path (u_lights[1].color, n.xy) or an
@@ -125,7 +148,11 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
 
         shaderdbg inspect half_vector --vary v_normal=-1,0,1:1,0,1 --image half.png
 
+        shaderdbg inspect diffuse --encoding rgba8 --range -1:1 --hazards --json
+
         shaderdbg inspect lambert --shader g.frag --vert g.vert --mesh sphere --json
+
+        shaderdbg inspect n_dot_h --shader blinn_phong --paper --size 8x8
     """
     points = [parse_point(p) for p in at]
     if image:
@@ -134,10 +161,9 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         shader = DEFAULT_SHADER
     with_mesh = vert is not None or scene_file is not None
     insp = Inspector(renderer).inspect(
-        shader, variable, line=line, hit=hit, function=function, set=_pairs(sets, "--set"),
-        vary=_pairs(vary, "--vary"), vary_y=_pairs(vary_y, "--vary-y"),
-        textures=_pairs(texture, "--texture"), size=size,
-        at=None if (image or not points or with_mesh) else points, encoding=encoding, vert=vert,
+        shader, variable, line=line, hit=hit, function=function, **scene_kwargs(sets, vary, vary_y, texture, size),
+        at=None if (image or not points or with_mesh) else points, encoding=encoding,
+        range=parse_range(range_text) if range_text else None, hazards=hazards, vert=vert,
         mesh=mesh, detail=detail, vertices=parse_vertex_option(vertex_lists), stage=stage, scene=scene_file)
     if isinstance(insp, VertexInspection):
         _report_vertices(insp, as_json)
@@ -146,11 +172,15 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     if image:
         written = report.write_heatmap(insp, image)
         _console(stderr=True).print(f"heatmap written to {written}", highlight=False)
+    from .cli_paper import print_paper
     if as_json:
-        click.echo(json.dumps(report.to_json(insp, pixels)))
+        click.echo(json.dumps({**report.to_json(insp, pixels),
+                               **({"paper": print_paper(insp, pixels, True)} if paper else {})}))
     else:
         from . import tables
         tables.print_inspection(_console(), insp, pixels)
+        if paper:
+            print_paper(insp, pixels, False)
 
 
 def _report_vertices(insp: VertexInspection, as_json: bool) -> None:
@@ -178,11 +208,12 @@ def vars_command(shader, as_json):
     """
     sh = load(shader)
     if as_json:
-        click.echo(json.dumps({"shader": sh.name, "variables": report.vars_rows(sh.info),
+        click.echo(json.dumps({"shader": sh.name, "variables": report.vars_rows(sh.info, sh.legacy),
+                               "legacy": sh.legacy.rows() if sh.legacy else [],
                                "parse_gaps": [{"line": l, "text": t} for l, t in sh.info.errors]}))
     else:
         from . import tables
-        tables.vars_table(_console(), sh.info, sh.name)
+        tables.vars_table(_console(), sh.info, sh.name, sh.legacy)
 
 
 @cli.command()
@@ -221,3 +252,8 @@ def main() -> None:
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(code)
+
+
+# the measuring commands (bench, hazards, stability) live beside; importing them registers them
+from . import cli_measure  # noqa: E402,F401
+from . import cli_paper  # noqa: E402,F401  (check, tangent)

@@ -76,7 +76,7 @@ class Approx:
     """
 
     __slots__ = ("value", "err", "mag", "ops")
-    __array_priority__ = 1000     # numpy defers to our operators: array * Approx is Approx
+    __array_ufunc__ = None        # numpy defers to our operators: array * Approx is an Approx
 
     def __init__(self, value, err=0.0, mag=None, ops: frozenset = frozenset()):
         v = np.asarray(value, dtype=np.float64)
@@ -289,13 +289,10 @@ def mix(x, y, a) -> Approx:
 
 def _either(keep_a: np.ndarray, keep_b: np.ndarray, a: Approx, b: Approx, op: str) -> Approx:
     """a where keep_a, b where keep_b, and elsewhere the ball that holds both outcomes."""
-    c = max(a.components, b.components)
-    av = np.broadcast_to(a.value, np.broadcast_shapes(a.value.shape, b.value.shape[:-1] + (c,)))
-    bv = np.broadcast_to(b.value, av.shape)
-    ea, eb = np.broadcast_arrays(a.err, b.err)
+    av, bv = np.broadcast_arrays(a.value, b.value)
+    ea, eb = np.broadcast_arrays(a.err, b.err, keep_a)[:2]
     mid, half = (av + bv) / 2, _norm(av - bv) / 2 + np.maximum(ea, eb)
-    ka, kb = keep_a[..., None], keep_b[..., None]
-    v = np.where(ka, av, np.where(kb, bv, mid))
+    v = np.where(keep_a[..., None], av, np.where(keep_b[..., None], bv, mid))
     e = np.where(keep_a, ea, np.where(keep_b, eb, half))
     return Approx(v, e, np.maximum(*np.broadcast_arrays(a.mag, b.mag)), _ops(a, b, op=op))
 
@@ -380,34 +377,36 @@ def fract(x) -> Approx:
 def pow_(x, y) -> Approx:
     """pow(x, y) of scalars, inherited from exp2(y · log2(x)); undefined (inf) for x < 0."""
     x, y = lift(x), lift(y)
-    xv, yv = x.value[..., 0], np.broadcast_to(y.value[..., 0], x.value.shape[:-1])
+    xv = x.value[..., 0]
+    yv = np.broadcast_to(y.value[..., 0], xv.shape)
     ey = np.broadcast_to(y.err, xv.shape)
-    lo, hi = np.maximum(xv - x.err, 0.0), xv + x.err
+    lo, hi, ylo, yhi = np.maximum(xv - x.err, 0.0), xv + x.err, yv - ey, yv + ey
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         v = np.power(xv, yv)
-        corners = [np.power(p, q) for p in (lo, hi) for q in (yv - ey, yv + ey)]
+        corners = [np.power(p, q) for p in (lo, hi) for q in (ylo, yhi)]
         spread = np.maximum(np.max(corners, axis=0) - v, v - np.min(corners, axis=0))
-        ymax = np.abs(yv) + ey
-        # the formula's own error peaks at an end of x's interval, at 0.5 or 2 (where log2's
-        # rule changes) or at e^(-1/y) (where x^y·|log x| peaks)
+        # the formula's own error peaks at an end of x's interval, where log2's rule changes
+        # (0.5, 2), or at e^(-1/y), where x^y·|log x| peaks
+        ymax = np.maximum(np.abs(ylo), np.abs(yhi))
         peak = np.exp(-1.0 / np.where(ymax > 0, ymax, 1.0))
-        own = np.max([_pow_own(np.clip(c, lo, hi), ymax) for c in (lo, hi, peak, 0.5, 2.0)], axis=0)
+        own = np.max([_pow_own(np.clip(t, lo, hi), ylo, yhi) for t in (lo, hi, peak, 0.5, 2.0)], axis=0)
     err = np.where(hi == 0, 0.0, spread + own) + FLUSH
     err = np.where((xv + x.err < 0) | np.isnan(err), np.inf, err)
     return Approx(v[..., None], err, np.abs(v), _ops(x, y, op="pow"))
 
 
-def _pow_own(t: np.ndarray, ymax: np.ndarray) -> np.ndarray:
-    """The error exp2(y·log2(t)) may add at t (absolute), by the table: log2, the product, exp2."""
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        log = np.log2(np.where(t > 0, t, 1.0))
-        dlog = np.where((t >= 0.5) & (t <= 2.0), 2.0 ** -21, 3 * ULP * np.abs(log))
-        m = ymax * np.abs(log)
-        dm = ymax * dlog + 0.5 * ULP * m
-        k = (3 + 2 * m) * ULP
-        r = np.power(t, ymax) * 2.0 ** (ymax * 0)   # the largest result the exponent allows
-        out = np.where(t > 0, np.power(t, np.where(log < 0, ymax, ymax)) * ((2.0 ** dm - 1) + k * 2.0 ** dm), 0.0)
-    del r
+def _pow_own(t: np.ndarray, ylo: np.ndarray, yhi: np.ndarray) -> np.ndarray:
+    """The error exp2(y·log2(t)) may add at t, absolutely: log2's, the product's, exp2's."""
+    positive = t > 0
+    ts = np.where(positive, t, 1.0)
+    log = np.abs(np.log2(ts))
+    ymax = np.maximum(np.abs(ylo), np.abs(yhi))
+    dlog = np.where((ts >= 0.5) & (ts <= 2.0), 2.0 ** -21, 3 * ULP * log)
+    m = ymax * log
+    dm = ymax * dlog + 0.5 * ULP * m            # the error of the exponent y·log2(t)
+    k = (3 + 2 * m) * ULP                       # exp2's own, relative
+    r = np.maximum(np.power(ts, ylo), np.power(ts, yhi))
+    out = np.where(positive, r * ((2.0 ** dm - 1) + k * 2.0 ** dm), 0.0)
     return np.where(np.isnan(out), 0.0, out)
 
 
@@ -499,8 +498,13 @@ class Verdict:
 
 
 def ulp_unit(mag: np.ndarray) -> np.ndarray:
-    """The size of one ULP at each magnitude (float32 spacing)."""
-    return np.spacing(np.abs(np.asarray(mag, np.float64)).astype(np.float32)).astype(np.float64)
+    """The size of one ULP at each magnitude (float32 spacing), never less than the flush step.
+
+    Below 2^-103 one ULP is counted as 2^-126, the most a flushed subnormal may be off:
+    an error that small is a flush, not millions of ULPs.
+    """
+    m = np.maximum(np.abs(np.asarray(mag, np.float64)), FLUSH / ULP)
+    return np.spacing(m.astype(np.float32)).astype(np.float64)
 
 
 def judge(actual: np.ndarray, captured: np.ndarray, paper: Approx, reached: np.ndarray | None = None,

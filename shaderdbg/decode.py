@@ -140,10 +140,11 @@ def decode_frame(meta: np.ndarray, raw: np.ndarray | None, enc: "Encoding",
         values, bits = enc.decode(raw, gtype)
     flags = np.zeros(values.shape, np.uint8)
     if flag_raw is not None:
-        flags = np.where(captured[..., None], enc.flags(unpack_flags(flag_raw, gtype.components), values), 0)
-    if gtype.kind == "float":
+        flags = np.where(captured[..., None], enc.flags(unpack_flags(flag_raw, gtype.components), values),
+                         np.uint8(0))
+    if gtype.kind == "float" and not captured.all():
         values = np.where(captured[..., None], values, np.float32(np.nan))
-    return Frame(values, bits, states, hits, captured, gtype, flags.astype(np.uint8))
+    return Frame(values, bits, states, hits, captured, gtype, flags)
 
 
 #: bits of the meta target's last channel

@@ -91,7 +91,7 @@ class Encoding:
         Returns:
             values (H, W, C) in the kind's numpy dtype, and their 32-bit patterns (H, W, C) uint32.
         """
-        return _from_floats(raw[..., : gtype.components].astype(np.float32), gtype)
+        return _from_floats(raw[..., : gtype.components].astype(np.float32, copy=False), gtype)
 
     def flags(self, codes: np.ndarray, values: np.ndarray) -> np.ndarray:
         """The shader's flag codes resolved against what came back.
@@ -110,6 +110,32 @@ class Encoding:
             out[(codes == CHECK_INF) & ~np.isinf(floats)] = Flag.INF_LOST
             out[(codes == CHECK_NAN) & ~np.isnan(floats)] = Flag.NAN_LOST
         return out
+
+    def holds(self, expected: np.ndarray, got: np.ndarray) -> np.ndarray:
+        """Whether each float came back as the promise says (flags aside).
+
+        Args:
+            expected: the true float32 values.
+            got: what this encoding returned.
+
+        Returns:
+            bool array: exact encodings: the same value (float32: any NaN for a NaN);
+            others: inside the range and within the step, or the same non-finite value.
+        """
+        e, g = np.asarray(expected, np.float32), np.asarray(got, np.float32)
+        nan = np.isnan(e) & np.isnan(g)
+        if self.exact:
+            return (e.view(np.uint32) == g.view(np.uint32)) | nan
+        e64, g64 = e.astype(np.float64), g.astype(np.float64)
+        with np.errstate(invalid="ignore"):
+            same = nan | (e64 == g64)
+            lo, hi = self.range
+            inside = np.isfinite(e64) & (e64 >= lo) & (e64 <= hi)
+            return same | (inside & (np.abs(g64 - e64) <= self._tolerance(e64)))
+
+    def _tolerance(self, e: np.ndarray) -> np.ndarray:
+        # half: one step below the value's own (the target may round toward zero)
+        return np.maximum(self.step_rel * np.abs(e), self.step_abs)
 
     def describe(self) -> str:
         """Step and range in words, for the report: ``step 0.00392 (1/255 of the range), range [0, 1]``."""
@@ -135,7 +161,10 @@ class BitsEncoding(Encoding):
     """Raw 32-bit patterns: written as uints, read back as they are."""
 
     def decode(self, raw, gtype):
-        return _from_bits(raw[..., : gtype.components].astype(np.uint32), gtype)
+        return _from_bits(raw[..., : gtype.components].astype(np.uint32, copy=False), gtype)
+
+    def holds(self, expected, got):
+        return np.asarray(expected, np.float32).view(np.uint32) == np.asarray(got, np.float32).view(np.uint32)
 
 
 @dataclass(frozen=True)
@@ -148,6 +177,8 @@ class PackedEncoding(Encoding):
         bits = texels[..., 0] | texels[..., 1] << 8 | texels[..., 2] << 16 | texels[..., 3] << 24
         return _from_bits(bits, gtype)
 
+    holds = BitsEncoding.holds
+
     def uniforms(self) -> dict:
         return {"_sdbg_group": 0}
 
@@ -158,11 +189,17 @@ class UnormEncoding(Encoding):
 
     def decode(self, raw, gtype):
         lo, hi = self.range
-        texel = raw[..., : gtype.components].astype(np.float64)
-        return _from_floats((lo + (hi - lo) * texel / 255.0).astype(np.float32), gtype)
+        # each of the 256 levels worked out once in float64, then looked up
+        levels = (lo + (hi - lo) * np.arange(256, dtype=np.float64) / 255.0).astype(np.float32)
+        return _from_floats(levels[raw[..., : gtype.components]], gtype)
 
     def uniforms(self) -> dict:
         return {"_sdbg_range": self.range}
+
+    def _tolerance(self, e: np.ndarray) -> np.ndarray:
+        # half a step, and the float32 rounding of mapping and unmapping
+        lo, hi = self.range
+        return self.step_abs / 2 + 4 * np.finfo(np.float32).eps * max(abs(lo), abs(hi))
 
     def with_range(self, lo: float, hi: float) -> "UnormEncoding":
         """This encoding mapping [lo, hi] onto 0..255.
@@ -186,12 +223,12 @@ def _from_floats(floats: np.ndarray, gtype: GlslType) -> tuple[np.ndarray, np.nd
     """Floats read back; integers and bools were converted to float in the shader."""
     if gtype.kind == "float":
         return floats, floats.view(np.uint32)
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore"):      # an integer beyond the kind's range is flagged rounded
         nearest = np.rint(floats)
-    if gtype.kind == "bool":
-        values = nearest != 0
-        return values, values.astype(np.uint32)
-    values = nearest.astype(KIND_DTYPES[gtype.kind])
+        if gtype.kind == "bool":
+            values = nearest != 0
+            return values, values.astype(np.uint32)
+        values = nearest.astype(KIND_DTYPES[gtype.kind])
     return values, values.view(np.uint32)
 
 

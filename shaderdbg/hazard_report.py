@@ -34,7 +34,7 @@ def _ordered(sites: list[HazardSite]) -> list[HazardSite]:
     return sorted(sites, key=lambda s: (s.line, s.column, s.index))
 
 
-def print_hazards(console, hmap: HazardMap, limit: int = 4) -> None:
+def print_hazards(console, hmap: HazardMap, limit: int = 3) -> None:
     """The sites that fired, with their first pixels; then how many were watched."""
     from rich import box
     from rich.table import Table
@@ -46,14 +46,13 @@ def print_hazards(console, hmap: HazardMap, limit: int = 4) -> None:
     if not fired:
         return
     table = Table(box=box.SIMPLE_HEAD)
-    for col in ("line", "function", "call", "condition", "pixels", "where (x, y)", "code"):
+    for col in ("line", "function", "call", "condition", "pixels", "first at (x,y)"):
         table.add_column(col, justify="right" if col in ("line", "pixels") else "left")
     for s in fired:
         where = hmap.pixels(s)
-        shown = " ".join(f"({x},{y})" for x, y in where[:limit]) + (" …" if len(where) > limit else "")
-        call = f"{s.variable} =" if s.variable else s.call
-        table.add_row(str(s.line), s.function, call, Text(s.kind, style="bold red"), str(len(where)),
-                      shown, s.text)
+        shown = " ".join(f"{x},{y}" for x, y in where[:limit]) + (" …" if len(where) > limit else "")
+        call = f"{s.variable} = …" if s.variable else s.text
+        table.add_row(str(s.line), s.function, call, Text(s.kind, style="bold red"), str(len(where)), shown)
     console.print(table)
 
 
@@ -69,8 +68,8 @@ def write_map(insp, path: str | Path) -> Path:
     hmap = insp.hazards
     fired = [s for s in _ordered(hmap.sites) if hmap.count(s)]
     panels = [hmap.any] + [hmap.fired[..., s.index] for s in fired]
-    names = ["any hazard"] + [f"line {s.line} {s.variable + ' =' if s.variable else s.call}: {s.kind}"
-                              for s in fired]
+    names = ["any hazard"] + [f"line {s.line} {s.kind} in {s.variable}" if s.variable else
+                              f"line {s.line} {s.call}: {s.kind}" for s in fired]
     values = np.stack(panels, axis=-1).astype(np.float64)
     title = f"hazard map of {insp.shader} ({len(fired)} of {len(hmap.sites)} conditions fired)"
-    return save_png(heatmap(values, hmap.states, title=title, component_names=names), path)
+    return save_png(heatmap(values, hmap.states, title=title, component_names=names, limits=(0.0, 1.0)), path)

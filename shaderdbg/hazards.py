@@ -17,16 +17,16 @@ from .parse import ShaderInfo, syntax_tree
 #: the built-ins instrumented, with the conditions under which GLSL leaves each undefined
 #: (GLSL 4.60 §8) or IEEE makes a NaN or Inf; the order is the wrapper's k, k + 1
 CALLS = {
-    "pow": ("x < 0", "x = 0 and y ≤ 0"),
+    "pow": ("x < 0", "x = 0 and y <= 0"),
     "sqrt": ("x < 0",),
-    "inversesqrt": ("x ≤ 0",),
-    "log": ("x ≤ 0",),
-    "log2": ("x ≤ 0",),
+    "inversesqrt": ("x <= 0",),
+    "log": ("x <= 0",),
+    "log2": ("x <= 0",),
     "normalize": ("zero length",),
     "asin": ("|x| > 1",),
     "acos": ("|x| > 1",),
     "atan": ("x = 0 and y = 0",),       # atan(y, x) only; atan(y_over_x) is defined everywhere
-    "smoothstep": ("edge0 ≥ edge1",),
+    "smoothstep": ("edge0 >= edge1",),
     "mod": ("y = 0",),
 }
 DIVISION = "division by zero"
@@ -131,8 +131,13 @@ def plan(info: ShaderInfo) -> HazardPlan:
         for site in var.assignments:
             if site.kind == "entry":
                 continue
-            text = _short(data[site.start:site.end])
-            k = add(site.line, _column(data, site.start), site.function or "", "=", VARIABLE_KINDS, text, var.name)
+            if site.kind == "body":     # a parameter on entry, or a for-loop's variable each time round
+                where = var.name_span[0] if var.storage == "param" else site.start
+                text = f"{var.name} on entry to {site.function}()" if var.storage == "param" else \
+                    f"{var.name} at the top of the loop body"
+            else:
+                where, text = site.start, _short(data[site.start:site.end])
+            k = add(site.line, _column(data, where), site.function or "", "=", VARIABLE_KINDS, text, var.name)
             edits.extend(site_edits(site, f"_sdbg_hz_check({k}u, {var.name});", data))
 
     root = syntax_tree(info.source).root_node

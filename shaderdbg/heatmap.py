@@ -123,14 +123,15 @@ def _normalise(v: np.ndarray, lo: float, hi: float) -> np.ndarray:
     return (v / 2 - lo / 2) / span
 
 
-def _panel_pixels(v: np.ndarray, st: np.ndarray, s: int) -> tuple[np.ndarray, float | None, float | None]:
-    """Upscaled RGB for one component (already flipped), with its finite range."""
+def _panel_pixels(v: np.ndarray, st: np.ndarray, s: int,
+                  limits: tuple[float, float] | None = None) -> tuple[np.ndarray, float | None, float | None]:
+    """Upscaled RGB for one component (already flipped), with its finite range (or `limits`)."""
     shown = (st == State.OK) | (st == State.DISCARDED)
     finite = shown & np.isfinite(v)
     rgb = np.empty(v.shape + (3,), dtype=np.uint8)
     lo = hi = None
     if finite.any():
-        lo, hi = float(v[finite].min()), float(v[finite].max())
+        lo, hi = limits or (float(v[finite].min()), float(v[finite].max()))
         if lo == hi:
             rgb[finite] = colormap(np.array(0.5))
         else:
@@ -184,6 +185,7 @@ def heatmap(
     title: str = "",
     component_names: Sequence[str] | None = None,
     scale: int | None = None,
+    limits: tuple[float, float] | None = None,
 ) -> Image.Image:
     """Draw one false-colour panel per component, with colour bars and a legend.
 
@@ -195,6 +197,7 @@ def heatmap(
             With the default names, matrices are laid out as written (grid row = matrix row).
         scale: integer nearest-neighbour upscale; by default small frames grow to about
             256 px per panel and frames of 512 px or more stay 1:1.
+        limits: (lo, hi) of every panel's colour scale; default each panel's own finite range.
 
     Returns:
         An RGB image. ``image.info["panels"]`` holds each component's panel box
@@ -228,7 +231,7 @@ def heatmap(
     title_font, label_font, tick_font, legend_font = _font(18), _font(14), _font(12), _font(13)
     panels = []
     for k in range(count):
-        pixels, lo, hi = _panel_pixels(values[..., k], states, s)
+        pixels, lo, hi = _panel_pixels(values[..., k], states, s, limits)
         if lo is None:
             ticks = ["no finite", "values"]
         elif lo == hi:

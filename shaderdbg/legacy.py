@@ -15,6 +15,7 @@ the ``LegacyState`` it returns puts the legacy names back into reports and messa
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import functools
 import math
 import re
@@ -25,7 +26,7 @@ import numpy as np
 from . import resources
 from .decode import glsl_type
 from .errors import BadValue, CompileError, ShaderDbgError, UnknownVariable, UsageError, close_matches
-from .parse import parse, syntax_tree
+from .parse import ShaderInfo, parse, syntax_tree
 from .scene import SceneSpec, value_of
 
 PREFIX = "sdbg_"
@@ -167,6 +168,7 @@ class Use:
         lines: the user's lines it is used on.
         indices: the constant indices used (arrays); None once an index is not a constant.
         fields: the struct fields read; None when used whole.
+        field_lines: field (None: the whole value) -> the lines reading it.
     """
 
     name: str
@@ -175,6 +177,7 @@ class Use:
     lines: set[int] = field(default_factory=set)
     indices: set[int] | None = field(default_factory=set)
     fields: set[str] | None = field(default_factory=set)
+    field_lines: dict[str | None, set[int]] = field(default_factory=dict)
 
     @property
     def size(self) -> int:
@@ -236,7 +239,8 @@ class _Translator:
         callee = node.child_by_field_name("function")
         name = self.text(callee) if callee is not None else ""
         if name in _library()[2]:
-            self.use(name, "function", callee, PREFIX + name)
+            core = re.search(r"return (?:vec4\(vec3\()?(\w+)\(", _library()[2][name][0][0]).group(1)
+            self.use(name, "function", callee, f"{PREFIX}{name}, a helper calling {core}()")
             self.edits.append((callee.start_byte, callee.end_byte, PREFIX + name))
         elif name == "ftransform" and self.stage == "vertex":
             for part in ("gl_ModelViewProjectionMatrix", "gl_Vertex"):
@@ -302,8 +306,10 @@ class _Translator:
                     raise _Fault(line, f"{shown} has no field '{fname}'.{hint}")
                 if u.fields is not None:
                     u.fields.add(fname)
+                u.field_lines.setdefault(fname, set()).add(line)
             else:
                 u.fields = None
+                u.field_lines.setdefault(None, set()).add(line)
         self.edits.append((node.start_byte, node.end_byte, b.core or PREFIX + name))
 
     def declarations(self) -> str:
@@ -524,7 +530,7 @@ class Translation:
                         raise BadValue(f"cannot sweep '{path}': the shader does not read it.")
                     unread[path] = value_of(raw, glsl_type(leaf_type), path)
                     continue
-                swept.add(path) if b.kind == "uniform" else inputs_given.add(path)
+                (swept if b.kind == "uniform" else inputs_given).add(path)
                 target[self.core_path(path)] = raw
         held = [p for p, t in leaves.items() if _PATH_RE.match(p).group(1) in UNIFORMS and p not in swept]
         values = fixed_function_state(given, held, self.stage)
@@ -554,7 +560,8 @@ class Translation:
         b = table.get(root)
         settable = [n for n, x in table.items() if x.kind in ("uniform", "input", "attribute")]
         if b is None or m is None:
-            raise UnknownVariable(path, settable, what=f"legacy built-in for {option}")
+            rest = path[len(root):]
+            raise UnknownVariable(path, [n + rest for n in settable], what=f"legacy built-in for {option}")
         if b.kind not in ("uniform", "input", "attribute"):
             raise BadValue(f"'{path}' is an output of the shader; inspect it rather than give it a value.")
         index, fname = m.group(2), m.group(3)
@@ -579,21 +586,23 @@ class Translation:
         leaves, rows = self.leaves(), []
         state = fixed_function_state({}, [p for p in self.reads() if _PATH_RE.match(p).group(1) in UNIFORMS],
                                      self.stage)
-        for path in sorted(self.reads(), key=lambda p: (min(self.uses[_PATH_RE.match(p).group(1)].lines), p)):
+        for path in self.reads():
             u = self.uses[_PATH_RE.match(path).group(1)]
+            lines = sorted(u.field_lines.get(_PATH_RE.match(path).group(3), set()) | u.field_lines.get(None, set())
+                           or u.lines)
             v = state.get(path)
             if v is not None and v.how == "derived":
                 value = "derived from " + ", ".join(v.sources)
             else:
                 value = "default " + _format(v.value if v is not None else _default(path, leaves[path]))
             rows.append({"name": path, "kind": f"legacy {u.kind}", "type": leaves[path],
-                         "line": min(u.lines), "lines": sorted(u.lines), "value": value})
+                         "line": lines[0], "lines": lines, "value": value})
         for name, u in self.uses.items():
             if u.kind in ("output", "global", "function", "constant"):
                 rows.append({"name": name, "kind": f"legacy {u.kind}", "type": BUILTINS[self.stage][name].type
                              if name in BUILTINS[self.stage] else "", "line": min(u.lines),
                              "lines": sorted(u.lines), "value": u.became})
-        return rows
+        return sorted(rows, key=lambda r: (r["kind"] not in ("legacy uniform", "legacy input"), r["line"], r["name"]))
 
     def summary(self) -> list[dict]:
         """What was translated: name, what it became, kind and lines (for reports)."""
@@ -646,7 +655,8 @@ def _default(path: str, gtype: str) -> np.ndarray:
     if root == "gl_LightSource" and index == "0" and fname in ("diffuse", "specular"):
         return np.ones(4)
     key = f"Material.{fname}" if root.endswith("Material") else f"{root}.{fname}" if fname else root
-    return np.asarray(_DEFAULTS[key], np.float64)
+    # GL holds its state in single precision: 0.2 is float32(0.2) before anything derives from it
+    return np.asarray(_DEFAULTS[key], np.float32).astype(np.float64)
 
 
 def _rule(path: str):
@@ -779,13 +789,27 @@ class LegacyState:
     extra: dict[str, StateValue]
     reads: set[str]
 
-    def entry(self, path: str, entry: dict) -> tuple[str, dict] | None:
-        """A report entry (``report.inputs``) under its legacy name; None for unread state at its default.
+    def entries(self, entries: dict[str, dict]) -> dict[str, dict]:
+        """Report entries (``report.inputs``) under their legacy names, with the state's origins.
+
+        Unread fixed-function values at their defaults are left out; the state the
+        shader does not read itself but that was given, or that a derived value
+        came from, is added.
 
         Args:
-            path: the binding's translated path.
-            entry: the entry as the report made it (changed in place).
+            entries: translated path -> entry, as the report made them.
+
+        Returns:
+            name -> entry, legacy built-ins by their legacy paths.
         """
+        out = {}
+        for path, entry in entries.items():
+            kept = self._entry(path, dict(entry))
+            if kept is not None:
+                out[kept[0]] = kept[1]
+        return out | self.unbound()
+
+    def _entry(self, path: str, entry: dict) -> tuple[str, dict] | None:
         legacy = self.translation.legacy_path(path)
         if legacy == path:
             return path, entry
@@ -817,11 +841,42 @@ class LegacyState:
         return {"version": self.translation.version, "translated": self.translation.summary()}
 
 
-def prepare(translation: Translation | None, spec: SceneSpec, probe: str):
-    """``Translation.prepare`` for a legacy shader; the spec and probe unchanged (and no state) otherwise."""
+def parsed(source: str, name: str, stage: str = "fragment") -> tuple[ShaderInfo, Translation | None]:
+    """The parse the pipeline works on, and the translation of a legacy shader.
+
+    Only fragment shaders are translated for now (the vertex-stage translation exists
+    but nothing renders it yet); a legacy shader's parse is its translation's, a 3.30 one.
+
+    Returns:
+        (parse, translation or None).
+    """
+    translation = translate(source, stage, name) if stage == "fragment" else None
+    if translation is None:
+        return parse(source), None
+    return dataclasses.replace(parse(translation.source), version=330, version_profile="core"), translation
+
+
+def prepare(translation: Translation | None, spec: SceneSpec, probe: str, vertex_stage: bool = False):
+    """``Translation.prepare`` for a legacy shader; the spec and probe unchanged (and no state) otherwise.
+
+    Raises:
+        UsageError: a legacy shader that reads built-in inputs, with a vertex stage (a legacy
+            vertex stage that writes them is not rendered yet).
+    """
     if translation is None:
         return spec, probe, None
+    fed = sorted(n for n, b in translation.builtins.items() if b.kind == "input")
+    if vertex_stage and fed:
+        raise UsageError(f"the shader reads {', '.join(fed)}, which only a legacy vertex stage writes; "
+                         f"inspect it without --vert (its inputs are then held or swept).")
     return translation.prepare(spec, probe)
+
+
+def attach(inspection, state: "LegacyState | None"):
+    """The inspection, carrying the legacy state for its reports (a no-op for core shaders)."""
+    if state is not None and hasattr(inspection, "legacy"):
+        inspection.legacy = state
+    return inspection
 
 
 @contextlib.contextmanager

@@ -117,6 +117,7 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
         "pixels": [_with_received(pixel_json(insp.at(x, y)), insp) for x, y in pixels],
         "stats": stats(insp),
         **({"hazards": _hazard_json(insp)} if insp.hazards is not None else {}),
+        **({"legacy": insp.legacy.to_json()} if insp.legacy is not None else {}),
     }
 
 
@@ -142,6 +143,8 @@ def inputs(insp: Inspection) -> dict[str, dict]:
         With a vertex stage, its attributes, uniforms and matrices too.
     """
     out = _binding_entries(insp.scene, insp.uniforms)
+    if insp.legacy is not None:      # a GLSL 1.x shader: its built-ins by their own names
+        out = insp.legacy.entries(out)
     for name, (desc, pixels) in insp.scene.textures.items():
         out[name] = {"type": "sampler2D", "how": "texture", "storage": "uniform",
                      "value": f"{desc} ({pixels.shape[1]}x{pixels.shape[0]})"}
@@ -259,6 +262,8 @@ def describe_input(entry: dict) -> str:
         text += " (default)"
     elif entry["how"] == "shader":
         text += " (not set)"
+    elif entry["how"] == "derived":
+        text += f" (derived from {', '.join(entry['from'])})"
     return text + (f"  ({entry['note']})" if "note" in entry else "")
 
 
@@ -334,10 +339,14 @@ def save_png(image, path: str | Path) -> Path:
     return path
 
 
-def vars_rows(info: ShaderInfo) -> list[dict]:
-    """The rows of ``vars_table`` as plain dicts (also the --json output)."""
+def vars_rows(info: ShaderInfo, legacy=None) -> list[dict]:
+    """The rows of ``vars_table`` as plain dicts (also the --json output).
+
+    A legacy shader's translated built-ins are left out (``Translation.rows`` lists them).
+    """
     rows = []
-    for v in info.globals:
+    ours = legacy.names if legacy is not None else {}
+    for v in (v for v in info.globals if v.name not in ours):
         kind = {"in": "input", "out": "output", "uniform": "uniform", "const": "const",
                 "global": "global", "buffer": "buffer"}.get(v.storage, v.storage)
         rows.append(_row(v.name, kind, v.full_type, None, v.line, v.assignments))
@@ -345,7 +354,7 @@ def vars_rows(info: ShaderInfo) -> list[dict]:
             prefix = f"{v.name}[i]" if v.array else v.name
             rows.append(_row(f"{prefix}.{fname}", f"{kind} field", ftype + "".join(f"[{a}]" for a in farr),
                              None, v.line, []))
-    for f in info.functions:
+    for f in (f for f in info.functions if f.name not in ours):
         for p in f.params:
             rows.append(_row(p.name, f"{p.param_mode} parameter", p.full_type, f.name, p.line, p.assignments))
     for v in info.locals:

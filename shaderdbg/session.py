@@ -489,6 +489,9 @@ def _set_arrays(prog, uniforms: dict) -> None:
         value = uniforms.pop(name)
         if member is None or getattr(member, "array_length", 1) <= int(index):
             continue
+        if member.array_length == 1:     # moderngl takes (and gives) a one-element array as its element
+            member.value = value
+            continue
         current = list(member.value) if isinstance(member.value, list) else [member.value]
         current[int(index)] = value
         member.value = current

@@ -71,7 +71,27 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
     if insp.hazards is not None:
         from .hazard_report import print_hazards
         print_hazards(console, insp.hazards)
+    if insp.legacy is not None:
+        translation = insp.legacy.translation
+        _legacy_table(console, translation.summary(), f"translated from {_glsl(translation.version)} "
+                      f"to 3.30 core (the state above is by the legacy names)")
     console.print(Text(f"{insp.size[0]}x{insp.size[1]} on {insp.renderer}", style="dim"))
+
+
+def _glsl(version: int | None) -> str:
+    return f"GLSL {version}" if version else "GLSL 110 (no #version)"
+
+
+def _legacy_table(console: Console, rows: list[dict], title: str) -> None:
+    """Legacy built-ins: name, kind, type and value (``vars``) or what it became (a report), lines."""
+    listing = "type" in rows[0]
+    table = Table(box=box.SIMPLE_HEAD, title=title, title_justify="left")
+    for col in ("legacy", "kind", *(("type", "value") if listing else ("became",)), "lines"):
+        table.add_column(col, no_wrap=col == "legacy", overflow="fold")
+    for row in rows:
+        middle = [row["type"], row["value"]] if listing else [row["became"]]
+        table.add_row(row["name"], row["kind"].removeprefix("legacy "), *middle, ", ".join(map(str, row["lines"])))
+    console.print(table)
 
 
 def _broke(p) -> bool:
@@ -113,15 +133,21 @@ def _stat(v) -> str:
     return "—" if v is None else report.format_number(v)
 
 
-def vars_table(console: Console, info: ShaderInfo, name: str) -> None:
-    """Every inspectable name of a shader: kind, type, function, declaration and assignment lines."""
+def vars_table(console: Console, info: ShaderInfo, name: str, legacy=None) -> None:
+    """Every inspectable name of a shader: kind, type, function, declaration and assignment lines.
+
+    A legacy shader's built-ins follow in a table of their own, by the names --set takes.
+    """
     table = Table(box=box.SIMPLE_HEAD, title=f"inspectable names in {name}", title_justify="left")
     for col in ("name", "kind", "type", "function", "declared", "assigned on"):
         table.add_column(col)
-    for row in report.vars_rows(info):
+    for row in report.vars_rows(info, legacy):
         table.add_row(row["name"], row["kind"], row["type"], row["function"] or "",
                       str(row["line"]), ", ".join(map(str, row["assigned"])))
     console.print(table)
+    if legacy is not None and legacy.rows():
+        _legacy_table(console, legacy.rows(), f"legacy built-ins ({_glsl(legacy.version)}): "
+                      f"set and inspect them by these names")
     if info.errors:
         console.print(Text("parse gaps (the GL compiler decides): "
                            + ", ".join(f"line {l}" for l, _ in info.errors), style="yellow"))

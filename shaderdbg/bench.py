@@ -1,0 +1,162 @@
+"""Speed against accuracy: every encoding × frame size × bundled variable, timed warm (compile out and in) and measured against the exact bits."""
+
+from __future__ import annotations
+
+import csv
+import statistics
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .decode import ENCODINGS
+from .session import Inspector
+
+SHADER = "blinn_phong"
+#: the bundled variables measured, each with the range rgba8 maps onto 0..255 for it
+VARIABLES: tuple[tuple[str, tuple[float, float]], ...] = (
+    ("diffuse", (0.0, 1.0)),         # vec3 in [0, 0.8]
+    ("half_vector", (-1.0, 1.0)),    # a unit vec3
+    ("spec_power", (0.0, 1.0)),      # pow(n·h, 32): down to ~1e-30, where only relative steps hold
+)
+SIZES = ((1, 1), (16, 16), (64, 64), (256, 256), (1024, 1024))
+QUICK_SIZES = ((1, 1), (64, 64), (256, 256))
+
+
+@dataclass
+class BenchRow:
+    """One encoding at one size for one variable.
+
+    Attributes:
+        warm_ms: median time of one ``Inspector.inspect``, the program already compiled.
+        compile_ms: the same with the program cache emptied before each call (compile, link,
+            llvmpipe's JIT and the first draw in).
+        max_abs, mean_abs: absolute error against the exact value (``bits``), over ok pixel-components.
+        max_ulp, mean_ulp: the same in float32 ULPs.
+        flagged: pixel-components the encoding flagged.
+    """
+
+    encoding: str
+    width: int
+    height: int
+    variable: str
+    warm_ms: float
+    compile_ms: float
+    max_abs: float
+    mean_abs: float
+    max_ulp: float
+    mean_ulp: float
+    flagged: int
+    values: int
+
+
+def plan(sizes=SIZES, variables=VARIABLES, encodings=None) -> list[tuple]:
+    """The (variable, range, size, encoding) runs of a bench, in order."""
+    names = list(encodings or ENCODINGS)
+    return [(v, rng, size, e) for size in sizes for v, rng in variables for e in names]
+
+
+def reps_for(size: tuple[int, int], quick: bool = False) -> tuple[int, int]:
+    """(warm, compile-in) repetitions: many for small frames, a few for large ones."""
+    pixels = size[0] * size[1]
+    warm = max(3, min(25, 200_000 // pixels))
+    warm, compiled = (max(2, warm // 3), 2) if quick else (warm, max(2, min(5, warm // 4)))
+    return warm, compiled
+
+
+def run(sizes=SIZES, variables=VARIABLES, encodings=None, quick: bool = False,
+        inspector: Inspector | None = None, progress=None) -> list[BenchRow]:
+    """Measure every encoding × size × variable.
+
+    Args:
+        sizes: (W, H) frames, on the bundled shader's default scene.
+        variables: (name, rgba8 range) pairs.
+        encodings: names; default all.
+        quick: fewer repetitions.
+        inspector: the Inspector to time (default a fresh one: one context, its own cache).
+        progress: called as progress(description) after each run.
+
+    Returns:
+        One BenchRow per run.
+    """
+    from .testing import ulp_distance
+    inspector = inspector or Inspector()
+    rows = []
+    exact = {}
+    for variable, rng, size, name in plan(sizes, variables, encodings):
+        key = (variable, size)
+        if key not in exact:
+            exact[key] = inspector.inspect(SHADER, variable, size=size, encoding="bits")
+        ref = exact[key]
+        kw = {"size": size, "encoding": name, "range": rng if name == "rgba8" else None}
+        warm_reps, compile_reps = reps_for(size, quick)
+        insp = inspector.inspect(SHADER, variable, **kw)            # compile, JIT, first draw: not timed
+        warm = _timed(lambda: inspector.inspect(SHADER, variable, **kw), warm_reps)
+        compiled = _timed(lambda: inspector.inspect(SHADER, variable, **kw), compile_reps,
+                          before=inspector.renderer.forget_programs)
+        ok = ref.states == 0
+        want, got = ref.values[ok].astype(np.float64), insp.values[ok].astype(np.float64)
+        with np.errstate(invalid="ignore"):
+            err = np.where(np.isnan(want) & np.isnan(got), 0.0, np.abs(got - want))
+        ulp = ulp_distance(got, want)
+        rows.append(BenchRow(name, size[0], size[1], variable, warm, compiled, float(err.max()),
+                             float(err.mean()), float(ulp.max()), float(ulp.mean()),
+                             int(np.count_nonzero(insp.frame.flags)), int(err.size)))
+        if progress is not None:
+            progress(f"{name} {size[0]}x{size[1]} {variable}")
+    return rows
+
+
+def _timed(call, reps: int, before=None) -> float:
+    times = []
+    for _ in range(reps):
+        if before is not None:
+            before()
+        t = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times) * 1e3
+
+
+def summary(rows: list[BenchRow]) -> list[dict]:
+    """One entry per (encoding, size) over the variables: mean times, the worst max error and
+    the mean of the mean errors, the flags; and whether it sits on its size's Pareto front
+    (no other encoding at that size is both faster, warm, and no less accurate in max ULP)."""
+    groups: dict[tuple, list[BenchRow]] = {}
+    for r in rows:
+        groups.setdefault((r.encoding, r.width, r.height), []).append(r)
+    out = []
+    for (name, w, h), rs in groups.items():
+        out.append({"encoding": name, "width": w, "height": h,
+                    "warm_ms": statistics.mean(r.warm_ms for r in rs),
+                    "compile_ms": statistics.mean(r.compile_ms for r in rs),
+                    "max_abs": max(r.max_abs for r in rs), "mean_abs": statistics.mean(r.mean_abs for r in rs),
+                    "max_ulp": max(r.max_ulp for r in rs), "mean_ulp": statistics.mean(r.mean_ulp for r in rs),
+                    "flagged": sum(r.flagged for r in rs)})
+    for entry in out:
+        rivals = [o for o in out if (o["width"], o["height"]) == (entry["width"], entry["height"])]
+        entry["pareto"] = not any(_dominates(o, entry, "max_ulp") for o in rivals)
+        entry["pareto_abs"] = not any(_dominates(o, entry, "max_abs") for o in rivals)
+    return out
+
+
+def _dominates(a: dict, b: dict, error: str) -> bool:
+    no_worse = a["warm_ms"] <= b["warm_ms"] and a[error] <= b[error]
+    return no_worse and (a["warm_ms"] < b["warm_ms"] or a[error] < b[error])
+
+
+def write_csv(rows: list[BenchRow], path: str | Path) -> Path:
+    """Every row, one line per encoding × size × variable.
+
+    Returns:
+        The path written.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(BenchRow.__dataclass_fields__))
+        writer.writeheader()
+        for r in rows:
+            writer.writerow(asdict(r))
+    return path

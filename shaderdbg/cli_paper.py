@@ -1,0 +1,126 @@
+"""The command line's paper commands: check and tangent (registered on ``cli.cli``), and inspect's --paper."""
+
+from __future__ import annotations
+
+import json
+
+import click
+
+from .cli import _console, cli
+from .errors import UsageError
+
+RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
+                        help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
+
+
+def _progress_bar():
+    """A rich progress bar on stderr, and the callback that drives it."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    bar = Progress(TextColumn("checking"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                   TextColumn("{task.description}"), console=_console(stderr=True), transient=True)
+    task = bar.add_task("", total=None)
+
+    def advance(done: int, total: int, what: str) -> None:
+        bar.update(task, completed=done, total=total, description=what)
+    return bar, advance
+
+
+@cli.command()
+@click.argument("shaders", nargs=-1, metavar="[NAME|PATH]...")
+@click.option("--against", metavar="NAME",
+              help="Check PATH, an edited copy of a bundled shader, against NAME's paper.")
+@RENDERER
+@click.option("--timings", is_flag=True,
+              help="Say where the time went: compile, draw, readback, paper (stderr; 'timings' in --json).")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
+def check(shaders, against, renderer, timings, as_json):
+    """Check every named step of bundled shaders against its values on paper.
+
+    Each step is captured on the GPU in the shader's default scene and its
+    probe scenes (swept inputs, grazing light, light behind the surface, a
+    spot's edge…) and set beside a numpy reference whose tolerance comes
+    from the GLSL 4.60 precision rules. Per step: its line, the worst error
+    and its tolerance (ULP and absolute), the verdict. A failing shader names
+    the first step, in source order, that diverges: its line, the probe and
+    the pixels. Without NAME, every bundled shader. Exit 1 when a step fails.
+
+    Example:
+
+        shaderdbg check
+
+        shaderdbg check phong spot_light --timings
+
+        shaderdbg check my_phong.frag --against phong --json
+    """
+    from . import paperview
+    from .check import Checker, Timings, bundled_with_papers
+    from .session import Inspector
+    if against is None:
+        targets = [(name, None) for name in (shaders or bundled_with_papers())]
+    elif not shaders:
+        raise UsageError("--against NAME checks a shader file against NAME's paper: give the file, "
+                         "e.g. shaderdbg check my.frag --against phong.")
+    else:
+        targets = [(path, against) for path in shaders]
+    measured = Timings() if timings else None
+    bar, advance = _progress_bar()
+    with bar:
+        checks = Checker(Inspector(renderer), advance, measured).run(targets)
+    if as_json:
+        click.echo(json.dumps(paperview.check_json(checks, measured)))
+    else:
+        out = _console()
+        for c in checks:
+            paperview.print_check(out, c)
+    if measured is not None:
+        _console(stderr=True).print(paperview.timings_text(measured, len(checks)), highlight=False)
+    if not all(c.passed for c in checks):
+        raise click.exceptions.Exit(1)
+
+
+@cli.command()
+@click.argument("vertices", nargs=3, metavar="V1 V2 V3")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of the steps.")
+def tangent(vertices, as_json):
+    """Work out a triangle's tangent space step by step, as the lab handout does.
+
+    Each vertex is x,y,z:u,v (its position and texture coordinate). Prints the
+    edge vectors E21 and E31, T, N, B and the world-to-tangent matrix M_wt
+    (rows T, B, N), then the handout's per-triangle formula — corrected, and
+    as printed, where its copy-paste slip makes the determinant 0 (Inf, NaN).
+    Put -- before vertices that start with a minus sign.
+
+    Example:
+
+        shaderdbg tangent 0,20,0:0,0 20,20,0:1,0 0,0,0:0,1
+
+        shaderdbg tangent --json -- -1,0,0:0,0 1,0,0:1,0 0,1,0:0,1
+    """
+    from . import paperview
+    from .paper.tangent import face_tangent, parse_vertex, triangle_tangent
+    v1, v2, v3 = (parse_vertex(v) for v in vertices)
+    face = face_tangent(v1, v2, v3)
+    formula, printed = triangle_tangent(v1, v2, v3), triangle_tangent(v1, v2, v3, as_printed=True)
+    if as_json:
+        click.echo(json.dumps(paperview.tangent_json(face, formula, printed)))
+    else:
+        for line in paperview.tangent_lines(face, formula, printed):
+            click.echo(line)
+
+
+def print_paper(insp, pixels, as_json: bool) -> dict | None:
+    """inspect --paper: the paper's value beside the GPU's (the JSON part, or a table printed).
+
+    Raises:
+        UsageError: the shader is not a bundled one with a paper, or the variable is not a paper step.
+    """
+    from . import paper, paperview
+    steps = paper.evaluate(insp.shader, paper.Inputs.of_inspection(insp))
+    if insp.variable not in steps.steps:
+        raise UsageError(f"`{insp.variable}` is not a named step of {insp.shader}'s paper "
+                         f"(steps: {', '.join(steps.steps)}).")
+    step = paperview.paper_run(steps.runs(insp.variable), insp.plan.probe.hit)
+    if as_json:
+        return paperview.paper_json(insp, step, pixels)
+    paperview.print_side_by_side(_console(), insp, step, pixels)
+    return None

@@ -1,0 +1,37 @@
+"""The paper: numpy references for every named step of every bundled shader, looked up by shader and variable.
+
+    from shaderdbg.paper import evaluate, Inputs
+    steps = evaluate("blinn_phong", Inputs.of_inspection(insp))
+    steps.runs("n_dot_l")[-1].value      # an Approx: value, err, mag, ops
+
+Families: ``lighting``, ``texture``, ``bump`` (shaders); ``tangent`` and
+``normalmap`` (the lab's tangent-space and normal-map arithmetic).
+"""
+
+from __future__ import annotations
+
+from . import bump, lighting, texture  # noqa: F401  (each registers its papers)
+from .registry import EITHER, PAPERS, RAN, SKIPPED, Inputs, Paper, Step, Steps
+from ..errors import UsageError
+
+
+def paper_of(shader: str) -> Paper:
+    """The paper of a bundled shader.
+
+    Raises:
+        UsageError: no bundled shader of that name has a paper.
+    """
+    if shader not in PAPERS:
+        from ..errors import close_matches
+        near = close_matches(shader, list(PAPERS))
+        hint = f" Did you mean {', '.join(near)}?" if near else ""
+        raise UsageError(f"no paper for '{shader}' (papers: {', '.join(sorted(PAPERS))}).{hint}")
+    return PAPERS[shader]
+
+
+def evaluate(shader: str, inputs: Inputs) -> Steps:
+    """Every named step of a bundled shader on paper, for these inputs."""
+    return paper_of(shader).evaluate(inputs)
+
+
+__all__ = ["PAPERS", "Paper", "Inputs", "Step", "Steps", "RAN", "SKIPPED", "EITHER", "paper_of", "evaluate"]

@@ -1,0 +1,144 @@
+"""Which paper belongs to which bundled shader, and what a paper is written with: inputs and named steps."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from ..compare import Approx, Cond, exact
+from ..errors import UsageError
+
+#: reached codes: the step ran at a pixel, did not (discarded before it), or either
+RAN, SKIPPED, EITHER = 1, 0, 2
+
+
+class Inputs:
+    """The scene as a paper sees it: every input and uniform as an exact per-pixel value, and the textures.
+
+    Args:
+        arrays: path -> (H, W, C) or (H, W) values (what ``Inspection.input(path)`` gives).
+        textures: sampler -> RGBA8 pixels (Ht, Wt, 4), row 0 the texture's bottom.
+        size: (W, H).
+    """
+
+    def __init__(self, arrays: dict[str, np.ndarray], textures: dict[str, np.ndarray], size: tuple[int, int]):
+        self.arrays, self.textures, self.size = arrays, textures, size
+
+    @classmethod
+    def of_scene(cls, scene, reported: dict | None = None) -> "Inputs":
+        """From a resolved scene; `reported` (GL's uniform values) fills uniforms the scene left to the shader."""
+        arrays = {}
+        for path, b in scene.bindings.items():
+            arr = scene.per_pixel(path).astype(np.float64)
+            value = (reported or {}).get(path)
+            if b.value is None and value is not None:
+                arr = np.broadcast_to(np.atleast_1d(np.asarray(value, np.float64)), arr.shape)
+            arrays[path] = arr
+        return cls(arrays, {name: pixels for name, (_, pixels) in scene.textures.items()}, scene.size)
+
+    @classmethod
+    def of_inspection(cls, insp) -> "Inputs":
+        """From an Inspection: the values its scene held or swept, per pixel (``Inspection.input``)."""
+        return cls.of_scene(insp.scene, insp.uniforms)
+
+    def __getitem__(self, path: str) -> Approx:
+        if path not in self.arrays:
+            raise UsageError(f"the paper needs '{path}', which the shader does not declare as an input "
+                             f"or uniform.")
+        arr = self.arrays[path]
+        return exact(arr if arr.ndim == 3 else arr[..., None])
+
+    def texture(self, name: str) -> np.ndarray:
+        """The RGBA8 pixels bound to a sampler."""
+        if name not in self.textures:
+            raise UsageError(f"the paper needs sampler '{name}', which the shader does not declare.")
+        return self.textures[name]
+
+
+@dataclass
+class Step:
+    """One named step's value on paper at one run (a step in a loop has one per run).
+
+    Attributes:
+        name: the GLSL variable.
+        value: the paper value and its budget.
+        ops: the operations this step applies (its own line's, not its operands').
+        reached: (H, W) RAN / SKIPPED / EITHER, or None: it ran everywhere.
+    """
+
+    name: str
+    value: Approx
+    ops: frozenset
+    reached: np.ndarray | None
+
+
+class Steps:
+    """A shader worked on paper, step by step in source order: ``s("n_dot_l", max_(dot(n, l), 0.0))``.
+
+    Calling it names a step: the value is recorded (with the operations applied since
+    the operands were named) and handed back for the next steps. ``discard_if`` stands
+    for a ``discard``: later steps do not run where it certainly happened.
+    """
+
+    def __init__(self, inputs: Inputs):
+        self.inputs = inputs
+        self.steps: dict[str, list[Step]] = {}
+        w, h = inputs.size
+        self.reached: np.ndarray | None = None
+        self.discarded = np.zeros((h, w), np.int8)
+
+    def __getitem__(self, path: str) -> Approx:
+        return self.inputs[path]
+
+    def texture(self, name: str) -> np.ndarray:
+        return self.inputs.texture(name)
+
+    def __call__(self, name: str, value: Approx) -> Approx:
+        reached = None if self.reached is None else self.reached.copy()
+        self.steps.setdefault(name, []).append(Step(name, value, value.ops, reached))
+        return value.with_ops(frozenset())
+
+    def discard_if(self, cond: Cond) -> None:
+        """A ``discard`` under `cond`: later steps are SKIPPED where it is certainly true, EITHER where unsure."""
+        w, h = self.inputs.size
+        reached = np.full((h, w), RAN, np.int8) if self.reached is None else self.reached
+        true, either = np.broadcast_to(cond.true, (h, w)), np.broadcast_to(cond.either, (h, w))
+        self.discarded = np.where(true, RAN, np.where(either & (self.discarded == 0), EITHER, self.discarded))
+        self.reached = np.where(true, SKIPPED, np.where(either & (reached == RAN), EITHER, reached)).astype(np.int8)
+
+    def runs(self, name: str) -> list[Step]:
+        """Every run of a step (one, or one per loop iteration)."""
+        if name not in self.steps:
+            raise UsageError(f"the paper has no step '{name}' (known: {', '.join(self.steps)}).")
+        return self.steps[name]
+
+
+@dataclass(frozen=True)
+class Paper:
+    """A bundled shader's paper: a function that works every named step of it."""
+
+    shader: str
+    work: Callable[[Steps], None]
+    family: str
+    summary: str
+
+    def evaluate(self, inputs: Inputs) -> Steps:
+        """Every named step for these inputs."""
+        steps = Steps(inputs)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            self.work(steps)
+        return steps
+
+
+PAPERS: dict[str, Paper] = {}
+
+
+def paper(shader: str):
+    """Register the decorated function as the paper of bundled shader `shader`."""
+    def register(fn):
+        summary = (fn.__doc__ or "").strip().splitlines()[0] if fn.__doc__ else shader
+        PAPERS[shader] = Paper(shader, fn, fn.__module__.rsplit(".", 1)[-1], summary)
+        return fn
+    return register

@@ -1,0 +1,256 @@
+"""The paper for people and programs: check tables, GPU beside paper per pixel, tangent steps; and their JSON."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .check import ShaderCheck, StepCheck, Timings
+from .compare import Approx, Verdict, judge, ulp_unit
+from .decode import State
+from .paper.registry import RAN, Step
+from .paper.tangent import FaceTangent, TriangleTangent
+from .report import format_value, number
+from .session import Inspection
+
+SHOWN_PIXELS = 8
+
+
+# -- check ---------------------------------------------------------------------------------------
+
+
+def _verdict_json(v: Verdict) -> dict:
+    return {"passed": v.passed, "compared": v.compared, "undefined": v.undefined,
+            "error_ulp": number(v.error_ulp), "error_abs": number(v.error_abs),
+            "tolerance_ulp": number(v.tolerance_ulp), "tolerance_abs": number(v.tolerance_abs),
+            "used": number(v.used), "max_error_ulp": number(v.max_error_ulp),
+            "max_error_abs": number(v.max_error_abs),
+            "worst": None if v.worst is None else {"x": v.worst[0], "y": v.worst[1]},
+            "failing_count": len(v.failing), "failing": [list(p) for p in v.failing[:64]],
+            "reach_mismatch": v.reach_mismatch}
+
+
+def _step_json(s: StepCheck) -> dict:
+    worst = s.worst
+    out = {"variable": s.variable, "line": s.line, "type": s.type, "ops": list(s.ops), "runs": s.runs,
+           "passed": s.passed, "problem": s.problem}
+    summary = _verdict_json(worst.verdict) if worst else {}
+    for key in ("error_ulp", "error_abs", "tolerance_ulp", "tolerance_abs", "used"):
+        out[key] = summary.get(key)
+    out["max_error_ulp"] = number(max((r.verdict.max_error_ulp for r in s.results), default=0.0))
+    out["max_error_abs"] = number(max((r.verdict.max_error_abs for r in s.results), default=0.0))
+    out["worst"] = None if worst is None or worst.verdict.worst is None else {
+        "probe": worst.probe, "hit": worst.hit, "x": worst.verdict.worst[0], "y": worst.verdict.worst[1]}
+    out["probes"] = [{"probe": r.probe, "hit": r.hit, **_verdict_json(r.verdict)} for r in s.results]
+    return out
+
+
+def _failure_json(c: ShaderCheck) -> dict | None:
+    step = c.first_failure
+    if step is None:
+        return None
+    r = step.first_failure
+    return {"variable": step.variable, "line": step.line, "problem": step.problem,
+            "probe": r.probe if r else None, "hit": r.hit if r else None,
+            "pixels": [list(p) for p in r.verdict.failing[:64]] if r else [],
+            "pixel_count": len(r.verdict.failing) if r else 0}
+
+
+def check_json(checks: list[ShaderCheck], timings: Timings | None = None) -> dict:
+    """Every checked shader as JSON: verdicts per step and probe, the first failure, timings."""
+    out = {"passed": all(c.passed for c in checks),
+           "renderer": next((c.renderer for c in checks if c.renderer), None),
+           "shaders": [{"shader": c.shader, "against": c.against, "passed": c.passed,
+                        "first_failure": _failure_json(c),
+                        "probes": [{"name": p.name, "note": p.note, "size": list(p.spec.size)} for p in c.probes],
+                        "steps": [_step_json(s) for s in c.steps]} for c in checks]}
+    if timings is not None:
+        out["timings"] = timings_json(timings)
+    return out
+
+
+def timings_json(t: Timings) -> dict:
+    return {"total_s": t.total, "compile_s": t.compile, "link_s": t.link, "jit_s": t.jit, "draw_s": t.draw,
+            "readback_s": t.readback, "paper_s": t.paper, "other_s": t.other, "programs": t.programs,
+            "inspections": t.inspections}
+
+
+def timings_text(t: Timings, shaders: int) -> str:
+    return (f"checked {shaders} shaders ({t.programs} programs, {t.inspections} inspections) in {t.total:.2f} s: "
+            f"compile {t.compile:.2f} s (link {t.link:.2f} s + first-draw JIT {t.jit:.2f} s), "
+            f"draw {t.draw:.2f} s, readback {t.readback:.2f} s, paper {t.paper:.2f} s, "
+            f"other (Python) {t.other:.2f} s")
+
+
+def _ulps(x: float) -> str:
+    if not np.isfinite(x):
+        return "undefined" if np.isinf(x) else "—"
+    return f"{x:.3g}"
+
+
+def _pixels_text(pixels: list[tuple[int, int]], total: int) -> str:
+    shown = " ".join(f"({x}, {y})" for x, y in pixels[:SHOWN_PIXELS])
+    return shown + (" …" if total > SHOWN_PIXELS else "")
+
+
+def failure_text(c: ShaderCheck) -> str:
+    """One line: the first step that diverges, its line, the probe and the pixels; or that all passed."""
+    step = c.first_failure
+    if step is None:
+        return f"PASS: {c.shader}: every step within its budget in {len(c.probes)} probe scenes."
+    where = f"line {step.line}" if step.line else "no line"
+    if step.problem:
+        return f"FAIL: {c.shader}: the first step that diverges is `{step.variable}` ({where}): {step.problem}"
+    r = step.first_failure
+    v = r.verdict
+    hit = f", run {r.hit}" if r.hit else ""
+    what = "reached where the paper says it is not (or the reverse)" if v.reach_mismatch else (
+        f"error up to {_ulps(v.max_error_ulp)} ULP ({v.max_error_abs:.3g} absolute)")
+    return (f"FAIL: {c.shader}: the first step that diverges is `{step.variable}` ({where}), probe "
+            f"'{r.probe}'{hit}: {len(v.failing)} of {v.compared + v.reach_mismatch} pixels, {what}; "
+            f"at {_pixels_text(v.failing, len(v.failing))} [GL window coordinates]")
+
+
+def print_check(console, c: ShaderCheck) -> None:
+    """A rich table: per step its line, worst error and tolerance (ULP and absolute), share used, verdict."""
+    from rich import box
+    from rich.table import Table
+    from rich.text import Text
+    against = "its own paper" if c.against == c.shader else f"the paper of {c.against}"
+    title = (f"{c.shader} against {against}: {len(c.steps)} steps × {len(c.probes)} probe scenes "
+             f"({', '.join(p.name for p in c.probes)})")
+    table = Table(box=box.SIMPLE_HEAD, title=title, title_justify="left")
+    for col in ("variable", "line", "error ULP", "error abs", "tolerance ULP", "tolerance abs", "used",
+                "worst at", "verdict"):
+        table.add_column(col, justify="left" if col in ("variable", "worst at", "verdict") else "right")
+    for s in c.steps:
+        w = s.worst
+        if w is None:
+            table.add_row(s.variable, str(s.line or "—"), *["—"] * 6, Text("missing", style="red"))
+            continue
+        v = w.verdict
+        at = f"{w.probe}{f' #{w.hit}' if w.hit else ''} {v.worst}" if v.worst else w.probe
+        verdict = Text("ok", style="green") if s.passed else Text("FAIL", style="bold red")
+        table.add_row(s.variable, str(s.line or "—"), _ulps(v.error_ulp), f"{v.error_abs:.3g}",
+                      _ulps(v.tolerance_ulp), f"{v.tolerance_abs:.3g}", f"{100 * min(v.used, 9.99):.0f}%",
+                      at, verdict)
+    console.print(table)
+    console.print(Text(failure_text(c), style="green" if c.passed else "bold red"))
+
+
+# -- inspect --paper --------------------------------------------------------------------------------
+
+
+def paper_run(runs: list[Step], hit: int | None) -> Step:
+    """The run of a step an inspection captured: the `hit`-th, or the last."""
+    return runs[(hit or len(runs)) - 1] if 0 < (hit or len(runs)) <= len(runs) else runs[-1]
+
+
+def side_by_side(insp: Inspection, step: Step, pixels: list[tuple[int, int]]) -> tuple[Verdict, list[dict]]:
+    """The GPU's and the paper's value at each pixel, with the error and tolerance in ULP and absolute.
+
+    Returns:
+        (the verdict over every rendered pixel, one dict per pixel).
+    """
+    value: Approx = step.value
+    h, w = insp.states.shape
+    c = insp.values.shape[-1]
+    verdict = judge(insp.values, insp.frame.captured, value, step.reached, insp.states != State.NOT_RENDERED)
+    expected = value.expected((h, w, c))
+    tol = value.tolerance((h, w))
+    unit = ulp_unit(np.maximum(np.broadcast_to(value.mag, (h, w)),
+                               np.linalg.norm(np.nan_to_num(expected.astype(np.float64)), axis=-1)))
+    rows = []
+    for x, y in pixels:
+        p = insp.at(x, y)
+        reached = RAN if step.reached is None else int(step.reached[y, x])
+        err = None if p.value is None else float(np.max(np.abs(p.value.astype(np.float64) - expected[y, x])))
+        ok = (x, y) not in verdict.failing
+        rows.append({"x": x, "y": y, "state": p.state.label,
+                     "gpu": None if p.value is None else [number(v) for v in p.value],
+                     "paper": [number(v) for v in expected[y, x]] if reached != 0 else None,
+                     "error_ulp": None if err is None else number(err / unit[y, x]),
+                     "error_abs": None if err is None else number(err),
+                     "tolerance_ulp": number(tol[y, x] / unit[y, x]), "tolerance_abs": number(tol[y, x]),
+                     "ok": ok})
+    return verdict, rows
+
+
+def print_side_by_side(console, insp: Inspection, step: Step, pixels: list[tuple[int, int]]) -> None:
+    """A rich table of GPU and paper per pixel, and the verdict over the whole frame."""
+    from rich import box
+    from rich.table import Table
+    from rich.text import Text
+    verdict, rows = side_by_side(insp, step, pixels)
+    table = Table(box=box.SIMPLE_HEAD, title=f"`{insp.variable}` in {insp.shader}: GPU beside the paper "
+                  f"(ops: {', '.join(sorted(step.ops)) or 'none'})", title_justify="left")
+    for col in ("x", "y", "state", "GPU", "paper", "error ULP", "tolerance ULP", "verdict"):
+        table.add_column(col, justify="right" if col in ("x", "y") or "ULP" in col else "left")
+    for r in rows:
+        gpu = format_value(None if r["gpu"] is None else np.array(r["gpu"], np.float32), insp.gtype)
+        paper = "not run" if r["paper"] is None else format_value(np.array(r["paper"], np.float32), insp.gtype)
+        table.add_row(str(r["x"]), str(r["y"]), r["state"], gpu, paper,
+                      "—" if r["error_ulp"] is None else _ulps(float(r["error_ulp"])),
+                      _ulps(float(r["tolerance_ulp"])),
+                      Text("ok", style="green") if r["ok"] else Text("FAIL", style="bold red"))
+    console.print(table)
+    whole = (f"whole frame: {verdict.compared} pixels compared, worst error {_ulps(verdict.error_ulp)} ULP "
+             f"({verdict.error_abs:.3g} absolute) against a tolerance of {_ulps(verdict.tolerance_ulp)} ULP "
+             f"({verdict.tolerance_abs:.3g} absolute)")
+    console.print(Text(whole + (": ok" if verdict.passed else f": {len(verdict.failing)} pixels FAIL"),
+                       style="green" if verdict.passed else "bold red"))
+
+
+def paper_json(insp: Inspection, step: Step, pixels: list[tuple[int, int]]) -> dict:
+    """The ``paper`` part of ``inspect --paper --json``."""
+    verdict, rows = side_by_side(insp, step, pixels)
+    return {"ops": sorted(step.ops), "verdict": _verdict_json(verdict), "pixels": rows}
+
+
+# -- tangent --------------------------------------------------------------------------------------
+
+
+def _vec(v) -> str:
+    return "(" + ", ".join(f"{float(x) + 0.0:g}" for x in np.ravel(v)) + ")"
+
+
+def _list(v) -> list:
+    return [number(float(x) + 0.0) for x in np.ravel(v)]
+
+
+def tangent_json(face: FaceTangent, formula: TriangleTangent, printed: TriangleTangent) -> dict:
+    """The tangent steps as JSON: E21, E31, T, B, N, M_wt (rows), the formula and the handout's slip."""
+    def triangle(t: TriangleTangent) -> dict:
+        return {"v1": _list(t.v1), "v2": _list(t.v2), "st1": _list(t.st1), "st2": _list(t.st2),
+                "det": number(float(t.det) + 0.0), "coef": number(float(t.coef)), "tangent": _list(t.tangent)}
+    return {"E21": {"xyz": _list(face.e21[0]), "uv": _list(face.e21[1])},
+            "E31": {"xyz": _list(face.e31[0]), "uv": _list(face.e31[1])},
+            "edge": face.edge, "T_raw": _list(face.t_raw), "T": _list(face.t), "N_raw": _list(face.n_raw),
+            "N": _list(face.n), "B": _list(face.b), "M_wt": [_list(row) for row in face.m_wt],
+            "formula": triangle(formula), "as_printed": triangle(printed), "notes": face.notes}
+
+
+def tangent_lines(face: FaceTangent, formula: TriangleTangent, printed: TriangleTangent) -> list[str]:
+    """The handout's steps for this triangle, one line each, with every number filled in."""
+    (e21, uv21), (e31, uv31) = face.e21, face.e31
+    xyz, uv = (e21, uv21) if face.edge == "E21" else (e31, uv31)
+    rows = [" ".join(f"{float(x) + 0.0:>5g}" for x in row) for row in face.m_wt]
+    lines = [
+        "Step 1: edge vectors (xyz & uv)",
+        f"  E21 = V2 - V1 = {_vec(e21)} & {_vec(uv21)}",
+        f"  E31 = V3 - V1 = {_vec(e31)} & {_vec(uv31)}",
+        f"Step 2: T = {face.edge}.xyz / {face.edge}.u = {_vec(xyz)} / {float(uv[0]) + 0.0:g} = {_vec(face.t_raw)}",
+        f"  T = normalize(T) = {_vec(face.t)}",
+        f"Step 3: N = E21 x E31 = {_vec(face.n_raw)}",
+        f"  N = normalize(N) = {_vec(face.n)}",
+        f"Step 4: B = T x N = {_vec(face.b)}",
+        "Step 5: M_wt, rows T, B, N:",
+        *[f"  ( {r} )" for r in rows],
+        "The handout's per-triangle formula (generatTangent, st2 from s[3]):",
+        f"  st1 = {_vec(formula.st1)}, st2 = {_vec(formula.st2)}, "
+        f"coef = 1 / (st1.s*st2.t - st2.s*st1.t) = 1 / {float(formula.det) + 0.0:g} = {float(formula.coef):g}",
+        f"  tangent = coef * (v1*st2.t - v2*st1.t) = {_vec(formula.tangent)}",
+        "As printed in the handout (st2 from s[2] again, a copy of st1):",
+        f"  st2 = {_vec(printed.st2)}, det = {float(printed.det) + 0.0:g}, coef = {float(printed.coef):g}, "
+        f"tangent = {_vec(printed.tangent)}",
+    ]
+    return lines + [f"note: {n}" for n in face.notes]
