@@ -6,6 +6,7 @@
 """
 
 from .decode import ENCODINGS, GLSL_TYPES, GlslType, State
+from .encodings import Encoding, Flag
 from .errors import (BadValue, CompileError, NoContext, NoStatement, NotCapturable, NotInScope,
                      ShaderDbgError, ShaderNotFound, UnknownVariable, UsageError)
 from .instrument import Probe
@@ -16,6 +17,6 @@ from .session import Inspection, Inspector, PixelValue, Shader, default_inspecto
 __all__ = [
     "inspect", "variables", "load", "parse", "Inspector", "default_inspector", "Inspection",
     "PixelValue", "Shader", "ShaderInfo", "Probe", "SceneSpec", "State", "GlslType", "GLSL_TYPES",
-    "ENCODINGS", "ShaderDbgError", "UsageError", "BadValue", "CompileError", "NoContext",
+    "ENCODINGS", "Encoding", "Flag", "ShaderDbgError", "UsageError", "BadValue", "CompileError", "NoContext",
     "NoStatement", "NotCapturable", "NotInScope", "ShaderNotFound", "UnknownVariable",
 ]

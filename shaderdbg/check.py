@@ -272,10 +272,8 @@ class Checker:
         paper = papers.paper_of(name)
         sh = load(source)
         probes = probe_scenes(name)
-        first = paper.evaluate(papers.Inputs.of_scene(resolve(sh.info, probes[0].spec)))
-        names = sorted(first.steps, key=lambda n: (_line_of(sh, n) or 10 ** 9, list(first.steps).index(n)))
-        runs = {n: len(first.steps[n]) for n in names}
-        return sh, name, paper, probes, names, runs, sum(runs.values()) * len(probes)
+        runs = dict(named_steps(name, sh))
+        return sh, name, paper, probes, list(runs), runs, sum(runs.values()) * len(probes)
 
     def _tick(self, what: str, n: int = 1) -> None:
         self._done += n
@@ -320,6 +318,21 @@ class Checker:
             if step.line is None and step.problem is None:
                 step.problem = f"not assigned in {sh.name}"
         return ShaderCheck(sh.name, name, probes, [results[n] for n in names], renderer)
+
+
+def named_steps(name: str, shader: Shader | str | None = None) -> list[tuple[str, int]]:
+    """A bundled shader's paper steps in `shader`'s source order (default: its own), with their runs.
+
+    Worked out on the default scene without GL (the paper needs only the inputs).
+
+    Returns:
+        [(variable, runs per fragment)]; a step that `shader` lacks comes last.
+    """
+    sh = load(shader or name)
+    first = papers.paper_of(name).evaluate(papers.Inputs.of_scene(resolve(sh.info, load(name).default_scene)))
+    order = list(first.steps)
+    names = sorted(order, key=lambda n: (_line_of(sh, n) or 10 ** 9, order.index(n)))
+    return [(n, len(first.steps[n])) for n in names]
 
 
 def bundled_with_papers() -> list[str]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import sys
 
 import click
 
@@ -75,7 +76,7 @@ def check(shaders, against, renderer, timings, as_json):
     if measured is not None:
         _console(stderr=True).print(paperview.timings_text(measured, len(checks)), highlight=False)
     if not all(c.passed for c in checks):
-        raise click.exceptions.Exit(1)
+        sys.exit(1)     # the documented code: a check did not hold
 
 
 @cli.command()

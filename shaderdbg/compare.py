@@ -115,10 +115,10 @@ class Approx:
         return add(other, self)
 
     def __sub__(self, other):
-        return add(self, -lift(other))
+        return add(self, -lift(other), op="-")
 
     def __rsub__(self, other):
-        return add(other, -self)
+        return add(other, -self, op="-")
 
     def __mul__(self, other):
         return mul(self, other)
@@ -174,13 +174,13 @@ def _ops(*parts, op: str) -> frozenset:
     return frozenset(out)
 
 
-def add(a, b) -> Approx:
-    """a + b, correctly rounded."""
+def add(a, b, op: str = "+") -> Approx:
+    """a + b (or a − b, given as a + (−b)), correctly rounded."""
     a, b = lift(a), lift(b)
     v = a.value + b.value
     c = v.shape[-1]
     (ea, ma), (eb, mb) = _spread(a, c), _spread(b, c)
-    return Approx(v, ea + eb + _rounding(v, 0.5), ma + mb, _ops(a, b, op="+"))
+    return Approx(v, ea + eb + _rounding(v, 0.5), ma + mb, _ops(a, b, op=op))
 
 
 def mul(a, b) -> Approx:
@@ -505,6 +505,18 @@ def ulp_unit(mag: np.ndarray) -> np.ndarray:
     """
     m = np.maximum(np.abs(np.asarray(mag, np.float64)), FLUSH / ULP)
     return np.spacing(m.astype(np.float32)).astype(np.float64)
+
+
+def tightest(paper: Approx, budget: np.ndarray, pixels: tuple[np.ndarray, np.ndarray]) -> tuple[float, float]:
+    """The smallest budget among `pixels` (ys, xs): (absolute, in ULPs of its magnitude)."""
+    ys, xs = pixels
+    if not len(xs):
+        return 0.0, 0.0
+    i = int(np.argmin(budget[ys, xs]))
+    y, x = ys[i], xs[i]
+    mag = np.broadcast_to(paper.mag, budget.shape)[y, x]
+    return float(budget[y, x]), float(budget[y, x] / ulp_unit(max(mag, _norm(paper.expected(budget.shape + (
+        paper.components,))[y, x].astype(np.float64)))))
 
 
 def judge(actual: np.ndarray, captured: np.ndarray, paper: Approx, reached: np.ndarray | None = None,

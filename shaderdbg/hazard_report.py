@@ -53,7 +53,8 @@ def print_hazards(console, hmap: HazardMap, limit: int = 3) -> None:
         shown = " ".join(f"{x},{y}" for x, y in where[:limit]) + (" …" if len(where) > limit else "")
         call = f"{s.variable} = …" if s.variable else s.text
         table.add_row(str(s.line), s.function, call, Text(s.kind, style="bold red"), str(len(where)), shown)
-    console.print(table)
+    from .measure_tables import print_wide
+    print_wide(console, table)
 
 
 def write_map(insp, path: str | Path) -> Path:

@@ -83,6 +83,7 @@ class Instrumented:
     held: dict[str, str] = field(default_factory=dict)     # input/uniform path -> uniform holding it
     swept: dict[str, str] = field(default_factory=dict)    # input/uniform path -> texture sweeping it
     renamed: dict[str, str] = field(default_factory=dict)  # user uniform -> its new name
+    capture: str = ""                                        # the capture statement placed at each site
 
 
 def plan_capture(info: ShaderInfo, probe: Probe) -> CapturePlan:
@@ -291,6 +292,7 @@ def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[s
         tail = " return;" if func is not None and func.return_type == "void" else ""
         edits.append((start, end, "{ _sdbg_discard();" + tail + " }"))
     capture = f"if (_sdbg_take()) _sdbg_capture({' '.join(plan.probe.expression.split())});"
+    out.capture = capture
     entry, exit_ = [], []
     for site in plan.sites:
         if site.kind == "entry":

@@ -1,16 +1,4 @@
-"""GLSL 1.10/1.20 shaders as core 3.30: legacy built-ins rewritten on the parse tree, and the fixed-function state that feeds them.
-
-The mapping lives here and only here. ``translate`` rewrites a legacy shader into
-an ordinary 3.30 one, every user line on its own line: a built-in ``gl_X`` becomes
-a declaration named ``sdbg_gl_X`` (a uniform, an input or an output; the structs
-and texture helpers come from ``glsl/legacy.glsl``), joined onto the line of the
-shader's first declaration. The rest of the pipeline sees a 3.30 shader.
-``Translation.prepare`` turns a scene given in legacy names (``--set
-gl_LightSource[0].diffuse=…``) into one in the translated names, holding every
-fixed-function value the shader reads at its OpenGL 2.1 default, at the value
-given, or derived from those as fixed-function GL derives it (``fixed_function_state``);
-the ``LegacyState`` it returns puts the legacy names back into reports and messages.
-"""
+"""GLSL 1.10/1.20 shaders as core 3.30: built-ins rewritten on the parse tree, and the fixed-function state that feeds them."""
 
 from __future__ import annotations
 
@@ -20,6 +8,7 @@ import functools
 import math
 import re
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -28,6 +17,17 @@ from .decode import glsl_type
 from .errors import BadValue, CompileError, ShaderDbgError, UnknownVariable, UsageError, close_matches
 from .parse import ShaderInfo, parse, syntax_tree
 from .scene import SceneSpec, value_of
+
+# The name mapping lives here and only here. `translate` rewrites a legacy shader into an
+# ordinary 3.30 one, every user line on its own line: a built-in gl_X becomes a declaration
+# named sdbg_gl_X (a uniform, an input or an output; the structs and texture helpers come
+# from glsl/legacy.glsl) joined onto the line of the shader's first declaration, so the rest
+# of the pipeline sees a 3.30 shader. `Translation.prepare` turns a scene given in legacy
+# names (--set gl_LightSource[0].diffuse=…) into one in the translated names, holding every
+# fixed-function value the shader reads at the value given, else derived from its sources as
+# fixed-function GL derives it, else at OpenGL 2.1's default (`fixed_function_state`, numpy);
+# the `LegacyState` it returns, and `own_names`, put the legacy names back into reports and
+# messages.
 
 PREFIX = "sdbg_"
 CORE_VERSION = "#version 330 core"
@@ -130,9 +130,16 @@ _PATH_RE = re.compile(r"^(gl_\w+)(?:\[(\d+)\])?(?:\.(\w+))?$")
 _CORE_RE = re.compile(r"\bsdbg_\w+")
 
 
+class _Library(NamedTuple):
+    """glsl/legacy.glsl, by legacy name: struct declarations, struct fields, helper overloads (text, has bias)."""
+
+    structs: dict[str, str]
+    fields: dict[str, list[tuple[str, str, tuple]]]
+    helpers: dict[str, list[tuple[str, bool]]]
+
+
 @functools.cache
-def _library() -> tuple[dict[str, str], dict[str, list[tuple[str, str, tuple]]], dict[str, list[tuple[str, bool]]]]:
-    """glsl/legacy.glsl: struct declarations and fields by legacy struct name, helper functions by legacy name."""
+def _library() -> _Library:
     text = resources.glsl("legacy")
     info = parse(text)
     data = text.encode()
@@ -146,12 +153,12 @@ def _library() -> tuple[dict[str, str], dict[str, list[tuple[str, str, tuple]]],
             core = body.split("(", 1)[0].split()[-1]
             helpers.setdefault(core[len(PREFIX):], []).append((body, "sdbg_bias" in body))
     fields = {name[len(PREFIX):]: list(f) for name, f in info.structs.items()}
-    return structs, fields, helpers
+    return _Library(structs, fields, helpers)
 
 
 def struct_fields(struct: str) -> list[tuple[str, str]]:
     """(field, type) of a legacy struct (``gl_LightSourceParameters``), in the spec's order."""
-    return [(f, t) for f, t, _ in _library()[1][struct]]
+    return [(f, t) for f, t, _ in _library().fields[struct]]
 
 
 # -- translation --------------------------------------------------------------------------
@@ -238,8 +245,8 @@ class _Translator:
     def call(self, node) -> bool:
         callee = node.child_by_field_name("function")
         name = self.text(callee) if callee is not None else ""
-        if name in _library()[2]:
-            core = re.search(r"return (?:vec4\(vec3\()?(\w+)\(", _library()[2][name][0][0]).group(1)
+        if name in _library().helpers:
+            core = re.search(r"return (?:vec4\(vec3\()?(\w+)\(", _library().helpers[name][0][0]).group(1)
             self.use(name, "function", callee, f"{PREFIX}{name}, a helper calling {core}()")
             self.edits.append((callee.start_byte, callee.end_byte, PREFIX + name))
         elif name == "ftransform" and self.stage == "vertex":
@@ -294,7 +301,7 @@ class _Translator:
                 target = parent
             else:
                 u.indices = None
-        if b.type in _library()[1]:
+        if b.type in _library().fields:
             up = target.parent
             if up is not None and up.type == "field_expression" and up.child_by_field_name("argument") == target:
                 fname = self.text(up.child_by_field_name("field"))
@@ -401,7 +408,7 @@ def translate(source: str, stage: str = "fragment", name: str = "<shader>") -> "
         t.edits.append((info.first_declaration, info.first_declaration, declarations + " "))
     names = {(b.core or PREFIX + n): n for n, b in t.table.items() if n in t.uses}
     names |= {PREFIX + n: n for n, u in t.uses.items() if u.kind == "function"}
-    names |= {PREFIX + s: s for s in _library()[0]}
+    names |= {PREFIX + s: s for s in _library().structs}
     return Translation(_apply(t.data, t.edits), "" if info.version else PREAMBLE, stage, info.version,
                        t.uses, names, source)
 
@@ -465,7 +472,7 @@ class Translation:
             if b.kind in ("uniform", "input", "attribute"):
                 indices = [None] if not b.size else sorted(u.indices) if u.indices is not None else range(u.size or b.size)
                 paths = _leaf_paths(name, b, indices)
-                struct = b.type in _library()[1]
+                struct = b.type in _library().fields
                 out |= {p for p in paths if not struct or u.fields is None or _PATH_RE.match(p).group(3) in u.fields}
         return out
 
@@ -476,7 +483,7 @@ class Translation:
             UsageError: the probe names a legacy built-in the shader does not use (so it
                 has no translated counterpart), or one it cannot mean.
         """
-        if "gl_" not in text and not any(n in text for n in _library()[2]):
+        if "gl_" not in text and not any(n in text for n in _library().helpers):
             return text
         head = "void main() { "
         wrapper = f"{head}{text}; }}"
@@ -572,7 +579,7 @@ class Translation:
         if not b.size and index is not None:
             raise BadValue(f"'{path}': {root} is not an array.")
         element = f"{root}[{index}]" if b.size else root
-        if b.type in _library()[1]:
+        if b.type in _library().fields:
             known = [f"{element}.{f}" for f, _ in struct_fields(b.type)]
             if fname is None or f"{element}.{fname}" not in known:
                 raise UnknownVariable(path, known, what=f"field of {element} for {option}")
@@ -616,7 +623,7 @@ def _is_legacy(path: str) -> bool:
 
 
 def _leaf_paths(name: str, b: Builtin, indices) -> dict[str, str]:
-    fields = struct_fields(b.type) if b.type in _library()[1] else [(None, b.type)]
+    fields = struct_fields(b.type) if b.type in _library().fields else [(None, b.type)]
     return {name + (f"[{i}]" if i is not None else "") + (f".{f}" if f else ""): t
             for i in indices for f, t in fields}
 
@@ -853,7 +860,10 @@ def parsed(source: str, name: str, stage: str = "fragment") -> tuple[ShaderInfo,
     translation = translate(source, stage, name) if stage == "fragment" else None
     if translation is None:
         return parse(source), None
-    return dataclasses.replace(parse(translation.source), version=330, version_profile="core"), translation
+    info = parse(translation.source)
+    # the helpers' statements share the user's first declaration line, but are no place of the user's
+    mine = [s for s in info.statements if s.function not in translation.names]
+    return dataclasses.replace(info, version=330, version_profile="core", statements=mine), translation
 
 
 def prepare(translation: Translation | None, spec: SceneSpec, probe: str, vertex_stage: bool = False):
@@ -887,10 +897,10 @@ def own_names(translation: Translation | None):
     except ShaderDbgError as e:
         if translation is not None:
             user, core = translation.user_source.splitlines(), translation.source.splitlines()
-            e.message, e.detail = translation.shown(e.message), translation.shown(e.detail)
             for mine, theirs in zip(user, core):
                 if mine != theirs and theirs.strip() and theirs.strip() in e.message:
                     e.message = e.message.replace(theirs.strip(), mine.strip())
+            e.message, e.detail = translation.shown(e.message), translation.shown(e.detail)
             e.args = (e.message,)
             if isinstance(e, CompileError) and e.line and e.line <= len(user):
                 e.source_line = user[e.line - 1]

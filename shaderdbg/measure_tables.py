@@ -14,7 +14,8 @@ _VERDICT_STYLE = {"exact": "green", "within promise": "cyan", "flagged": "yellow
 PIPE_WIDTH = 160
 
 
-def _print(console: Console, table: Table) -> None:
+def print_wide(console: Console, table: Table) -> None:
+    """Print a wide table: at the terminal's width, or at least PIPE_WIDTH into a pipe or a file."""
     if console.is_terminal:
         console.print(table)
         return
@@ -39,7 +40,7 @@ def print_bench(console: Console, summary: list[dict]) -> None:
         table.add_row(s["encoding"], f"{s['width']}x{s['height']}", f"{s['warm_ms']:.3f}", f"{s['compile_ms']:.2f}",
                       f"{s['max_abs']:.3g}", f"{s['mean_abs']:.3g}", f"{s['max_ulp']:.3g}", f"{s['mean_ulp']:.3g}",
                       str(s["flagged"]), Text(front, style="bold" if front else ""))
-    _print(console, table)
+    print_wide(console, table)
 
 
 def print_matrix(console: Console, results) -> None:
@@ -59,7 +60,7 @@ def print_matrix(console: Console, results) -> None:
             verdict = ", ".join(r.flags) if r.flags else r.verdict
             row.append(Text(f"{format_number(float(r.got))}  {verdict}", style=_VERDICT_STYLE[r.verdict]))
         table.add_row(*row)
-    _print(console, table)
+    print_wide(console, table)
 
 
 def print_scenes(console: Console, results) -> None:
@@ -76,7 +77,7 @@ def print_scenes(console: Console, results) -> None:
                           Text("yes" if v["within"] else "no", style="green" if v["within"] else "bold red"),
                           Text(fired or "none", style="yellow" if fired else "dim") if i == 0 else "")
         table.add_section()
-    _print(console, table)
+    print_wide(console, table)
 
 
 def _vector(items: list) -> str:

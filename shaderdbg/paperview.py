@@ -118,21 +118,24 @@ def print_check(console, c: ShaderCheck) -> None:
     against = "its own paper" if c.against == c.shader else f"the paper of {c.against}"
     title = (f"{c.shader} against {against}: {len(c.steps)} steps × {len(c.probes)} probe scenes "
              f"({', '.join(p.name for p in c.probes)})")
-    table = Table(box=box.SIMPLE_HEAD, title=title, title_justify="left")
-    for col in ("variable", "line", "error ULP", "error abs", "tolerance ULP", "tolerance abs", "used",
-                "worst at", "verdict"):
-        table.add_column(col, justify="left" if col in ("variable", "worst at", "verdict") else "right")
+    table = Table(box=box.SIMPLE_HEAD, title=title, title_justify="left", pad_edge=False, collapse_padding=True)
+    table.add_column("variable", no_wrap=True)
+    table.add_column("line", justify="right", no_wrap=True)
+    table.add_column("ULP err/tol", justify="right", no_wrap=True)
+    table.add_column("abs err/tol", justify="right", no_wrap=True)
+    table.add_column("worst in", no_wrap=True, overflow="ellipsis")
+    table.add_column("verdict", no_wrap=True)
     for s in c.steps:
         w = s.worst
         if w is None:
-            table.add_row(s.variable, str(s.line or "—"), *["—"] * 6, Text("missing", style="red"))
+            table.add_row(s.variable, str(s.line or "—"), "—", "—", "—", Text("missing", style="red"))
             continue
         v = w.verdict
-        at = f"{w.probe}{f' #{w.hit}' if w.hit else ''} {v.worst}" if v.worst else w.probe
-        verdict = Text("ok", style="green") if s.passed else Text("FAIL", style="bold red")
-        table.add_row(s.variable, str(s.line or "—"), _ulps(v.error_ulp), f"{v.error_abs:.3g}",
-                      _ulps(v.tolerance_ulp), f"{v.tolerance_abs:.3g}", f"{100 * min(v.used, 9.99):.0f}%",
-                      at, verdict)
+        used = f"{100 * v.used:.0f}%" if v.used < 10 else f"{min(v.used, 999):.0f}×"
+        verdict = Text(f"ok {used}", style="green") if s.passed else Text(f"FAIL {used}", style="bold red")
+        table.add_row(s.variable, str(s.line or "—"), f"{_ulps(v.error_ulp)}/{_ulps(v.tolerance_ulp)}",
+                      f"{v.error_abs:.2g}/{v.tolerance_abs:.2g}", w.probe + (f" #{w.hit}" if w.hit else ""),
+                      verdict)
     console.print(table)
     console.print(Text(failure_text(c), style="green" if c.passed else "bold red"))
 

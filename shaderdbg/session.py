@@ -370,12 +370,21 @@ class Inspector:
 
     def _program(self, sh: Shader, inst: Instrumented, vstage=None):
         vertex = resources.glsl("fullscreen_vert") if vstage is None else vstage.source
+        preamble = sh.legacy.preamble if sh.legacy else ""
         try:
-            return self.renderer.program(vertex, (sh.legacy.preamble if sh.legacy else "") + inst.source)
+            return self.renderer.program(vertex, preamble + inst.source)
         except render.ShaderFailed as e:
             if vstage is not None and e.failure.stage == "vertex":
                 raise _vertex_error(vstage, e.failure) from None
-            raise self._compile_error(sh, inst, e.failure) from None
+            error = self._compile_error(sh, inst, e.failure)
+        if isinstance(error, NotCapturable):
+            # the probe looks at fault; without it, does the user's shader compile?
+            try:
+                self.renderer.program(vertex, preamble + inst.source.replace(inst.capture, ""))
+            except render.ShaderFailed as e:
+                error = self._compile_error(sh, dataclasses.replace(inst, plan=dataclasses.replace(
+                    inst.plan, sites=[])), e.failure)
+        raise error
 
     def _compile_error(self, sh: Shader, inst: Instrumented, failure: render.DriverLog) -> Exception:
         """Say whose fault a failed compile is: the user's line, or a probe that cannot be captured.

@@ -31,7 +31,7 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
     table = Table(box=box.SIMPLE_HEAD)
     for col in ("x", "y", "state", "value", "hits"):
         table.add_column(col, justify="right" if col in ("x", "y", "hits") else "left")
-    if insp.encoding.name == "bits":
+    if insp.encoding.name in ("bits", "rgba8-packed"):      # the bit-exact encodings show the patterns
         table.add_column("bits")
     for name in insp.received:          # with a vertex stage: what the rasterizer delivered
         table.add_column(f"{name} (received)")
@@ -40,7 +40,7 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         row = [str(x), str(y), Text(p.state.label, style=_STATE_STYLE[p.state]),
                Text(report.format_value(p.value, gtype, p.flags), style="bold red" if _broke(p) else ""),
                str(p.hits)]
-        if insp.encoding.name == "bits":
+        if insp.encoding.name in ("bits", "rgba8-packed"):
             row.append(" ".join(f"{int(b):08x}" for b in p.bits) if p.bits is not None else "—")
         for values in insp.received.values():
             covered = p.state != State.NOT_RENDERED

@@ -249,6 +249,71 @@ def assert_state(shader, variable: str, state: str, *, at=None, inspector: Inspe
     return insp
 
 
+@dataclass(frozen=True, eq=False)
+class _PaperTolerance(Tolerance):
+    """A per-pixel absolute budget (atol gathered at the compared pixels) with its own description."""
+
+    label: str = ""
+
+    def __str__(self) -> str:
+        return self.label
+
+
+def assert_paper(shader, variable: str, *, against: str | None = None, hit: int | None = None,
+                 set: dict | None = None, vary: dict | None = None, vary_y: dict | None = None,
+                 textures: dict | None = None, size=None, at=None,
+                 inspector: Inspector | None = None) -> Inspection:
+    """Assert that `variable` has its paper value (``shaderdbg.paper``) within the GLSL 4.60 budget.
+
+    Args:
+        shader: a bundled shader's name, or a path to an edited copy of one (with `against`).
+        variable: a named step of the shader's paper.
+        against: the bundled shader whose paper and default scene apply (default: `shader`).
+        hit: which run of a step in a loop (default: the last).
+        set, vary, vary_y, textures, size: replace entries of the bundled default scene.
+        at: only these pixels (GL window coordinates).
+        inspector: the Inspector to use (default: the shared one).
+
+    Returns:
+        The Inspection.
+
+    Raises:
+        AssertionError: numpy.testing-style (see ``assert_var``), with each pixel's error
+            against its own budget; or the step ran where the paper says the fragment was
+            discarded before it.
+    """
+    __tracebackhide__ = True
+    from . import paper
+    from .paper.registry import RAN, SKIPPED
+    from .scene import SceneSpec
+    from .session import load
+    name = against or str(shader)
+    base = load(name).default_scene
+    spec = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}),
+                     base.size if size is None else size).merged_over(base)
+    insp = _run(shader, variable, inspector, hit=hit, set=spec.set, vary=spec.vary, vary_y=spec.vary_y,
+                textures=spec.textures, size=spec.size, at=at)
+    runs = paper.evaluate(name, paper.Inputs.of_inspection(insp)).runs(variable)
+    step = runs[(hit or len(runs)) - 1]
+    ys, xs = _pixels(insp, at)
+    reached = np.full(insp.states.shape, RAN, np.int8) if step.reached is None else step.reached
+    skipped = (reached[ys, xs] == SKIPPED) & insp.frame.captured[ys, xs]
+    if skipped.any():
+        bad = list(zip(xs[skipped].tolist(), ys[skipped].tolist()))
+        raise AssertionError(f"`{variable}` in {insp.shader} ran at {len(bad)} pixels where the paper of {name} "
+                             f"says the fragment was discarded before it: "
+                             + ", ".join(f"({x}, {y})" for x, y in bad[:SHOWN_PIXELS]))
+    keep = reached[ys, xs] == RAN
+    ys, xs = ys[keep], xs[keep]
+    from .compare import tightest
+    budget = step.value.tolerance(insp.states.shape)
+    least_abs, least_ulp = tightest(step.value, budget, (ys, xs))
+    tol = _PaperTolerance(atol=budget[ys, xs][:, None], label=f"the GLSL 4.60 budget of {name}'s paper, "
+                          f"per pixel, the tightest {least_ulp:.3g} ULP or {least_abs:.2g} absolute")
+    compare(insp, step.value.expected(insp.values.shape), tol, (ys, xs))
+    return insp
+
+
 def inputs_per_pixel(insp: Inspection) -> dict[str, np.ndarray]:
     """Every input and uniform as a per-pixel float64 array: (H, W) for scalars, (H, W, C) else."""
     out = {}
@@ -304,5 +369,5 @@ def _write_failure_maps(insp: Inspection, expected: np.ndarray) -> str:
     return str(FAILURE_DIR.resolve() / f"{stem}-*.png")
 
 
-__all__ = ["assert_var", "assert_finite", "assert_state", "compare", "inputs_per_pixel",
+__all__ = ["assert_var", "assert_finite", "assert_state", "assert_paper", "compare", "inputs_per_pixel",
            "ulp_distance", "Tolerance", "FAILURE_DIR"]

@@ -175,3 +175,11 @@ def test_python_dash_m_runs_the_cli():
     """`python -m shaderdbg` is the same CLI."""
     proc = _cli("shaders")
     assert proc.returncode == 0 and "blinn_phong" in proc.stdout
+
+
+def test_error_on_the_probes_own_line_is_the_shaders(gl, shader_file):
+    """A compile error on the very line the probe sits on is still the user's error (exit 4), not the probe's."""
+    path = shader_file("#version 330 core\nin vec3 n;\nout vec4 c;\nvoid main() {\n"
+                       "    float x = dot(n, n) + undefined_thing;\n    c = vec4(x);\n}\n")
+    err = run("inspect", "x", "--shader", path, code=4).stderr
+    assert err.startswith(f"error: {path}:5: fragment shader does not compile: `undefined_thing' undeclared")

@@ -555,3 +555,10 @@ def test_cli_bad_legacy_names_are_clear_errors(shader_file):
     path = shader_file("void main()\n{\n    gl_FragColor = gl_LightSource[0].difuse;\n}\n", name="lab.frag")
     bad_src = run("inspect", "gl_FragColor", "--shader", path, code=4)
     assert "lab.frag:3" in bad_src.stderr and "Did you mean diffuse" in bad_src.stderr
+
+
+def test_the_first_declaration_line_holds_no_statement_of_the_users(gl):
+    """The translation's helpers share line 1 of bump_map.frag; --line 1 still has no statement to capture."""
+    with pytest.raises(shaderdbg.NoStatement) as err:
+        gl.inspect(shader("bump_map.frag"), "diffuse", line=1, size=(1, 1))
+    assert "uniform sampler2D BumpTex; //The bump-map" in err.value.message and "sdbg" not in err.value.message
