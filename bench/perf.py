@@ -200,15 +200,7 @@ def _floor_inputs(scene, inst):
 
 def _drop_programs(renderer) -> bool:
     """Empty the Renderer's program cache, releasing programs and their VAOs (not timed)."""
-    progs, vaos = getattr(renderer, "_programs", None), getattr(renderer, "_vaos", None)
-    if progs is None or vaos is None:
-        return False
-    for prog in list(progs.values()):
-        vao = vaos.pop(id(prog), None)
-        if vao is not None:
-            vao.release()
-        prog.release()
-    progs.clear()
+    renderer.forget_programs()
     return True
 
 
@@ -226,7 +218,7 @@ def bench_warm(args) -> dict:
     sh, scene, inst = _instrumented(args.var)
     vertex = resources.glsl("fullscreen_vert")
     cached = getattr(r, "_programs", {})
-    same_source = (vertex, inst.source) in cached if cached else None
+    same_source = (vertex, inst.source, ()) in cached if cached else None   # (vertex, fragment, varyings)
     uniforms, textures = _floor_inputs(scene, inst)
     gtype = first.gtype or inst.plan.declared_type
     n_values = -(-gtype.components // 4) if gtype else 0

@@ -60,14 +60,16 @@ def plan(sizes=SIZES, variables=VARIABLES, encodings=None) -> list[tuple]:
 def reps_for(size: tuple[int, int], quick: bool = False) -> tuple[int, int]:
     """(warm, compile-in) repetitions: many for small frames, a few for large ones."""
     pixels = size[0] * size[1]
-    warm = max(3, min(25, 200_000 // pixels))
-    warm, compiled = (max(2, warm // 3), 2) if quick else (warm, max(2, min(5, warm // 4)))
-    return warm, compiled
+    warm = max(5, min(25, 200_000 // pixels))
+    return (max(3, warm // 3), 2) if quick else (warm, max(3, min(5, warm // 4)))
 
 
 def run(sizes=SIZES, variables=VARIABLES, encodings=None, quick: bool = False,
         inspector: Inspector | None = None, progress=None) -> list[BenchRow]:
     """Measure every encoding × size × variable.
+
+    The encodings of one (size, variable) are timed round-robin, one call each per round
+    with the order rotating, so that a change in the machine's load falls on all alike.
 
     Args:
         sizes: (W, H) frames, on the bundled shader's default scene.
@@ -75,48 +77,57 @@ def run(sizes=SIZES, variables=VARIABLES, encodings=None, quick: bool = False,
         encodings: names; default all.
         quick: fewer repetitions.
         inspector: the Inspector to time (default a fresh one: one context, its own cache).
-        progress: called as progress(description) after each run.
+        progress: called as progress(description, runs done) after each (size, variable).
 
     Returns:
-        One BenchRow per run.
+        One BenchRow per run, in ``plan`` order.
     """
-    from .testing import ulp_distance
     inspector = inspector or Inspector()
+    names = list(encodings or ENCODINGS)
     rows = []
-    exact = {}
-    for variable, rng, size, name in plan(sizes, variables, encodings):
-        key = (variable, size)
-        if key not in exact:
-            exact[key] = inspector.inspect(SHADER, variable, size=size, encoding="bits")
-        ref = exact[key]
-        kw = {"size": size, "encoding": name, "range": rng if name == "rgba8" else None}
+    for size in sizes:
         warm_reps, compile_reps = reps_for(size, quick)
-        insp = inspector.inspect(SHADER, variable, **kw)            # compile, JIT, first draw: not timed
-        warm = _timed(lambda: inspector.inspect(SHADER, variable, **kw), warm_reps)
-        compiled = _timed(lambda: inspector.inspect(SHADER, variable, **kw), compile_reps,
-                          before=inspector.renderer.forget_programs)
-        ok = ref.states == 0
-        want, got = ref.values[ok].astype(np.float64), insp.values[ok].astype(np.float64)
-        with np.errstate(invalid="ignore"):
-            err = np.where(np.isnan(want) & np.isnan(got), 0.0, np.abs(got - want))
-        ulp = ulp_distance(got, want)
-        rows.append(BenchRow(name, size[0], size[1], variable, warm, compiled, float(err.max()),
-                             float(err.mean()), float(ulp.max()), float(ulp.mean()),
-                             int(np.count_nonzero(insp.frame.flags)), int(err.size)))
-        if progress is not None:
-            progress(f"{name} {size[0]}x{size[1]} {variable}")
+        for variable, rng in variables:
+            calls = {e: _call(inspector, variable, size, e, rng) for e in names}
+            ref = inspector.inspect(SHADER, variable, size=size, encoding="bits")
+            first = {e: call() for e, call in calls.items()}          # compile, JIT, first draw: not timed
+            warm = _round_robin(calls, warm_reps)
+            compiled = _round_robin(calls, compile_reps, before=inspector.renderer.forget_programs)
+            rows += [_row(e, size, variable, warm[e], compiled[e], ref, first[e]) for e in names]
+            if progress is not None:
+                progress(f"{size[0]}x{size[1]} {variable}", len(names))
     return rows
 
 
-def _timed(call, reps: int, before=None) -> float:
-    times = []
-    for _ in range(reps):
-        if before is not None:
-            before()
-        t = time.perf_counter()
-        call()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times) * 1e3
+def _call(inspector: Inspector, variable: str, size, name: str, rng):
+    kw = {"size": size, "encoding": name, "range": rng if name == "rgba8" else None}
+    return lambda: inspector.inspect(SHADER, variable, **kw)
+
+
+def _round_robin(calls: dict, reps: int, before=None) -> dict[str, float]:
+    """Median ms per call of each, timed one call per round, the order rotating each round."""
+    times = {name: [] for name in calls}
+    order = list(calls)
+    for i in range(reps):
+        for name in order[i % len(order):] + order[:i % len(order)]:
+            if before is not None:
+                before()
+            t = time.perf_counter()
+            calls[name]()
+            times[name].append(time.perf_counter() - t)
+    return {name: statistics.median(ts) * 1e3 for name, ts in times.items()}
+
+
+def _row(name: str, size, variable: str, warm: float, compiled: float, ref, insp) -> BenchRow:
+    """Errors of one inspection against the exact one, over the ok pixels' components."""
+    from .testing import ulp_distance
+    ok = ref.states == 0
+    want, got = ref.values[ok].astype(np.float64), insp.values[ok].astype(np.float64)
+    with np.errstate(invalid="ignore"):
+        err = np.where(np.isnan(want) & np.isnan(got), 0.0, np.abs(got - want))
+    ulp = ulp_distance(got, want)
+    return BenchRow(name, size[0], size[1], variable, warm, compiled, float(err.max()), float(err.mean()),
+                    float(ulp.max()), float(ulp.mean()), int(np.count_nonzero(insp.frame.flags)), int(err.size))
 
 
 def summary(rows: list[BenchRow]) -> list[dict]:

@@ -14,6 +14,7 @@ import contextlib
 import dataclasses
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Callable
 
 from . import paper as papers
@@ -239,13 +240,15 @@ class Checker:
         inspector: where to render (default: a new one).
         progress: called as (done, total, what) while checking.
         timings: filled in when given.
+        fail_fast: stop checking a shader at its first step that diverges.
     """
 
     def __init__(self, inspector: Inspector | None = None, progress: Progress | None = None,
-                 timings: Timings | None = None):
+                 timings: Timings | None = None, fail_fast: bool = False):
         self.inspector = inspector or Inspector()
         self.progress = progress
         self.timings = timings
+        self.fail_fast = fail_fast
         self._done = self._total = 0
 
     def run(self, targets: list[tuple[str, str | None]]) -> list[ShaderCheck]:
@@ -266,7 +269,7 @@ class Checker:
 
     def _plan(self, source: str, against: str | None):
         name = against or source
-        if against is None and name not in resources.bundled_shaders():
+        if against is None and Path(source).is_file():
             raise UsageError(f"'{source}' is not a bundled shader; check an edited copy with "
                              f"--against NAME (the bundled shader whose paper it should match).")
         paper = papers.paper_of(name)
@@ -282,42 +285,50 @@ class Checker:
 
     def _check(self, sh: Shader, name: str, paper, probes, names, runs) -> ShaderCheck:
         results = {n: StepCheck(n, _line_of(sh, n), runs=runs[n]) for n in names}
-        evaluated: dict[str, papers.Steps] = {}
-        renderer = ""
+        evaluated: dict[str, papers.Steps] = {}     # the paper, once per probe scene
+        self._renderer, stopped = "", False
         for n in names:
-            step = results[n]
-            for probe in probes:
-                for k in range(runs[n]):
-                    hit = k + 1 if runs[n] > 1 else None
-                    self._tick(f"{sh.name}: {n} ({probe.name})")
-                    if step.problem:
-                        continue
-                    try:
-                        insp = self.inspector.inspect(sh, n, hit=hit, set=probe.spec.set, vary=probe.spec.vary,
-                                                      vary_y=probe.spec.vary_y, textures=probe.spec.textures,
-                                                      size=probe.spec.size)
-                    except (UnknownVariable, NotInScope, NotCapturable) as e:
-                        step.problem = f"cannot be captured in {sh.name}: {e.message}"
-                        continue
-                    renderer = insp.renderer
-                    if probe.name not in evaluated:
-                        t = time.perf_counter()
-                        evaluated[probe.name] = paper.evaluate(papers.Inputs.of_inspection(insp))
-                        if self.timings is not None:
-                            self.timings.paper += time.perf_counter() - t
-                    want = evaluated[probe.name].runs(n)
-                    if len(want) != runs[n]:
-                        raise UsageError(f"the paper of {name} runs `{n}` {len(want)} times in probe "
-                                         f"'{probe.name}', {runs[n]} in its default scene.")
-                    step.type = insp.gtype.name if insp.gtype else step.type
-                    step.ops = tuple(sorted(want[k].ops))
-                    step.results.append(ProbeResult(probe.name, hit, judge(
-                        insp.values, insp.frame.captured, want[k].value, want[k].reached)))
+            if stopped:
+                self._tick(f"{sh.name}: stopped at the first failure", runs[n] * len(probes))
+                del results[n]
+                continue
+            self._check_step(sh, name, paper, probes, evaluated, results[n])
+            stopped = self.fail_fast and not results[n].passed
+        return ShaderCheck(sh.name, name, probes, list(results.values()), self._renderer)
+
+    def _check_step(self, sh: Shader, name: str, paper, probes, evaluated, step: StepCheck) -> None:
+        """One step in every probe scene, once per run; a step that cannot be captured gets a problem."""
+        for probe in probes:
+            for k in range(step.runs):
+                hit = k + 1 if step.runs > 1 else None
+                self._tick(f"{sh.name}: {step.variable} ({probe.name})")
+                if step.problem:
+                    continue
+                spec = probe.spec
+                try:
+                    insp = self.inspector.inspect(sh, step.variable, hit=hit, set=spec.set, vary=spec.vary,
+                                                  vary_y=spec.vary_y, textures=spec.textures, size=spec.size)
+                except (UnknownVariable, NotInScope, NotCapturable) as e:
+                    step.problem = f"cannot be captured in {sh.name}: {e.message}"
+                    continue
+                self._renderer = insp.renderer
+                if probe.name not in evaluated:
+                    t = time.perf_counter()
+                    evaluated[probe.name] = paper.evaluate(papers.Inputs.of_inspection(insp))
                     if self.timings is not None:
-                        self.timings.inspections += 1
-            if step.line is None and step.problem is None:
-                step.problem = f"not assigned in {sh.name}"
-        return ShaderCheck(sh.name, name, probes, [results[n] for n in names], renderer)
+                        self.timings.paper += time.perf_counter() - t
+                want = evaluated[probe.name].runs(step.variable)
+                if len(want) != step.runs:
+                    raise UsageError(f"the paper of {name} runs `{step.variable}` {len(want)} times in probe "
+                                     f"'{probe.name}', {step.runs} in its default scene.")
+                step.type = insp.gtype.name if insp.gtype else step.type
+                step.ops = tuple(sorted(want[k].ops))
+                verdict = judge(insp.values, insp.frame.captured, want[k].value, want[k].reached)
+                step.results.append(ProbeResult(probe.name, hit, verdict))
+                if self.timings is not None:
+                    self.timings.inspections += 1
+        if step.line is None and step.problem is None:
+            step.problem = f"not assigned in {sh.name}"
 
 
 def named_steps(name: str, shader: Shader | str | None = None) -> list[tuple[str, int]]:

@@ -55,7 +55,7 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
         written = hazard_report.write_map(insp, image)
         _console(stderr=True).print(f"hazard map written to {written}", highlight=False)
     if as_json:
-        click.echo(json.dumps(hazard_report.to_json(insp)))
+        click.echo(json.dumps(hazard_report.sites_json(insp.hazards)))
     else:
         hazard_report.print_hazards(_console(), insp.hazards)
 
@@ -99,7 +99,7 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
     with Progress(*columns, console=_console(stderr=True), transient=True) as bar:
         task = bar.add_task("bench", total=len(runs))
         rows = bench_mod.run(chosen, encodings=encodings or None, quick=quick, inspector=Inspector(renderer),
-                             progress=lambda what: bar.update(task, advance=1, description=what))
+                             progress=lambda what, done: bar.update(task, advance=done, description=what))
     summary = bench_mod.summary(rows)
     written = [str(bench_mod.write_csv(rows, csv_path))]
     if not no_chart:

@@ -17,8 +17,9 @@ RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]
 def _progress_bar():
     """A rich progress bar on stderr, and the callback that drives it."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    err = _console(stderr=True)
     bar = Progress(TextColumn("checking"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                   TextColumn("{task.description}"), console=_console(stderr=True), transient=True)
+                   TextColumn("{task.description}"), console=err, transient=True, disable=not err.is_terminal)
     task = bar.add_task("", total=None)
 
     def advance(done: int, total: int, what: str) -> None:
@@ -33,8 +34,9 @@ def _progress_bar():
 @RENDERER
 @click.option("--timings", is_flag=True,
               help="Say where the time went: compile, draw, readback, paper (stderr; 'timings' in --json).")
+@click.option("--fail-fast", is_flag=True, help="Stop checking a shader at its first step that diverges.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
-def check(shaders, against, renderer, timings, as_json):
+def check(shaders, against, renderer, timings, fail_fast, as_json):
     """Check every named step of bundled shaders against its values on paper.
 
     Each step is captured on the GPU in the shader's default scene and its
@@ -52,6 +54,8 @@ def check(shaders, against, renderer, timings, as_json):
         shaderdbg check phong spot_light --timings
 
         shaderdbg check my_phong.frag --against phong --json
+
+        shaderdbg check my_phong.frag --against phong --fail-fast
     """
     from . import paperview
     from .check import Checker, Timings, bundled_with_papers
@@ -66,7 +70,7 @@ def check(shaders, against, renderer, timings, as_json):
     measured = Timings() if timings else None
     bar, advance = _progress_bar()
     with bar:
-        checks = Checker(Inspector(renderer), advance, measured).run(targets)
+        checks = Checker(Inspector(renderer), advance, measured, fail_fast).run(targets)
     if as_json:
         click.echo(json.dumps(paperview.check_json(checks, measured)))
     else:

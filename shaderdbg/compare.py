@@ -13,6 +13,7 @@ both outcomes (the interval that holds them) rather than guessing one.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -58,9 +59,23 @@ def _maxabs(v: np.ndarray) -> np.ndarray:
     return np.max(np.abs(v), axis=-1)
 
 
+def _spacing(v: np.ndarray) -> np.ndarray:
+    """One ULP at each component of `v`: the float32 spacing at its magnitude."""
+    return np.spacing(np.abs(np.nan_to_num(v)).astype(np.float32)).astype(np.float64)
+
+
 def _rounding(v: np.ndarray, ulps: float) -> np.ndarray:
     """What rounding the result `v` to float32 within `ulps` ULP (and flushing) can add, as a length."""
-    return ulps * ULP * _norm(v) + FLUSH * np.sqrt(v.shape[-1])
+    return ulps * _norm(_spacing(v)) + FLUSH * np.sqrt(v.shape[-1])
+
+
+def _quiet(op):
+    """Run an operation with numpy's warnings off: undefined results become an infinite budget."""
+    @functools.wraps(op)
+    def run(*args, **kw):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore", under="ignore"):
+            return op(*args, **kw)
+    return run
 
 
 class Approx:
@@ -81,7 +96,8 @@ class Approx:
     def __init__(self, value, err=0.0, mag=None, ops: frozenset = frozenset()):
         v = np.asarray(value, dtype=np.float64)
         self.value = v if v.ndim else v.reshape(1)
-        self.err = np.asarray(err, dtype=np.float64)
+        e = np.asarray(err, dtype=np.float64)
+        self.err = np.where(np.isnan(e), np.inf, e)     # NaN: the spec leaves the value undefined
         self.mag = _norm(self.value) if mag is None else np.asarray(mag, dtype=np.float64)
         self.ops = frozenset(ops)
 
@@ -174,6 +190,7 @@ def _ops(*parts, op: str) -> frozenset:
     return frozenset(out)
 
 
+@_quiet
 def add(a, b, op: str = "+") -> Approx:
     """a + b (or a − b, given as a + (−b)), correctly rounded."""
     a, b = lift(a), lift(b)
@@ -183,6 +200,7 @@ def add(a, b, op: str = "+") -> Approx:
     return Approx(v, ea + eb + _rounding(v, 0.5), ma + mb, _ops(a, b, op=op))
 
 
+@_quiet
 def mul(a, b) -> Approx:
     """a · b (componentwise, or a scalar times a vector), correctly rounded."""
     a, b = lift(a), lift(b)
@@ -196,6 +214,7 @@ def mul(a, b) -> Approx:
     return Approx(v, prop + a.err * b.err + _rounding(v, 0.5), a.mag * b.mag, _ops(a, b, op="*"))
 
 
+@_quiet
 def div(a, b) -> Approx:
     """a / b (b a scalar, or componentwise): 2.5 ULP; undefined (inf) where b may be 0."""
     a, b = lift(a), lift(b)
@@ -209,6 +228,7 @@ def div(a, b) -> Approx:
     return Approx(v, prop + _rounding(np.nan_to_num(v), 2.5), mag, _ops(a, b, op="/"))
 
 
+@_quiet
 def dot(a, b) -> Approx:
     """dot(a, b): its products and sums round; bounded against |a|·|b|, not |result|."""
     a, b = lift(a), lift(b)
@@ -219,6 +239,7 @@ def dot(a, b) -> Approx:
     return Approx(v, na * b.err + nb * a.err + a.err * b.err + rounding, a.mag * b.mag, _ops(a, b, op="dot"))
 
 
+@_quiet
 def cross(a, b) -> Approx:
     """cross(a, b) of vec3s: each component a difference of two rounded products."""
     a, b = lift(a), lift(b)
@@ -239,11 +260,12 @@ def _monotone(x: Approx, f, own_ulps: float, op: str, increasing: bool) -> Appro
             lo, hi = hi, lo
         spread = np.maximum(hi - v, v - lo)
         top = np.maximum(np.abs(lo), np.abs(hi))
-        err = spread + own_ulps * ULP * top + FLUSH
+        err = spread + own_ulps * _spacing(top) + FLUSH
     err = np.where(np.isnan(err), np.inf, err)
     return Approx(v[..., None], err, np.abs(v), _ops(x, op=op))
 
 
+@_quiet
 def inversesqrt(x) -> Approx:
     """inversesqrt(x), 2 ULP; undefined (inf) where x may be ≤ 0."""
     x = lift(x)
@@ -253,6 +275,7 @@ def inversesqrt(x) -> Approx:
     return _monotone(x, f, 2.0, "inversesqrt", increasing=False)
 
 
+@_quiet
 def sqrt(x) -> Approx:
     """sqrt(x), inherited from 1.0 / inversesqrt(x): 2 + 2.5 ULP."""
     x = lift(x)
@@ -262,12 +285,14 @@ def sqrt(x) -> Approx:
     return _monotone(x, f, 4.5, "sqrt", increasing=True)
 
 
+@_quiet
 def length(x) -> Approx:
     """length(x), inherited from sqrt(dot(x, x))."""
     x = lift(x)
     return sqrt(dot(x, x)).with_ops(x.ops | {"length"})
 
 
+@_quiet
 def normalize(x) -> Approx:
     """normalize(x), inherited from x · inversesqrt(dot(x, x))."""
     x = lift(x)
@@ -275,12 +300,14 @@ def normalize(x) -> Approx:
     return Approx(out.value, out.err, np.ones_like(out.err), x.ops | {"normalize"})
 
 
+@_quiet
 def reflect(i, n) -> Approx:
     """reflect(I, N), inherited from I − 2·dot(N, I)·N."""
     i, n = lift(i), lift(n)
     return add(i, -mul(mul(2.0, dot(n, i)), n)).with_ops(i.ops | n.ops | {"reflect"})
 
 
+@_quiet
 def mix(x, y, a) -> Approx:
     """mix(x, y, a), inherited from x·(1 − a) + y·a."""
     x, y, a = lift(x), lift(y), lift(a)
@@ -309,6 +336,7 @@ class Cond:
         return ~(self.true | self.false)
 
 
+@_quiet
 def compare(a, op: str, b) -> Cond:
     """a OP b for scalars (`<`, `<=`, `>`, `>=`, `==`, `!=`): exact, so only the operands' errors count."""
     a, b = lift(a), lift(b)
@@ -327,6 +355,7 @@ def compare(a, op: str, b) -> Cond:
     return Cond(np.asarray(true), np.asarray(false))
 
 
+@_quiet
 def select(cond: Cond, a, b) -> Approx:
     """cond ? a : b (an if/else that assigns): either outcome where the comparison is uncertain."""
     return _either(cond.true, cond.false, lift(a), lift(b), "select")
@@ -348,21 +377,25 @@ def _clip(x: Approx, lo, hi, op: str) -> Approx:
     return Approx(v, np.where(below | above, 0.0, err), x.mag, _ops(x, op=op))
 
 
+@_quiet
 def max_(x, k) -> Approx:
     """max(x, k) for a constant k."""
     return _clip(lift(x), k, None, "max")
 
 
+@_quiet
 def min_(x, k) -> Approx:
     """min(x, k) for a constant k."""
     return _clip(lift(x), None, k, "min")
 
 
+@_quiet
 def clamp(x, lo, hi) -> Approx:
     """clamp(x, lo, hi) for constants lo, hi."""
     return _clip(lift(x), lo, hi, "clamp")
 
 
+@_quiet
 def fract(x) -> Approx:
     """fract(x) = x − floor(x), exact; either side of the jump where x may cross an integer."""
     x = lift(x)
@@ -374,6 +407,7 @@ def fract(x) -> Approx:
                   _ops(x, op="fract"))
 
 
+@_quiet
 def pow_(x, y) -> Approx:
     """pow(x, y) of scalars, inherited from exp2(y · log2(x)); undefined (inf) for x < 0."""
     x, y = lift(x), lift(y)
@@ -410,6 +444,7 @@ def _pow_own(t: np.ndarray, ylo: np.ndarray, yhi: np.ndarray) -> np.ndarray:
     return np.where(np.isnan(out), 0.0, out)
 
 
+@_quiet
 def vec(*parts) -> Approx:
     """A vector constructor: vec3(rgb, 1.0), vec2(a, b) — the parts' errors add as lengths."""
     ps = [lift(p) for p in parts]
@@ -420,12 +455,14 @@ def vec(*parts) -> Approx:
     return Approx(v, err, mag, _ops(*ps, op="vec"))
 
 
+@_quiet
 def splat(x, n: int) -> Approx:
     """vecN(x) from a scalar."""
     x = lift(x)
     return Approx(np.repeat(x.value, n, axis=-1), x.err * np.sqrt(n), x.mag * np.sqrt(n), x.ops)
 
 
+@_quiet
 def texture(pixels: np.ndarray, uv) -> Approx:
     """texture(sampler2D, uv) with linear filtering and repeat wrapping, on RGBA8 texels.
 

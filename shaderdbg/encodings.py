@@ -207,8 +207,10 @@ class UnormEncoding(Encoding):
         Raises:
             BadValue: lo ≥ hi, or either end (or their distance) not a finite float32.
         """
-        span = np.float32(hi) - np.float32(lo) if math.isfinite(lo) and math.isfinite(hi) else np.inf
-        if not (lo < hi) or not np.isfinite(span) or not np.isfinite(np.float32(lo)):
+        with np.errstate(over="ignore"):
+            span = np.float32(hi) - np.float32(lo) if math.isfinite(lo) and math.isfinite(hi) else np.inf
+            finite = np.isfinite(span) and np.isfinite(np.float32(lo))
+        if not (lo < hi) or not finite:
             raise BadValue(f"bad --range {lo:g}:{hi:g}: need LO < HI, both finite float32 values.")
         return replace(self, range=(float(lo), float(hi)), step_abs=float(hi - lo) / 255.0)
 

@@ -19,15 +19,8 @@ def site_json(hmap: HazardMap, site: HazardSite) -> dict:
 
 
 def sites_json(hmap: HazardMap) -> list[dict]:
-    """Every watched site (fired or not), in source order."""
+    """Every watched site (fired or not), in source order: ``shaderdbg hazards --json``."""
     return [site_json(hmap, s) for s in _ordered(hmap.sites)]
-
-
-def to_json(insp) -> dict:
-    """``shaderdbg hazards --json``: the shader, scene size, renderer and the sites."""
-    w, h = insp.size
-    return {"shader": insp.shader, "size": [w, h], "renderer": insp.renderer,
-            "pixels_with_hazards": int(np.count_nonzero(insp.hazards.any)), "sites": sites_json(insp.hazards)}
 
 
 def _ordered(sites: list[HazardSite]) -> list[HazardSite]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import re
 import string
 from dataclasses import dataclass
 
@@ -10,7 +11,7 @@ import numpy as np
 
 from . import resources
 from .decode import glsl_type
-from .errors import UsageError
+from .errors import ShaderDbgError, UsageError
 from .instrument import Extension, site_edits
 from .parse import ShaderInfo, syntax_tree
 
@@ -214,6 +215,16 @@ def runtime_glsl() -> str:
         for rows in (2, 3, 4):
             parts.append(fill("hazards_matrix", M=f"mat{cols}" if cols == rows else f"mat{cols}x{rows}", C=cols))
     return "\n".join(parts)
+
+
+def unsupported(err: ShaderDbgError) -> ShaderDbgError:
+    """A compile error that the hazard wrappers caused (a call of a type they have no overload
+    for, such as a double), said as such; any other error as it is."""
+    m = re.search(r"_sdbg_hz_(\w+)\(uint, ([^)]*)\)", str(err))
+    if m is None:
+        return err
+    return UsageError(f"the hazard map cannot watch {m.group(1)}({m.group(2)}): its checks cover float, "
+                      f"int and uint types; inspect without --hazards.")
 
 
 def decode(sites: list[HazardSite], raw: list[np.ndarray], states: np.ndarray) -> HazardMap:

@@ -293,7 +293,10 @@ class Inspector:
     def _run(self, sh: Shader, inst: Instrumented, enc: Encoding, scene: Scene, regions,
              vstage=None, watch: "hazard_map.HazardPlan | None" = None) -> Inspection:
         r = self.renderer
-        prog = self._program(sh, inst, vstage)
+        try:
+            prog = self._program(sh, inst, vstage)
+        except (CompileError, NotCapturable) as e:
+            raise (hazard_map.unsupported(e) if watch is not None else e) from None
         uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0}
         textures = {}
         for path, b in scene.bindings.items():

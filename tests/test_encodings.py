@@ -271,3 +271,15 @@ def test_bad_range_is_one_line(gl, args, needle):
     """A bad --range exits 2 with one line, no traceback."""
     err = run("inspect", "v", "--shader", SWEEP, *args, code=2).stderr
     assert err.startswith("error: ") and needle in err.splitlines()[0] and "Traceback" not in err
+
+
+def test_integers_through_the_lossy_encodings(gl):
+    """An ivec3 (6, -8, 200) through rgba8 0:10: 6 within half a step (rounded back to 6), -8 clamped-low,
+    200 clamped-high; a uint 70000 through half: saturated."""
+    types = str(SHADERS / "capture_types.frag")
+    insp = gl.inspect(types, "t_ivec3", set=T_SET, size=(1, 1), encoding="rgba8", range=(0, 10))
+    want = np.asarray(dict(_type_cases())["ivec3"])
+    assert insp.values[0, 0, 0] == want[0]
+    assert [Flag(f) for f in insp.frame.flags[0, 0]] == [Flag.NONE, Flag.CLAMPED_LOW, Flag.CLAMPED_HIGH]
+    big = gl.inspect(str(SHADERS / "capture_integers.frag"), "u", set={"u_u": 70000}, size=(1, 1), encoding="half")
+    assert Flag(big.frame.flags[0, 0, 0]) == Flag.SATURATED

@@ -179,7 +179,8 @@ def test_hazards_json_and_png(gl, tmp_path):
     image = tmp_path / "map.png"
     out = json.loads(run("hazards", "--shader", MAP_PATH, "--vary", "t=-1:1", "--vary-y", "s=-1:1",
                          "--size", "8x8", "--json", "--image", str(image)).stdout)
-    sqrt = next(s for s in out["sites"] if s["call"] == "sqrt")
+    assert isinstance(out, list) and {"line", "call", "kind", "count", "pixels"} <= set(out[0])
+    sqrt = next(s for s in out if s["call"] == "sqrt")
     assert sqrt["line"] == line_of(MAP, "sqrt") and sqrt["kind"] == "x < 0" and sqrt["function"] == "main"
     assert sqrt["count"] == len(sqrt["pixels"]) == 6 * 8             # t < 0.5: six columns of eight
     assert all(x < 6 for x, y in sqrt["pixels"])
@@ -207,3 +208,12 @@ def test_every_bundled_shader_compiles_with_the_hazard_map(gl, name):
     """The wrappers have an overload for every call the bundled shaders make (a missing one would not compile)."""
     insp = gl.hazard_map(name, size=(2, 2))
     assert insp.hazards.sites and insp.hazards.fired.shape == (2, 2, len(insp.hazards.sites))
+
+
+def test_a_call_without_a_wrapper_is_said_plainly(gl, shader_file):
+    """sqrt of a double has no hazard wrapper: a one-line usage error that says so, not a compile error."""
+    path = shader_file("#version 400 core\nuniform double u_d;\nout vec4 c;\n"
+                       "void main() {\n    double r = sqrt(u_d);\n    c = vec4(float(r));\n}\n")
+    err = run("hazards", "--shader", path, "--size", "1x1", code=2).stderr
+    assert err.splitlines()[0] == ("error: the hazard map cannot watch sqrt(double): its checks cover float, "
+                                   "int and uint types; inspect without --hazards.")

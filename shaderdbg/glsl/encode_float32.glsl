@@ -9,14 +9,17 @@ bool _sdbg_fits_float(uint m) {
     return m < (1u << 24);
 }
 
-uint _sdbg_flag(uint bits, uint kind) {
-    if (kind == 0u) {
-        if (_sdbg_is_nan(bits)) return _SDBG_CHECK_NAN;
-        if (_sdbg_is_inf(bits)) return _SDBG_CHECK_INF;
-        if (_sdbg_is_subnormal(bits)) return _SDBG_CHECK_ZERO;
-        return 0u;
-    }
-    if (kind == 3u) return 0u;
+uint _sdbg_rounded(uint bits, uint kind) {
     uint magnitude = (kind == 1u && int(bits) < 0) ? ~bits + 1u : bits;   // |INT_MIN| = 2^31 fits
     return _sdbg_fits_float(magnitude) ? 0u : _SDBG_ROUNDED;
+}
+
+// A float the target may lose is a question (flushed? dropped?); an integer beyond 2^24 is rounded.
+uvec4 _sdbg_flags4(uvec4 b, uint kind) {
+    if (kind == 0u)
+        return _sdbg_is_nan4(b) * _SDBG_CHECK_NAN + _sdbg_is_inf4(b) * _SDBG_CHECK_INF
+             + _sdbg_is_subnormal4(b) * _SDBG_CHECK_ZERO;
+    if (kind == 3u) return uvec4(0u);
+    return uvec4(_sdbg_rounded(b.x, kind), _sdbg_rounded(b.y, kind), _sdbg_rounded(b.z, kind),
+                 _sdbg_rounded(b.w, kind));
 }

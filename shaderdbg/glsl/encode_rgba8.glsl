@@ -4,11 +4,12 @@ uniform vec2 _sdbg_range;   // (LO, HI)
 
 vec4 _sdbg_map(vec4 v) { return (v - _sdbg_range.x) / (_sdbg_range.y - _sdbg_range.x); }
 
-uint _sdbg_flag(uint bits, uint kind) {
-    if (kind == 0u && _sdbg_is_nan(bits)) return _SDBG_NAN_LOST;
-    if (kind == 0u && _sdbg_is_inf(bits)) return _SDBG_INF_LOST;
-    float v = _sdbg_as_float(bits, kind);
-    if (v < _sdbg_range.x) return _SDBG_CLAMPED_LOW;
-    if (v > _sdbg_range.y) return _SDBG_CLAMPED_HIGH;
-    return 0u;
+uvec4 _sdbg_flags4(uvec4 b, uint kind) {
+    vec4 v = _sdbg_float4(b, kind);
+    uvec4 nan = kind == 0u ? _sdbg_is_nan4(b) : uvec4(0u);
+    uvec4 inf = kind == 0u ? _sdbg_is_inf4(b) : uvec4(0u);
+    uvec4 finite = uvec4(1u) - nan - inf;
+    uvec4 low = uvec4(lessThan(v, vec4(_sdbg_range.x))) * finite;
+    uvec4 high = uvec4(greaterThan(v, vec4(_sdbg_range.y))) * finite;
+    return nan * _SDBG_NAN_LOST + inf * _SDBG_INF_LOST + low * _SDBG_CLAMPED_LOW + high * _SDBG_CLAMPED_HIGH;
 }

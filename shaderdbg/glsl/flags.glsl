@@ -17,20 +17,25 @@ const uint _SDBG_CHECK_ZERO = 8u;   // nonzero, but the target may flush it
 const uint _SDBG_CHECK_INF = 9u;    // an infinity: must come back as one
 const uint _SDBG_CHECK_NAN = 10u;   // a NaN: must come back as one
 
-// Classes read from the bit pattern, so no float compare (or flush) gets in the way.
-bool _sdbg_is_nan(uint b) { return (b & 0x7F800000u) == 0x7F800000u && (b & 0x007FFFFFu) != 0u; }
-bool _sdbg_is_inf(uint b) { return (b & 0x7FFFFFFFu) == 0x7F800000u; }
-bool _sdbg_is_subnormal(uint b) { return (b & 0x7F800000u) == 0u && (b & 0x007FFFFFu) != 0u; }
-
-// The component as a float, whatever its kind (0 float, 1 int, 2 uint, 3 bool).
-float _sdbg_as_float(uint b, uint kind) {
-    if (kind == 0u) return uintBitsToFloat(b);
-    if (kind == 1u) return float(int(b));
-    if (kind == 3u) return b != 0u ? 1.0 : 0.0;
-    return float(b);
+// Classes read from the bit patterns, 1 where it holds (component-wise), so that no float
+// compare (or flush) gets in the way.
+uvec4 _sdbg_is_nan4(uvec4 b) {
+    return uvec4(equal(b & 0x7F800000u, uvec4(0x7F800000u))) * uvec4(notEqual(b & 0x007FFFFFu, uvec4(0u)));
+}
+uvec4 _sdbg_is_inf4(uvec4 b) { return uvec4(equal(b & 0x7FFFFFFFu, uvec4(0x7F800000u))); }
+uvec4 _sdbg_is_subnormal4(uvec4 b) {
+    return uvec4(equal(b & 0x7F800000u, uvec4(0u))) * uvec4(notEqual(b & 0x007FFFFFu, uvec4(0u)));
 }
 
-uint _sdbg_flag(uint bits, uint kind);   // defined by the encoding
+// The components as floats, whatever their kind (0 float, 1 int, 2 uint, 3 bool).
+vec4 _sdbg_float4(uvec4 b, uint kind) {
+    if (kind == 0u) return uintBitsToFloat(b);
+    if (kind == 1u) return vec4(ivec4(b));
+    if (kind == 3u) return vec4(notEqual(b, uvec4(0u)));
+    return vec4(b);
+}
+
+uvec4 _sdbg_flags4(uvec4 bits, uint kind);   // defined by the encoding: a code per component
 
 // How many components the captured type has (type codes as in capture.glsl).
 uint _sdbg_count() {
@@ -41,11 +46,15 @@ uint _sdbg_count() {
 }
 
 void _sdbg_emit_flags() {
-    uvec4 codes = uvec4(0u);
     uint n = _sdbg_captured ? _sdbg_count() : 0u;
     uint kind = _sdbg_kind();
-    for (uint i = 0u; i < n; i++)
-        codes[i >> 2u] |= _sdbg_flag(_sdbg_c[i], kind) << (4u * (i & 3u));
+    uvec4 codes = uvec4(0u);
+    for (int s = 0; s < 4; s++) {           // constant slots: no dynamic indexing once unrolled
+        if (uint(4 * s) >= n) break;
+        uvec4 used = uvec4(lessThan(uvec4(uint(4 * s)) + uvec4(0u, 1u, 2u, 3u), uvec4(n)));
+        uvec4 c = _sdbg_flags4(_sdbg_slot(s), kind) * used;
+        codes[s] = c.x | (c.y << 4u) | (c.z << 8u) | (c.w << 12u);
+    }
     _sdbg_flags_out = codes;
     if (any(notEqual(codes, uvec4(0u)))) _sdbg_meta.w |= 2u;
 }
