@@ -1,6 +1,7 @@
 """`shaderdbg check` of every bundled shader, cold: a fresh process each run; wall time and where it goes.
 
     .venv/bin/python bench/check.py                  # 3 runs as the machine is, 1 with Mesa's shader cache off
+    .venv/bin/python bench/check.py --jobs 1         # one process (default: check's own, one per CPU)
     .venv/bin/python bench/check.py --runs 5 --renderer softpipe --json /tmp/check.json
 
 "As is" keeps Mesa's on-disk shader cache (~/.cache/mesa_shader_cache), which
@@ -23,13 +24,14 @@ import time
 PARTS = ("compile_s", "link_s", "jit_s", "draw_s", "readback_s", "paper_s", "other_s")
 
 
-def one_run(renderer: str | None, no_cache: bool) -> dict:
+def one_run(renderer: str | None, no_cache: bool, jobs: int | None) -> dict:
     """One `shaderdbg check --json --timings` in a fresh process: its timings plus the wall time."""
     env = dict(os.environ)
     if no_cache:
         env["MESA_SHADER_CACHE_DISABLE"] = "true"
     cmd = [sys.executable, "-m", "shaderdbg", "check", "--json", "--timings"]
     cmd += ["--renderer", renderer] if renderer else []
+    cmd += ["--jobs", str(jobs)] if jobs else []
     t = time.perf_counter()
     proc = subprocess.run(cmd, capture_output=True, text=True, env=env)
     wall = time.perf_counter() - t
@@ -56,13 +58,16 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=3, help="runs as the machine is (default 3)")
     ap.add_argument("--cold-runs", type=int, default=1, help="runs with the shader cache off (default 1)")
     ap.add_argument("--renderer", choices=["llvmpipe", "softpipe"])
+    ap.add_argument("--jobs", type=int, help="check's --jobs (default: its own, one process per CPU)")
     ap.add_argument("--json", metavar="FILE", help="also write every run as JSON")
     args = ap.parse_args()
-    one_run(args.renderer, False)           # unmeasured: page cache, bytecode, Mesa's cache filled
-    results = [summary("as is (Mesa shader cache on)", [one_run(args.renderer, False) for _ in range(args.runs)])]
+    one_run(args.renderer, False, args.jobs)     # unmeasured: page cache, bytecode, Mesa's cache filled
+    jobs = f"--jobs {args.jobs}" if args.jobs else "--jobs: one per CPU"
+    results = [summary(f"as is (Mesa shader cache on), {jobs}",
+                       [one_run(args.renderer, False, args.jobs) for _ in range(args.runs)])]
     if args.cold_runs:
-        results.append(summary("no shader cache (a first run)",
-                               [one_run(args.renderer, True) for _ in range(args.cold_runs)]))
+        results.append(summary(f"no shader cache (a first run), {jobs}",
+                               [one_run(args.renderer, True, args.jobs) for _ in range(args.cold_runs)]))
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=1)

@@ -50,6 +50,12 @@ def probe_scenes(name: str) -> list[ProbeScene]:
     A top-level ``size`` in the probes file sets the size of every probe (the default
     scene's too) unless a probe gives its own.
 
+    Args:
+        name: a bundled shader's name.
+
+    Returns:
+        The scenes, the default one first ("default"), then the file's in its order.
+
     Raises:
         BadValue: a malformed probes file.
     """
@@ -250,6 +256,7 @@ class Checker:
         self.timings = timings
         self.fail_fast = fail_fast
         self._done = self._total = 0
+        self._renderer = ""
 
     def run(self, targets: list[tuple[str, str | None]]) -> list[ShaderCheck]:
         """Check each (shader, against) pair; `against` None checks a bundled shader against its own paper.
@@ -268,10 +275,7 @@ class Checker:
         return out
 
     def _plan(self, source: str, against: str | None):
-        name = against or source
-        if against is None and Path(source).is_file():
-            raise UsageError(f"'{source}' is not a bundled shader; check an edited copy with "
-                             f"--against NAME (the bundled shader whose paper it should match).")
+        name = paper_name(source, against)
         paper = papers.paper_of(name)
         sh = load(source)
         probes = probe_scenes(name)
@@ -329,6 +333,20 @@ class Checker:
                     self.timings.inspections += 1
         if step.line is None and step.problem is None:
             step.problem = f"not assigned in {sh.name}"
+
+
+def paper_name(source: str, against: str | None) -> str:
+    """Whose paper a check of `source` uses: `against`, or the bundled shader `source` itself.
+
+    Raises:
+        UsageError: a file without `against`, or a name without a paper.
+    """
+    if against is None and Path(source).is_file():
+        raise UsageError(f"'{source}' is not a bundled shader; check an edited copy with "
+                         f"--against NAME (the bundled shader whose paper it should match).")
+    name = against or source
+    papers.paper_of(name)
+    return name
 
 
 def named_steps(name: str, shader: Shader | str | None = None) -> list[tuple[str, int]]:

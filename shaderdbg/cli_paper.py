@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import sys
 
 import click
@@ -35,8 +36,10 @@ def _progress_bar():
 @click.option("--timings", is_flag=True,
               help="Say where the time went: compile, draw, readback, paper (stderr; 'timings' in --json).")
 @click.option("--fail-fast", is_flag=True, help="Stop checking a shader at its first step that diverges.")
+@click.option("--jobs", "-j", type=click.IntRange(min=1), metavar="N",
+              help="Worker processes, one GL context each (default: one per CPU, at most one per shader).")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
-def check(shaders, against, renderer, timings, fail_fast, as_json):
+def check(shaders, against, renderer, timings, fail_fast, jobs, as_json):
     """Check every named step of bundled shaders against its values on paper.
 
     Each step is captured on the GPU in the shader's default scene and its
@@ -45,7 +48,8 @@ def check(shaders, against, renderer, timings, fail_fast, as_json):
     from the GLSL 4.60 precision rules. Per step: its line, the worst error
     and its tolerance (ULP and absolute), the verdict. A failing shader names
     the first step, in source order, that diverges: its line, the probe and
-    the pixels. Without NAME, every bundled shader. Exit 1 when a step fails.
+    the pixels. Without NAME, every bundled shader, split over one worker
+    process per CPU. Exit 1 when a step fails.
 
     Example:
 
@@ -68,9 +72,14 @@ def check(shaders, against, renderer, timings, fail_fast, as_json):
     else:
         targets = [(path, against) for path in shaders]
     measured = Timings() if timings else None
+    jobs = min(jobs or os.cpu_count() or 1, len(targets))
     bar, advance = _progress_bar()
     with bar:
-        checks = Checker(Inspector(renderer), advance, measured, fail_fast).run(targets)
+        if jobs > 1:
+            from . import checkpool
+            checks = checkpool.run(targets, jobs, renderer, advance, measured, fail_fast)
+        else:
+            checks = Checker(Inspector(renderer), advance, measured, fail_fast).run(targets)
     if as_json:
         click.echo(json.dumps(paperview.check_json(checks, measured)))
     else:

@@ -6,9 +6,9 @@ result may lie from it. Every operation adds what the GLSL 4.60 "Range and
 Precision" table (§4.7.1, ``SPEC``) lets it add and passes its operands'
 errors on, so a budget is never a guessed epsilon. Vector errors are bounds on
 the length of the error vector: dot, cross and normalize are measured against
-their operands' magnitudes, not per component. Where a comparison, ``max``,
-``fract`` or ``step`` could go either way within the budget, the paper keeps
-both outcomes (the interval that holds them) rather than guessing one.
+their operands' magnitudes, not per component. Where a comparison, ``max`` or
+``fract`` could go either way within the budget, the paper keeps both outcomes
+(the ball that holds them) rather than guessing one.
 """
 
 from __future__ import annotations

@@ -5,7 +5,6 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import functools
-import math
 import re
 from dataclasses import dataclass, field
 from typing import NamedTuple
@@ -15,6 +14,7 @@ import numpy as np
 from . import resources
 from .decode import glsl_type
 from .errors import BadValue, CompileError, ShaderDbgError, UnknownVariable, UsageError, close_matches
+from .legacy_state import PATH_RE, StateValue, default, fixed_function_state
 from .parse import ShaderInfo, parse, syntax_tree
 from .scene import SceneSpec, value_of
 
@@ -22,12 +22,12 @@ from .scene import SceneSpec, value_of
 # ordinary 3.30 one, every user line on its own line: a built-in gl_X becomes a declaration
 # named sdbg_gl_X (a uniform, an input or an output; the structs and texture helpers come
 # from glsl/legacy.glsl) joined onto the line of the shader's first declaration, so the rest
-# of the pipeline sees a 3.30 shader. `Translation.prepare` turns a scene given in legacy
-# names (--set gl_LightSource[0].diffuse=…) into one in the translated names, holding every
-# fixed-function value the shader reads at the value given, else derived from its sources as
-# fixed-function GL derives it, else at OpenGL 2.1's default (`fixed_function_state`, numpy);
-# the `LegacyState` it returns, and `own_names`, put the legacy names back into reports and
-# messages.
+# of the pipeline sees a 3.30 shader. `Translation.prepare` (one fragment shader) and
+# `prepare_stages` (with the user's vertex stage, either or both legacy) turn a scene given in
+# legacy names (--set gl_LightSource[0].diffuse=…) into one in the translated names, holding
+# every fixed-function value the shaders read at the value given, else derived from its sources
+# as fixed-function GL derives it, else at OpenGL 2.1's default (legacy_state.py, numpy); the
+# `LegacyState` it returns, and `own_names`, put the legacy names back into reports and messages.
 
 PREFIX = "sdbg_"
 CORE_VERSION = "#version 330 core"
@@ -108,25 +108,12 @@ CORE = {"gl_FragCoord", "gl_FrontFacing", "gl_PointCoord", "gl_FragDepth", "gl_C
 UNSUPPORTED = {"gl_ClipPlane", "gl_Point", "gl_TextureEnvColor", "gl_EyePlaneS", "gl_EyePlaneT",
                "gl_EyePlaneR", "gl_EyePlaneQ", "gl_ObjectPlaneS", "gl_ObjectPlaneT", "gl_ObjectPlaneR",
                "gl_ObjectPlaneQ"}
+#: attributes that GL feeds from its current values (glColor, glSecondaryColor, glFogCoord), not the mesh
+CURRENT = ("gl_Color", "gl_SecondaryColor", "gl_FogCoord")
+#: attributes the mesh supplies (meshscene recognises their translated names), gl_MultiTexCoordN as one
+MESH_ATTRIBUTES = {"gl_Vertex": "position (w = 1)", "gl_Normal": "normal",
+                   "gl_MultiTexCoord": "uv as (s, t, 0, 1)"}
 
-#: OpenGL 2.1's initial state (glspec21, tables 6.x); light 0 differs, see _default
-_DEFAULTS = {
-    "gl_LightSource.ambient": (0, 0, 0, 1), "gl_LightSource.diffuse": (0, 0, 0, 1),
-    "gl_LightSource.specular": (0, 0, 0, 1), "gl_LightSource.position": (0, 0, 1, 0),
-    "gl_LightSource.spotDirection": (0, 0, -1), "gl_LightSource.spotExponent": (0,),
-    "gl_LightSource.spotCutoff": (180,), "gl_LightSource.constantAttenuation": (1,),
-    "gl_LightSource.linearAttenuation": (0,), "gl_LightSource.quadraticAttenuation": (0,),
-    "Material.emission": (0, 0, 0, 1), "Material.ambient": (0.2, 0.2, 0.2, 1),
-    "Material.diffuse": (0.8, 0.8, 0.8, 1), "Material.specular": (0, 0, 0, 1), "Material.shininess": (0,),
-    "gl_LightModel.ambient": (0.2, 0.2, 0.2, 1),
-    "gl_Fog.color": (0, 0, 0, 0), "gl_Fog.density": (1,), "gl_Fog.start": (0,), "gl_Fog.end": (1,),
-    # with no vertex stage, the varyings hold what fixed-function vertex processing (lighting
-    # off) passes on from GL's initial current values
-    "gl_Color": (1, 1, 1, 1), "gl_SecondaryColor": (0, 0, 0, 1), "gl_TexCoord": (0, 0, 0, 1),
-    "gl_FogFragCoord": (0,),
-}
-
-_PATH_RE = re.compile(r"^(gl_\w+)(?:\[(\d+)\])?(?:\.(\w+))?$")
 _CORE_RE = re.compile(r"\bsdbg_\w+")
 
 
@@ -201,9 +188,10 @@ class _Fault(Exception):
 class _Translator:
     """One walk over a legacy shader's tree, collecting edits (none adds a newline) and uses."""
 
-    def __init__(self, source: str, stage: str):
+    def __init__(self, source: str, stage: str, sizes: dict[str, int] | None = None):
         self.data = source.encode()
         self.stage, self.table = stage, BUILTINS[stage]
+        self.sizes = sizes or {}
         self.edits: list[tuple[int, int, str]] = []
         self.uses: dict[str, Use] = {}
 
@@ -331,7 +319,7 @@ class _Translator:
                 types.append(b.type)
             qualifier = {"uniform": "uniform ", "input": "in ", "output": "out ", "attribute": "in "}.get(b.kind, "")
             core_type = PREFIX + b.type if b.type in structs else b.type
-            dims = f"[{u.size or b.size}]" if b.size else ""
+            dims = f"[{max(u.size or b.size, self.sizes.get(name, 0))}]" if b.size else ""
             u.became = f"{qualifier}{core_type} {b.core or PREFIX + name}{dims}"
             parts.append(u.became + ";")
         functions = [text for name, u in self.uses.items() if u.kind == "function" and name in helpers
@@ -374,7 +362,8 @@ def _apply(data: bytes, edits) -> str:
     return b"".join(out + [data[pos:]]).decode()
 
 
-def translate(source: str, stage: str = "fragment", name: str = "<shader>") -> "Translation | None":
+def translate(source: str, stage: str = "fragment", name: str = "<shader>",
+              sizes: dict[str, int] | None = None) -> "Translation | None":
     """Rewrite a GLSL 1.10/1.20 shader (no #version, or one below 330) as core 3.30.
 
     Every edit is made on the parse tree and adds no newline: comments and identifiers
@@ -383,8 +372,10 @@ def translate(source: str, stage: str = "fragment", name: str = "<shader>") -> "
 
     Args:
         source: the shader's text.
-        stage: "fragment" or "vertex" (the vertex stage is translated, not yet rendered).
+        stage: "fragment" or "vertex".
         name: the shader's path or name, for messages.
+        sizes: built-in array -> the least size to declare it at (``link_sizes``: the
+            other stage of the program declares it that large).
 
     Returns:
         The Translation, or None for a shader that is already 3.30 or later (or ES 3).
@@ -396,7 +387,7 @@ def translate(source: str, stage: str = "fragment", name: str = "<shader>") -> "
     info = parse(source)
     if info.version is not None and (info.version >= 330 or info.version_profile == "es"):
         return None
-    t = _Translator(source, stage)
+    t = _Translator(source, stage, sizes)
     try:
         t.walk(syntax_tree(source).root_node)
     except _Fault as f:
@@ -410,7 +401,7 @@ def translate(source: str, stage: str = "fragment", name: str = "<shader>") -> "
     names |= {PREFIX + n: n for n, u in t.uses.items() if u.kind == "function"}
     names |= {PREFIX + s: s for s in _library().structs}
     return Translation(_apply(t.data, t.edits), "" if info.version else PREAMBLE, stage, info.version,
-                       t.uses, names, source)
+                       t.uses, names, source, dict(sizes or {}))
 
 
 @dataclass
@@ -425,6 +416,7 @@ class Translation:
         uses: legacy name -> how the shader uses it.
         names: translated name -> legacy name.
         user_source: the shader as written.
+        sizes: the least declared size of built-in arrays (see ``translate``).
     """
 
     source: str
@@ -434,11 +426,17 @@ class Translation:
     uses: dict[str, Use]
     names: dict[str, str]
     user_source: str
+    sizes: dict[str, int] = field(default_factory=dict)
 
     @property
     def builtins(self) -> dict[str, Builtin]:
         """The built-in variables the shader uses, by legacy name."""
         return {n: b for n, b in BUILTINS[self.stage].items() if n in self.uses}
+
+    def declared_size(self, name: str) -> int:
+        """The size a built-in array used by the shader is declared at (0: not an array)."""
+        b = BUILTINS[self.stage][name]
+        return max(self.uses[name].size or b.size, self.sizes.get(name, 0)) if b.size else 0
 
     def core_path(self, path: str) -> str:
         """``gl_LightSource[0].diffuse`` -> ``sdbg_gl_LightSource[0].diffuse``; other paths unchanged."""
@@ -460,7 +458,7 @@ class Translation:
         out = {}
         for name, b in self.builtins.items():
             if b.kind in ("uniform", "input", "attribute"):
-                size = (self.uses[name].size or b.size) if b.size else 0
+                size = self.declared_size(name) if b.size else 0
                 out |= _leaf_paths(name, b, range(size) if b.size else [None])
         return out
 
@@ -473,7 +471,7 @@ class Translation:
                 indices = [None] if not b.size else sorted(u.indices) if u.indices is not None else range(u.size or b.size)
                 paths = _leaf_paths(name, b, indices)
                 struct = b.type in _library().fields
-                out |= {p for p in paths if not struct or u.fields is None or _PATH_RE.match(p).group(3) in u.fields}
+                out |= {p for p in paths if not struct or u.fields is None or PATH_RE.match(p).group(3) in u.fields}
         return out
 
     def expression(self, text: str) -> str:
@@ -518,51 +516,13 @@ class Translation:
             BadValue: a malformed value, an output given a value, a sweep that a
                 derived value would have to follow.
         """
-        leaves, reads = self.leaves(), self.reads()
-        out = SceneSpec({}, {}, {}, dict(spec.textures), spec.size)
-        given, swept, unread, inputs_given = {}, set(), {}, set()
-        for option, table, target in (("--set", spec.set, out.set), ("--vary", spec.vary, out.vary),
-                                      ("--vary-y", spec.vary_y, out.vary_y)):
-            for raw_path, raw in table.items():
-                path = raw_path.replace(" ", "")
-                if not _is_legacy(path):
-                    target[raw_path] = raw
-                    continue
-                b, leaf_type = self._check(path, option)
-                if b.kind == "uniform" and option == "--set":
-                    given[path] = value_of(raw, glsl_type(leaf_type), path).astype(np.float64)
-                    continue
-                if path not in leaves:
-                    if option != "--set":
-                        raise BadValue(f"cannot sweep '{path}': the shader does not read it.")
-                    unread[path] = value_of(raw, glsl_type(leaf_type), path)
-                    continue
-                (swept if b.kind == "uniform" else inputs_given).add(path)
-                target[self.core_path(path)] = raw
-        held = [p for p, t in leaves.items() if _PATH_RE.match(p).group(1) in UNIFORMS and p not in swept]
-        values = fixed_function_state(given, held, self.stage)
-        for path, v in values.items():
-            clash = swept & set(v.sources)
-            if clash:
-                raise BadValue(f"cannot sweep '{min(clash)}': {path}, which the shader reads, is derived from it "
-                               f"and a derived value cannot follow a sweep; sweep {path} itself.")
-        for path in held:
-            out.set[self.core_path(path)] = values[path].value.astype(np.float32)
-        defaulted = set()
-        for path in leaves:
-            if _PATH_RE.match(path).group(1) not in UNIFORMS and path not in inputs_given:
-                out.set[self.core_path(path)] = np.asarray(_default(path, leaves[path]), np.float32)
-                defaulted.add(path)
-        extra = {p: v for p, v in values.items() if p not in leaves}
-        extra |= {p: StateValue(np.asarray(v, np.float64), "held") for p, v in given.items() if p not in values}
-        for p, v in unread.items():
-            extra[p] = StateValue(np.asarray(v, np.float64), "held")
-        return out, self.expression(probe), LegacyState(self, probe, values, defaulted, extra, reads)
+        out, _, states = _feed([self], spec, {}, probe, interpolated=False)
+        return out, self.expression(probe), states[self.stage]
 
     def _check(self, path: str, option: str) -> tuple[Builtin, str]:
         """The built-in and leaf type of a legacy path given to an option."""
         table = BUILTINS[self.stage]
-        m = _PATH_RE.match(path)
+        m = PATH_RE.match(path)
         root = m.group(1) if m else re.split(r"[.\[]", path, maxsplit=1)[0]
         b = table.get(root)
         settable = [n for n, x in table.items() if x.kind in ("uniform", "input", "attribute")]
@@ -570,7 +530,7 @@ class Translation:
             rest = path[len(root):]
             raise UnknownVariable(path, [n + rest for n in settable], what=f"legacy built-in for {option}")
         if b.kind not in ("uniform", "input", "attribute"):
-            raise BadValue(f"'{path}' is an output of the shader; inspect it rather than give it a value.")
+            raise BadValue(f"'{path}' is an output of the {self.stage} shader; inspect it rather than give it a value.")
         index, fname = m.group(2), m.group(3)
         if b.size and index is None:
             raise BadValue(f"'{path}' is an array of {b.size}; name an element: {root}[0] … {root}[{b.size - 1}].")
@@ -591,17 +551,18 @@ class Translation:
     def rows(self) -> list[dict]:
         """The legacy built-ins the shader uses, by the names to --set (the ``vars`` listing)."""
         leaves, rows = self.leaves(), []
-        state = fixed_function_state({}, [p for p in self.reads() if _PATH_RE.match(p).group(1) in UNIFORMS],
-                                     self.stage)
+        state = fixed_function_state({}, [p for p in self.reads() if PATH_RE.match(p).group(1) in UNIFORMS])
         for path in self.reads():
-            u = self.uses[_PATH_RE.match(path).group(1)]
-            lines = sorted(u.field_lines.get(_PATH_RE.match(path).group(3), set()) | u.field_lines.get(None, set())
+            u = self.uses[PATH_RE.match(path).group(1)]
+            lines = sorted(u.field_lines.get(PATH_RE.match(path).group(3), set()) | u.field_lines.get(None, set())
                            or u.lines)
             v = state.get(path)
             if v is not None and v.how == "derived":
                 value = "derived from " + ", ".join(v.sources)
+            elif u.kind == "attribute" and _mesh_attribute(path):
+                value = "from the mesh: " + _mesh_attribute(path)
             else:
-                value = "default " + _format(v.value if v is not None else _default(path, leaves[path]))
+                value = "default " + _format(v.value if v is not None else default(path))
             rows.append({"name": path, "kind": f"legacy {u.kind}", "type": leaves[path],
                          "line": lines[0], "lines": lines, "value": value})
         for name, u in self.uses.items():
@@ -609,12 +570,173 @@ class Translation:
                 rows.append({"name": name, "kind": f"legacy {u.kind}", "type": BUILTINS[self.stage][name].type
                              if name in BUILTINS[self.stage] else "", "line": min(u.lines),
                              "lines": sorted(u.lines), "value": u.became})
-        return sorted(rows, key=lambda r: (r["kind"] not in ("legacy uniform", "legacy input"), r["line"], r["name"]))
+        settable = ("legacy uniform", "legacy input", "legacy attribute")
+        return sorted(rows, key=lambda r: (r["kind"] not in settable, r["line"], r["name"]))
 
     def summary(self) -> list[dict]:
         """What was translated: name, what it became, kind and lines (for reports)."""
         return [{"name": n, "became": u.became, "kind": u.kind, "lines": sorted(u.lines)}
                 for n, u in self.uses.items()]
+
+
+def _feed(stages: list[Translation], spec: SceneSpec, vertices: dict, probe: str,
+          interpolated: bool) -> tuple[SceneSpec, dict, dict[str, "LegacyState"]]:
+    """The scene of one program's legacy stages in translated names, with their one fixed-function state.
+
+    Every legacy uniform a stage declares is held: at the value given, else derived,
+    else OpenGL 2.1's default, the same value in both stages. A built-in input is held
+    (GL's initial value unless given) or swept, unless `interpolated`: then it is left
+    to the vertex stage (and a value given for it to ``vertexstage.split_scene``, which
+    refuses it). gl_Color, gl_SecondaryColor and gl_FogCoord attributes are GL's current
+    values unless given; the mesh supplies the other attributes.
+
+    Args:
+        stages: the legacy translations, the vertex stage's first.
+        spec: the scene in the user's names.
+        vertices: --vertex lists, attribute -> values, by the user's names.
+        probe: the probe as the user wrote it (for the reports).
+        interpolated: the fragment's inputs come from a vertex stage.
+
+    Returns:
+        (spec, vertices) in translated names, and each stage's LegacyState by stage.
+
+    Raises:
+        UnknownVariable: an unknown legacy name or field (close matches offered).
+        BadValue: a malformed value, an output given a value, a value given to a built-in
+            no stage reads (other than by --set), a sweep a derived value would have to follow.
+    """
+    leaves = {t.stage: t.leaves() for t in stages}
+    out, out_vertices = SceneSpec({}, {}, {}, dict(spec.textures), spec.size), {}
+    given, swept, unread, fed = {}, set(), {}, set()
+    for option, table, target in (("--set", spec.set, out.set), ("--vary", spec.vary, out.vary),
+                                  ("--vary-y", spec.vary_y, out.vary_y), ("--vertex", vertices, out_vertices)):
+        for raw_path, raw in table.items():
+            path = raw_path.replace(" ", "")
+            if not _is_legacy(path):
+                target[raw_path] = raw
+                continue
+            t = _owner(stages, path)
+            b, leaf_type = t._check(path, option)
+            if b.kind == "uniform" and option == "--vertex":
+                raise BadValue(f"'{path}' is a uniform: give it with --set; --vertex takes attributes.")
+            if b.kind == "uniform" and option == "--set":
+                given[path] = value_of(raw, glsl_type(leaf_type), path).astype(np.float64)
+                continue
+            if b.kind == "input" and interpolated:
+                target[t.core_path(path)] = raw
+                continue
+            readers = [s for s in stages if path in leaves[s.stage]] if b.kind == "uniform" else \
+                [t] if path in leaves[t.stage] else []
+            if b.kind == "uniform" and any(s.stage == "vertex" for s in readers):
+                raise BadValue(f"cannot sweep vertex-stage uniform '{path}'; sweep an attribute instead.")
+            if not readers:
+                if option != "--set":
+                    what = f"sweep '{path}'" if option.startswith("--vary") else f"give '{path}' per vertex"
+                    raise BadValue(f"cannot {what}: the shader does not read it.")
+                unread[path] = value_of(raw, glsl_type(leaf_type), path)
+                continue
+            (swept if b.kind == "uniform" else fed).add(path)
+            target[readers[0].core_path(path)] = raw
+    core = {p: s.core_path(p) for s in reversed(stages) for p in leaves[s.stage]}
+    held = [p for p in dict.fromkeys(p for s in stages for p in leaves[s.stage])
+            if PATH_RE.match(p).group(1) in UNIFORMS and p not in swept]
+    values = fixed_function_state(given, held)
+    for path, v in values.items():
+        clash = swept & set(v.sources)
+        if clash:
+            raise BadValue(f"cannot sweep '{min(clash)}': {path}, which the shader reads, is derived from it "
+                           f"and a derived value cannot follow a sweep; sweep {path} itself.")
+    for path in held:
+        out.set[core[path]] = values[path].value.astype(np.float32)
+    defaulted = {s.stage: set() for s in stages}
+    for s in stages:
+        for path in leaves[s.stage]:
+            b = s.builtins[PATH_RE.match(path).group(1)]
+            if path in fed or b.kind == "uniform" or (b.kind == "input" and interpolated) \
+                    or (b.kind == "attribute" and _mesh_attribute(path)):
+                continue
+            out.set[s.core_path(path)] = default(path).astype(np.float32)
+            defaulted[s.stage].add(path)
+    extra = {p: v for p, v in values.items() if p not in core}
+    extra |= {p: StateValue(np.asarray(v, np.float64), "held") for p, v in given.items() if p not in values}
+    for p, v in unread.items():
+        extra[p] = StateValue(np.asarray(v, np.float64), "held")
+    # what no stage reads is reported once, with the first stage's state
+    return out, out_vertices, {s.stage: LegacyState(s, probe, values, defaulted[s.stage], extra if i == 0 else {},
+                                                    s.reads()) for i, s in enumerate(stages)}
+
+
+def _owner(stages: list[Translation], path: str) -> Translation:
+    """The stage whose built-in a legacy path names: one that takes a value for it (the vertex
+    stage's gl_Color attribute before the fragment's gl_Color input), else one that has it."""
+    root = re.split(r"[.\[]", path, maxsplit=1)[0]
+    having = [t for t in stages if root in BUILTINS[t.stage]]
+    settable = [t for t in having if BUILTINS[t.stage][root].kind in ("uniform", "input", "attribute")]
+    return (settable or having or stages)[0]
+
+
+def _mesh_attribute(path: str) -> str | None:
+    """What the mesh supplies for a built-in attribute (``gl_MultiTexCoord2`` -> its uv), or None."""
+    return MESH_ATTRIBUTES.get(PATH_RE.match(path).group(1).rstrip("0123456789"))
+
+
+def prepare_stages(fragment: Translation | None, vertex: Translation | None, spec: SceneSpec, probe: str,
+                   stage: str, vertices: dict | None = None):
+    """``Translation.prepare`` for a program with the user's vertex stage, either stage legacy or both.
+
+    The two stages read one fixed-function state (``--set gl_ModelViewMatrix=…`` reaches
+    both, and what derives from it follows it in both). The fragment's built-in inputs
+    are interpolated from the vertex stage; the vertex stage's built-in attributes come
+    from the mesh (gl_Vertex, gl_Normal, gl_MultiTexCoordN) or GL's current values.
+
+    Args:
+        fragment, vertex: the stages' translations (None: a core shader, or no fragment shader).
+        spec: the scene in the user's names.
+        probe: the probe as the user wrote it.
+        stage: the probe's stage, "vertex" or "fragment".
+        vertices: --vertex lists by the user's names.
+
+    Returns:
+        (spec, probe, vertices) in translated names, and the fragment's and the vertex
+        stage's LegacyState (None for a core one).
+    """
+    stages = [t for t in (vertex, fragment) if t is not None]
+    if not stages:
+        return spec, probe, dict(vertices or {}), None, None
+    spec, vertices, states = _feed(stages, spec, dict(vertices or {}), probe, interpolated=True)
+    mine = fragment if stage == "fragment" else vertex
+    return (spec, mine.expression(probe) if mine is not None else probe, vertices,
+            states.get("fragment"), states.get("vertex"))
+
+
+def link_sizes(*translations: Translation | None) -> dict[str, int]:
+    """The sizes to declare the built-in arrays at that two stages of one program share.
+
+    GLSL links a uniform or an interface variable only when both stages declare it alike,
+    and each translation declares ``sdbg_gl_TexCoord``, ``sdbg_gl_LightSource``… as large
+    as its own shader reads: both must take the larger (``translate(sizes=…)``).
+
+    Returns:
+        built-in -> size, for the arrays declared at different sizes (empty: they link as they are).
+    """
+    legacy = [t for t in translations if t is not None]
+    if len(legacy) < 2:
+        return {}
+    out = {}
+    for name in set.intersection(*(set(t.builtins) for t in legacy)):
+        b = [t.builtins[name] for t in legacy]
+        if b[0].size and len({x.core or PREFIX + name for x in b}) == 1:
+            sizes = {t.declared_size(name) for t in legacy}
+            if len(sizes) > 1:
+                out[name] = max(sizes)
+    return out
+
+
+def written_as(core: str) -> str | None:
+    """The legacy vertex-shader output that a translated fragment input is written as
+    (``sdbg_gl_Color`` -> gl_FrontColor, ``sdbg_gl_TexCoord`` -> gl_TexCoord), or None."""
+    return next((n for n, b in BUILTINS["vertex"].items() if b.kind == "output" and (b.core or PREFIX + n) == core),
+                None)
 
 
 def _is_legacy(path: str) -> bool:
@@ -632,145 +754,11 @@ def _format(value) -> str:
     return ", ".join(f"{float(x):g}" for x in np.ravel(value))
 
 
-# -- the fixed-function state -------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class StateValue:
-    """One fixed-function value: flat float64 (matrices column-major), and where it came from.
-
-    how: "held" (given), "default" (OpenGL 2.1's) or "derived" (from ``sources``).
-    """
-
-    value: np.ndarray
-    how: str
-    sources: tuple[str, ...] = ()
-
-
 def leaf_type(path: str, stage: str = "fragment") -> str:
     """The GLSL type of a legacy leaf path (``gl_LightSource[0].spotCutoff`` -> float)."""
-    m = _PATH_RE.match(path)
+    m = PATH_RE.match(path)
     b = BUILTINS[stage][m.group(1)]
     return dict(struct_fields(b.type))[m.group(3)] if m.group(3) else b.type
-
-
-def _default(path: str, gtype: str) -> np.ndarray:
-    root, index, fname = _PATH_RE.match(path).groups()
-    t = glsl_type(gtype)
-    if t.is_matrix:
-        return np.eye(t.rows).T.ravel()
-    if root == "gl_LightSource" and index == "0" and fname in ("diffuse", "specular"):
-        return np.ones(4)
-    key = f"Material.{fname}" if root.endswith("Material") else f"{root}.{fname}" if fname else root
-    # GL holds its state in single precision: 0.2 is float32(0.2) before anything derives from it
-    return np.asarray(_DEFAULTS[key], np.float32).astype(np.float64)
-
-
-def _rule(path: str):
-    """(sources, function) for a derived value, or None (a value of its own)."""
-    root, index, fname = _PATH_RE.match(path).groups()
-    light = f"gl_LightSource[{index}]"
-    if root == "gl_LightSource" and fname == "halfVector":
-        return (f"{light}.position",), _half_vector
-    if root == "gl_LightSource" and fname == "spotCosCutoff":
-        return (f"{light}.spotCutoff",), lambda c: np.array([-1.0 if c[0] == 180 else math.cos(math.radians(c[0]))])
-    if root in ("gl_FrontLightProduct", "gl_BackLightProduct"):
-        material = root.replace("LightProduct", "Material")
-        return (f"{light}.{fname}", f"{material}.{fname}"), lambda l, m: np.append(l[:3] * m[:3], m[3])
-    if root in ("gl_FrontLightModelProduct", "gl_BackLightModelProduct"):
-        m = root.replace("LightModelProduct", "Material")
-        return (("gl_LightModel.ambient", f"{m}.ambient", f"{m}.emission", f"{m}.diffuse"),
-                lambda a, ma, e, md: np.append(a[:3] * ma[:3] + e[:3], md[3]))
-    if root == "gl_Fog" and fname == "scale":
-        return ("gl_Fog.start", "gl_Fog.end"), _fog_scale
-    if root == "gl_ModelViewProjectionMatrix":
-        return ("gl_ProjectionMatrix", "gl_ModelViewMatrix"), lambda p, mv: _flat(_mat(p) @ _mat(mv))
-    if root == "gl_NormalMatrix":
-        return ("gl_ModelViewMatrix",), lambda mv: _flat(_inverse(_mat(mv)[:3, :3], "the upper-left 3x3 of "
-                                                                   "gl_ModelViewMatrix", path).T)
-    for form in ("InverseTranspose", "Inverse", "Transpose"):
-        if root.endswith("Matrix" + form):
-            base = root[:-len(form)] + (f"[{index}]" if index is not None else "")
-            if form == "Transpose":
-                return (base,), lambda m: _flat(_mat(m).T)
-            inverse = functools.partial(_inverse, what=base, path=path)
-            return (base,), (lambda m: _flat(inverse(_mat(m)).T)) if form == "InverseTranspose" \
-                else (lambda m: _flat(inverse(_mat(m))))
-    return None
-
-
-def fixed_function_state(given: dict[str, np.ndarray], paths, stage: str = "fragment") -> dict[str, StateValue]:
-    """The fixed-function values at `paths`, following their sources as fixed-function GL does.
-
-    A value given is used as it is (a derived one too: what derives from it then
-    follows it). Otherwise: spotCosCutoff = cos(spotCutoff) (−1 for 180);
-    halfVector = normalize(normalize(position.xyz) + (0, 0, 1)), w 1 (an infinite
-    viewer, as GL 2.1 and Mesa compute it); light products = light × material per
-    rgb, alpha the material's; sceneColor = lightModel.ambient × material.ambient +
-    emission, alpha the material diffuse's; gl_ModelViewProjectionMatrix = P·MV;
-    gl_NormalMatrix = transpose(inverse(mat3(MV))); Inverse/Transpose forms of
-    their matrix; gl_Fog.scale = 1/(end − start). Everything else: OpenGL 2.1's default.
-
-    Args:
-        given: legacy path -> value (flat, matrices column-major).
-        paths: the legacy leaf paths wanted.
-        stage: the shader stage (it decides which built-ins exist).
-
-    Returns:
-        path -> StateValue for every path wanted and every source it was derived from.
-
-    Raises:
-        BadValue: a derived value that does not exist (a singular matrix, fog end = start).
-    """
-    memo: dict[str, StateValue] = {}
-
-    def value(path: str) -> StateValue:
-        if path not in memo:
-            rule = None if path in given else _rule(path)
-            if path in given:
-                memo[path] = StateValue(np.asarray(given[path], np.float64), "held")
-            elif rule is not None:
-                sources, fn = rule
-                memo[path] = StateValue(np.asarray(fn(*(value(s).value for s in sources)), np.float64),
-                                        "derived", sources)
-            else:
-                memo[path] = StateValue(_default(path, leaf_type(path, stage)), "default")
-        return memo[path]
-
-    for p in paths:
-        value(p)
-    return memo
-
-
-def _normalize(v: np.ndarray) -> np.ndarray:
-    n = np.linalg.norm(v)
-    return v / n if n > 0 else v      # as Mesa's NORMALIZE_3FV: a zero vector stays zero
-
-
-def _half_vector(position: np.ndarray) -> np.ndarray:
-    return np.append(_normalize(_normalize(position[:3]) + np.array([0.0, 0.0, 1.0])), 1.0)
-
-
-def _fog_scale(start: np.ndarray, end: np.ndarray) -> np.ndarray:
-    if end[0] == start[0]:
-        raise BadValue("gl_Fog.end equals gl_Fog.start: gl_Fog.scale = 1/(end − start) does not exist; "
-                       "set gl_Fog.scale yourself.")
-    return 1.0 / (end - start)
-
-
-def _mat(flat: np.ndarray) -> np.ndarray:
-    n = math.isqrt(len(flat))
-    return np.asarray(flat, np.float64).reshape(n, n).T     # column-major flat -> m[row, column]
-
-
-def _flat(m: np.ndarray) -> np.ndarray:
-    return np.asarray(m).T.ravel()
-
-
-def _inverse(m: np.ndarray, what: str, path: str) -> np.ndarray:
-    if abs(np.linalg.det(m)) < 1e-30:
-        raise BadValue(f"{what} is singular, so {path} does not exist; set {path} yourself.")
-    return np.linalg.inv(m)
 
 
 # -- reports ------------------------------------------------------------------------------
@@ -837,7 +825,7 @@ class LegacyState:
         for path, v in sorted(self.extra.items()):
             feeds = sorted(p for p, w in self.values.items() if path in w.sources)
             out[path] = {"type": leaf_type(path, self.translation.stage), "how": v.how,
-                         "storage": "uniform" if _PATH_RE.match(path).group(1) in UNIFORMS else "in",
+                         "storage": "uniform" if PATH_RE.match(path).group(1) in UNIFORMS else "in",
                          "value": [float(x) for x in np.float32(v.value)] if v.value.size > 1
                          else float(np.float32(v.value[0])),
                          "note": f"feeds {', '.join(feeds)}" if feeds else "not read by the shader"}
@@ -848,16 +836,21 @@ class LegacyState:
         return {"version": self.translation.version, "translated": self.translation.summary()}
 
 
-def parsed(source: str, name: str, stage: str = "fragment") -> tuple[ShaderInfo, Translation | None]:
+def parsed(source: str, name: str, stage: str = "fragment",
+           sizes: dict[str, int] | None = None) -> tuple[ShaderInfo, Translation | None]:
     """The parse the pipeline works on, and the translation of a legacy shader.
 
-    Only fragment shaders are translated for now (the vertex-stage translation exists
-    but nothing renders it yet); a legacy shader's parse is its translation's, a 3.30 one.
+    A legacy shader's parse is its translation's, a 3.30 one.
+
+    Args:
+        source, name: the shader's text and name.
+        stage: "fragment" or "vertex".
+        sizes: the least sizes of built-in arrays (``link_sizes``).
 
     Returns:
         (parse, translation or None).
     """
-    translation = translate(source, stage, name) if stage == "fragment" else None
+    translation = translate(source, stage, name, sizes)
     if translation is None:
         return parse(source), None
     info = parse(translation.source)
@@ -866,19 +859,13 @@ def parsed(source: str, name: str, stage: str = "fragment") -> tuple[ShaderInfo,
     return dataclasses.replace(info, version=330, version_profile="core", statements=mine), translation
 
 
-def prepare(translation: Translation | None, spec: SceneSpec, probe: str, vertex_stage: bool = False):
+def prepare(translation: Translation | None, spec: SceneSpec, probe: str):
     """``Translation.prepare`` for a legacy shader; the spec and probe unchanged (and no state) otherwise.
 
-    Raises:
-        UsageError: a legacy shader that reads built-in inputs, with a vertex stage (a legacy
-            vertex stage that writes them is not rendered yet).
+    With the user's vertex stage, ``prepare_stages`` instead.
     """
     if translation is None:
         return spec, probe, None
-    fed = sorted(n for n, b in translation.builtins.items() if b.kind == "input")
-    if vertex_stage and fed:
-        raise UsageError(f"the shader reads {', '.join(fed)}, which only a legacy vertex stage writes; "
-                         f"inspect it without --vert (its inputs are then held or swept).")
     return translation.prepare(spec, probe)
 
 
@@ -890,12 +877,21 @@ def attach(inspection, state: "LegacyState | None"):
 
 
 @contextlib.contextmanager
-def own_names(translation: Translation | None):
-    """Errors raised inside speak the shader's own names and quote its own lines."""
+def own_names(*translations: Translation | None):
+    """Errors raised inside speak the shaders' own names and quote their own lines.
+
+    Args:
+        translations: the legacy shaders involved (None: a core one). A compile error of
+            one stage is that stage's; elsewhere, where two stages' translated names meet
+            (``sdbg_gl_Color`` is the fragment's gl_Color, the vertex shader's
+            gl_FrontColor), the first given names it.
+    """
     try:
         yield
     except ShaderDbgError as e:
-        if translation is not None:
+        for translation in (t for t in translations if t is not None):
+            if isinstance(e, CompileError) and e.stage in BUILTINS and e.stage != translation.stage:
+                continue
             user, core = translation.user_source.splitlines(), translation.source.splitlines()
             for mine, theirs in zip(user, core):
                 if mine != theirs and theirs.strip() and theirs.strip() in e.message:

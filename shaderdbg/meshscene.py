@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Collection
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -70,7 +71,8 @@ def role_of(var: Variable) -> str | None:
 
 
 def resolve_vertex(vinfo: ShaderInfo, spec: SceneSpec, mesh_name: str = "quad", detail: int = 16,
-                   vertices: dict | None = None, vert_name: str = "vertex shader") -> VertexScene:
+                   vertices: dict | None = None, vert_name: str = "vertex shader",
+                   state: Collection[str] = ()) -> VertexScene:
     """Feed every attribute the vertex shader declares, and give its matrices their defaults.
 
     Args:
@@ -79,6 +81,8 @@ def resolve_vertex(vinfo: ShaderInfo, spec: SceneSpec, mesh_name: str = "quad", 
         mesh_name, detail: the generated geometry (see ``geometry.mesh``).
         vertices: attribute -> explicit per-vertex values (a list of N values, or "v;v;v").
         vert_name: the shader's name, for messages.
+        state: uniforms another source holds (a legacy shader's fixed-function state,
+            gl_ModelViewMatrix and what derives from it): never given a matrix role here.
 
     Returns:
         The VertexScene.
@@ -105,7 +109,7 @@ def resolve_vertex(vinfo: ShaderInfo, spec: SceneSpec, mesh_name: str = "quad", 
             raise UsageError(f"attribute '{name}' ({vert_name} line {var.line}) is a {var.full_type}; "
                              f"only scalars, vectors and matrices can be attributes here.")
         scene.attributes[name], scene.sources[name] = _attribute(name, var, gtype, spec, vertices, m, vert_name)
-    scene.matrices = _matrices(vinfo, spec)
+    scene.matrices = _matrices(vinfo, spec, set(state))
     return scene
 
 
@@ -137,14 +141,15 @@ def _attribute(name, var, gtype: GlslType, spec: SceneSpec, vertices, m: Mesh, v
 
 
 def _fit(data: np.ndarray, gtype: GlslType) -> np.ndarray:
-    """Mesh data shaped to the attribute: vec4 positions get w = 1, extra components 0."""
+    """Mesh data shaped to the attribute as GL fills a short one: missing components 0, a vec4's w 1
+    (a position (x, y, z, 1), a uv (s, t, 0, 1))."""
     n, c = data.shape
     want = gtype.components
     if want <= c:
         return data[:, :want].astype(np.float32)
     pad = np.zeros((n, want - c))
-    if c == 3 and want == 4:
-        pad[:] = 1.0
+    if want == 4:
+        pad[:, -1] = 1.0
     return np.concatenate([data, pad], -1).astype(np.float32)
 
 
@@ -158,12 +163,12 @@ def _vertex_list(value, name: str) -> list:
     return items
 
 
-def _matrices(vinfo: ShaderInfo, spec: SceneSpec) -> dict[str, tuple[np.ndarray, str, str]]:
-    """Matrix uniforms: as set, else identity; the normal matrix from model-view unless set."""
+def _matrices(vinfo: ShaderInfo, spec: SceneSpec, state: set[str]) -> dict[str, tuple[np.ndarray, str, str]]:
+    """Matrix uniforms (not in `state`): as set, else identity; the normal matrix from model-view unless set."""
     out = {}
     mats = {}
     for var in vinfo.globals:
-        role = role_of(var) if var.storage == "uniform" else None
+        role = role_of(var) if var.storage == "uniform" and var.name not in state else None
         if role is None:
             continue
         gtype = glsl_type(var.type)

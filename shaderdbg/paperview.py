@@ -56,7 +56,16 @@ def _failure_json(c: ShaderCheck) -> dict | None:
 
 
 def check_json(checks: list[ShaderCheck], timings: Timings | None = None) -> dict:
-    """Every checked shader as JSON: verdicts per step and probe, the first failure, timings."""
+    """Every checked shader as JSON (the README lists the keys).
+
+    Args:
+        checks: from ``Checker.run``.
+        timings: added under "timings" when given.
+
+    Returns:
+        {"passed", "renderer", "shaders": [{"shader", "against", "passed", "first_failure",
+        "probes", "steps"}], "timings"?}; non-finite numbers as "inf"/"nan".
+    """
     out = {"passed": all(c.passed for c in checks),
            "renderer": next((c.renderer for c in checks if c.renderer), None),
            "shaders": [{"shader": c.shader, "against": c.against, "passed": c.passed,
@@ -221,7 +230,16 @@ def _list(v) -> list:
 
 
 def tangent_json(face: FaceTangent, formula: TriangleTangent, printed: TriangleTangent) -> dict:
-    """The tangent steps as JSON: E21, E31, T, B, N, M_wt (rows), the formula and the handout's slip."""
+    """The tangent steps as JSON.
+
+    Args:
+        face: ``tangent.face_tangent``'s steps.
+        formula, printed: ``tangent.triangle_tangent`` corrected and as printed.
+
+    Returns:
+        {"E21": {"xyz", "uv"}, "E31", "edge", "T_raw", "T", "N_raw", "N", "B", "M_wt" (rows),
+        "formula", "as_printed", "notes"}.
+    """
     def triangle(t: TriangleTangent) -> dict:
         return {"v1": _list(t.v1), "v2": _list(t.v2), "st1": _list(t.st1), "st2": _list(t.st2),
                 "det": number(float(t.det) + 0.0), "coef": number(float(t.coef)), "tangent": _list(t.tangent)}

@@ -118,6 +118,8 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
         "stats": stats(insp),
         **({"hazards": _hazard_json(insp)} if insp.hazards is not None else {}),
         **({"legacy": insp.legacy.to_json()} if insp.legacy is not None else {}),
+        **({"vertex_legacy": insp.stage.legacy.to_json()} if insp.stage is not None and
+           insp.stage.legacy is not None else {}),
     }
 
 
@@ -174,7 +176,8 @@ def _binding_entries(scene, reported: dict | None) -> dict[str, dict]:
 
 
 def stage_inputs(stage) -> dict[str, dict]:
-    """A vertex stage's feed for the report: each attribute's source, its uniforms, its matrices."""
+    """A vertex stage's feed for the report: each attribute's source, its uniforms, its matrices
+    (a legacy shader's built-ins by their legacy names, with their state's origins)."""
     out = {}
     mesh = stage.mesh
     for name, data in mesh.attributes.items():
@@ -186,7 +189,7 @@ def stage_inputs(stage) -> dict[str, dict]:
         note = f"{role} matrix" + (", derived from model-view" if how == "derived" else "")
         out[name] = {"type": _attribute_type(stage, name), "how": how, "storage": "uniform",
                      "value": _flat(value), "note": note}
-    return out
+    return stage.legacy.entries(out) if stage.legacy is not None else out
 
 
 def _attribute_type(stage, name: str) -> str:
@@ -214,7 +217,8 @@ def vertices_json(insp, indices: list[int] | None = None) -> dict:
             "hit": plan.probe.hit if plan.probe.hit is not None else "last", "when": plan.when,
             "encoding": "bits", "renderer": insp.renderer, "mesh": insp.stage.mesh.mesh.name,
             "count": len(insp.states), "inputs": {n: e["value"] for n, e in stage_inputs(insp.stage).items()},
-            "held": stage_inputs(insp.stage), "vertices": rows}
+            "held": stage_inputs(insp.stage), "vertices": rows,
+            **({"legacy": insp.stage.legacy.to_json()} if insp.stage.legacy is not None else {})}
 
 
 def _flat(value: np.ndarray):

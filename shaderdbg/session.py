@@ -28,7 +28,7 @@ HAZARD_DTYPE = "u4"      # targets 6 and 7 with --hazards (hazards.py)
 
 @dataclass
 class Shader:
-    """A fragment shader as loaded: its name, text and parse."""
+    """A shader as loaded: its name, text and parse."""
 
     name: str
     source: str
@@ -52,16 +52,34 @@ def _bundled_scene(name: str) -> SceneSpec:
     return parse_scene(text, f"{name}.toml", resources.bundled_folder()).spec
 
 
-def load(shader: str | Path | Shader) -> Shader:
+def load(shader: str | Path | Shader, stage: str | None = None) -> Shader:
     """A shader by path or bundled name (see ``resources.load_shader``).
 
     A file is read again at every call (it may have been edited); a bundled shader once.
+
+    Args:
+        shader: a path, a bundled shader's name, or a loaded Shader (returned as it is).
+        stage: "vertex" or "fragment" (a legacy shader is translated for it); None: a
+            ``.vert`` file is a vertex shader, anything else a fragment shader.
     """
     if isinstance(shader, Shader):
         return shader
     name, source, bundled = resources.load_shader(shader)
-    info, translation = legacy.parsed(source, name, "vertex" if name.endswith(".vert") else "fragment")
+    stage = stage or ("vertex" if name.endswith(".vert") else "fragment")
+    info, translation = legacy.parsed(source, name, stage)
     return Shader(name, source, info, bundled, translation)
+
+
+def _linked(sh: Shader | None, vsh: Shader) -> tuple[Shader | None, Shader]:
+    """Two legacy stages with the built-in arrays they share declared at one size (else they do not link)."""
+    sizes = legacy.link_sizes(sh.legacy if sh else None, vsh.legacy)
+    if not sizes:
+        return sh, vsh
+
+    def again(s: Shader) -> Shader:
+        info, translation = legacy.parsed(s.source, s.name, s.legacy.stage, sizes)
+        return dataclasses.replace(s, info=info, legacy=translation)
+    return again(sh), again(vsh)
 
 
 @dataclass
@@ -205,23 +223,22 @@ class Inspector:
         if shader is None and vert is None:
             raise UsageError("no shader given (name one, or give a scene file that does).")
         if shader is None:     # a vertex shader alone: its variables, per vertex
-            vsh = load(vert)
+            vsh = load(vert, "vertex")
             spec = dataclasses.replace(given, size=_size(size, vsh))
             return self._inspect_staged(None, vsh, Probe(variable, line, hit, function), spec,
                                         ENCODINGS["bits"], mesh or "quad", detail or 16, vertices, "vertex")
-        sh = load(shader)
+        sh = load(shader, "fragment")
         with legacy.own_names(sh.legacy):
             enc = _encoding(encoding, range)
             given.size = _size(size, sh)
             spec = given.merged_over(sh.default_scene) if sh.bundled else given
-            spec, variable, held = legacy.prepare(sh.legacy, spec, variable, vertex_stage=vert is not None)
-            mesh, detail = mesh or "quad", detail or 16
-            probe = Probe(variable, line, hit, function)
             if vert is not None:
                 if hazards:
                     raise UsageError("the hazard map runs without --vert (a full-screen scene).")
-                return legacy.attach(self._inspect_staged(sh, load(vert), probe, spec, enc, mesh, detail,
-                                                          vertices, stage), held)
+                return self._inspect_staged(sh, load(vert, "vertex"), Probe(variable, line, hit, function), spec,
+                                            enc, mesh or "quad", detail or 16, vertices, stage)
+            spec, variable, held = legacy.prepare(sh.legacy, spec, variable)
+            probe = Probe(variable, line, hit, function)
             scene = resolve(sh.info, spec)
             plan = plan_capture(sh.info, probe)
             watch = hazard_map.plan(sh.info) if hazards else None
@@ -243,40 +260,54 @@ class Inspector:
 
     def _inspect_staged(self, sh: Shader | None, vsh: Shader, probe: Probe, spec: SceneSpec, enc: Encoding,
                         mesh: str, detail: int, vertices, stage: str | None):
-        """An inspection in a scene with the user's vertex stage, of either stage's variable."""
-        which = stage or _stage_of(probe.expression, sh.info, vsh.info)
+        """An inspection in a scene with the user's vertex stage, of either stage's variable.
+
+        Either shader may be legacy: their one fixed-function state is held in both
+        (``legacy.prepare_stages``), and the fragment's built-in inputs are interpolated.
+        """
+        sh, vsh = _linked(sh, vsh)
+        which = stage or _stage_of(probe.expression, sh, vsh)
         if which not in ("vertex", "fragment"):
             raise UsageError(f"unknown stage '{which}' (known: vertex, fragment).")
-        vstage, f_spec = vertexstage.prepare(vsh, sh.info if sh else None, spec, mesh, detail, vertices,
-                                             sh.name if sh else "")
-        if which == "vertex":
-            plan = plan_capture(vsh.info, probe)
-            inst = instrument(vsh.info, plan, ENCODINGS["bits"], stage="vertex")
-            return self._run_vertex(vsh, inst, vstage)
-        scene = resolve(sh.info, f_spec)
-        for path in [p for p, b in scene.bindings.items() if b.variable.storage == "in"]:
-            del scene.bindings[path]    # interpolated from the vertex stage, not held
-        plan = plan_capture(sh.info, probe)
-        inst = instrument(sh.info, plan, enc, scene.swept_paths, fed_inputs=False)
-        insp = self._run(sh, inst, enc, scene, None, vstage)
-        insp.stage = vstage
-        insp.received = self._received(sh, enc, scene, vstage)
-        return insp
+        fl = sh.legacy if sh else None
+        with legacy.own_names(*((vsh.legacy, fl) if which == "vertex" else (fl, vsh.legacy))):
+            spec, expression, vertices, held, vheld = legacy.prepare_stages(fl, vsh.legacy, spec, probe.expression,
+                                                                           which, vertices)
+            probe = dataclasses.replace(probe, expression=expression)
+            vstage, f_spec = vertexstage.prepare(vsh, sh.info if sh else None, spec, mesh, detail, vertices,
+                                                 sh.name if sh else "", fl)
+            vstage.legacy = vheld
+            if which == "vertex":
+                plan = plan_capture(vsh.info, probe)
+                inst = instrument(vsh.info, plan, ENCODINGS["bits"], stage="vertex")
+                return self._run_vertex(vsh, inst, vstage)
+            scene = resolve(sh.info, f_spec)
+            for path in [p for p, b in scene.bindings.items() if b.variable.storage == "in"]:
+                del scene.bindings[path]    # interpolated from the vertex stage, not held
+            plan = plan_capture(sh.info, probe)
+            inst = instrument(sh.info, plan, enc, scene.swept_paths, fed_inputs=False)
+            insp = self._run(sh, inst, enc, scene, None, vstage)
+            insp.stage = vstage
+            insp.received = self._received(sh, enc, scene, vstage)
+            return legacy.attach(insp, held)
 
     def _received(self, sh: Shader, enc: Encoding, scene: Scene, vstage) -> dict[str, np.ndarray]:
-        """Each fragment input as the rasterizer delivered it, per pixel (one capture per input)."""
+        """Each fragment input as the rasterizer delivered it, per pixel (one capture per input, an
+        array's per element), by the user's names (a legacy shader's ``gl_TexCoord[0]``)."""
         out = {}
         for var in (v for v in sh.info.globals if v.storage == "in"):
-            plan = plan_capture(sh.info, Probe(var.name))
-            inst = instrument(sh.info, plan, enc, scene.swept_paths, fed_inputs=False)
-            out[var.name] = self._run(sh, inst, enc, scene, None, vstage).values
+            for path in _elements(var, sh.legacy):
+                plan = plan_capture(sh.info, Probe(path))
+                inst = instrument(sh.info, plan, enc, scene.swept_paths, fed_inputs=False)
+                name = sh.legacy.legacy_path(path) if sh.legacy else path
+                out[name] = self._run(sh, inst, enc, scene, None, vstage).values
         return out
 
     def _run_vertex(self, vsh: Shader, inst: Instrumented, vstage) -> "vertexstage.VertexInspection":
         """Run an instrumented vertex shader once per mesh vertex; decode the capture per vertex."""
         r = self.renderer
         try:
-            prog = r.program(inst.source, None, vertexstage.VARYINGS)
+            prog = r.program((vsh.legacy.preamble if vsh.legacy else "") + inst.source, None, vertexstage.VARYINGS)
         except render.ShaderFailed as e:
             raise self._compile_error(vsh, inst, e.failure) from None
         uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0, **_stage_uniforms(vstage)}
@@ -420,18 +451,37 @@ def _vertex_error(vstage, failure: render.DriverLog) -> CompileError:
     return CompileError("vertex", log, vstage.name, line, text, first=msg.removeprefix("error:").strip())
 
 
-def _stage_of(expression: str, finfo: ShaderInfo, vinfo: ShaderInfo) -> str:
-    """Which stage a probe belongs to: where its base name is declared (fragment when unsure)."""
+def _stage_of(expression: str, sh: Shader, vsh: Shader) -> str:
+    """Which stage a probe belongs to: where its base name is declared, a legacy shader's built-ins
+    by their legacy names (fragment when unsure)."""
     name = re.match(r"\s*([A-Za-z_]\w*)", expression)
     base = name.group(1) if name else ""
     if base in ("gl_Position", "gl_VertexID", "gl_InstanceID", "gl_PointSize"):
         return "vertex"
-    in_f = any(v.name == base for v in finfo.variables)
-    in_v = any(v.name == base for v in vinfo.variables)
+    in_f, in_v = _declares(sh, base), _declares(vsh, base)
     if in_f and in_v:
         raise UsageError(f"'{base}' is declared in both the vertex and the fragment shader; "
                          f"pick one with --stage vertex or --stage fragment.")
     return "vertex" if in_v else "fragment"
+
+
+def _declares(sh: Shader, name: str) -> bool:
+    """Whether the shader declares the name (a legacy built-in it uses counts)."""
+    return any(v.name == name for v in sh.info.variables) or (
+        sh.legacy is not None and name in sh.legacy.uses and sh.legacy.uses[name].kind in legacy.DATA_KINDS)
+
+
+def _elements(var, translation) -> list[str]:
+    """A fragment input's paths to capture one by one: itself, or an array's elements (a legacy
+    built-in's that the shader reads)."""
+    if not var.array:
+        return [var.name]
+    mine = translation.legacy_path(var.name) if translation is not None else var.name
+    use = translation.uses.get(mine) if translation is not None else None
+    if use is not None and use.indices:
+        return [f"{var.name}[{i}]" for i in sorted(use.indices)]
+    size = int(var.array[0]) if var.array[0].isdigit() else 0
+    return [f"{var.name}[{i}]" for i in range(size)]
 
 
 def _stage_uniforms(vstage) -> dict:

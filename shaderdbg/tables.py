@@ -72,10 +72,16 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         from .hazard_report import print_hazards
         print_hazards(console, insp.hazards)
     if insp.legacy is not None:
-        translation = insp.legacy.translation
-        _legacy_table(console, translation.summary(), f"translated from {_glsl(translation.version)} "
-                      f"to 3.30 core (the state above is by the legacy names)")
+        _translated(console, insp.legacy.translation, "")
+    if insp.stage is not None and insp.stage.legacy is not None:
+        _translated(console, insp.stage.legacy.translation, f"{insp.stage.name}: ")
     console.print(Text(f"{insp.size[0]}x{insp.size[1]} on {insp.renderer}", style="dim"))
+
+
+def _translated(console: Console, translation, prefix: str) -> None:
+    """What a legacy shader's translation made of its built-ins (`prefix` names the shader)."""
+    _legacy_table(console, translation.summary(), f"{prefix}translated from {_glsl(translation.version)} "
+                  f"to 3.30 core (the state above is by the legacy names)")
 
 
 def _glsl(version: int | None) -> str:
@@ -111,7 +117,7 @@ def print_vertices(console: Console, insp, indices: list[int]) -> None:
                                 f"captured {insp.plan.when}, on the {insp.stage.mesh.mesh.name} "
                                 f"({len(insp.states)} vertices)"))
     table = Table(box=box.SIMPLE_HEAD)
-    attributes = list(insp.stage.mesh.attributes)
+    attributes = [insp.attribute_name(n) for n in insp.stage.mesh.attributes]
     for col in ("vertex", "state", "value", "hits", *attributes):
         table.add_column(col, justify="right" if col in ("vertex", "hits") else "left")
     for i in indices:
@@ -126,6 +132,8 @@ def print_vertices(console: Console, insp, indices: list[int]) -> None:
     for name, entry in report.stage_inputs(insp.stage).items():
         held.add_row(name, entry["type"], Text(report.describe_input(entry)))
     console.print(Group(table, Text("fed / held constant", style="bold"), held))
+    if insp.stage.legacy is not None:
+        _translated(console, insp.stage.legacy.translation, "")
     console.print(Text(f"transform feedback on {insp.renderer}", style="dim"))
 
 

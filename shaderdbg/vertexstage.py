@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import legacy
 from .decode import GlslType, State
 from .errors import BadValue, UnknownVariable, UsageError
 from .instrument import CapturePlan
@@ -24,10 +25,13 @@ class VertexStage:
 
     Attributes:
         name: the shader's name (path or bundled name).
-        source: its text, compiled as it is for fragment inspections.
-        info: its parse.
+        source: what is compiled for fragment inspections: its text, or a legacy shader's
+            translation with its preamble.
+        info: its parse (a legacy shader's translation's).
         mesh: the mesh, attributes and matrices (``meshscene.VertexScene``).
-        uniforms: its other uniforms, held (``scene.Scene``).
+        uniforms: its other uniforms, held (``scene.Scene``), a legacy shader's
+            fixed-function state among them.
+        legacy: a legacy shader's translation and state, for reports (``legacy.LegacyState``).
     """
 
     name: str
@@ -35,24 +39,35 @@ class VertexStage:
     info: ShaderInfo
     mesh: VertexScene
     uniforms: Scene
+    legacy: "legacy.LegacyState | None" = None
 
 
 def _root(path: str) -> str:
     return re.split(r"[.\[]", path, maxsplit=1)[0]
 
 
-def split_scene(spec: SceneSpec, finfo: ShaderInfo, vinfo: ShaderInfo) -> tuple[SceneSpec, SceneSpec, SceneSpec]:
+def split_scene(spec: SceneSpec, finfo: ShaderInfo, vinfo: ShaderInfo, flegacy=None,
+                vlegacy=None) -> tuple[SceneSpec, SceneSpec, SceneSpec]:
     """Share --set/--vary names out between the stages.
+
+    Names are the compiled ones: a legacy shader's built-ins by their translated names
+    (``legacy.prepare_stages``), shown to the user by theirs in messages.
+
+    Args:
+        spec: the scene.
+        finfo, vinfo: the stages' parses.
+        flegacy, vlegacy: the stages' ``legacy.Translation`` (None: a core shader).
 
     Returns:
         (fragment uniforms, vertex uniforms, vertex attributes) specs; a uniform both
         stages declare goes to both.
 
     Raises:
-        BadValue: a fragment input named (it is interpolated from the vertex stage), or a
-            vertex uniform swept.
+        BadValue: a fragment input named (it is interpolated from the vertex stage, a
+            legacy gl_TexCoord[i] or gl_Color too), or a vertex uniform swept.
         UnknownVariable: a name neither stage declares.
     """
+    fshow, vshow = _shown(flegacy), _shown(vlegacy)
     f_uniforms = {v.name for v in finfo.globals if v.storage == "uniform"}
     f_inputs = {v.name for v in finfo.globals if v.storage == "in"}
     v_uniforms = {v.name for v in vinfo.globals if v.storage == "uniform"}
@@ -64,64 +79,89 @@ def split_scene(spec: SceneSpec, finfo: ShaderInfo, vinfo: ShaderInfo) -> tuple[
             homes = [i for i, names in enumerate((f_uniforms, v_uniforms, attrs)) if root in names]
             if not homes:
                 if root in f_inputs:
-                    raise BadValue(f"'{path}' is a fragment input: with --vert it is interpolated from the "
+                    raise BadValue(f"'{fshow(path)}' is a fragment input: with --vert it is interpolated from the "
                                    f"vertex stage; set the attribute it comes from instead.")
-                raise UnknownVariable(path, sorted(f_uniforms | v_uniforms | attrs),
-                                      what=f"attribute or uniform for {option}")
+                known = {fshow(n) for n in f_uniforms} | {vshow(n) for n in v_uniforms | attrs}
+                raise UnknownVariable(path, sorted(known), what=f"attribute or uniform for {option}")
             if 1 in homes and attr != "set":
-                raise BadValue(f"cannot sweep vertex-stage uniform '{path}'; sweep an attribute instead.")
+                raise BadValue(f"cannot sweep vertex-stage uniform '{vshow(path)}'; sweep an attribute instead.")
             for i in homes:
                 getattr(parts[i], attr)[path] = value
     return tuple(parts)
 
 
-def check_interface(finfo: ShaderInfo, vinfo: ShaderInfo, fname: str, vname: str) -> None:
+def check_interface(finfo: ShaderInfo, vinfo: ShaderInfo, fname: str, vname: str, flegacy=None,
+                    vlegacy=None) -> None:
     """Every fragment input must be a vertex output of the same type.
+
+    A legacy shader's built-in varyings meet by their translated names: the fragment's
+    gl_TexCoord[i], gl_Color, gl_SecondaryColor are a legacy vertex shader's gl_TexCoord[i],
+    gl_FrontColor, gl_FrontSecondaryColor.
+
+    Args:
+        finfo, vinfo: the stages' parses.
+        fname, vname: their names, for messages.
+        flegacy, vlegacy: the stages' ``legacy.Translation`` (None: a core shader); messages
+            then use the user's names and lines.
 
     Raises:
         UsageError: naming the fragment shader's line.
     """
+    fshow, vshow = _shown(flegacy), _shown(vlegacy)
     outputs = {v.name: v for v in vinfo.globals if v.storage == "out"}
     for var in finfo.globals:
         if var.storage != "in" or var.name.startswith("gl_"):
             continue
+        mine = fshow(var.name)
+        line = min(flegacy.uses[mine].lines) if flegacy is not None and mine in flegacy.uses else var.line
         out = outputs.get(var.name)
         if out is None:
-            raise UsageError(f"{fname}:{var.line}: fragment input '{var.name}' is not an output of {vname} "
-                             f"(its outputs: {', '.join(outputs) or 'none'}).")
+            writer = legacy.written_as(var.name) if mine != var.name else None
+            hint = f"; a legacy vertex shader writes it as {writer}" if writer else ""
+            raise UsageError(f"{fname}:{line}: fragment input '{mine}' is not an output of {vname} "
+                             f"(its outputs: {', '.join(vshow(o) for o in outputs) or 'none'}){hint}.")
         if out.full_type != var.full_type:
-            raise UsageError(f"{fname}:{var.line}: fragment input '{var.name}' is {var.full_type} but "
+            raise UsageError(f"{fname}:{line}: fragment input '{mine}' is {var.full_type} but "
                              f"{vname}:{out.line} writes {out.full_type}.")
 
 
+def _shown(translation):
+    """A compiled name as the user wrote it (a legacy shader's built-ins by their legacy names)."""
+    return translation.legacy_path if translation is not None else (lambda name: name)
+
+
 def prepare(vert, finfo: ShaderInfo | None, spec: SceneSpec, mesh: str, detail: int,
-            vertices: dict | None, fname: str = "") -> tuple[VertexStage, SceneSpec]:
+            vertices: dict | None, fname: str = "", flegacy=None) -> tuple[VertexStage, SceneSpec]:
     """Resolve a vertex stage's scene.
 
     Args:
-        vert: the loaded vertex shader (``session.Shader``).
+        vert: the loaded vertex shader (``session.Shader``; a legacy one's translation is compiled).
         finfo: the fragment shader's parse (None for a vertex-only inspection).
-        spec: the whole scene as given.
+        spec: the whole scene as given, in compiled names (``legacy.prepare_stages``).
         mesh, detail, vertices: the geometry (see ``meshscene.resolve_vertex``).
         fname: the fragment shader's name, for messages.
+        flegacy: the fragment shader's ``legacy.Translation`` (None: a core shader).
 
     Returns:
         The VertexStage, and the spec left for the fragment stage.
     """
     empty = ShaderInfo("", 330, "", {}, [], [], [], [], [], [], 0)
     if finfo is not None:
-        check_interface(finfo, vert.info, fname, vert.name)
-    f_spec, v_spec, a_spec = split_scene(spec, finfo or empty, vert.info)
-    # matrices are vertex uniforms that resolve_vertex gives defaults (identity, derived)
+        check_interface(finfo, vert.info, fname, vert.name, flegacy, vert.legacy)
+    f_spec, v_spec, a_spec = split_scene(spec, finfo or empty, vert.info, flegacy, vert.legacy)
+    # matrices are vertex uniforms that resolve_vertex gives defaults (identity, derived); a
+    # legacy shader's fixed-function matrices are held with the rest of its state instead
     fed = SceneSpec({**a_spec.set, **v_spec.set}, a_spec.vary, a_spec.vary_y, size=spec.size)
-    mesh_scene = resolve_vertex(vert.info, fed, mesh, detail, vertices, vert.name)
+    state = vert.legacy.names if vert.legacy is not None else ()
+    mesh_scene = resolve_vertex(vert.info, fed, mesh, detail, vertices, vert.name, state)
     uniforms = resolve(vert.info, SceneSpec(set={k: v for k, v in v_spec.set.items()
                                                  if k not in mesh_scene.matrices}, size=spec.size))
     for name in mesh_scene.matrices:
         uniforms.bindings.pop(name, None)
     for name in [p for p, b in uniforms.bindings.items() if b.variable.storage == "in"]:
         del uniforms.bindings[name]    # attributes live in the mesh scene
-    return VertexStage(vert.name, vert.source, vert.info, mesh_scene, uniforms), f_spec
+    source = vert.legacy.preamble + vert.legacy.source if vert.legacy is not None else vert.source
+    return VertexStage(vert.name, source, vert.info, mesh_scene, uniforms), f_spec
 
 
 @dataclass
@@ -149,17 +189,21 @@ class VertexInspection:
 
     @property
     def variable(self) -> str:
-        return self.plan.probe.expression
+        return self.stage.legacy.probe if self.stage.legacy is not None else self.plan.probe.expression
 
     def at(self, index: int) -> dict:
-        """One vertex: its state, value, bits, hits and attributes."""
+        """One vertex: its state, value, bits, hits and attributes (by the user's names)."""
         if not 0 <= index < len(self.states):
             raise UsageError(f"vertex {index} does not exist (the mesh has {len(self.states)}).")
         has = self.gtype is not None and bool(self.captured[index])
         return {"index": index, "state": State(int(self.states[index])),
                 "value": self.values[index] if has else None, "bits": self.bits[index] if has else None,
                 "hits": int(self.hits[index]),
-                "attributes": {n: a[index] for n, a in self.stage.mesh.attributes.items()}}
+                "attributes": {self.attribute_name(n): a[index] for n, a in self.stage.mesh.attributes.items()}}
+
+    def attribute_name(self, name: str) -> str:
+        """An attribute as the user wrote it (``sdbg_gl_Vertex`` -> gl_Vertex)."""
+        return self.stage.legacy.translation.legacy_path(name) if self.stage.legacy is not None else name
 
 
 def default_vertices(count: int, limit: int = 8) -> list[int]:

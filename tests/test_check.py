@@ -42,7 +42,7 @@ def test_assert_paper_reports_a_wrong_copy_in_numpy_testing_style(gl, tmp_path, 
     with pytest.raises(AssertionError) as e:
         assert_paper(str(path), "gray", against="grayscale")
     text = str(e.value)
-    assert text.startswith(f"Not equal to tolerance (the GLSL 4.60 budget of grayscale's paper")
+    assert text.startswith("Not equal to tolerance (the GLSL 4.60 budget of grayscale's paper")
     assert "Mismatched pixels: 16 / 16 (100.0%)" in text and "(0, 0):" in text
     assert_paper(str(path), "texel", against="grayscale")      # the step before is still right
 
@@ -224,3 +224,25 @@ def test_tangent_json_has_the_rows_of_m_wt():
 def test_tangent_with_a_bad_vertex_is_a_usage_error():
     result = CliRunner().invoke(cli, ["tangent", "0,20,0", "20,20,0:1,0", "0,0,0:0,1"], catch_exceptions=False)
     assert result.exit_code == 2 and "x,y,z:u,v" in result.stderr
+
+
+def test_check_in_worker_processes_gives_the_same_verdicts(gl):
+    """--jobs 2 splits the shaders over two processes; the report is the one a single process gives."""
+    names = ["diffuse", "texture_discard", "bump_procedural"]
+
+    def verdicts(jobs):
+        out = json.loads(run("check", "--json", "--jobs", jobs, *names).stdout)
+        return [(s["shader"], [(t["variable"], t["line"], t["passed"], t["error_abs"]) for t in s["steps"]])
+                for s in out["shaders"]]
+    assert verdicts("2") == verdicts("1")
+
+
+def test_an_error_in_a_worker_is_reported_as_in_one_process(gl, tmp_path):
+    """A copy that does not compile, checked beside a good one in two workers: exit 4 at its own line."""
+    good, broken = tmp_path / "good.frag", tmp_path / "broken.frag"
+    source = resources.bundled_text("ambient.frag")
+    good.write_text(source)
+    broken.write_text(source.replace("vec3 ambient =", "vec3 ambient = oops +"))
+    result = CliRunner().invoke(cli, ["check", str(good), str(broken), "--against", "ambient", "--jobs", "2"],
+                                catch_exceptions=False)
+    assert result.exit_code == 4 and "broken.frag:15" in result.stderr

@@ -382,13 +382,39 @@ def test_a_sweep_that_a_derived_value_would_have_to_follow_is_refused():
     assert "sdbg_gl_LightSource[0].halfVector" in spec.vary
 
 
-def test_vertex_stage_with_legacy_inputs_is_refused_for_now():
-    """gl_TexCoord comes from a vertex stage only a legacy vertex shader writes: not rendered yet."""
-    t = legacy.translate(read("bump_map.frag"))
-    with pytest.raises(UsageError, match="gl_TexCoord"):
-        legacy.prepare(t, SceneSpec(), "diffuse", vertex_stage=True)
-    lighting = legacy.translate(read("lighting.frag"))
-    assert legacy.prepare(lighting, SceneSpec(), "color", vertex_stage=True)[2] is not None
+def test_prepare_stages_shares_one_state_and_leaves_the_varyings_to_the_vertex_stage():
+    """With a legacy vertex stage: one fixed-function state for both stages, gl_TexCoord left to the
+    rasterizer, gl_Color GL's current colour unless given, the mesh's attributes left to the mesh."""
+    f, v = legacy.translate(read("bump_map.frag")), legacy.translate(read("bump_map.vert"), "vertex")
+    mv = np.diag([2.0, 4.0, 1.0, 1.0])
+    given = SceneSpec(set={"gl_ModelViewMatrix": ",".join(map(str, mv.T.ravel())), "LightDir": "1,0,0"})
+    spec, probe, vertices, fs, vs = legacy.prepare_stages(f, v, given, "gl_TexCoord[0]", "vertex", {})
+    assert probe == "sdbg_gl_TexCoord[0]" and vs.probe == "gl_TexCoord[0]" and vertices == {}
+    assert not any(k.startswith("sdbg_gl_TexCoord") for k in spec.set) and not fs.defaulted
+    np.testing.assert_array_equal(spec.set["sdbg_attr_gl_Color"], [1, 1, 1, 1])
+    assert vs.defaulted == {"gl_Color"}
+    assert not {"sdbg_gl_Vertex", "sdbg_gl_Normal", "sdbg_gl_MultiTexCoord0"} & set(spec.set)
+    np.testing.assert_array_equal(spec.set["sdbg_gl_ModelViewMatrix"], mv.T.ravel().astype(np.float32))
+    normal = np.linalg.inv(mv[:3, :3]).T
+    np.testing.assert_array_equal(spec.set["sdbg_gl_NormalMatrix"], normal.T.ravel().astype(np.float32))
+    assert vs.values["gl_NormalMatrix"].sources == ("gl_ModelViewMatrix",) and spec.set["LightDir"] == "1,0,0"
+    spec, _, vertices, _, vs = legacy.prepare_stages(f, v, SceneSpec(vary={"gl_Color": ("0,0,0,1", "1,1,1,1")}),
+                                                     "diffuse", "fragment", {"gl_Normal": "0,0,1;0,0,1;0,0,1"})
+    assert "sdbg_attr_gl_Color" in spec.vary and "sdbg_attr_gl_Color" not in spec.set and not vs.defaulted
+    assert vertices == {"sdbg_gl_Normal": "0,0,1;0,0,1;0,0,1"}
+    with pytest.raises(BadValue, match="--vertex takes attributes"):
+        legacy.prepare_stages(f, v, SceneSpec(), "n", "vertex", {"gl_ModelViewMatrix": "1;1;1"})
+
+
+def test_link_sizes_declare_shared_arrays_alike():
+    """A vertex shader writing gl_TexCoord[0..1] and a fragment shader reading gl_TexCoord[0]: both at 2."""
+    f = legacy.translate(read("bump_map.frag"))
+    v = legacy.translate("void main() { gl_TexCoord[0] = gl_MultiTexCoord0; gl_TexCoord[1] = gl_Vertex;\n"
+                         "    gl_Position = ftransform(); }\n", "vertex")
+    sizes = legacy.link_sizes(f, v)
+    assert sizes == {"gl_TexCoord": 2} and legacy.link_sizes(f, None) == {}
+    assert "in vec4 sdbg_gl_TexCoord[2];" in legacy.translate(read("bump_map.frag"), sizes=sizes).source
+    assert legacy.link_sizes(legacy.translate(read("bump_map.frag"), sizes=sizes), v) == {}
 
 
 def test_half_vector_formula_matches_the_spotlight_angle_it_implies():

@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from shaderdbg import BadValue, resources
+from shaderdbg import BadValue, UsageError, resources
 from shaderdbg.check import bundled_with_papers, named_steps, probe_scenes
-from shaderdbg.paper import PAPERS, Inputs, evaluate
+from shaderdbg.paper import PAPERS, Inputs, evaluate, reference, references
 from shaderdbg.paper.normalmap import UP, decode, encode, from_height, slopes, to_rgba8
 from shaderdbg.paper.tangent import face_tangent, parse_vertex, triangle_tangent
 from shaderdbg.scene import load_image, resolve
@@ -166,8 +166,23 @@ def _default_steps(name):
     ("bump_procedural", "offset", {"fract", "-"}),
 ])
 def test_each_step_records_the_operations_of_its_own_line(shader, variable, ops):
-    """A step's ops are those applied on its line, not its operands' (they have their own steps)."""
-    assert set(_default_steps(shader).runs(variable)[-1].ops) == ops
+    """The registry lists the ops applied on a step's line, not its operands' (they have their own steps)."""
+    assert set(reference(shader, variable).ops) == ops
+
+
+def test_the_registry_maps_every_step_to_its_expected_array():
+    """(shader, variable) → Reference for every step; calling it gives the float32 expected array."""
+    assert len(references()) == sum(len(named_steps(s)) for s in PAPERS)
+    sh = load("diffuse")
+    inputs = Inputs.of_scene(resolve(sh.info, sh.default_scene))
+    got = reference("diffuse", "n_dot_l")(inputs)
+    assert got.shape == (16, 16, 1) and got.dtype == np.float32
+    normal = inputs["v_normal"].value / np.linalg.norm(inputs["v_normal"].value, axis=-1, keepdims=True)
+    light = -inputs["u_light_direction"].value
+    light /= np.linalg.norm(light, axis=-1, keepdims=True)
+    np.testing.assert_allclose(got[..., 0], np.maximum(np.sum(normal * light, axis=-1), 0), rtol=1e-6)
+    with pytest.raises(UsageError, match="not a named step"):
+        reference("diffuse", "nope")
 
 
 def test_a_loop_step_has_one_run_per_light():

@@ -1,8 +1,9 @@
 """The paper: numpy references for every named step of every bundled shader, looked up by shader and variable.
 
-    from shaderdbg.paper import evaluate, Inputs
-    steps = evaluate("blinn_phong", Inputs.of_inspection(insp))
-    steps.runs("n_dot_l")[-1].value      # an Approx: value, err, mag, ops
+    from shaderdbg.paper import Inputs, reference
+    ref = reference("blinn_phong", "n_dot_l")     # ref.ops: the operations of its line
+    ref(Inputs.of_inspection(insp))              # the expected (H, W, C) float32 array
+    ref.approx(Inputs.of_inspection(insp))       # an Approx: value, err (the budget), mag, ops
 
 Families: ``lighting``, ``texture``, ``bump`` (shaders); ``tangent`` and
 ``normalmap`` (the lab's tangent-space and normal-map arithmetic).
@@ -10,8 +11,14 @@ Families: ``lighting``, ``texture``, ``bump`` (shaders); ``tangent`` and
 
 from __future__ import annotations
 
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+
 from . import bump, lighting, texture  # noqa: F401  (each registers its papers)
 from .registry import EITHER, PAPERS, RAN, SKIPPED, Inputs, Paper, Step, Steps
+from ..compare import Approx
 from ..errors import UsageError
 
 
@@ -34,4 +41,63 @@ def evaluate(shader: str, inputs: Inputs) -> Steps:
     return paper_of(shader).evaluate(inputs)
 
 
-__all__ = ["PAPERS", "Paper", "Inputs", "Step", "Steps", "RAN", "SKIPPED", "EITHER", "paper_of", "evaluate"]
+@dataclass(frozen=True)
+class Reference:
+    """One named step of a bundled shader on paper: (shader, variable) → the expected array.
+
+    Attributes:
+        shader, variable: which step.
+        ops: the operations its line applies (the budget adds theirs to its operands').
+        runs: how many times it runs per fragment (more than 1 in a loop).
+    """
+
+    shader: str
+    variable: str
+    ops: tuple[str, ...]
+    runs: int
+
+    def approx(self, inputs: Inputs, hit: int | None = None) -> Approx:
+        """The paper value and its budget for these inputs, at run `hit` (default: the last)."""
+        runs = evaluate(self.shader, inputs).runs(self.variable)
+        return runs[(hit or len(runs)) - 1].value
+
+    def __call__(self, inputs: Inputs, hit: int | None = None) -> np.ndarray:
+        """The expected (H, W, C) array: the paper's float64 value rounded to float32."""
+        value = self.approx(inputs, hit)
+        w, h = inputs.size
+        return value.expected((h, w, value.components))
+
+
+@functools.cache
+def references() -> dict[tuple[str, str], Reference]:
+    """Every (shader, variable) of the bundled shaders' papers, with the operations each uses.
+
+    Worked out once, without GL, on each shader's default scene.
+    """
+    from ..scene import resolve
+    from ..session import load
+    out = {}
+    for name in sorted(PAPERS):
+        sh = load(name)
+        steps = evaluate(name, Inputs.of_scene(resolve(sh.info, sh.default_scene)))
+        for variable, runs in steps.steps.items():
+            out[(name, variable)] = Reference(name, variable, tuple(sorted(runs[-1].ops)), len(runs))
+    return out
+
+
+def reference(shader: str, variable: str) -> Reference:
+    """The paper of one named step.
+
+    Raises:
+        UsageError: no such shader or step.
+    """
+    paper_of(shader)
+    found = references().get((shader, variable))
+    if found is None:
+        steps = [v for s, v in references() if s == shader]
+        raise UsageError(f"`{variable}` is not a named step of {shader}'s paper (steps: {', '.join(steps)}).")
+    return found
+
+
+__all__ = ["PAPERS", "Paper", "Inputs", "Step", "Steps", "RAN", "SKIPPED", "EITHER", "Reference", "paper_of",
+           "evaluate", "reference", "references"]
