@@ -237,8 +237,9 @@ def main() -> None:
     """The console script. Exits without tearing down the interpreter and the GL context
     (a third of a cold run's time); output is flushed first."""
     try:
-        cli(standalone_mode=False)
-        code = 0
+        # without standalone mode, click returns a command's ctx.exit(code) as the value
+        returned = cli(standalone_mode=False)
+        code = returned if isinstance(returned, int) else 0
     except click.exceptions.Exit as e:
         code = e.exit_code
     except click.ClickException as e:

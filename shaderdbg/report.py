@@ -161,7 +161,10 @@ def _binding_entries(scene, reported: dict | None) -> dict[str, dict]:
     for path, b in ordered:
         entry = {"type": b.gtype.name, "how": b.how, "storage": b.variable.storage}
         gl = reported.get(path) if reported is not None else None
-        if b.swept:
+        if b.how == "composed":
+            parts = [p for p, x in scene.bindings.items() if x.part_of == path]
+            entry["value"] = f"from {', '.join(parts)}"
+        elif b.swept:
             a, z = b.ends
             entry["value"] = {"from": [number(v) for v in a], "to": [number(v) for v in z],
                               "along": b.how[-1]}

@@ -59,7 +59,9 @@ class Binding:
         variable: its declaration.
         gtype: its type.
         value: (C,) for a held value, (H, W, C) for a swept one, None when left to the shader.
-        how: "held", "vary-x", "vary-y", "default" (0), "shader" (the uniform's initializer).
+        how: "held", "vary-x", "vary-y", "default" (0), "shader" (the uniform's initializer),
+            "composed" (an input vector put together from its components' bindings).
+        part_of: for a component (``v_uv.x``) of an input: the vector it was composed into.
         ends: (A, B) for a sweep.
     """
 
@@ -69,10 +71,12 @@ class Binding:
     value: np.ndarray | None
     how: str
     ends: tuple[np.ndarray, np.ndarray] | None = None
+    part_of: str | None = None
 
     @property
     def swept(self) -> bool:
-        return self.how.startswith("vary")
+        """Whether the value differs per pixel (it then reaches the shader through a texture)."""
+        return self.how.startswith("vary") or self.how == "composed"
 
 
 @dataclass
@@ -85,17 +89,11 @@ class Scene:
 
     @property
     def swept_paths(self) -> list[str]:
-        return [p for p, b in self.bindings.items() if b.swept]
+        return [p for p, b in self.bindings.items() if b.swept and b.part_of is None]
 
     def per_pixel(self, path: str) -> np.ndarray:
         """The value of `path` at every pixel, (H, W, C): the array a paper reference receives."""
-        b = self.bindings[path]
-        w, h = self.size
-        if b.value is None:
-            return np.zeros((h, w, b.gtype.components), KIND_DTYPES[b.gtype.kind])
-        if b.value.ndim == 3:
-            return b.value
-        return np.broadcast_to(b.value, (h, w, b.value.shape[0]))
+        return _per_pixel(self.bindings[path], self.size)
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -263,7 +261,39 @@ def resolve(info: ShaderInfo, spec: SceneSpec) -> Scene:
                 bindings[path] = Binding(path, var, gtype, zero, "default")
             else:
                 bindings[path] = Binding(path, var, gtype, None, "shader")
+    _compose_components(bindings, (w, h))
     return Scene((w, h), bindings, _textures(info, spec))
+
+
+_SWIZZLE = {c: i for letters in ("xyzw", "rgba", "stpq") for i, c in enumerate(letters)}
+
+
+def _compose_components(bindings: dict[str, Binding], size: tuple[int, int]) -> None:
+    """Fold component bindings of an input (``v_uv.x`` swept across x, ``v_uv.y`` across y)
+    into one per-pixel value of the vector, which is what reaches the shader."""
+    w, h = size
+    for path, part in list(bindings.items()):
+        root, dot, swizzle = path.rpartition(".")
+        whole = bindings.get(root) if dot else None
+        if whole is None or whole.variable.storage != "in" or whole.gtype.rows < 2 or part.part_of:
+            continue
+        if any(c not in _SWIZZLE or _SWIZZLE[c] >= whole.gtype.rows for c in swizzle):
+            continue
+        base = bindings[root]
+        if base.how != "composed":
+            base = Binding(root, base.variable, base.gtype, _per_pixel(base, size).copy(), "composed")
+            bindings[root] = base
+        values = _per_pixel(part, size)
+        for k, c in enumerate(swizzle):
+            base.value[..., _SWIZZLE[c]] = values[..., k]
+        part.part_of = root
+
+
+def _per_pixel(b: Binding, size: tuple[int, int]) -> np.ndarray:
+    w, h = size
+    if b.value is None:
+        return np.zeros((h, w, b.gtype.components), KIND_DTYPES[b.gtype.kind])
+    return b.value if b.value.ndim == 3 else np.broadcast_to(b.value, (h, w, b.value.shape[0]))
 
 
 def _expand(info, holdable, path, raw, option):

@@ -23,11 +23,6 @@ from pathlib import Path
 from .errors import BadValue
 from .scene import SceneSpec, parse_size
 
-try:
-    import tomllib
-except ModuleNotFoundError:  # Python 3.10
-    import tomli as tomllib
-
 _TABLES = ("set", "vary", "vary_y", "textures", "vertices")
 _STRINGS = ("shader", "vert", "mesh", "size")
 
@@ -56,6 +51,10 @@ def parse_scene(text: str, origin: str = "<scene>", base: Path | None = None) ->
     Raises:
         BadValue: invalid TOML, an unknown key, or a key of the wrong kind (named).
     """
+    try:     # imported here: most runs read no scene file, and a cold CLI start counts
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10
+        import tomli as tomllib
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:

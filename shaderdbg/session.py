@@ -331,6 +331,8 @@ class Inspector:
         uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0}
         textures = {}
         for path, b in scene.bindings.items():
+            if b.part_of is not None:
+                continue        # a component, already in the vector it was composed into
             if b.swept:
                 textures[inst.swept[path]] = r.input_texture(inst.swept[path], b.value)
             elif b.value is not None:

@@ -117,7 +117,7 @@ def check_interface(finfo: ShaderInfo, vinfo: ShaderInfo, fname: str, vname: str
         out = outputs.get(var.name)
         if out is None:
             writer = legacy.written_as(var.name) if mine != var.name else None
-            hint = f"; a legacy vertex shader writes it as {writer}" if writer else ""
+            hint = f"; it is what a legacy vertex shader writes to {writer}" if writer else ""
             raise UsageError(f"{fname}:{line}: fragment input '{mine}' is not an output of {vname} "
                              f"(its outputs: {', '.join(vshow(o) for o in outputs) or 'none'}){hint}.")
         if out.full_type != var.full_type:

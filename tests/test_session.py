@@ -114,3 +114,31 @@ def test_unbound_sampler_reads_opaque_white(gl, shader_file):
     r = gl.inspect(path, "white", set={"uv": "0.3, 0.6"}, size=(1, 1))
     assert r.values[0, 0].tolist() == [1.0, 1.0, 1.0, 1.0]
     assert "white (default)" in r.scene.textures["u_unbound"][0]
+
+
+UV = """#version 330 core
+in vec2 v_uv;
+out vec4 c;
+void main() {
+    vec2 uv = v_uv;
+    c = vec4(uv, 0.0, 1.0);
+}
+"""
+
+
+def test_components_of_an_input_sweep_along_both_axes(gl, shader_file):
+    """v_uv.x across x and v_uv.y across y compose one vec2 per pixel: a uv grid, as a texture lab needs."""
+    path = shader_file(UV)
+    r = gl.inspect(path, "uv", vary={"v_uv.x": ("0", "1")}, vary_y={"v_uv.y": ("0", "1")}, size=(4, 2))
+    x = ((np.arange(4) + 0.5) / 4).astype(np.float32)
+    y = ((np.arange(2) + 0.5) / 2).astype(np.float32)
+    np.testing.assert_array_equal(r.values[..., 0], np.broadcast_to(x, (2, 4)))
+    np.testing.assert_array_equal(r.values[..., 1], np.broadcast_to(y[:, None], (2, 4)))
+    np.testing.assert_array_equal(r.input("v_uv"), r.values)
+
+
+def test_one_component_held_the_other_swept(gl, shader_file):
+    """--set v_uv.y with --vary v_uv.x: the held component stays, the other sweeps."""
+    path = shader_file(UV)
+    r = gl.inspect(path, "uv", set={"v_uv.y": 0.25}, vary={"v_uv.x": ("0", "1")}, size=(2, 1))
+    np.testing.assert_array_equal(r.values[0], np.float32([[0.25, 0.25], [0.75, 0.25]]))
