@@ -108,9 +108,8 @@ CORE = {"gl_FragCoord", "gl_FrontFacing", "gl_PointCoord", "gl_FragDepth", "gl_C
 UNSUPPORTED = {"gl_ClipPlane", "gl_Point", "gl_TextureEnvColor", "gl_EyePlaneS", "gl_EyePlaneT",
                "gl_EyePlaneR", "gl_EyePlaneQ", "gl_ObjectPlaneS", "gl_ObjectPlaneT", "gl_ObjectPlaneR",
                "gl_ObjectPlaneQ"}
-#: attributes that GL feeds from its current values (glColor, glSecondaryColor, glFogCoord), not the mesh
-CURRENT = ("gl_Color", "gl_SecondaryColor", "gl_FogCoord")
-#: attributes the mesh supplies (meshscene recognises their translated names), gl_MultiTexCoordN as one
+#: attributes the mesh supplies (meshscene recognises their translated names), gl_MultiTexCoordN as one;
+#: the others (gl_Color, gl_SecondaryColor, gl_FogCoord) are GL's current values unless given
 MESH_ATTRIBUTES = {"gl_Vertex": "position (w = 1)", "gl_Normal": "normal",
                    "gl_MultiTexCoord": "uv as (s, t, 0, 1)"}
 
@@ -637,7 +636,7 @@ def _feed(stages: list[Translation], spec: SceneSpec, vertices: dict, probe: str
                 continue
             (swept if b.kind == "uniform" else fed).add(path)
             target[readers[0].core_path(path)] = raw
-    core = {p: s.core_path(p) for s in reversed(stages) for p in leaves[s.stage]}
+    declared = {p: s for s in reversed(stages) for p in leaves[s.stage]}     # path -> the first stage declaring it
     held = [p for p in dict.fromkeys(p for s in stages for p in leaves[s.stage])
             if PATH_RE.match(p).group(1) in UNIFORMS and p not in swept]
     values = fixed_function_state(given, held)
@@ -647,7 +646,7 @@ def _feed(stages: list[Translation], spec: SceneSpec, vertices: dict, probe: str
             raise BadValue(f"cannot sweep '{min(clash)}': {path}, which the shader reads, is derived from it "
                            f"and a derived value cannot follow a sweep; sweep {path} itself.")
     for path in held:
-        out.set[core[path]] = values[path].value.astype(np.float32)
+        out.set[declared[path].core_path(path)] = values[path].value.astype(np.float32)
     defaulted = {s.stage: set() for s in stages}
     for s in stages:
         for path in leaves[s.stage]:
@@ -657,7 +656,7 @@ def _feed(stages: list[Translation], spec: SceneSpec, vertices: dict, probe: str
                 continue
             out.set[s.core_path(path)] = default(path).astype(np.float32)
             defaulted[s.stage].add(path)
-    extra = {p: v for p, v in values.items() if p not in core}
+    extra = {p: v for p, v in values.items() if p not in declared}
     extra |= {p: StateValue(np.asarray(v, np.float64), "held") for p, v in given.items() if p not in values}
     for p, v in unread.items():
         extra[p] = StateValue(np.asarray(v, np.float64), "held")
