@@ -197,18 +197,6 @@ def parse(source: str) -> ShaderInfo:
     return _parse_cached(source)
 
 
-def syntax_tree(source: str) -> tree_sitter.Tree:
-    """The tree-sitter tree of GLSL source, for passes that rewrite it (legacy.py).
-
-    Args:
-        source: the shader's text.
-
-    Returns:
-        The tree; byte offsets are into ``source.encode()``.
-    """
-    return _parser().parse(source.encode())
-
-
 @functools.lru_cache(maxsize=64)
 def _parse_cached(source: str) -> ShaderInfo:
     data = source.encode()
@@ -217,8 +205,15 @@ def _parse_cached(source: str) -> ShaderInfo:
 
 @functools.lru_cache(maxsize=64)
 def syntax_tree(source: str) -> tree_sitter.Tree:
-    """The tree-sitter tree of `source` (byte offsets index ``source.encode()``), for stages
-    that look at expressions, such as the hazard map's calls."""
+    """The tree-sitter tree of GLSL source, for passes that rewrite it (legacy.py) or look at
+    its calls (hazards.py). Cached: treat it as read-only.
+
+    Args:
+        source: the shader's text.
+
+    Returns:
+        The tree; byte offsets are into ``source.encode()``.
+    """
     return _parser().parse(source.encode())
 
 

@@ -16,7 +16,7 @@ from .decode import (CAPTURED_BIT, ENCODINGS, FLAGGED_BIT, Encoding, Frame, Glsl
                      encoding, type_by_code)
 from .errors import CompileError, NotCapturable, UsageError
 from .instrument import SOURCE_USER, CapturePlan, Instrumented, Probe, instrument, plan_capture
-from .parse import ShaderInfo, parse
+from .parse import ShaderInfo
 from .scene import Scene, SceneSpec, parse_point, parse_size, resolve
 from .scenefile import load_scene, parse_scene
 
