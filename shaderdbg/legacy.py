@@ -15,7 +15,7 @@ from . import resources
 from .decode import glsl_type
 from .errors import BadValue, CompileError, ShaderDbgError, UnknownVariable, UsageError, close_matches
 from .legacy_state import PATH_RE, StateValue, default, fixed_function_state
-from .parse import ShaderInfo, parse, syntax_tree
+from .parse import ShaderInfo, descendants, parse, syntax_tree
 from .scene import SceneSpec, value_of
 
 # The name mapping lives here and only here. `translate` rewrites a legacy shader into an
@@ -248,7 +248,7 @@ class _Translator:
     def redeclaration(self, node) -> bool:
         """GLSL 1.20 lets a shader redeclare a built-in (``varying vec4 gl_TexCoord[2];``): the
         translation declares it instead, at least as large."""
-        declarators = [d for d in _descendants(node, "declarator") if d.child_by_field_name("name") is not None]
+        declarators = [d for d in descendants(node, "declarator") if d.child_by_field_name("name") is not None]
         names = [self.text(d.child_by_field_name("name")) for d in declarators]
         if len(names) != 1 or names[0] not in self.table:
             return False
@@ -324,15 +324,6 @@ class _Translator:
         functions = [text for name, u in self.uses.items() if u.kind == "function" and name in helpers
                      for text, bias in helpers[name] if self.stage == "fragment" or not bias]
         return " ".join([structs[t] for t in types] + parts + functions)
-
-
-def _descendants(node, type_name: str):
-    stack = [node]
-    while stack:
-        n = stack.pop()
-        if n.type == type_name:
-            yield n
-        stack.extend(n.children)
 
 
 def _literal(text: str) -> int | None:

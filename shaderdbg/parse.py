@@ -276,7 +276,7 @@ class _Walker:
         """Variables declared by a `declaration`/`local_declaration` node."""
         out = []
         dlist = next((c for c in node.children if c.type == "declarator_list"), None)
-        for struct in _descendants(node, "struct_specifier"):
+        for struct in descendants(node, "struct_specifier"):
             self.struct(struct)
         if dlist is None:
             if function is None and node.child_by_field_name("name") is not None and any(
@@ -346,7 +346,7 @@ class _Walker:
             ftype = re.sub(r"\s+", "", self.text(spec)) if spec is not None else ""
             dlist = next((c for c in fdecl.children if c.type == "field_declarator_list"), None)
             plain = f"{self.text(spec)} {self.text(dlist)};" if spec is not None and dlist is not None else ""
-            for fd in _descendants(fdecl, "field_declarator"):
+            for fd in descendants(fdecl, "field_declarator"):
                 fname = fd.child_by_field_name("name")
                 arr = tuple(self.array_dims(c) for c in fd.children if c.type == "array_specifier")
                 out.append((self.text(fname), _strip_array(ftype), arr + _type_array(ftype), plain))
@@ -442,13 +442,13 @@ class _Walker:
         for child in node.children:
             if t == "local_declaration" and child.type == "declarator_list":
                 # initialisers may hold calls and assignments; declarators are done
-                for sub in _descendants(child, "function_call"):
+                for sub in descendants(child, "function_call"):
                     self.calls.append((sub, function))
                 continue
             self.visit(child, function, scope, parent=node)
 
     def find_errors(self, root) -> None:
-        for node in _descendants(root, "ERROR"):
+        for node in descendants(root, "ERROR"):
             self.errors.append((node.start_point[0] + 1, self.text(node)[:60]))
         stack = [root]
         while stack:
@@ -510,7 +510,8 @@ class _Walker:
         return None
 
 
-def _descendants(node, type_name: str):
+def descendants(node, type_name: str):
+    """Every node of `type_name` under `node` (itself included), in source order."""
     stack = [node]
     while stack:
         n = stack.pop()
