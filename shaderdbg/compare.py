@@ -40,8 +40,10 @@ SPEC = {
     "normalize": "inherited from x · inversesqrt(dot(x, x))",
     "dot": "inherited from its products and sums: n·2^-24·|a|·|b|",
     "cross": "inherited from its products and differences: 4·2^-24·|a|·|b|",
+    "matvec": "inherited from one dot product per row: C·2^-24·‖M‖·|v| (‖M‖ the Frobenius norm)",
     "reflect": "inherited from I − 2·dot(N, I)·N",
     "mix": "inherited from x·(1 − a) + y·a",
+    "transpose": "exact",
     "max": "exact", "min": "exact", "clamp": "exact", "abs": "exact",
     "floor": "exact", "fract": "exact (x − floor(x))", "compare": "exact",
     "texture": ("not in the table: an RGBA8 texel is c/255 (GL 4.6 §2.3.5.1), allowed 1 ULP; "
@@ -248,6 +250,40 @@ def cross(a, b) -> Approx:
     rounding = 4 * 2.0 ** -24 * (na + a.err) * (nb + b.err) + 3 * FLUSH
     return Approx(v, na * b.err + nb * a.err + a.err * b.err + rounding, a.mag * b.mag,
                   _ops(a, b, op="cross"))
+
+
+@_quiet
+def matvec(m, v) -> Approx:
+    """M · v: a column-major matrix (…, C·R: C columns of R rows) times a C-vector, one dot product per row.
+
+    The result's error, as a length: v's error through M (at most ‖M‖·err_v, ‖M‖ the
+    Frobenius norm), M's through v, and each row's dot-product rounding (C·2^-24·|row|·|v|,
+    which over the R rows adds up to C·2^-24·‖M‖·|v|).
+
+    Args:
+        m: the matrix, components column by column (GLSL's order).
+        v: the vector (C components).
+
+    Returns:
+        The R-vector, measured against ‖M‖·|v|.
+    """
+    m, v = lift(m), lift(v)
+    c = v.components
+    r = m.components // c
+    columns = m.value.reshape(m.value.shape[:-1] + (c, r))
+    out = np.einsum("...cr,...c->...r", columns, np.broadcast_to(v.value, m.value.shape[:-1] + (c,)))
+    nm, nv = _norm(m.value), _norm(v.value)
+    rounding = c * 2.0 ** -24 * (1 + c * 2.0 ** -24) * (nm + m.err) * (nv + v.err) + r * FLUSH
+    return Approx(out, nm * v.err + nv * m.err + m.err * v.err + rounding, m.mag * v.mag,
+                  _ops(m, v, op="matvec"))
+
+
+@_quiet
+def transpose(m, n: int) -> Approx:
+    """transpose(M) of an n×n matrix (column-major components): exact, a reordering."""
+    m = lift(m)
+    v = m.value.reshape(m.value.shape[:-1] + (n, n))
+    return Approx(np.swapaxes(v, -1, -2).reshape(m.value.shape), m.err, m.mag, _ops(m, op="transpose"))
 
 
 def _monotone(x: Approx, f, own_ulps: float, op: str, increasing: bool) -> Approx:

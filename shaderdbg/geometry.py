@@ -167,6 +167,51 @@ def vertex_tangents(positions, normals, uvs, indices) -> np.ndarray:
     return np.concatenate([t, w[:, None]], -1)
 
 
+def barycentric(clip: np.ndarray, size: tuple[int, int]) -> np.ndarray | None:
+    """One triangle's barycentric coordinates at every pixel centre, in window space.
+
+    Args:
+        clip: (3, 4) the corners' clip-space positions (gl_Position).
+        size: (W, H).
+
+    Returns:
+        (H, W, 3) float64, signed: all three ≥ 0 inside the triangle (or on its edges), one
+        negative outside; None for a triangle of no area in window space.
+    """
+    w, h = size
+    ndc = clip[:, :3] / clip[:, 3:4]
+    a, b, c = np.stack([(ndc[:, 0] + 1) * w / 2, (ndc[:, 1] + 1) * h / 2], -1)
+    xs, ys = np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5)
+    area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])
+    if area == 0:
+        return None
+    l1 = ((c[0] - b[0]) * (ys - b[1]) - (c[1] - b[1]) * (xs - b[0])) / area
+    l2 = ((a[0] - c[0]) * (ys - c[1]) - (a[1] - c[1]) * (xs - c[0])) / area
+    return np.stack([l1, l2, 1 - l1 - l2], -1)
+
+
+def weights(lam: np.ndarray, clip: np.ndarray, mode: str = "smooth", provoking: str = "last") -> np.ndarray:
+    """How much of each corner's value a pixel receives, as GL's interpolation qualifiers say.
+
+    Args:
+        lam: (H, W, 3) window-space barycentric coordinates (``barycentric``).
+        clip: (3, 4) the corners' clip-space positions.
+        mode: "smooth" (λ/w renormalised: perspective-correct), "noperspective" (λ) or "flat".
+        provoking: the corner a flat value comes from: "last" (GL's default) or "first".
+
+    Returns:
+        (H, W, 3) weights that sum to 1 (one-hot for flat).
+    """
+    if mode == "flat":
+        out = np.zeros_like(lam)
+        out[..., 2 if provoking == "last" else 0] = 1.0
+        return out
+    if mode == "smooth":
+        lam = lam / clip[:, 3]
+        lam = lam / lam.sum(-1, keepdims=True)
+    return lam
+
+
 def interpolate(clip: np.ndarray, indices: np.ndarray, values: np.ndarray, size: tuple[int, int],
                 mode: str = "smooth", provoking: str = "last", strict: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """What GL's rasterizer hands the fragment stage, worked out on paper.
@@ -188,28 +233,19 @@ def interpolate(clip: np.ndarray, indices: np.ndarray, values: np.ndarray, size:
         (H, W, C) interpolated values (NaN where no triangle covers the pixel) and an (H, W) coverage mask.
     """
     w, h = size
-    ndc = clip[:, :3] / clip[:, 3:4]
-    win = np.stack([(ndc[:, 0] + 1) * w / 2, (ndc[:, 1] + 1) * h / 2], -1)
-    xs, ys = np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5)
     out = np.full((h, w, values.shape[1]), np.nan)
     covered = np.zeros((h, w), bool)
     for tri in indices:
-        a, b, c = win[tri]
-        area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])
-        if area == 0:
+        lam = barycentric(clip[tri], size)
+        if lam is None:
             continue
-        l1 = ((c[0] - b[0]) * (ys - b[1]) - (c[1] - b[1]) * (xs - b[0])) / area
-        l2 = ((a[0] - c[0]) * (ys - c[1]) - (a[1] - c[1]) * (xs - c[0])) / area
-        l3 = 1 - l1 - l2
+        l1, l2, l3 = lam[..., 0], lam[..., 1], lam[..., 2]
         inside = (l1 > 0) & (l2 > 0) & (l3 > 0) if strict else (l1 >= 0) & (l2 >= 0) & (l3 >= 0)
-        lam = np.stack([l1, l2, l3], -1)
-        if mode == "smooth":
-            lam = lam / clip[tri, 3]
-            lam = lam / lam.sum(-1, keepdims=True)
         if mode == "flat":
             v = values[tri[-1] if provoking == "last" else tri[0]]
             out[inside] = v
         else:
+            lam = weights(lam, clip[tri], mode)
             out[inside] = (lam[inside][:, :, None] * values[tri][None]).sum(1)
         covered |= inside
     return out, covered

@@ -176,6 +176,31 @@ class Renderer:
         tex.write(np.ascontiguousarray(data.astype(_NUMPY[dtype])).tobytes())
         return tex
 
+    def default_texture(self, sampler: str):
+        """A 1x1 texture for a sampler of any kind but sampler2D: opaque white (float kinds), zeros
+        (integer kinds), depth 1.0 with comparison on (shadow kinds); None for kinds with no
+        moderngl texture (1D, buffers): those stay unbound and read GL's incomplete-texture value."""
+        key = ("default", sampler)
+        if key in self._textures:
+            return self._textures[key]
+        white = bytes([255] * 4)
+        ctx, tex = self.ctx, None
+        if sampler in ("sampler2DShadow", "sampler2DArrayShadow", "samplerCubeShadow"):
+            if sampler == "sampler2DShadow":
+                tex = ctx.depth_texture((1, 1), np.ones(1, np.float32).tobytes())
+                tex.compare_func = "<="
+        elif sampler.startswith(("isampler", "usampler")):
+            if sampler[1:] == "sampler2D":
+                tex = ctx.texture((1, 1), 4, np.zeros(4, np.int32).tobytes(), dtype=sampler[0] + "4")
+        elif sampler == "sampler3D":
+            tex = ctx.texture3d((1, 1, 1), 4, white)
+        elif sampler == "samplerCube":
+            tex = ctx.texture_cube((1, 1), 4, white * 6)
+        elif sampler == "sampler2DArray":
+            tex = ctx.texture_array((1, 1, 1), 4, white)
+        self._textures[key] = tex
+        return tex
+
     def image_texture(self, key, pixels: np.ndarray):
         """A texture from an 8-bit RGBA image (H, W, 4), row 0 at the bottom (GL's order), linear filtering."""
         tex = self._textures.get(("image", key))

@@ -150,6 +150,10 @@ def inputs(insp: Inspection) -> dict[str, dict]:
     for name, (desc, pixels) in insp.scene.textures.items():
         out[name] = {"type": "sampler2D", "how": "texture", "storage": "uniform",
                      "value": f"{desc} ({pixels.shape[1]}x{pixels.shape[0]})"}
+    for name, kind in insp.scene.samplers.items():
+        shadow, integer = "Shadow" in kind, kind.startswith(("isampler", "usampler"))
+        value = "1x1 depth 1.0 (default)" if shadow else "1x1 zero (default)" if integer else "1x1 white (default)"
+        out[name] = {"type": kind, "how": "texture", "storage": "uniform", "value": value}
     if insp.stage is not None:
         out.update(stage_inputs(insp.stage))
     return out

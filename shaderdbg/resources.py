@@ -19,9 +19,35 @@ def glsl(name: str) -> str:
 
 @functools.cache
 def bundled_shaders() -> dict[str, str]:
-    """Bundled fragment shaders by name (file stem) -> file name."""
+    """Bundled shaders by name -> the file of their fragment stage.
+
+    A name is a fragment shader's stem (``blinn_phong.frag``), or a vertex shader's whose
+    default scene pairs it with another's fragment stage (``bump_point.vert`` and
+    ``bump_point.toml`` saying ``shader = "bump_map.frag"``).
+    """
     root = resources.files("shaderdbg.shaders")
-    return {Path(f.name).stem: f.name for f in root.iterdir() if f.name.endswith(".frag")}
+    files = {f.name for f in root.iterdir()}
+    out = {Path(f).stem: f for f in files if f.endswith(".frag")}
+    for f in sorted(files):
+        stem = Path(f).stem
+        if f.endswith(".vert") and stem not in out and f"{stem}.toml" in files:
+            fragment = _paired_fragment(root.joinpath(f"{stem}.toml").read_text())
+            if fragment in files:
+                out[stem] = fragment
+    return out
+
+
+def _paired_fragment(scene_text: str) -> str | None:
+    """The fragment shader a scene file names (its ``shader`` key's file name), if any."""
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10
+        import tomli as tomllib
+    try:
+        shader = tomllib.loads(scene_text).get("shader")
+    except tomllib.TOMLDecodeError:
+        return None
+    return Path(shader).name if isinstance(shader, str) else None
 
 
 def bundled_folder() -> Path:

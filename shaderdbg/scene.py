@@ -86,6 +86,7 @@ class Scene:
     size: tuple[int, int]
     bindings: dict[str, Binding]
     textures: dict[str, tuple[str, np.ndarray]]     # sampler -> (description, RGBA8 pixels, row 0 at bottom)
+    samplers: dict[str, str] = field(default_factory=dict)   # other sampler kinds -> type (default textures)
 
     @property
     def swept_paths(self) -> list[str]:
@@ -262,7 +263,7 @@ def resolve(info: ShaderInfo, spec: SceneSpec) -> Scene:
             else:
                 bindings[path] = Binding(path, var, gtype, None, "shader")
     _compose_components(bindings, (w, h))
-    return Scene((w, h), bindings, _textures(info, spec))
+    return Scene((w, h), bindings, _textures(info, spec), default_samplers(info))
 
 
 _SWIZZLE = {c: i for letters in ("xyzw", "rgba", "stpq") for i, c in enumerate(letters)}
@@ -367,6 +368,13 @@ def _textures(info: ShaderInfo, spec: SceneSpec) -> dict[str, tuple[str, np.ndar
         if name not in out and var.type == "sampler2D":
             out[name] = ("1x1 white (default)", np.array(DEFAULT_TEXEL, np.uint8).reshape(1, 1, 4))
     return out
+
+
+def default_samplers(info: ShaderInfo) -> dict[str, str]:
+    """Samplers of other kinds than sampler2D (3D, cube, shadow, array, integer), by name -> type:
+    each gets a 1x1 default texture of its kind, so no sampler reads what an earlier draw left."""
+    return {v.name: v.type for v in info.globals
+            if v.storage == "uniform" and "sampler" in v.type and v.type != "sampler2D" and not v.array}
 
 
 def load_image(file) -> np.ndarray:

@@ -45,11 +45,13 @@ class Shader:
 
 
 @functools.cache
+def _bundled_scene_file(name: str):
+    """A bundled shader's scene file: its spec, and a pair's vertex stage and mesh (``scenefile.SceneFile``)."""
+    return parse_scene(resources.bundled_text(f"{name}.toml") or "", f"{name}.toml", resources.bundled_folder())
+
+
 def _bundled_scene(name: str) -> SceneSpec:
-    text = resources.bundled_text(f"{name}.toml")
-    if not text:
-        return SceneSpec()
-    return parse_scene(text, f"{name}.toml", resources.bundled_folder()).spec
+    return _bundled_scene_file(name).spec
 
 
 def load(shader: str | Path | Shader, stage: str | None = None) -> Shader:
@@ -232,6 +234,13 @@ class Inspector:
             enc = _encoding(encoding, range)
             given.size = _size(size, sh)
             spec = given.merged_over(sh.default_scene) if sh.bundled else given
+            paired = _bundled_scene_file(sh.name) if sh.bundled and vert is None else None
+            if paired is not None and paired.vert and hazards:   # the map runs on the fragment stage alone
+                spec = given.merged_over(vertexstage.split_scene(sh.default_scene, sh.info,
+                                                                 load(paired.vert, "vertex").info)[0])
+            elif paired is not None and paired.vert:               # a bundled pair: its vertex stage and mesh
+                vert, mesh, detail = paired.vert, mesh or paired.mesh, detail or paired.detail
+                vertices = {**paired.vertices, **(vertices or {})}
             if vert is not None:
                 if hazards:
                     raise UsageError("the hazard map runs without --vert (a full-screen scene).")
@@ -339,6 +348,9 @@ class Inspector:
                 uniforms[_gl_name(inst, path)] = _gl_value(b.value)
         for name, (_, pixels) in scene.textures.items():
             textures[name] = r.image_texture((sh.name, name, pixels.tobytes()), pixels)
+        for name, kind in scene.samplers.items():
+            if (tex := r.default_texture(kind)) is not None:
+                textures[name] = tex
         if vstage is not None:
             uniforms.update(_stage_uniforms(vstage))
         uniforms.update(enc.uniforms())

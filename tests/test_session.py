@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 import shaderdbg
 from shaderdbg import resources
@@ -142,3 +143,34 @@ def test_one_component_held_the_other_swept(gl, shader_file):
     path = shader_file(UV)
     r = gl.inspect(path, "uv", set={"v_uv.y": 0.25}, vary={"v_uv.x": ("0", "1")}, size=(2, 1))
     np.testing.assert_array_equal(r.values[0], np.float32([[0.25, 0.25], [0.75, 0.25]]))
+
+
+SAMPLERS = """#version 330 core
+uniform sampler3D u_vol;
+uniform samplerCube u_env;
+uniform sampler2DShadow u_shadow;
+uniform isampler2D u_ids;
+out vec4 c;
+void main() {
+    vec4 v = texture(u_vol, vec3(0.5));
+    vec4 e = texture(u_env, vec3(0.0, 0.0, 1.0));
+    float s = texture(u_shadow, vec3(0.5, 0.5, 0.5));
+    ivec4 i = texture(u_ids, vec2(0.5));
+    c = v + e + vec4(s) + vec4(i);
+}
+"""
+
+
+@pytest.mark.parametrize("variable, expected", [("v", [1, 1, 1, 1]), ("e", [1, 1, 1, 1]), ("s", [1]),
+                                                ("i", [0, 0, 0, 0])])
+def test_other_sampler_kinds_read_their_stated_default(gl, shader_file, tmp_path, variable, expected):
+    """3D, cube, shadow and integer samplers read a 1x1 default of their kind, never a texture an
+    earlier draw left bound (a red image is bound to unit 0 just before)."""
+    from PIL import Image
+    red = tmp_path / "red.png"
+    Image.new("RGBA", (1, 1), (255, 0, 0, 255)).save(red)
+    gl.inspect(shader_file(TEXTURED, "t.frag"), "texel", set={"uv": "0.5, 0.5"}, textures={"u_tex": str(red)},
+               size=(1, 1))
+    r = gl.inspect(shader_file(SAMPLERS), variable, size=(1, 1))
+    # the shadow lookup compares 0.5 <= depth 1.0: passes, so 1.0
+    assert r.values[0, 0].tolist() == expected

@@ -5,8 +5,9 @@
     ref(Inputs.of_inspection(insp))              # the expected (H, W, C) float32 array
     ref.approx(Inputs.of_inspection(insp))       # an Approx: value, err (the budget), mag, ops
 
-Families: ``lighting``, ``texture``, ``bump`` (shaders); ``tangent`` and
-``normalmap`` (the lab's tangent-space and normal-map arithmetic).
+Families: ``lighting``, ``texture``, ``bump`` (fragment shaders); ``shading`` and
+``bump_vertex`` (pairs with a vertex stage, ``pair``, interpolated by ``raster``);
+``tangent`` and ``normalmap`` (the lab's tangent-space and normal-map arithmetic).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import bump, lighting, texture  # noqa: F401  (each registers its papers)
+from . import bump, bump_vertex, lighting, shading, texture  # noqa: F401  (each registers its papers)
 from .registry import EITHER, PAPERS, RAN, SKIPPED, Inputs, Paper, Step, Steps
 from ..compare import Approx
 from ..errors import UsageError

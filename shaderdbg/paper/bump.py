@@ -1,12 +1,13 @@
-"""Bump mapping on paper, the fragment stages: normal map, textured surface, procedural and height-map bumps.
+"""Bump mapping on paper, the fragment stages: normal map, textured surface, procedural and height-map bumps, a spot light.
 
 Everything is in tangent space, where the unbumped normal is (0, 0, 1); the light
-and eye directions arrive as inputs (the vertex stage that makes them is not here).
+and eye directions arrive as inputs, held, or interpolated from the vertex stages of
+``bump_vertex.py``.
 """
 
 from __future__ import annotations
 
-from ..compare import (Approx, compare, dot, fract, inversesqrt, lift, max_, normalize, pow_, select,
+from ..compare import (Approx, clamp, compare, dot, fract, inversesqrt, lift, max_, normalize, pow_, select,
                        texture, texture_size, vec)
 from .registry import Steps, paper
 
@@ -42,6 +43,19 @@ def bump_textured(s: Steps) -> None:
     amb = s("ambient", s["u_ambient"] * albedo)
     lit = s("lit", diffuse * albedo)
     color = s("color", amb + lit)
+    s("frag_color", vec(color, 1.0))
+
+
+def bump_spot(s: Steps) -> None:
+    """A normal map lit by a spot light whose direction and axis arrive in tangent space (bump_spot's fragment stage)."""
+    normal = _mapped_normal(s)
+    light_vec = s("light_vec", normalize(s["v_light_dir"]))
+    spot_axis = s("spot_axis", normalize(s["v_spot_dir"]))
+    spot_dot = s("spot_dot", dot(-light_vec, spot_axis))
+    arc = s["u_spot_arc"]
+    factor = s("spot_factor", clamp((spot_dot - arc) / (1.0 - arc), 0.0, 1.0))
+    diffuse = s("diffuse", max_(dot(light_vec, normal), 0.0) * factor)
+    color = s("color", diffuse * s["u_surface_color"])
     s("frag_color", vec(color, 1.0))
 
 

@@ -21,10 +21,14 @@ class Inputs:
         arrays: path -> (H, W, C) or (H, W) values (what ``Inspection.input(path)`` gives).
         textures: sampler -> RGBA8 pixels (Ht, Wt, 4), row 0 the texture's bottom.
         size: (W, H).
+        approx: path -> an Approx that replaces the exact value: a fragment input the paper
+            interpolated from its vertex stage (``pair``).
     """
 
-    def __init__(self, arrays: dict[str, np.ndarray], textures: dict[str, np.ndarray], size: tuple[int, int]):
+    def __init__(self, arrays: dict[str, np.ndarray], textures: dict[str, np.ndarray], size: tuple[int, int],
+                 approx: dict[str, Approx] | None = None):
         self.arrays, self.textures, self.size = arrays, textures, size
+        self.approx = dict(approx or {})     # inputs that arrive with a budget (interpolated on paper)
 
     @classmethod
     def of_scene(cls, scene, reported: dict | None = None) -> "Inputs":
@@ -39,11 +43,20 @@ class Inputs:
         return cls(arrays, {name: pixels for name, (_, pixels) in scene.textures.items()}, scene.size)
 
     @classmethod
-    def of_inspection(cls, insp) -> "Inputs":
-        """From an Inspection: the values its scene held or swept, per pixel (``Inspection.input``)."""
+    def of_inspection(cls, insp):
+        """From an Inspection: the values its scene held or swept, per pixel (``Inspection.input``).
+
+        An inspection with a vertex stage (a fragment one on a mesh, or a VertexInspection)
+        gives ``pair.StageInputs``: the vertex stage's inputs per vertex, and the mesh.
+        """
+        if getattr(insp, "stage", None) is not None:
+            from .pair import StageInputs
+            return StageInputs.of_inspection(insp)
         return cls.of_scene(insp.scene, insp.uniforms)
 
     def __getitem__(self, path: str) -> Approx:
+        if path in self.approx:
+            return self.approx[path]
         if path not in self.arrays:
             raise UsageError(f"the paper needs '{path}', which the shader does not declare as an input "
                              f"or uniform.")
@@ -88,6 +101,20 @@ class Steps:
         w, h = inputs.size
         self.reached: np.ndarray | None = None
         self.discarded = np.zeros((h, w), np.int8)
+        self.vertex: Steps | None = None       # a pair's vertex steps, per vertex (``pair``)
+        self.raster = None                     # and its rasterization on paper
+
+    def of_stage(self, stage: str) -> "Steps":
+        """The steps of one stage: "fragment" (these) or "vertex" (a pair's, per vertex).
+
+        Raises:
+            UsageError: "vertex" of a paper without a vertex stage.
+        """
+        if stage != "vertex":
+            return self
+        if self.vertex is None:
+            raise UsageError("this paper has no vertex stage.")
+        return self.vertex
 
     def __getitem__(self, path: str) -> Approx:
         return self.inputs[path]

@@ -1,0 +1,133 @@
+"""Papers of shaders with a vertex stage: the vertex stage per vertex, the rasterizer's interpolation, the fragment stage per pixel.
+
+    @pair("gouraud", fragment=_colour_out, modes={"v_color": "smooth"})
+    def gouraud(v: Steps) -> Approx:      # v: the vertex stage's inputs, one "pixel" per vertex
+        ...                               # v("v_color", …) names each step, as a fragment paper does
+        return clip_position              # gl_Position, for the rasterizer
+
+The vertex paper works on arrays of shape (1, N, C) (the N vertices as one row); its
+outputs are interpolated on paper (``raster.Raster``) into the fragment paper's inputs,
+which arrive with their budgets, so a fragment paper written for held inputs (``bump_map``)
+serves unchanged.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from ..compare import Approx
+from ..errors import UsageError
+from .raster import Raster
+from .registry import PAPERS, Inputs, Paper, Steps
+
+
+@dataclass
+class StageInputs:
+    """What a pair's paper is worked from.
+
+    Attributes:
+        vertex: the vertex stage's attributes, matrices and uniforms, (1, N, C) each.
+        indices: (M, 3) the mesh's triangles, in drawing order.
+        fragment: the fragment stage's uniforms and textures per pixel (its inputs come from
+            the raster); None for a vertex stage alone.
+    """
+
+    vertex: Inputs
+    indices: np.ndarray
+    fragment: Inputs | None = None
+
+    @classmethod
+    def of_inspection(cls, insp) -> "StageInputs":
+        """From an inspection with a vertex stage (``Inspection`` on a mesh, or ``VertexInspection``)."""
+        fragment = Inputs.of_scene(insp.scene, insp.uniforms) if hasattr(insp, "scene") else None
+        return cls(vertex_inputs(insp.stage), insp.stage.mesh.mesh.indices, fragment)
+
+
+def vertex_inputs(vstage) -> Inputs:
+    """A vertex stage's inputs (``vertexstage.VertexStage``) as the paper reads them: (1, N, C) per name.
+
+    Attributes are the mesh's (as GL received them, float32), matrices as set or their
+    identity and derived defaults, the other uniforms as held.
+    """
+    n = vstage.mesh.count
+    arrays = {name: a.astype(np.float64).reshape(1, n, -1) for name, a in vstage.mesh.attributes.items()}
+    for name, (value, _, _) in vstage.mesh.matrices.items():
+        arrays[name] = np.broadcast_to(np.asarray(value, np.float64), (1, n, np.size(value)))
+    for path, b in vstage.uniforms.bindings.items():
+        if b.value is not None and b.value.ndim == 1:
+            arrays[path] = np.broadcast_to(b.value.astype(np.float64), (1, n, b.value.size))
+    return Inputs(arrays, {}, (n, 1))
+
+
+def stage_inputs(fragment, vertex, spec, mesh: str, detail: int, vertices: dict | None) -> StageInputs:
+    """A pair's inputs worked out from its scene without GL, as ``Inspector.inspect`` feeds the stages.
+
+    Args:
+        fragment, vertex: the loaded shaders (``session.Shader``).
+        spec: the whole scene (``SceneSpec``).
+        mesh, detail, vertices: the geometry.
+
+    Returns:
+        The StageInputs.
+    """
+    from ..scene import resolve
+    from ..vertexstage import prepare
+    vstage, f_spec = prepare(vertex, fragment.info, spec, mesh, detail, vertices, fragment.name)
+    scene = resolve(fragment.info, f_spec)
+    for path in [p for p, b in scene.bindings.items() if b.variable.storage == "in"]:
+        del scene.bindings[path]      # interpolated from the vertex stage
+    return StageInputs(vertex_inputs(vstage), vstage.mesh.mesh.indices, Inputs.of_scene(scene))
+
+
+@dataclass(frozen=True)
+class PairPaper(Paper):
+    """A paper with a vertex stage: `vertex` works the vertex steps and returns gl_Position;
+    `work` is the fragment paper, fed the vertex outputs named in `modes` as interpolated."""
+
+    vertex: Callable[[Steps], Approx] | None = None
+    modes: tuple[tuple[str, str], ...] = ()
+
+    def evaluate(self, inputs) -> Steps:
+        """The fragment steps (per pixel), with the vertex steps (per vertex) as ``.vertex``.
+
+        Raises:
+            UsageError: inputs without a vertex stage.
+        """
+        if not isinstance(inputs, StageInputs):
+            raise UsageError(f"the paper of {self.shader} has a vertex stage: work it from an inspection "
+                             f"on its mesh (the default scene names it).")
+        vs = Steps(inputs.vertex)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            clip = self.vertex(vs)
+        if inputs.fragment is None:
+            out = Steps(Inputs({}, {}, (0, 0)))
+            out.vertex = vs
+            return out
+        raster = Raster(clip, inputs.indices, inputs.fragment.size)
+        received = {name: raster.interpolate(vs.runs(name)[-1].value, mode) for name, mode in self.modes}
+        fin = inputs.fragment
+        fs = Steps(Inputs(fin.arrays, fin.textures, fin.size, {**fin.approx, **received}))
+        fs.reached = raster.reached.copy()
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            self.work(fs)
+        fs.vertex, fs.raster = vs, raster
+        return fs
+
+
+def pair(shader: str, fragment: Callable[[Steps], None], modes: dict[str, str]):
+    """Register the decorated vertex paper, with `fragment`'s, as the paper of the pair `shader`.
+
+    Args:
+        shader: the bundled pair's name.
+        fragment: the fragment stage's paper function (one written for held inputs serves).
+        modes: each fragment input -> "smooth", "noperspective" or "flat", as the pair declares it.
+    """
+    def register(fn):
+        summary = (fn.__doc__ or shader).strip().splitlines()[0]
+        PAPERS[shader] = PairPaper(shader, fragment, fn.__module__.rsplit(".", 1)[-1], summary, fn,
+                                   tuple(modes.items()))
+        return fn
+    return register
