@@ -358,8 +358,9 @@ LOOKUPS = {
 
 @pytest.mark.parametrize("lookup", sorted(LOOKUPS))
 def test_texture_lookups(gl, tmp_path, shader_file, lookup):
-    """Every legacy lookup renders: a bound 2D image gives its texel; the others, with nothing bound,
-    give what GL gives an incomplete texture, (0, 0, 0, 1) (a shadow lookup's 0 as luminance, alpha 1)."""
+    """Every legacy lookup renders: a bound 2D image gives its texel; 3D and cube samplers read their
+    1x1 white default; 1D ones (no moderngl texture kind) stay unbound and give what GL gives an
+    incomplete texture, (0, 0, 0, 1) (a shadow lookup's 0 as luminance, alpha 1)."""
     declaration, call = LOOKUPS[lookup]
     path = shader_file(f"#version 120\n{declaration}\nvoid main()\n{{\n    vec4 v = {call};\n"
                        f"    gl_FragColor = v;\n}}\n")
@@ -367,7 +368,8 @@ def test_texture_lookups(gl, tmp_path, shader_file, lookup):
     given = {"s": image} if "sampler2D s;" in declaration else {}
     insp = gl.inspect(path, "v", textures=given, size=(1, 1))
     ok(insp)
-    expected = tex[0] if given else F32([0, 0, 0, 1])
+    white = "sampler3D" in declaration or "samplerCube" in declaration
+    expected = tex[0] if given else F32([1, 1, 1, 1]) if white else F32([0, 0, 0, 1])
     np.testing.assert_allclose(insp.values[0, 0], expected, rtol=0, atol=TEXEL_ATOL)
 
 
