@@ -1,83 +1,41 @@
 """`shaderdbg check`: every named step of a shader beside its paper, over probe scenes, with verdicts.
 
-A bundled shader ``NAME`` has a default scene (``NAME.toml``) and probe scenes
-(``NAME.probes.toml``: each a table that replaces some of the default scene's
-entries — grazing light, light behind the surface, a spot's edge…). For every
-named step of the paper, in the order of the checked source, the step is
-captured on the GPU in every probe scene (once per run for a step in a loop)
-and judged against the paper's value and budget (``compare.judge``).
+For every named step of the paper, in the order of the checked sources (a pair's vertex
+stage first, per vertex; then the fragment stage, per pixel), the step is captured on the
+GPU in every probe scene (``checkscene``; once per run for a step in a loop) and judged
+against the paper's value and budget (``compare.judge``).
 """
 
 from __future__ import annotations
 
 import contextlib
-import dataclasses
+import functools
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Callable, NamedTuple
 
 from . import paper as papers
 from . import render, resources
+from .checkscene import ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, probe_scenes, stages_of
 from .compare import Verdict, judge
-from .errors import BadValue, NotCapturable, NotInScope, UnknownVariable, UsageError
-from .scene import SceneSpec, parse_size, resolve
+from .errors import NotCapturable, NotInScope, UnknownVariable, UsageError
+from .scene import resolve
 from .session import Inspector, Shader, load
 
-try:
-    import tomllib
-except ModuleNotFoundError:  # Python 3.10
-    import tomli as tomllib
-
-_PROBE_KEYS = {"note", "size", "set", "vary", "vary_y", "textures"}
+__all__ = ["Checker", "ShaderCheck", "StepCheck", "ProbeResult", "Timings", "Target", "ProbeScene", "NamedStep",
+           "named_steps", "probe_scenes", "paper_name", "bundled_with_papers"]
 
 #: progress callback: (done, total, what is being checked)
 Progress = Callable[[int, int, str], None]
 
 
-@dataclass
-class ProbeScene:
-    """One scene a shader is checked in: the default scene with some entries replaced."""
+class NamedStep(NamedTuple):
+    """A paper step: its variable, how often it runs per fragment (or vertex), its stage."""
 
-    name: str
-    note: str
-    spec: SceneSpec
-
-
-def probe_scenes(name: str) -> list[ProbeScene]:
-    """The default scene and the probe scenes of a bundled shader (``NAME.probes.toml``).
-
-    A top-level ``size`` in the probes file sets the size of every probe (the default
-    scene's too) unless a probe gives its own.
-
-    Args:
-        name: a bundled shader's name.
-
-    Returns:
-        The scenes, the default one first ("default"), then the file's in its order.
-
-    Raises:
-        BadValue: a malformed probes file.
-    """
-    base = load(name).default_scene
-    origin = f"{name}.probes.toml"
-    text = resources.bundled_text(origin) or ""
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
-        raise BadValue(f"{origin}: not valid TOML: {e}") from None
-    size = parse_size(data.pop("size")) if "size" in data else base.size
-    scenes = [ProbeScene("default", f"{name}.toml", dataclasses.replace(base, size=size))]
-    folder = resources.bundled_folder()
-    for probe, table in data.items():
-        if not isinstance(table, dict) or set(table) - _PROBE_KEYS:
-            raise BadValue(f"{origin}: [{probe}] must be a table of {', '.join(sorted(_PROBE_KEYS))}.")
-        textures = {k: str(folder / v) for k, v in table.get("textures", {}).items()}
-        spec = SceneSpec(dict(table.get("set", {})), dict(table.get("vary", {})),
-                         dict(table.get("vary_y", {})), textures,
-                         parse_size(table["size"]) if "size" in table else size)
-        scenes.append(ProbeScene(probe, table.get("note", ""), spec.merged_over(base)))
-    return scenes
+    variable: str
+    runs: int
+    stage: str = "fragment"
 
 
 @dataclass
@@ -95,7 +53,7 @@ class StepCheck:
 
     Attributes:
         variable: the GLSL name.
-        line: the line of its last assignment in the checked source (None: not there).
+        line: the line of its last assignment in the checked source of its stage (None: not there).
         type: the type the GL compiler gave it.
         ops: the operations the paper's step applies.
         runs: how many times it runs per fragment (more than 1 in a loop).
@@ -110,6 +68,7 @@ class StepCheck:
     runs: int = 1
     results: list[ProbeResult] = field(default_factory=list)
     problem: str | None = None
+    stage: str = "fragment"    # "vertex": judged per vertex (a verdict's pixels are (vertex, 0))
 
     @property
     def passed(self) -> bool:
@@ -132,11 +91,12 @@ class ShaderCheck:
     """A shader checked against a bundled shader's paper.
 
     Attributes:
-        shader: what was checked (a bundled name or a path).
+        shader: what was checked (a bundled name, or the copies' paths).
         against: whose paper.
         probes: the probe scenes, by name, with their notes.
-        steps: every named step, in the checked source's order.
+        steps: every named step, in the checked sources' order (a vertex stage's first).
         renderer: the GL renderer.
+        sources: stage -> the checked source's name ("fragment", and a pair's "vertex").
     """
 
     shader: str
@@ -144,6 +104,7 @@ class ShaderCheck:
     probes: list[ProbeScene]
     steps: list[StepCheck]
     renderer: str
+    sources: dict = field(default_factory=dict)
 
     @property
     def passed(self) -> bool:
@@ -199,7 +160,7 @@ def _timed(inspector: Inspector, timings: Timings | None):
         yield
         return
     r = inspector.renderer
-    program, draw, read = r.program, r.draw, render.Renderer.read
+    program, read = r.program, render.Renderer.read
     fresh: set[int] = set()       # programs just linked, not drawn yet
 
     def timed_program(*a, **kw):
@@ -213,16 +174,20 @@ def _timed(inspector: Inspector, timings: Timings | None):
             timings.programs += 1
         return prog
 
-    def timed_draw(prog, *a, **kw):
-        t = time.perf_counter()
-        draw(prog, *a, **kw)
-        r.ctx.finish()            # charge the rasterizing to the draw, not the readback
-        spent = time.perf_counter() - t
-        if id(prog) in fresh:
-            fresh.discard(id(prog))
-            timings.jit += spent
-        else:
-            timings.draw += spent
+    def timed(run):
+        """A draw (full-screen, a mesh, or a transform-feedback run of a vertex stage)."""
+        def timed_draw(prog, *a, **kw):
+            t = time.perf_counter()
+            out = run(prog, *a, **kw)
+            r.ctx.finish()            # charge the rasterizing to the draw, not the readback
+            spent = time.perf_counter() - t
+            if id(prog) in fresh:
+                fresh.discard(id(prog))
+                timings.jit += spent
+            else:
+                timings.draw += spent
+            return out
+        return timed_draw
 
     def timed_read(*a, **kw):
         t = time.perf_counter()
@@ -230,12 +195,13 @@ def _timed(inspector: Inspector, timings: Timings | None):
             return read(*a, **kw)
         finally:
             timings.readback += time.perf_counter() - t
-    r.program, r.draw = timed_program, timed_draw
+    r.program = timed_program
+    r.draw, r.draw_mesh, r.transform = timed(r.draw), timed(r.draw_mesh), timed(r.transform)
     render.Renderer.read = staticmethod(timed_read)
     try:
         yield
     finally:
-        del r.program, r.draw
+        del r.program, r.draw, r.draw_mesh, r.transform
         render.Renderer.read = staticmethod(read)
 
 
@@ -258,15 +224,16 @@ class Checker:
         self._done = self._total = 0
         self._renderer = ""
 
-    def run(self, targets: list[tuple[str, str | None]]) -> list[ShaderCheck]:
-        """Check each (shader, against) pair; `against` None checks a bundled shader against its own paper.
+    def run(self, targets: list) -> list[ShaderCheck]:
+        """Check each target (a ``Target``, or a (shader, against) pair; against None: a bundled
+        shader against its own paper).
 
         Raises:
             UsageError: a shader without a paper, a path without `against`.
             CompileError: a checked shader that does not compile (at the user's line).
         """
         t0 = time.perf_counter()
-        plans = [self._plan(source, against) for source, against in targets]
+        plans = [self._plan(as_target(t)) for t in targets]
         self._done, self._total = 0, sum(p[-1] for p in plans)
         with _timed(self.inspector, self.timings):
             out = [self._check(*plan[:-1]) for plan in plans]
@@ -274,94 +241,138 @@ class Checker:
             self.timings.total += time.perf_counter() - t0
         return out
 
-    def _plan(self, source: str, against: str | None):
-        name = paper_name(source, against)
+    def _plan(self, target: Target):
+        name = paper_name(target.shader, target.against)
         paper = papers.paper_of(name)
-        sh = load(source)
+        stages = stages_of(target)
         probes = probe_scenes(name)
-        runs = dict(named_steps(name, sh))
-        return sh, name, paper, probes, list(runs), runs, sum(runs.values()) * len(probes)
+        steps = named_steps(name, stages)
+        return target, stages, name, paper, probes, steps, sum(s.runs for s in steps) * len(probes)
 
     def _tick(self, what: str, n: int = 1) -> None:
         self._done += n
         if self.progress is not None:
             self.progress(self._done, self._total, what)
 
-    def _check(self, sh: Shader, name: str, paper, probes, names, runs) -> ShaderCheck:
-        results = {n: StepCheck(n, _line_of(sh, n), runs=runs[n]) for n in names}
+    def _check(self, target: Target, stages: Stages, name: str, paper, probes, steps) -> ShaderCheck:
+        label = target.label
+        results = [StepCheck(s.variable, _line_of(_stage_shader(stages, s.stage), s.variable), runs=s.runs,
+                             stage=s.stage) for s in steps]
         evaluated: dict[str, papers.Steps] = {}     # the paper, once per probe scene
-        self._renderer, stopped = "", False
-        for n in names:
+        self._renderer, stopped, kept = "", False, []
+        for step in results:
             if stopped:
-                self._tick(f"{sh.name}: stopped at the first failure", runs[n] * len(probes))
-                del results[n]
+                self._tick(f"{label}: stopped at the first failure", step.runs * len(probes))
                 continue
-            self._check_step(sh, name, paper, probes, evaluated, results[n])
-            stopped = self.fail_fast and not results[n].passed
-        return ShaderCheck(sh.name, name, probes, list(results.values()), self._renderer)
+            self._check_step(stages, name, paper, probes, evaluated, step, label)
+            kept.append(step)
+            stopped = self.fail_fast and not step.passed
+        sources = {"fragment": _shown(stages.fragment)}
+        if stages.vertex is not None:
+            sources["vertex"] = _shown(stages.vertex)
+        return ShaderCheck(label, name, probes, kept, self._renderer, sources)
 
-    def _check_step(self, sh: Shader, name: str, paper, probes, evaluated, step: StepCheck) -> None:
+    def _paper(self, name: str, paper, probe: ProbeScene, stages: Stages, insp, evaluated) -> papers.Steps:
+        """The paper in a probe scene (worked once per scene): a pair's from its scene, without GL."""
+        if probe.name not in evaluated:
+            t = time.perf_counter()
+            inputs = paper_inputs(name, probe) if stages.vertex is not None else papers.Inputs.of_inspection(insp)
+            evaluated[probe.name] = paper.evaluate(inputs)
+            if self.timings is not None:
+                self.timings.paper += time.perf_counter() - t
+        return evaluated[probe.name]
+
+    def _check_step(self, stages: Stages, name: str, paper, probes, evaluated, step: StepCheck, label: str) -> None:
         """One step in every probe scene, once per run; a step that cannot be captured gets a problem."""
         for probe in probes:
             for k in range(step.runs):
                 hit = k + 1 if step.runs > 1 else None
-                self._tick(f"{sh.name}: {step.variable} ({probe.name})")
+                self._tick(f"{label}: {step.variable} ({probe.name})")
                 if step.problem:
                     continue
                 spec = probe.spec
+                staged = {} if stages.vertex is None else {"vert": stages.vertex, "stage": step.stage,
+                                                             **probe.geometry()}
                 try:
-                    insp = self.inspector.inspect(sh, step.variable, hit=hit, set=spec.set, vary=spec.vary,
-                                                  vary_y=spec.vary_y, textures=spec.textures, size=spec.size)
+                    insp = self.inspector.inspect(stages.fragment, step.variable, hit=hit, set=spec.set,
+                                                  vary=spec.vary, vary_y=spec.vary_y, textures=spec.textures,
+                                                  size=spec.size, **staged)
                 except (UnknownVariable, NotInScope, NotCapturable) as e:
-                    step.problem = f"cannot be captured in {sh.name}: {e.message}"
+                    step.problem = f"cannot be captured in {_stage_shader(stages, step.stage).name}: {e.message}"
                     continue
                 self._renderer = insp.renderer
-                if probe.name not in evaluated:
-                    t = time.perf_counter()
-                    evaluated[probe.name] = paper.evaluate(papers.Inputs.of_inspection(insp))
-                    if self.timings is not None:
-                        self.timings.paper += time.perf_counter() - t
-                want = evaluated[probe.name].runs(step.variable)
+                worked = self._paper(name, paper, probe, stages, insp, evaluated)
+                want = worked.of_stage(step.stage).runs(step.variable)
                 if len(want) != step.runs:
                     raise UsageError(f"the paper of {name} runs `{step.variable}` {len(want)} times in probe "
                                      f"'{probe.name}', {step.runs} in its default scene.")
                 step.type = insp.gtype.name if insp.gtype else step.type
                 step.ops = tuple(sorted(want[k].ops))
-                verdict = judge(insp.values, insp.frame.captured, want[k].value, want[k].reached)
+                if step.stage == "vertex":
+                    verdict = judge(insp.values[None], insp.captured[None], want[k].value)
+                else:
+                    verdict = judge(insp.values, insp.frame.captured, want[k].value, want[k].reached)
                 step.results.append(ProbeResult(probe.name, hit, verdict))
                 if self.timings is not None:
                     self.timings.inspections += 1
         if step.line is None and step.problem is None:
-            step.problem = f"not assigned in {sh.name}"
+            step.problem = f"not assigned in {_stage_shader(stages, step.stage).name}"
 
 
-def paper_name(source: str, against: str | None) -> str:
-    """Whose paper a check of `source` uses: `against`, or the bundled shader `source` itself.
-
-    Raises:
-        UsageError: a file without `against`, or a name without a paper.
-    """
-    if against is None and Path(source).is_file():
-        raise UsageError(f"'{source}' is not a bundled shader; check an edited copy with "
-                         f"--against NAME (the bundled shader whose paper it should match).")
-    name = against or source
-    papers.paper_of(name)
-    return name
+def as_target(t) -> Target:
+    """A Target from a Target or a (shader, against) pair."""
+    return t if isinstance(t, Target) else Target(*t)
 
 
-def named_steps(name: str, shader: Shader | str | None = None) -> list[tuple[str, int]]:
-    """A bundled shader's paper steps in `shader`'s source order (default: its own), with their runs.
+def _shown(sh: Shader) -> str:
+    """A checked source as reports name it: a bundled stage by its file name, a copy by its path."""
+    if sh.bundled:
+        return resources.bundled_shaders().get(sh.name, sh.name)
+    folder = resources.bundled_folder()
+    return Path(sh.name).name if Path(sh.name).parent == folder else sh.name
 
-    Worked out on the default scene without GL (the paper needs only the inputs).
+
+def _stage_shader(stages: Stages, stage: str) -> Shader:
+    return stages.vertex if stage == "vertex" else stages.fragment
+
+
+def named_steps(name: str, shader: "Stages | Shader | str | None" = None) -> list[NamedStep]:
+    """A bundled shader's paper steps in the checked sources' order (default: its own), with their runs.
+
+    Worked out on the default scene without GL (the paper needs only the inputs). A pair's
+    vertex steps come first, in its vertex shader's order, then its fragment steps.
+
+    Args:
+        name: the bundled shader whose paper applies.
+        shader: the checked stages (``Stages``), a fragment shader (path or loaded), or None: its own.
 
     Returns:
-        [(variable, runs per fragment)]; a step that `shader` lacks comes last.
+        [NamedStep(variable, runs, stage)]; within a stage, a step that the source lacks comes last.
     """
-    sh = load(shader or name)
-    first = papers.paper_of(name).evaluate(papers.Inputs.of_scene(resolve(sh.info, load(name).default_scene)))
-    order = list(first.steps)
-    names = sorted(order, key=lambda n: (_line_of(sh, n) or 10 ** 9, order.index(n)))
-    return [(n, len(first.steps[n])) for n in names]
+    own = bundled_stages(name)
+    if isinstance(shader, Stages):
+        stages = shader
+    else:
+        stages = own if shader is None else Stages(load(shader, "fragment"), own.vertex)
+    first = _default_paper(name)
+    out = []
+    for stage in (("vertex", "fragment") if own.vertex is not None else ("fragment",)):
+        steps = first.of_stage(stage).steps
+        sh = _stage_shader(stages, stage)
+        order = list(steps)
+        names = sorted(order, key=lambda n: (_line_of(sh, n) or 10 ** 9, order.index(n)))
+        out += [NamedStep(n, len(steps[n]), stage) for n in names]
+    return out
+
+
+@functools.cache
+def _default_paper(name: str) -> papers.Steps:
+    """A bundled shader's paper on its default scene, worked once (without GL)."""
+    own = bundled_stages(name)
+    if own.vertex is not None:
+        return papers.paper_of(name).evaluate(paper_inputs(name, probe_scenes(name)[0]))
+    return papers.paper_of(name).evaluate(papers.Inputs.of_scene(resolve(own.fragment.info,
+                                                                         own.fragment.default_scene)))
 
 
 def bundled_with_papers() -> list[str]:

@@ -11,7 +11,8 @@ import multiprocessing
 import queue as queues
 import time
 
-from .check import Checker, Progress, ShaderCheck, Timings, named_steps, paper_name, probe_scenes
+from .check import Checker, Progress, ShaderCheck, Target, Timings, as_target, named_steps, probe_scenes
+from .checkscene import stages_of
 from .errors import ShaderDbgError
 from .session import Inspector
 
@@ -38,11 +39,10 @@ def _work(index: int, group: list, renderer: str | None, fail_fast: bool, timed:
 PROGRAM_WEIGHT = 50
 
 
-def _weight(source: str, against: str | None) -> tuple[int, int]:
+def _weight(target: Target) -> tuple[int, int]:
     """(balancing weight, inspections) of a target: its programs (one per step) and inspections."""
-    name = paper_name(source, against)
-    steps = named_steps(name, source)
-    inspections = sum(runs for _, runs in steps) * len(probe_scenes(name))
+    steps = named_steps(target.name, stages_of(target))
+    inspections = sum(s.runs for s in steps) * len(probe_scenes(target.name))
     return PROGRAM_WEIGHT * len(steps) + inspections, inspections
 
 
@@ -57,10 +57,10 @@ def _groups(targets: list, weights: list[int], jobs: int) -> list[list[int]]:
     return [sorted(g) for g in groups if g]
 
 
-def run(targets: list[tuple[str, str | None]], jobs: int, renderer: str | None = None,
+def run(targets: list, jobs: int, renderer: str | None = None,
         progress: Progress | None = None, timings: Timings | None = None,
         fail_fast: bool = False) -> list[ShaderCheck]:
-    """Check (shader, against) pairs in `jobs` worker processes; results in the order of `targets`.
+    """Check targets (``Target``s, or (shader, against) pairs) in `jobs` worker processes; results in their order.
 
     Timings are summed over the workers (their parts can add up to more than the
     wall time, which is ``total``).
@@ -69,7 +69,8 @@ def run(targets: list[tuple[str, str | None]], jobs: int, renderer: str | None =
         ShaderDbgError: as ``Checker.run`` would (the failing group is run again here to raise it).
     """
     t0 = time.perf_counter()
-    weights, sizes = zip(*[_weight(s, a) for s, a in targets])     # also checks every name first
+    targets = [as_target(t) for t in targets]
+    weights, sizes = zip(*[_weight(t) for t in targets])     # also checks every name first
     groups = _groups(targets, list(weights), max(1, jobs))
     ctx = multiprocessing.get_context("spawn")         # a forked GL context is not safe
     out = ctx.Queue()

@@ -31,7 +31,8 @@ def _progress_bar():
 @cli.command()
 @click.argument("shaders", nargs=-1, metavar="[NAME|PATH]...")
 @click.option("--against", metavar="NAME",
-              help="Check PATH, an edited copy of a bundled shader, against NAME's paper.")
+              help="Check PATH, an edited copy of a bundled shader, against NAME's paper (a .vert PATH: "
+                   "a copy of NAME's vertex stage, checked with the fragment PATHs or NAME's own).")
 @RENDERER
 @click.option("--timings", is_flag=True,
               help="Say where the time went: compile, draw, readback, paper (stderr; 'timings' in --json).")
@@ -48,7 +49,9 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, as_json):
     from the GLSL 4.60 precision rules. Per step: its line, the worst error
     and its tolerance (ULP and absolute), the verdict. A failing shader names
     the first step, in source order, that diverges: its line, the probe and
-    the pixels. Without NAME, every bundled shader, split over one worker
+    the pixels (the vertices, in a vertex stage: a pair's vertex steps are
+    checked per vertex first, then its fragment steps per pixel, interpolated
+    on paper too). Without NAME, every bundled shader, split over one worker
     process per CPU. Exit 1 when a step fails.
 
     Example:
@@ -60,17 +63,19 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, as_json):
         shaderdbg check my_phong.frag --against phong --json
 
         shaderdbg check my_phong.frag --against phong --fail-fast
+
+        shaderdbg check my_bump.vert --against bump_point
+
+        shaderdbg check my_gouraud.vert my_gouraud.frag --against gouraud
     """
     from . import paperview
     from .check import Checker, Timings, bundled_with_papers
+    from .checkscene import targets as targets_of
     from .session import Inspector
-    if against is None:
-        targets = [(name, None) for name in (shaders or bundled_with_papers())]
-    elif not shaders:
+    if against is not None and not shaders:
         raise UsageError("--against NAME checks a shader file against NAME's paper: give the file, "
                          "e.g. shaderdbg check my.frag --against phong.")
-    else:
-        targets = [(path, against) for path in shaders]
+    targets = targets_of(list(shaders or bundled_with_papers()), against)
     measured = Timings() if timings else None
     jobs = min(jobs or os.cpu_count() or 1, len(targets))
     bar, advance = _progress_bar()

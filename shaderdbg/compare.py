@@ -40,7 +40,7 @@ SPEC = {
     "normalize": "inherited from x · inversesqrt(dot(x, x))",
     "dot": "inherited from its products and sums: n·2^-24·|a|·|b|",
     "cross": "inherited from its products and differences: 4·2^-24·|a|·|b|",
-    "matvec": "inherited from one dot product per row: C·2^-24·‖M‖·|v| (‖M‖ the Frobenius norm)",
+    "matvec": "inherited from one dot product per row: C·2^-24·‖M‖_F·|v|, and v's error through ‖M‖₂",
     "reflect": "inherited from I − 2·dot(N, I)·N",
     "mix": "inherited from x·(1 − a) + y·a",
     "transpose": "exact",
@@ -256,9 +256,9 @@ def cross(a, b) -> Approx:
 def matvec(m, v) -> Approx:
     """M · v: a column-major matrix (…, C·R: C columns of R rows) times a C-vector, one dot product per row.
 
-    The result's error, as a length: v's error through M (at most ‖M‖·err_v, ‖M‖ the
-    Frobenius norm), M's through v, and each row's dot-product rounding (C·2^-24·|row|·|v|,
-    which over the R rows adds up to C·2^-24·‖M‖·|v|).
+    The result's error, as a length: v's error through M (at most ‖M‖₂·err_v, the spectral
+    norm), M's through v, and each row's dot-product rounding (C·2^-24·|row|·|v|, which over
+    the R rows adds up to C·2^-24·‖M‖_F·|v|, the Frobenius norm).
 
     Args:
         m: the matrix, components column by column (GLSL's order).
@@ -273,8 +273,11 @@ def matvec(m, v) -> Approx:
     columns = m.value.reshape(m.value.shape[:-1] + (c, r))
     out = np.einsum("...cr,...c->...r", columns, np.broadcast_to(v.value, m.value.shape[:-1] + (c,)))
     nm, nv = _norm(m.value), _norm(v.value)
+    finite = np.isfinite(columns).all(axis=(-2, -1))
+    spectral = np.where(finite, np.linalg.norm(np.where(finite[..., None, None], columns, 0.0), ord=2,
+                                               axis=(-2, -1)), np.inf)
     rounding = c * 2.0 ** -24 * (1 + c * 2.0 ** -24) * (nm + m.err) * (nv + v.err) + r * FLUSH
-    return Approx(out, nm * v.err + nv * m.err + m.err * v.err + rounding, m.mag * v.mag,
+    return Approx(out, spectral * v.err + nv * m.err + m.err * v.err + rounding, m.mag * v.mag,
                   _ops(m, v, op="matvec"))
 
 

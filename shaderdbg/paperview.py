@@ -31,8 +31,8 @@ def _verdict_json(v: Verdict) -> dict:
 
 def _step_json(s: StepCheck) -> dict:
     worst = s.worst
-    out = {"variable": s.variable, "line": s.line, "type": s.type, "ops": list(s.ops), "runs": s.runs,
-           "passed": s.passed, "problem": s.problem}
+    out = {"variable": s.variable, "stage": s.stage, "line": s.line, "type": s.type, "ops": list(s.ops),
+           "runs": s.runs, "passed": s.passed, "problem": s.problem}
     summary = _verdict_json(worst.verdict) if worst else {}
     for key in ("error_ulp", "error_abs", "tolerance_ulp", "tolerance_abs", "used"):
         out[key] = summary.get(key)
@@ -49,7 +49,8 @@ def _failure_json(c: ShaderCheck) -> dict | None:
     if step is None:
         return None
     r = step.first_failure
-    return {"variable": step.variable, "line": step.line, "problem": step.problem,
+    return {"variable": step.variable, "stage": step.stage, "source": c.sources.get(step.stage),
+            "line": step.line, "problem": step.problem,
             "probe": r.probe if r else None, "hit": r.hit if r else None,
             "pixels": [list(p) for p in r.verdict.failing[:64]] if r else [],
             "pixel_count": len(r.verdict.failing) if r else 0}
@@ -63,14 +64,16 @@ def check_json(checks: list[ShaderCheck], timings: Timings | None = None) -> dic
         timings: added under "timings" when given.
 
     Returns:
-        {"passed", "renderer", "shaders": [{"shader", "against", "passed", "first_failure",
-        "probes", "steps"}], "timings"?}; non-finite numbers as "inf"/"nan".
+        {"passed", "renderer", "shaders": [{"shader", "against", "sources", "passed", "first_failure",
+        "probes", "steps"}], "timings"?}; non-finite numbers as "inf"/"nan". A vertex step's
+        pixels are [vertex, 0].
     """
     out = {"passed": all(c.passed for c in checks),
            "renderer": next((c.renderer for c in checks if c.renderer), None),
-           "shaders": [{"shader": c.shader, "against": c.against, "passed": c.passed,
+           "shaders": [{"shader": c.shader, "against": c.against, "sources": c.sources, "passed": c.passed,
                         "first_failure": _failure_json(c),
-                        "probes": [{"name": p.name, "note": p.note, "size": list(p.spec.size)} for p in c.probes],
+                        "probes": [{"name": p.name, "note": p.note, "size": list(p.spec.size),
+                                    **({"mesh": p.mesh} if p.mesh else {})} for p in c.probes],
                         "steps": [_step_json(s) for s in c.steps]} for c in checks]}
     if timings is not None:
         out["timings"] = timings_json(timings)
@@ -96,8 +99,8 @@ def _ulps(x: float) -> str:
     return f"{x:.3g}"
 
 
-def _pixels_text(pixels: list[tuple[int, int]], total: int) -> str:
-    shown = " ".join(f"({x}, {y})" for x, y in pixels[:SHOWN_PIXELS])
+def _pixels_text(pixels: list[tuple[int, int]], total: int, vertices: bool = False) -> str:
+    shown = " ".join(str(x) if vertices else f"({x}, {y})" for x, y in pixels[:SHOWN_PIXELS])
     return shown + (" …" if total > SHOWN_PIXELS else "")
 
 
@@ -107,6 +110,8 @@ def failure_text(c: ShaderCheck) -> str:
     if step is None:
         return f"PASS: {c.shader}: every step within its budget in {len(c.probes)} probe scenes."
     where = f"line {step.line}" if step.line else "no line"
+    if step.stage == "vertex":
+        where = f"vertex stage, {where} of {c.sources.get('vertex')}"
     if step.problem:
         return f"FAIL: {c.shader}: the first step that diverges is `{step.variable}` ({where}): {step.problem}"
     r = step.first_failure
@@ -114,9 +119,11 @@ def failure_text(c: ShaderCheck) -> str:
     hit = f", run {r.hit}" if r.hit else ""
     what = "reached where the paper says it is not (or the reverse)" if v.reach_mismatch else (
         f"error up to {_ulps(v.max_error_ulp)} ULP ({v.max_error_abs:.3g} absolute)")
+    per_vertex = step.stage == "vertex"
+    units, frame = ("vertices", "vertex indices") if per_vertex else ("pixels", "GL window coordinates")
     return (f"FAIL: {c.shader}: the first step that diverges is `{step.variable}` ({where}), probe "
-            f"'{r.probe}'{hit}: {len(v.failing)} of {v.compared + v.reach_mismatch} pixels, {what}; "
-            f"at {_pixels_text(v.failing, len(v.failing))} [GL window coordinates]")
+            f"'{r.probe}'{hit}: {len(v.failing)} of {v.compared + v.reach_mismatch} {units}, {what}; "
+            f"at {_pixels_text(v.failing, len(v.failing), per_vertex)} [{frame}]")
 
 
 def print_check(console, c: ShaderCheck) -> None:
@@ -127,7 +134,12 @@ def print_check(console, c: ShaderCheck) -> None:
     against = "its own paper" if c.against == c.shader else f"the paper of {c.against}"
     title = (f"{c.shader} against {against}: {len(c.steps)} steps × {len(c.probes)} probe scenes "
              f"({', '.join(p.name for p in c.probes)})")
+    staged = "vertex" in c.sources
+    if staged:
+        title += f"; the vertex stage {c.sources['vertex']} per vertex, then {c.sources['fragment']} per pixel"
     table = Table(box=box.SIMPLE_HEAD, title=title, title_justify="left", pad_edge=False, collapse_padding=True)
+    if staged:
+        table.add_column("stage", no_wrap=True)
     table.add_column("variable", no_wrap=True)
     table.add_column("line", justify="right", no_wrap=True)
     table.add_column("ULP err/tol", justify="right", no_wrap=True)
@@ -136,13 +148,14 @@ def print_check(console, c: ShaderCheck) -> None:
     table.add_column("verdict", no_wrap=True)
     for s in c.steps:
         w = s.worst
+        first = [s.stage[:4]] if staged else []
         if w is None:
-            table.add_row(s.variable, str(s.line or "—"), "—", "—", "—", Text("missing", style="red"))
+            table.add_row(*first, s.variable, str(s.line or "—"), "—", "—", "—", Text("missing", style="red"))
             continue
         v = w.verdict
         used = f"{100 * v.used:.0f}%" if v.used < 10 else f"{min(v.used, 999):.0f}×"
         verdict = Text(f"ok {used}", style="green") if s.passed else Text(f"FAIL {used}", style="bold red")
-        table.add_row(s.variable, str(s.line or "—"), f"{_ulps(v.error_ulp)}/{_ulps(v.tolerance_ulp)}",
+        table.add_row(*first, s.variable, str(s.line or "—"), f"{_ulps(v.error_ulp)}/{_ulps(v.tolerance_ulp)}",
                       f"{v.error_abs:.2g}/{v.tolerance_abs:.2g}", w.probe + (f" #{w.hit}" if w.hit else ""),
                       verdict)
     console.print(table)

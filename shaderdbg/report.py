@@ -273,7 +273,7 @@ def describe_input(entry: dict) -> str:
         text += " (default)"
     elif entry["how"] == "shader":
         text += " (not set)"
-    elif entry["how"] == "derived":
+    elif entry["how"] == "derived" and "from" in entry:    # a derived matrix says so in its note
         text += f" (derived from {', '.join(entry['from'])})"
     return text + (f"  ({entry['note']})" if "note" in entry else "")
 

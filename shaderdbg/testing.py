@@ -261,39 +261,53 @@ class _PaperTolerance(Tolerance):
 
 def assert_paper(shader, variable: str, *, against: str | None = None, hit: int | None = None,
                  set: dict | None = None, vary: dict | None = None, vary_y: dict | None = None,
-                 textures: dict | None = None, size=None, at=None,
-                 inspector: Inspector | None = None) -> Inspection:
+                 textures: dict | None = None, size=None, at=None, stage: str | None = None,
+                 inspector: Inspector | None = None):
     """Assert that `variable` has its paper value (``shaderdbg.paper``) within the GLSL 4.60 budget.
 
     Args:
-        shader: a bundled shader's name, or a path to an edited copy of one (with `against`).
+        shader: a bundled shader's name, or a path to an edited copy of one (with `against`;
+            a ``.vert`` path is a copy of a pair's vertex stage, run with its fragment stage).
         variable: a named step of the shader's paper.
         against: the bundled shader whose paper and default scene apply (default: `shader`).
         hit: which run of a step in a loop (default: the last).
         set, vary, vary_y, textures, size: replace entries of the bundled default scene.
-        at: only these pixels (GL window coordinates).
+        at: only these pixels (GL window coordinates; not with a vertex stage).
+        stage: "vertex" or "fragment", for a pair whose stages both name `variable`.
         inspector: the Inspector to use (default: the shared one).
 
     Returns:
-        The Inspection.
+        The Inspection (a ``VertexInspection`` for a vertex step, compared per vertex).
 
     Raises:
-        AssertionError: numpy.testing-style (see ``assert_var``), with each pixel's error
-            against its own budget; or the step ran where the paper says the fragment was
-            discarded before it.
+        AssertionError: numpy.testing-style (see ``assert_var``), with each pixel's (or
+            vertex's) error against its own budget; or the step ran where the paper says the
+            fragment was discarded before it (or where no triangle covers the pixel).
     """
     __tracebackhide__ = True
     from . import paper
+    from .checkscene import bundled_scene_file
     from .paper.registry import RAN, SKIPPED
     from .scene import SceneSpec
     from .session import load
+    from .vertexstage import VertexInspection
     name = against or str(shader)
     base = load(name).default_scene
     spec = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}),
                      base.size if size is None else size).merged_over(base)
+    paired, staged = bundled_scene_file(name), {}
+    if paired.vert:
+        vert = str(shader) if str(shader).endswith(".vert") else paired.vert
+        shader = name if vert == str(shader) else shader
+        staged = {"vert": vert, "mesh": paired.mesh, "detail": paired.detail, "vertices": paired.vertices,
+                  "stage": stage}
     insp = _run(shader, variable, inspector, hit=hit, set=spec.set, vary=spec.vary, vary_y=spec.vary_y,
-                textures=spec.textures, size=spec.size, at=at)
-    runs = paper.evaluate(name, paper.Inputs.of_inspection(insp)).runs(variable)
+                textures=spec.textures, size=spec.size, at=None if staged else at, **staged)
+    steps = paper.evaluate(name, paper.Inputs.of_inspection(insp))
+    if isinstance(insp, VertexInspection):
+        _compare_vertices(insp, steps.vertex.runs(variable), hit, name)
+        return insp
+    runs = steps.runs(variable)
     step = runs[(hit or len(runs)) - 1]
     ys, xs = _pixels(insp, at)
     reached = np.full(insp.states.shape, RAN, np.int8) if step.reached is None else step.reached
@@ -312,6 +326,32 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
                           f"per pixel, the tightest {least_ulp:.3g} ULP or {least_abs:.2g} absolute")
     compare(insp, step.value.expected(insp.values.shape), tol, (ys, xs))
     return insp
+
+
+def _compare_vertices(insp, runs, hit: int | None, name: str) -> None:
+    """A vertex step against its paper, vertex by vertex; raise in numpy.testing's style."""
+    __tracebackhide__ = True
+    from .compare import judge
+    step = runs[(hit or len(runs)) - 1]
+    verdict = judge(insp.values[None], insp.captured[None], step.value)
+    if verdict.passed:
+        return
+    expected = step.value.expected((1,) + insp.values.shape)[0]
+    budget = step.value.tolerance((1, len(insp.values)))[0]
+    lines = [f"Not equal to tolerance (the GLSL 4.60 budget of {name}'s paper, per vertex) for `{insp.variable}` "
+             f"in {insp.shader}",
+             f"Mismatched vertices: {len(verdict.failing)} / {len(insp.values)} "
+             f"({100 * len(verdict.failing) / len(insp.values):.1f}%)"]
+    from .report import format_value
+    for i, _ in verdict.failing[:SHOWN_PIXELS]:
+        got = "no value" if not insp.captured[i] else format_value(insp.values[i], insp.gtype)
+        err = float(np.max(np.abs(insp.values[i].astype(np.float64) - expected[i])))
+        lines.append(f" vertex {i}: {got} (ACTUAL), {format_value(expected[i].astype(np.float32), insp.gtype)} "
+                     f"(EXPECTED), {err:.3g} absolute against a budget of {budget[i]:.3g}")
+    if len(verdict.failing) > SHOWN_PIXELS:
+        lines.append(f" ... and {len(verdict.failing) - SHOWN_PIXELS} more")
+    lines.append(f"Max error among mismatches: {verdict.max_error_ulp:.3g} ULP ({verdict.max_error_abs:.3g} absolute)")
+    raise AssertionError("\n".join(lines))
 
 
 def inputs_per_pixel(insp: Inspection) -> dict[str, np.ndarray]:

@@ -13,11 +13,13 @@ from click.testing import CliRunner
 
 from shaderdbg import resources
 from shaderdbg.check import bundled_with_papers, named_steps
+from shaderdbg.checkscene import bundled_pair
 from shaderdbg.cli import cli
 from shaderdbg.paper import Inputs, evaluate
+from shaderdbg.session import load
 from shaderdbg.testing import assert_paper
 
-STEPS = [(s, v, runs) for s in bundled_with_papers() for v, runs in named_steps(s)]
+STEPS = [(s, step.variable, step.runs, step.stage) for s in bundled_with_papers() for step in named_steps(s)]
 
 
 def run(*args, code=0):
@@ -26,11 +28,13 @@ def run(*args, code=0):
     return result
 
 
-@pytest.mark.parametrize("shader, variable, runs", STEPS, ids=[f"{s}-{v}" for s, v, _ in STEPS])
-def test_every_bundled_step_matches_its_paper(gl, shader, variable, runs):
-    """Each named step of each bundled shader, in its default scene, within its GLSL 4.60 budget (every run)."""
+@pytest.mark.parametrize("shader, variable, runs, stage", STEPS,
+                         ids=[f"{s}-{stage[0]}-{v}" for s, v, _, stage in STEPS])
+def test_every_bundled_step_matches_its_paper(gl, shader, variable, runs, stage):
+    """Each named step of each bundled shader, in its default scene, within its GLSL 4.60 budget (every run);
+    a pair's vertex steps per vertex, its fragment steps per pixel (interpolated on paper)."""
     for hit in [None] if runs == 1 else range(1, runs + 1):
-        assert_paper(shader, variable, hit=hit)
+        assert_paper(shader, variable, hit=hit, stage=stage)
 
 
 def test_assert_paper_reports_a_wrong_copy_in_numpy_testing_style(gl, tmp_path, monkeypatch):
@@ -116,7 +120,7 @@ def test_a_planted_bug_is_named_by_check_against(gl, tmp_path, shader, old, new,
 def test_check_of_a_bundled_shader_prints_a_table_and_passes(gl):
     """The table names every step with its line; the last line says it passed."""
     out = run("check", "spot_light").stdout
-    for variable, _ in named_steps("spot_light"):
+    for variable, _, _ in named_steps("spot_light"):
         assert re.search(rf"^ ?{variable} +\d+ ", out, re.M), variable
     assert "PASS: spot_light: every step within its budget in 6 probe scenes." in out
 
@@ -135,17 +139,21 @@ def test_check_everything_json_passes_and_is_consistent(gl):
     out = json.loads(run("check", "--json", "--timings").stdout)
     assert out["passed"] and sorted(s["shader"] for s in out["shaders"]) == bundled_with_papers()
     for shader in out["shaders"]:
-        assert [s["variable"] for s in shader["steps"]] == [v for v, _ in named_steps(shader["shader"])]
+        assert [(s["stage"], s["variable"]) for s in shader["steps"]] == [
+            (step.stage, step.variable) for step in named_steps(shader["shader"])]
         for step in shader["steps"]:
             assert step["passed"] and step["error_abs"] <= step["tolerance_abs"], (shader["shader"], step)
             assert step["line"] and step["type"] and len(step["probes"]) >= 2 * step["runs"]
+    # one program a step, and a pair's one per fragment input (what the rasterizer delivered, captured once)
+    received = sum(sum(v.storage == "in" for v in load(s).info.globals) for s in bundled_with_papers()
+                   if bundled_pair(s))
     t = out["timings"]
-    assert t["programs"] == len(STEPS) and t["compile_s"] <= t["total_s"]
+    assert t["programs"] == len(STEPS) + received and t["compile_s"] <= t["total_s"]
 
 
 def test_check_in_softpipe_passes_too():
-    """The other rasterizer, in its own process (a process has one GL driver)."""
-    names = ["spot_light", "light_review", "texture_discard", "bump_height"]
+    """The other rasterizer, in its own process (a process has one GL driver); gouraud: a pair, interpolated."""
+    names = ["spot_light", "light_review", "texture_discard", "bump_height", "gouraud"]
     proc = subprocess.run([sys.executable, "-m", "shaderdbg", "check", "--renderer", "softpipe", "--json", *names],
                           capture_output=True, text=True, timeout=120)
     if proc.returncode == 3:

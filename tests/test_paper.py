@@ -10,11 +10,13 @@ import pytest
 
 from shaderdbg import BadValue, UsageError, resources
 from shaderdbg.check import bundled_with_papers, named_steps, probe_scenes
+from shaderdbg.checkscene import bundled_stages, paper_inputs
 from shaderdbg.paper import PAPERS, Inputs, evaluate, reference, references
 from shaderdbg.paper.normalmap import UP, decode, encode, from_height, slopes, to_rgba8
 from shaderdbg.paper.tangent import face_tangent, parse_vertex, triangle_tangent
 from shaderdbg.scene import load_image, resolve
 from shaderdbg.session import load
+from shaderdbg.vertexstage import split_scene
 
 TEXTURES = Path(__file__).parent.parent / "shaders" / "textures"
 HANDOUT = ("0,20,0:0,0", "20,20,0:1,0", "0,0,0:0,1")
@@ -126,27 +128,38 @@ def test_every_bundled_fragment_shader_has_a_paper():
     assert sorted(PAPERS) == sorted(resources.bundled_shaders()) == bundled_with_papers()
 
 
+def _declared_steps(info) -> set[str]:
+    """A source's named intermediates: its float locals and its outputs (integer locals are loop counters)."""
+    declared = {v.name for v in info.locals if v.type not in ("int", "uint")}
+    return declared | {v.name for v in info.globals if v.storage == "out"}
+
+
 @pytest.mark.parametrize("name", sorted(PAPERS))
 def test_the_paper_names_every_local_and_output_of_its_shader(name):
-    """The paper works out every named intermediate (each float local, each output), and nothing else.
+    """The paper works out every named intermediate (each float local, each output) of each stage, and nothing else.
 
     Integer locals are loop counters (light_review's i), not steps of the shading.
     """
-    info = load(name).info
-    declared = {v.name for v in info.locals if v.type not in ("int", "uint")}
-    declared |= {v.name for v in info.globals if v.storage == "out"}
-    assert {n for n, _ in named_steps(name)} == declared
+    stages = bundled_stages(name)
+    assert {s.variable for s in named_steps(name) if s.stage == "fragment"} == _declared_steps(stages.fragment.info)
+    vertex = {s.variable for s in named_steps(name) if s.stage == "vertex"}
+    assert vertex == (_declared_steps(stages.vertex.info) if stages.vertex else set())
 
 
 @pytest.mark.parametrize("name", sorted(PAPERS))
 def test_every_probe_scene_drives_its_shader(name):
     """Every probe scene resolves against the shader (no unknown name) and sweeps what the default sweeps."""
-    sh = load(name)
+    stages = bundled_stages(name)
     scenes = probe_scenes(name)
     assert scenes[0].name == "default" and len(scenes) >= 2
     swept = None
     for probe in scenes:
-        scene = resolve(sh.info, probe.spec)
+        if stages.vertex is not None:      # the fragment stage gets its share; inputs come from the raster
+            spec = split_scene(probe.spec, stages.fragment.info, stages.vertex.info)[0]
+            assert paper_inputs(name, probe).vertex.size[0] > 0, probe.name
+        else:
+            spec = probe.spec
+        scene = resolve(stages.fragment.info, spec)
         assert swept is None or sorted(scene.swept_paths) == swept, probe.name   # one program per step
         swept = sorted(scene.swept_paths)
 
@@ -171,7 +184,7 @@ def test_each_step_records_the_operations_of_its_own_line(shader, variable, ops)
 
 
 def test_the_registry_maps_every_step_to_its_expected_array():
-    """(shader, variable) → Reference for every step; calling it gives the float32 expected array."""
+    """(shader, variable, stage) → Reference for every step; calling it gives the float32 expected array."""
     assert len(references()) == sum(len(named_steps(s)) for s in PAPERS)
     sh = load("diffuse")
     inputs = Inputs.of_scene(resolve(sh.info, sh.default_scene))
@@ -202,3 +215,18 @@ def test_the_discard_paper_marks_where_later_steps_run():
     assert coverage.reached is None
     np.testing.assert_array_equal(reached, coverage.value.value[0, :, 0] >= 0.5)
     assert 0 < reached.sum() < reached.size
+
+
+def test_a_pairs_steps_are_looked_up_by_stage():
+    """A name both stages of a pair declare needs its stage; a vertex reference is per vertex (N, C): here the
+    plane's normals through the inverse transpose of the default scene's model matrix."""
+    with pytest.raises(UsageError, match="both stages"):
+        reference("bump_point", "normal")
+    default = probe_scenes("bump_point")[0]
+    inputs = paper_inputs("bump_point", default)
+    got = reference("bump_point", "normal", "vertex")(inputs)
+    model = np.array([float(x) for x in default.spec.set["u_model"].split(",")]).reshape(4, 4).T
+    normals = inputs.vertex["a_normal"].value[0] @ np.linalg.inv(model[:3, :3])    # (M^-T n)^T = n^T M^-1
+    np.testing.assert_allclose(got, normals / np.linalg.norm(normals, axis=-1, keepdims=True), atol=1e-7)
+    w, h = default.spec.size
+    assert reference("bump_point", "normal", "fragment")(inputs).shape == (h, w, 3)

@@ -50,54 +50,71 @@ class Reference:
         shader, variable: which step.
         ops: the operations its line applies (the budget adds theirs to its operands').
         runs: how many times it runs per fragment (more than 1 in a loop).
+        stage: "fragment", or "vertex" for a pair's vertex step (its array is per vertex).
     """
 
     shader: str
     variable: str
     ops: tuple[str, ...]
     runs: int
+    stage: str = "fragment"
 
-    def approx(self, inputs: Inputs, hit: int | None = None) -> Approx:
+    def approx(self, inputs, hit: int | None = None) -> Approx:
         """The paper value and its budget for these inputs, at run `hit` (default: the last)."""
-        runs = evaluate(self.shader, inputs).runs(self.variable)
+        runs = evaluate(self.shader, inputs).of_stage(self.stage).runs(self.variable)
         return runs[(hit or len(runs)) - 1].value
 
-    def __call__(self, inputs: Inputs, hit: int | None = None) -> np.ndarray:
-        """The expected (H, W, C) array: the paper's float64 value rounded to float32."""
+    def __call__(self, inputs, hit: int | None = None) -> np.ndarray:
+        """The expected array, the paper's float64 value rounded to float32: (H, W, C) per pixel, (N, C) per vertex."""
         value = self.approx(inputs, hit)
-        w, h = inputs.size
+        if self.stage == "vertex":
+            return value.expected(value.value.shape)[0]
+        w, h = getattr(inputs, "fragment", inputs).size
         return value.expected((h, w, value.components))
 
 
 @functools.cache
-def references() -> dict[tuple[str, str], Reference]:
-    """Every (shader, variable) of the bundled shaders' papers, with the operations each uses.
+def references() -> dict[tuple[str, str, str], Reference]:
+    """Every (shader, variable, stage) of the bundled shaders' papers, with the operations each uses.
 
     Worked out once, without GL, on each shader's default scene.
     """
+    from ..checkscene import bundled_pair, paper_inputs, probe_scenes
     from ..scene import resolve
     from ..session import load
     out = {}
     for name in sorted(PAPERS):
-        sh = load(name)
-        steps = evaluate(name, Inputs.of_scene(resolve(sh.info, sh.default_scene)))
-        for variable, runs in steps.steps.items():
-            out[(name, variable)] = Reference(name, variable, tuple(sorted(runs[-1].ops)), len(runs))
+        if bundled_pair(name):
+            steps = evaluate(name, paper_inputs(name, probe_scenes(name)[0]))
+        else:
+            sh = load(name)
+            steps = evaluate(name, Inputs.of_scene(resolve(sh.info, sh.default_scene)))
+        for stage in ("vertex", "fragment") if steps.vertex is not None else ("fragment",):
+            for variable, runs in steps.of_stage(stage).steps.items():
+                out[(name, variable, stage)] = Reference(name, variable, tuple(sorted(runs[-1].ops)), len(runs),
+                                                         stage)
     return out
 
 
-def reference(shader: str, variable: str) -> Reference:
+def reference(shader: str, variable: str, stage: str | None = None) -> Reference:
     """The paper of one named step.
 
+    Args:
+        shader, variable: which step.
+        stage: "vertex" or "fragment", where a pair's stages both name `variable`.
+
     Raises:
-        UsageError: no such shader or step.
+        UsageError: no such shader or step, or a name both stages have without `stage`.
     """
     paper_of(shader)
-    found = references().get((shader, variable))
-    if found is None:
-        steps = [v for s, v in references() if s == shader]
+    found = [r for (s, v, st), r in references().items() if s == shader and v == variable
+             and stage in (None, st)]
+    if not found:
+        steps = [v for s, v, _ in references() if s == shader]
         raise UsageError(f"`{variable}` is not a named step of {shader}'s paper (steps: {', '.join(steps)}).")
-    return found
+    if len(found) > 1:
+        raise UsageError(f"`{variable}` is a step of both stages of {shader}: give stage='vertex' or 'fragment'.")
+    return found[0]
 
 
 __all__ = ["PAPERS", "Paper", "Inputs", "Step", "Steps", "RAN", "SKIPPED", "EITHER", "Reference", "paper_of",

@@ -1,6 +1,6 @@
 """Papers of shaders with a vertex stage: the vertex stage per vertex, the rasterizer's interpolation, the fragment stage per pixel.
 
-    @pair("gouraud", fragment=_colour_out, modes={"v_color": "smooth"})
+    @pair("gouraud", fragment=passed_colour, modes={"v_color": "smooth"})
     def gouraud(v: Steps) -> Approx:      # v: the vertex stage's inputs, one "pixel" per vertex
         ...                               # v("v_color", …) names each step, as a fragment paper does
         return clip_position              # gl_Position, for the rasterizer

@@ -32,35 +32,46 @@ class TriangleBudget:
     """How far GL's barycentric weights may be from the paper's, for one triangle.
 
     Attributes:
-        linear: the bound on each window-space weight (noperspective, and coverage).
-        smooth: the bound on each perspective-correct weight.
+        position: the weights' error from the corners' positions (a shift the weights share,
+            so it scales the corners' differences: the plane-equation form of interpolation).
+        rounding: the weights' error from float32 rounding (it scales the corners' magnitudes).
+        ratio: w_max / w_min over the corners (perspective-correct weights amplify by ≤ 2·ratio).
+        w_error: the largest relative error of a corner's w.
         depth: the bound on the window-space depth (NDC z) at any of its pixels.
         clipped: the triangle crosses the near or far plane (or w ≤ 0): GL clips it, the
             paper does not, so its pixels are undefined on paper.
     """
 
-    linear: float
-    smooth: float
+    position: float
+    rounding: float
+    ratio: float
+    w_error: float
     depth: float
     clipped: bool
 
+    @property
+    def linear(self) -> float:
+        """The bound on each window-space weight: the coverage test's margin."""
+        return self.position + self.rounding
+
 
 def triangle_budget(clip: np.ndarray, err: np.ndarray, size: tuple[int, int]) -> TriangleBudget:
-    """The error GL's interpolation may add, derived from float32 rounding.
+    """The error GL's interpolation may add, derived from float32 rounding and the corners' error.
 
     With window coordinates of magnitude at most D (the frame's size, or the corners' if
-    larger) and the triangle's doubled window area 2A:
+    larger), the triangle's doubled window area 2A and its longest edge L:
 
     - the corners' window positions are off by ε_p: gl_Position's error on paper carried
       through the perspective division and the viewport transform (a component may be off by
       err, so x/w by err·(1 + |ndc|)/w, times max(W, H)/2), plus 4 roundings at D;
-    - a barycentric weight is an edge function over 2A, e(p) = (c − b) × (p − b): its float32
-      evaluation (the setup's differences and products, the plane's per-pixel evaluation)
-      rounds about EDGE_ROUNDINGS = 16 times at a magnitude of D², and moving the corners by
-      ε_p moves e(p) and 2A by at most 10·ε_p·D together, so
-      δλ = (16·2^-24·D² + 10·ε_p·D) / 2A;
-    - a perspective-correct weight (λ_i/w_i) / Σ(λ_j/w_j) amplifies that by at most
-      2·w_max/w_min, and adds the corners' 1/w errors (2·err/w) and 4 roundings;
+    - a barycentric weight is an edge function over 2A, λ = (c − b) × (p − b) / 2A. Moving the
+      corners by ε_p moves the edge function by at most 3·ε_p·L at a pixel inside the triangle,
+      and 2A by as much again: δλ_position = 6·ε_p·L / 2A, the same shift for every output;
+    - its float32 evaluation (the setup's differences and products, the per-pixel plane
+      evaluation) rounds about EDGE_ROUNDINGS = 16 times at a magnitude of D²:
+      δλ_rounding = 16·2^-24·D² / 2A;
+    - perspective-correct weights (λ_i/w_i) / Σ(λ_j/w_j) amplify both by at most 2·w_max/w_min
+      and shift by twice the corners' relative 1/w error;
     - the depth is off by the corners' NDC z errors, δλ·Σ|z_i| and a 24-bit depth step.
 
     Args:
@@ -80,12 +91,16 @@ def triangle_budget(clip: np.ndarray, err: np.ndarray, size: tuple[int, int]) ->
     d = max(float(np.max(np.abs(win))), w_size, h_size)
     e1, e2 = win[1] - win[0], win[2] - win[0]
     two_area = abs(e1[0] * e2[1] - e1[1] * e2[0])
+    longest = float(np.max(np.linalg.norm(win - np.roll(win, 1, axis=0), axis=-1)))
     spread = err * (1 + np.max(np.abs(ndc), axis=-1)) / safe_w
     eps_p = float(np.max(spread)) * max(w_size, h_size) / 2 + 4 * EPS * d
-    linear = (EDGE_ROUNDINGS * EPS * d * d + 10 * eps_p * d) / two_area if two_area > 0 else np.inf
-    smooth = 2 * linear * float(w.max() / w.min()) + 2 * float(np.max(err / safe_w)) + 4 * EPS
-    depth = float(np.max(spread)) + linear * float(np.sum(np.abs(ndc[:, 2]))) + DEPTH_STEP + 4 * EPS
-    return TriangleBudget(linear, smooth if np.isfinite(smooth) else np.inf, depth, clipped)
+    if two_area <= 0:
+        return TriangleBudget(np.inf, np.inf, np.inf, np.inf, np.inf, clipped)
+    position = 6 * eps_p * longest / two_area
+    rounding = EDGE_ROUNDINGS * EPS * d * d / two_area
+    ratio = float(np.max(np.abs(w)) / np.min(np.abs(safe_w)))
+    depth = float(np.max(spread)) + (position + rounding) * float(np.sum(np.abs(ndc[:, 2]))) + DEPTH_STEP + 4 * EPS
+    return TriangleBudget(position, rounding, ratio, float(np.max(err / safe_w)), depth, clipped)
 
 
 @dataclass
@@ -169,9 +184,7 @@ class Raster:
             else:
                 wts = weights(t.lam, t.clip, mode)
                 value = wts @ corners
-                slack = t.budget.smooth if mode == "smooth" else t.budget.linear
-                err = (np.abs(wts) @ e[t.corners] + slack * np.sum(np.linalg.norm(corners, axis=-1))
-                       + _rounding(value, 2.0))
+                err = np.abs(wts) @ e[t.corners] + _interpolation_error(t.budget, corners, mode) + _rounding(value, 2.0)
             if t.budget.clipped:
                 err = np.full((h, w), np.inf)
             parts.append((mine, value, err))
@@ -188,3 +201,14 @@ class Raster:
             reach = np.linalg.norm(value - centre, axis=-1) + err
             radius = np.where(mine, np.maximum(radius, reach), radius)
         return Approx(centre, radius)
+
+
+def _interpolation_error(b: TriangleBudget, corners: np.ndarray, mode: str) -> float:
+    """What interpolating these corner values may add (``triangle_budget``): the weights' shared
+    shift times the corners' differences, their rounding times the corners' magnitudes."""
+    differences = float(np.sum(np.linalg.norm(corners - corners[2], axis=-1)))
+    magnitudes = float(np.sum(np.linalg.norm(corners, axis=-1)))
+    if mode == "smooth":
+        return ((2 * b.ratio * b.position + 2 * b.w_error) * differences
+                + (2 * b.ratio * b.rounding + 4 * EPS) * magnitudes)
+    return b.position * differences + b.rounding * magnitudes

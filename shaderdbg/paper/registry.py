@@ -152,7 +152,14 @@ class Paper:
     summary: str
 
     def evaluate(self, inputs: Inputs) -> Steps:
-        """Every named step for these inputs."""
+        """Every named step for these inputs.
+
+        Raises:
+            UsageError: inputs from a vertex stage (this paper holds its inputs: no --vert).
+        """
+        if not isinstance(inputs, Inputs):
+            raise UsageError(f"the paper of {self.shader} holds its inputs: it has no vertex stage "
+                             f"(inspect without --vert).")
         steps = Steps(inputs)
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             self.work(steps)
