@@ -121,7 +121,11 @@ def _sphere(detail: int) -> Mesh:
     tris = np.concatenate([np.stack([a, a + row, a + row + 1], -1), np.stack([a, a + row + 1, a + 1], -1)])
     p = normals[tris]
     keep = np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=-1) > 1e-12
-    return Mesh("sphere", 0.8 * normals, normals, uvs, tris[keep])   # the poles' fans lose a corner
+    tris = tris[keep]                       # the poles' fans lose a corner...
+    used = np.unique(tris)                  # ...and a pole copy no triangle uses goes too
+    remap = np.full(len(normals), -1)
+    remap[used] = np.arange(len(used))
+    return Mesh("sphere", 0.8 * normals[used], normals[used], uvs[used], remap[tris])
 
 
 def face_tangents(positions: np.ndarray, uvs: np.ndarray, indices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -32,10 +32,12 @@ def test_faces_wind_counter_clockwise_seen_from_outside(name):
 
 
 def test_sphere_is_round_and_detail_counts():
-    """Sphere vertices lie at radius 0.8; rings × segments grow with the detail."""
+    """Sphere vertices lie at radius 0.8; (rings + 1) × (segments + 1) grow with the detail, less the
+    one copy of each pole that no triangle uses; every vertex is used."""
     m = mesh("sphere", detail=50)
     np.testing.assert_allclose(np.linalg.norm(m.positions, axis=-1), 0.8, atol=1e-12)
-    assert m.count == 51 * 101
+    assert m.count == 51 * 101 - 2
+    assert np.array_equal(np.unique(m.indices), np.arange(m.count))
 
 
 def test_handout_worked_example_tangent():

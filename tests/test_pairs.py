@@ -117,7 +117,7 @@ def test_a_vertex_failure_is_said_in_words(gl, tmp_path):
     out = " ".join(run("check", str(path), "--against", "gouraud", code=1).stdout.split())
     line = _assigned_line(path.read_text(), "view_dir")
     assert re.search(rf"FAIL: .*g\.vert: the first step that diverges is `view_dir` \(vertex stage, line {line} "
-                     rf"of .*g\.vert\), probe 'default': \d+ of 45 vertices, error up to .*; at 0 1 2 ", out), out
+                     rf"of .*g\.vert\), probe 'default': \d+ of 43 vertices, error up to .*; at 0 1 2 ", out), out
     assert "[vertex indices]" in out
 
 
@@ -157,5 +157,5 @@ def test_a_pair_inspects_on_its_mesh_by_name(gl):
 def test_a_pairs_table_lists_its_vertex_stage_feed(gl):
     """The table of a pair's fragment step lists the mesh attributes and the matrices, the derived one said so."""
     out = run("inspect", "color", "--shader", "gouraud", "--at", "8,8").stdout
-    assert re.search(r"a_normal +vec3 +mesh normal \(45 vertices of the sphere\)", out)
+    assert re.search(r"a_normal +vec3 +mesh normal \(43 vertices of the sphere\)", out)
     assert "(normal matrix, derived from model-view)" in " ".join(out.split())
