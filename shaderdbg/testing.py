@@ -219,10 +219,8 @@ def assert_finite(shader, variable: str, *, inspector: Inspector | None = None, 
     bad = [(int(x), int(y)) for x, y, f, c in zip(xs, ys, finite, insp.frame.captured[ys, xs]) if c and not f]
     if bad:
         from .report import format_value
-        lines = [f"`{variable}` in {insp.shader} is not finite at {len(bad)} / {len(xs)} pixels"]
-        lines += [f" ({x}, {y}): {format_value(insp.values[y, x], insp.gtype)}" for x, y in bad[:SHOWN_PIXELS]]
-        lines.append("Held inputs: " + _held_text(insp))
-        raise AssertionError("\n".join(lines))
+        _fail_at(insp, f"is not finite at {len(bad)} / {len(xs)} pixels", bad,
+                 lambda x, y: format_value(insp.values[y, x], insp.gtype))
     return insp
 
 
@@ -242,11 +240,18 @@ def assert_state(shader, variable: str, state: str, *, at=None, inspector: Inspe
     wrong = insp.states[ys, xs] != names[state]
     bad = list(zip(xs[wrong].tolist(), ys[wrong].tolist()))
     if bad:
-        lines = [f"`{variable}` in {insp.shader} is not {state} at {len(bad)} / {len(xs)} pixels"]
-        lines += [f" ({x}, {y}): {State(int(insp.states[y, x])).label}" for x, y in bad[:SHOWN_PIXELS]]
-        lines.append("Held inputs: " + _held_text(insp))
-        raise AssertionError("\n".join(lines))
+        _fail_at(insp, f"is not {state} at {len(bad)} / {len(xs)} pixels", bad,
+                 lambda x, y: State(int(insp.states[y, x])).label)
     return insp
+
+
+def _fail_at(insp: Inspection, what: str, bad: list[tuple[int, int]], describe) -> None:
+    """Raise: the probe, what is wrong, the first bad pixels described, the held inputs."""
+    __tracebackhide__ = True
+    lines = [f"`{insp.variable}` in {insp.shader} {what}"]
+    lines += [f" ({x}, {y}): {describe(x, y)}" for x, y in bad[:SHOWN_PIXELS]]
+    lines.append("Held inputs: " + _held_text(insp))
+    raise AssertionError("\n".join(lines))
 
 
 @dataclass(frozen=True, eq=False)
