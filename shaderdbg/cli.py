@@ -15,7 +15,6 @@ from .errors import CompileError, ShaderDbgError, UsageError
 from .scene import parse_assignment, parse_point
 from .geometry import MESHES
 from .session import Inspector, load
-from .vertexstage import VertexInspection, default_vertices, parse_vertex_option
 
 DEFAULT_SHADER = "blinn_phong"
 EXIT_CODES = {0: "ok", 1: "a check did not hold", 2: "usage: a bad option, name, value or file",
@@ -160,12 +159,16 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     if shader is None and scene_file is None and vert is None:
         shader = DEFAULT_SHADER
     with_mesh = vert is not None or scene_file is not None
+    if vertex_lists:
+        from .vertexstage import parse_vertex_option
     insp = Inspector(renderer).inspect(
         shader, variable, line=line, hit=hit, function=function, **scene_kwargs(sets, vary, vary_y, texture, size),
         at=None if (image or not points or with_mesh) else points, encoding=encoding,
         range=parse_range(range_text) if range_text else None, hazards=hazards, vert=vert,
-        mesh=mesh, detail=detail, vertices=parse_vertex_option(vertex_lists), stage=stage, scene=scene_file)
-    if isinstance(insp, VertexInspection):
+        mesh=mesh, detail=detail, vertices=parse_vertex_option(vertex_lists) if vertex_lists else None, stage=stage, scene=scene_file)
+    # the vertex-stage modules load only when a run needs them: unloaded, the result is pixels
+    stage_module = sys.modules.get("shaderdbg.vertexstage")
+    if stage_module is not None and isinstance(insp, stage_module.VertexInspection):
         _report_vertices(insp, as_json)
         return
     pixels = points or report.default_pixels(insp.size)
@@ -183,7 +186,8 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
             print_paper(insp, pixels, False)
 
 
-def _report_vertices(insp: VertexInspection, as_json: bool) -> None:
+def _report_vertices(insp, as_json: bool) -> None:
+    from .vertexstage import default_vertices
     indices = default_vertices(len(insp.states))
     if as_json:
         click.echo(json.dumps(report.vertices_json(insp, None)))

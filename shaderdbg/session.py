@@ -11,7 +11,12 @@ from pathlib import Path
 import numpy as np
 
 from . import hazards as hazard_map
-from . import legacy, render, resources, vertexstage
+from typing import TYPE_CHECKING
+
+from . import legacy, render, resources
+
+if TYPE_CHECKING:
+    from . import vertexstage
 from .decode import (CAPTURED_BIT, ENCODINGS, FLAGGED_BIT, Encoding, Frame, GlslType, State, decode_frame,
                      encoding, type_by_code)
 from .errors import CompileError, NotCapturable, UsageError
@@ -236,6 +241,7 @@ class Inspector:
             spec = given.merged_over(sh.default_scene) if sh.bundled else given
             paired = _bundled_scene_file(sh.name) if sh.bundled and vert is None else None
             if paired is not None and paired.vert and hazards:   # the map runs on the fragment stage alone
+                from . import vertexstage
                 spec = given.merged_over(vertexstage.split_scene(sh.default_scene, sh.info,
                                                                  load(paired.vert, "vertex").info)[0])
             elif paired is not None and paired.vert:               # a bundled pair: its vertex stage and mesh
@@ -283,6 +289,7 @@ class Inspector:
             spec, expression, vertices, held, vheld = legacy.prepare_stages(fl, vsh.legacy, spec, probe.expression,
                                                                            which, vertices)
             probe = dataclasses.replace(probe, expression=expression)
+            from . import vertexstage     # here: a fragment-only run (most) never loads the mesh modules
             vstage, f_spec = vertexstage.prepare(vsh, sh.info if sh else None, spec, mesh, detail, vertices,
                                                  sh.name if sh else "", fl)
             vstage.legacy = vheld
@@ -314,6 +321,7 @@ class Inspector:
 
     def _run_vertex(self, vsh: Shader, inst: Instrumented, vstage) -> "vertexstage.VertexInspection":
         """Run an instrumented vertex shader once per mesh vertex; decode the capture per vertex."""
+        from . import vertexstage
         r = self.renderer
         try:
             prog = r.program((vsh.legacy.preamble if vsh.legacy else "") + inst.source, None, vertexstage.VARYINGS)
