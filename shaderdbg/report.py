@@ -78,11 +78,15 @@ def flag_labels(codes) -> list[str]:
     return sorted({Flag(int(c)).label for c in np.ravel(codes) if c})
 
 
+def value_json(value, bits) -> dict:
+    """A captured value and its bit patterns for JSON (null where nothing was captured)."""
+    return {"value": None if value is None else [number(v) for v in value],
+            "bits": None if bits is None else [f"0x{int(b):08x}" for b in bits]}
+
+
 def pixel_json(p: PixelValue) -> dict:
     return {
-        "x": p.x, "y": p.y, "state": p.state.label,
-        "value": None if p.value is None else [number(v) for v in p.value],
-        "bits": None if p.bits is None else [f"0x{int(b):08x}" for b in p.bits],
+        "x": p.x, "y": p.y, "state": p.state.label, **value_json(p.value, p.bits),
         "hits": p.hits,
         "flags": [] if p.flags is None else flag_labels(p.flags),
         "component_flags": None if p.flags is None else [[Flag(int(c)).label] if c else [] for c in p.flags],
@@ -100,6 +104,7 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
     if pixels is None:
         pixels = [(x, y) for y in range(h) for x in range(w) if insp.states[y, x] != State.NOT_RENDERED]
     plan = insp.plan
+    held = inputs(insp)
     return {
         "shader": insp.shader,
         "variable": insp.variable,
@@ -112,8 +117,8 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
         **insp.encoding.promise_json(),
         "renderer": insp.renderer,
         "size": [w, h],
-        "inputs": {name: held["value"] for name, held in inputs(insp).items()},
-        "held": inputs(insp),
+        "inputs": {name: entry["value"] for name, entry in held.items()},
+        "held": held,
         "pixels": [_with_received(pixel_json(insp.at(x, y)), insp) for x, y in pixels],
         "stats": stats(insp),
         **({"hazards": _hazard_json(insp)} if insp.hazards is not None else {}),
@@ -214,17 +219,16 @@ def vertices_json(insp, indices: list[int] | None = None) -> dict:
     rows = []
     for i in indices:
         v = insp.at(i)
-        rows.append({"index": i, "state": v["state"].label,
-                     "value": None if v["value"] is None else [number(x) for x in v["value"]],
-                     "bits": None if v["bits"] is None else [f"0x{int(b):08x}" for b in v["bits"]],
+        rows.append({"index": i, "state": v["state"].label, **value_json(v["value"], v["bits"]),
                      "hits": v["hits"], "attributes": {n: _flat(a) for n, a in v["attributes"].items()}})
     plan = insp.plan
+    fed = stage_inputs(insp.stage)
     return {"shader": insp.shader, "stage": "vertex", "variable": insp.variable,
             "type": insp.gtype.name if insp.gtype else None, "line": plan.probe.line,
             "hit": plan.probe.hit if plan.probe.hit is not None else "last", "when": plan.when,
             "encoding": "bits", "renderer": insp.renderer, "mesh": insp.stage.mesh.mesh.name,
-            "count": len(insp.states), "inputs": {n: e["value"] for n, e in stage_inputs(insp.stage).items()},
-            "held": stage_inputs(insp.stage), "vertices": rows,
+            "count": len(insp.states), "inputs": {n: e["value"] for n, e in fed.items()},
+            "held": fed, "vertices": rows,
             **({"legacy": insp.stage.legacy.to_json()} if insp.stage.legacy is not None else {})}
 
 
