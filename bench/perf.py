@@ -31,8 +31,8 @@ Options: --reps N (warm rounds, default 200), --cold-reps N (default 5),
 --no-mesa-cache (sets MESA_SHADER_CACHE_DISABLE=true here and in subprocesses),
 --json FILE (write every number), --profile (cProfile of the warm API call).
 
-The script only reads shaderdbg; the one private thing it touches is the
-Renderer's program cache (``_programs``/``_vaos``), to empty it for "api fresh".
+The script only reads shaderdbg: "api fresh" empties the program cache with
+``Renderer.forget_programs()``, and the source check looks the floor's program up in it.
 """
 
 from __future__ import annotations
@@ -198,12 +198,6 @@ def _floor_inputs(scene, inst):
     return uniforms, textures
 
 
-def _drop_programs(renderer) -> bool:
-    """Empty the Renderer's program cache, releasing programs and their VAOs (not timed)."""
-    renderer.forget_programs()
-    return True
-
-
 def bench_warm(args) -> dict:
     import numpy as np
     from shaderdbg import render, resources
@@ -230,8 +224,7 @@ def bench_warm(args) -> dict:
     same_frame = bool(raw is not None and np.array_equal(raw, first.values, equal_nan=True)
                       and np.array_equal(meta[..., 0], first.states))
 
-    can_drop = _drop_programs(r)
-    fresh_insp = None if can_drop else Inspector()
+    r.forget_programs()
 
     def api_warm():
         t = time.perf_counter()
@@ -239,17 +232,12 @@ def bench_warm(args) -> dict:
         return time.perf_counter() - t
 
     def api_fresh():
-        nonlocal fresh_insp
-        if can_drop:
-            _drop_programs(r)
-            target, before = insp, r.compiles
-        else:   # no private cache to empty: a fresh Inspector (and Renderer) per call, same context
-            fresh_insp = Inspector()
-            target, before = fresh_insp, 0
+        r.forget_programs()             # not timed: the next inspection compiles and links again
+        before = r.compiles
         t = time.perf_counter()
-        target.inspect(SHADER, args.var)
+        insp.inspect(SHADER, args.var)
         dt = time.perf_counter() - t
-        compiles.append(target.renderer.compiles - before)
+        compiles.append(r.compiles - before)
         return dt
 
     compiles: list[int] = []
@@ -281,7 +269,7 @@ def bench_warm(args) -> dict:
     print(f"\nchecks: floor source == Renderer's cached source: {same_source}; "
           f"floor frame == API values/states: {same_frame}; "
           f"api fresh compiled once per call: {bool(compiles) and all(c == 1 for c in compiles)} "
-          f"({'cache emptied' if can_drop else 'fresh Inspector per call'}); "
+          f"(cache emptied); "
           f"renderer: {render.describe(ctx)}; MESA_SHADER_CACHE_DISABLE={os.environ.get('MESA_SHADER_CACHE_DISABLE', '')!r}")
     print(f"overhead of the API over the draw+read floor: {ms(med['api warm'] - med['floor draw+read']).strip()} ms/call")
     r_warm = ratios["api warm / floor compile"]
