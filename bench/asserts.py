@@ -14,10 +14,9 @@ import sys
 import time
 
 import numpy as np
-
 from perf import median, table
 
-from shaderdbg.session import Inspector
+from shaderdbg.pipeline.inspector import Inspector
 from shaderdbg.testing import assert_var
 
 TARGET = 1.2

@@ -164,10 +164,11 @@ class Floor:
 
 def _instrumented(variable: str):
     """The instrumented source and scene, built exactly as Inspector.inspect builds them."""
-    from shaderdbg.decode import encoding
-    from shaderdbg.instrument import Probe, instrument, plan_capture
-    from shaderdbg.scene import SceneSpec, resolve
-    from shaderdbg.session import load
+    from shaderdbg.decode.encodings import encoding
+    from shaderdbg.instrument.plan import Probe, plan_capture
+    from shaderdbg.instrument.rewrite import instrument
+    from shaderdbg.pipeline.shader import load
+    from shaderdbg.scene.spec import SceneSpec, resolve
     sh = load(SHADER)
     enc = encoding("float32")
     spec = SceneSpec({}, {}, {}, {}, sh.default_scene.size).merged_over(sh.default_scene)
@@ -200,8 +201,9 @@ def _floor_inputs(scene, inst):
 
 def bench_warm(args) -> dict:
     import numpy as np
+
     from shaderdbg import render, resources
-    from shaderdbg.session import Inspector
+    from shaderdbg.pipeline.inspector import Inspector
     header(f"warm: Inspector.inspect('{SHADER}', '{args.var}') vs raw moderngl, same context")
     ctx = render.context()
     insp = Inspector()
@@ -326,7 +328,8 @@ sys.stdout.write(json.dumps({"T0": T0, "T1": time.time(), "phases": out}) + "\n"
 CLI_PHASES = _PHASE_HEAD + r"""
 import shaderdbg.cli
 mark("imports (import shaderdbg.cli)")
-from shaderdbg import render, report, resources
+from shaderdbg import render, resources
+from shaderdbg.report import data as report
 from shaderdbg.decode import encoding
 from shaderdbg.instrument import Probe, instrument, plan_capture
 from shaderdbg.scene import SceneSpec, resolve
@@ -348,7 +351,7 @@ result = insp.inspect("blinn_phong", "diffuse")
 mark("inspect, program cached (1st draw: llvmpipe JIT)")
 import os
 from rich.console import Console
-from shaderdbg import tables
+from shaderdbg.report import tables
 with open(os.devnull, "w") as devnull:
     tables.print_inspection(Console(file=devnull, highlight=False, soft_wrap=False), result,
                             report.default_pixels(result.size))
@@ -514,7 +517,7 @@ def bench_cold(args) -> dict:
 
 def bench_memory(args) -> dict:
     from shaderdbg import ShaderDbgError, variables
-    from shaderdbg.session import Inspector
+    from shaderdbg.pipeline.inspector import Inspector
     header(f"memory: RSS over {args.inspections} warm inspections cycling through {SHADER}'s variables")
     insp = Inspector()
     names, skipped = [], []

@@ -15,13 +15,14 @@ import time
 from pathlib import Path
 
 import numpy as np
-
 from perf import median, table
 
-from shaderdbg.decode import ENCODINGS
-from shaderdbg.instrument import Probe, instrument, plan_capture
-from shaderdbg.session import Inspector, load
-from shaderdbg.vertexstage import VARYINGS
+from shaderdbg.decode.encodings import ENCODINGS
+from shaderdbg.instrument.plan import Probe, plan_capture
+from shaderdbg.instrument.rewrite import instrument
+from shaderdbg.pipeline.inspector import Inspector
+from shaderdbg.pipeline.shader import load
+from shaderdbg.pipeline.vertex import VARYINGS
 
 VERT = Path(__file__).parent.parent / "tests" / "shaders" / "stage" / "gouraud.vert"
 

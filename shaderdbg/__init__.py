@@ -5,14 +5,27 @@
     >>> result.at(0, 0).value
 """
 
-from .decode import ENCODINGS, GLSL_TYPES, GlslType, State
-from .encodings import Encoding, Flag
-from .errors import (BadValue, CompileError, NoContext, NoStatement, NotCapturable, NotInScope,
-                     ShaderDbgError, ShaderNotFound, UnknownVariable, UsageError)
-from .instrument import Probe
-from .parse import ShaderInfo, parse
-from .scene import SceneSpec
-from .session import Inspection, Inspector, PixelValue, Shader, default_inspector, inspect, load, variables
+from .decode.encodings import ENCODINGS, Encoding, Flag
+from .errors import (
+    BadValue,
+    CompileError,
+    NoContext,
+    NoStatement,
+    NotCapturable,
+    NotInScope,
+    ShaderDbgError,
+    ShaderNotFound,
+    UnknownVariable,
+    UsageError,
+)
+from .instrument.plan import Probe
+from .pipeline.inspector import Inspector, default_inspector, inspect, variables
+from .pipeline.results import Inspection, PixelValue
+from .pipeline.shader import Shader, load
+from .scene.spec import SceneSpec
+from .syntax.model import ShaderInfo
+from .syntax.tree import parse
+from .types import GLSL_TYPES, GlslType, State
 
 __all__ = [
     "inspect", "variables", "load", "parse", "Inspector", "default_inspector", "Inspection",

@@ -6,8 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from . import render, session, testing
+from . import render, testing
 from .errors import NoContext
+from .pipeline import inspector as session
 
 
 def pytest_addoption(parser):

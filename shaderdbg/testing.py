@@ -16,9 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .decode import State
 from .errors import NoContext, UsageError
-from .session import Inspection, Inspector, default_inspector
+from .pipeline.inspector import Inspector, default_inspector
+from .pipeline.results import Inspection
+from .types import State
 
 #: where heatmaps of failed assertions go (the pytest plugin's --shaderdbg-failures sets it)
 FAILURE_DIR = Path(".shaderdbg/failures")
@@ -171,7 +172,7 @@ def compare(insp: Inspection, expected: np.ndarray, tol: Tolerance, pixels: tupl
     lines = [f"Not equal to tolerance ({tol}) for `{insp.variable}`{what} in {insp.shader}",
              f"Mismatched pixels: {np.count_nonzero(~pixel_ok)} / {len(xs)} "
              f"({100 * np.count_nonzero(~pixel_ok) / len(xs):.1f}%)  [x, y: GL window coordinates]"]
-    from .report import format_value
+    from .report.data import format_value
     bad = np.nonzero(~pixel_ok)[0]
     for i in bad[:SHOWN_PIXELS]:
         x, y = int(xs[i]), int(ys[i])
@@ -218,7 +219,7 @@ def assert_finite(shader, variable: str, *, inspector: Inspector | None = None, 
     finite = np.isfinite(insp.values[ys, xs].astype(np.float64)).all(axis=-1)
     bad = [(int(x), int(y)) for x, y, f, c in zip(xs, ys, finite, insp.frame.captured[ys, xs]) if c and not f]
     if bad:
-        from .report import format_value
+        from .report.data import format_value
         _fail_at(insp, f"is not finite at {len(bad)} / {len(xs)} pixels", bad,
                  lambda x, y: format_value(insp.values[y, x], insp.gtype))
     return insp
@@ -290,12 +291,12 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
             fragment was discarded before it (or where no triangle covers the pixel).
     """
     __tracebackhide__ = True
-    from . import paper
-    from .checkscene import bundled_scene_file
-    from .paper.registry import RAN, SKIPPED
-    from .scene import SceneSpec
-    from .session import load
-    from .vertexstage import VertexInspection
+    from .check.targets import bundled_scene_file
+    from .compare import paper
+    from .compare.paper.registry import RAN, SKIPPED
+    from .pipeline.shader import load
+    from .pipeline.vertex import VertexInspection
+    from .scene.spec import SceneSpec
     name = against or str(shader)
     base = load(name).default_scene
     spec = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}),
@@ -324,7 +325,7 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
                              + ", ".join(f"({x}, {y})" for x, y in bad[:SHOWN_PIXELS]))
     keep = reached[ys, xs] == RAN
     ys, xs = ys[keep], xs[keep]
-    from .compare import tightest
+    from .compare.verdict import tightest
     budget = step.value.tolerance(insp.states.shape)
     least_abs, least_ulp = tightest(step.value, budget, (ys, xs))
     tol = _PaperTolerance(atol=budget[ys, xs][:, None], label=f"the GLSL 4.60 budget of {name}'s paper, "
@@ -336,7 +337,7 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
 def _compare_vertices(insp, runs, hit: int | None, name: str) -> None:
     """A vertex step against its paper, vertex by vertex; raise in numpy.testing's style."""
     __tracebackhide__ = True
-    from .compare import judge
+    from .compare.verdict import judge
     step = runs[(hit or len(runs)) - 1]
     verdict = judge(insp.values[None], insp.captured[None], step.value)
     if verdict.passed:
@@ -347,7 +348,7 @@ def _compare_vertices(insp, runs, hit: int | None, name: str) -> None:
              f"in {insp.shader}",
              f"Mismatched vertices: {len(verdict.failing)} / {len(insp.values)} "
              f"({100 * len(verdict.failing) / len(insp.values):.1f}%)"]
-    from .report import format_value
+    from .report.data import format_value
     for i, _ in verdict.failing[:SHOWN_PIXELS]:
         got = "no value" if not insp.captured[i] else format_value(insp.values[i], insp.gtype)
         err = float(np.max(np.abs(insp.values[i].astype(np.float64) - expected[i])))
@@ -392,7 +393,7 @@ def _expected_array(expected, insp: Inspection) -> np.ndarray:
 
 
 def _held_text(insp: Inspection) -> str:
-    from .report import describe_input, inputs
+    from .report.data import describe_input, inputs
     return "; ".join(f"{name} = {describe_input(entry)}" for name, entry in inputs(insp).items()) or "none"
 
 
@@ -402,7 +403,7 @@ def _state_counts(insp: Inspection) -> str:
 
 def _write_failure_maps(insp: Inspection, expected: np.ndarray) -> str:
     """Heatmaps of actual, expected and |error| for a failed assertion; returns the glob written."""
-    from .heatmap import save_heatmap
+    from .report.heatmap import save_heatmap
     test = os.environ.get("PYTEST_CURRENT_TEST", "shaderdbg").split(" ")[0]
     stem = re.sub(r"[^\w.-]+", "_", f"{test.split('::')[-1]}-{insp.variable}")[:120]
     names = [n or insp.gtype.name for n in insp.gtype.component_names()]

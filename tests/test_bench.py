@@ -11,9 +11,10 @@ import pytest
 from click.testing import CliRunner
 from PIL import Image
 
-from shaderdbg import bench, chart
 from shaderdbg.cli import cli
 from shaderdbg.errors import UsageError
+from shaderdbg.measure import bench
+from shaderdbg.report import chart
 
 
 def row(encoding, warm, max_ulp, size=(4, 4), max_abs=None):

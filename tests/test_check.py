@@ -12,11 +12,11 @@ import pytest
 from click.testing import CliRunner
 
 from shaderdbg import resources
-from shaderdbg.check import bundled_with_papers, named_steps
-from shaderdbg.checkscene import bundled_pair
+from shaderdbg.check.run import bundled_with_papers, named_steps
+from shaderdbg.check.targets import bundled_pair
 from shaderdbg.cli import cli
-from shaderdbg.paper import Inputs, evaluate
-from shaderdbg.session import load
+from shaderdbg.compare.paper import Inputs, evaluate
+from shaderdbg.pipeline.shader import load
 from shaderdbg.testing import assert_paper
 
 STEPS = [(s, step.variable, step.runs, step.stage) for s in bundled_with_papers() for step in named_steps(s)]
@@ -195,7 +195,7 @@ def test_inspect_paper_sets_the_paper_beside_the_gpu(gl):
     """--paper --json: per pixel the GPU's value, the paper's (the reference evaluated on the same scene), ok."""
     out = json.loads(run("inspect", "n_dot_h", "--shader", "blinn_phong", "--paper", "--size", "8x8",
                          "--at", "0,0", "--at", "7,7", "--json").stdout)
-    from shaderdbg.session import Inspector
+    from shaderdbg.pipeline.inspector import Inspector
     insp = Inspector().inspect("blinn_phong", "n_dot_h", size=(8, 8))
     want = evaluate("blinn_phong", Inputs.of_inspection(insp)).runs("n_dot_h")[-1].value.expected((8, 8, 1))
     assert [(p["x"], p["y"]) for p in out["paper"]["pixels"]] == [(0, 0), (7, 7)]

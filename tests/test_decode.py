@@ -8,8 +8,10 @@ import numpy as np
 import pytest
 
 from shaderdbg import resources
-from shaderdbg.decode import ENCODINGS, GLSL_TYPES, State, decode_frame, encoding, glsl_type, type_by_code
+from shaderdbg.decode.encodings import ENCODINGS, encoding
+from shaderdbg.decode.frame import decode_frame
 from shaderdbg.errors import BadValue
+from shaderdbg.types import GLSL_TYPES, State, glsl_type, type_by_code
 
 F32, BITS = ENCODINGS["float32"], ENCODINGS["bits"]
 

@@ -7,7 +7,8 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from shaderdbg.cli import EXIT_CODES, cli
+from shaderdbg.cli import cli
+from shaderdbg.cli.common import EXIT_CODES
 
 README = (Path(__file__).parent.parent / "README.md").read_text()
 

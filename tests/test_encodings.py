@@ -14,15 +14,24 @@ import re
 import numpy as np
 import pytest
 from click.testing import CliRunner
+from conftest import SHADERS
+from test_capture import T_SET, _type_cases
 
 from shaderdbg import resources
 from shaderdbg.cli import cli
-from shaderdbg.decode import ENCODINGS, CAPTURED_BIT, FLAGGED_BIT, decode_frame, glsl_type, unpack_flags
-from shaderdbg.encodings import CHECK_INF, CHECK_NAN, CHECK_ZERO, FLAG_BITS, Flag, encoding, parse_range
+from shaderdbg.decode.encodings import (
+    CHECK_INF,
+    CHECK_NAN,
+    CHECK_ZERO,
+    ENCODINGS,
+    FLAG_BITS,
+    Flag,
+    encoding,
+    parse_range,
+)
+from shaderdbg.decode.frame import CAPTURED_BIT, FLAGGED_BIT, decode_frame, unpack_flags
 from shaderdbg.errors import BadValue
-
-from conftest import SHADERS
-from test_capture import T_SET, _type_cases
+from shaderdbg.types import glsl_type
 
 F32 = np.float32
 SWEEP = str(SHADERS / "encode_sweep.frag")

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from shaderdbg import BadValue
-from shaderdbg.geometry import MESHES, face_tangents, interpolate, mesh, vertex_tangents
+from shaderdbg.scene.geometry import MESHES, face_tangents, interpolate, mesh, vertex_tangents
 
 
 @pytest.mark.parametrize("name", MESHES)

@@ -13,18 +13,19 @@ import json
 import numpy as np
 import pytest
 from click.testing import CliRunner
-from PIL import Image
-
-from shaderdbg import hazards, resources
-from shaderdbg.cli import cli
-from shaderdbg.decode import ENCODINGS
-from shaderdbg.errors import UsageError
-from shaderdbg.instrument import Probe, instrument, plan_capture
-from shaderdbg.parse import parse
-
 from conftest import SHADERS
+from PIL import Image
 from test_capture import line_of
 from test_instrument import line_map
+
+from shaderdbg import resources
+from shaderdbg.cli import cli
+from shaderdbg.decode.encodings import ENCODINGS
+from shaderdbg.errors import UsageError
+from shaderdbg.instrument import hazards
+from shaderdbg.instrument.plan import Probe, plan_capture
+from shaderdbg.instrument.rewrite import instrument
+from shaderdbg.syntax.tree import parse
 
 MAP = "hazard_map.frag"
 MAP_PATH = str(SHADERS / MAP)

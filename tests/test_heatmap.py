@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from shaderdbg import heatmap as hm
-from shaderdbg.decode import State
+from shaderdbg.report import heatmap as hm
+from shaderdbg.types import State
 
 VIRIDIS_LO = (68, 1, 84)
 VIRIDIS_HI = (253, 231, 37)

@@ -6,10 +6,12 @@ import re
 
 import pytest
 
-from shaderdbg.decode import ENCODINGS, glsl_type
+from shaderdbg.decode.encodings import ENCODINGS
 from shaderdbg.errors import BadValue, NoStatement, NotCapturable, NotInScope, UnknownVariable, UsageError
-from shaderdbg.instrument import USER_MAIN, Probe, instrument, path_type, plan_capture
-from shaderdbg.parse import parse
+from shaderdbg.instrument.plan import USER_MAIN, Probe, path_type, plan_capture
+from shaderdbg.instrument.rewrite import instrument
+from shaderdbg.syntax.tree import parse
+from shaderdbg.types import glsl_type
 
 F32 = ENCODINGS["float32"]
 

@@ -10,12 +10,11 @@ import math
 
 import numpy as np
 import pytest
+from conftest import SHADERS
 
 from shaderdbg import BadValue, CompileError, UnknownVariable, UsageError, legacy
-from shaderdbg.parse import parse, syntax_tree
-from shaderdbg.scene import SceneSpec
-
-from conftest import SHADERS
+from shaderdbg.scene.spec import SceneSpec
+from shaderdbg.syntax.tree import parse, syntax_tree
 
 LEGACY = SHADERS / "legacy"
 
@@ -49,7 +48,7 @@ def test_every_user_line_stays_on_its_line(name):
     mine, theirs = source.splitlines(), t.source.splitlines()
     assert len(theirs) == len(mine)
     legacy_words = set(legacy.BUILTINS[stage]) | {"varying", "attribute", "ftransform", "#version"} \
-        | set(legacy._library().helpers)
+        | set(legacy.library().helpers)
     for n, (a, b) in enumerate(zip(mine, theirs), 1):
         touched = any(w in a for w in legacy_words) or n == 1 + source[:parse(source).first_declaration].count("\n")
         if not touched:
@@ -131,7 +130,7 @@ def test_constants_and_redeclarations():
 
 def test_texture_functions_become_helpers():
     """Each legacy lookup calls a helper of its own name; bias overloads only in fragment shaders."""
-    names = sorted(legacy._library().helpers)
+    names = sorted(legacy.library().helpers)
     calls = " ".join(f"{n}(s, p);" for n in names)
     t = legacy.translate(f"void main() {{ {calls} }}\n")
     for n in names:

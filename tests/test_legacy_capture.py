@@ -14,14 +14,13 @@ import json
 import numpy as np
 import pytest
 from click.testing import CliRunner
+from conftest import SHADERS
 from PIL import Image
+from test_legacy import MV, P, colmajor
 
 import shaderdbg
 from shaderdbg import CompileError, State, legacy, resources
 from shaderdbg.cli import cli
-
-from conftest import SHADERS
-from test_legacy import MV, P, colmajor
 
 F32 = np.float32
 LEGACY = SHADERS / "legacy"
@@ -375,7 +374,7 @@ def test_texture_lookups(gl, tmp_path, shader_file, lookup):
 
 def test_every_helper_compiles(shaderdbg_context):
     """glsl/legacy.glsl compiles whole in a fragment shader, and without the bias overloads in a vertex one."""
-    structs, _, helpers = legacy._library()
+    structs, _, helpers = legacy.library()
     body = " ".join(list(structs.values()) + [t for overloads in helpers.values() for t, _ in overloads])
     shaderdbg_context.program(vertex_shader=resources.glsl("fullscreen_vert"),
                        fragment_shader=f"#version 330 core\n{body}\nout vec4 o;\nvoid main() {{ o = vec4(0.0); }}\n")

@@ -17,15 +17,14 @@ import json
 import numpy as np
 import pytest
 from click.testing import CliRunner
+from conftest import SHADERS
 from PIL import Image
 
 from shaderdbg import State
 from shaderdbg.cli import cli
-from shaderdbg.decode import glsl_type
-from shaderdbg.geometry import interpolate, mesh
-from shaderdbg.meshscene import _fit
-
-from conftest import SHADERS
+from shaderdbg.scene.geometry import interpolate, mesh
+from shaderdbg.scene.mesh import _fit
+from shaderdbg.types import glsl_type
 
 F32 = np.float32
 LEGACY = SHADERS / "legacy"

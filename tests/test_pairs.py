@@ -7,13 +7,13 @@ import re
 
 import pytest
 from click.testing import CliRunner
+from test_check import _assigned_line
 
 from shaderdbg import resources
-from shaderdbg.check import bundled_with_papers, named_steps
-from shaderdbg.checkscene import bundled_pair, bundled_scene_file
+from shaderdbg.check.run import bundled_with_papers, named_steps
+from shaderdbg.check.targets import bundled_pair, bundled_scene_file
 from shaderdbg.cli import cli
 from shaderdbg.testing import assert_paper
-from test_check import _assigned_line
 
 PAIRS = [n for n in bundled_with_papers() if bundled_pair(n)]
 

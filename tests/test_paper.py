@@ -9,14 +9,14 @@ import numpy as np
 import pytest
 
 from shaderdbg import BadValue, UsageError, resources
-from shaderdbg.check import bundled_with_papers, named_steps, probe_scenes
-from shaderdbg.checkscene import bundled_stages, paper_inputs
-from shaderdbg.paper import PAPERS, Inputs, evaluate, reference, references
-from shaderdbg.paper.normalmap import UP, decode, encode, from_height, slopes, to_rgba8
-from shaderdbg.paper.tangent import face_tangent, parse_vertex, triangle_tangent
-from shaderdbg.scene import load_image, resolve
-from shaderdbg.session import load
-from shaderdbg.vertexstage import split_scene
+from shaderdbg.check.run import bundled_with_papers, named_steps, probe_scenes
+from shaderdbg.check.targets import bundled_stages, paper_inputs
+from shaderdbg.compare.paper import PAPERS, Inputs, evaluate, reference, references
+from shaderdbg.compare.paper.normalmap import UP, decode, encode, from_height, slopes, to_rgba8
+from shaderdbg.compare.paper.tangent import face_tangent, parse_vertex, triangle_tangent
+from shaderdbg.pipeline.shader import load
+from shaderdbg.pipeline.vertex import split_scene
+from shaderdbg.scene.spec import load_image, resolve
 
 TEXTURES = Path(__file__).parent.parent / "shaders" / "textures"
 HANDOUT = ("0,20,0:0,0", "20,20,0:1,0", "0,0,0:0,1")

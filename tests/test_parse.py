@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from shaderdbg.parse import parse
+from shaderdbg.syntax.tree import parse
 
 DECLS = """\
 #version 330 core

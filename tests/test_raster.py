@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shaderdbg.compare import Approx, exact
-from shaderdbg.geometry import interpolate, mesh
-from shaderdbg.paper.raster import EPS, Raster, triangle_budget
-from shaderdbg.paper.registry import EITHER, RAN, SKIPPED
+from shaderdbg.compare.approx import Approx, exact
+from shaderdbg.compare.paper.raster import EPS, Raster, triangle_budget
+from shaderdbg.compare.paper.registry import EITHER, RAN, SKIPPED
+from shaderdbg.scene.geometry import interpolate, mesh
 
 
 def per_vertex(values) -> Approx:

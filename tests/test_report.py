@@ -7,8 +7,9 @@ import json
 import numpy as np
 from PIL import Image
 
-from shaderdbg import State, report
-from shaderdbg.decode import glsl_type
+from shaderdbg import State
+from shaderdbg.report import data as report
+from shaderdbg.types import glsl_type
 
 BRANCHY = """#version 330 core
 in float t;

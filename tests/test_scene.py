@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from shaderdbg import scene as sc
-from shaderdbg.decode import glsl_type
 from shaderdbg.errors import BadValue, NotCapturable, UnknownVariable, UsageError
-from shaderdbg.parse import parse
-from shaderdbg.scene import SceneSpec, resolve
+from shaderdbg.scene import spec as sc
+from shaderdbg.scene.spec import SceneSpec, resolve
+from shaderdbg.syntax.tree import parse
+from shaderdbg.types import glsl_type
 
 SRC = """\
 #version 330 core

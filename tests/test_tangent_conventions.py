@@ -16,8 +16,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shaderdbg.geometry import MESHES, face_tangents, mesh
-from shaderdbg.paper.tangent import Vertex, face_tangent, parse_vertex, triangle_tangent
+from shaderdbg.compare.paper.tangent import Vertex, face_tangent, parse_vertex, triangle_tangent
+from shaderdbg.scene.geometry import MESHES, face_tangents, mesh
 
 # hand-worked: (corners as x,y,z:u,v; T = ∂P/∂u; B = ∂P/∂v; whether the lab's edge shortcut is exact)
 TRIANGLES = [

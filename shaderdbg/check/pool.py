@@ -11,10 +11,10 @@ import multiprocessing
 import queue as queues
 import time
 
-from .check import Checker, Progress, ShaderCheck, Target, Timings, as_target, named_steps, probe_scenes
-from .checkscene import stages_of
-from .errors import ShaderDbgError
-from .session import Inspector
+from ..errors import ShaderDbgError
+from ..pipeline.inspector import Inspector
+from .run import Checker, Progress, ShaderCheck, Timings, as_target, named_steps
+from .targets import Target, probe_scenes, stages_of
 
 _SUMMED = ("link", "jit", "draw", "readback", "paper", "programs", "inspections")
 

@@ -15,13 +15,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, NamedTuple
 
-from . import paper as papers
-from . import render, resources
-from .checkscene import ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, probe_scenes, stages_of
-from .compare import Verdict, judge
-from .errors import NotCapturable, NotInScope, UnknownVariable, UsageError
-from .scene import resolve
-from .session import Inspector, Shader, load
+from .. import render, resources
+from ..compare import paper as papers
+from ..compare.verdict import Verdict, judge
+from ..errors import NotCapturable, NotInScope, UnknownVariable, UsageError
+from ..pipeline.inspector import Inspector
+from ..pipeline.shader import Shader, load
+from ..scene.spec import resolve
+from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, probe_scenes, stages_of
 
 __all__ = ["Checker", "ShaderCheck", "StepCheck", "ProbeResult", "Timings", "Target", "ProbeScene", "NamedStep",
            "named_steps", "probe_scenes", "paper_name", "bundled_with_papers"]

@@ -14,12 +14,12 @@ import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import paper as papers
-from . import resources
-from .errors import BadValue, UsageError
-from .scene import SceneSpec, parse_size
-from .scenefile import SceneFile, parse_scene
-from .session import Shader, load
+from .. import resources
+from ..compare import paper as papers
+from ..errors import BadValue, UsageError
+from ..pipeline.shader import Shader, load
+from ..scene.file import SceneFile, parse_scene
+from ..scene.spec import SceneSpec, parse_size
 
 try:
     import tomllib
@@ -202,7 +202,7 @@ def paper_inputs(name: str, probe: ProbeScene):
     Returns:
         ``paper.pair.StageInputs``.
     """
-    from .paper.pair import stage_inputs
+    from ..compare.paper.pair import stage_inputs
     own = bundled_stages(name)
     return stage_inputs(own.fragment, own.vertex, probe.spec, probe.mesh or "quad", probe.detail or 16,
                         probe.vertices)

@@ -1,4 +1,4 @@
-"""The command line's measuring commands: hazards, bench, stability (registered on ``cli.cli``)."""
+"""The command line's measuring commands: hazards, bench, stability ."""
 
 from __future__ import annotations
 
@@ -6,17 +6,17 @@ import json
 
 import click
 
-from . import report
-from .cli import DEFAULT_SHADER, _console, cli, scene_kwargs, scene_options
-from .decode import ENCODINGS
-from .scene import parse_point, parse_size
-from .session import Inspector
+from ..decode.encodings import ENCODINGS
+from ..pipeline.inspector import Inspector
+from ..report import data as report
+from ..scene.spec import parse_point, parse_size
+from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options
 
 RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                         help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
 
 
-@cli.command()
+@click.command()
 @click.option("--shader", "-s", default=DEFAULT_SHADER, show_default=True,
               help="Fragment shader: a file, or a bundled shader's name.")
 @scene_options
@@ -45,7 +45,7 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
 
         shaderdbg hazards --shader my.frag --vary t=-1:1 --image hazards.png --json
     """
-    from . import hazard_report
+    from ..report import hazards as hazard_report
     if image:
         report.check_writable(image, force)
     points = [parse_point(p) for p in at]
@@ -53,14 +53,14 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
                                           at=points or None, scene=scene_file)
     if image:
         written = hazard_report.write_map(insp, image)
-        _console(stderr=True).print(f"hazard map written to {written}", highlight=False)
+        console(stderr=True).print(f"hazard map written to {written}", highlight=False)
     if as_json:
         click.echo(json.dumps(hazard_report.sites_json(insp.hazards)))
     else:
-        hazard_report.print_hazards(_console(), insp.hazards)
+        hazard_report.print_hazards(console(), insp.hazards)
 
 
-@cli.command()
+@click.command()
 @click.option("--quick", is_flag=True, help="Sizes 1x1, 64x64, 256x256 and fewer repetitions.")
 @click.option("--encoding", "-e", "encodings", multiple=True, type=click.Choice(list(ENCODINGS)),
               help="Only these encodings (repeatable; default all).")
@@ -90,31 +90,31 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
     """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from . import bench as bench_mod
+    from ..measure import bench as bench_mod
     if not no_chart:
         report.check_writable(chart_path, force, option="--chart")
     chosen = tuple(parse_size(s) for s in sizes) or (bench_mod.QUICK_SIZES if quick else bench_mod.SIZES)
     runs = bench_mod.plan(chosen, encodings=encodings or None)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with Progress(*columns, console=_console(stderr=True), transient=True) as bar:
+    with Progress(*columns, console=console(stderr=True), transient=True) as bar:
         task = bar.add_task("bench", total=len(runs))
         rows = bench_mod.run(chosen, encodings=encodings or None, quick=quick, inspector=Inspector(renderer),
                              progress=lambda what, done: bar.update(task, advance=done, description=what))
     summary = bench_mod.summary(rows)
     written = [str(bench_mod.write_csv(rows, csv_path))]
     if not no_chart:
-        from .chart import write_chart
+        from ..report.chart import write_chart
         written.append(str(write_chart(summary, chart_path, title="shaderdbg bench: blinn_phong "
                                        + ", ".join(v for v, _ in bench_mod.VARIABLES))))
-    _console(stderr=True).print("written: " + ", ".join(written), highlight=False)
+    console(stderr=True).print("written: " + ", ".join(written), highlight=False)
     if as_json:
         click.echo(json.dumps(summary))
     else:
-        from .measure_tables import print_bench
-        print_bench(_console(), summary)
+        from ..report.measure import print_bench
+        print_bench(console(), summary)
 
 
-@cli.command()
+@click.command()
 @RENDERER
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
 def stability(renderer, as_json):
@@ -134,7 +134,7 @@ def stability(renderer, as_json):
 
         shaderdbg stability --json
     """
-    from . import stability as stab
+    from ..measure import stability as stab
     inspector = Inspector(renderer)
     matrix = stab.encoding_matrix(inspector)
     scenes = stab.shading_scenes(inspector)
@@ -150,7 +150,7 @@ def stability(renderer, as_json):
                                     "max_ulp": report.number(v["max_ulp"])} for v in s.values]}
                        for s in scenes]}))
         return
-    from .measure_tables import print_matrix, print_scenes
-    out = _console()
+    from ..report.measure import print_matrix, print_scenes
+    out = console()
     print_matrix(out, matrix)
     print_scenes(out, scenes)

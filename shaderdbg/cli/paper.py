@@ -1,4 +1,4 @@
-"""The command line's paper commands: check and tangent (registered on ``cli.cli``), and inspect's --paper."""
+"""The command line's paper commands: check and tangent , and inspect's --paper."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import sys
 
 import click
 
-from .cli import _console, cli
-from .errors import UsageError
+from ..errors import UsageError
+from .common import console
 
 RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                         help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
@@ -18,7 +18,7 @@ RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]
 def _progress_bar():
     """A rich progress bar on stderr, and the callback that drives it."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-    err = _console(stderr=True)
+    err = console(stderr=True)
     bar = Progress(TextColumn("checking"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                    TextColumn("{task.description}"), console=err, transient=True, disable=not err.is_terminal)
     task = bar.add_task("", total=None)
@@ -28,7 +28,7 @@ def _progress_bar():
     return bar, advance
 
 
-@cli.command()
+@click.command()
 @click.argument("shaders", nargs=-1, metavar="[NAME|PATH]...")
 @click.option("--against", metavar="NAME",
               help="Check PATH, an edited copy of a bundled shader, against NAME's paper (a .vert PATH: "
@@ -68,10 +68,10 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, as_json):
 
         shaderdbg check my_gouraud.vert my_gouraud.frag --against gouraud
     """
-    from . import paperview
-    from .check import Checker, Timings, bundled_with_papers
-    from .checkscene import targets as targets_of
-    from .session import Inspector
+    from ..check.run import Checker, Timings, bundled_with_papers
+    from ..check.targets import targets as targets_of
+    from ..pipeline.inspector import Inspector
+    from ..report import paper as paperview
     if against is not None and not shaders:
         raise UsageError("--against NAME checks a shader file against NAME's paper: give the file, "
                          "e.g. shaderdbg check my.frag --against phong.")
@@ -81,23 +81,23 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, as_json):
     bar, advance = _progress_bar()
     with bar:
         if jobs > 1:
-            from . import checkpool
+            from ..check import pool as checkpool
             checks = checkpool.run(targets, jobs, renderer, advance, measured, fail_fast)
         else:
             checks = Checker(Inspector(renderer), advance, measured, fail_fast).run(targets)
     if as_json:
         click.echo(json.dumps(paperview.check_json(checks, measured)))
     else:
-        out = _console()
+        out = console()
         for c in checks:
             paperview.print_check(out, c)
     if measured is not None:
-        _console(stderr=True).print(paperview.timings_text(measured, len(checks)), highlight=False)
+        console(stderr=True).print(paperview.timings_text(measured, len(checks)), highlight=False)
     if not all(c.passed for c in checks):
         sys.exit(1)     # the documented code: a check did not hold
 
 
-@cli.command()
+@click.command()
 @click.argument("vertices", nargs=3, metavar="V1 V2 V3")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of the steps.")
 def tangent(vertices, as_json):
@@ -115,8 +115,8 @@ def tangent(vertices, as_json):
 
         shaderdbg tangent --json -- -1,0,0:0,0 1,0,0:1,0 0,1,0:0,1
     """
-    from . import paperview
-    from .paper.tangent import face_tangent, parse_vertex, triangle_tangent
+    from ..compare.paper.tangent import face_tangent, parse_vertex, triangle_tangent
+    from ..report import paper as paperview
     v1, v2, v3 = (parse_vertex(v) for v in vertices)
     face = face_tangent(v1, v2, v3)
     formula, printed = triangle_tangent(v1, v2, v3), triangle_tangent(v1, v2, v3, as_printed=True)
@@ -133,7 +133,8 @@ def print_paper(insp, pixels, as_json: bool) -> dict | None:
     Raises:
         UsageError: the shader is not a bundled one with a paper, or the variable is not a paper step.
     """
-    from . import paper, paperview
+    from ..compare import paper
+    from ..report import paper as paperview
     steps = paper.evaluate(insp.shader, paper.Inputs.of_inspection(insp))
     if insp.variable not in steps.steps:
         raise UsageError(f"`{insp.variable}` is not a named step of {insp.shader}'s paper "
@@ -141,5 +142,5 @@ def print_paper(insp, pixels, as_json: bool) -> dict | None:
     step = paperview.paper_run(steps.runs(insp.variable), insp.plan.probe.hit)
     if as_json:
         return paperview.paper_json(insp, step, pixels)
-    paperview.print_side_by_side(_console(), insp, step, pixels)
+    paperview.print_side_by_side(console(), insp, step, pixels)
     return None

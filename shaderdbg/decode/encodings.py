@@ -8,9 +8,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from . import resources
-from .decode import KIND_DTYPES, GlslType
-from .errors import BadValue
+from .. import resources
+from ..errors import BadValue
+from ..types import KIND_DTYPES, GlslType
 
 
 class Flag(enum.IntEnum):

@@ -9,11 +9,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import resources
-from .decode import glsl_type
-from .errors import ShaderDbgError, UsageError
-from .instrument import Extension, site_edits
-from .parse import ShaderInfo, syntax_tree
+from .. import resources
+from ..errors import ShaderDbgError, UsageError
+from ..syntax.model import ShaderInfo
+from ..syntax.tree import syntax_tree
+from ..types import glsl_type
+from .rewrite import Extension, site_edits
 
 #: the built-ins instrumented, with the conditions under which GLSL leaves each undefined
 #: (GLSL 4.60 §8) or IEEE makes a NaN or Inf; the order is the wrapper's k, k + 1

@@ -1,23 +1,26 @@
-"""OpenGL 2.1's fixed-function state in numpy: its initial values, and the values GL derives from others."""
+"""OpenGL 2.1's fixed-function state: its initial values and derivations in numpy, and what one inspection was given."""
 
 from __future__ import annotations
 
 import functools
 import math
-import re
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .errors import BadValue
+from ..errors import BadValue
+from .builtins import PATH_RE, UNIFORMS, leaf_type
+
+if TYPE_CHECKING:      # a type only: translate builds on this module
+    from .translate import Translation
+
 
 # A value is named by its legacy leaf path (gl_LightSource[0].diffuse, gl_ModelViewMatrix),
 # flat float64, matrices column-major. Both shader stages read one state: `fixed_function_state`
 # holds each value at the value given, else derives it from its sources as fixed-function GL
 # does, else gives it OpenGL 2.1's initial value. legacy.py decides which paths a shader reads.
 
-#: a legacy leaf path: root, array index, struct field
-PATH_RE = re.compile(r"^(gl_\w+)(?:\[(\d+)\])?(?:\.(\w+))?$")
 
 #: OpenGL 2.1's initial state (glspec21, tables 6.x); light 0 differs, see `default`
 _DEFAULTS = {
@@ -170,3 +173,75 @@ def _inverse(m: np.ndarray, what: str, path: str) -> np.ndarray:
     if abs(np.linalg.det(m)) < 1e-30:
         raise BadValue(f"{what} is singular, so {path} does not exist; set {path} yourself.")
     return np.linalg.inv(m)
+
+
+@dataclass
+class LegacyState:
+    """What one inspection of a legacy shader translated, and the fixed-function state it was given.
+
+    Attributes:
+        translation: the shader's translation.
+        probe: the probe as the user wrote it.
+        values: legacy path -> state value, for every legacy uniform the shader declares.
+        defaulted: built-in inputs held at GL's initial value (not given).
+        extra: values given or used as sources that the shader does not read itself.
+        reads: the legacy paths the shader reads.
+    """
+
+    translation: Translation
+    probe: str
+    values: dict[str, StateValue]
+    defaulted: set[str]
+    extra: dict[str, StateValue]
+    reads: set[str]
+
+    def entries(self, entries: dict[str, dict]) -> dict[str, dict]:
+        """Report entries (``report.inputs``) under their legacy names, with the state's origins.
+
+        Unread fixed-function values at their defaults are left out; the state the
+        shader does not read itself but that was given, or that a derived value
+        came from, is added.
+
+        Args:
+            entries: translated path -> entry, as the report made them.
+
+        Returns:
+            name -> entry, legacy built-ins by their legacy paths.
+        """
+        out = {}
+        for path, entry in entries.items():
+            kept = self._entry(path, dict(entry))
+            if kept is not None:
+                out[kept[0]] = kept[1]
+        return out | self.unbound()
+
+    def _entry(self, path: str, entry: dict) -> tuple[str, dict] | None:
+        legacy = self.translation.legacy_path(path)
+        if legacy == path:
+            return path, entry
+        v = self.values.get(legacy)
+        if v is not None and not entry["how"].startswith("vary"):
+            entry["how"] = v.how
+            if v.sources:
+                entry["from"] = list(v.sources)
+        elif legacy in self.defaulted:
+            entry["how"] = "default"
+        if legacy not in self.reads and entry["how"] in ("default", "derived"):
+            return None
+        return legacy, entry
+
+    def unbound(self) -> dict[str, dict]:
+        """Report entries for state the shader does not read itself: given, or a source of a derived value."""
+        out = {}
+        for path, v in sorted(self.extra.items()):
+            feeds = sorted(p for p, w in self.values.items() if path in w.sources)
+            out[path] = {"type": leaf_type(path, self.translation.stage), "how": v.how,
+                         "storage": "uniform" if PATH_RE.match(path).group(1) in UNIFORMS else "in",
+                         "value": [float(x) for x in np.float32(v.value)] if v.value.size > 1
+                         else float(np.float32(v.value[0])),
+                         "note": f"feeds {', '.join(feeds)}" if feeds else "not read by the shader"}
+        return out
+
+    def to_json(self) -> dict:
+        """{"version": the shader's #version (null: none), "translated": [{name, became, kind, lines}]}."""
+        return {"version": self.translation.version, "translated": self.translation.summary()}

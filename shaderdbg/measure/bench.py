@@ -10,8 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .decode import ENCODINGS
-from .session import Inspector
+from ..decode.encodings import ENCODINGS
+from ..pipeline.inspector import Inspector
 
 SHADER = "blinn_phong"
 #: the bundled variables measured, each with the range rgba8 maps onto 0..255 for it
@@ -120,7 +120,7 @@ def _round_robin(calls: dict, reps: int, before=None) -> dict[str, float]:
 
 def _row(name: str, size, variable: str, warm: float, compiled: float, ref, insp) -> BenchRow:
     """Errors of one inspection against the exact one, over the ok pixels' components."""
-    from .testing import ulp_distance
+    from ..testing import ulp_distance
     ok = ref.states == 0
     want, got = ref.values[ok].astype(np.float64), insp.values[ok].astype(np.float64)
     with np.errstate(invalid="ignore"):

@@ -6,11 +6,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import resources
-from .decode import ENCODINGS
-from .encodings import Flag
-from .parse import parse
-from .session import Inspector, Shader, default_inspector
+from .. import resources
+from ..decode.encodings import ENCODINGS, Flag
+from ..pipeline.inspector import Inspector, default_inspector
+from ..pipeline.shader import Shader
+from ..syntax.tree import parse
 
 #: the value regimes, as float32 bit patterns (so NaN payloads and subnormals are exact)
 REGIMES: tuple[tuple[str, int], ...] = (
@@ -143,8 +143,8 @@ def shading_scenes(inspector: Inspector | None = None, scenes=SCENES) -> list[Sc
         One SceneResult per scene; "paper" is ``shaderdbg.paper``'s blinn_phong, and "bound" its
         bound on the GPU's error there (inf where GLSL leaves the result undefined).
     """
-    from .paper import Inputs, evaluate
-    from .testing import ulp_distance
+    from ..compare.paper import Inputs, evaluate
+    from ..testing import ulp_distance
     inspector = inspector or default_inspector()
     out = []
     for scene in scenes:

@@ -1,168 +1,34 @@
-"""The pipeline end to end: shader + probe + scene -> an Inspection of numpy arrays."""
+"""The pipeline end to end: load, instrument, scene, render, decode — the Inspector."""
 
 from __future__ import annotations
 
 import dataclasses
-import functools
 import re
-from dataclasses import dataclass
-from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from . import hazards as hazard_map
-from typing import TYPE_CHECKING
-
-from . import legacy, render, resources
+from .. import legacy, render, resources
+from ..instrument import hazards as hazard_map
 
 if TYPE_CHECKING:
-    from . import vertexstage
-from .decode import (CAPTURED_BIT, ENCODINGS, FLAGGED_BIT, Encoding, Frame, GlslType, State, decode_frame,
-                     encoding, type_by_code)
-from .errors import CompileError, NotCapturable, UsageError
-from .instrument import SOURCE_USER, CapturePlan, Instrumented, Probe, instrument, plan_capture
-from .parse import ShaderInfo
-from .scene import Scene, SceneSpec, parse_point, parse_size, resolve
-from .scenefile import load_scene, parse_scene
+    from . import vertex as vertexstage
+from ..decode.encodings import ENCODINGS, Encoding, encoding
+from ..decode.frame import CAPTURED_BIT, FLAGGED_BIT, decode_frame
+from ..errors import CompileError, NotCapturable, UsageError
+from ..instrument.plan import SOURCE_USER, Probe, plan_capture
+from ..instrument.rewrite import Instrumented, instrument
+from ..scene.file import load_scene
+from ..scene.spec import Scene, SceneSpec, parse_point, parse_size, resolve
+from ..syntax.model import ShaderInfo
+from ..types import GlslType, type_by_code
+from .results import Inspection
+from .shader import Shader, _bundled_scene_file, _linked, load
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
 META_DTYPE = "u4"
 FLAGS_TARGET, FLAGS_DTYPE = 1 + VALUE_TARGETS, "u2"    # the flags side channel (encodings.Flag codes)
 HAZARD_DTYPE = "u4"      # targets 6 and 7 with --hazards (hazards.py)
-
-
-@dataclass
-class Shader:
-    """A shader as loaded: its name, text and parse."""
-
-    name: str
-    source: str
-    info: ShaderInfo
-    bundled: bool
-    legacy: "legacy.Translation | None" = None    # a GLSL 1.x shader's translation (info is its parse)
-
-    @property
-    def default_scene(self) -> SceneSpec:
-        """A bundled shader's own scene (``<name>.toml`` beside it); empty otherwise."""
-        if not self.bundled:
-            return SceneSpec()
-        return _bundled_scene(self.name)
-
-
-@functools.cache
-def _bundled_scene_file(name: str):
-    """A bundled shader's scene file: its spec, and a pair's vertex stage and mesh (``scenefile.SceneFile``)."""
-    return parse_scene(resources.bundled_text(f"{name}.toml") or "", f"{name}.toml", resources.bundled_folder())
-
-
-def _bundled_scene(name: str) -> SceneSpec:
-    return _bundled_scene_file(name).spec
-
-
-def load(shader: str | Path | Shader, stage: str | None = None) -> Shader:
-    """A shader by path or bundled name (see ``resources.load_shader``).
-
-    A file is read again at every call (it may have been edited); a bundled shader once.
-
-    Args:
-        shader: a path, a bundled shader's name, or a loaded Shader (returned as it is).
-        stage: "vertex" or "fragment" (a legacy shader is translated for it); None: a
-            ``.vert`` file is a vertex shader, anything else a fragment shader.
-    """
-    if isinstance(shader, Shader):
-        return shader
-    name, source, bundled = resources.load_shader(shader)
-    stage = stage or ("vertex" if name.endswith(".vert") else "fragment")
-    info, translation = legacy.parsed(source, name, stage)
-    return Shader(name, source, info, bundled, translation)
-
-
-def _linked(sh: Shader | None, vsh: Shader) -> tuple[Shader | None, Shader]:
-    """Two legacy stages with the built-in arrays they share declared at one size (else they do not link)."""
-    sizes = legacy.link_sizes(sh.legacy if sh else None, vsh.legacy)
-    if not sizes:
-        return sh, vsh
-
-    def again(s: Shader) -> Shader:
-        info, translation = legacy.parsed(s.source, s.name, s.legacy.stage, sizes)
-        return dataclasses.replace(s, info=info, legacy=translation)
-    return again(sh), again(vsh)
-
-
-@dataclass
-class PixelValue:
-    """One pixel of an inspection."""
-
-    x: int
-    y: int
-    state: State
-    value: np.ndarray | None      # (C,) or None where nothing was captured
-    bits: np.ndarray | None
-    hits: int
-    flags: np.ndarray | None = None   # (C,) encodings.Flag codes, 0 where the promise held
-
-
-@dataclass
-class Inspection:
-    """The value of one probe at every pixel of one scene.
-
-    Attributes:
-        shader: the shader's name (path or bundled name).
-        plan: where it was captured.
-        gtype: the type the GL compiler resolved (or the declared one when no pixel reached it).
-        frame: values (H, W, C), bits, states, hits — row 0 is GL's bottom row.
-        scene: every input and uniform with the value it was held at or swept over.
-        uniforms: the value GL reports for each uniform after setting (None: optimised out).
-        encoding: how the value left the shader.
-        renderer: the GL renderer and version.
-        stage: the user's vertex stage (mesh, attributes, matrices), when there is one.
-        received: with a vertex stage, each fragment input as interpolated, (H, W, C) per input.
-        hazards: with ``hazards=True``, where each hazard site fired.
-    """
-
-    shader: str
-    plan: CapturePlan
-    gtype: GlslType | None
-    frame: Frame
-    scene: Scene
-    uniforms: dict
-    encoding: Encoding
-    renderer: str
-    stage: "vertexstage.VertexStage | None" = None
-    received: dict = dataclasses.field(default_factory=dict)
-    hazards: "hazard_map.HazardMap | None" = None
-    legacy: "legacy.LegacyState | None" = None     # a GLSL 1.x shader: what was translated, its state
-
-    @property
-    def variable(self) -> str:
-        return self.legacy.probe if self.legacy else self.plan.probe.expression
-
-    @property
-    def values(self) -> np.ndarray:
-        return self.frame.values
-
-    @property
-    def states(self) -> np.ndarray:
-        return self.frame.states
-
-    @property
-    def size(self) -> tuple[int, int]:
-        return self.scene.size
-
-    def at(self, x: int, y: int) -> PixelValue:
-        """The pixel at GL window coordinates (x, y), origin bottom-left."""
-        w, h = self.size
-        if not (0 <= x < w and 0 <= y < h):
-            raise UsageError(f"pixel ({x}, {y}) is outside the {w}x{h} frame.")
-        state = State(int(self.frame.states[y, x]))
-        has_value = self.gtype is not None and bool(self.frame.captured[y, x])
-        return PixelValue(x, y, state, self.frame.values[y, x] if has_value else None,
-                          self.frame.bits[y, x] if has_value else None, int(self.frame.hits[y, x]),
-                          self.frame.flags[y, x] if has_value and self.frame.flags is not None else None)
-
-    def input(self, path: str) -> np.ndarray:
-        """The per-pixel (H, W, C) value an input or uniform was held at or swept over."""
-        return self.scene.per_pixel(self.legacy.translation.core_path(path) if self.legacy else path)
 
 
 class Inspector:
@@ -241,7 +107,7 @@ class Inspector:
             spec = given.merged_over(sh.default_scene) if sh.bundled else given
             paired = _bundled_scene_file(sh.name) if sh.bundled and vert is None else None
             if paired is not None and paired.vert and hazards:   # the map runs on the fragment stage alone
-                from . import vertexstage
+                from . import vertex as vertexstage
                 spec = given.merged_over(vertexstage.split_scene(sh.default_scene, sh.info,
                                                                  load(paired.vert, "vertex").info)[0])
             elif paired is not None and paired.vert:               # a bundled pair: its vertex stage and mesh
@@ -289,7 +155,7 @@ class Inspector:
             spec, expression, vertices, held, vheld = legacy.prepare_stages(fl, vsh.legacy, spec, probe.expression,
                                                                            which, vertices)
             probe = dataclasses.replace(probe, expression=expression)
-            from . import vertexstage     # here: a fragment-only run (most) never loads the mesh modules
+            from . import vertex as vertexstage
             vstage, f_spec = vertexstage.prepare(vsh, sh.info if sh else None, spec, mesh, detail, vertices,
                                                  sh.name if sh else "", fl)
             vstage.legacy = vheld
@@ -321,7 +187,7 @@ class Inspector:
 
     def _run_vertex(self, vsh: Shader, inst: Instrumented, vstage) -> "vertexstage.VertexInspection":
         """Run an instrumented vertex shader once per mesh vertex; decode the capture per vertex."""
-        from . import vertexstage
+        from . import vertex as vertexstage
         r = self.renderer
         try:
             prog = r.program((vsh.legacy.preamble if vsh.legacy else "") + inst.source, None, vertexstage.VARYINGS)

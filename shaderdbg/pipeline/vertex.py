@@ -4,16 +4,17 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
-from . import legacy
-from .decode import GlslType, State
-from .errors import BadValue, UnknownVariable, UsageError
-from .instrument import CapturePlan
-from .meshscene import VertexScene, attributes_of, resolve_vertex
-from .parse import ShaderInfo
-from .scene import Scene, SceneSpec, resolve
+from .. import legacy
+from ..errors import BadValue, UnknownVariable, UsageError
+from ..instrument.plan import CapturePlan
+from ..scene.mesh import VertexScene, attributes_of, resolve_vertex
+from ..scene.spec import Scene, SceneSpec, resolve
+from ..syntax.model import ShaderInfo
+from ..types import GlslType, State
 
 #: the capture's transform-feedback varyings, in the order they come back
 VARYINGS = ("_sdbg_meta", "_sdbg_out0", "_sdbg_out1", "_sdbg_out2", "_sdbg_out3")
@@ -175,6 +176,9 @@ class VertexInspection:
         values: (N, C) per vertex; bits: (N, C) uint32; states: (N,); hits: (N,).
         stage: the mesh, attributes and uniforms it ran on.
     """
+
+    #: the values are per vertex (an Inspection's are per pixel)
+    per_vertex: ClassVar[bool] = True
 
     shader: str
     plan: CapturePlan

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import UsageError
+from ..errors import UsageError
 
 MARKERS = ("o", "s", "^", "D", "P", "X", "v")
 #: where an error of exactly 0 is drawn on a log axis, as a fraction of the smallest nonzero one

@@ -6,11 +6,12 @@ import math
 from pathlib import Path
 
 import numpy as np
-from .decode import GlslType, State
-from .encodings import Flag
-from .errors import UsageError
-from .parse import ShaderInfo
-from .session import Inspection, PixelValue
+
+from ..decode.encodings import Flag
+from ..errors import UsageError
+from ..pipeline.results import Inspection, PixelValue
+from ..syntax.model import ShaderInfo
+from ..types import GlslType, State
 
 
 def default_pixels(size: tuple[int, int]) -> list[tuple[int, int]]:
@@ -129,7 +130,7 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
 
 
 def _hazard_json(insp: Inspection) -> list[dict]:
-    from .hazard_report import sites_json
+    from .hazards import sites_json
     return sites_json(insp.hazards)
 
 
@@ -339,7 +340,7 @@ def write_heatmap(insp: Inspection, path: str | Path) -> Path:
     flagged = int(np.count_nonzero(_flags(insp)))
     if flagged:
         title += f" — {insp.encoding.name}: {flagged} components flagged (shown as read back)"
-    from .heatmap import heatmap   # Pillow only when an image is asked for
+    from .heatmap import heatmap  # Pillow only when an image is asked for
     return save_png(heatmap(values, insp.states, title=title, component_names=names), path)
 
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .hazards import HazardMap, HazardSite
+from ..instrument.hazards import HazardMap, HazardSite
 
 
 def site_json(hmap: HazardMap, site: HazardSite) -> dict:
@@ -46,7 +46,7 @@ def print_hazards(console, hmap: HazardMap, limit: int = 3) -> None:
         shown = " ".join(f"{x},{y}" for x, y in where[:limit]) + (" …" if len(where) > limit else "")
         call = f"{s.variable} = …" if s.variable else s.text
         table.add_row(str(s.line), s.function, call, Text(s.kind, style="bold red"), str(len(where)), shown)
-    from .measure_tables import print_wide
+    from .measure import print_wide
     print_wide(console, table)
 
 
@@ -57,8 +57,8 @@ def write_map(insp, path: str | Path) -> Path:
     Returns:
         The path written.
     """
+    from .data import save_png
     from .heatmap import heatmap
-    from .report import save_png
     hmap = insp.hazards
     fired = [s for s in _ordered(hmap.sites) if hmap.count(s)]
     panels = [hmap.any] + [hmap.fired[..., s.index] for s in fired]

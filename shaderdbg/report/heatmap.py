@@ -9,7 +9,7 @@ from typing import Sequence
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from .decode import State
+from ..types import State
 
 # Viridis sampled at t = 0, 1/8, ..., 1 (matplotlib's values); linear interpolation
 # between these nine anchors stays within a few RGB levels of the full 256-entry table.

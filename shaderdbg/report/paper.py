@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from .check import ShaderCheck, StepCheck, Timings
-from .compare import Approx, Verdict, judge, ulp_unit
-from .decode import State
-from .paper.registry import RAN, Step
-from .paper.tangent import FaceTangent, TriangleTangent
-from .report import format_value, number
-from .session import Inspection
+from ..check.run import ShaderCheck, StepCheck, Timings
+from ..compare.approx import Approx
+from ..compare.paper.registry import RAN, Step
+from ..compare.paper.tangent import FaceTangent, TriangleTangent
+from ..compare.verdict import Verdict, judge, ulp_unit
+from ..pipeline.results import Inspection
+from ..types import State
+from .data import format_value, number
 
 SHOWN_PIXELS = 8
 

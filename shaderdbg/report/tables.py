@@ -2,17 +2,16 @@
 
 from __future__ import annotations
 
+import numpy as np
 from rich import box
 from rich.console import Console, Group
 from rich.table import Table
 from rich.text import Text
 
-import numpy as np
-
-from . import report
-from .decode import State
-from .parse import ShaderInfo
-from .session import Inspection
+from ..pipeline.results import Inspection
+from ..syntax.model import ShaderInfo
+from ..types import State
+from . import data as report
 
 _STATE_STYLE = {State.OK: "green", State.DISCARDED: "yellow", State.UNREACHED: "red",
                 State.NOT_RENDERED: "dim"}
@@ -69,7 +68,7 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         Text(f"statistics over the {s['ok']} ok pixels", style="bold"), st, counts, Text(""),
         Text("held constant / swept", style="bold"), held))
     if insp.hazards is not None:
-        from .hazard_report import print_hazards
+        from .hazards import print_hazards
         print_hazards(console, insp.hazards)
     if insp.legacy is not None:
         _translated(console, insp.legacy.translation, "")
@@ -105,7 +104,7 @@ def _broke(p) -> bool:
 
 
 def _float_type(components: int):
-    from .decode import glsl_type
+    from ..types import glsl_type
     return glsl_type("float" if components == 1 else f"vec{components}")
 
 

@@ -20,8 +20,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import BadValue
-from .scene import SceneSpec, parse_size
+from ..errors import BadValue
+from .spec import SceneSpec, parse_size
 
 _TABLES = ("set", "vary", "vary_y", "textures", "vertices")
 _STRINGS = ("shader", "vert", "mesh", "size")

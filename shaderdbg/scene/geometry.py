@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import BadValue
+from ..errors import BadValue
 
 MESHES = ("triangle", "quad", "plane", "cube", "sphere")
 

@@ -8,11 +8,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .decode import KIND_DTYPES, GlslType, glsl_type
-from .errors import BadValue, UnknownVariable, UsageError
-from .geometry import Mesh, mesh as make_mesh
-from .parse import ShaderInfo, Variable
-from .scene import SceneSpec, parse_sweep, value_of
+from ..errors import BadValue, UnknownVariable, UsageError
+from ..syntax.model import ShaderInfo, Variable
+from ..types import KIND_DTYPES, GlslType, glsl_type
+from .geometry import Mesh
+from .geometry import mesh as make_mesh
+from .spec import SceneSpec, parse_sweep, value_of
 
 #: attribute names a mesh can supply, by what they mean (matched case-insensitively)
 SEMANTICS = {

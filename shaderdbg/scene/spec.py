@@ -8,10 +8,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .decode import KIND_DTYPES, GlslType
-from .errors import BadValue, NotCapturable, UnknownVariable
-from .instrument import leaf_paths, path_type
-from .parse import ShaderInfo, Variable
+from ..errors import BadValue, NotCapturable, UnknownVariable
+from ..instrument.plan import leaf_paths, path_type
+from ..syntax.model import ShaderInfo, Variable
+from ..types import KIND_DTYPES, GlslType
 
 DEFAULT_SIZE = (64, 64)
 MAX_SIZE = 4096

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from shaderdbg.paper.normalmap import encode, from_height, save_png, to_rgba8
+from shaderdbg.compare.paper.normalmap import encode, from_height, save_png, to_rgba8
 
 SIZE = 16
 HERE = Path(__file__).parent

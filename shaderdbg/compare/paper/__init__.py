@@ -17,10 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...errors import UsageError
+from ..approx import Approx
 from . import bump, bump_vertex, lighting, shading, texture  # noqa: F401  (each registers its papers)
 from .registry import EITHER, PAPERS, RAN, SKIPPED, Inputs, Paper, Step, Steps
-from ..compare import Approx
-from ..errors import UsageError
 
 
 def paper_of(shader: str) -> Paper:
@@ -30,7 +30,7 @@ def paper_of(shader: str) -> Paper:
         UsageError: no bundled shader of that name has a paper.
     """
     if shader not in PAPERS:
-        from ..errors import close_matches
+        from ...errors import close_matches
         near = close_matches(shader, list(PAPERS))
         hint = f" Did you mean {', '.join(near)}?" if near else ""
         raise UsageError(f"no paper for '{shader}' (papers: {', '.join(sorted(PAPERS))}).{hint}")
@@ -79,9 +79,9 @@ def references() -> dict[tuple[str, str, str], Reference]:
 
     Worked out once, without GL, on each shader's default scene.
     """
-    from ..checkscene import bundled_pair, paper_inputs, probe_scenes
-    from ..scene import resolve
-    from ..session import load
+    from ...check.targets import bundled_pair, paper_inputs, probe_scenes
+    from ...pipeline.shader import load
+    from ...scene.spec import resolve
     out = {}
     for name in sorted(PAPERS):
         if bundled_pair(name):

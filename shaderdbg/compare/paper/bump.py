@@ -7,8 +7,8 @@ and eye directions arrive as inputs, held, or interpolated from the vertex stage
 
 from __future__ import annotations
 
-from ..compare import (Approx, clamp, compare, dot, fract, inversesqrt, lift, max_, normalize, pow_, select,
-                       texture, texture_size, vec)
+from ..approx import Approx, lift
+from ..ops import clamp, compare, dot, fract, inversesqrt, max_, normalize, pow_, select, texture, texture_size, vec
 from .registry import Steps, paper
 
 

@@ -7,7 +7,8 @@ a point light the lab's ``bump_map``, a directional one ``bump_textured``, a spo
 
 from __future__ import annotations
 
-from ..compare import Approx, cross, dot, matvec, normalize, transpose, vec
+from ..approx import Approx
+from ..ops import cross, dot, matvec, normalize, transpose, vec
 from . import bump
 from .pair import pair
 from .registry import Steps

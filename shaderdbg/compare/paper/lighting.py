@@ -6,7 +6,8 @@ per named step, the same operations in the same order.
 
 from __future__ import annotations
 
-from ..compare import Approx, clamp, compare, dot, length, max_, normalize, pow_, reflect, select, vec
+from ..approx import Approx
+from ..ops import clamp, compare, dot, length, max_, normalize, pow_, reflect, select, vec
 from .registry import Steps, paper
 
 

@@ -18,8 +18,8 @@ from typing import Callable
 
 import numpy as np
 
-from ..compare import Approx
-from ..errors import UsageError
+from ...errors import UsageError
+from ..approx import Approx
 from .raster import Raster
 from .registry import PAPERS, Inputs, Paper, Steps
 
@@ -73,8 +73,8 @@ def stage_inputs(fragment, vertex, spec, mesh: str, detail: int, vertices: dict 
     Returns:
         The StageInputs.
     """
-    from ..scene import resolve
-    from ..vertexstage import prepare
+    from ...pipeline.vertex import prepare
+    from ...scene.spec import resolve
     vstage, f_spec = prepare(vertex, fragment.info, spec, mesh, detail, vertices, fragment.name)
     scene = resolve(fragment.info, f_spec)
     for path in [p for p, b in scene.bindings.items() if b.variable.storage == "in"]:

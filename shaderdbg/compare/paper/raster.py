@@ -15,8 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..compare import Approx, _rounding
-from ..geometry import barycentric, weights
+from ...scene.geometry import barycentric, weights
+from ..approx import Approx, _rounding
 from .registry import EITHER, RAN, SKIPPED
 
 #: one float32 rounding, relative

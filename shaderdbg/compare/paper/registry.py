@@ -7,8 +7,9 @@ from typing import Callable
 
 import numpy as np
 
-from ..compare import Approx, Cond, exact
-from ..errors import UsageError
+from ...errors import UsageError
+from ..approx import Approx, exact
+from ..ops import Cond
 
 #: reached codes: the step ran at a pixel, did not (discarded before it), or either
 RAN, SKIPPED, EITHER = 1, 0, 2

@@ -7,7 +7,8 @@ provoking vertex, smooth perspective-correct.
 
 from __future__ import annotations
 
-from ..compare import Approx, dot, matvec, max_, normalize, vec
+from ..approx import Approx
+from ..ops import dot, matvec, max_, normalize, vec
 from . import lighting
 from .pair import pair
 from .registry import Steps

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import BadValue
+from ...errors import BadValue
 
 _NUMBER = r"\s*[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?\s*"
 _VERTEX = re.compile(rf"^({_NUMBER}),({_NUMBER}),({_NUMBER}):({_NUMBER}),({_NUMBER})$")

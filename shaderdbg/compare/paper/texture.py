@@ -6,7 +6,8 @@ scene bound; ``compare.texture`` says what a texel may be off by.
 
 from __future__ import annotations
 
-from ..compare import compare, dot, lift, max_, splat, texture, vec
+from ..approx import lift
+from ..ops import compare, dot, max_, splat, texture, vec
 from .lighting import point_directions, spec_power
 from .registry import Steps, paper
 

@@ -1,0 +1,1 @@
+"""check: a shader and its paper in, a verdict per named step over the probe scenes out (worker processes for many)."""

@@ -1,0 +1,52 @@
+"""The command line: parses options, calls the library, prints; errors become messages and exit codes.
+
+One module per command group, each command registered here (importing a module registers nothing).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+import click
+
+from . import inspect, measure, paper
+from .common import ErrorsToExitCodes
+
+
+@click.group(cls=ErrorsToExitCodes, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="shaderdbg")
+def cli():
+    """Make GLSL fragment shaders show their numbers.
+
+    Every command takes a shader as a file path or a bundled shader's name
+    (see `shaderdbg shaders`). Exit codes: 0 ok, 1 a check did not hold,
+    2 usage, 3 no GL context, 4 the shader is at fault.
+    """
+
+
+for command in (inspect.inspect, inspect.vars_command, inspect.shaders, measure.hazards, measure.bench,
+                measure.stability, paper.check, paper.tangent):
+    cli.add_command(command)
+
+
+def main() -> None:
+    """The console script. Exits without tearing down the interpreter and the GL context
+    (a third of a cold run's time); output is flushed first."""
+    try:
+        # without standalone mode, click returns a command's ctx.exit(code) as the value
+        returned = cli(standalone_mode=False)
+        code = returned if isinstance(returned, int) else 0
+    except click.exceptions.Exit as e:
+        code = e.exit_code
+    except click.ClickException as e:
+        e.show()
+        code = e.exit_code
+    except click.Abort:
+        click.echo("Aborted!", err=True)
+        code = 1
+    except SystemExit as e:
+        code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)

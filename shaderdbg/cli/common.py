@@ -1,0 +1,83 @@
+"""What the commands share: the console, errors turned into messages and exit codes, the scene options."""
+
+from __future__ import annotations
+
+import sys
+
+import click
+
+from .. import resources
+from ..errors import CompileError, ShaderDbgError, UsageError
+from ..scene.spec import parse_assignment
+
+DEFAULT_SHADER = "blinn_phong"
+EXIT_CODES = {0: "ok", 1: "a check did not hold", 2: "usage: a bad option, name, value or file",
+              3: "no GL context could be made", 4: "the shader is at fault (does not compile or link)"}
+
+
+def console(stderr: bool = False):
+    # rich is imported only for people: --json output never pays for it
+    from rich.console import Console
+    # messages on stderr never hard-wrap, so that a long path or line stays greppable
+    return Console(stderr=stderr, highlight=False, soft_wrap=stderr)
+
+
+def fail(err: ShaderDbgError) -> None:
+    out = console(stderr=True)
+    out.print(f"[bold red]error:[/] {err.message}", markup=True, highlight=False)
+    if isinstance(err, CompileError) and err.line:
+        source = _source_of(err.path)
+        if source:
+            from rich.syntax import Syntax
+            out.print(Syntax(source, "glsl", line_numbers=True, highlight_lines={err.line},
+                             line_range=(max(1, err.line - 2), err.line + 2)))
+    if err.detail:
+        out.print(err.detail, markup=False, highlight=False)
+    sys.exit(err.exit_code)
+
+
+def _source_of(path: str) -> str | None:
+    try:
+        return resources.load_shader(path)[1]
+    except ShaderDbgError:
+        return None
+
+
+class ErrorsToExitCodes(click.Group):
+    """Runs a command and turns library errors into one-line messages with their exit codes."""
+
+    def invoke(self, ctx):
+        try:
+            return super().invoke(ctx)
+        except ShaderDbgError as e:
+            fail(e)
+
+
+def pairs(items: tuple[str, ...], option: str) -> dict[str, str]:
+    out = {}
+    for item in items:
+        name, value = parse_assignment(item, option)
+        if name in out:
+            raise UsageError(f"{option} {name} is given twice.")
+        out[name] = value
+    return out
+
+
+def scene_options(command):
+    """The scene options that inspect and hazards share: --set, --vary, --vary-y, --texture, --size."""
+    for option in reversed([
+        click.option("--set", "sets", multiple=True, metavar="NAME=VALUE",
+                     help="Hold an input or uniform: 0.5, 0,0,1, true, a GLSL path (u_lights[1].color=1,0,0)."),
+        click.option("--vary", multiple=True, metavar="NAME=A:B", help="Sweep an input or uniform across x."),
+        click.option("--vary-y", multiple=True, metavar="NAME=A:B", help="Sweep an input or uniform across y."),
+        click.option("--texture", multiple=True, metavar="NAME=FILE", help="Bind an image file to a sampler2D."),
+        click.option("--size", default=None, metavar="WxH", help="Frame size (default 64x64)."),
+    ]):
+        command = option(command)
+    return command
+
+
+def scene_kwargs(sets, vary, vary_y, texture, size) -> dict:
+    """The scene options as ``Inspector.inspect`` keywords."""
+    return {"set": pairs(sets, "--set"), "vary": pairs(vary, "--vary"), "vary_y": pairs(vary_y, "--vary-y"),
+            "textures": pairs(texture, "--texture"), "size": size}

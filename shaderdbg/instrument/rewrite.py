@@ -1,0 +1,274 @@
+"""The rewrite: the user's main renamed and wrapped, captures put on the user's own lines, inputs fed."""
+
+from __future__ import annotations
+
+import re
+import string
+from dataclasses import dataclass, field
+
+from .. import resources
+from ..decode.encodings import Encoding
+from ..errors import BadValue, UnknownVariable, UsageError
+from ..syntax.model import ShaderInfo, Site, Variable
+from ..types import GlslType
+from .plan import (
+    _HELD,
+    _PATH_RE,
+    SOURCE_RUNTIME,
+    SOURCE_USER,
+    SOURCE_WRAPPER,
+    USER_MAIN,
+    CapturePlan,
+    leaf_paths,
+    path_type,
+)
+
+
+@dataclass
+class Extension:
+    """More instrumentation laid over a capture (the hazard map, ``shaderdbg.hazards``).
+
+    Attributes:
+        edits: (start, end, text) byte edits inside the user's code; like every edit
+            here, their text holds no newline, so user lines stay where they were.
+        runtime: GLSL placed after the capture runtime and the encoding.
+        finish: GLSL statements the wrapper ``main`` runs after writing the capture.
+    """
+
+    edits: list[tuple[int, int, str]] = field(default_factory=list)
+    runtime: str = ""
+    finish: str = ""
+
+
+@dataclass
+class Instrumented:
+    """An instrumented fragment shader."""
+
+    source: str
+    plan: CapturePlan
+    held: dict[str, str] = field(default_factory=dict)     # input/uniform path -> uniform holding it
+    swept: dict[str, str] = field(default_factory=dict)    # input/uniform path -> texture sweeping it
+    renamed: dict[str, str] = field(default_factory=dict)  # user uniform -> its new name
+    capture: str = ""                                        # the capture statement placed at each site
+
+
+def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[str] = (),
+               stage: str = "fragment", fed_inputs: bool = True,
+               extension: Extension | None = None) -> Instrumented:
+    """Build the instrumented shader for a capture plan.
+
+    Args:
+        info: the parsed shader (GLSL 3.30 or later).
+        plan: from ``plan_capture``.
+        enc: the encoding that writes the captured value (a vertex stage: ``bits``,
+            read back by transform feedback).
+        sweep: input and uniform paths that vary per pixel (read from textures).
+        stage: "fragment" or "vertex".
+        fed_inputs: hold or sweep the fragment inputs here (no vertex stage of the
+            user's); False keeps them as inputs, interpolated from the user's vertex stage.
+        extension: more edits, runtime and closing statements (the hazard map).
+
+    Returns:
+        The instrumented source, with the names of the uniforms and textures that feed it.
+    """
+    if info.version is None or info.version < 330:
+        found = f"#version {info.version}" if info.version else "no #version"
+        raise UsageError(f"the shader declares {found}; shaderdbg needs GLSL 3.30 or later "
+                         f"(#version 330 core).")
+    data = info.source.encode()
+    edits: list[tuple[int, int, str]] = []
+    main = info.function("main")
+    if main is None:
+        raise UsageError("the shader has no main() function.")
+    edits.append((*main.name_span, USER_MAIN))
+    out = Instrumented("", plan)
+    vertex = stage == "vertex"
+    inputs = _wire_inputs(info, sweep, edits, out, feed=fed_inputs and not vertex, demote=not vertex)
+    for start, end, function in info.discards:
+        func = info.function(function)
+        tail = " return;" if func is not None and func.return_type == "void" else ""
+        edits.append((start, end, "{ _sdbg_discard();" + tail + " }"))
+    capture = f"if (_sdbg_take()) _sdbg_capture({' '.join(plan.probe.expression.split())});"
+    out.capture = capture
+    entry, exit_ = [], []
+    for site in plan.sites:
+        if site.kind == "entry":
+            entry.append("    " + capture)
+        elif site.kind == "exit":
+            exit_.append("    " + capture)
+        else:
+            edits.extend(site_edits(site, capture, data))
+    if extension is not None:
+        edits.extend(extension.edits)
+    body = _apply(data, edits)
+    stage_define = ["#define SDBG_VERTEX"] if vertex else []
+    runtime = "\n".join([*stage_define, resources.glsl("capture"), enc.source(),
+                         *([extension.runtime] if extension else []), *inputs["declarations"]])
+    cut = _line_start(data, info.first_declaration)
+    first_line = data[:cut].count(b"\n") + 1
+    head, tail = body[:cut].decode(), body[cut:].decode()
+    wrapper = string.Template(resources.glsl("main_wrapper")).substitute(
+        inputs="\n".join(inputs["statements"]), entry="\n".join(entry), exit="\n".join(exit_),
+        finish=extension.finish if extension else "")
+    out.source = (f"{head}#line 1 {SOURCE_RUNTIME}\n{runtime}\n#line {first_line} {SOURCE_USER}\n{tail}"
+                  f"\n#line 1 {SOURCE_WRAPPER}\n{wrapper}")
+    return out
+
+
+def site_edits(site: Site, statement: str, data: bytes) -> list[tuple[int, int, str]]:
+    """The edits that run `statement` at a site ("after", "before", "wrap", "wrap-before",
+    "body"), each on the site's own line.
+
+    Args:
+        site: where (from the parse or a capture plan); "entry" sites are the wrapper's.
+        statement: GLSL statement(s) without newlines.
+        data: the user's source as bytes (a "body" site looks at its first byte).
+
+    Returns:
+        (start, end, text) edits.
+    """
+    if site.kind == "after":
+        return [(site.end, site.end, " " + statement)]
+    if site.kind == "before":
+        return [(site.start, site.start, statement + " ")]
+    if site.kind == "wrap":
+        return [(site.start, site.start, "{ "), (site.end, site.end, " " + statement + " }")]
+    if site.kind == "wrap-before":
+        return [(site.start, site.start, "{ " + statement + " "), (site.end, site.end, " }")]
+    if site.kind == "body":
+        if data[site.start:site.start + 1] == b"{":
+            return [(site.start + 1, site.start + 1, " " + statement)]
+        return [(site.start, site.start, "{ " + statement + " "), (site.end, site.end, " }")]
+    return []
+
+
+def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented, feed: bool = True,
+                 demote: bool = True) -> dict[str, list[str]]:
+    """Turn inputs into globals fed by uniforms (held) or textures (swept); outputs into globals.
+
+    `feed` False leaves the inputs to a vertex stage; `demote` False leaves the outputs
+    (a vertex stage's are the next stage's inputs).
+
+    Interface blocks become plain declarations (a struct for a named instance), so
+    their members are held, swept and set like any other input or uniform.
+    """
+    declarations, statements = [], []
+    sweep = list(sweep)
+    swept_roots = {_root(p) for p in sweep}
+    known = {v.name for v in info.globals if v.storage in _HELD}
+    for path in sweep:
+        if _root(path) not in known:
+            raise UnknownVariable(path, sorted(known), what="input or uniform to vary")
+
+    def feed_path(path: str, gtype: GlslType) -> None:
+        if path not in sweep:
+            held = "_sdbg_in_" + re.sub(r"\W", "_", path)
+            declarations.append(f"uniform {gtype.name} {held};")
+            statements.append(f"    {path} = {held};")
+            out.held[path] = held
+            return
+        if gtype.is_matrix:
+            raise BadValue(f"cannot sweep '{path}' of type {gtype.name}: only scalars and vectors vary.")
+        tex = f"_sdbg_tex{len(out.swept)}"
+        sampler = {"float": "sampler2D", "int": "isampler2D"}.get(gtype.kind, "usampler2D")
+        declarations.append(f"uniform {sampler} {tex};")
+        swizzle = "xyzw"[: gtype.rows]
+        statements.append(f"    {path} = {gtype.name}(texelFetch({tex}, ivec2(gl_FragCoord.xy), 0).{swizzle});")
+        out.swept[path] = tex
+
+    for block in info.blocks:
+        if (block.storage == "in" and not feed) or (block.storage == "out" and not demote):
+            continue
+        edits.append((*block.span, _plain_block(block, info, swept_roots)))
+    for var in info.globals:
+        if var.storage == "in":
+            if not feed:
+                continue
+            if var.block is None:
+                _strip_qualifier(var, edits, info)
+            for path, gtype in leaf_paths(info, var):
+                feed_path(path, gtype)
+        elif var.storage == "out":
+            if demote and var.block is None:
+                _strip_qualifier(var, edits, info)
+        elif var.storage == "uniform" and var.name in swept_roots:
+            renamed = f"_sdbg_u_{var.name}"
+            if var.block is None:
+                edits.append((*var.name_span, renamed))
+                edits.append((var.decl[1], var.decl[1], f" {_declare(var.type, var.name, var.array)};"))
+            statements.append(f"    {var.name} = {renamed};")
+            out.renamed[var.name] = renamed
+            for path in (p for p in sweep if _root(p) == var.name):
+                m = _PATH_RE.match(path)
+                feed_path(path, path_type(info, var, var.name, m.group(2) if m else "") or _no_type(path))
+    return {"declarations": declarations, "statements": statements}
+
+
+def _root(path: str) -> str:
+    return re.split(r"[.\[]", path, maxsplit=1)[0]
+
+
+def _declare(type_name: str, name: str, array) -> str:
+    return f"{type_name} {name}" + "".join(f"[{a}]" for a in array)
+
+
+def _no_type(path: str):
+    raise BadValue(f"cannot tell the type of '{path}' from the shader's declarations.")
+
+
+def _plain_block(block, info: ShaderInfo, swept_roots) -> str:
+    """An interface block as plain declarations, on as many lines as it had.
+
+    ``in B { vec3 n; } b;`` becomes ``struct B { vec3 n; }; B b;``; an anonymous
+    block's members become globals; ``uniform`` stays on uniforms (a swept one
+    is renamed, with a plain global of the user's name beside it).
+    """
+    data = info.source.encode()
+    newlines = data[block.span[0]:block.span[1]].count(b"\n")
+    uniform = block.storage == "uniform"
+    if block.instance is not None:
+        fields = " ".join(dict.fromkeys(f[3] for f in block.fields))   # `vec3 a, b;` declares two
+        text = f"struct {block.name} {{ {fields} }};"
+        if uniform and block.instance in swept_roots:
+            text += f" uniform {_declare(block.name, '_sdbg_u_' + block.instance, block.array)};"
+            text += f" {_declare(block.name, block.instance, block.array)};"
+        else:
+            text += f" {'uniform ' if uniform else ''}{_declare(block.name, block.instance, block.array)};"
+    else:
+        parts = []
+        for fname, ftype, farr, _ in block.fields:
+            if uniform and fname in swept_roots:
+                parts.append(f"uniform {_declare(ftype, '_sdbg_u_' + fname, farr)}; {_declare(ftype, fname, farr)};")
+            else:
+                parts.append(f"{'uniform ' if uniform else ''}{_declare(ftype, fname, farr)};")
+        text = " ".join(parts)
+    return text + "\n" * newlines
+
+
+def _strip_qualifier(var: Variable, edits, info: ShaderInfo) -> None:
+    """Drop in/out/layout/interpolation qualifiers (keep precision) so the name is a plain global."""
+    if var.qualifier_span is None or any(e[0] == var.qualifier_span[0] for e in edits):
+        return
+    keep = [w for w in re.sub(r"layout\s*\([^)]*\)", " ", var.qualifier).split()
+            if w in ("highp", "mediump", "lowp", "const")]
+    # a qualifier may span lines; keep its newlines so later user lines stay put
+    edits.append((*var.qualifier_span, " ".join(keep) + "\n" * var.qualifier.count("\n")))
+
+
+def _apply(data: bytes, edits: list[tuple[int, int, str]]) -> bytes:
+    """Apply non-overlapping edits; inserts at one offset keep the order they were made in."""
+    order = sorted(range(len(edits)), key=lambda i: (edits[i][0], edits[i][1], i))
+    out, pos = [], 0
+    for i in order:
+        start, end, text = edits[i]
+        if start < pos:
+            raise AssertionError(f"overlapping edits at byte {start}")
+        out.append(data[pos:start])
+        out.append(text.encode())
+        pos = end
+    out.append(data[pos:])
+    return b"".join(out)
+
+
+def _line_start(data: bytes, offset: int) -> int:
+    return data.rfind(b"\n", 0, offset) + 1

@@ -1,0 +1,75 @@
+"""A shader loaded: its source, its parse, its legacy translation and its default scene."""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from .. import legacy, resources
+
+if TYPE_CHECKING:
+    pass
+from ..scene.file import parse_scene
+from ..scene.spec import SceneSpec
+from ..syntax.model import ShaderInfo
+
+
+@dataclass
+class Shader:
+    """A shader as loaded: its name, text and parse."""
+
+    name: str
+    source: str
+    info: ShaderInfo
+    bundled: bool
+    legacy: "legacy.Translation | None" = None    # a GLSL 1.x shader's translation (info is its parse)
+
+    @property
+    def default_scene(self) -> SceneSpec:
+        """A bundled shader's own scene (``<name>.toml`` beside it); empty otherwise."""
+        if not self.bundled:
+            return SceneSpec()
+        return _bundled_scene(self.name)
+
+
+@functools.cache
+def _bundled_scene_file(name: str):
+    """A bundled shader's scene file: its spec, and a pair's vertex stage and mesh (``scenefile.SceneFile``)."""
+    return parse_scene(resources.bundled_text(f"{name}.toml") or "", f"{name}.toml", resources.bundled_folder())
+
+
+def _bundled_scene(name: str) -> SceneSpec:
+    return _bundled_scene_file(name).spec
+
+
+def load(shader: str | Path | Shader, stage: str | None = None) -> Shader:
+    """A shader by path or bundled name (see ``resources.load_shader``).
+
+    A file is read again at every call (it may have been edited); a bundled shader once.
+
+    Args:
+        shader: a path, a bundled shader's name, or a loaded Shader (returned as it is).
+        stage: "vertex" or "fragment" (a legacy shader is translated for it); None: a
+            ``.vert`` file is a vertex shader, anything else a fragment shader.
+    """
+    if isinstance(shader, Shader):
+        return shader
+    name, source, bundled = resources.load_shader(shader)
+    stage = stage or ("vertex" if name.endswith(".vert") else "fragment")
+    info, translation = legacy.parsed(source, name, stage)
+    return Shader(name, source, info, bundled, translation)
+
+
+def _linked(sh: Shader | None, vsh: Shader) -> tuple[Shader | None, Shader]:
+    """Two legacy stages with the built-in arrays they share declared at one size (else they do not link)."""
+    sizes = legacy.link_sizes(sh.legacy if sh else None, vsh.legacy)
+    if not sizes:
+        return sh, vsh
+
+    def again(s: Shader) -> Shader:
+        info, translation = legacy.parsed(s.source, s.name, s.legacy.stage, sizes)
+        return dataclasses.replace(s, info=info, legacy=translation)
+    return again(sh), again(vsh)

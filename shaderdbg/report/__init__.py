@@ -1,0 +1,1 @@
+"""report: results in, JSON for programs, rich tables for people, PNG heatmaps and charts out."""
