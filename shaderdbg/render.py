@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import collections
+import contextlib
 import os
 import re
-from dataclasses import dataclass
+import time
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -96,6 +98,23 @@ class Region:
     height: int
 
 
+@dataclass
+class Clock:
+    """Where a Renderer's GL time went, in seconds, while it was given this clock (``Renderer.clock``).
+
+    On llvmpipe a program is compiled to machine code at its first draw, so that draw counts
+    as compiling (``jit``), not drawing. Draws end with ``ctx.finish()`` so that the
+    rasterizing is charged to the draw, not to the readback.
+    """
+
+    link: float = 0.0
+    jit: float = 0.0
+    draw: float = 0.0
+    readback: float = 0.0
+    programs: int = 0
+    fresh: set = field(default_factory=set, repr=False)     # programs linked, not drawn yet
+
+
 class Renderer:
     """Draws full-screen passes into float/integer targets and reads them back.
 
@@ -112,6 +131,7 @@ class Renderer:
         self._vaos: dict = {}
         self._buffers: dict = {}
         self.compiles = 0
+        self.clock: Clock | None = None
 
     def program(self, vertex: str, fragment: str | None, varyings: tuple[str, ...] = ()):
         """A linked program for these sources (cached). Without a fragment shader, `varyings`
@@ -126,11 +146,18 @@ class Renderer:
             self._programs.move_to_end(key)
             return prog
         import moderngl
+        start = time.perf_counter()
         try:
             prog = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment, varyings=varyings)
         except moderngl.Error as e:
             raise ShaderFailed(_failure(str(e))) from None
+        finally:
+            if self.clock is not None:
+                self.clock.link += time.perf_counter() - start
         self.compiles += 1
+        if self.clock is not None:
+            self.clock.programs += 1
+            self.clock.fresh.add(id(prog))
         self._programs[key] = prog
         while len(self._programs) > self.max_programs:
             self._release(self._programs.popitem(last=False)[1])
@@ -221,6 +248,10 @@ class Renderer:
             textures: sampler uniform name -> texture.
             regions: rectangles to rasterize; None draws the whole frame.
         """
+        with self._drawing(prog):
+            self._draw(prog, fbo, uniforms, textures, regions)
+
+    def _draw(self, prog, fbo, uniforms: dict, textures: dict, regions: list[Region] | None) -> None:
         self._bind(prog, uniforms, textures)
         vao = self._vaos.get(id(prog))
         if vao is None:
@@ -246,18 +277,19 @@ class Renderer:
                 compiler dropped are skipped.
             indices: (M, 3) triangle indices.
         """
-        self._bind(prog, uniforms, textures)
-        vao = self._mesh_vao(prog, attributes, indices)
-        fbo.use()
-        fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-        self.ctx.disable(self.ctx.BLEND | self.ctx.CULL_FACE)
-        self.ctx.enable(self.ctx.DEPTH_TEST)
-        self.ctx.scissor = None
-        try:
-            vao.render(mode=self.ctx.TRIANGLES)
-        finally:
-            self.ctx.disable(self.ctx.DEPTH_TEST)
-            vao.release()
+        with self._drawing(prog):
+            self._bind(prog, uniforms, textures)
+            vao = self._mesh_vao(prog, attributes, indices)
+            fbo.use()
+            fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+            self.ctx.disable(self.ctx.BLEND | self.ctx.CULL_FACE)
+            self.ctx.enable(self.ctx.DEPTH_TEST)
+            self.ctx.scissor = None
+            try:
+                vao.render(mode=self.ctx.TRIANGLES)
+            finally:
+                self.ctx.disable(self.ctx.DEPTH_TEST)
+                vao.release()
 
     def transform(self, prog, uniforms: dict, attributes: dict[str, np.ndarray], count: int,
                   outputs: int) -> np.ndarray:
@@ -272,17 +304,34 @@ class Renderer:
         Returns:
             (count, outputs * 4) uint32.
         """
-        self._bind(prog, uniforms, {})
-        vao = self._mesh_vao(prog, attributes, None)
-        out = self._buffer("feedback", count * outputs * 16)
-        # a surfaceless EGL context has no default framebuffer, and Mesa skips draws
-        # (transform feedback too) while the bound one is incomplete
-        self.framebuffer((1, 1), ("u4",)).use()
-        try:
-            vao.transform(out, mode=self.ctx.POINTS, vertices=count)
-        finally:
-            vao.release()
+        with self._drawing(prog):
+            self._bind(prog, uniforms, {})
+            vao = self._mesh_vao(prog, attributes, None)
+            out = self._buffer("feedback", count * outputs * 16)
+            # a surfaceless EGL context has no default framebuffer, and Mesa skips draws
+            # (transform feedback too) while the bound one is incomplete
+            self.framebuffer((1, 1), ("u4",)).use()
+            try:
+                vao.transform(out, mode=self.ctx.POINTS, vertices=count)
+            finally:
+                vao.release()
         return np.frombuffer(out.read(size=count * outputs * 16), np.uint32).reshape(count, outputs * 4)
+
+    @contextlib.contextmanager
+    def _drawing(self, prog):
+        """Charge a draw to the clock, if there is one: its first draw to ``jit``, the rest to ``draw``."""
+        if self.clock is None:
+            yield
+            return
+        start = time.perf_counter()
+        yield
+        self.ctx.finish()
+        spent = time.perf_counter() - start
+        if id(prog) in self.clock.fresh:
+            self.clock.fresh.discard(id(prog))
+            self.clock.jit += spent
+        else:
+            self.clock.draw += spent
 
     def _bind(self, prog, uniforms: dict, textures: dict) -> None:
         for name, value in uniforms.items():
@@ -320,13 +369,58 @@ class Renderer:
             buf.write(data.tobytes())
         return buf
 
-    @staticmethod
-    def read(fbo, attachment: int, dtype: str, region: Region | None = None) -> np.ndarray:
+    def read(self, fbo, attachment: int, dtype: str, region: Region | None = None) -> np.ndarray:
         """Read one RGBA target back as an (H, W, 4) array (row 0 at the bottom)."""
+        start = time.perf_counter()
+        try:
+            return self._read(fbo, attachment, dtype, region)
+        finally:
+            if self.clock is not None:
+                self.clock.readback += time.perf_counter() - start
+
+    @staticmethod
+    def _read(fbo, attachment: int, dtype: str, region: Region | None) -> np.ndarray:
         w, h = fbo.size
         viewport = (region.x, region.y, region.width, region.height) if region else (0, 0, w, h)
         data = fbo.read(viewport=viewport, components=4, attachment=attachment, dtype=dtype)
         return np.frombuffer(data, dtype=_NUMPY[dtype]).reshape(viewport[3], viewport[2], 4)
+
+
+def gl_value(value: np.ndarray):
+    """A held value as moderngl sets it: a number (or bool), or a flat tuple for vectors and matrices."""
+    items = [bool(v) if value.dtype == np.bool_ else v.item() for v in value]
+    return items[0] if len(items) == 1 else tuple(items)
+
+
+def set_array_elements(prog, uniforms: dict) -> None:
+    """Set the uniform-array elements among `uniforms` (removing them from it).
+
+    moderngl names a uniform array `w`, not `w[0]`: element values are gathered into whole arrays.
+    """
+    for name in [n for n in uniforms if re.search(r"\[\d+\]$", n) and prog.get(n, None) is None]:
+        base, index = re.match(r"^(.*)\[(\d+)\]$", name).groups()
+        member = prog.get(base, None)
+        value = uniforms.pop(name)
+        if member is None or getattr(member, "array_length", 1) <= int(index):
+            continue
+        if member.array_length == 1:     # moderngl takes (and gives) a one-element array as its element
+            member.value = value
+            continue
+        current = list(member.value) if isinstance(member.value, list) else [member.value]
+        current[int(index)] = value
+        member.value = current
+
+
+def uniform_value(prog, name: str):
+    """The value GL reports for a uniform (or an array element) after setting; None where optimised out."""
+    member = prog.get(name, None)
+    if member is None:
+        m = re.match(r"^(.*)\[(\d+)\]$", name)
+        member = prog.get(m.group(1), None) if m else None
+        if member is None:
+            return None
+        return member.value[int(m.group(2))]
+    return member.value
 
 
 #: numpy dtype of each moderngl texel dtype ("f1" is 8-bit UNORM, read back as its bytes)

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .compare.verdict import ulp_distance
 from .errors import NoContext, UsageError
 from .pipeline.inspector import Inspector, default_inspector
 from .pipeline.results import Inspection
@@ -49,26 +50,6 @@ class Tolerance:
                  f"{self.rtol:g} relative" if self.rtol is not None else None]
         text = " or ".join(p for p in parts if p)
         return text or "exact"
-
-
-def ulp_distance(actual: np.ndarray, expected: np.ndarray) -> np.ndarray:
-    """How many float32 values lie between actual and expected (0 when equal; inf for NaN vs number).
-
-    Args:
-        actual, expected: arrays of the same shape.
-
-    Returns:
-        float64 array of ULP distances, exact (computed on the ordered bit patterns).
-    """
-    a = np.atleast_1d(np.asarray(actual, np.float32))
-    e = np.atleast_1d(np.asarray(expected, np.float32))
-    ordered = [np.where(x.view(np.int32) < 0, np.int64(-0x80000000) - x.view(np.int32), x.view(np.int32))
-               .astype(np.int64) for x in (a, e)]
-    dist = np.abs(ordered[0] - ordered[1]).astype(np.float64)
-    nan_a, nan_e = np.isnan(a), np.isnan(e)
-    dist[nan_a != nan_e] = np.inf
-    dist[nan_a & nan_e] = 0
-    return dist.reshape(np.broadcast(np.asarray(actual), np.asarray(expected)).shape)
 
 
 def _inspector(inspector: Inspector | None) -> Inspector:

@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 
 from shaderdbg import BadValue, UsageError, resources
+from shaderdbg.check.references import reference, references
 from shaderdbg.check.run import bundled_with_papers, named_steps, probe_scenes
 from shaderdbg.check.targets import bundled_stages, paper_inputs
-from shaderdbg.compare.paper import PAPERS, Inputs, evaluate, reference, references
+from shaderdbg.compare.paper import PAPERS, Inputs, evaluate
 from shaderdbg.compare.paper.normalmap import UP, decode, encode, from_height, slopes, to_rgba8
 from shaderdbg.compare.paper.tangent import face_tangent, parse_vertex, triangle_tangent
 from shaderdbg.pipeline.shader import load

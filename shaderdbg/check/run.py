@@ -156,54 +156,21 @@ def _line_of(sh: Shader, variable: str) -> int | None:
 
 @contextlib.contextmanager
 def _timed(inspector: Inspector, timings: Timings | None):
-    """Measure link, first-draw compile, draw and readback by wrapping the renderer's calls."""
+    """Charge the renderer's link, first-draw compile, draw and readback time to `timings`."""
     if timings is None:
         yield
         return
     r = inspector.renderer
-    program, read = r.program, render.Renderer.read
-    fresh: set[int] = set()       # programs just linked, not drawn yet
-
-    def timed_program(*a, **kw):
-        t, before = time.perf_counter(), r.compiles
-        try:
-            prog = program(*a, **kw)
-        finally:
-            timings.link += time.perf_counter() - t
-        if r.compiles != before:
-            fresh.add(id(prog))
-            timings.programs += 1
-        return prog
-
-    def timed(run):
-        """A draw (full-screen, a mesh, or a transform-feedback run of a vertex stage)."""
-        def timed_draw(prog, *a, **kw):
-            t = time.perf_counter()
-            out = run(prog, *a, **kw)
-            r.ctx.finish()            # charge the rasterizing to the draw, not the readback
-            spent = time.perf_counter() - t
-            if id(prog) in fresh:
-                fresh.discard(id(prog))
-                timings.jit += spent
-            else:
-                timings.draw += spent
-            return out
-        return timed_draw
-
-    def timed_read(*a, **kw):
-        t = time.perf_counter()
-        try:
-            return read(*a, **kw)
-        finally:
-            timings.readback += time.perf_counter() - t
-    r.program = timed_program
-    r.draw, r.draw_mesh, r.transform = timed(r.draw), timed(r.draw_mesh), timed(r.transform)
-    render.Renderer.read = staticmethod(timed_read)
+    r.clock = clock = render.Clock()
     try:
         yield
     finally:
-        del r.program, r.draw, r.draw_mesh, r.transform
-        render.Renderer.read = staticmethod(read)
+        r.clock = None
+        timings.link += clock.link
+        timings.jit += clock.jit
+        timings.draw += clock.draw
+        timings.readback += clock.readback
+        timings.programs += clock.programs
 
 
 class Checker:

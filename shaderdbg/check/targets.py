@@ -16,10 +16,12 @@ from pathlib import Path
 
 from .. import resources
 from ..compare import paper as papers
+from ..compare.paper.registry import Inputs, StageInputs, vertex_inputs
 from ..errors import BadValue, UsageError
 from ..pipeline.shader import Shader, load
+from ..pipeline.vertex import prepare as prepare_vertex
 from ..scene.file import SceneFile, parse_scene
-from ..scene.spec import SceneSpec, parse_size
+from ..scene.spec import SceneSpec, parse_size, resolve
 
 try:
     import tomllib
@@ -196,13 +198,17 @@ def probe_scenes(name: str) -> list[ProbeScene]:
     return scenes
 
 
-def paper_inputs(name: str, probe: ProbeScene):
-    """A pair's paper inputs in a probe scene, worked out without GL against its bundled stages.
+def paper_inputs(name: str, probe: ProbeScene) -> StageInputs:
+    """A pair's paper inputs in a probe scene, worked out without GL against its bundled stages,
+    as ``Inspector.inspect`` feeds the stages.
 
     Returns:
-        ``paper.pair.StageInputs``.
+        The StageInputs: the vertex stage's inputs per vertex, the mesh's triangles, the fragment inputs.
     """
-    from ..compare.paper.pair import stage_inputs
     own = bundled_stages(name)
-    return stage_inputs(own.fragment, own.vertex, probe.spec, probe.mesh or "quad", probe.detail or 16,
-                        probe.vertices)
+    vstage, f_spec = prepare_vertex(own.vertex, own.fragment.info, probe.spec, probe.mesh or "quad",
+                                    probe.detail or 16, probe.vertices, own.fragment.name)
+    scene = resolve(own.fragment.info, f_spec)
+    for path in [p for p, b in scene.bindings.items() if b.variable.storage == "in"]:
+        del scene.bindings[path]      # interpolated from the vertex stage
+    return StageInputs(vertex_inputs(vstage), vstage.mesh.mesh.indices, Inputs.of_scene(scene))

@@ -11,6 +11,7 @@ from ..decode.encodings import ENCODINGS, parse_range
 from ..pipeline.inspector import Inspector
 from ..pipeline.shader import load
 from ..report import data as report
+from ..report.files import check_writable
 from ..scene.geometry import MESHES
 from ..scene.spec import parse_point
 from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options
@@ -71,7 +72,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     """
     points = [parse_point(p) for p in at]
     if image:
-        report.check_writable(image, force)
+        check_writable(image, force)
     if shader is None and scene_file is None and vert is None:
         shader = DEFAULT_SHADER
     with_mesh = vert is not None or scene_file is not None

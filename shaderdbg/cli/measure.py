@@ -9,6 +9,7 @@ import click
 from ..decode.encodings import ENCODINGS
 from ..pipeline.inspector import Inspector
 from ..report import data as report
+from ..report.files import check_writable
 from ..scene.spec import parse_point, parse_size
 from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options
 
@@ -47,7 +48,7 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
     """
     from ..report import hazards as hazard_report
     if image:
-        report.check_writable(image, force)
+        check_writable(image, force)
     points = [parse_point(p) for p in at]
     insp = Inspector(renderer).hazard_map(shader, **scene_kwargs(sets, vary, vary_y, texture, size),
                                           at=points or None, scene=scene_file)
@@ -92,7 +93,7 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
 
     from ..measure import bench as bench_mod
     if not no_chart:
-        report.check_writable(chart_path, force, option="--chart")
+        check_writable(chart_path, force, option="--chart")
     chosen = tuple(parse_size(s) for s in sizes) or (bench_mod.QUICK_SIZES if quick else bench_mod.SIZES)
     runs = bench_mod.plan(chosen, encodings=encodings or None)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())

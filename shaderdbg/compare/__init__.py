@@ -36,6 +36,6 @@ from .ops import (
     transpose,
     vec,
 )
-from .verdict import Verdict, judge, tightest, ulp_unit
+from .verdict import Verdict, judge, tightest, ulp_distance, ulp_unit
 
-__all__ = ['Approx', 'FLUSH', 'SPEC', 'SUBTEXEL', 'ULP', 'exact', 'lift', 'Cond', 'add', 'clamp', 'compare', 'cross', 'div', 'dot', 'fract', 'inversesqrt', 'length', 'matvec', 'max_', 'min_', 'mix', 'mul', 'normalize', 'pow_', 'reflect', 'select', 'splat', 'sqrt', 'texture', 'texture_size', 'transpose', 'vec', 'Verdict', 'judge', 'tightest', 'ulp_unit']
+__all__ = ['Approx', 'FLUSH', 'SPEC', 'SUBTEXEL', 'ULP', 'exact', 'lift', 'Cond', 'add', 'clamp', 'compare', 'cross', 'div', 'dot', 'fract', 'inversesqrt', 'length', 'matvec', 'max_', 'min_', 'mix', 'mul', 'normalize', 'pow_', 'reflect', 'select', 'splat', 'sqrt', 'texture', 'texture_size', 'transpose', 'vec', 'Verdict', 'judge', 'tightest', 'ulp_unit', 'ulp_distance']

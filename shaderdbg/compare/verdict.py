@@ -112,3 +112,23 @@ def judge(actual: np.ndarray, captured: np.ndarray, paper: Approx, reached: np.n
         verdict.max_error_abs = float(err[compared].max())
         verdict.max_error_ulp = float((err / unit)[compared].max())
     return verdict
+
+
+def ulp_distance(actual: np.ndarray, expected: np.ndarray) -> np.ndarray:
+    """How many float32 values lie between actual and expected (0 when equal; inf for NaN vs number).
+
+    Args:
+        actual, expected: arrays of the same shape.
+
+    Returns:
+        float64 array of ULP distances, exact (computed on the ordered bit patterns).
+    """
+    a = np.atleast_1d(np.asarray(actual, np.float32))
+    e = np.atleast_1d(np.asarray(expected, np.float32))
+    ordered = [np.where(x.view(np.int32) < 0, np.int64(-0x80000000) - x.view(np.int32), x.view(np.int32))
+               .astype(np.int64) for x in (a, e)]
+    dist = np.abs(ordered[0] - ordered[1]).astype(np.float64)
+    nan_a, nan_e = np.isnan(a), np.isnan(e)
+    dist[nan_a != nan_e] = np.inf
+    dist[nan_a & nan_e] = 0
+    return dist.reshape(np.broadcast(np.asarray(actual), np.asarray(expected)).shape)

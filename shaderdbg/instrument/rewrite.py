@@ -5,9 +5,9 @@ from __future__ import annotations
 import re
 import string
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from .. import resources
-from ..decode.encodings import Encoding
 from ..errors import BadValue, UnknownVariable, UsageError
 from ..syntax.model import ShaderInfo, Site, Variable
 from ..types import GlslType
@@ -22,6 +22,9 @@ from .plan import (
     leaf_paths,
     path_type,
 )
+
+if TYPE_CHECKING:      # a type only: the encoding is handed in, and decode comes after this stage
+    from ..decode.encodings import Encoding
 
 
 @dataclass

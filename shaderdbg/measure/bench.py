@@ -120,7 +120,7 @@ def _round_robin(calls: dict, reps: int, before=None) -> dict[str, float]:
 
 def _row(name: str, size, variable: str, warm: float, compiled: float, ref, insp) -> BenchRow:
     """Errors of one inspection against the exact one, over the ok pixels' components."""
-    from ..testing import ulp_distance
+    from ..compare.verdict import ulp_distance
     ok = ref.states == 0
     want, got = ref.values[ok].astype(np.float64), insp.values[ok].astype(np.float64)
     with np.errstate(invalid="ignore"):

@@ -144,7 +144,7 @@ def shading_scenes(inspector: Inspector | None = None, scenes=SCENES) -> list[Sc
         bound on the GPU's error there (inf where GLSL leaves the result undefined).
     """
     from ..compare.paper import Inputs, evaluate
-    from ..testing import ulp_distance
+    from ..compare.verdict import ulp_distance
     inspector = inspector or default_inspector()
     out = []
     for scene in scenes:

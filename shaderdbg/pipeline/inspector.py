@@ -194,7 +194,7 @@ class Inspector:
         except render.ShaderFailed as e:
             raise self._compile_error(vsh, inst, e.failure) from None
         uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0, **_stage_uniforms(vstage)}
-        _set_arrays(prog, uniforms)
+        render.set_array_elements(prog, uniforms)
         raw = r.transform(prog, uniforms, vstage.mesh.attributes, vstage.mesh.count, len(vertexstage.VARYINGS))
         meta, values = raw[None, :, :4], raw[None, :, 4:]
         codes = meta[..., 1][meta[..., 3] != 0]
@@ -219,7 +219,7 @@ class Inspector:
             if b.swept:
                 textures[inst.swept[path]] = r.input_texture(inst.swept[path], b.value)
             elif b.value is not None:
-                uniforms[_gl_name(inst, path)] = _gl_value(b.value)
+                uniforms[_gl_name(inst, path)] = render.gl_value(b.value)
         for name, (_, pixels) in scene.textures.items():
             textures[name] = r.image_texture((sh.name, name, pixels.tobytes()), pixels)
         for name, kind in scene.samplers.items():
@@ -228,7 +228,7 @@ class Inspector:
         if vstage is not None:
             uniforms.update(_stage_uniforms(vstage))
         uniforms.update(enc.uniforms())
-        _set_arrays(prog, uniforms)
+        render.set_array_elements(prog, uniforms)
         layout = _layout(enc, watch is not None)
         if vstage is None:
             fbo = r.framebuffer(scene.size, layout)
@@ -254,7 +254,7 @@ class Inspector:
                                                           textures, regions, vstage))
         partial = regions is not None or vstage is not None
         frame = decode_frame(meta, raw, enc, gtype, rendered if partial else None, flag_raw)
-        reported = {path: _read_uniform(prog, _gl_name(inst, path)) for path, b in scene.bindings.items()
+        reported = {path: render.uniform_value(prog, _gl_name(inst, path)) for path, b in scene.bindings.items()
                     if b.variable.storage == "uniform" and not b.swept}
         hazards = hazard_map.decode(watch.sites, fired, frame.states) if watch else None
         return Inspection(sh.name, inst.plan, gtype, frame, scene, reported, enc, render.describe(r.ctx),
@@ -282,11 +282,11 @@ class Inspector:
         """Read a target whole, or just the drawn regions; returns (H, W, 4) and the drawn mask."""
         w, h = size
         if regions is None:
-            return render.Renderer.read(fbo, attachment, dtype), np.ones((h, w), bool)
+            return self.renderer.read(fbo, attachment, dtype), np.ones((h, w), bool)
         out = np.zeros((h, w, 4), render.NUMPY_DTYPES[dtype])
         mask = np.zeros((h, w), bool)
         for reg in regions:
-            out[reg.y:reg.y + reg.height, reg.x:reg.x + reg.width] = render.Renderer.read(fbo, attachment, dtype, reg)
+            out[reg.y:reg.y + reg.height, reg.x:reg.x + reg.width] = self.renderer.read(fbo, attachment, dtype, reg)
             mask[reg.y:reg.y + reg.height, reg.x:reg.x + reg.width] = True
         return out, mask
 
@@ -374,8 +374,8 @@ def _elements(var, translation) -> list[str]:
 
 def _stage_uniforms(vstage) -> dict:
     """The vertex stage's uniforms: held ones and its matrices (defaults and derived included)."""
-    out = {p: _gl_value(b.value) for p, b in vstage.uniforms.bindings.items() if b.value is not None}
-    out.update({name: _gl_value(value) for name, (value, _, _) in vstage.mesh.matrices.items()})
+    out = {p: render.gl_value(b.value) for p, b in vstage.uniforms.bindings.items() if b.value is not None}
+    out.update({name: render.gl_value(value) for name, (value, _, _) in vstage.mesh.matrices.items()})
     return out
 
 
@@ -424,38 +424,6 @@ def _gl_name(inst: Instrumented, path: str) -> str:
         return inst.held[path]
     root = re.split(r"[.\[]", path, maxsplit=1)[0]
     return inst.renamed.get(root, root) + path[len(root):]
-
-
-def _gl_value(value: np.ndarray):
-    items = [bool(v) if value.dtype == np.bool_ else v.item() for v in value]
-    return items[0] if len(items) == 1 else tuple(items)
-
-
-def _set_arrays(prog, uniforms: dict) -> None:
-    """moderngl names a uniform array `w`, not `w[0]`: gather element values into whole arrays."""
-    for name in [n for n in uniforms if re.search(r"\[\d+\]$", n) and prog.get(n, None) is None]:
-        base, index = re.match(r"^(.*)\[(\d+)\]$", name).groups()
-        member = prog.get(base, None)
-        value = uniforms.pop(name)
-        if member is None or getattr(member, "array_length", 1) <= int(index):
-            continue
-        if member.array_length == 1:     # moderngl takes (and gives) a one-element array as its element
-            member.value = value
-            continue
-        current = list(member.value) if isinstance(member.value, list) else [member.value]
-        current[int(index)] = value
-        member.value = current
-
-
-def _read_uniform(prog, name: str):
-    member = prog.get(name, None)
-    if member is None:
-        m = re.match(r"^(.*)\[(\d+)\]$", name)
-        member = prog.get(m.group(1), None) if m else None
-        if member is None:
-            return None
-        return member.value[int(m.group(2))]
-    return member.value
 
 
 _default: Inspector | None = None

@@ -8,10 +8,10 @@ from pathlib import Path
 import numpy as np
 
 from ..decode.encodings import Flag
-from ..errors import UsageError
 from ..pipeline.results import Inspection, PixelValue
 from ..syntax.model import ShaderInfo
 from ..types import GlslType, State
+from .files import format_number, save_png
 
 
 def default_pixels(size: tuple[int, int]) -> list[tuple[int, int]]:
@@ -287,39 +287,6 @@ def _list(items) -> str:
     return ", ".join(format_number(i) for i in items) if isinstance(items, list) else format_number(items)
 
 
-def format_number(v) -> str:
-    """Floats as their shortest float32 spelling (the value GL holds)."""
-    return str(np.float32(v)) if isinstance(v, float) else str(v)
-
-
-PNG_MARK = ("Software", "shaderdbg")
-
-
-def check_writable(path: str | Path, force: bool = False, option: str = "--image") -> None:
-    """Refuse to replace a file that shaderdbg did not write (unless forced).
-
-    Args:
-        option: the option that named the file, for the message.
-
-    Raises:
-        UsageError: the file exists and is not a shaderdbg PNG, or its folder is missing.
-    """
-    from PIL import Image
-    p = Path(path)
-    if p.suffix.lower() != ".png":
-        raise UsageError(f"{option} '{path}': the image is a PNG; name the file *.png.")
-    if not p.exists() or force:
-        return
-    try:
-        with Image.open(p) as im:
-            ours = im.info.get(PNG_MARK[0]) == PNG_MARK[1]
-    except OSError:
-        ours = False
-    if not ours:
-        raise UsageError(f"'{path}' exists and was not written by shaderdbg; "
-                         f"choose another name or pass --force to replace it.")
-
-
 def write_heatmap(insp: Inspection, path: str | Path) -> Path:
     """A false-colour PNG of every component (NaN, Inf, discarded, unreached marked).
 
@@ -342,17 +309,6 @@ def write_heatmap(insp: Inspection, path: str | Path) -> Path:
         title += f" — {insp.encoding.name}: {flagged} components flagged (shown as read back)"
     from .heatmap import heatmap  # Pillow only when an image is asked for
     return save_png(heatmap(values, insp.states, title=title, component_names=names), path)
-
-
-def save_png(image, path: str | Path) -> Path:
-    """Save a Pillow image as a PNG marked "Software: shaderdbg" (see ``check_writable``)."""
-    from PIL.PngImagePlugin import PngInfo
-    meta = PngInfo()
-    meta.add_text(*PNG_MARK)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    image.save(path, pnginfo=meta)
-    return path
 
 
 def vars_rows(info: ShaderInfo, legacy=None) -> list[dict]:

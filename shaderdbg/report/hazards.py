@@ -57,7 +57,7 @@ def write_map(insp, path: str | Path) -> Path:
     Returns:
         The path written.
     """
-    from .data import save_png
+    from .files import save_png
     from .heatmap import heatmap
     hmap = insp.hazards
     fired = [s for s in _ordered(hmap.sites) if hmap.count(s)]

@@ -7,7 +7,7 @@ from rich.console import Console
 from rich.table import Table
 from rich.text import Text
 
-from .data import format_number
+from .files import format_number
 
 _VERDICT_STYLE = {"exact": "green", "within promise": "cyan", "flagged": "yellow", "SILENT": "bold red"}
 #: these tables are wide; where the output is not a terminal (a pipe, a file) they get this width

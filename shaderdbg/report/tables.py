@@ -12,6 +12,7 @@ from ..pipeline.results import Inspection
 from ..syntax.model import ShaderInfo
 from ..types import State
 from . import data as report
+from .files import format_number
 
 _STATE_STYLE = {State.OK: "green", State.DISCARDED: "yellow", State.UNREACHED: "red",
                 State.NOT_RENDERED: "dim"}
@@ -137,7 +138,7 @@ def print_vertices(console: Console, insp, indices: list[int]) -> None:
 
 
 def _stat(v) -> str:
-    return "—" if v is None else report.format_number(v)
+    return "—" if v is None else format_number(v)
 
 
 def vars_table(console: Console, info: ShaderInfo, name: str, legacy=None) -> None:

@@ -21,65 +21,7 @@ import numpy as np
 from ...errors import UsageError
 from ..approx import Approx
 from .raster import Raster
-from .registry import PAPERS, Inputs, Paper, Steps
-
-
-@dataclass
-class StageInputs:
-    """What a pair's paper is worked from.
-
-    Attributes:
-        vertex: the vertex stage's attributes, matrices and uniforms, (1, N, C) each.
-        indices: (M, 3) the mesh's triangles, in drawing order.
-        fragment: the fragment stage's uniforms and textures per pixel (its inputs come from
-            the raster); None for a vertex stage alone.
-    """
-
-    vertex: Inputs
-    indices: np.ndarray
-    fragment: Inputs | None = None
-
-    @classmethod
-    def of_inspection(cls, insp) -> "StageInputs":
-        """From an inspection with a vertex stage (``Inspection`` on a mesh, or ``VertexInspection``)."""
-        fragment = Inputs.of_scene(insp.scene, insp.uniforms) if hasattr(insp, "scene") else None
-        return cls(vertex_inputs(insp.stage), insp.stage.mesh.mesh.indices, fragment)
-
-
-def vertex_inputs(vstage) -> Inputs:
-    """A vertex stage's inputs (``vertexstage.VertexStage``) as the paper reads them: (1, N, C) per name.
-
-    Attributes are the mesh's (as GL received them, float32), matrices as set or their
-    identity and derived defaults, the other uniforms as held.
-    """
-    n = vstage.mesh.count
-    arrays = {name: a.astype(np.float64).reshape(1, n, -1) for name, a in vstage.mesh.attributes.items()}
-    for name, (value, _, _) in vstage.mesh.matrices.items():
-        arrays[name] = np.broadcast_to(np.asarray(value, np.float64), (1, n, np.size(value)))
-    for path, b in vstage.uniforms.bindings.items():
-        if b.value is not None and b.value.ndim == 1:
-            arrays[path] = np.broadcast_to(b.value.astype(np.float64), (1, n, b.value.size))
-    return Inputs(arrays, {}, (n, 1))
-
-
-def stage_inputs(fragment, vertex, spec, mesh: str, detail: int, vertices: dict | None) -> StageInputs:
-    """A pair's inputs worked out from its scene without GL, as ``Inspector.inspect`` feeds the stages.
-
-    Args:
-        fragment, vertex: the loaded shaders (``session.Shader``).
-        spec: the whole scene (``SceneSpec``).
-        mesh, detail, vertices: the geometry.
-
-    Returns:
-        The StageInputs.
-    """
-    from ...pipeline.vertex import prepare
-    from ...scene.spec import resolve
-    vstage, f_spec = prepare(vertex, fragment.info, spec, mesh, detail, vertices, fragment.name)
-    scene = resolve(fragment.info, f_spec)
-    for path in [p for p, b in scene.bindings.items() if b.variable.storage == "in"]:
-        del scene.bindings[path]      # interpolated from the vertex stage
-    return StageInputs(vertex_inputs(vstage), vstage.mesh.mesh.indices, Inputs.of_scene(scene))
+from .registry import PAPERS, Inputs, Paper, StageInputs, Steps
 
 
 @dataclass(frozen=True)

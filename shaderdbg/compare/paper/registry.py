@@ -48,10 +48,9 @@ class Inputs:
         """From an Inspection: the values its scene held or swept, per pixel (``Inspection.input``).
 
         An inspection with a vertex stage (a fragment one on a mesh, or a VertexInspection)
-        gives ``pair.StageInputs``: the vertex stage's inputs per vertex, and the mesh.
+        gives ``StageInputs``: the vertex stage's inputs per vertex, and the mesh.
         """
         if getattr(insp, "stage", None) is not None:
-            from .pair import StageInputs
             return StageInputs.of_inspection(insp)
         return cls.of_scene(insp.scene, insp.uniforms)
 
@@ -69,6 +68,44 @@ class Inputs:
         if name not in self.textures:
             raise UsageError(f"the paper needs sampler '{name}', which the shader does not declare.")
         return self.textures[name]
+
+
+def vertex_inputs(vstage) -> Inputs:
+    """A vertex stage's inputs (``vertexstage.VertexStage``) as the paper reads them: (1, N, C) per name.
+
+    Attributes are the mesh's (as GL received them, float32), matrices as set or their
+    identity and derived defaults, the other uniforms as held.
+    """
+    n = vstage.mesh.count
+    arrays = {name: a.astype(np.float64).reshape(1, n, -1) for name, a in vstage.mesh.attributes.items()}
+    for name, (value, _, _) in vstage.mesh.matrices.items():
+        arrays[name] = np.broadcast_to(np.asarray(value, np.float64), (1, n, np.size(value)))
+    for path, b in vstage.uniforms.bindings.items():
+        if b.value is not None and b.value.ndim == 1:
+            arrays[path] = np.broadcast_to(b.value.astype(np.float64), (1, n, b.value.size))
+    return Inputs(arrays, {}, (n, 1))
+
+
+@dataclass
+class StageInputs:
+    """What a pair's paper is worked from.
+
+    Attributes:
+        vertex: the vertex stage's attributes, matrices and uniforms, (1, N, C) each.
+        indices: (M, 3) the mesh's triangles, in drawing order.
+        fragment: the fragment stage's uniforms and textures per pixel (its inputs come from
+            the raster); None for a vertex stage alone.
+    """
+
+    vertex: Inputs
+    indices: np.ndarray
+    fragment: Inputs | None = None
+
+    @classmethod
+    def of_inspection(cls, insp) -> "StageInputs":
+        """From an inspection with a vertex stage (``Inspection`` on a mesh, or ``VertexInspection``)."""
+        fragment = Inputs.of_scene(insp.scene, insp.uniforms) if hasattr(insp, "scene") else None
+        return cls(vertex_inputs(insp.stage), insp.stage.mesh.mesh.indices, fragment)
 
 
 @dataclass

@@ -1,0 +1,53 @@
+"""How reports write numbers and files: floats by their float32 spelling, PNGs marked as ours (never over a user's file)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import UsageError
+
+
+def format_number(v) -> str:
+    """Floats as their shortest float32 spelling (the value GL holds)."""
+    return str(np.float32(v)) if isinstance(v, float) else str(v)
+
+
+PNG_MARK = ("Software", "shaderdbg")
+
+
+def check_writable(path: str | Path, force: bool = False, option: str = "--image") -> None:
+    """Refuse to replace a file that shaderdbg did not write (unless forced).
+
+    Args:
+        option: the option that named the file, for the message.
+
+    Raises:
+        UsageError: the file exists and is not a shaderdbg PNG, or its folder is missing.
+    """
+    from PIL import Image
+    p = Path(path)
+    if p.suffix.lower() != ".png":
+        raise UsageError(f"{option} '{path}': the image is a PNG; name the file *.png.")
+    if not p.exists() or force:
+        return
+    try:
+        with Image.open(p) as im:
+            ours = im.info.get(PNG_MARK[0]) == PNG_MARK[1]
+    except OSError:
+        ours = False
+    if not ours:
+        raise UsageError(f"'{path}' exists and was not written by shaderdbg; "
+                         f"choose another name or pass --force to replace it.")
+
+
+def save_png(image, path: str | Path) -> Path:
+    """Save a Pillow image as a PNG marked "Software: shaderdbg" (see ``check_writable``)."""
+    from PIL.PngImagePlugin import PngInfo
+    meta = PngInfo()
+    meta.add_text(*PNG_MARK)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    image.save(path, pnginfo=meta)
+    return path
