@@ -51,6 +51,7 @@ def function_imports() -> list[str]:
     for path in sorted(ROOT.rglob("*.py")):
         tree = ast.parse(path.read_text())
         top = {id(n) for n in tree.body}
+        top |= {id(m) for n in tree.body if isinstance(n, ast.If) for m in ast.walk(n)}   # TYPE_CHECKING
         for node in ast.walk(tree):
             if isinstance(node, (ast.Import, ast.ImportFrom)) and id(node) not in top:
                 found.append(f"{path.relative_to(ROOT.parent)}:{node.lineno}")
@@ -64,7 +65,7 @@ def main() -> None:
     for comp in found:
         print("  " + " <-> ".join(comp))
     nested = function_imports()
-    print(f"imports inside functions (TYPE_CHECKING blocks count as top level): {len(nested)}")
+    print(f"imports inside functions: {len(nested)}")
     for line in nested:
         print("  " + line)
     print("lines per module:")

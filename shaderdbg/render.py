@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import NoContext
+from .errors import BadValue, NoContext
 
 RENDERERS = ("llvmpipe", "softpipe")
 RENDERER_ENV = "SHADERDBG_RENDERER"
@@ -36,7 +36,6 @@ def context(renderer: str | None = None):
     global _context, _context_renderer
     renderer = renderer or os.environ.get(RENDERER_ENV) or None
     if renderer is not None and renderer not in RENDERERS:
-        from .errors import BadValue
         raise BadValue(f"unknown renderer '{renderer}' (known: {', '.join(RENDERERS)}).")
     if _context is not None:
         if renderer is not None and renderer != _context_renderer:
@@ -47,7 +46,7 @@ def context(renderer: str | None = None):
         # Mesa reads the driver choice when EGL initialises, so it must be set first
         os.environ["GALLIUM_DRIVER"] = renderer
     try:
-        import moderngl
+        import moderngl  # moderngl only once GL is needed
         ctx = moderngl.create_context(standalone=True, backend="egl", require=330)
     except Exception as e:  # moderngl raises plain Exceptions for missing libraries
         raise NoContext(f"{type(e).__name__}: {e}") from None
@@ -145,7 +144,7 @@ class Renderer:
         if prog is not None:
             self._programs.move_to_end(key)
             return prog
-        import moderngl
+        import moderngl  # moderngl only once GL is needed
         start = time.perf_counter()
         try:
             prog = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment, varyings=varyings)

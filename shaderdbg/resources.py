@@ -6,7 +6,7 @@ import functools
 from importlib import resources
 from pathlib import Path
 
-from .errors import ShaderNotFound
+from .errors import ShaderNotFound, close_matches
 
 SHADER_SUFFIXES = (".frag", ".vert")
 
@@ -86,7 +86,6 @@ def load_shader(spec: str | Path) -> tuple[str, str, bool]:
         return name, bundled_text(bundled[name]), True
     if path.suffix in SHADER_SUFFIXES or "/" in name:
         raise ShaderNotFound(f"shader file '{spec}' does not exist.")
-    from .errors import close_matches
     near = close_matches(name, list(bundled))
     hint = f" Did you mean {', '.join(near)}?" if near else ""
     raise ShaderNotFound(f"'{spec}' is neither a shader file nor a bundled shader "

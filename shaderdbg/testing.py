@@ -16,10 +16,17 @@ from pathlib import Path
 
 import numpy as np
 
-from .compare.verdict import ulp_distance
+from .check.targets import bundled_scene_file
+from .compare import paper
+from .compare.paper.registry import RAN, SKIPPED
+from .compare.verdict import judge, tightest, ulp_distance
 from .errors import NoContext, UsageError
 from .pipeline.inspector import Inspector, default_inspector
 from .pipeline.results import Inspection
+from .pipeline.shader import load
+from .pipeline.vertex import VertexInspection
+from .report.data import describe_input, format_value, inputs
+from .scene.spec import SceneSpec
 from .types import State
 
 #: where heatmaps of failed assertions go (the pytest plugin's --shaderdbg-failures sets it)
@@ -153,7 +160,6 @@ def compare(insp: Inspection, expected: np.ndarray, tol: Tolerance, pixels: tupl
     lines = [f"Not equal to tolerance ({tol}) for `{insp.variable}`{what} in {insp.shader}",
              f"Mismatched pixels: {np.count_nonzero(~pixel_ok)} / {len(xs)} "
              f"({100 * np.count_nonzero(~pixel_ok) / len(xs):.1f}%)  [x, y: GL window coordinates]"]
-    from .report.data import format_value
     bad = np.nonzero(~pixel_ok)[0]
     for i in bad[:SHOWN_PIXELS]:
         x, y = int(xs[i]), int(ys[i])
@@ -200,7 +206,6 @@ def assert_finite(shader, variable: str, *, inspector: Inspector | None = None, 
     finite = np.isfinite(insp.values[ys, xs].astype(np.float64)).all(axis=-1)
     bad = [(int(x), int(y)) for x, y, f, c in zip(xs, ys, finite, insp.frame.captured[ys, xs]) if c and not f]
     if bad:
-        from .report.data import format_value
         _fail_at(insp, f"is not finite at {len(bad)} / {len(xs)} pixels", bad,
                  lambda x, y: format_value(insp.values[y, x], insp.gtype))
     return insp
@@ -272,12 +277,6 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
             fragment was discarded before it (or where no triangle covers the pixel).
     """
     __tracebackhide__ = True
-    from .check.targets import bundled_scene_file
-    from .compare import paper
-    from .compare.paper.registry import RAN, SKIPPED
-    from .pipeline.shader import load
-    from .pipeline.vertex import VertexInspection
-    from .scene.spec import SceneSpec
     name = against or str(shader)
     base = load(name).default_scene
     spec = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}),
@@ -306,7 +305,6 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
                              + ", ".join(f"({x}, {y})" for x, y in bad[:SHOWN_PIXELS]))
     keep = reached[ys, xs] == RAN
     ys, xs = ys[keep], xs[keep]
-    from .compare.verdict import tightest
     budget = step.value.tolerance(insp.states.shape)
     least_abs, least_ulp = tightest(step.value, budget, (ys, xs))
     tol = _PaperTolerance(atol=budget[ys, xs][:, None], label=f"the GLSL 4.60 budget of {name}'s paper, "
@@ -318,7 +316,6 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
 def _compare_vertices(insp, runs, hit: int | None, name: str) -> None:
     """A vertex step against its paper, vertex by vertex; raise in numpy.testing's style."""
     __tracebackhide__ = True
-    from .compare.verdict import judge
     step = runs[(hit or len(runs)) - 1]
     verdict = judge(insp.values[None], insp.captured[None], step.value)
     if verdict.passed:
@@ -329,7 +326,6 @@ def _compare_vertices(insp, runs, hit: int | None, name: str) -> None:
              f"in {insp.shader}",
              f"Mismatched vertices: {len(verdict.failing)} / {len(insp.values)} "
              f"({100 * len(verdict.failing) / len(insp.values):.1f}%)"]
-    from .report.data import format_value
     for i, _ in verdict.failing[:SHOWN_PIXELS]:
         got = "no value" if not insp.captured[i] else format_value(insp.values[i], insp.gtype)
         err = float(np.max(np.abs(insp.values[i].astype(np.float64) - expected[i])))
@@ -374,7 +370,6 @@ def _expected_array(expected, insp: Inspection) -> np.ndarray:
 
 
 def _held_text(insp: Inspection) -> str:
-    from .report.data import describe_input, inputs
     return "; ".join(f"{name} = {describe_input(entry)}" for name, entry in inputs(insp).items()) or "none"
 
 

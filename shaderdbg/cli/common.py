@@ -28,7 +28,7 @@ def fail(err: ShaderDbgError) -> None:
     if isinstance(err, CompileError) and err.line:
         source = _source_of(err.path)
         if source:
-            from rich.syntax import Syntax
+            from rich.syntax import Syntax  # loaded when the command runs: cold start-up
             out.print(Syntax(source, "glsl", line_numbers=True, highlight_lines={err.line},
                              line_range=(max(1, err.line - 2), err.line + 2)))
     if err.detail:

@@ -77,7 +77,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         shader = DEFAULT_SHADER
     with_mesh = vert is not None or scene_file is not None
     if vertex_lists:
-        from ..pipeline.vertex import parse_vertex_option
+        from ..pipeline.vertex import parse_vertex_option  # loaded when the command runs: cold start-up
     insp = Inspector(renderer).inspect(
         shader, variable, line=line, hit=hit, function=function, **scene_kwargs(sets, vary, vary_y, texture, size),
         at=None if (image or not points or with_mesh) else points, encoding=encoding,
@@ -90,7 +90,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     if image:
         written = report.write_heatmap(insp, image)
         console(stderr=True).print(f"heatmap written to {written}", highlight=False)
-    from .paper import print_paper
+    from .paper import print_paper  # loaded when the command runs: cold start-up
     if as_json:
         click.echo(json.dumps({**report.to_json(insp, pixels),
                                **({"paper": print_paper(insp, pixels, True)} if paper else {})}))
@@ -102,7 +102,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
 
 
 def _report_vertices(insp, as_json: bool) -> None:
-    from ..pipeline.vertex import default_vertices
+    from ..pipeline.vertex import default_vertices  # loaded when the command runs: cold start-up
     indices = default_vertices(len(insp.states))
     if as_json:
         click.echo(json.dumps(report.vertices_json(insp, None)))
@@ -131,7 +131,7 @@ def vars_command(shader, as_json):
                                "legacy": sh.legacy.rows() if sh.legacy else [],
                                "parse_gaps": [{"line": l, "text": t} for l, t in sh.info.errors]}))
     else:
-        from ..report import tables
+        from ..report import tables  # loaded when the command runs: cold start-up
         tables.vars_table(console(), sh.info, sh.name, sh.legacy)
 
 

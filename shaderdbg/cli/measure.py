@@ -46,7 +46,7 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
 
         shaderdbg hazards --shader my.frag --vary t=-1:1 --image hazards.png --json
     """
-    from ..report import hazards as hazard_report
+    from ..report import hazards as hazard_report  # loaded when the command runs: cold start-up
     if image:
         check_writable(image, force)
     points = [parse_point(p) for p in at]
@@ -89,6 +89,7 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
 
         shaderdbg bench --csv out/bench.csv --chart out/bench.png
     """
+    # loaded when the command runs: cold start-up
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     from ..measure import bench as bench_mod
@@ -135,7 +136,7 @@ def stability(renderer, as_json):
 
         shaderdbg stability --json
     """
-    from ..measure import stability as stab
+    from ..measure import stability as stab  # loaded when the command runs: cold start-up
     inspector = Inspector(renderer)
     matrix = stab.encoding_matrix(inspector)
     scenes = stab.shading_scenes(inspector)

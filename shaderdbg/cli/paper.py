@@ -17,6 +17,7 @@ RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]
 
 def _progress_bar():
     """A rich progress bar on stderr, and the callback that drives it."""
+    # loaded when the command runs: cold start-up
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
     err = console(stderr=True)
     bar = Progress(TextColumn("checking"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
@@ -68,7 +69,7 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, as_json):
 
         shaderdbg check my_gouraud.vert my_gouraud.frag --against gouraud
     """
-    from ..check.run import Checker, Timings, bundled_with_papers
+    from ..check.run import Checker, Timings, bundled_with_papers  # loaded when the command runs: cold start-up
     from ..check.targets import targets as targets_of
     from ..pipeline.inspector import Inspector
     from ..report import paper as paperview
@@ -115,6 +116,7 @@ def tangent(vertices, as_json):
 
         shaderdbg tangent --json -- -1,0,0:0,0 1,0,0:1,0 0,1,0:0,1
     """
+    # loaded when the command runs: cold start-up
     from ..compare.paper.tangent import face_tangent, parse_vertex, triangle_tangent
     from ..report import paper as paperview
     v1, v2, v3 = (parse_vertex(v) for v in vertices)
@@ -133,7 +135,7 @@ def print_paper(insp, pixels, as_json: bool) -> dict | None:
     Raises:
         UsageError: the shader is not a bundled one with a paper, or the variable is not a paper step.
     """
-    from ..compare import paper
+    from ..compare import paper  # loaded when the command runs: cold start-up
     from ..report import paper as paperview
     steps = paper.evaluate(insp.shader, paper.Inputs.of_inspection(insp))
     if insp.variable not in steps.steps:

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..compare.verdict import ulp_distance
 from ..decode.encodings import ENCODINGS
 from ..pipeline.inspector import Inspector
 
@@ -120,7 +121,6 @@ def _round_robin(calls: dict, reps: int, before=None) -> dict[str, float]:
 
 def _row(name: str, size, variable: str, warm: float, compiled: float, ref, insp) -> BenchRow:
     """Errors of one inspection against the exact one, over the ok pixels' components."""
-    from ..compare.verdict import ulp_distance
     ok = ref.states == 0
     want, got = ref.values[ok].astype(np.float64), insp.values[ok].astype(np.float64)
     with np.errstate(invalid="ignore"):

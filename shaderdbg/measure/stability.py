@@ -7,6 +7,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import resources
+from ..compare.paper import Inputs, evaluate
+from ..compare.verdict import ulp_distance
 from ..decode.encodings import ENCODINGS, Flag
 from ..pipeline.inspector import Inspector, default_inspector
 from ..pipeline.shader import Shader
@@ -143,8 +145,6 @@ def shading_scenes(inspector: Inspector | None = None, scenes=SCENES) -> list[Sc
         One SceneResult per scene; "paper" is ``shaderdbg.paper``'s blinn_phong, and "bound" its
         bound on the GPU's error there (inf where GLSL leaves the result undefined).
     """
-    from ..compare.paper import Inputs, evaluate
-    from ..compare.verdict import ulp_distance
     inspector = inspector or default_inspector()
     out = []
     for scene in scenes:

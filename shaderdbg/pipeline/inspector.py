@@ -107,7 +107,7 @@ class Inspector:
             spec = given.merged_over(sh.default_scene) if sh.bundled else given
             paired = _bundled_scene_file(sh.name) if sh.bundled and vert is None else None
             if paired is not None and paired.vert and hazards:   # the map runs on the fragment stage alone
-                from . import vertex as vertexstage
+                from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
                 spec = given.merged_over(vertexstage.split_scene(sh.default_scene, sh.info,
                                                                  load(paired.vert, "vertex").info)[0])
             elif paired is not None and paired.vert:               # a bundled pair: its vertex stage and mesh
@@ -155,7 +155,7 @@ class Inspector:
             spec, expression, vertices, held, vheld = legacy.prepare_stages(fl, vsh.legacy, spec, probe.expression,
                                                                            which, vertices)
             probe = dataclasses.replace(probe, expression=expression)
-            from . import vertex as vertexstage
+            from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
             vstage, f_spec = vertexstage.prepare(vsh, sh.info if sh else None, spec, mesh, detail, vertices,
                                                  sh.name if sh else "", fl)
             vstage.legacy = vheld
@@ -187,7 +187,7 @@ class Inspector:
 
     def _run_vertex(self, vsh: Shader, inst: Instrumented, vstage) -> "vertexstage.VertexInspection":
         """Run an instrumented vertex shader once per mesh vertex; decode the capture per vertex."""
-        from . import vertex as vertexstage
+        from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
         r = self.renderer
         try:
             prog = r.program((vsh.legacy.preamble if vsh.legacy else "") + inst.source, None, vertexstage.VARYINGS)

@@ -35,7 +35,7 @@ def write_chart(summary: list[dict], path: str | Path, title: str = "") -> Path:
         UsageError: matplotlib is not installed.
     """
     try:
-        from matplotlib.figure import Figure
+        from matplotlib.figure import Figure  # only where a person reads the output or an image is asked for
         from matplotlib.lines import Line2D
         from matplotlib.ticker import FixedLocator, NullLocator
     except ImportError:

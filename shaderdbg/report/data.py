@@ -12,6 +12,7 @@ from ..pipeline.results import Inspection, PixelValue
 from ..syntax.model import ShaderInfo
 from ..types import GlslType, State
 from .files import format_number, save_png
+from .hazards import sites_json
 
 
 def default_pixels(size: tuple[int, int]) -> list[tuple[int, int]]:
@@ -130,7 +131,6 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
 
 
 def _hazard_json(insp: Inspection) -> list[dict]:
-    from .hazards import sites_json
     return sites_json(insp.hazards)
 
 

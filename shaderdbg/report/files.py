@@ -26,7 +26,7 @@ def check_writable(path: str | Path, force: bool = False, option: str = "--image
     Raises:
         UsageError: the file exists and is not a shaderdbg PNG, or its folder is missing.
     """
-    from PIL import Image
+    from PIL import Image  # only where a person reads the output or an image is asked for
     p = Path(path)
     if p.suffix.lower() != ".png":
         raise UsageError(f"{option} '{path}': the image is a PNG; name the file *.png.")
@@ -44,7 +44,7 @@ def check_writable(path: str | Path, force: bool = False, option: str = "--image
 
 def save_png(image, path: str | Path) -> Path:
     """Save a Pillow image as a PNG marked "Software: shaderdbg" (see ``check_writable``)."""
-    from PIL.PngImagePlugin import PngInfo
+    from PIL.PngImagePlugin import PngInfo  # only where a person reads the output or an image is asked for
     meta = PngInfo()
     meta.add_text(*PNG_MARK)
     path = Path(path)

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from ..instrument.hazards import HazardMap, HazardSite
+from .files import save_png
 
 
 def site_json(hmap: HazardMap, site: HazardSite) -> dict:
@@ -29,6 +30,7 @@ def _ordered(sites: list[HazardSite]) -> list[HazardSite]:
 
 def print_hazards(console, hmap: HazardMap, limit: int = 3) -> None:
     """The sites that fired, with their first pixels; then how many were watched."""
+    # rich only where a person reads the output: --json never loads it
     from rich import box
     from rich.table import Table
     from rich.text import Text
@@ -46,7 +48,7 @@ def print_hazards(console, hmap: HazardMap, limit: int = 3) -> None:
         shown = " ".join(f"{x},{y}" for x, y in where[:limit]) + (" …" if len(where) > limit else "")
         call = f"{s.variable} = …" if s.variable else s.text
         table.add_row(str(s.line), s.function, call, Text(s.kind, style="bold red"), str(len(where)), shown)
-    from .measure import print_wide
+    from .measure import print_wide   # rich, as above
     print_wide(console, table)
 
 
@@ -57,8 +59,7 @@ def write_map(insp, path: str | Path) -> Path:
     Returns:
         The path written.
     """
-    from .files import save_png
-    from .heatmap import heatmap
+    from .heatmap import heatmap  # only where a person reads the output or an image is asked for
     hmap = insp.hazards
     fired = [s for s in _ordered(hmap.sites) if hmap.count(s)]
     panels = [hmap.any] + [hmap.fired[..., s.index] for s in fired]

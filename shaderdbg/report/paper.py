@@ -129,7 +129,7 @@ def failure_text(c: ShaderCheck) -> str:
 
 def print_check(console, c: ShaderCheck) -> None:
     """A rich table: per step its line, worst error and tolerance (ULP and absolute), share used, verdict."""
-    from rich import box
+    from rich import box  # only where a person reads the output or an image is asked for
     from rich.table import Table
     from rich.text import Text
     against = "its own paper" if c.against == c.shader else f"the paper of {c.against}"
@@ -203,7 +203,7 @@ def side_by_side(insp: Inspection, step: Step, pixels: list[tuple[int, int]]) ->
 
 def print_side_by_side(console, insp: Inspection, step: Step, pixels: list[tuple[int, int]]) -> None:
     """A rich table of GPU and paper per pixel, and the verdict over the whole frame."""
-    from rich import box
+    from rich import box  # only where a person reads the output or an image is asked for
     from rich.table import Table
     from rich.text import Text
     verdict, rows = side_by_side(insp, step, pixels)

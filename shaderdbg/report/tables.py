@@ -10,9 +10,10 @@ from rich.text import Text
 
 from ..pipeline.results import Inspection
 from ..syntax.model import ShaderInfo
-from ..types import State
+from ..types import State, glsl_type
 from . import data as report
 from .files import format_number
+from .hazards import print_hazards
 
 _STATE_STYLE = {State.OK: "green", State.DISCARDED: "yellow", State.UNREACHED: "red",
                 State.NOT_RENDERED: "dim"}
@@ -69,7 +70,6 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         Text(f"statistics over the {s['ok']} ok pixels", style="bold"), st, counts, Text(""),
         Text("held constant / swept", style="bold"), held))
     if insp.hazards is not None:
-        from .hazards import print_hazards
         print_hazards(console, insp.hazards)
     if insp.legacy is not None:
         _translated(console, insp.legacy.translation, "")
@@ -105,7 +105,6 @@ def _broke(p) -> bool:
 
 
 def _float_type(components: int):
-    from ..types import glsl_type
     return glsl_type("float" if components == 1 else f"vec{components}")
 
 

@@ -13,7 +13,7 @@ Families: ``lighting``, ``texture``, ``bump`` (fragment shaders); ``shading`` an
 
 from __future__ import annotations
 
-from ...errors import UsageError
+from ...errors import UsageError, close_matches
 from . import bump, bump_vertex, lighting, shading, texture  # noqa: F401  (each registers its papers)
 from .registry import EITHER, PAPERS, RAN, SKIPPED, Inputs, Paper, Step, Steps
 
@@ -25,7 +25,6 @@ def paper_of(shader: str) -> Paper:
         UsageError: no bundled shader of that name has a paper.
     """
     if shader not in PAPERS:
-        from ...errors import close_matches
         near = close_matches(shader, list(PAPERS))
         hint = f" Did you mean {', '.join(near)}?" if near else ""
         raise UsageError(f"no paper for '{shader}' (papers: {', '.join(sorted(PAPERS))}).{hint}")
