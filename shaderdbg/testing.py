@@ -255,7 +255,7 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
                  set: dict | None = None, vary: dict | None = None, vary_y: dict | None = None,
                  textures: dict | None = None, size=None, at=None, stage: str | None = None,
                  inspector: Inspector | None = None):
-    """Assert that `variable` has its paper value (``shaderdbg.paper``) within the GLSL 4.60 budget.
+    """Assert that `variable` has its paper value (``shaderdbg.compare.paper``) within the GLSL 4.60 budget.
 
     Args:
         shader: a bundled shader's name, or a path to an edited copy of one (with `against`;

@@ -6,6 +6,9 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from click.testing import CliRunner
+
+from shaderdbg.cli import cli
 
 pytest_plugins = ["pytester"]
 
@@ -26,3 +29,14 @@ def shader_file(tmp_path):
         path.write_text(source)
         return str(path)
     return write
+
+
+def run_cli(*args: str, code: int = 0):
+    """Run the command line in-process (exceptions not caught) and check its exit code.
+
+    Returns:
+        click's Result: ``stdout``, ``stderr``, ``exit_code``.
+    """
+    result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
+    assert result.exit_code == code, (result.stdout, result.stderr)
+    return result

@@ -1,4 +1,4 @@
-// GLSL 1.10/1.20 built-ins in core 3.30 terms (used by legacy.py); one declaration a line.
+// GLSL 1.10/1.20 built-ins in core 3.30 terms (used by shaderdbg/legacy); one declaration a line.
 // A legacy shader's built-in gl_X becomes sdbg_gl_X; only the lines a shader needs are
 // joined onto one of its own lines, so its line numbers stay its own.
 

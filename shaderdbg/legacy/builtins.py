@@ -104,7 +104,7 @@ CORE = {"gl_FragCoord", "gl_FrontFacing", "gl_PointCoord", "gl_FragDepth", "gl_C
 UNSUPPORTED = {"gl_ClipPlane", "gl_Point", "gl_TextureEnvColor", "gl_EyePlaneS", "gl_EyePlaneT",
                "gl_EyePlaneR", "gl_EyePlaneQ", "gl_ObjectPlaneS", "gl_ObjectPlaneT", "gl_ObjectPlaneR",
                "gl_ObjectPlaneQ"}
-#: attributes the mesh supplies (meshscene recognises their translated names), gl_MultiTexCoordN as one;
+#: attributes the mesh supplies (scene/mesh.py recognises their translated names), gl_MultiTexCoordN as one;
 #: the others (gl_Color, gl_SecondaryColor, gl_FogCoord) are GL's current values unless given
 MESH_ATTRIBUTES = {"gl_Vertex": "position (w = 1)", "gl_Normal": "normal",
                    "gl_MultiTexCoord": "uv as (s, t, 0, 1)"}

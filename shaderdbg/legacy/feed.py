@@ -24,7 +24,7 @@ def _feed(stages: list[Translation], spec: SceneSpec, vertices: dict, probe: str
     Every legacy uniform a stage declares is held: at the value given, else derived,
     else OpenGL 2.1's default, the same value in both stages. A built-in input is held
     (GL's initial value unless given) or swept, unless `interpolated`: then it is left
-    to the vertex stage (and a value given for it to ``vertexstage.split_scene``, which
+    to the vertex stage (and a value given for it to ``pipeline.vertex.split_scene``, which
     refuses it). gl_Color, gl_SecondaryColor and gl_FogCoord attributes are GL's current
     values unless given; the mesh supplies the other attributes.
 

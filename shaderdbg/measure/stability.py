@@ -142,7 +142,7 @@ def shading_scenes(inspector: Inspector | None = None, scenes=SCENES) -> list[Sc
     """Run each scene on the bundled blinn_phong shader with the hazard map on.
 
     Returns:
-        One SceneResult per scene; "paper" is ``shaderdbg.paper``'s blinn_phong, and "bound" its
+        One SceneResult per scene; "paper" is ``shaderdbg.compare.paper``'s blinn_phong, and "bound" its
         bound on the GPU's error there (inf where GLSL leaves the result undefined).
     """
     inspector = inspector or default_inspector()

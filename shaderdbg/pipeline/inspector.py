@@ -28,7 +28,7 @@ from .shader import Shader, _bundled_scene_file, _linked, load
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
 META_DTYPE = "u4"
 FLAGS_TARGET, FLAGS_DTYPE = 1 + VALUE_TARGETS, "u2"    # the flags side channel (encodings.Flag codes)
-HAZARD_DTYPE = "u4"      # targets 6 and 7 with --hazards (hazards.py)
+HAZARD_DTYPE = "u4"      # targets 6 and 7 with --hazards (instrument/hazards.py)
 
 
 class Inspector:
@@ -77,7 +77,7 @@ class Inspector:
             mesh, detail: the mesh ("triangle", "quad", "plane", "cube", "sphere") and its subdivisions.
             vertices: attribute -> explicit per-vertex values ("v;v;v" or a list).
             stage: "vertex" or "fragment", when the name is declared in both.
-            scene: a scene file (TOML, see ``scenefile``); what is given here wins over it.
+            scene: a scene file (TOML, see ``scene.file``); what is given here wins over it.
 
         Returns:
             The Inspection (a VertexInspection for a vertex-stage variable).

@@ -37,7 +37,7 @@ class Shader:
 
 @functools.cache
 def _bundled_scene_file(name: str):
-    """A bundled shader's scene file: its spec, and a pair's vertex stage and mesh (``scenefile.SceneFile``)."""
+    """A bundled shader's scene file: its spec, and a pair's vertex stage and mesh (``scene.file.SceneFile``)."""
     return parse_scene(resources.bundled_text(f"{name}.toml") or "", f"{name}.toml", resources.bundled_folder())
 
 

@@ -29,7 +29,7 @@ class VertexStage:
         source: what is compiled for fragment inspections: its text, or a legacy shader's
             translation with its preamble.
         info: its parse (a legacy shader's translation's).
-        mesh: the mesh, attributes and matrices (``meshscene.VertexScene``).
+        mesh: the mesh, attributes and matrices (``scene.mesh.VertexScene``).
         uniforms: its other uniforms, held (``scene.Scene``), a legacy shader's
             fixed-function state among them.
         legacy: a legacy shader's translation and state, for reports (``legacy.LegacyState``).
@@ -139,7 +139,7 @@ def prepare(vert, finfo: ShaderInfo | None, spec: SceneSpec, mesh: str, detail: 
         vert: the loaded vertex shader (``session.Shader``; a legacy one's translation is compiled).
         finfo: the fragment shader's parse (None for a vertex-only inspection).
         spec: the whole scene as given, in compiled names (``legacy.prepare_stages``).
-        mesh, detail, vertices: the geometry (see ``meshscene.resolve_vertex``).
+        mesh, detail, vertices: the geometry (see ``scene.mesh.resolve_vertex``).
         fname: the fragment shader's name, for messages.
         flegacy: the fragment shader's ``legacy.Translation`` (None: a core shader).
 

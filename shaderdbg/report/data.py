@@ -1,4 +1,4 @@
-"""Inspections as data: statistics, JSON, value formatting, heatmap PNGs (terminal tables are in tables.py)."""
+"""Inspections as data: statistics, JSON, value formatting, heatmap PNGs (terminal tables are in report/tables.py)."""
 
 from __future__ import annotations
 
@@ -213,7 +213,7 @@ def vertices_json(insp, indices: list[int] | None = None) -> dict:
     """A vertex-stage inspection as a JSON-ready dict: `vertices` instead of `pixels`.
 
     Args:
-        insp: a ``vertexstage.VertexInspection``.
+        insp: a ``pipeline.vertex.VertexInspection``.
         indices: which vertices to list; None lists all.
     """
     indices = range(len(insp.states)) if indices is None else indices

@@ -40,8 +40,8 @@ def _parse_cached(source: str) -> ShaderInfo:
 
 @functools.lru_cache(maxsize=64)
 def syntax_tree(source: str) -> tree_sitter.Tree:
-    """The tree-sitter tree of GLSL source, for passes that rewrite it (legacy.py) or look at
-    its calls (hazards.py). Cached: treat it as read-only.
+    """The tree-sitter tree of GLSL source, for passes that rewrite it (legacy/) or look at
+    its calls (instrument/hazards.py). Cached: treat it as read-only.
 
     Args:
         source: the shader's text.

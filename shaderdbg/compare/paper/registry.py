@@ -71,7 +71,7 @@ class Inputs:
 
 
 def vertex_inputs(vstage) -> Inputs:
-    """A vertex stage's inputs (``vertexstage.VertexStage``) as the paper reads them: (1, N, C) per name.
+    """A vertex stage's inputs (``pipeline.vertex.VertexStage``) as the paper reads them: (1, N, C) per name.
 
     Attributes are the mesh's (as GL received them, float32), matrices as set or their
     identity and derived defaults, the other uniforms as held.

@@ -13,14 +13,13 @@ import json
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
-from conftest import SHADERS
 from PIL import Image
-from test_legacy import MV, P, colmajor
 
 import shaderdbg
 from shaderdbg import CompileError, State, legacy, resources
-from shaderdbg.cli import cli
+from tests.conftest import SHADERS
+from tests.conftest import run_cli as run
+from tests.legacy.test_legacy import MV, P, colmajor
 
 F32 = np.float32
 LEGACY = SHADERS / "legacy"
@@ -508,10 +507,6 @@ def test_an_unknown_name_among_the_inputs_lists_legacy_names(gl):
 # -- the command line ---------------------------------------------------------------------
 
 
-def run(*args, code=0):
-    result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
-    assert result.exit_code == code, (result.stdout, result.stderr)
-    return result
 
 
 def test_cli_inspect_json_names_the_legacy_state(gl, tmp_path):

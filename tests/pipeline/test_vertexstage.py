@@ -7,11 +7,11 @@ import json
 import numpy as np
 import pytest
 from click.testing import CliRunner
-from conftest import SHADERS
 
 from shaderdbg import BadValue, State, UnknownVariable, UsageError
 from shaderdbg.cli import cli
 from shaderdbg.scene.geometry import interpolate, mesh
+from tests.conftest import SHADERS
 
 STAGE = SHADERS / "stage"
 F32 = np.float32

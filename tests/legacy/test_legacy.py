@@ -10,11 +10,11 @@ import math
 
 import numpy as np
 import pytest
-from conftest import SHADERS
 
 from shaderdbg import BadValue, CompileError, UnknownVariable, UsageError, legacy
 from shaderdbg.scene.spec import SceneSpec
 from shaderdbg.syntax.tree import parse, syntax_tree
+from tests.conftest import SHADERS
 
 LEGACY = SHADERS / "legacy"
 

@@ -9,10 +9,9 @@ import sys
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
 from PIL import Image
 
-from shaderdbg.cli import cli
+from tests.conftest import run_cli as run
 
 BAD = """#version 330 core
 in vec3 n;
@@ -34,10 +33,6 @@ void main() {
 """
 
 
-def run(*args, code=0):
-    result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
-    assert result.exit_code == code, (result.stdout, result.stderr)
-    return result
 
 
 def test_inspect_json_matches_the_api(gl):

@@ -10,7 +10,7 @@ from click.testing import CliRunner
 from shaderdbg.cli import cli
 from shaderdbg.cli.common import EXIT_CODES
 
-README = (Path(__file__).parent.parent / "README.md").read_text()
+README = (Path(__file__).parents[2] / "README.md").read_text()
 
 
 @pytest.mark.parametrize("name", sorted(cli.commands))

@@ -19,7 +19,7 @@ from shaderdbg.pipeline.shader import load
 from shaderdbg.pipeline.vertex import split_scene
 from shaderdbg.scene.spec import load_image, resolve
 
-TEXTURES = Path(__file__).parent.parent / "shaders" / "textures"
+TEXTURES = Path(__file__).parents[2] / "shaders" / "textures"
 HANDOUT = ("0,20,0:0,0", "20,20,0:1,0", "0,0,0:0,1")
 
 

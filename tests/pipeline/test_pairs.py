@@ -7,21 +7,18 @@ import re
 
 import pytest
 from click.testing import CliRunner
-from test_check import _assigned_line
 
 from shaderdbg import resources
 from shaderdbg.check.run import bundled_with_papers, named_steps
 from shaderdbg.check.targets import bundled_pair, bundled_scene_file
 from shaderdbg.cli import cli
 from shaderdbg.testing import assert_paper
+from tests.check.test_check import _assigned_line
+from tests.conftest import run_cli as run
 
 PAIRS = [n for n in bundled_with_papers() if bundled_pair(n)]
 
 
-def run(*args, code=0):
-    result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
-    assert result.exit_code == code, (result.stdout, result.stderr)
-    return result
 
 
 def sources(pair: str) -> dict[str, str]:

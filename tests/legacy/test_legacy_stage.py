@@ -16,15 +16,14 @@ import json
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
-from conftest import SHADERS
 from PIL import Image
 
 from shaderdbg import State
-from shaderdbg.cli import cli
 from shaderdbg.scene.geometry import interpolate, mesh
 from shaderdbg.scene.mesh import _fit
 from shaderdbg.types import glsl_type
+from tests.conftest import SHADERS
+from tests.conftest import run_cli as run
 
 F32 = np.float32
 LEGACY = SHADERS / "legacy"
@@ -286,10 +285,6 @@ def test_front_colours_and_texcoords_are_interpolated(gl, shader_file):
 
 # -- reports -----------------------------------------------------------------------------
 
-def run(*args, code=0):
-    result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
-    assert result.exit_code == code, (result.stdout, result.stderr)
-    return result
 
 
 def test_cli_vertex_json_names_the_legacy_state():

@@ -8,13 +8,12 @@ import sys
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
 from PIL import Image
 
-from shaderdbg.cli import cli
 from shaderdbg.errors import UsageError
 from shaderdbg.measure import bench
 from shaderdbg.report import chart
+from tests.conftest import run_cli as run
 
 
 def row(encoding, warm, max_ulp, size=(4, 4), max_abs=None):
@@ -68,10 +67,6 @@ def test_bench_errors_against_the_exact_bits(shaderdbg_inspector):
     assert all(r.warm_ms > 0 and r.compile_ms > 0 and r.values == 4 * 4 * 3 for r in rows)
 
 
-def run(*args, code=0):
-    result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
-    assert result.exit_code == code, (result.stdout, result.stderr)
-    return result
 
 
 def test_bench_command_writes_csv_and_chart(gl, tmp_path):

@@ -18,14 +18,11 @@ from shaderdbg.cli import cli
 from shaderdbg.compare.paper import Inputs, evaluate
 from shaderdbg.pipeline.shader import load
 from shaderdbg.testing import assert_paper
+from tests.conftest import run_cli as run
 
 STEPS = [(s, step.variable, step.runs, step.stage) for s in bundled_with_papers() for step in named_steps(s)]
 
 
-def run(*args, code=0):
-    result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
-    assert result.exit_code == code, (result.stdout, result.stderr)
-    return result
 
 
 @pytest.mark.parametrize("shader, variable, runs, stage", STEPS,

@@ -12,20 +12,19 @@ import json
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
-from conftest import SHADERS
 from PIL import Image
-from test_capture import line_of
-from test_instrument import line_map
 
 from shaderdbg import resources
-from shaderdbg.cli import cli
 from shaderdbg.decode.encodings import ENCODINGS
 from shaderdbg.errors import UsageError
 from shaderdbg.instrument import hazards
 from shaderdbg.instrument.plan import Probe, plan_capture
 from shaderdbg.instrument.rewrite import instrument
 from shaderdbg.syntax.tree import parse
+from tests.conftest import SHADERS
+from tests.conftest import run_cli as run
+from tests.instrument.test_instrument import line_map
+from tests.pipeline.test_capture import line_of
 
 MAP = "hazard_map.frag"
 MAP_PATH = str(SHADERS / MAP)
@@ -169,10 +168,6 @@ def test_hazards_only_at_the_pixels_drawn(gl):
 
 # -- the command line -----------------------------------------------------------------
 
-def run(*args, code=0):
-    result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
-    assert result.exit_code == code, (result.stdout, result.stderr)
-    return result
 
 
 def test_hazards_json_and_png(gl, tmp_path):

@@ -14,10 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import SHADERS
 
 import shaderdbg
 from shaderdbg import State
+from tests.conftest import SHADERS
 
 F32 = np.float32
 

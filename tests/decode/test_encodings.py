@@ -13,12 +13,8 @@ import re
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
-from conftest import SHADERS
-from test_capture import T_SET, _type_cases
 
 from shaderdbg import resources
-from shaderdbg.cli import cli
 from shaderdbg.decode.encodings import (
     CHECK_INF,
     CHECK_NAN,
@@ -32,6 +28,9 @@ from shaderdbg.decode.encodings import (
 from shaderdbg.decode.frame import CAPTURED_BIT, FLAGGED_BIT, decode_frame, unpack_flags
 from shaderdbg.errors import BadValue
 from shaderdbg.types import glsl_type
+from tests.conftest import SHADERS
+from tests.conftest import run_cli as run
+from tests.pipeline.test_capture import T_SET, _type_cases
 
 F32 = np.float32
 SWEEP = str(SHADERS / "encode_sweep.frag")
@@ -243,10 +242,6 @@ def test_flags_follow_the_sweep(gl):
     assert some.at(0, 0).flags.tolist() == [want[0, 0]] and some.at(7, 1).flags.tolist() == [want[1, 7]]
 
 
-def run(*args, code=0):
-    result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
-    assert result.exit_code == code, (result.stdout, result.stderr)
-    return result
 
 
 def test_json_pixels_carry_flags(gl):

@@ -14,11 +14,11 @@ import re
 import numpy as np
 import pytest
 from click.testing import CliRunner
-from test_encodings import half_toward_zero, rgba8_model
 
 from shaderdbg import resources
 from shaderdbg.cli import cli
 from shaderdbg.measure import stability
+from tests.decode.test_encodings import half_toward_zero, rgba8_model
 
 F32 = np.float32
 EXPECTED = np.array([p for _, p in stability.REGIMES], np.uint32).view(F32)
