@@ -333,7 +333,7 @@ from shaderdbg.report import data as report
 from shaderdbg.decode import encoding
 from shaderdbg.instrument import Probe, instrument, plan_capture
 from shaderdbg.scene import SceneSpec, resolve
-from shaderdbg.session import Inspector, load
+from shaderdbg.pipeline import Inspector, load
 import moderngl
 mark("import moderngl (lazy in render.context)")
 ctx = render.context()
