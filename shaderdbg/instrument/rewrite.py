@@ -48,7 +48,7 @@ class Instrumented:
     """An instrumented fragment shader."""
 
     source: str
-    plan: CapturePlan
+    plan: CapturePlan | None
     held: dict[str, str] = field(default_factory=dict)     # input/uniform path -> uniform holding it
     swept: dict[str, str] = field(default_factory=dict)    # input/uniform path -> texture sweeping it
     renamed: dict[str, str] = field(default_factory=dict)  # user uniform -> its new name
@@ -74,25 +74,11 @@ def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[s
     Returns:
         The instrumented source, with the names of the uniforms and textures that feed it.
     """
-    if info.version is None or info.version < 330:
-        found = f"#version {info.version}" if info.version else "no #version"
-        raise UsageError(f"the shader declares {found}; shaderdbg needs GLSL 3.30 or later "
-                         f"(#version 330 core).")
-    data = info.source.encode()
-    edits: list[tuple[int, int, str]] = []
-    main = info.function("main")
-    if main is None:
-        raise UsageError("the shader has no main() function.")
-    edits.append((*main.name_span, USER_MAIN))
-    out = Instrumented("", plan)
-    vertex = stage == "vertex"
-    inputs = _wire_inputs(info, sweep, edits, out, feed=fed_inputs and not vertex, demote=not vertex)
-    for start, end, function in info.discards:
-        func = info.function(function)
-        tail = " return;" if func is not None and func.return_type == "void" else ""
-        edits.append((start, end, "{ _sdbg_discard();" + tail + " }"))
+    base = rewrite_base(info, sweep, stage, fed_inputs)
     capture = f"if (_sdbg_take()) _sdbg_capture({' '.join(plan.probe.expression.split())});"
-    out.capture = capture
+    out = base.out
+    out.plan, out.capture = plan, capture
+    edits = base.edits + base.discard_edits()
     entry, exit_ = [], []
     for site in plan.sites:
         if site.kind == "entry":
@@ -100,22 +86,77 @@ def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[s
         elif site.kind == "exit":
             exit_.append("    " + capture)
         else:
-            edits.extend(site_edits(site, capture, data))
+            edits.extend(site_edits(site, capture, base.data))
     if extension is not None:
         edits.extend(extension.edits)
-    body = _apply(data, edits)
-    stage_define = ["#define SDBG_VERTEX"] if vertex else []
+    stage_define = ["#define SDBG_VERTEX"] if stage == "vertex" else []
     runtime = "\n".join([*stage_define, resources.glsl("capture"), enc.source(),
-                         *([extension.runtime] if extension else []), *inputs["declarations"]])
-    cut = _line_start(data, info.first_declaration)
-    first_line = data[:cut].count(b"\n") + 1
-    head, tail = body[:cut].decode(), body[cut:].decode()
+                         *([extension.runtime] if extension else []), *base.declarations])
     wrapper = string.Template(resources.glsl("main_wrapper")).substitute(
-        inputs="\n".join(inputs["statements"]), entry="\n".join(entry), exit="\n".join(exit_),
+        inputs="\n".join(base.statements), entry="\n".join(entry), exit="\n".join(exit_),
         finish=extension.finish if extension else "")
-    out.source = (f"{head}#line 1 {SOURCE_RUNTIME}\n{runtime}\n#line {first_line} {SOURCE_USER}\n{tail}"
-                  f"\n#line 1 {SOURCE_WRAPPER}\n{wrapper}")
+    out.source = base.assemble(edits, runtime, wrapper)
     return out
+
+
+@dataclass
+class Base:
+    """What every rewrite of a shader shares: ``main`` renamed, inputs wired, outputs demoted.
+
+    Attributes:
+        info: the parse; data: its source as bytes.
+        edits: the renaming and wiring edits.
+        declarations, statements: the feeding uniforms/textures, and the wrapper's statements that
+            copy them into the demoted inputs.
+        out: the Instrumented being built (held, swept, renamed).
+    """
+
+    info: ShaderInfo
+    data: bytes
+    edits: list[tuple[int, int, str]]
+    declarations: list[str]
+    statements: list[str]
+    out: Instrumented
+
+    def discard_edits(self, before=lambda start, function: "") -> list[tuple[int, int, str]]:
+        """Each `discard` made a flag (and a return, in a void function), `before(start, function)`
+        run first: the fragment is reported as discarded, and nothing after it is recorded."""
+        edits = []
+        for start, end, function in self.info.discards:
+            func = self.info.function(function)
+            tail = " return;" if func is not None and func.return_type == "void" else ""
+            edits.append((start, end, "{ " + before(start, function) + "_sdbg_discard();" + tail + " }"))
+        return edits
+
+    def assemble(self, edits: list[tuple[int, int, str]], runtime: str, wrapper: str) -> str:
+        """The new source: the user's head (``#version``, extensions), the runtime, the edited user code
+        on its own lines, then the wrapper ``main`` (each in its ``#line`` source string)."""
+        body = _apply(self.data, edits)
+        cut = _line_start(self.data, self.info.first_declaration)
+        first_line = self.data[:cut].count(b"\n") + 1
+        head, tail = body[:cut].decode(), body[cut:].decode()
+        return (f"{head}#line 1 {SOURCE_RUNTIME}\n{runtime}\n#line {first_line} {SOURCE_USER}\n{tail}"
+                f"\n#line 1 {SOURCE_WRAPPER}\n{wrapper}")
+
+
+def rewrite_base(info: ShaderInfo, sweep: list[str] = (), stage: str = "fragment", fed_inputs: bool = True) -> Base:
+    """Start a rewrite: check the version, rename ``main``, wire the inputs (see ``instrument``).
+
+    Raises:
+        UsageError: a shader below GLSL 3.30, or one without ``main``.
+    """
+    if info.version is None or info.version < 330:
+        found = f"#version {info.version}" if info.version else "no #version"
+        raise UsageError(f"the shader declares {found}; shaderdbg needs GLSL 3.30 or later "
+                         f"(#version 330 core).")
+    main = info.function("main")
+    if main is None:
+        raise UsageError("the shader has no main() function.")
+    edits: list[tuple[int, int, str]] = [(*main.name_span, USER_MAIN)]
+    out = Instrumented("", None)
+    vertex = stage == "vertex"
+    inputs = _wire_inputs(info, sweep, edits, out, feed=fed_inputs and not vertex, demote=not vertex)
+    return Base(info, info.source.encode(), edits, inputs["declarations"], inputs["statements"], out)
 
 
 def site_edits(site: Site, statement: str, data: bytes) -> list[tuple[int, int, str]]:

@@ -48,7 +48,7 @@ def print_hazards(console, hmap: HazardMap, limit: int = 3) -> None:
         shown = " ".join(f"{x},{y}" for x, y in where[:limit]) + (" …" if len(where) > limit else "")
         call = f"{s.variable} = …" if s.variable else s.text
         table.add_row(str(s.line), s.function, call, Text(s.kind, style="bold red"), str(len(where)), shown)
-    from .measure import print_wide   # rich, as above
+    from .measure import print_wide  # rich, as above
     print_wide(console, table)
 
 
