@@ -267,6 +267,65 @@ class Renderer:
                 vao.render(mode=self.ctx.TRIANGLES, vertices=3)
             self.ctx.scissor = None
 
+    @property
+    def has_storage(self) -> bool:
+        """Whether fragment shaders can write storage buffers here (GL 4.3; llvmpipe yes, softpipe no)."""
+        return self.ctx.version_code >= 430
+
+    def trace(self, prog, size: tuple[int, int], uniforms: dict, textures: dict, rect: Region,
+              capacity: int) -> np.ndarray:
+        """Draw a traced program over `rect`, its log in a storage buffer (``glsl/trace.glsl``).
+
+        Args:
+            size: the frame; rect: the traced pixels (only they are rasterized).
+            capacity: words per pixel, the header's three included.
+
+        Returns:
+            (rect pixels, capacity) uint32, row-major from the rect's bottom-left pixel; each row
+            is one pixel's header and log (only the kept words are read for a single pixel).
+        """
+        pixels = rect.width * rect.height
+        buf = self._buffer("trace", pixels * capacity * 4)
+        buf.bind_to_storage_buffer(binding=0)
+        uniforms = {**uniforms, "_sdbg_rect": (rect.x, rect.y, rect.width, rect.height),
+                    "_sdbg_capacity": capacity}
+        with self._drawing(prog):
+            self._draw(prog, self.framebuffer(size, ("f1",)), uniforms, textures, [rect])
+        self.ctx.memory_barrier()       # without it the map can return the buffer as it was before
+        start = time.perf_counter()
+        try:
+            if pixels == 1:
+                kept = int(np.frombuffer(buf.read(size=4), np.uint32)[0])
+                words = min(3 + kept, capacity)
+                out = np.zeros((1, capacity), np.uint32)
+                out[0, :words] = np.frombuffer(buf.read(size=4 * words), np.uint32)
+                return out
+            return np.frombuffer(buf.read(), np.uint32).reshape(pixels, capacity)
+        finally:
+            if self.clock is not None:
+                self.clock.readback += time.perf_counter() - start
+
+    def trace_windows(self, prog, size: tuple[int, int], uniforms: dict, textures: dict, rect: Region,
+                      capacity: int) -> np.ndarray:
+        """As ``trace``, without storage buffers: the log leaves through the 8 colour targets,
+        29 words a draw after the 3 header words, as many draws as the longest log needs."""
+        fbo = self.framebuffer(size, ("u4",) * 8)
+        uniforms = {**uniforms, "_sdbg_capacity": capacity}
+
+        def window(k: int) -> np.ndarray:
+            with self._drawing(prog):
+                self._draw(prog, fbo, {**uniforms, "_sdbg_window": k}, textures, [rect])
+            return np.concatenate([self.read(fbo, t, "u4", rect) for t in range(8)], axis=-1).reshape(-1, 32)
+
+        first = window(0)
+        kept = int(first[:, 0].max(initial=0))
+        count = max(1, -(-kept // 29))
+        out = np.zeros((first.shape[0], 3 + 29 * count), np.uint32)
+        out[:, :3], out[:, 3:32] = first[:, :3], first[:, 3:]
+        for k in range(1, count):
+            out[:, 3 + 29 * k:3 + 29 * (k + 1)] = window(k)[:, 3:]
+        return out
+
     def draw_mesh(self, prog, fbo, uniforms: dict, textures: dict, attributes: dict[str, np.ndarray],
                   indices: np.ndarray) -> None:
         """Clear `fbo` (all zeros: "no fragment") and draw indexed triangles with depth testing.

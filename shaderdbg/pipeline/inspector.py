@@ -15,7 +15,7 @@ if TYPE_CHECKING:
     from . import vertex as vertexstage
 from ..decode.encodings import ENCODINGS, Encoding, encoding
 from ..decode.frame import CAPTURED_BIT, FLAGGED_BIT, decode_frame
-from ..errors import CompileError, NotCapturable, UsageError
+from ..errors import BadValue, CompileError, NotCapturable, UsageError
 from ..instrument.plan import SOURCE_USER, Probe, plan_capture
 from ..instrument.rewrite import Instrumented, instrument
 from ..scene.file import load_scene
@@ -24,6 +24,7 @@ from ..syntax.model import ShaderInfo
 from ..types import GlslType, type_by_code
 from .results import Inspection
 from .shader import Shader, _bundled_scene_file, _linked, load
+from .trace import Trace, run_trace
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
 META_DTYPE = "u4"
@@ -87,12 +88,8 @@ class Inspector:
         """
         given = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}))
         if scene is not None:
-            sf = load_scene(scene)
-            shader, vert, mesh = shader or sf.shader, vert or sf.vert, mesh or sf.mesh
-            detail = detail or sf.detail
-            vertices = {**sf.vertices, **(vertices or {})}
-            size = size or (sf.spec.size if sf.sized else None)
-            given = given.merged_over(sf.spec)
+            shader, vert, mesh, detail, vertices, size, given = _with_scene_file(
+                scene, shader, vert, mesh, detail, vertices, size, given)
         if shader is None and vert is None:
             raise UsageError("no shader given (name one, or give a scene file that does).")
         if shader is None:     # a vertex shader alone: its variables, per vertex
@@ -126,6 +123,52 @@ class Inspector:
             inst = instrument(sh.info, plan, enc, scene.swept_paths, extension=watch.extension if watch else None)
             regions = _regions(at, scene.size)
             return legacy.attach(self._run(sh, inst, enc, scene, regions, watch=watch), held)
+
+    def trace(self, shader, *, at=None, set: dict | None = None, vary: dict | None = None,
+              vary_y: dict | None = None, textures: dict | None = None, size=None, scene=None,
+              capacity: int | None = None) -> Trace:
+        """Record the whole run of the fragments at some pixels, in one draw: every statement
+        that produced a value, every branch taken, every call, return and discard.
+
+        A bundled shader with a vertex stage is traced as its fragment stage alone, its inputs held
+        as its scene gives them (as the hazard map runs it).
+
+        Args:
+            shader: a path, a bundled shader's name, or a loaded Shader.
+            at: pixels (x, y) to trace; None traces every pixel of the frame.
+            set, vary, vary_y, textures, size, scene: the scene, as for ``inspect``.
+            capacity: words of log per pixel (header included); see ``pipeline.trace``.
+
+        Returns:
+            The Trace: steps per pixel, values by name, line and hit, locals at a line.
+        """
+        given = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}))
+        vert = None
+        if scene is not None:
+            shader, vert, _, _, _, size, given = _with_scene_file(scene, shader, None, None, None, None, size, given)
+        if shader is None:
+            raise UsageError("no shader given (name one, or give a scene file that does).")
+        if vert is not None:
+            raise UsageError("trace runs the fragment stage on a full-screen scene: a scene with a vertex "
+                             "stage (vert) is not traced yet; hold the fragment inputs with --set instead.")
+        if capacity is not None and capacity < 16:
+            raise BadValue(f"--capacity must be 16 words or more (got {capacity}).")
+        sh = load(shader, "fragment")
+        with legacy.own_names(sh.legacy):
+            given.size = _size(size, sh)
+            spec = given
+            if sh.bundled:
+                paired = _bundled_scene_file(sh.name)
+                default = sh.default_scene
+                if paired is not None and paired.vert:
+                    from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
+                    default = vertexstage.split_scene(default, sh.info, load(paired.vert, "vertex").info)[0]
+                spec = given.merged_over(default)
+            spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
+            resolved = resolve(sh.info, spec)
+            regions = _regions(at, resolved.size) if at is not None else None
+            pixels = [(r.x, r.y) for r in regions] if regions is not None else None
+            return run_trace(self, sh, resolved, pixels, capacity)
 
     def hazard_map(self, shader, **scene) -> Inspection:
         """Map where the calls GLSL leaves undefined fire, and where NaN or Inf enter a variable.
@@ -211,24 +254,9 @@ class Inspector:
             prog = self._program(sh, inst, vstage)
         except (CompileError, NotCapturable) as e:
             raise (hazard_map.unsupported(e) if watch is not None else e) from None
-        uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0}
-        textures = {}
-        for path, b in scene.bindings.items():
-            if b.part_of is not None:
-                continue        # a component, already in the vector it was composed into
-            if b.swept:
-                textures[inst.swept[path]] = r.input_texture(inst.swept[path], b.value)
-            elif b.value is not None:
-                uniforms[_gl_name(inst, path)] = render.gl_value(b.value)
-        for name, (_, pixels) in scene.textures.items():
-            textures[name] = r.image_texture((sh.name, name, pixels.tobytes()), pixels)
-        for name, kind in scene.samplers.items():
-            if (tex := r.default_texture(kind)) is not None:
-                textures[name] = tex
-        if vstage is not None:
-            uniforms.update(_stage_uniforms(vstage))
+        uniforms, textures = self.feed(prog, sh, inst, scene, vstage)
+        uniforms["_sdbg_hit"] = inst.plan.probe.hit or 0
         uniforms.update(enc.uniforms())
-        render.set_array_elements(prog, uniforms)
         layout = _layout(enc, watch is not None)
         if vstage is None:
             fbo = r.framebuffer(scene.size, layout)
@@ -259,6 +287,32 @@ class Inspector:
         hazards = hazard_map.decode(watch.sites, fired, frame.states) if watch else None
         return Inspection(sh.name, inst.plan, gtype, frame, scene, reported, enc, render.describe(r.ctx),
                           hazards=hazards)
+
+    def feed(self, prog, sh: Shader, inst: Instrumented, scene: Scene, vstage=None) -> tuple[dict, dict]:
+        """The uniforms and textures that hold the scene for an instrumented program.
+
+        Returns:
+            (GL uniform name -> value, sampler name -> texture); uniform-array elements are set on
+            `prog` already (moderngl sets arrays whole).
+        """
+        r = self.renderer
+        uniforms, textures = {}, {}
+        for path, b in scene.bindings.items():
+            if b.part_of is not None:
+                continue        # a component, already in the vector it was composed into
+            if b.swept:
+                textures[inst.swept[path]] = r.input_texture(inst.swept[path], b.value)
+            elif b.value is not None:
+                uniforms[_gl_name(inst, path)] = render.gl_value(b.value)
+        for name, (_, pixels) in scene.textures.items():
+            textures[name] = r.image_texture((sh.name, name, pixels.tobytes()), pixels)
+        for name, kind in scene.samplers.items():
+            if (tex := r.default_texture(kind)) is not None:
+                textures[name] = tex
+        if vstage is not None:
+            uniforms.update(_stage_uniforms(vstage))
+        render.set_array_elements(prog, uniforms)
+        return uniforms, textures
 
     def _values(self, fbo, enc: Encoding, gtype: GlslType, regions, size, redraw) -> np.ndarray:
         """The value texels, (H, W, 4·T): one value target each, 4 targets per draw; a later
@@ -381,6 +435,14 @@ def _stage_uniforms(vstage) -> dict:
 
 def _tidy(msg: str) -> str:
     return re.sub(r"`?_sdbg_capture'?", "capture", msg)
+
+
+def _with_scene_file(scene, shader, vert, mesh, detail, vertices, size, given: SceneSpec):
+    """What a scene file gives, under what was given here (which wins)."""
+    sf = load_scene(scene)
+    return (shader or sf.shader, vert or sf.vert, mesh or sf.mesh, detail or sf.detail,
+            {**sf.vertices, **(vertices or {})}, size or (sf.spec.size if sf.sized else None),
+            given.merged_over(sf.spec))
 
 
 def _encoding(name, range=None) -> Encoding:

@@ -1,0 +1,246 @@
+"""The trace's rewrite: every statement that produces a value, every branch decision, call, return and
+discard records itself into the fragment's log (``glsl/trace.glsl``), on the user's own lines."""
+
+from __future__ import annotations
+
+import string
+from dataclasses import dataclass, field
+
+from .. import resources
+from ..syntax.model import ShaderInfo, Site, Variable
+from ..syntax.tree import descendants, syntax_tree
+from ..types import glsl_type
+from .plan import leaf_paths
+from .rewrite import Instrumented, rewrite_base, site_edits
+
+#: the kinds of record, as reports name them
+KINDS = ("input", "assign", "branch", "call", "return", "discard", "loop")
+#: loop statements: their entry is marked, so that iterations can be counted
+LOOPS = {"for_statement": "for", "while_statement": "while", "do_statement": "do"}
+_BRANCHES = {"if_statement": "if", "switch_statement": "switch", **LOOPS}
+#: leaves of a struct or array recorded one by one, at most
+MAX_LEAVES = 16
+
+
+@dataclass(frozen=True)
+class TraceSite:
+    """One place that records into the log.
+
+    Attributes:
+        id: its number in the log's head words.
+        kind: "input", "assign", "branch", "call", "return", "discard" or "loop" (a loop's
+            entry, for counting its iterations; not a step of its own).
+        line: the user's line.
+        function: the function it is in (None: an input, recorded on entry).
+        name: the variable or GLSL path (input, assign), the construct for a branch ("if",
+            "for", "while", "do", "switch", "?:"), the function for a call or return.
+        type: the declared type, where the parse knows it.
+        text: the statement's source text (its first line).
+        loop: the id of the innermost loop's entry mark around it, if any.
+        span: the byte range of the statement or expression it records.
+    """
+
+    id: int
+    kind: str
+    line: int
+    function: str | None
+    name: str | None
+    type: str | None
+    text: str
+    loop: int | None = None
+    span: tuple[int, int] = (0, 0)
+
+
+@dataclass
+class TracePlan:
+    """Every site of a traced shader, by id; the loop entries; the instrumented source."""
+
+    sites: list[TraceSite] = field(default_factory=list)
+    loops: dict[int, int] = field(default_factory=dict)     # a loop's entry mark -> its condition's site
+
+    def add(self, kind: str, line: int, function, name, type_name, text: str, span, loop) -> int:
+        self.sites.append(TraceSite(len(self.sites) + 1, kind, line, function, name, type_name, text, loop, span))
+        return len(self.sites)
+
+
+def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool = True,
+                     storage: bool = True) -> tuple[Instrumented, TracePlan]:
+    """Build the traced shader.
+
+    Args:
+        info: the parsed shader (GLSL 3.30 or later).
+        sweep: input and uniform paths that vary per pixel (read from textures).
+        fed_inputs: hold or sweep the fragment inputs here (no vertex stage of the user's).
+        storage: write the log to a storage buffer (GL 4.3+); else through the colour targets.
+
+    Returns:
+        The instrumented shader and its trace plan.
+    """
+    base = rewrite_base(info, sweep, "fragment", fed_inputs)
+    plan = TracePlan()
+    tree = syntax_tree(info.source)
+    loops = _loop_spans(tree)
+
+    def loop_of(offset: int) -> int | None:
+        inside = [(s, e, mark) for s, e, mark in loops if s <= offset < e and mark is not None]
+        return min(inside, key=lambda t: t[1] - t[0])[2] if inside else None
+
+    lines = info.source.splitlines()
+
+    def text_of(start: int, end: int) -> str:
+        """The user's line a site stands on (a debugger's view), trimmed."""
+        line = _line(base.data, start)
+        return lines[line - 1].strip() if line <= len(lines) else ""
+
+    edits = list(base.edits)
+    # loop entries first: marks before the loop, so that its counter starts over
+    for i, (start, end, _) in enumerate(loops):
+        stmt = _statement_at(info, start)
+        site = plan.add("loop", _line(base.data, start), stmt.function if stmt else None,
+                        LOOPS[_node_type(tree, start)], None, text_of(start, end), (start, end), loop_of(start))
+        loops[i] = (start, end, site)
+        edits.extend(site_edits(Site("before" if stmt is None or stmt.in_list else "wrap-before", start, end,
+                                     0, None), f"_sdbg_mark({site}u);", base.data))
+    # calls: a mark at the top of every helper's body (before its parameters are recorded)
+    for func in info.functions:
+        if func.name != "main":
+            site = plan.add("call", func.line, func.name, func.name, func.return_type,
+                            text_of(func.name_span[0], func.body[0]), func.body, None)
+            edits.extend(site_edits(Site("body", *func.body, func.line, func.name), f"_sdbg_mark({site}u);",
+                                    base.data))
+    entry = []
+    for var in info.variables:
+        if var.storage == "in" and var.function is None:
+            if fed_inputs:
+                for path, gtype in leaf_paths(info, var, MAX_LEAVES):
+                    site = plan.add("input", var.line, None, path, gtype.name, text_of(*var.decl), var.decl, None)
+                    entry.append(f"    _sdbg_rec({site}u, {path});")
+            continue
+        for assigned in var.assignments:
+            records = [(path, gtype.name) for path, gtype in _leaves(info, var)]
+            for path, type_name in records:
+                site = plan.add("assign", assigned.line, assigned.function, path, type_name,
+                                text_of(assigned.start, assigned.end), (assigned.start, assigned.end),
+                                loop_of(assigned.start))
+                edits.extend(site_edits(assigned, f"_sdbg_rec({site}u, {path});", base.data))
+    edits.extend(_branch_edits(info, tree, base.data, plan, loops, loop_of, text_of))
+    edits.extend(_return_edits(info, tree, base.data, plan, loop_of, text_of))
+
+    def discard_mark(start: int, function: str) -> str:
+        site = plan.add("discard", _line(base.data, start), function, None, None, "discard", (start, start),
+                        loop_of(start))
+        return f"_sdbg_mark({site}u); "
+
+    edits.extend(base.discard_edits(discard_mark))
+    plan.loops = {mark: cond for _, _, mark in loops for cond in [_condition_of(plan, mark)] if cond}
+    runtime = "\n".join([*(["#extension GL_ARB_shader_storage_buffer_object : require",
+                            "#define SDBG_TRACE_STORAGE"] if storage else []),
+                         resources.glsl("trace"), *base.declarations])
+    wrapper = string.Template(resources.glsl("trace_wrapper")).substitute(
+        inputs="\n".join(base.statements), entry="\n".join(entry))
+    out = base.out
+    out.source = base.assemble(edits, runtime, wrapper)
+    return out, plan
+
+
+def _leaves(info: ShaderInfo, var: Variable) -> list:
+    """What an assignment of `var` records: the variable, or a struct's or array's leaves (a few)."""
+    gtype = glsl_type(var.type)
+    if gtype is not None and not var.array:
+        return [(var.name, gtype)]
+    try:
+        return leaf_paths(info, var, MAX_LEAVES)
+    except Exception:        # a sampler, an unsized array…: nothing to record
+        return []
+
+
+def _branch_edits(info, tree, data: bytes, plan: TracePlan, loops, loop_of, text_of) -> list:
+    """Each condition (if, loops, switch, ?:) passed through ``_sdbg_pass``: the side taken is recorded."""
+    edits = []
+    for node in _walk(tree.root_node):
+        kind = _BRANCHES.get(node.type) or ("?:" if node.type == "conditional_expression" else None)
+        if kind is None:
+            continue
+        cond = node.child_by_field_name("condition")
+        if cond is None or cond.type in ("local_declaration", "declaration") or _in_constant(node):
+            continue
+        function = _function_at(info, node.start_byte)
+        if function is None:
+            continue           # a global initializer: constant, nothing runs there
+        # a loop's condition counts its iterations: it belongs to the loop, not to the loop around it
+        loop = next((mark for s, e, mark in loops if s == node.start_byte), None) if kind in LOOPS else None
+        site = plan.add("branch", cond.start_point[0] + 1, function, kind, None,
+                        text_of(node.start_byte, node.end_byte), (cond.start_byte, cond.end_byte),
+                        loop if loop is not None else loop_of(node.start_byte))
+        edits.append((cond.start_byte, cond.start_byte, f"_sdbg_pass({site}u, "))
+        edits.append((cond.end_byte, cond.end_byte, ")"))
+    return edits
+
+
+def _return_edits(info, tree, data: bytes, plan: TracePlan, loop_of, text_of) -> list:
+    """A returned value passes through ``_sdbg_pass``; a bare `return` (or one of a struct) is marked."""
+    edits = []
+    for stmt in (s for s in info.statements if s.type == "return_statement"):
+        func = info.function(stmt.function)
+        node = _node_at(tree, stmt.start, "return_statement")
+        value = next((c for c in node.named_children if c.type != "comment"), None) if node else None
+        gtype = glsl_type(func.return_type) if func else None
+        site = plan.add("return", stmt.line, stmt.function, stmt.function, func.return_type if func else None,
+                        text_of(stmt.start, stmt.end), (stmt.start, stmt.end), loop_of(stmt.start))
+        if value is not None and gtype is not None:
+            edits.append((value.start_byte, value.start_byte, f"_sdbg_pass({site}u, "))
+            edits.append((value.end_byte, value.end_byte, ")"))
+        else:
+            kind = "before" if stmt.in_list else "wrap-before"
+            edits.extend(site_edits(Site(kind, stmt.start, stmt.end, stmt.line, stmt.function),
+                                    f"_sdbg_mark({site}u);", data))
+    return edits
+
+
+def _condition_of(plan: TracePlan, mark: int) -> int | None:
+    """The condition site of the loop whose entry is `mark`."""
+    return next((s.id for s in plan.sites if s.kind == "branch" and s.name in LOOPS.values() and s.loop == mark),
+                None)
+
+
+def _loop_spans(tree) -> list:
+    return [(n.start_byte, n.end_byte, None) for n in _walk(tree.root_node) if n.type in LOOPS]
+
+
+def _walk(node):
+    """Every node, pre-order, without recursion."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        yield n
+        stack.extend(reversed(n.children))
+
+
+def _node_type(tree, start: int) -> str:
+    return next(n.type for n in _walk(tree.root_node) if n.start_byte == start and n.type in LOOPS)
+
+
+def _node_at(tree, start: int, type_name: str):
+    return next((n for n in descendants(tree.root_node, type_name) if n.start_byte == start), None)
+
+
+def _in_constant(node) -> bool:
+    """Inside a `const` declaration (a function call would make its initializer non-constant)."""
+    n = node.parent
+    while n is not None and n.type not in ("function_definition", "translation_unit"):
+        if n.type in ("local_declaration", "declaration") and b"const" in n.text.split(b"=", 1)[0].split():
+            return True
+        n = n.parent
+    return False
+
+
+def _statement_at(info: ShaderInfo, start: int):
+    return next((s for s in info.statements if s.start == start), None)
+
+
+def _function_at(info: ShaderInfo, offset: int) -> str | None:
+    return next((f.name for f in info.functions if f.body[0] <= offset < f.body[1]), None)
+
+
+def _line(data: bytes, offset: int) -> int:
+    return data[:offset].count(b"\n") + 1

@@ -1,0 +1,226 @@
+"""A fragment's whole run in one draw: every statement, branch, call and value, read back as a log.
+
+    trace = Inspector().trace("blinn_phong", at=(3, 4))
+    for step in trace.steps(3, 4):
+        print(step.line, step.name, step.value)
+    trace.value("n_dot_l", 3, 4)                 # its last value there; line=, hit= for another
+    trace.locals(3, 4, line=20)                  # every variable in scope after line 20 ran
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import render
+from ..decode.trace import Log, decode_log, typed
+from ..errors import UsageError
+from ..instrument.trace import TracePlan, TraceSite, instrument_trace
+from ..scene.spec import Scene
+from ..types import GlslType, type_by_code
+from .shader import Shader
+
+#: words per pixel when one pixel (or a few) is traced: 256 KiB each
+PIXEL_CAPACITY = 1 << 16
+#: the storage buffer's budget when a whole frame (or a rectangle) is traced
+FRAME_BUDGET_WORDS = 1 << 24       # 64 MiB
+#: the first try's capacity per pixel of a frame; a second draw gives what the longest log needed
+FRAME_FIRST_CAPACITY = 256
+
+
+@dataclass
+class Step:
+    """One record of a pixel's run.
+
+    Attributes:
+        index: its place in the run (1-based).
+        site: where it was recorded (kind, line, function, name, type, text).
+        hit: how many times its site had run at this pixel, this one included.
+        iteration: the iteration of the innermost loop around it (1-based), None outside loops.
+        gtype: the value's type as the GL compiler resolved it (None: no value — a call, a mark).
+        value: the value's components (float32, int32, uint32 or bool), None without one.
+        bits: the components' 32-bit patterns.
+    """
+
+    index: int
+    site: TraceSite
+    hit: int
+    iteration: int | None
+    gtype: GlslType | None
+    value: np.ndarray | None
+    bits: np.ndarray | None
+
+    @property
+    def kind(self) -> str:
+        return self.site.kind
+
+    @property
+    def line(self) -> int:
+        return self.site.line
+
+    @property
+    def name(self) -> str | None:
+        return self.site.name
+
+
+@dataclass
+class Trace:
+    """The traced pixels' runs.
+
+    Attributes:
+        shader: the shader's name.
+        plan: every site, by id.
+        log: the decoded log (arrays over pixels and records).
+        pixels: the traced pixels (x, y), in the log's row order.
+        scene: the inputs and uniforms it ran with.
+        mechanism: "storage buffer" or "colour targets" (how the log left the shader).
+        capacity: words per pixel the log could hold (header included).
+        renderer: the GL renderer and version.
+        names: translated name -> the user's (a legacy shader's gl_* built-ins).
+    """
+
+    shader: str
+    plan: TracePlan
+    log: Log
+    pixels: list[tuple[int, int]]
+    scene: Scene
+    mechanism: str
+    capacity: int
+    renderer: str
+    names: dict[str, str] = field(default_factory=dict)
+    _steps: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def size(self) -> tuple[int, int]:
+        return self.scene.size
+
+    def row(self, x: int, y: int) -> int:
+        """The log row of a traced pixel."""
+        try:
+            return self.pixels.index((x, y))
+        except ValueError:
+            traced = ", ".join(f"{px},{py}" for px, py in self.pixels[:4])
+            raise UsageError(f"pixel ({x}, {y}) was not traced (traced: {traced}"
+                             f"{', …' if len(self.pixels) > 4 else ''}).") from None
+
+    def steps(self, x: int, y: int) -> list[Step]:
+        """Every step the fragment at (x, y) ran, in order (loop entries are not steps of their own)."""
+        key = (x, y)
+        if key not in self._steps:
+            self._steps[key] = self._decode_steps(self.row(x, y))
+        return self._steps[key]
+
+    def overflow(self, x: int, y: int) -> int:
+        """Records of (x, y)'s run that did not fit the log (the steps are the run's first ones)."""
+        return int(self.log.lost[self.row(x, y)])
+
+    def discarded(self, x: int, y: int) -> bool:
+        return bool(self.log.discarded[self.row(x, y)])
+
+    def history(self, name: str, x: int, y: int, line: int | None = None) -> list[Step]:
+        """The steps that assigned `name` at (x, y), in order (only those on `line`, when given)."""
+        name = self._own(name)
+        return [s for s in self.steps(x, y) if s.kind in ("assign", "input") and s.name == name
+                and (line is None or s.line == line)]
+
+    def value(self, name: str, x: int, y: int, line: int | None = None, hit: int | None = None) -> Step | None:
+        """The step that gave `name` its value at (x, y): the last one, or the `hit`-th on `line`."""
+        found = self.history(name, x, y, line)
+        if hit is not None:
+            found = [s for s in found if s.hit == hit]
+        return found[-1] if found else None
+
+    def locals(self, x: int, y: int, line: int | None = None) -> dict[str, Step]:
+        """Every variable's latest value at (x, y): as `main` returns, or right after the last run of
+        `line` (only the variables in scope there)."""
+        steps = self.steps(x, y)
+        if line is not None:
+            ran = [s.index for s in steps if s.line == line]
+            if not ran:
+                return {}
+            steps = steps[:ran[-1]]
+        out: dict[str, Step] = {}
+        for s in steps:
+            if s.kind in ("assign", "input"):
+                out[s.name] = s
+        if line is not None:
+            function = next((s.site.function for s in reversed(steps) if s.line == line), None)
+            out = {n: s for n, s in out.items() if s.site.function in (None, function) or _global(self.plan, n)}
+        return out
+
+    def _own(self, name: str) -> str:
+        """A user's name as the log knows it (a legacy built-in by its translated name)."""
+        return next((core for core, mine in self.names.items() if mine == name), name)
+
+    def _decode_steps(self, row: int) -> list[Step]:
+        sites = {s.id: s for s in self.plan.sites}
+        hits: dict[int, int] = {}
+        iterations: dict[int, int] = {}      # a loop's entry mark -> its iteration
+        out = []
+        for r in range(int(self.log.counts[row])):
+            site = sites.get(int(self.log.sites[row, r]))
+            if site is None:
+                continue
+            hits[site.id] = hits.get(site.id, 0) + 1
+            gtype = type_by_code(int(self.log.codes[row, r]))
+            bits = self.log.bits[row, r, :gtype.components].copy() if gtype else None
+            value = typed(bits, gtype) if gtype else None
+            if site.kind == "loop":
+                iterations[site.id] = 1 if _is_do(site) else 0
+                continue
+            if site.kind == "branch" and site.id in self.plan.loops.values() and value is not None and value[0]:
+                iterations[site.loop] = iterations.get(site.loop, 0) + 1     # the next iteration starts
+            iteration = iterations.get(site.loop) if site.loop is not None else None
+            out.append(Step(len(out) + 1, site, hits[site.id], iteration or None, gtype, value, bits))
+        return out
+
+
+def _is_do(site: TraceSite | None) -> bool:
+    return site is not None and site.name == "do"
+
+
+def _global(plan: TracePlan, name: str) -> bool:
+    return any(s.name == name and s.function is None for s in plan.sites)
+
+
+def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = None) -> Trace:
+    """Trace a fragment shader's run at some pixels of a full-screen scene.
+
+    Args:
+        inspector: the ``Inspector`` whose renderer draws.
+        sh: the loaded shader; scene: its resolved scene.
+        at: pixels (x, y); None traces the whole frame.
+        capacity: words per pixel (header included); default 65536 for pixels, what the
+            longest log needs (within 64 MiB) for a frame.
+
+    Returns:
+        The Trace.
+    """
+    r = inspector.renderer
+    storage = r.has_storage
+    inst, plan = instrument_trace(sh.info, scene.swept_paths, storage=storage)
+    prog = inspector._program(sh, inst)
+    uniforms, textures = inspector.feed(prog, sh, inst, scene)
+    draw = r.trace if storage else r.trace_windows
+    w, h = scene.size
+    if at is not None:
+        pixels = [tuple(p) for p in at]
+        cap = capacity or PIXEL_CAPACITY
+        parts = [draw(prog, scene.size, uniforms, textures, render.Region(x, y, 1, 1), cap) for x, y in pixels]
+        width = max(p.shape[1] for p in parts)       # the colour targets' logs are as long as needed
+        rows = np.concatenate([np.pad(p, ((0, 0), (0, width - p.shape[1]))) for p in parts])
+    else:
+        pixels = [(x, y) for y in range(h) for x in range(w)]
+        limit = max(16, FRAME_BUDGET_WORDS // (w * h))
+        cap = capacity or min(FRAME_FIRST_CAPACITY, limit)
+        whole = render.Region(0, 0, w, h)
+        rows = draw(prog, scene.size, uniforms, textures, whole, cap)
+        needed = int(rows[:, 1].max(initial=0)) + 3
+        if capacity is None and needed > cap:
+            cap = min(needed, limit)
+            rows = draw(prog, scene.size, uniforms, textures, whole, cap)
+    log = decode_log(rows)
+    names = dict(sh.legacy.names) if sh.legacy is not None else {}
+    return Trace(sh.name, plan, log, pixels, scene, "storage buffer" if storage else "colour targets", cap,
+                 render.describe(r.ctx), names)
