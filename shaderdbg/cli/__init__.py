@@ -10,7 +10,7 @@ import sys
 
 import click
 
-from . import inspect, measure, paper
+from . import inspect, measure, paper, trace
 from .common import ErrorsToExitCodes
 
 
@@ -26,7 +26,7 @@ def cli():
 
 
 for command in (inspect.inspect, inspect.vars_command, inspect.shaders, measure.hazards, measure.bench,
-                measure.stability, paper.check, paper.tangent):
+                measure.stability, paper.check, paper.tangent, trace.trace):
     cli.add_command(command)
 
 

@@ -135,7 +135,7 @@ class Inspector:
 
         Args:
             shader: a path, a bundled shader's name, or a loaded Shader.
-            at: pixels (x, y) to trace; None traces every pixel of the frame.
+            at: pixels (x, y) to trace; "centre" the frame's centre pixel; None every pixel of the frame.
             set, vary, vary_y, textures, size, scene: the scene, as for ``inspect``.
             capacity: words of log per pixel (header included); see ``pipeline.trace``.
 
@@ -166,6 +166,8 @@ class Inspector:
                 spec = given.merged_over(default)
             spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
             resolved = resolve(sh.info, spec)
+            if isinstance(at, str) and at == "centre":
+                at = [(resolved.size[0] // 2, resolved.size[1] // 2)]
             regions = _regions(at, resolved.size) if at is not None else None
             pixels = [(r.x, r.y) for r in regions] if regions is not None else None
             return run_trace(self, sh, resolved, pixels, capacity)

@@ -78,6 +78,7 @@ class Trace:
         capacity: words per pixel the log could hold (header included).
         renderer: the GL renderer and version.
         names: translated name -> the user's (a legacy shader's gl_* built-ins).
+        source: the shader as the user wrote it (its lines are the steps' lines).
     """
 
     shader: str
@@ -89,6 +90,7 @@ class Trace:
     capacity: int
     renderer: str
     names: dict[str, str] = field(default_factory=dict)
+    source: str = ""
     _steps: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -223,4 +225,4 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
     log = decode_log(rows)
     names = dict(sh.legacy.names) if sh.legacy is not None else {}
     return Trace(sh.name, plan, log, pixels, scene, "storage buffer" if storage else "colour targets", cap,
-                 render.describe(r.ctx), names)
+                 render.describe(r.ctx), names, sh.source)

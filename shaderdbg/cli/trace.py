@@ -1,0 +1,70 @@
+"""The tracing commands: trace (a pixel's whole run), coverage and where (maps of the frame's runs)."""
+
+from __future__ import annotations
+
+import json
+
+import click
+
+from ..errors import UsageError
+from ..pipeline.inspector import Inspector
+from ..scene.spec import parse_point
+from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options
+
+_RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
+                         help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
+_CAPACITY = click.option("--capacity", type=click.IntRange(min=16), metavar="WORDS",
+                         help="Log words per pixel (default 65536 for --at pixels; for a frame, what the "
+                              "longest run needs, within 64 MiB). A run that does not fit is reported as overflow.")
+
+
+@click.command()
+@click.option("--shader", "-s", default=None,
+              help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
+@scene_options
+@click.option("--at", "at", multiple=True, metavar="X,Y",
+              help="The pixel to trace (GL window coordinates, origin bottom-left); default the frame's centre.")
+@click.option("--source", "as_source", is_flag=True,
+              help="Show the shader's source with each line's values at the pixel beside it.")
+@click.option("--only", metavar="VAR", help="Only the steps that assign VAR.")
+@click.option("--from", "first", type=int, metavar="LINE", help="Only steps on this line or after.")
+@click.option("--to", "last", type=int, metavar="LINE", help="Only steps on this line or before.")
+@_CAPACITY
+@_RENDERER
+@click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a table.")
+def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first, last, capacity, renderer,
+          scene_file, as_json):
+    """Show every step a pixel's fragment ran: each statement, loop iteration, branch taken, call,
+    return and discard, with the value it produced — recorded on the GL driver in one draw.
+
+    Example:
+
+        shaderdbg trace --at 32,32
+
+        shaderdbg trace --shader spot_light --at 10,20 --source
+
+        shaderdbg trace --shader my.frag --set v_uv=0.25,0.5 --at 0,0 --only acc --json
+    """
+    from ..report import trace as report  # loaded when the command runs: cold start-up
+    if shader is None and scene_file is None:
+        shader = DEFAULT_SHADER
+    points = [parse_point(p) for p in at]
+    traced = Inspector(renderer).trace(shader, at=points or "centre", **scene_kwargs(sets, vary, vary_y, texture, size),
+                                       scene=scene_file, capacity=capacity)
+    points = traced.pixels
+    if only is not None and not any(s.name == only for x, y in points for s in traced.steps(x, y)):
+        names = sorted({s.name for x, y in points for s in traced.steps(x, y) if s.kind in ("assign", "input")})
+        raise UsageError(f"no step assigns '{only}' at {_pixels(points)} (assigned: {', '.join(names)}).")
+    chosen = {p: report.select(traced.steps(*p), traced._own(only) if only else None, first, last) for p in points}
+    if as_json:
+        docs = [report.trace_json(traced, x, y, chosen[(x, y)]) for x, y in points]
+        click.echo(json.dumps(docs[0] if len(docs) == 1 else {"traces": docs}))
+        return
+    out = console()
+    for x, y in points:
+        (report.print_source if as_source else report.print_trace)(out, traced, x, y, chosen[(x, y)])
+
+
+def _pixels(points) -> str:
+    return ", ".join(f"({x}, {y})" for x, y in points)
