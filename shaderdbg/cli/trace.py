@@ -56,7 +56,7 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
     if only is not None and not any(s.name == only for x, y in points for s in traced.steps(x, y)):
         names = sorted({s.name for x, y in points for s in traced.steps(x, y) if s.kind in ("assign", "input")})
         raise UsageError(f"no step assigns '{only}' at {_pixels(points)} (assigned: {', '.join(names)}).")
-    chosen = {p: report.select(traced.steps(*p), traced._own(only) if only else None, first, last) for p in points}
+    chosen = {p: report.select(traced.steps(*p), only, first, last) for p in points}
     if as_json:
         docs = [report.trace_json(traced, x, y, chosen[(x, y)]) for x, y in points]
         click.echo(json.dumps(docs[0] if len(docs) == 1 else {"traces": docs}))

@@ -126,7 +126,7 @@ class Inspector:
 
     def trace(self, shader, *, at=None, set: dict | None = None, vary: dict | None = None,
               vary_y: dict | None = None, textures: dict | None = None, size=None, scene=None,
-              capacity: int | None = None) -> Trace:
+              capacity: int | None = None, mechanism: str | None = None) -> Trace:
         """Record the whole run of the fragments at some pixels, in one draw: every statement
         that produced a value, every branch taken, every call, return and discard.
 
@@ -138,6 +138,7 @@ class Inspector:
             at: pixels (x, y) to trace; "centre" the frame's centre pixel; None every pixel of the frame.
             set, vary, vary_y, textures, size, scene: the scene, as for ``inspect``.
             capacity: words of log per pixel (header included); see ``pipeline.trace``.
+            mechanism: "storage buffer" or "colour targets" (default: the storage buffer where GL has one).
 
         Returns:
             The Trace: steps per pixel, values by name, line and hit, locals at a line.
@@ -170,7 +171,7 @@ class Inspector:
                 at = [(resolved.size[0] // 2, resolved.size[1] // 2)]
             regions = _regions(at, resolved.size) if at is not None else None
             pixels = [(r.x, r.y) for r in regions] if regions is not None else None
-            return run_trace(self, sh, resolved, pixels, capacity)
+            return run_trace(self, sh, resolved, pixels, capacity, mechanism)
 
     def hazard_map(self, shader, **scene) -> Inspection:
         """Map where the calls GLSL leaves undefined fire, and where NaN or Inf enter a variable.

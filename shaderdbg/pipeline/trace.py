@@ -9,6 +9,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -25,6 +26,8 @@ from .shader import Shader
 PIXEL_CAPACITY = 1 << 16
 #: the storage buffer's budget when a whole frame (or a rectangle) is traced
 FRAME_BUDGET_WORDS = 1 << 24       # 64 MiB
+#: how the log leaves the shader: GL 4.3's storage buffers, or the 8 colour targets over several draws
+MECHANISMS = ("storage buffer", "colour targets")
 #: the first try's capacity per pixel of a frame; a second draw gives what the longest log needed
 FRAME_FIRST_CAPACITY = 256
 
@@ -77,7 +80,6 @@ class Trace:
         mechanism: "storage buffer" or "colour targets" (how the log left the shader).
         capacity: words per pixel the log could hold (header included).
         renderer: the GL renderer and version.
-        names: translated name -> the user's (a legacy shader's gl_* built-ins).
         source: the shader as the user wrote it (its lines are the steps' lines).
     """
 
@@ -89,7 +91,6 @@ class Trace:
     mechanism: str
     capacity: int
     renderer: str
-    names: dict[str, str] = field(default_factory=dict)
     source: str = ""
     _steps: dict = field(default_factory=dict, repr=False)
 
@@ -122,7 +123,6 @@ class Trace:
 
     def history(self, name: str, x: int, y: int, line: int | None = None) -> list[Step]:
         """The steps that assigned `name` at (x, y), in order (only those on `line`, when given)."""
-        name = self._own(name)
         return [s for s in self.steps(x, y) if s.kind in ("assign", "input") and s.name == name
                 and (line is None or s.line == line)]
 
@@ -150,10 +150,6 @@ class Trace:
             function = next((s.site.function for s in reversed(steps) if s.line == line), None)
             out = {n: s for n, s in out.items() if s.site.function in (None, function) or _global(self.plan, n)}
         return out
-
-    def _own(self, name: str) -> str:
-        """A user's name as the log knows it (a legacy built-in by its translated name)."""
-        return next((core for core, mine in self.names.items() if mine == name), name)
 
     def _decode_steps(self, row: int) -> list[Step]:
         sites = {s.id: s for s in self.plan.sites}
@@ -186,7 +182,8 @@ def _global(plan: TracePlan, name: str) -> bool:
     return any(s.name == name and s.function is None for s in plan.sites)
 
 
-def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = None) -> Trace:
+def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = None,
+              mechanism: str | None = None) -> Trace:
     """Trace a fragment shader's run at some pixels of a full-screen scene.
 
     Args:
@@ -195,13 +192,24 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
         at: pixels (x, y); None traces the whole frame.
         capacity: words per pixel (header included); default 65536 for pixels, what the
             longest log needs (within 64 MiB) for a frame.
+        mechanism: "storage buffer" or "colour targets"; default the storage buffer where GL has one.
 
     Returns:
         The Trace.
     """
     r = inspector.renderer
-    storage = r.has_storage
+    if mechanism not in (None, *MECHANISMS):
+        raise UsageError(f"unknown mechanism '{mechanism}' (known: {', '.join(MECHANISMS)}).")
+    storage = r.has_storage if mechanism is None else mechanism == MECHANISMS[0]
+    if storage and not r.has_storage:
+        raise UsageError(f"this GL context ({render.describe(r.ctx)}) has no storage buffers; "
+                         f"trace through the colour targets instead.")
     inst, plan = instrument_trace(sh.info, scene.swept_paths, storage=storage)
+    if sh.legacy is not None:       # the user's names and lines, not the translation's
+        lines = sh.source.splitlines()
+        plan.sites = [dataclasses.replace(s, name=sh.legacy.legacy_path(s.name) if s.name else s.name,
+                                          text=lines[s.line - 1].strip() if s.line <= len(lines) else s.text)
+                      for s in plan.sites]
     prog = inspector._program(sh, inst)
     uniforms, textures = inspector.feed(prog, sh, inst, scene)
     draw = r.trace if storage else r.trace_windows
@@ -223,6 +231,5 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
             cap = min(needed, limit)
             rows = draw(prog, scene.size, uniforms, textures, whole, cap)
     log = decode_log(rows)
-    names = dict(sh.legacy.names) if sh.legacy is not None else {}
-    return Trace(sh.name, plan, log, pixels, scene, "storage buffer" if storage else "colour targets", cap,
-                 render.describe(r.ctx), names, sh.source)
+    return Trace(sh.name, plan, log, pixels, scene, MECHANISMS[0] if storage else MECHANISMS[1], cap,
+                 render.describe(r.ctx), sh.source)

@@ -20,10 +20,10 @@ def select(steps: list[Step], only: str | None = None, first: int | None = None,
             and (first is None or s.line >= first) and (last is None or s.line <= last)]
 
 
-def produced(step: Step, names: dict[str, str] | None = None) -> str:
+def produced(step: Step) -> str:
     """What a step did, in a line: ``n_dot_l = 0.7071068``, ``if → true``, ``discard``, ``return 0.5``."""
     value = format_value(step.value, step.gtype) if step.gtype is not None else None
-    name = (names or {}).get(step.name, step.name)
+    name = step.name
     kind = step.kind
     if kind in ("assign", "input"):
         return f"{name} = {value}"
@@ -47,12 +47,12 @@ def trace_json(trace: Trace, x: int, y: int, steps: list[Step] | None = None) ->
     steps = trace.steps(x, y) if steps is None else steps
     return {"pixel": [x, y], "shader": trace.shader, "mechanism": trace.mechanism, "renderer": trace.renderer,
             "capacity_words": trace.capacity, "discarded": trace.discarded(x, y), "overflow": trace.overflow(x, y),
-            "steps": [step_json(s, trace.names) for s in steps]}
+            "steps": [step_json(s) for s in steps]}
 
 
-def step_json(s: Step, names: dict[str, str] | None = None) -> dict:
+def step_json(s: Step) -> dict:
     return {"step": s.index, "line": s.line, "function": s.site.function, "iteration": s.iteration,
-            "kind": s.kind, "variable": (names or {}).get(s.name, s.name) if s.kind in ("assign", "input") else None,
+            "kind": s.kind, "variable": s.name if s.kind in ("assign", "input") else None,
             "construct": s.name if s.kind == "branch" else None,
             "type": s.gtype.name if s.gtype else None, "text": s.site.text, "hit": s.hit,
             **value_json(s.value, s.bits)}
@@ -70,7 +70,7 @@ def print_trace(console: Console, trace: Trace, x: int, y: int, steps: list[Step
     for s in steps:
         table.add_row(str(s.index), str(s.line), s.site.function or "(entry)",
                       str(s.iteration) if s.iteration else "", Text(s.site.text, style="dim"),
-                      Text(produced(s, trace.names), style=_KIND_STYLE.get(s.kind, "")))
+                      Text(produced(s), style=_KIND_STYLE.get(s.kind, "")))
     console.print(table)
     _footer(console, trace, x, y)
 
@@ -86,7 +86,7 @@ def print_source(console: Console, trace: Trace, x: int, y: int, steps: list[Ste
     width = max((len(t) for t in lines), default=0)
     console.print(Text.assemble(("trace", "bold"), f" of {trace.shader} at pixel ({x}, {y})"))
     for number, text in enumerate(lines, 1):
-        hints = "; ".join(produced(s, trace.names) for s in by_line.get(number, []))
+        hints = "; ".join(produced(s) for s in by_line.get(number, []))
         row = Text(f"{number:4d}  ", style="dim")
         row.append(text.ljust(width))
         if hints:
