@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, NamedTuple
 
+import numpy as np
+
 from .. import render, resources
 from ..compare import paper as papers
 from ..compare.verdict import Verdict, judge
@@ -191,6 +193,7 @@ class Checker:
         self.fail_fast = fail_fast
         self._done = self._total = 0
         self._renderer = ""
+        self._traces: dict = {}      # the target's whole-frame trace per probe scene
 
     def run(self, targets: list) -> list[ShaderCheck]:
         """Check each target (a ``Target``, or a (shader, against) pair; against None: a bundled
@@ -227,6 +230,7 @@ class Checker:
         results = [StepCheck(s.variable, _line_of(_stage_shader(stages, s.stage), s.variable), runs=s.runs,
                              stage=s.stage) for s in steps]
         evaluated: dict[str, papers.Steps] = {}     # the paper, once per probe scene
+        self._traces = {}
         self._renderer, stopped, kept = "", False, []
         for step in results:
             if stopped:
@@ -250,6 +254,31 @@ class Checker:
                 self.timings.paper += time.perf_counter() - t
         return evaluated[probe.name]
 
+    def _capture(self, stages: Stages, step: StepCheck, probe: ProbeScene, hit: int | None) -> Captured:
+        """A step's values in a probe scene: from the probe scene's one whole-frame trace (a fragment
+        shader alone: one program and one draw for all its steps), else from an inspection of it."""
+        spec = probe.spec
+        scene = {"set": spec.set, "vary": spec.vary, "vary_y": spec.vary_y, "textures": spec.textures,
+                 "size": spec.size}
+        if stages.vertex is None:
+            key = (id(stages.fragment), probe.name)
+            if key not in self._traces:
+                self._traces[key] = self.inspector.trace(stages.fragment, **scene)
+            trace = self._traces[key]
+            if not stages.fragment.info.named(step.variable):
+                raise UnknownVariable(step.variable, [v.name for v in stages.fragment.info.variables])
+            values, captured, gtype = trace.frame(step.variable, hit)
+            if self.timings is not None:
+                self.timings.inspections += 1
+            return Captured(values, captured, gtype, trace.renderer, trace)
+        insp = self.inspector.inspect(stages.fragment, step.variable, hit=hit, vert=stages.vertex,
+                                      stage=step.stage, **probe.geometry(), **scene)
+        if self.timings is not None:
+            self.timings.inspections += 1
+        values, captured = (insp.values, insp.captured) if step.stage == "vertex" else (insp.values,
+                                                                                       insp.frame.captured)
+        return Captured(values, captured, insp.gtype, insp.renderer, insp)
+
     def _check_step(self, stages: Stages, name: str, paper, probes, evaluated, step: StepCheck, label: str) -> None:
         """One step in every probe scene, once per run; a step that cannot be captured gets a problem."""
         for probe in probes:
@@ -258,33 +287,36 @@ class Checker:
                 self._tick(f"{label}: {step.variable} ({probe.name})")
                 if step.problem:
                     continue
-                spec = probe.spec
-                staged = {} if stages.vertex is None else {"vert": stages.vertex, "stage": step.stage,
-                                                             **probe.geometry()}
                 try:
-                    insp = self.inspector.inspect(stages.fragment, step.variable, hit=hit, set=spec.set,
-                                                  vary=spec.vary, vary_y=spec.vary_y, textures=spec.textures,
-                                                  size=spec.size, **staged)
+                    captured = self._capture(stages, step, probe, hit)
                 except (UnknownVariable, NotInScope, NotCapturable) as e:
                     step.problem = f"cannot be captured in {_stage_shader(stages, step.stage).name}: {e.message}"
                     continue
-                self._renderer = insp.renderer
-                worked = self._paper(name, paper, probe, stages, insp, evaluated)
+                self._renderer = captured.renderer
+                worked = self._paper(name, paper, probe, stages, captured.source, evaluated)
                 want = worked.of_stage(step.stage).runs(step.variable)
                 if len(want) != step.runs:
                     raise UsageError(f"the paper of {name} runs `{step.variable}` {len(want)} times in probe "
                                      f"'{probe.name}', {step.runs} in its default scene.")
-                step.type = insp.gtype.name if insp.gtype else step.type
+                step.type = captured.gtype.name if captured.gtype else step.type
                 step.ops = tuple(sorted(want[k].ops))
                 if step.stage == "vertex":
-                    verdict = judge(insp.values[None], insp.captured[None], want[k].value)
+                    verdict = judge(captured.values[None], captured.captured[None], want[k].value)
                 else:
-                    verdict = judge(insp.values, insp.frame.captured, want[k].value, want[k].reached)
+                    verdict = judge(captured.values, captured.captured, want[k].value, want[k].reached)
                 step.results.append(ProbeResult(probe.name, hit, verdict))
-                if self.timings is not None:
-                    self.timings.inspections += 1
         if step.line is None and step.problem is None:
             step.problem = f"not assigned in {_stage_shader(stages, step.stage).name}"
+
+
+class Captured(NamedTuple):
+    """One step's values in one probe scene, and what the paper's inputs are read from."""
+
+    values: np.ndarray
+    captured: np.ndarray
+    gtype: object
+    renderer: str
+    source: object          # an Inspection or a Trace: its scene and uniforms feed the paper
 
 
 def as_target(t) -> Target:

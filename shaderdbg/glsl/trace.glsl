@@ -38,8 +38,11 @@ void _sdbg_word(uint w) {
 #ifdef SDBG_TRACE_STORAGE
     _sdbg_log[_sdbg_base + 3u + _sdbg_used] = w;
 #else
-    uint first = _sdbg_window * 29u;
-    if (_sdbg_used >= first && _sdbg_used < first + 29u) _sdbg_win[3u + _sdbg_used - first] = w;
+    // constant indices only: softpipe loses stores through a computed index where a quad diverges
+    uint slot = _sdbg_used - _sdbg_window * 29u;       // wraps past the window's end
+    for (int j = 0; j < 29; j++) {
+        if (slot == uint(j)) _sdbg_win[3 + j] = w;
+    }
 #endif
     _sdbg_used += 1u;
 }

@@ -285,8 +285,7 @@ class Inspector:
                                                           textures, regions, vstage))
         partial = regions is not None or vstage is not None
         frame = decode_frame(meta, raw, enc, gtype, rendered if partial else None, flag_raw)
-        reported = {path: render.uniform_value(prog, _gl_name(inst, path)) for path, b in scene.bindings.items()
-                    if b.variable.storage == "uniform" and not b.swept}
+        reported = self.reported(prog, inst, scene)
         hazards = hazard_map.decode(watch.sites, fired, frame.states) if watch else None
         return Inspection(sh.name, inst.plan, gtype, frame, scene, reported, enc, render.describe(r.ctx),
                           hazards=hazards)
@@ -316,6 +315,12 @@ class Inspector:
             uniforms.update(_stage_uniforms(vstage))
         render.set_array_elements(prog, uniforms)
         return uniforms, textures
+
+    @staticmethod
+    def reported(prog, inst: Instrumented, scene: Scene) -> dict:
+        """The value GL reports for each held uniform after setting (None: optimised out)."""
+        return {path: render.uniform_value(prog, _gl_name(inst, path)) for path, b in scene.bindings.items()
+                if b.variable.storage == "uniform" and not b.swept}
 
     def _values(self, fbo, enc: Encoding, gtype: GlslType, regions, size, redraw) -> np.ndarray:
         """The value texels, (H, W, 4·T): one value target each, 4 targets per draw; a later
@@ -356,7 +361,7 @@ class Inspector:
             if vstage is not None and e.failure.stage == "vertex":
                 raise _vertex_error(vstage, e.failure) from None
             error = self._compile_error(sh, inst, e.failure)
-        if isinstance(error, NotCapturable):
+        if isinstance(error, NotCapturable) and inst.plan is not None:
             # the probe looks at fault; without it, does the user's shader compile?
             try:
                 self.renderer.program(vertex, preamble + inst.source.replace(inst.capture, ""))
@@ -374,7 +379,7 @@ class Inspector:
         log = "\n".join(f"{sh.name}:{line}: {msg}" if src == SOURCE_USER else f"<shaderdbg>: {msg}"
                         for src, line, msg in errors) or failure.log
         user = [(line, msg) for src, line, msg in errors if src == SOURCE_USER]
-        probe_lines = {s.line for s in inst.plan.sites}
+        probe_lines = {s.line for s in inst.plan.sites} if inst.plan else set()      # a trace: every line
         blames_probe = bool(errors) and all("_sdbg" in msg or (src == SOURCE_USER and line in probe_lines)
                                             for src, line, msg in errors)
         if user and not blames_probe:
@@ -383,7 +388,8 @@ class Inspector:
                                 first=_tidy(msg.removeprefix("error:").strip()))
         if errors:
             msg = errors[0][2].removeprefix("error:").strip()
-            return NotCapturable(f"'{inst.plan.probe.expression}' cannot be captured here: {_tidy(msg)}")
+            what = f"'{inst.plan.probe.expression}'" if inst.plan else "the trace"
+            return NotCapturable(f"{what} cannot be captured here: {_tidy(msg)}")
         return CompileError(failure.stage, log, sh.name)
 
 

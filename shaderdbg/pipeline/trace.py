@@ -81,6 +81,7 @@ class Trace:
         capacity: words per pixel the log could hold (header included).
         renderer: the GL renderer and version.
         source: the shader as the user wrote it (its lines are the steps' lines).
+        uniforms: the value GL reports for each held uniform (as ``Inspection.uniforms``).
     """
 
     shader: str
@@ -92,6 +93,7 @@ class Trace:
     capacity: int
     renderer: str
     source: str = ""
+    uniforms: dict = field(default_factory=dict)
     _steps: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -150,6 +152,39 @@ class Trace:
             function = next((s.site.function for s in reversed(steps) if s.line == line), None)
             out = {n: s for n, s in out.items() if s.site.function in (None, function) or _global(self.plan, n)}
         return out
+
+    def frame(self, name: str, hit: int | None = None) -> tuple[np.ndarray, np.ndarray, GlslType | None]:
+        """`name`'s value at every traced pixel of a whole-frame trace, as an inspection captures it.
+
+        Args:
+            name: a variable (or input) the trace records.
+            hit: its hit-th assignment at each pixel (1-based); None: the last.
+
+        Returns:
+            (values (H, W, C) — NaN where a float was not assigned —, assigned (H, W), type).
+        """
+        w, h = self.size
+        if len(self.pixels) != w * h:
+            raise UsageError("frame values need a trace of the whole frame (at=None).")
+        ids = [s.id for s in self.plan.sites if s.kind in ("assign", "input") and s.name == name]
+        mask = np.isin(self.log.sites, ids)
+        counts = np.cumsum(mask, axis=1)
+        total = counts[:, -1] if counts.shape[1] else np.zeros(len(self.pixels), np.int64)
+        if hit is None:
+            pick = mask.shape[1] - 1 - np.argmax(mask[:, ::-1], axis=1) if mask.shape[1] else total
+            assigned = total > 0
+        else:
+            pick = np.argmax(mask & (counts == hit), axis=1) if mask.shape[1] else total
+            assigned = total >= hit
+        rows = np.arange(len(self.pixels))
+        codes = self.log.codes[rows, pick] if mask.shape[1] else total
+        gtype = type_by_code(int(codes[assigned][0])) if assigned.any() else None
+        if gtype is None:
+            return np.zeros((h, w, 0), np.float32), assigned.reshape(h, w), None
+        values = typed(self.log.bits[rows, pick, :gtype.components], gtype)
+        if gtype.kind == "float":
+            values = np.where(assigned[:, None], values, np.float32(np.nan))
+        return values.reshape(h, w, gtype.components), assigned.reshape(h, w), gtype
 
     def _decode_steps(self, row: int) -> list[Step]:
         sites = {s.id: s for s in self.plan.sites}
@@ -232,4 +267,4 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
             rows = draw(prog, scene.size, uniforms, textures, whole, cap)
     log = decode_log(rows)
     return Trace(sh.name, plan, log, pixels, scene, MECHANISMS[0] if storage else MECHANISMS[1], cap,
-                 render.describe(r.ctx), sh.source)
+                 render.describe(r.ctx), sh.source, inspector.reported(prog, inst, scene))

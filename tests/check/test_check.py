@@ -13,7 +13,7 @@ from click.testing import CliRunner
 
 from shaderdbg import resources
 from shaderdbg.check.run import bundled_with_papers, named_steps
-from shaderdbg.check.targets import bundled_pair
+from shaderdbg.check.targets import bundled_pair, probe_scenes
 from shaderdbg.cli import cli
 from shaderdbg.compare.paper import Inputs, evaluate
 from shaderdbg.pipeline.shader import load
@@ -141,11 +141,16 @@ def test_check_everything_json_passes_and_is_consistent(gl):
         for step in shader["steps"]:
             assert step["passed"] and step["error_abs"] <= step["tolerance_abs"], (shader["shader"], step)
             assert step["line"] and step["type"] and len(step["probes"]) >= 2 * step["runs"]
-    # one program a step, and a pair's one per fragment input (what the rasterizer delivered, captured once)
-    received = sum(sum(v.storage == "in" for v in load(s).info.globals) for s in bundled_with_papers()
-                   if bundled_pair(s))
+    # a fragment shader alone: one traced program per probe scene at most (probes that sweep the same
+    # inputs share it); a pair: one program a step, and one per fragment input (what the rasterizer
+    # delivered, captured once)
+    pairs = [s for s in bundled_with_papers() if bundled_pair(s)]
+    alone = [s for s in bundled_with_papers() if not bundled_pair(s)]
+    received = sum(sum(v.storage == "in" for v in load(s).info.globals) for s in pairs)
+    per_pair = sum(1 for s, _, _, _ in STEPS if s in pairs) + received
     t = out["timings"]
-    assert t["programs"] == len(STEPS) + received and t["compile_s"] <= t["total_s"]
+    assert len(alone) + per_pair <= t["programs"] <= sum(len(probe_scenes(s)) for s in alone) + per_pair
+    assert t["compile_s"] <= t["total_s"]
 
 
 def test_check_in_softpipe_passes_too():

@@ -208,9 +208,16 @@ def test_softpipe_traces_through_the_colour_targets():
 import json
 from shaderdbg.pipeline import Inspector
 from tests.pipeline.test_trace import assert_trace_matches_inspections, LOOPS, UV, PIXELS
+import numpy as np
 gl = Inspector("softpipe")
 n = assert_trace_matches_inspections(gl, LOOPS, UV, PIXELS)
-print(json.dumps({"compared": n, "mechanism": gl.trace(LOOPS, at=[(0, 0)], **UV).mechanism}))
+# a whole frame where quads diverge (discarded pixels beside kept ones): the same values as inspections
+scene = {"vary": {"v_uv": ("0, 0.15625", "1, 0.15625")}, "size": (16, 1)}
+values, assigned, _ = gl.trace("texture_discard", **scene).frame("texel")
+insp = gl.inspect("texture_discard", "texel", encoding="bits", **scene)
+same = bool(np.array_equal(assigned, insp.frame.captured)
+            and np.array_equal(values.view(np.uint32)[assigned], insp.frame.bits[assigned]))
+print(json.dumps({"compared": n, "frame": same, "mechanism": gl.trace(LOOPS, at=[(0, 0)], **UV).mechanism}))
 """
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=240,
                           cwd=str(SHADERS.parent.parent))
@@ -218,7 +225,7 @@ print(json.dumps({"compared": n, "mechanism": gl.trace(LOOPS, at=[(0, 0)], **UV)
         pytest.skip("no softpipe context: " + proc.stderr.strip().splitlines()[-1])
     assert proc.returncode == 0, proc.stderr[-2000:]
     out = json.loads(proc.stdout.strip().splitlines()[-1])
-    assert out["mechanism"] == "colour targets" and out["compared"] > 20
+    assert out["mechanism"] == "colour targets" and out["compared"] > 20 and out["frame"]
 
 
 def test_api_values_and_locals(gl):
