@@ -26,7 +26,7 @@ def cli():
 
 
 for command in (inspect.inspect, inspect.vars_command, inspect.shaders, measure.hazards, measure.bench,
-                measure.stability, paper.check, paper.tangent, trace.trace):
+                measure.stability, paper.check, paper.tangent, trace.trace, trace.coverage, trace.where):
     cli.add_command(command)
 
 

@@ -81,3 +81,20 @@ def scene_kwargs(sets, vary, vary_y, texture, size) -> dict:
     """The scene options as ``Inspector.inspect`` keywords."""
     return {"set": pairs(sets, "--set"), "vary": pairs(vary, "--vary"), "vary_y": pairs(vary_y, "--vary-y"),
             "textures": pairs(texture, "--texture"), "size": size}
+
+
+class HitParam(click.ParamType):
+    """--hit: a run number (1 or more), or "all"."""
+
+    name = "K|all"
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, int) or value == "all":
+            return value
+        try:
+            return int(value)
+        except ValueError:
+            self.fail(f"'{value}' is not a run number (1, 2, …) or 'all'.", param, ctx)
+
+
+HIT = HitParam()

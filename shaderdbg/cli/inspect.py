@@ -8,13 +8,14 @@ import click
 
 from .. import resources
 from ..decode.encodings import ENCODINGS, parse_range
+from ..errors import UsageError
 from ..pipeline.inspector import Inspector
 from ..pipeline.shader import load
 from ..report import data as report
 from ..report.files import check_writable
 from ..scene.geometry import MESHES
 from ..scene.spec import parse_point
-from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options
+from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options
 
 
 @click.command()
@@ -22,7 +23,8 @@ from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options
 @click.option("--shader", "-s", default=None,
               help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
 @click.option("--line", "-l", type=int, help="Capture right after the statement on this line has run.")
-@click.option("--hit", "-k", type=int, help="Keep the K-th time the capture runs (loops); default the last.")
+@click.option("--hit", "-k", type=HIT, help="Keep the K-th time the capture runs (loops); default the last; "
+              "'all': every value it took, in order (from a trace of the pixels).")
 @click.option("--function", "function", help="The function VARIABLE lives in, if several declare it.")
 @scene_options
 @click.option("--at", "at", multiple=True, metavar="X,Y",
@@ -71,6 +73,11 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         shaderdbg inspect n_dot_h --shader blinn_phong --paper --size 8x8
     """
     points = [parse_point(p) for p in at]
+    every = hit == "all"
+    if every:
+        hit = None
+        if vert is not None:
+            raise UsageError("--hit all reads a trace of the fragment stage; it does not take --vert yet.")
     if image:
         check_writable(image, force)
     if shader is None and scene_file is None and vert is None:
@@ -87,16 +94,25 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         _report_vertices(insp, as_json)
         return
     pixels = points or report.default_pixels(insp.size)
+    history = None
+    if every:
+        traced = Inspector(renderer).trace(shader, at=pixels, scene=scene_file,
+                                           **scene_kwargs(sets, vary, vary_y, texture, size))
+        history = {p: traced.history(variable, *p, line) for p in pixels}
     if image:
         written = report.write_heatmap(insp, image)
         console(stderr=True).print(f"heatmap written to {written}", highlight=False)
     from .paper import print_paper  # loaded when the command runs: cold start-up
     if as_json:
-        click.echo(json.dumps({**report.to_json(insp, pixels),
-                               **({"paper": print_paper(insp, pixels, True)} if paper else {})}))
+        doc = report.to_json(insp, pixels)
+        if history is not None:
+            for entry in doc["pixels"]:
+                entry["history"] = [report.value_json(s.value, s.bits)["value"]
+                                    for s in history[(entry["x"], entry["y"])]]
+        click.echo(json.dumps({**doc, **({"paper": print_paper(insp, pixels, True)} if paper else {})}))
     else:
         from ..report import tables
-        tables.print_inspection(console(), insp, pixels)
+        tables.print_inspection(console(), insp, pixels, history)
         if paper:
             print_paper(insp, pixels, False)
 
@@ -114,17 +130,44 @@ def _report_vertices(insp, as_json: bool) -> None:
 @click.command(name="vars")
 @click.option("--shader", "-s", default=DEFAULT_SHADER, show_default=True,
               help="Fragment shader: a file, or a bundled shader's name.")
+@click.option("--at", "at", metavar="X,Y", help="A debugger's locals view: every variable's value at this pixel.")
+@click.option("--line", "-l", type=int, help="With --at: the values right after the last run of this line "
+              "(the variables in scope there); default as main returns.")
+@scene_options
+@click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
+              help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a table.")
-def vars_command(shader, as_json):
+def vars_command(shader, at, line, sets, vary, vary_y, texture, size, renderer, as_json):
     """List every inspectable name: inputs, uniforms (with struct fields), locals.
 
     Shows each name's kind, declared type, the function it lives in and the
-    lines where it is assigned.
+    lines where it is assigned. With --at, every variable's value at that pixel
+    instead (from a trace of its run).
 
     Example:
 
         shaderdbg vars --shader blinn_phong
+
+        shaderdbg vars --shader blinn_phong --at 32,32 --line 25 --json
     """
+    if line is not None and at is None:
+        raise UsageError("--line goes with --at (the pixel whose values to show).")
+    if at is not None:
+        point = parse_point(at)
+        traced = Inspector(renderer).trace(shader, at=[point], **scene_kwargs(sets, vary, vary_y, texture, size))
+        found = traced.locals(*point, line)
+        if line is not None and not found:
+            raise UsageError(f"line {line} never ran at pixel {point} (nothing to show there).")
+        if as_json:
+            click.echo(json.dumps({"shader": traced.shader, "pixel": list(point), "line": line,
+                                   "variables": [{"name": n, "type": s.gtype.name if s.gtype else None,
+                                                  "function": s.site.function, "line": s.line, "step": s.index,
+                                                  **report.value_json(s.value, s.bits)}
+                                                 for n, s in found.items()]}))
+        else:
+            from ..report import tables  # loaded when the command runs: cold start-up
+            tables.locals_table(console(), traced.shader, point, line, found)
+        return
     sh = load(shader)
     if as_json:
         click.echo(json.dumps({"shader": sh.name, "variables": report.vars_rows(sh.info, sh.legacy),

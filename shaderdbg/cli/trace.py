@@ -66,5 +66,79 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
         (report.print_source if as_source else report.print_trace)(out, traced, x, y, chosen[(x, y)])
 
 
+@click.command()
+@click.option("--shader", "-s", default=None,
+              help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
+@scene_options
+@click.option("--image", type=click.Path(dir_okay=False), help="Write the steps executed per pixel as a PNG.")
+@click.option("--force", is_flag=True, help="Let --image replace a file that shaderdbg did not write.")
+@_CAPACITY
+@_RENDERER
+@click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
+def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, renderer, scene_file, as_json):
+    """Map which lines ran at which pixels and how often, the side each branch took, loop trip
+    counts and the steps each pixel executed (a cost map) — from one trace of the whole frame.
+
+    Example:
+
+        shaderdbg coverage --shader texture_discard
+
+        shaderdbg coverage --shader my.frag --vary v_uv.x=0:1 --vary-y v_uv.y=0:1 --image cost.png --json
+    """
+    from ..report import coverage as report  # loaded when the command runs: cold start-up
+    from ..report.files import check_writable
+    if image:
+        check_writable(image, force)
+    cov = Inspector(renderer).coverage(shader or (None if scene_file else DEFAULT_SHADER), scene=scene_file,
+                                       capacity=capacity, **scene_kwargs(sets, vary, vary_y, texture, size))
+    if image:
+        written = report.write_count_map(cov.cost, image, f"steps per pixel: {cov.shader}", "steps")
+        console(stderr=True).print(f"cost map written to {written}", highlight=False)
+    if as_json:
+        click.echo(json.dumps(report.coverage_json(cov)))
+    else:
+        report.print_coverage(console(), cov)
+
+
+@click.command()
+@click.argument("expression")
+@click.option("--shader", "-s", default=None,
+              help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
+@click.option("--line", "-l", type=int, help="Test the condition right after the statement on this line has run.")
+@scene_options
+@click.option("--image", type=click.Path(dir_okay=False), help="Write where the condition holds as a PNG.")
+@click.option("--force", is_flag=True, help="Let --image replace a file that shaderdbg did not write.")
+@_RENDERER
+@click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a summary.")
+def where(expression, shader, line, sets, vary, vary_y, texture, size, image, force, renderer, scene_file, as_json):
+    """Show the pixels where a condition holds at a point of the shader (a conditional breakpoint
+    over the whole frame): EXPRESSION is any GLSL boolean expression.
+
+    Example:
+
+        shaderdbg where "n_dot_l > 0.5" --line 24
+
+        shaderdbg where "length(n) < 0.99" --shader my.frag --line 20 --image where.png --json
+    """
+    from ..report import coverage as report  # loaded when the command runs: cold start-up
+    from ..report.files import check_writable
+    if image:
+        check_writable(image, force)
+    insp = Inspector(renderer).inspect(shader or (None if scene_file else DEFAULT_SHADER), expression, line=line,
+                                       scene=scene_file, **scene_kwargs(sets, vary, vary_y, texture, size))
+    if insp.gtype is not None and insp.gtype.name != "bool":
+        raise UsageError(f"where needs a boolean condition; '{expression}' is a {insp.gtype.name} "
+                         f"(compare it: \"{expression} > 0.5\").")
+    if image:
+        written = report.write_where_map(insp, image, expression)
+        console(stderr=True).print(f"map written to {written}", highlight=False)
+    if as_json:
+        click.echo(json.dumps(report.where_json(expression, line, insp)))
+    else:
+        report.print_where(console(), expression, line, insp)
+
+
 def _pixels(points) -> str:
     return ", ".join(f"({x}, {y})" for x, y in points)

@@ -13,8 +13,9 @@ from ..types import glsl_type
 from .plan import leaf_paths
 from .rewrite import Instrumented, rewrite_base, site_edits
 
-#: the kinds of record, as reports name them
-KINDS = ("input", "assign", "branch", "call", "return", "discard", "loop")
+#: the kinds of record, as reports name them ("statement": one that produces no value, a void call or a
+#: break/continue, marked so that coverage sees it ran)
+KINDS = ("input", "assign", "branch", "call", "return", "discard", "statement", "loop")
 #: loop statements: their entry is marked, so that iterations can be counted
 LOOPS = {"for_statement": "for", "while_statement": "while", "do_statement": "do"}
 _BRANCHES = {"if_statement": "if", "switch_statement": "switch", **LOOPS}
@@ -28,8 +29,8 @@ class TraceSite:
 
     Attributes:
         id: its number in the log's head words.
-        kind: "input", "assign", "branch", "call", "return", "discard" or "loop" (a loop's
-            entry, for counting its iterations; not a step of its own).
+        kind: "input", "assign", "branch", "call", "return", "discard", "statement" (one without a
+            value) or "loop" (a loop's entry, for counting its iterations; not a step of its own).
         line: the user's line.
         function: the function it is in (None: an input, recorded on entry).
         name: the variable or GLSL path (input, assign), the construct for a branch ("if",
@@ -123,6 +124,16 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
                                 text_of(assigned.start, assigned.end), (assigned.start, assigned.end),
                                 loop_of(assigned.start))
                 edits.extend(site_edits(assigned, f"_sdbg_rec({site}u, {path});", base.data))
+    recorded = {(a.start, a.end) for v in info.variables for a in v.assignments}
+    for stmt in info.statements:
+        if (stmt.type == "expression_statement" and (stmt.start, stmt.end) not in recorded) or \
+                stmt.type in ("break_statement", "continue_statement"):
+            jump = stmt.type != "expression_statement"
+            kind = ("before" if stmt.in_list else "wrap-before") if jump else ("after" if stmt.in_list else "wrap")
+            site = plan.add("statement", stmt.line, stmt.function, stmt.type.split("_")[0] if jump else None,
+                            None, text_of(stmt.start, stmt.end), (stmt.start, stmt.end), loop_of(stmt.start))
+            edits.extend(site_edits(Site(kind, stmt.start, stmt.end, stmt.line, stmt.function),
+                                    f"_sdbg_mark({site}u);", base.data))
     edits.extend(_branch_edits(info, tree, base.data, plan, loops, loop_of, text_of))
     edits.extend(_return_edits(info, tree, base.data, plan, loop_of, text_of))
 

@@ -15,16 +15,18 @@ if TYPE_CHECKING:
     from . import vertex as vertexstage
 from ..decode.encodings import ENCODINGS, Encoding, encoding
 from ..decode.frame import CAPTURED_BIT, FLAGGED_BIT, decode_frame
-from ..errors import BadValue, CompileError, NotCapturable, UsageError
-from ..instrument.plan import SOURCE_USER, Probe, plan_capture
+from ..errors import CompileError, NotCapturable, UsageError
+from ..instrument.plan import Probe, plan_capture
 from ..instrument.rewrite import Instrumented, instrument
-from ..scene.file import load_scene
-from ..scene.spec import Scene, SceneSpec, parse_point, parse_size, resolve
+from ..scene.spec import Scene, SceneSpec, resolve
 from ..syntax.model import ShaderInfo
 from ..types import GlslType, type_by_code
+from .blame import compile_error, vertex_error
+from .coverage import Coverage, coverage
+from .request import frame_size, pixel_regions, with_scene_file
 from .results import Inspection
 from .shader import Shader, _bundled_scene_file, _linked, load
-from .trace import Trace, run_trace
+from .trace import Trace, trace_shader
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
 META_DTYPE = "u4"
@@ -88,19 +90,19 @@ class Inspector:
         """
         given = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}))
         if scene is not None:
-            shader, vert, mesh, detail, vertices, size, given = _with_scene_file(
+            shader, vert, mesh, detail, vertices, size, given = with_scene_file(
                 scene, shader, vert, mesh, detail, vertices, size, given)
         if shader is None and vert is None:
             raise UsageError("no shader given (name one, or give a scene file that does).")
         if shader is None:     # a vertex shader alone: its variables, per vertex
             vsh = load(vert, "vertex")
-            spec = dataclasses.replace(given, size=_size(size, vsh))
+            spec = dataclasses.replace(given, size=frame_size(size, vsh))
             return self._inspect_staged(None, vsh, Probe(variable, line, hit, function), spec,
                                         ENCODINGS["bits"], mesh or "quad", detail or 16, vertices, "vertex")
         sh = load(shader, "fragment")
         with legacy.own_names(sh.legacy):
             enc = _encoding(encoding, range)
-            given.size = _size(size, sh)
+            given.size = frame_size(size, sh)
             spec = given.merged_over(sh.default_scene) if sh.bundled else given
             paired = _bundled_scene_file(sh.name) if sh.bundled and vert is None else None
             if paired is not None and paired.vert and hazards:   # the map runs on the fragment stage alone
@@ -121,7 +123,7 @@ class Inspector:
             plan = plan_capture(sh.info, probe)
             watch = hazard_map.plan(sh.info) if hazards else None
             inst = instrument(sh.info, plan, enc, scene.swept_paths, extension=watch.extension if watch else None)
-            regions = _regions(at, scene.size)
+            regions = pixel_regions(at, scene.size)
             return legacy.attach(self._run(sh, inst, enc, scene, regions, watch=watch), held)
 
     def trace(self, shader, *, at=None, set: dict | None = None, vary: dict | None = None,
@@ -143,35 +145,18 @@ class Inspector:
         Returns:
             The Trace: steps per pixel, values by name, line and hit, locals at a line.
         """
-        given = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}))
-        vert = None
-        if scene is not None:
-            shader, vert, _, _, _, size, given = _with_scene_file(scene, shader, None, None, None, None, size, given)
-        if shader is None:
-            raise UsageError("no shader given (name one, or give a scene file that does).")
-        if vert is not None:
-            raise UsageError("trace runs the fragment stage on a full-screen scene: a scene with a vertex "
-                             "stage (vert) is not traced yet; hold the fragment inputs with --set instead.")
-        if capacity is not None and capacity < 16:
-            raise BadValue(f"--capacity must be 16 words or more (got {capacity}).")
-        sh = load(shader, "fragment")
-        with legacy.own_names(sh.legacy):
-            given.size = _size(size, sh)
-            spec = given
-            if sh.bundled:
-                paired = _bundled_scene_file(sh.name)
-                default = sh.default_scene
-                if paired is not None and paired.vert:
-                    from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
-                    default = vertexstage.split_scene(default, sh.info, load(paired.vert, "vertex").info)[0]
-                spec = given.merged_over(default)
-            spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
-            resolved = resolve(sh.info, spec)
-            if isinstance(at, str) and at == "centre":
-                at = [(resolved.size[0] // 2, resolved.size[1] // 2)]
-            regions = _regions(at, resolved.size) if at is not None else None
-            pixels = [(r.x, r.y) for r in regions] if regions is not None else None
-            return run_trace(self, sh, resolved, pixels, capacity, mechanism)
+        return trace_shader(self, shader, at=at, set=set, vary=vary, vary_y=vary_y, textures=textures, size=size,
+                            scene=scene, capacity=capacity, mechanism=mechanism)
+
+    def coverage(self, shader, **scene) -> Coverage:
+        """Which lines ran at which pixels and how often, the sides branches took, loop trip counts and
+        steps per pixel — from one trace of the whole frame.
+
+        Args:
+            shader: a path, a bundled shader's name, or a loaded Shader.
+            **scene: ``set``, ``vary``, ``vary_y``, ``textures``, ``size``, ``scene``, ``capacity`` as for ``trace``.
+        """
+        return coverage(self.trace(shader, at=None, **scene))
 
     def hazard_map(self, shader, **scene) -> Inspection:
         """Map where the calls GLSL leaves undefined fire, and where NaN or Inf enter a variable.
@@ -238,7 +223,7 @@ class Inspector:
         try:
             prog = r.program((vsh.legacy.preamble if vsh.legacy else "") + inst.source, None, vertexstage.VARYINGS)
         except render.ShaderFailed as e:
-            raise self._compile_error(vsh, inst, e.failure) from None
+            raise compile_error(vsh, inst, e.failure) from None
         uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0, **_stage_uniforms(vstage)}
         render.set_array_elements(prog, uniforms)
         raw = r.transform(prog, uniforms, vstage.mesh.attributes, vstage.mesh.count, len(vertexstage.VARYINGS))
@@ -359,48 +344,16 @@ class Inspector:
             return self.renderer.program(vertex, preamble + inst.source)
         except render.ShaderFailed as e:
             if vstage is not None and e.failure.stage == "vertex":
-                raise _vertex_error(vstage, e.failure) from None
-            error = self._compile_error(sh, inst, e.failure)
+                raise vertex_error(vstage, e.failure) from None
+            error = compile_error(sh, inst, e.failure)
         if isinstance(error, NotCapturable) and inst.plan is not None:
             # the probe looks at fault; without it, does the user's shader compile?
             try:
                 self.renderer.program(vertex, preamble + inst.source.replace(inst.capture, ""))
             except render.ShaderFailed as e:
-                error = self._compile_error(sh, dataclasses.replace(inst, plan=dataclasses.replace(
+                error = compile_error(sh, dataclasses.replace(inst, plan=dataclasses.replace(
                     inst.plan, sites=[])), e.failure)
         raise error
-
-    def _compile_error(self, sh: Shader, inst: Instrumented, failure: render.DriverLog) -> Exception:
-        """Say whose fault a failed compile is: the user's line, or a probe that cannot be captured.
-
-        Warnings are dropped: instrumented inputs look uninitialised to the compiler.
-        """
-        errors = [(src, line, msg) for src, line, msg in failure.lines() if msg.startswith("error")]
-        log = "\n".join(f"{sh.name}:{line}: {msg}" if src == SOURCE_USER else f"<shaderdbg>: {msg}"
-                        for src, line, msg in errors) or failure.log
-        user = [(line, msg) for src, line, msg in errors if src == SOURCE_USER]
-        probe_lines = {s.line for s in inst.plan.sites} if inst.plan else set()      # a trace: every line
-        blames_probe = bool(errors) and all("_sdbg" in msg or (src == SOURCE_USER and line in probe_lines)
-                                            for src, line, msg in errors)
-        if user and not blames_probe:
-            line, msg = user[0]
-            return CompileError(failure.stage, log, sh.name, line, sh.info.line_text(line),
-                                first=_tidy(msg.removeprefix("error:").strip()))
-        if errors:
-            msg = errors[0][2].removeprefix("error:").strip()
-            what = f"'{inst.plan.probe.expression}'" if inst.plan else "the trace"
-            return NotCapturable(f"{what} cannot be captured here: {_tidy(msg)}")
-        return CompileError(failure.stage, log, sh.name)
-
-
-def _vertex_error(vstage, failure: render.DriverLog) -> CompileError:
-    """The user's vertex shader failed as written: its own line."""
-    errors = [(line, msg) for src, line, msg in failure.lines() if msg.startswith("error")]
-    line, msg = errors[0] if errors else (None, failure.log)
-    text = vstage.info.line_text(line) if line else None
-    log = "\n".join(f"{vstage.name}:{l}: {m}" for l, m in errors) or failure.log
-    return CompileError("vertex", log, vstage.name, line, text, first=msg.removeprefix("error:").strip())
-
 
 def _stage_of(expression: str, sh: Shader, vsh: Shader) -> str:
     """Which stage a probe belongs to: where its base name is declared, a legacy shader's built-ins
@@ -442,18 +395,6 @@ def _stage_uniforms(vstage) -> dict:
     return out
 
 
-def _tidy(msg: str) -> str:
-    return re.sub(r"`?_sdbg_capture'?", "capture", msg)
-
-
-def _with_scene_file(scene, shader, vert, mesh, detail, vertices, size, given: SceneSpec):
-    """What a scene file gives, under what was given here (which wins)."""
-    sf = load_scene(scene)
-    return (shader or sf.shader, vert or sf.vert, mesh or sf.mesh, detail or sf.detail,
-            {**sf.vertices, **(vertices or {})}, size or (sf.spec.size if sf.sized else None),
-            given.merged_over(sf.spec))
-
-
 def _encoding(name, range=None) -> Encoding:
     if isinstance(name, Encoding):
         return name if range is None else encoding(name.name, range)
@@ -466,28 +407,6 @@ def _layout(enc: Encoding, hazards: bool) -> tuple[str, ...]:
     if enc.flagged or hazards:
         layout += (FLAGS_DTYPE,)
     return layout + ((HAZARD_DTYPE,) * hazard_map.TARGETS if hazards else ())
-
-
-def _size(size, sh: Shader) -> tuple[int, int]:
-    if size is None:
-        return sh.default_scene.size
-    if isinstance(size, str):
-        return parse_size(size)
-    w, h = size
-    return parse_size(f"{w}x{h}")
-
-
-def _regions(at, size) -> list[render.Region] | None:
-    if at is None:
-        return None
-    w, h = size
-    out = []
-    for p in at:
-        x, y = parse_point(p) if isinstance(p, str) else (int(p[0]), int(p[1]))
-        if not (0 <= x < w and 0 <= y < h):
-            raise UsageError(f"pixel ({x}, {y}) is outside the {w}x{h} frame.")
-        out.append(render.Region(x, y, 1, 1))
-    return out
 
 
 def _gl_name(inst: Instrumented, path: str) -> str:

@@ -14,13 +14,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import render
+from .. import legacy, render
 from ..decode.trace import Log, decode_log, typed
-from ..errors import UsageError
+from ..errors import BadValue, UsageError
 from ..instrument.trace import TracePlan, TraceSite, instrument_trace
-from ..scene.spec import Scene
+from ..scene.spec import Scene, SceneSpec, resolve
 from ..types import GlslType, type_by_code
-from .shader import Shader
+from .request import frame_size, pixel_regions, with_scene_file
+from .shader import Shader, _bundled_scene_file, load
 
 #: words per pixel when one pixel (or a few) is traced: 256 KiB each
 PIXEL_CAPACITY = 1 << 16
@@ -215,6 +216,40 @@ def _is_do(site: TraceSite | None) -> bool:
 
 def _global(plan: TracePlan, name: str) -> bool:
     return any(s.name == name and s.function is None for s in plan.sites)
+
+
+def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None, textures=None, size=None,
+                 scene=None, capacity=None, mechanism=None) -> Trace:
+    """``Inspector.trace``: the request checked and its scene resolved, then ``run_trace``."""
+    given = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}))
+    vert = None
+    if scene is not None:
+        shader, vert, _, _, _, size, given = with_scene_file(scene, shader, None, None, None, None, size, given)
+    if shader is None:
+        raise UsageError("no shader given (name one, or give a scene file that does).")
+    if vert is not None:
+        raise UsageError("trace runs the fragment stage on a full-screen scene: a scene with a vertex "
+                         "stage (vert) is not traced yet; hold the fragment inputs with --set instead.")
+    if capacity is not None and capacity < 16:
+        raise BadValue(f"--capacity must be 16 words or more (got {capacity}).")
+    sh = load(shader, "fragment")
+    with legacy.own_names(sh.legacy):
+        given.size = frame_size(size, sh)
+        spec = given
+        if sh.bundled:
+            paired = _bundled_scene_file(sh.name)
+            default = sh.default_scene
+            if paired is not None and paired.vert:
+                from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
+                default = vertexstage.split_scene(default, sh.info, load(paired.vert, "vertex").info)[0]
+            spec = given.merged_over(default)
+        spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
+        resolved = resolve(sh.info, spec)
+        if isinstance(at, str) and at == "centre":
+            at = [(resolved.size[0] // 2, resolved.size[1] // 2)]
+        regions = pixel_regions(at, resolved.size) if at is not None else None
+        pixels = [(r.x, r.y) for r in regions] if regions is not None else None
+        return run_trace(inspector, sh, resolved, pixels, capacity, mechanism)
 
 
 def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = None,

@@ -19,8 +19,13 @@ _STATE_STYLE = {State.OK: "green", State.DISCARDED: "yellow", State.UNREACHED: "
                 State.NOT_RENDERED: "dim"}
 
 
-def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int, int]]) -> None:
-    """The terminal report: chosen pixels, per-component statistics, held inputs."""
+def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int, int]],
+                     history: dict | None = None) -> None:
+    """The terminal report: chosen pixels, per-component statistics, held inputs.
+
+    Args:
+        history: pixel -> the trace's steps that assigned the variable there (``--hit all``).
+    """
     gtype = insp.gtype
     type_name = gtype.name if gtype else "unknown (no pixel reached it)"
     console.print(Text.assemble(
@@ -36,6 +41,8 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         table.add_column("bits")
     for name in insp.received:          # with a vertex stage: what the rasterizer delivered
         table.add_column(f"{name} (received)")
+    if history is not None:
+        table.add_column("history (every hit, in order)", overflow="fold")
     for x, y in pixels:
         p = insp.at(x, y)
         row = [str(x), str(y), Text(p.state.label, style=_STATE_STYLE[p.state]),
@@ -46,6 +53,8 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         for values in insp.received.values():
             covered = p.state != State.NOT_RENDERED
             row.append(report.format_value(values[y, x], _float_type(values.shape[-1])) if covered else "—")
+        if history is not None:
+            row.append(", ".join(report.format_value(s.value, s.gtype) for s in history[(x, y)]) or "—")
         table.add_row(*row)
 
     s = report.stats(insp)
@@ -158,3 +167,16 @@ def vars_table(console: Console, info: ShaderInfo, name: str, legacy=None) -> No
     if info.errors:
         console.print(Text("parse gaps (the GL compiler decides): "
                            + ", ".join(f"line {l}" for l, _ in info.errors), style="yellow"))
+
+
+def locals_table(console: Console, shader: str, pixel: tuple[int, int], line: int | None, found: dict) -> None:
+    """A debugger's locals view: every variable's value at a pixel, where it was last assigned."""
+    where = f"after line {line} last ran" if line is not None else "as main returns"
+    console.print(Text.assemble(("locals", "bold"), f" of {shader} at pixel ({pixel[0]}, {pixel[1]}), {where}"))
+    table = Table(box=box.SIMPLE_HEAD)
+    for col in ("name", "type", "value", "function", "assigned on line"):
+        table.add_column(col, overflow="fold")
+    for name, s in found.items():
+        table.add_row(name, s.gtype.name if s.gtype else "—", report.format_value(s.value, s.gtype),
+                      s.site.function or "(input)", str(s.line))
+    console.print(table)

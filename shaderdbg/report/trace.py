@@ -35,6 +35,8 @@ def produced(step: Step) -> str:
         return f"call {name}()"
     if kind == "return":
         return f"return {value}" if value is not None else "return"
+    if kind == "statement":
+        return name or "ran"           # break, continue; a void call: ran
     return kind
 
 

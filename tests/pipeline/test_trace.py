@@ -187,7 +187,7 @@ def test_trace_command_json_and_tables(gl):
     assert doc["pixel"] == [7, 12] and doc["mechanism"] == "storage buffer" and doc["overflow"] == 0
     first = doc["steps"][0]
     assert set(first) >= {"step", "line", "function", "iteration", "kind", "variable", "type", "value", "bits"}
-    assert {s["kind"] for s in doc["steps"]} == {"input", "assign", "branch"}
+    assert {s["kind"] for s in doc["steps"]} == {"input", "assign", "branch", "statement"}    # + continue, break
     only = json.loads(run_cli("trace", "--shader", LOOPS, "--vary", "v_uv.x=0:1", "--size", "16x16",
                               "--at", "7,12", "--only", "acc", "--json").stdout)
     assert [s["value"][0] for s in only["steps"]] == [0.0, 0.0, 0.9375, 2.34375]
