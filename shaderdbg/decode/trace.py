@@ -22,7 +22,8 @@ class Log:
     Attributes:
         sites: (P, R) the site id of each record (0 past a pixel's last record).
         codes: (P, R) its type code (0: a mark, no value).
-        bits: (P, R, 16) its components' 32-bit patterns (matrices column by column).
+        starts: (P, R) where each record starts in its pixel's stream (-1 past the last).
+        stream: (P, W) the log words, read by ``components``.
         counts: (P,) records kept per pixel.
         lost: (P,) records that did not fit the capacity (the kept ones are the run's first).
         needed: (P,) words the whole run needed (header included): the capacity that would keep all.
@@ -31,18 +32,27 @@ class Log:
 
     sites: np.ndarray
     codes: np.ndarray
-    bits: np.ndarray
+    starts: np.ndarray
+    stream: np.ndarray
     counts: np.ndarray
     lost: np.ndarray
     needed: np.ndarray
     discarded: np.ndarray
 
-    def value(self, p: int, r: int) -> tuple[GlslType | None, np.ndarray | None]:
-        """Record r of pixel p as (type, typed components); (None, None) for a mark."""
+    def components(self, rows: np.ndarray, records: np.ndarray, n: int) -> np.ndarray:
+        """(len(rows), n) uint32: the first n components' bits of record ``records[i]`` of pixel ``rows[i]``
+        (zeros past a record's own components)."""
+        rows, records = np.asarray(rows), np.asarray(records)
+        first = np.maximum(self.starts[rows, records], 0) + 1
+        words = self.stream[rows[:, None], np.minimum(first[:, None] + np.arange(n), self.stream.shape[1] - 1)]
+        return np.where(np.arange(n) < _COMPONENTS[self.codes[rows, records]][:, None], words, np.uint32(0))
+
+    def bits(self, p: int, r: int) -> np.ndarray | None:
+        """Record r of pixel p: its components' bits (None for a mark)."""
         gtype = type_by_code(int(self.codes[p, r]))
         if gtype is None:
-            return None, None
-        return gtype, typed(self.bits[p, r, :gtype.components], gtype)
+            return None
+        return self.components(np.array([p]), np.array([r]), gtype.components)[0]
 
 
 def typed(bits: np.ndarray, gtype: GlslType) -> np.ndarray:
@@ -63,29 +73,34 @@ def decode_log(rows: np.ndarray) -> Log:
     """
     rows = np.asarray(rows, np.uint32)
     p, width = rows.shape
-    kept = np.minimum(rows[:, 0].astype(np.int64), width - HEADER)
     stream = rows[:, HEADER:]
-    pos = np.zeros(p, np.int64)
+    last = max(width - HEADER - 1, 0)
+    kept = np.minimum(rows[:, 0].astype(np.int64), width - HEADER)
     pixels = np.arange(p)
-    sites, codes, bits = [], [], []
+    pos = np.zeros(p, np.int64)
+    starts = []
+    # first the records' places (one head word per pixel and step), then every component at once
     while True:
         live = pos < kept
         if not live.any():
             break
-        head = np.where(live, stream[pixels, np.minimum(pos, width - HEADER - 1)], 0).astype(np.int64)
-        code = head & 31
-        n = np.where(live, _COMPONENTS[code], 0)
-        idx = np.minimum(pos[:, None] + 1 + np.arange(16), width - HEADER - 1)
-        comps = np.where(np.arange(16) < n[:, None], stream[pixels[:, None], idx], 0)
-        sites.append(np.where(live, head >> 5, 0))
-        codes.append(np.where(live, code, 0))
-        bits.append(comps)
-        pos = np.where(live, pos + 1 + n, pos)
-    r = len(sites)
-    return Log(np.stack(sites, 1) if r else np.zeros((p, 0), np.int64),
-               np.stack(codes, 1) if r else np.zeros((p, 0), np.int64),
-               np.stack(bits, 1).astype(np.uint32) if r else np.zeros((p, 0, 16), np.uint32),
-               (np.stack(sites, 1) > 0).sum(1) if r else np.zeros(p, np.int64),
-               (rows[:, 2] & ~np.uint32(DISCARDED_BIT)).astype(np.int64),
-               rows[:, 1].astype(np.int64) + HEADER,
-               (rows[:, 2] & np.uint32(DISCARDED_BIT)) != 0)
+        starts.append(np.where(live, pos, -1))
+        heads = stream[pixels, np.minimum(pos, last)]
+        pos = np.where(live, pos + 1 + _COMPONENTS[heads & 31], pos)
+    if not starts:
+        empty = np.zeros((p, 0), np.int64)
+        return Log(empty, empty, empty - 1, stream, np.zeros(p, np.int64), _lost(rows),
+                   rows[:, 1].astype(np.int64) + HEADER, _discarded(rows))
+    at = np.stack(starts, axis=1)                                 # (P, R); -1 past a pixel's last record
+    valid = at >= 0
+    heads = np.where(valid, stream[pixels[:, None], np.maximum(at, 0)], 0).astype(np.int64)
+    return Log(np.where(valid, heads >> 5, 0), heads & 31, at, stream, valid.sum(axis=1), _lost(rows),
+               rows[:, 1].astype(np.int64) + HEADER, _discarded(rows))
+
+
+def _lost(rows: np.ndarray) -> np.ndarray:
+    return (rows[:, 2] & ~np.uint32(DISCARDED_BIT)).astype(np.int64)
+
+
+def _discarded(rows: np.ndarray) -> np.ndarray:
+    return (rows[:, 2] & np.uint32(DISCARDED_BIT)) != 0

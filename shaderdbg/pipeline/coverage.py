@@ -79,7 +79,9 @@ def coverage(trace: Trace) -> Coverage:
     valid = log.sites > 0
     flat = (pixels * n_sites + log.sites)[valid]
     counts = np.bincount(flat, minlength=len(trace.pixels) * n_sites).reshape(len(trace.pixels), n_sites)
-    truth = (log.bits[..., 0] != 0) & valid
+    first = log.components(np.repeat(pixels[:, 0], log.sites.shape[1]), np.tile(np.arange(log.sites.shape[1]),
+                                                                              len(trace.pixels)), 1)
+    truth = (first[:, 0].reshape(log.sites.shape) != 0) & valid
     trues = np.bincount((pixels * n_sites + log.sites)[truth], minlength=counts.size).reshape(counts.shape)
     lines_of: dict[int, list[int]] = {}
     for s in plan.sites:

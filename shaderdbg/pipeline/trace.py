@@ -23,14 +23,15 @@ from ..types import GlslType, type_by_code
 from .request import frame_size, pixel_regions, with_scene_file
 from .shader import Shader, _bundled_scene_file, load
 
-#: words per pixel when one pixel (or a few) is traced: 256 KiB each
-PIXEL_CAPACITY = 1 << 16
+#: words per pixel when one pixel (or a few) is traced: the first try (16 KiB), and the most a second
+#: draw may take when a run needs more (16 MiB)
+PIXEL_CAPACITY, PIXEL_MAX_CAPACITY = 1 << 12, 1 << 22
 #: the storage buffer's budget when a whole frame (or a rectangle) is traced
 FRAME_BUDGET_WORDS = 1 << 24       # 64 MiB
 #: how the log leaves the shader: GL 4.3's storage buffers, or the 8 colour targets over several draws
 MECHANISMS = ("storage buffer", "colour targets")
 #: the first try's capacity per pixel of a frame; a second draw gives what the longest log needed
-FRAME_FIRST_CAPACITY = 256
+FRAME_FIRST_CAPACITY = 64
 
 
 @dataclass
@@ -169,20 +170,20 @@ class Trace:
             raise UsageError("frame values need a trace of the whole frame (at=None).")
         ids = [s.id for s in self.plan.sites if s.kind in ("assign", "input") and s.name == name]
         mask = np.isin(self.log.sites, ids)
-        counts = np.cumsum(mask, axis=1)
-        total = counts[:, -1] if counts.shape[1] else np.zeros(len(self.pixels), np.int64)
-        if hit is None:
-            pick = mask.shape[1] - 1 - np.argmax(mask[:, ::-1], axis=1) if mask.shape[1] else total
-            assigned = total > 0
+        total = mask.sum(axis=1)
+        if not mask.shape[1]:
+            pick = total
+        elif hit is None:
+            pick = mask.shape[1] - 1 - np.argmax(mask[:, ::-1], axis=1)
         else:
-            pick = np.argmax(mask & (counts == hit), axis=1) if mask.shape[1] else total
-            assigned = total >= hit
+            pick = np.argmax(mask & (np.cumsum(mask, axis=1) == hit), axis=1)
+        assigned = total >= (hit or 1)
         rows = np.arange(len(self.pixels))
         codes = self.log.codes[rows, pick] if mask.shape[1] else total
         gtype = type_by_code(int(codes[assigned][0])) if assigned.any() else None
         if gtype is None:
             return np.zeros((h, w, 0), np.float32), assigned.reshape(h, w), None
-        values = typed(self.log.bits[rows, pick, :gtype.components], gtype)
+        values = typed(self.log.components(rows, pick, gtype.components), gtype)
         if gtype.kind == "float":
             values = np.where(assigned[:, None], values, np.float32(np.nan))
         return values.reshape(h, w, gtype.components), assigned.reshape(h, w), gtype
@@ -198,7 +199,7 @@ class Trace:
                 continue
             hits[site.id] = hits.get(site.id, 0) + 1
             gtype = type_by_code(int(self.log.codes[row, r]))
-            bits = self.log.bits[row, r, :gtype.components].copy() if gtype else None
+            bits = self.log.bits(row, r)
             value = typed(bits, gtype) if gtype else None
             if site.kind == "loop":
                 iterations[site.id] = 1 if _is_do(site) else 0
@@ -274,32 +275,53 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
     if storage and not r.has_storage:
         raise UsageError(f"this GL context ({render.describe(r.ctx)}) has no storage buffers; "
                          f"trace through the colour targets instead.")
-    inst, plan = instrument_trace(sh.info, scene.swept_paths, storage=storage)
-    if sh.legacy is not None:       # the user's names and lines, not the translation's
-        lines = sh.source.splitlines()
-        plan.sites = [dataclasses.replace(s, name=sh.legacy.legacy_path(s.name) if s.name else s.name,
-                                          text=lines[s.line - 1].strip() if s.line <= len(lines) else s.text)
-                      for s in plan.sites]
+    inst, plan = _instrumented(sh, tuple(scene.swept_paths), storage)
     prog = inspector._program(sh, inst)
     uniforms, textures = inspector.feed(prog, sh, inst, scene)
     draw = r.trace if storage else r.trace_windows
-    w, h = scene.size
     if at is not None:
         pixels = [tuple(p) for p in at]
-        cap = capacity or PIXEL_CAPACITY
-        parts = [draw(prog, scene.size, uniforms, textures, render.Region(x, y, 1, 1), cap) for x, y in pixels]
-        width = max(p.shape[1] for p in parts)       # the colour targets' logs are as long as needed
-        rows = np.concatenate([np.pad(p, ((0, 0), (0, width - p.shape[1]))) for p in parts])
+        regions = [render.Region(x, y, 1, 1) for x, y in pixels]
+        limit = PIXEL_MAX_CAPACITY
+        first = capacity or PIXEL_CAPACITY
     else:
+        w, h = scene.size
         pixels = [(x, y) for y in range(h) for x in range(w)]
+        regions = [render.Region(0, 0, w, h)]
         limit = max(16, FRAME_BUDGET_WORDS // (w * h))
-        cap = capacity or min(FRAME_FIRST_CAPACITY, limit)
-        whole = render.Region(0, 0, w, h)
-        rows = draw(prog, scene.size, uniforms, textures, whole, cap)
-        needed = int(rows[:, 1].max(initial=0)) + 3
-        if capacity is None and needed > cap:
-            cap = min(needed, limit)
-            rows = draw(prog, scene.size, uniforms, textures, whole, cap)
+        first = capacity or min(FRAME_FIRST_CAPACITY, limit)
+
+    def draw_all(cap: int) -> np.ndarray:
+        parts = [draw(prog, scene.size, uniforms, textures, region, cap) for region in regions]
+        width = max(p.shape[1] for p in parts)       # the colour targets' logs are as long as needed
+        return np.concatenate([np.pad(p, ((0, 0), (0, width - p.shape[1]))) for p in parts])
+
+    cap = first
+    rows = draw_all(cap)
+    needed = int(rows[:, 1].max(initial=0)) + 3
+    if capacity is None and needed > cap:         # a second draw, with room for the longest run
+        cap = min(needed, limit)
+        rows = draw_all(cap)
     log = decode_log(rows)
     return Trace(sh.name, plan, log, pixels, scene, MECHANISMS[0] if storage else MECHANISMS[1], cap,
                  render.describe(r.ctx), sh.source, inspector.reported(prog, inst, scene))
+
+
+_INSTRUMENTED: dict = {}
+
+
+def _instrumented(sh: Shader, sweep: tuple[str, ...], storage: bool):
+    """``instrument_trace``, kept for the shader (its parse object) as long as it lives here: a
+    warm trace of the same shader and sweep rewrites nothing."""
+    key = (id(sh.info), sh.info.source, sweep, storage)
+    if key not in _INSTRUMENTED:
+        if len(_INSTRUMENTED) >= 64:
+            _INSTRUMENTED.pop(next(iter(_INSTRUMENTED)))
+        inst, plan = instrument_trace(sh.info, sweep, storage=storage)
+        if sh.legacy is not None:       # the user's names and lines, not the translation's
+            lines = sh.source.splitlines()
+            plan.sites = [dataclasses.replace(s, name=sh.legacy.legacy_path(s.name) if s.name else s.name,
+                                              text=lines[s.line - 1].strip() if s.line <= len(lines) else s.text)
+                          for s in plan.sites]
+        _INSTRUMENTED[key] = (sh.info, inst, plan)      # the parse kept alive: its id stays its own
+    return _INSTRUMENTED[key][1:]
