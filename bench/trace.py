@@ -16,7 +16,7 @@ import statistics
 import time
 
 from shaderdbg.pipeline import Inspector
-from shaderdbg.pipeline.trace import FRAME_BUDGET_WORDS, PIXEL_CAPACITY
+from shaderdbg.pipeline.tracer import FRAME_BUDGET_WORDS, PIXEL_CAPACITY
 
 
 def medians_ms(a, b, reps: int) -> tuple[float, float]:

@@ -273,34 +273,64 @@ class Renderer:
         return self.ctx.version_code >= 430
 
     def trace(self, prog, size: tuple[int, int], uniforms: dict, textures: dict, rect: Region,
-              capacity: int) -> np.ndarray:
+              capacity: int, mesh: tuple[dict, np.ndarray] | None = None) -> np.ndarray:
         """Draw a traced program over `rect`, its log in a storage buffer (``glsl/trace.glsl``).
 
         Args:
-            size: the frame; rect: the traced pixels (only they are rasterized).
+            size: the frame; rect: the traced pixels (only they are rasterized, but on a mesh).
             capacity: words per pixel, the header's three included.
+            mesh: (attributes, indices) to draw with the user's vertex stage and the depth test;
+                None: the full-screen triangle.
 
         Returns:
             (rect pixels, capacity) uint32, row-major from the rect's bottom-left pixel; each row
             is one pixel's header and log (only the kept words are read for a single pixel).
         """
-        pixels = rect.width * rect.height
-        buf = self._buffer("trace", pixels * capacity * 4)
-        buf.bind_to_storage_buffer(binding=0)
+        buf = self._trace_buffer(rect.width * rect.height, capacity, clear=mesh is not None)
         uniforms = {**uniforms, "_sdbg_rect": (rect.x, rect.y, rect.width, rect.height),
                     "_sdbg_capacity": capacity}
+        if mesh is None:
+            with self._drawing(prog):
+                self._draw(prog, self.framebuffer(size, ("f1",)), uniforms, textures, [rect])
+        else:
+            self.draw_mesh(prog, self.framebuffer(size, ("f1",), depth=True), uniforms, textures, *mesh)
+        return self._trace_read(buf, rect.width * rect.height, capacity)
+
+    def trace_vertices(self, prog, uniforms: dict, attributes: dict[str, np.ndarray], count: int,
+                       first: int, n: int, capacity: int) -> np.ndarray:
+        """Run a traced vertex program once per vertex (no rasterizing): the log of vertices
+        ``first .. first + n - 1``, one row each, as ``trace`` gives pixels'."""
+        buf = self._trace_buffer(n, capacity, clear=True)
         with self._drawing(prog):
-            self._draw(prog, self.framebuffer(size, ("f1",)), uniforms, textures, [rect])
+            self._bind(prog, {**uniforms, "_sdbg_rect": (first, 0, n, 1), "_sdbg_capacity": capacity}, {})
+            vao = self._mesh_vao(prog, attributes, None)
+            self.framebuffer((1, 1), ("f1",)).use()     # a surfaceless context draws only into a complete one
+            self.ctx.enable(self.ctx.RASTERIZER_DISCARD)
+            try:
+                vao.render(mode=self.ctx.POINTS, vertices=count)
+            finally:
+                self.ctx.disable(self.ctx.RASTERIZER_DISCARD)
+                vao.release()
+        return self._trace_read(buf, n, capacity)
+
+    def _trace_buffer(self, regions: int, capacity: int, clear: bool):
+        buf = self._buffer("trace", regions * capacity * 4)
+        if clear:            # a region no invocation writes must read as an empty log
+            buf.clear()
+        buf.bind_to_storage_buffer(binding=0)
+        return buf
+
+    def _trace_read(self, buf, regions: int, capacity: int) -> np.ndarray:
         self.ctx.memory_barrier()       # without it the map can return the buffer as it was before
         start = time.perf_counter()
         try:
-            if pixels == 1:
+            if regions == 1:
                 kept = int(np.frombuffer(buf.read(size=4), np.uint32)[0])
                 words = min(3 + kept, capacity)
                 out = np.zeros((1, capacity), np.uint32)
                 out[0, :words] = np.frombuffer(buf.read(size=4 * words), np.uint32)
                 return out
-            return np.frombuffer(buf.read(), np.uint32).reshape(pixels, capacity)
+            return np.frombuffer(buf.read(), np.uint32).reshape(regions, capacity)
         finally:
             if self.clock is not None:
                 self.clock.readback += time.perf_counter() - start

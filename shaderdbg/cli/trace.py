@@ -8,6 +8,7 @@ import click
 
 from ..errors import UsageError
 from ..pipeline.inspector import Inspector
+from ..scene.geometry import MESHES
 from ..scene.spec import parse_point
 from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options
 
@@ -31,10 +32,18 @@ _CAPACITY = click.option("--capacity", type=click.IntRange(min=16), metavar="WOR
 @click.option("--to", "last", type=int, metavar="LINE", help="Only steps on this line or before.")
 @_CAPACITY
 @_RENDERER
+@click.option("--vert", help="Your vertex shader: the fragments are drawn on its mesh (each pixel's log is the "
+              "fragment the framebuffer keeps, its interpolated inputs first).")
+@click.option("--mesh", type=click.Choice(MESHES), help="The mesh with --vert (default quad).")
+@click.option("--detail", type=int, help="Subdivisions of the plane and the sphere (default 16).")
+@click.option("--vertex", "vertex_lists", multiple=True, metavar="NAME=V1;V2;V3",
+              help="Give an attribute per vertex (three vertices make a triangle).")
+@click.option("--vertex-index", "vertex_index", type=click.IntRange(min=0), metavar="N",
+              help="Trace the vertex shader's run for vertex N instead of a pixel's.")
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a table.")
 def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first, last, capacity, renderer,
-          scene_file, as_json):
+          vert, mesh, detail, vertex_lists, vertex_index, scene_file, as_json):
     """Show every step a pixel's fragment ran: each statement, loop iteration, branch taken, call,
     return and discard, with the value it produced — recorded on the GL driver in one draw.
 
@@ -45,13 +54,22 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
         shaderdbg trace --shader spot_light --at 10,20 --source
 
         shaderdbg trace --shader my.frag --set v_uv=0.25,0.5 --at 0,0 --only acc --json
+
+        shaderdbg trace --vert gouraud.vert --vertex-index 2
     """
     from ..report import trace as report  # loaded when the command runs: cold start-up
-    if shader is None and scene_file is None:
+    if shader is None and scene_file is None and (vert is None or vertex_index is None):
         shader = DEFAULT_SHADER
+    if vertex_index is not None and at:
+        raise UsageError("give --at (a pixel) or --vertex-index (a vertex), not both.")
+    staged = {"vert": vert, "mesh": mesh, "detail": detail, "stage": "vertex" if vertex_index is not None else None,
+              "vertex": vertex_index}
+    if vertex_lists:
+        from ..pipeline.vertex import parse_vertex_option  # loaded when the command runs: cold start-up
+        staged["vertices"] = parse_vertex_option(vertex_lists)
     points = [parse_point(p) for p in at]
     traced = Inspector(renderer).trace(shader, at=points or "centre", **scene_kwargs(sets, vary, vary_y, texture, size),
-                                       scene=scene_file, capacity=capacity)
+                                       scene=scene_file, capacity=capacity, **staged)
     points = traced.pixels
     if only is not None and not any(s.name == only for x, y in points for s in traced.steps(x, y)):
         names = sorted({s.name for x, y in points for s in traced.steps(x, y) if s.kind in ("assign", "input")})

@@ -4,9 +4,14 @@
 // the value's components as raw 32-bit patterns, matrices column by column. A pixel's
 // log starts with three header words: the words kept, the words the whole run needed, and
 // the records lost to the capacity (bit 31: the fragment was discarded). The log leaves by
-// a storage buffer where there is one (SDBG_TRACE_STORAGE), else through the 8 colour
-// targets, 32 words a draw (the header, then 29 words of the log from _sdbg_window * 29).
+// a storage buffer where there is one (SDBG_TRACE_STORAGE; in a vertex shader, SDBG_VERTEX,
+// a region per vertex), else through the 8 colour targets, 32 words a draw (the header,
+// then 29 words of the log from _sdbg_window * 29). SDBG_EARLY_TESTS: on a mesh, the depth
+// test runs before the shader, so a pixel's log is the fragment the framebuffer keeps.
 
+#ifdef SDBG_EARLY_TESTS
+layout(early_fragment_tests) in;
+#endif
 #ifdef SDBG_TRACE_STORAGE
 layout(std430, binding = 0) buffer _sdbg_trace_log { uint _sdbg_log[]; };
 uniform ivec4 _sdbg_rect;        // the traced pixels: x0, y0, width, height
@@ -119,7 +124,11 @@ mat4x3 _sdbg_pass(uint site, mat4x3 v) { _sdbg_rec(site, v); return v; }
 mat4 _sdbg_pass(uint site, mat4 v) { _sdbg_rec(site, v); return v; }
 
 void _sdbg_trace_begin() {
-#ifdef SDBG_TRACE_STORAGE
+#if defined(SDBG_TRACE_STORAGE) && defined(SDBG_VERTEX)
+    int v = gl_VertexID - _sdbg_rect.x;               // the traced vertices: first, count in z
+    _sdbg_on = v >= 0 && v < _sdbg_rect.z;
+    _sdbg_base = uint(max(v, 0)) * _sdbg_capacity;
+#elif defined(SDBG_TRACE_STORAGE)
     ivec2 p = ivec2(gl_FragCoord.xy) - _sdbg_rect.xy;
     _sdbg_on = all(greaterThanEqual(p, ivec2(0))) && all(lessThan(p, _sdbg_rect.zw));
     _sdbg_base = uint(p.y * _sdbg_rect.z + p.x) * _sdbg_capacity;

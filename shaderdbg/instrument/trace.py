@@ -65,19 +65,23 @@ class TracePlan:
 
 
 def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool = True,
-                     storage: bool = True) -> tuple[Instrumented, TracePlan]:
+                     storage: bool = True, stage: str = "fragment") -> tuple[Instrumented, TracePlan]:
     """Build the traced shader.
 
     Args:
         info: the parsed shader (GLSL 3.30 or later).
         sweep: input and uniform paths that vary per pixel (read from textures).
-        fed_inputs: hold or sweep the fragment inputs here (no vertex stage of the user's).
+        fed_inputs: hold or sweep the fragment inputs here (no vertex stage of the user's); False:
+            they are interpolated from the user's vertex stage, on a mesh (the depth test then runs
+            before the shader, so that a pixel's log is the fragment the framebuffer keeps).
         storage: write the log to a storage buffer (GL 4.3+); else through the colour targets.
+        stage: "fragment", or "vertex" (a region per vertex; storage buffers only).
 
     Returns:
         The instrumented shader and its trace plan.
     """
-    base = rewrite_base(info, sweep, "fragment", fed_inputs)
+    base = rewrite_base(info, sweep, stage, fed_inputs)
+    vertex = stage == "vertex"
     plan = TracePlan()
     tree = syntax_tree(info.source)
     loops = _loop_spans(tree)
@@ -112,10 +116,9 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
     entry = []
     for var in info.variables:
         if var.storage == "in" and var.function is None:
-            if fed_inputs:
-                for path, gtype in leaf_paths(info, var, MAX_LEAVES):
-                    site = plan.add("input", var.line, None, path, gtype.name, text_of(*var.decl), var.decl, None)
-                    entry.append(f"    _sdbg_rec({site}u, {path});")
+            for path, gtype in leaf_paths(info, var, MAX_LEAVES):   # held, swept, interpolated, attributes
+                site = plan.add("input", var.line, None, path, gtype.name, text_of(*var.decl), var.decl, None)
+                entry.append(f"    _sdbg_rec({site}u, {path});")
             continue
         for assigned in var.assignments:
             records = [(path, gtype.name) for path, gtype in _leaves(info, var)]
@@ -144,8 +147,10 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
 
     edits.extend(base.discard_edits(discard_mark))
     plan.loops = {mark: cond for _, _, mark in loops for cond in [_condition_of(plan, mark)] if cond}
-    runtime = "\n".join([*(["#extension GL_ARB_shader_storage_buffer_object : require",
-                            "#define SDBG_TRACE_STORAGE"] if storage else []),
+    defines = ["#extension GL_ARB_shader_storage_buffer_object : require", "#define SDBG_TRACE_STORAGE"] \
+        if storage or vertex else []
+    defines += ["#define SDBG_VERTEX"] if vertex else ["#define SDBG_EARLY_TESTS"] if not fed_inputs else []
+    runtime = "\n".join([*defines,
                          resources.glsl("trace"), *base.declarations])
     wrapper = string.Template(resources.glsl("trace_wrapper")).substitute(
         inputs="\n".join(base.statements), entry="\n".join(entry))

@@ -26,7 +26,8 @@ from .coverage import Coverage, coverage
 from .request import frame_size, pixel_regions, with_scene_file
 from .results import Inspection
 from .shader import Shader, _bundled_scene_file, _linked, load
-from .trace import Trace, trace_shader
+from .trace import Trace
+from .tracer import trace_shader
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
 META_DTYPE = "u4"
@@ -128,25 +129,32 @@ class Inspector:
 
     def trace(self, shader, *, at=None, set: dict | None = None, vary: dict | None = None,
               vary_y: dict | None = None, textures: dict | None = None, size=None, scene=None,
-              capacity: int | None = None, mechanism: str | None = None) -> Trace:
-        """Record the whole run of the fragments at some pixels, in one draw: every statement
-        that produced a value, every branch taken, every call, return and discard.
+              capacity: int | None = None, mechanism: str | None = None, vert=None, mesh: str | None = None,
+              detail: int | None = None, vertices: dict | None = None, stage: str | None = None,
+              vertex=None) -> Trace:
+        """Record the whole run of the fragments at some pixels (or of some vertices), in one draw: every
+        statement that produced a value, every branch taken, every call, return and discard.
 
-        A bundled shader with a vertex stage is traced as its fragment stage alone, its inputs held
-        as its scene gives them (as the hazard map runs it).
+        With a vertex stage (`vert`, or a bundled pair's own), the fragments are drawn on the mesh and
+        each pixel's log is the fragment the framebuffer keeps, starting with the inputs it received;
+        ``stage="vertex"`` (or no fragment shader) traces the vertex shader's run per vertex instead.
 
         Args:
-            shader: a path, a bundled shader's name, or a loaded Shader.
+            shader: a path, a bundled shader's name, or a loaded Shader (None: `vert` alone).
             at: pixels (x, y) to trace; "centre" the frame's centre pixel; None every pixel of the frame.
-            set, vary, vary_y, textures, size, scene: the scene, as for ``inspect``.
-            capacity: words of log per pixel (header included); see ``pipeline.trace``.
+            set, vary, vary_y, textures, size, scene, vert, mesh, detail, vertices: as for ``inspect``.
+            capacity: words of log per pixel (header included); see ``pipeline.tracer``.
             mechanism: "storage buffer" or "colour targets" (default: the storage buffer where GL has one).
+            stage: "vertex" or "fragment", with a vertex stage.
+            vertex: with stage "vertex", the vertex index (or indices) to trace; None: every vertex.
 
         Returns:
-            The Trace: steps per pixel, values by name, line and hit, locals at a line.
+            The Trace: steps per pixel (per vertex: at (index, 0)), values by name, line and hit,
+            locals at a line.
         """
         return trace_shader(self, shader, at=at, set=set, vary=vary, vary_y=vary_y, textures=textures, size=size,
-                            scene=scene, capacity=capacity, mechanism=mechanism)
+                            scene=scene, capacity=capacity, mechanism=mechanism, vert=vert, mesh=mesh,
+                            detail=detail, vertices=vertices, stage=stage, vertex=vertex)
 
     def coverage(self, shader, **scene) -> Coverage:
         """Which lines ran at which pixels and how often, the sides branches took, loop trip counts and
@@ -224,7 +232,7 @@ class Inspector:
             prog = r.program((vsh.legacy.preamble if vsh.legacy else "") + inst.source, None, vertexstage.VARYINGS)
         except render.ShaderFailed as e:
             raise compile_error(vsh, inst, e.failure) from None
-        uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0, **_stage_uniforms(vstage)}
+        uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0, **vstage.gl_uniforms()}
         render.set_array_elements(prog, uniforms)
         raw = r.transform(prog, uniforms, vstage.mesh.attributes, vstage.mesh.count, len(vertexstage.VARYINGS))
         meta, values = raw[None, :, :4], raw[None, :, 4:]
@@ -297,7 +305,7 @@ class Inspector:
             if (tex := r.default_texture(kind)) is not None:
                 textures[name] = tex
         if vstage is not None:
-            uniforms.update(_stage_uniforms(vstage))
+            uniforms.update(vstage.gl_uniforms())
         render.set_array_elements(prog, uniforms)
         return uniforms, textures
 
@@ -386,13 +394,6 @@ def _elements(var, translation) -> list[str]:
         return [f"{var.name}[{i}]" for i in sorted(use.indices)]
     size = int(var.array[0]) if var.array[0].isdigit() else 0
     return [f"{var.name}[{i}]" for i in range(size)]
-
-
-def _stage_uniforms(vstage) -> dict:
-    """The vertex stage's uniforms: held ones and its matrices (defaults and derived included)."""
-    out = {p: render.gl_value(b.value) for p, b in vstage.uniforms.bindings.items() if b.value is not None}
-    out.update({name: render.gl_value(value) for name, (value, _, _) in vstage.mesh.matrices.items()})
-    return out
 
 
 def _encoding(name, range=None) -> Encoding:

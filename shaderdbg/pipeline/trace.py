@@ -9,29 +9,15 @@
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import legacy, render
-from ..decode.trace import Log, decode_log, typed
-from ..errors import BadValue, UsageError
-from ..instrument.trace import TracePlan, TraceSite, instrument_trace
-from ..scene.spec import Scene, SceneSpec, resolve
+from ..decode.trace import Log, typed
+from ..errors import UsageError
+from ..instrument.trace import TracePlan, TraceSite
+from ..scene.spec import Scene
 from ..types import GlslType, type_by_code
-from .request import frame_size, pixel_regions, with_scene_file
-from .shader import Shader, _bundled_scene_file, load
-
-#: words per pixel when one pixel (or a few) is traced: the first try (16 KiB), and the most a second
-#: draw may take when a run needs more (16 MiB)
-PIXEL_CAPACITY, PIXEL_MAX_CAPACITY = 1 << 12, 1 << 22
-#: the storage buffer's budget when a whole frame (or a rectangle) is traced
-FRAME_BUDGET_WORDS = 1 << 24       # 64 MiB
-#: how the log leaves the shader: GL 4.3's storage buffers, or the 8 colour targets over several draws
-MECHANISMS = ("storage buffer", "colour targets")
-#: the first try's capacity per pixel of a frame; a second draw gives what the longest log needed
-FRAME_FIRST_CAPACITY = 64
 
 
 @dataclass
@@ -84,6 +70,8 @@ class Trace:
         renderer: the GL renderer and version.
         source: the shader as the user wrote it (its lines are the steps' lines).
         uniforms: the value GL reports for each held uniform (as ``Inspection.uniforms``).
+        shader_stage: "fragment" (pixels are (x, y)), or "vertex" (a vertex shader's run: "pixels" are
+            (index, 0)).
     """
 
     shader: str
@@ -96,6 +84,7 @@ class Trace:
     renderer: str
     source: str = ""
     uniforms: dict = field(default_factory=dict)
+    shader_stage: str = "fragment"
     _steps: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -217,111 +206,3 @@ def _is_do(site: TraceSite | None) -> bool:
 
 def _global(plan: TracePlan, name: str) -> bool:
     return any(s.name == name and s.function is None for s in plan.sites)
-
-
-def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None, textures=None, size=None,
-                 scene=None, capacity=None, mechanism=None) -> Trace:
-    """``Inspector.trace``: the request checked and its scene resolved, then ``run_trace``."""
-    given = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}))
-    vert = None
-    if scene is not None:
-        shader, vert, _, _, _, size, given = with_scene_file(scene, shader, None, None, None, None, size, given)
-    if shader is None:
-        raise UsageError("no shader given (name one, or give a scene file that does).")
-    if vert is not None:
-        raise UsageError("trace runs the fragment stage on a full-screen scene: a scene with a vertex "
-                         "stage (vert) is not traced yet; hold the fragment inputs with --set instead.")
-    if capacity is not None and capacity < 16:
-        raise BadValue(f"--capacity must be 16 words or more (got {capacity}).")
-    sh = load(shader, "fragment")
-    with legacy.own_names(sh.legacy):
-        given.size = frame_size(size, sh)
-        spec = given
-        if sh.bundled:
-            paired = _bundled_scene_file(sh.name)
-            default = sh.default_scene
-            if paired is not None and paired.vert:
-                from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
-                default = vertexstage.split_scene(default, sh.info, load(paired.vert, "vertex").info)[0]
-            spec = given.merged_over(default)
-        spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
-        resolved = resolve(sh.info, spec)
-        if isinstance(at, str) and at == "centre":
-            at = [(resolved.size[0] // 2, resolved.size[1] // 2)]
-        regions = pixel_regions(at, resolved.size) if at is not None else None
-        pixels = [(r.x, r.y) for r in regions] if regions is not None else None
-        return run_trace(inspector, sh, resolved, pixels, capacity, mechanism)
-
-
-def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = None,
-              mechanism: str | None = None) -> Trace:
-    """Trace a fragment shader's run at some pixels of a full-screen scene.
-
-    Args:
-        inspector: the ``Inspector`` whose renderer draws.
-        sh: the loaded shader; scene: its resolved scene.
-        at: pixels (x, y); None traces the whole frame.
-        capacity: words per pixel (header included); default 65536 for pixels, what the
-            longest log needs (within 64 MiB) for a frame.
-        mechanism: "storage buffer" or "colour targets"; default the storage buffer where GL has one.
-
-    Returns:
-        The Trace.
-    """
-    r = inspector.renderer
-    if mechanism not in (None, *MECHANISMS):
-        raise UsageError(f"unknown mechanism '{mechanism}' (known: {', '.join(MECHANISMS)}).")
-    storage = r.has_storage if mechanism is None else mechanism == MECHANISMS[0]
-    if storage and not r.has_storage:
-        raise UsageError(f"this GL context ({render.describe(r.ctx)}) has no storage buffers; "
-                         f"trace through the colour targets instead.")
-    inst, plan = _instrumented(sh, tuple(scene.swept_paths), storage)
-    prog = inspector._program(sh, inst)
-    uniforms, textures = inspector.feed(prog, sh, inst, scene)
-    draw = r.trace if storage else r.trace_windows
-    if at is not None:
-        pixels = [tuple(p) for p in at]
-        regions = [render.Region(x, y, 1, 1) for x, y in pixels]
-        limit = PIXEL_MAX_CAPACITY
-        first = capacity or PIXEL_CAPACITY
-    else:
-        w, h = scene.size
-        pixels = [(x, y) for y in range(h) for x in range(w)]
-        regions = [render.Region(0, 0, w, h)]
-        limit = max(16, FRAME_BUDGET_WORDS // (w * h))
-        first = capacity or min(FRAME_FIRST_CAPACITY, limit)
-
-    def draw_all(cap: int) -> np.ndarray:
-        parts = [draw(prog, scene.size, uniforms, textures, region, cap) for region in regions]
-        width = max(p.shape[1] for p in parts)       # the colour targets' logs are as long as needed
-        return np.concatenate([np.pad(p, ((0, 0), (0, width - p.shape[1]))) for p in parts])
-
-    cap = first
-    rows = draw_all(cap)
-    needed = int(rows[:, 1].max(initial=0)) + 3
-    if capacity is None and needed > cap:         # a second draw, with room for the longest run
-        cap = min(needed, limit)
-        rows = draw_all(cap)
-    log = decode_log(rows)
-    return Trace(sh.name, plan, log, pixels, scene, MECHANISMS[0] if storage else MECHANISMS[1], cap,
-                 render.describe(r.ctx), sh.source, inspector.reported(prog, inst, scene))
-
-
-_INSTRUMENTED: dict = {}
-
-
-def _instrumented(sh: Shader, sweep: tuple[str, ...], storage: bool):
-    """``instrument_trace``, kept for the shader (its parse object) as long as it lives here: a
-    warm trace of the same shader and sweep rewrites nothing."""
-    key = (id(sh.info), sh.info.source, sweep, storage)
-    if key not in _INSTRUMENTED:
-        if len(_INSTRUMENTED) >= 64:
-            _INSTRUMENTED.pop(next(iter(_INSTRUMENTED)))
-        inst, plan = instrument_trace(sh.info, sweep, storage=storage)
-        if sh.legacy is not None:       # the user's names and lines, not the translation's
-            lines = sh.source.splitlines()
-            plan.sites = [dataclasses.replace(s, name=sh.legacy.legacy_path(s.name) if s.name else s.name,
-                                              text=lines[s.line - 1].strip() if s.line <= len(lines) else s.text)
-                          for s in plan.sites]
-        _INSTRUMENTED[key] = (sh.info, inst, plan)      # the parse kept alive: its id stays its own
-    return _INSTRUMENTED[key][1:]

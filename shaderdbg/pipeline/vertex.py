@@ -8,7 +8,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from .. import legacy
+from .. import legacy, render
 from ..errors import BadValue, UnknownVariable, UsageError
 from ..instrument.plan import CapturePlan
 from ..scene.mesh import VertexScene, attributes_of, resolve_vertex
@@ -41,6 +41,12 @@ class VertexStage:
     mesh: VertexScene
     uniforms: Scene
     legacy: "legacy.LegacyState | None" = None
+
+    def gl_uniforms(self) -> dict:
+        """Its uniforms as GL sets them: the held ones and its matrices (defaults and derived included)."""
+        out = {p: render.gl_value(b.value) for p, b in self.uniforms.bindings.items() if b.value is not None}
+        out.update({name: render.gl_value(value) for name, (value, _, _) in self.mesh.matrices.items()})
+        return out
 
 
 def _root(path: str) -> str:

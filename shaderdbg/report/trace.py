@@ -47,7 +47,8 @@ def trace_json(trace: Trace, x: int, y: int, steps: list[Step] | None = None) ->
     (value and bits as ``inspect --json`` gives them; null for a call or a bare return).
     """
     steps = trace.steps(x, y) if steps is None else steps
-    return {"pixel": [x, y], "shader": trace.shader, "mechanism": trace.mechanism, "renderer": trace.renderer,
+    where = {"vertex": x} if trace.shader_stage == "vertex" else {"pixel": [x, y]}
+    return {**where, "stage": trace.shader_stage, "shader": trace.shader, "mechanism": trace.mechanism, "renderer": trace.renderer,
             "capacity_words": trace.capacity, "discarded": trace.discarded(x, y), "overflow": trace.overflow(x, y),
             "steps": [step_json(s) for s in steps]}
 
@@ -63,7 +64,7 @@ def step_json(s: Step) -> dict:
 def print_trace(console: Console, trace: Trace, x: int, y: int, steps: list[Step] | None = None) -> None:
     """The steps of one pixel, in order: step, line, function, loop iteration, statement, what it produced."""
     steps = trace.steps(x, y) if steps is None else steps
-    console.print(Text.assemble(("trace", "bold"), f" of {trace.shader} at pixel ({x}, {y}): "
+    console.print(Text.assemble(("trace", "bold"), f" of {trace.shader} at {_at(trace, x, y)}: "
                                 f"{len(trace.steps(x, y))} steps", style=""))
     table = Table(box=box.SIMPLE_HEAD)
     for col, justify in (("step", "right"), ("line", "right"), ("function", "left"), ("iter", "right"),
@@ -86,7 +87,7 @@ def print_source(console: Console, trace: Trace, x: int, y: int, steps: list[Ste
         by_line.setdefault(s.line, []).append(s)
     lines = trace.source.splitlines()
     width = max((len(t) for t in lines), default=0)
-    console.print(Text.assemble(("trace", "bold"), f" of {trace.shader} at pixel ({x}, {y})"))
+    console.print(Text.assemble(("trace", "bold"), f" of {trace.shader} at {_at(trace, x, y)}"))
     for number, text in enumerate(lines, 1):
         hints = "; ".join(produced(s) for s in by_line.get(number, []))
         row = Text(f"{number:4d}  ", style="dim")
@@ -97,10 +98,16 @@ def print_source(console: Console, trace: Trace, x: int, y: int, steps: list[Ste
     _footer(console, trace, x, y)
 
 
+def _at(trace: Trace, x: int, y: int) -> str:
+    return f"vertex {x}" if trace.shader_stage == "vertex" else f"pixel ({x}, {y})"
+
+
 def _footer(console: Console, trace: Trace, x: int, y: int) -> None:
-    notes = [f"log: {trace.mechanism}, {trace.capacity} words per pixel"]
+    notes = [f"log: {trace.mechanism}, {trace.capacity} words per {trace.shader_stage == 'vertex' and 'vertex' or 'pixel'}"]
     if trace.discarded(x, y):
         notes.append("the fragment was discarded: nothing after the discard ran")
+    if not trace.steps(x, y) and trace.shader_stage == "fragment":
+        notes.append("no fragment ran here (on a mesh: none of its triangles covers this pixel)")
     lost = trace.overflow(x, y)
     if lost:
         notes.append(f"overflow: {lost} later records did not fit (raise --capacity)")

@@ -31,6 +31,16 @@ def _bits(step) -> list[int]:
     return [int(b) for b in step.bits]
 
 
+def same_bits(a, b, gtype) -> bool:
+    """Bit for bit, but a NaN's sign and payload: GLSL promises neither, and two compiled programs
+    (the trace's, the inspection's) may produce NaN through different instructions."""
+    a, b = np.asarray(a, np.uint32), np.asarray(b, np.uint32)
+    if gtype is not None and gtype.kind == "float":
+        nan_a, nan_b = np.isnan(a.view(np.float32)), np.isnan(b.view(np.float32))
+        return bool(np.array_equal(nan_a, nan_b) and np.array_equal(a[~nan_a], b[~nan_b]))
+    return bool(np.array_equal(a, b))
+
+
 def assert_trace_matches_inspections(gl, shader, scene: dict, pixels) -> int:
     """Every variable's last traced value, and each run of a one-statement line, equal the
     inspections of it at those pixels. Returns how many values were compared."""
@@ -47,7 +57,7 @@ def assert_trace_matches_inspections(gl, shader, scene: dict, pixels) -> int:
                 continue
             got = insp.at(x, y)
             assert got.bits is not None, (name, x, y, got.state)
-            assert [int(b) for b in got.bits] == _bits(last), (shader, name, (x, y))
+            assert same_bits(got.bits, last.bits, last.gtype), (shader, name, (x, y))
             compared += 1
     # each run of an assignment that stands alone on its line, by --line and --hit
     for x, y in pixels[:2]:
@@ -57,7 +67,7 @@ def assert_trace_matches_inspections(gl, shader, scene: dict, pixels) -> int:
                     "expression_statement", "local_declaration"):
                 continue
             insp = gl.inspect(shader, step.name, line=step.line, hit=step.hit, encoding="bits", at=[(x, y)], **scene)
-            assert [int(b) for b in insp.at(x, y).bits] == _bits(step), (shader, step.name, step.line, step.hit)
+            assert same_bits(insp.at(x, y).bits, step.bits, step.gtype), (shader, step.name, step.line, step.hit)
             compared += 1
     return compared
 
@@ -125,6 +135,58 @@ def test_test_shaders_trace_equals_inspections(gl, shader, scene):
 def test_bundled_shaders_trace_equals_inspections(gl, name):
     """Every variable of every bundled fragment shader, at three pixels of its own scene."""
     assert assert_trace_matches_inspections(gl, name, {"size": (8, 8)}, [(0, 0), (3, 5), (7, 7)]) > 0
+
+
+PAIRS = sorted(n for n in resources.bundled_shaders() if _bundled_scene_file(n).vert)
+
+
+@pytest.mark.parametrize("name", PAIRS)
+def test_bundled_pairs_fragments_on_their_mesh_equal_inspections(gl, name):
+    """With the pair's own vertex stage: each pixel's log is the fragment the framebuffer kept, its
+    interpolated inputs first, every value bit-equal to the inspection on the same mesh."""
+    size = _bundled_scene_file(name).spec.size
+    pixels = [(size[0] // 2, size[1] // 2), (size[0] // 3, size[1] // 4)]
+    assert assert_trace_matches_inspections(gl, name, {"stage": "fragment"}, pixels) > 0
+    trace = gl.trace(name, at=pixels[:1])
+    assert trace.steps(*pixels[0])[0].kind == "input"
+
+
+@pytest.mark.parametrize("name", PAIRS)
+def test_bundled_vertex_shaders_trace_per_vertex(gl, name):
+    vert = _bundled_scene_file(name).vert
+    trace = gl.trace(None, vert=vert, vertex=[0, 3])
+    assert trace.shader_stage == "vertex" and trace.pixels == [(0, 0), (3, 0)]
+    compared = 0
+    for index, _ in trace.pixels:
+        for step in trace.steps(index, 0):
+            if step.kind != "assign" or step.hit != len(trace.history(step.name, index, 0)):
+                continue
+            insp = gl.inspect(None, step.name, vert=vert, encoding="bits")
+            assert same_bits(insp.bits[index], step.bits, step.gtype), (name, step.name, index)
+            compared += 1
+    assert compared > 2
+
+
+def test_the_front_fragment_is_the_one_traced(gl):
+    """On a cube, front and back faces cover the same pixels: the log is the front one's, as the
+    framebuffer (and so the inspection) keeps it."""
+    pixels = [(8, 8), (5, 9)]
+    trace = gl.trace("gouraud", mesh="cube", size=(16, 16), at=pixels)
+    for x, y in pixels:
+        final = trace.value("frag_color", x, y)
+        insp = gl.inspect("gouraud", "frag_color", mesh="cube", size=(16, 16), encoding="bits")
+        assert [int(b) for b in insp.at(x, y).bits] == _bits(final)
+
+
+def test_trace_command_with_a_vertex_stage(gl):
+    doc = json.loads(run_cli("trace", "--vert", _bundled_scene_file("gouraud").vert, "--vertex-index", "2",
+                             "--json").stdout)
+    assert doc["vertex"] == 2 and doc["stage"] == "vertex" and doc["steps"][0]["kind"] == "input"
+    assert "not both" in run_cli("trace", "--vert", "x.vert", "--vertex-index", "1", "--at", "0,0", code=2).stderr
+    bad = run_cli("trace", "--vert", _bundled_scene_file("gouraud").vert, "--vertex-index", "99999", code=2)
+    assert "is not in the mesh" in bad.stderr
+    empty = run_cli("trace", "--shader", "gouraud", "--mesh", "triangle", "--at", "15,15").stdout
+    assert "no fragment ran here" in " ".join(empty.split())
 
 
 def test_both_mechanisms_give_the_same_log(gl):
