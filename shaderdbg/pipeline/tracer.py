@@ -11,6 +11,7 @@ from .. import legacy, render
 from ..decode.trace import decode_log
 from ..errors import BadValue, UsageError
 from ..instrument.trace import instrument_trace
+from ..render import tracing
 from ..scene.spec import Scene, SceneSpec, resolve
 from .blame import vertex_error
 from .request import frame_size, pixel_regions, with_scene_file
@@ -82,7 +83,7 @@ def _trace_staged(inspector, sh, vsh: Shader, spec: SceneSpec, mesh: str, detail
         raise UsageError(f"unknown stage '{which}' (known: vertex, fragment).")
     fl = sh.legacy if sh else None
     r = inspector.renderer
-    if not r.has_storage or mechanism == MECHANISMS[1]:
+    if not tracing.has_storage(r) or mechanism == MECHANISMS[1]:
         raise UsageError(f"a trace with a vertex stage needs storage buffers (GL 4.3); "
                          f"{render.describe(r.ctx)} has none.")
     with legacy.own_names(*((vsh.legacy, fl) if which == "vertex" else (fl, vsh.legacy))):
@@ -104,10 +105,10 @@ def _trace_staged(inspector, sh, vsh: Shader, spec: SceneSpec, mesh: str, detail
                     raise UsageError(f"vertex {i} is not in the mesh (vertices 0 to {count - 1}).")
             cap = capacity or PIXEL_CAPACITY
             first, n = min(indices), max(indices) - min(indices) + 1
-            rows = r.trace_vertices(prog, uniforms, vstage.mesh.attributes, count, first, n, cap)
+            rows = tracing.trace_vertices(r, prog, uniforms, vstage.mesh.attributes, count, first, n, cap)
             if capacity is None and int(rows[:, 1].max(initial=0)) + 3 > cap:
                 cap = min(int(rows[:, 1].max()) + 3, PIXEL_MAX_CAPACITY)
-                rows = r.trace_vertices(prog, uniforms, vstage.mesh.attributes, count, first, n, cap)
+                rows = tracing.trace_vertices(r, prog, uniforms, vstage.mesh.attributes, count, first, n, cap)
             rows = rows[[i - first for i in indices]]
             return Trace(vsh.name, plan, decode_log(rows), [(i, 0) for i in indices], vstage.uniforms,
                          MECHANISMS[0], cap, render.describe(r.ctx), vsh.source, {}, shader_stage="vertex")
@@ -137,8 +138,8 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
         The Trace.
     """
     r = inspector.renderer
-    storage = r.has_storage if mechanism is None else mechanism == MECHANISMS[0]
-    if storage and not r.has_storage:
+    storage = tracing.has_storage(r) if mechanism is None else mechanism == MECHANISMS[0]
+    if storage and not tracing.has_storage(r):
         raise UsageError(f"this GL context ({render.describe(r.ctx)}) has no storage buffers; "
                          f"trace through the colour targets instead.")
     inst, plan = _instrumented(sh, tuple(scene.swept_paths), storage, fed=vstage is None)
@@ -149,8 +150,8 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
 
     def draw(prog, size, held, textures, region, cap):
         if storage:
-            return r.trace(prog, size, held, textures, region, cap, mesh)
-        return r.trace_windows(prog, size, held, textures, region, cap)
+            return tracing.trace(r, prog, size, held, textures, region, cap, mesh)
+        return tracing.trace_windows(r, prog, size, held, textures, region, cap)
     if at is not None:
         pixels = [tuple(p) for p in at]
         regions = [render.Region(x, y, 1, 1) for x, y in pixels]
