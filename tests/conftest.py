@@ -14,6 +14,16 @@ pytest_plugins = ["pytester"]
 
 SHADERS = Path(__file__).parent / "shaders"
 
+#: every test's rich output is laid out at this width: never the terminal's, whatever the checkout's path
+WIDTH = 400
+
+
+@pytest.fixture(autouse=True)
+def fixed_width(monkeypatch):
+    """Tables and wrapped lines at one fixed, wide width (a test of narrow output sets its own)."""
+    monkeypatch.setenv("COLUMNS", str(WIDTH))
+    monkeypatch.delenv("LINES", raising=False)
+
 
 @pytest.fixture
 def gl(shaderdbg):

@@ -12,6 +12,7 @@ from ..compare.verdict import Verdict, judge, ulp_unit
 from ..pipeline.results import Inspection
 from ..types import State
 from .data import format_value, number
+from .richfit import keep_whole
 
 SHOWN_PIXELS = 8
 
@@ -159,7 +160,7 @@ def print_check(console, c: ShaderCheck) -> None:
         table.add_row(*first, s.variable, str(s.line or "—"), f"{_ulps(v.error_ulp)}/{_ulps(v.tolerance_ulp)}",
                       f"{v.error_abs:.2g}/{v.tolerance_abs:.2g}", w.probe + (f" #{w.hit}" if w.hit else ""),
                       verdict)
-    console.print(table)
+    console.print(keep_whole(table, "variable", "verdict"))
     console.print(Text(failure_text(c), style="green" if c.passed else "bold red"))
 
 
@@ -218,7 +219,7 @@ def print_side_by_side(console, insp: Inspection, step: Step, pixels: list[tuple
                       "—" if r["error_ulp"] is None else _ulps(float(r["error_ulp"])),
                       _ulps(float(r["tolerance_ulp"])),
                       Text("ok", style="green") if r["ok"] else Text("FAIL", style="bold red"))
-    console.print(table)
+    console.print(keep_whole(table, "verdict"))
     whole = (f"whole frame: {verdict.compared} pixels compared, worst error {_ulps(verdict.error_ulp)} ULP "
              f"({verdict.error_abs:.3g} absolute) against a tolerance of {_ulps(verdict.tolerance_ulp)} ULP "
              f"({verdict.tolerance_abs:.3g} absolute)")

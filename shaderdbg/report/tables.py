@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 from rich import box
 from rich.console import Console, Group
@@ -14,6 +16,7 @@ from ..types import State, glsl_type
 from . import data as report
 from .files import format_number
 from .hazards import print_hazards
+from .richfit import keep_whole
 
 _STATE_STYLE = {State.OK: "green", State.DISCARDED: "yellow", State.UNREACHED: "red",
                 State.NOT_RENDERED: "dim"}
@@ -73,17 +76,17 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
     for col in ("name", "type", "value"):
         held.add_column(col)
     for name, entry in report.inputs(insp).items():
-        held.add_row(name, entry["type"], Text(report.describe_input(entry)))
+        held.add_row(Text(name), entry["type"], Text(report.describe_input(entry)))
     console.print(Group(
-        Text("pixels (GL window coordinates, origin bottom-left)", style="bold"), table,
-        Text(f"statistics over the {s['ok']} ok pixels", style="bold"), st, counts, Text(""),
-        Text("held constant / swept", style="bold"), held))
+        Text("pixels (GL window coordinates, origin bottom-left)", style="bold"), keep_whole(table, "state"),
+        Text(f"statistics over the {s['ok']} ok pixels", style="bold"), keep_whole(st, "component"), counts,
+        Text(""), Text("held constant / swept", style="bold"), keep_whole(held, "name")))
     if insp.hazards is not None:
         print_hazards(console, insp.hazards)
     if insp.legacy is not None:
         _translated(console, insp.legacy.translation, "")
     if insp.stage is not None and insp.stage.legacy is not None:
-        _translated(console, insp.stage.legacy.translation, f"{insp.stage.name}: ")
+        _translated(console, insp.stage.legacy.translation, f"{Path(insp.stage.name).name}: ")
     console.print(Text(f"{insp.size[0]}x{insp.size[1]} on {insp.renderer}", style="dim"))
 
 
@@ -105,8 +108,8 @@ def _legacy_table(console: Console, rows: list[dict], title: str) -> None:
         table.add_column(col, no_wrap=col == "legacy", overflow="fold")
     for row in rows:
         middle = [row["type"], row["value"]] if listing else [row["became"]]
-        table.add_row(row["name"], row["kind"].removeprefix("legacy "), *middle, ", ".join(map(str, row["lines"])))
-    console.print(table)
+        table.add_row(Text(row["name"]), row["kind"].removeprefix("legacy "), *map(Text, middle), ", ".join(map(str, row["lines"])))
+    console.print(keep_whole(table, "legacy"))
 
 
 def _broke(p) -> bool:
@@ -125,21 +128,27 @@ def print_vertices(console: Console, insp, indices: list[int]) -> None:
                                 f"captured {insp.plan.when}, on the {insp.stage.mesh.mesh.name} "
                                 f"({len(insp.states)} vertices)"))
     table = Table(box=box.SIMPLE_HEAD)
-    attributes = [insp.attribute_name(n) for n in insp.stage.mesh.attributes]
-    for col in ("vertex", "state", "value", "hits", *attributes):
+    for col in ("vertex", "state", "value", "hits"):
         table.add_column(col, justify="right" if col in ("vertex", "hits") else "left")
+    # the attributes each vertex got, in a table of their own so that both fit a narrow terminal
+    fed = Table(box=box.SIMPLE_HEAD, title="attributes per vertex", title_justify="left")
+    attributes = [insp.attribute_name(n) for n in insp.stage.mesh.attributes]
+    for col in ("vertex", *attributes):
+        fed.add_column(col, justify="right" if col == "vertex" else "left")
     for i in indices:
         v = insp.at(i)
-        row = [str(i), Text(v["state"].label, style=_STATE_STYLE[v["state"]]),
-               report.format_value(v["value"], gtype), str(v["hits"])]
-        row += [report.format_value(np.atleast_1d(a), _float_type(np.size(a))) for a in v["attributes"].values()]
-        table.add_row(*row)
+        table.add_row(str(i), Text(v["state"].label, style=_STATE_STYLE[v["state"]]),
+                      report.format_value(v["value"], gtype), str(v["hits"]))
+        fed.add_row(str(i), *(report.format_value(np.atleast_1d(a), _float_type(np.size(a)))
+                              for a in v["attributes"].values()))
     held = Table(box=box.SIMPLE_HEAD)
     for col in ("name", "type", "value"):
         held.add_column(col)
     for name, entry in report.stage_inputs(insp.stage).items():
-        held.add_row(name, entry["type"], Text(report.describe_input(entry)))
-    console.print(Group(table, Text("fed / held constant", style="bold"), held))
+        held.add_row(Text(name), entry["type"], Text(report.describe_input(entry)))
+    console.print(Group(keep_whole(table, "vertex", "state"), keep_whole(fed, "vertex"),
+                        Text("fed / held constant", style="bold"),
+                        keep_whole(held, "name")))
     if insp.stage.legacy is not None:
         _translated(console, insp.stage.legacy.translation, "")
     console.print(Text(f"transform feedback on {insp.renderer}", style="dim"))
@@ -158,9 +167,10 @@ def vars_table(console: Console, info: ShaderInfo, name: str, legacy=None) -> No
     for col in ("name", "kind", "type", "function", "declared", "assigned on"):
         table.add_column(col)
     for row in report.vars_rows(info, legacy):
-        table.add_row(row["name"], row["kind"], row["type"], row["function"] or "",
+        # a name is text, never markup: rich would read the `[i]` of `u_lights[i].color` as italics
+        table.add_row(Text(row["name"]), row["kind"], Text(row["type"]), row["function"] or "",
                       str(row["line"]), ", ".join(map(str, row["assigned"])))
-    console.print(table)
+    console.print(keep_whole(table, "name"))
     if legacy is not None and legacy.rows():
         _legacy_table(console, legacy.rows(), f"legacy built-ins ({_glsl(legacy.version)}): "
                       f"set and inspect them by these names")
