@@ -308,7 +308,8 @@ def write_heatmap(insp: Inspection, path: str | Path) -> Path:
     if flagged:
         title += f" — {insp.encoding.name}: {flagged} components flagged (shown as read back)"
     from .heatmap import heatmap  # Pillow only when an image is asked for
-    return save_png(heatmap(values, insp.states, title=title, component_names=names), path)
+    return save_png(heatmap(values, insp.states, title=title, component_names=names,
+                            captured=insp.frame.captured), path)
 
 
 def vars_rows(info: ShaderInfo, legacy=None) -> list[dict]:

@@ -28,6 +28,7 @@ NEG_INF_RGB = (0, 0, 0)
 UNREACHED_RGB = (128, 128, 128)
 NOT_RENDERED_RGB = (42, 48, 60)
 DISCARD_GREY = (192, 192, 192)  # checker cells laid over a discarded pixel's own colour
+NO_VALUE_RGB = (150, 150, 150)  # under the checker of a pixel discarded before any value was captured
 
 BACKGROUND = (232, 232, 232)
 TEXT_RGB = (20, 20, 20)
@@ -123,10 +124,16 @@ def _normalise(v: np.ndarray, lo: float, hi: float) -> np.ndarray:
     return (v / 2 - lo / 2) / span
 
 
-def _panel_pixels(v: np.ndarray, st: np.ndarray, s: int,
-                  limits: tuple[float, float] | None = None) -> tuple[np.ndarray, float | None, float | None]:
+def _shown(st: np.ndarray, captured: np.ndarray | None) -> np.ndarray:
+    """The pixels that carry a value: ok, or discarded after the capture ran."""
+    discarded = st == State.DISCARDED
+    return (st == State.OK) | (discarded if captured is None else discarded & captured)
+
+
+def _panel_pixels(v: np.ndarray, st: np.ndarray, s: int, limits: tuple[float, float] | None = None,
+                  captured: np.ndarray | None = None) -> tuple[np.ndarray, float | None, float | None]:
     """Upscaled RGB for one component (already flipped), with its finite range (or `limits`)."""
-    shown = (st == State.OK) | (st == State.DISCARDED)
+    shown = _shown(st, captured)
     finite = shown & np.isfinite(v)
     rgb = np.empty(v.shape + (3,), dtype=np.uint8)
     lo = hi = None
@@ -141,6 +148,7 @@ def _panel_pixels(v: np.ndarray, st: np.ndarray, s: int,
     rgb[shown & (v == -np.inf)] = NEG_INF_RGB
     rgb[st == State.UNREACHED] = UNREACHED_RGB
     rgb[st == State.NOT_RENDERED] = NOT_RENDERED_RGB
+    rgb[(st == State.DISCARDED) & ~shown] = NO_VALUE_RGB
     out = np.repeat(np.repeat(rgb, s, axis=0), s, axis=1)
     discarded = np.repeat(np.repeat(st == State.DISCARDED, s, axis=0), s, axis=1)
     # Cells of half a source pixel put both colours inside every discarded pixel once s >= 2.
@@ -169,11 +177,11 @@ def _draw_text(draw: ImageDraw.ImageDraw, xy: tuple[float, float], text: str, fo
 def _swatch(kind: str, size: int) -> Image.Image:
     colours = {"nan": NAN_RGB, "+inf": POS_INF_RGB, "-inf": NEG_INF_RGB,
                "unreached": UNREACHED_RGB, "not_rendered": NOT_RENDERED_RGB}
-    if kind == "discarded":
-        # Checker over a sample viridis colour: "hatched over whatever value it had".
+    if kind in ("discarded", "discarded_empty"):
+        # Checker over a sample viridis colour: "hatched over whatever value it had" (or over grey: none).
         yy, xx = np.indices((size, size))
-        sw = np.where((((yy // 3 + xx // 3) % 2) == 1)[..., None],
-                      np.array(DISCARD_GREY, np.uint8), colormap(np.array(0.5)))
+        under = colormap(np.array(0.5)) if kind == "discarded" else np.array(NO_VALUE_RGB, np.uint8)
+        sw = np.where((((yy // 3 + xx // 3) % 2) == 1)[..., None], np.array(DISCARD_GREY, np.uint8), under)
         return Image.fromarray(sw.astype(np.uint8), "RGB")
     return Image.new("RGB", (size, size), colours[kind])
 
@@ -186,6 +194,7 @@ def heatmap(
     component_names: Sequence[str] | None = None,
     scale: int | None = None,
     limits: tuple[float, float] | None = None,
+    captured: np.ndarray | None = None,
 ) -> Image.Image:
     """Draw one false-colour panel per component, with colour bars and a legend.
 
@@ -198,6 +207,8 @@ def heatmap(
         scale: integer nearest-neighbour upscale; by default small frames grow to about
             256 px per panel and frames of 512 px or more stay 1:1.
         limits: (lo, hi) of every panel's colour scale; default each panel's own finite range.
+        captured: bool (H, W), whether a value was captured; a discarded pixel without one is
+            drawn as "discarded before any value" (never as NaN). Default: every pixel was.
 
     Returns:
         An RGB image. ``image.info["panels"]`` holds each component's panel box
@@ -227,11 +238,13 @@ def heatmap(
     # GL window coordinates start at the bottom-left; images start at the top-left.
     values = values[::-1].astype(np.float64)
     states = states[::-1]
+    if captured is not None:
+        captured = np.asarray(captured, dtype=bool)[::-1]
 
     title_font, label_font, tick_font, legend_font = _font(18), _font(14), _font(12), _font(13)
     panels = []
     for k in range(count):
-        pixels, lo, hi = _panel_pixels(values[..., k], states, s, limits)
+        pixels, lo, hi = _panel_pixels(values[..., k], states, s, limits, captured)
         if lo is None:
             ticks = ["no finite", "values"]
         elif lo == hi:
@@ -257,7 +270,7 @@ def heatmap(
     header_h = sum(_line_h(f) + 6 for _, f in header) + 4
 
     # Legend lists only what occurs: state counts are pixels, value counts are pixel-components.
-    shown = (states == State.OK) | (states == State.DISCARDED)
+    shown = _shown(states, captured)
     items = []
     for kind, label, test in (("nan", "NaN", np.isnan), ("+inf", "+Inf", lambda a: a == np.inf),
                               ("-inf", "-Inf", lambda a: a == -np.inf)):
@@ -272,7 +285,15 @@ def heatmap(
                                ("not_rendered", State.NOT_RENDERED, "not rendered")):
         n = int(np.count_nonzero(states == state))
         if n:
-            note = " (checker over its last value)" if state == State.DISCARDED else ""
+            note = ""
+            if state == State.DISCARDED:
+                empty = int(np.count_nonzero((states == state) & ~shown))
+                if empty:
+                    items.append(("discarded_empty", f"discarded before any value was captured {empty}"))
+                n -= empty
+                if not n:
+                    continue
+                note = " (checker over its last value)"
             items.append((kind, f"{label} {n}{note}"))
     sw = _line_h(legend_font) + 4
     legend_w_limit = max(grid_w, 360)

@@ -187,6 +187,38 @@ def test_discarded_pixels_are_checkered_over_their_value():
     assert colours(block(img, box, s, h, 0, 5)) != {VIRIDIS_LO}
 
 
+def test_a_pixel_discarded_before_any_capture_is_not_a_nan():
+    """Discarded with nothing captured: checker on plain grey, never NaN's magenta (the NaN is a filler)."""
+    h, w = 8, 8
+    v = ramp(h, w)
+    st = ok(h, w)
+    st[3, 3] = st[4, 4] = State.DISCARDED
+    v[3, 3, 0] = v[4, 4, 0] = np.nan
+    captured = np.ones((h, w), dtype=bool)
+    captured[3, 3] = False                      # (4, 4) captured a real NaN before it was discarded
+    img = hm.heatmap(v, st, captured=captured)
+    s, box = img.info["scale"], img.info["panels"][0]
+    assert colours(block(img, box, s, h, 3, 3)) == {hm.NO_VALUE_RGB, DISCARD_GREY}
+    assert colours(block(img, box, s, h, 4, 4)) == {MAGENTA, DISCARD_GREY}
+    outside = outside_panels(img)
+    assert solid_squares(img, MAGENTA, outside) > 0       # the legend's NaN swatch: the one real NaN
+
+
+def test_inspect_image_of_discarded_fragments_shows_no_nan(gl, tmp_path):
+    """texture_discard swept over its uv: the discarded corners and hole are drawn without NaN magenta."""
+    from click.testing import CliRunner
+    from shaderdbg.cli import cli
+    path = tmp_path / "d.png"
+    result = CliRunner().invoke(cli, ["inspect", "texel", "--shader", "texture_discard", "--vary", "v_uv.x=0:1",
+                                      "--vary-y", "v_uv.y=0:1", "--size", "16x16", "--image", str(path)],
+                                catch_exceptions=False)
+    assert result.exit_code == 0, result.stderr
+    assert "discarded" in result.stdout and " NaN " in result.stdout
+    img = Image.open(path).convert("RGB")
+    assert not np.all(np.asarray(img) == np.array(MAGENTA, np.uint8), axis=-1).any()
+    assert solid_squares(img, hm.NO_VALUE_RGB, np.ones((img.height, img.width), bool), k=2) > 0
+
+
 def test_constant_frame_is_flat_with_flat_bar():
     h, w = 16, 16
     img = hm.heatmap(np.full((h, w, 1), 3.25), ok(h, w))
