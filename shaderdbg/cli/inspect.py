@@ -83,6 +83,9 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     if shader is None and scene_file is None and vert is None:
         shader = DEFAULT_SHADER
     with_mesh = vert is not None or scene_file is not None
+    if paper:
+        from .cli_paper import paper_first
+        paper_first(shader, variable)
     if vertex_lists:
         from ..pipeline.vertex import parse_vertex_option  # loaded when the command runs: cold start-up
     insp = Inspector(renderer).inspect(

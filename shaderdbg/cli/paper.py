@@ -129,6 +129,22 @@ def tangent(vertices, as_json):
             click.echo(line)
 
 
+def paper_first(shader: str | None, variable: str) -> None:
+    """inspect --paper refuses before it renders: the shader needs a paper, the variable a step in it.
+
+    Raises:
+        UsageError: no paper for `shader`, or `variable` is not one of its named steps.
+    """
+    if shader is None:          # named by a scene file: print_paper checks once it is known
+        return
+    from . import paper
+    from .check import named_steps
+    paper.paper_of(shader)
+    steps = [s.variable for s in named_steps(shader)]
+    if variable not in steps:
+        raise UsageError(f"`{variable}` is not a named step of {shader}'s paper (steps: {', '.join(steps)}).")
+
+
 def print_paper(insp, pixels, as_json: bool) -> dict | None:
     """inspect --paper: the paper's value beside the GPU's (the JSON part, or a table printed).
 

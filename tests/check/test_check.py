@@ -215,6 +215,17 @@ def test_inspect_paper_table_and_its_errors(gl, tmp_path):
     assert result.exit_code == 2 and "not a named step" in result.stderr
 
 
+def test_inspect_paper_refuses_before_it_renders(tmp_path):
+    """A copy without a paper, or a variable that is no step: one error line and no report before it."""
+    copy = tmp_path / "my_blinn.frag"
+    copy.write_text(resources.bundled_text("blinn_phong.frag"))
+    for args, message in ((["half_vector", "--shader", str(copy)], "no paper for"),
+                          (["nope"], "is not a named step of blinn_phong's paper")):
+        result = CliRunner().invoke(cli, ["inspect", *args, "--paper"], catch_exceptions=False)
+        assert result.exit_code == 2 and message in result.stderr
+        assert result.stdout == ""
+
+
 def test_tangent_prints_the_handouts_steps():
     """shaderdbg tangent on the handout's triangle: each step with the handout's numbers."""
     out = run("tangent", "0,20,0:0,0", "20,20,0:1,0", "0,0,0:0,1").stdout
