@@ -26,7 +26,7 @@ from .pipeline.results import Inspection
 from .pipeline.shader import load
 from .pipeline.vertex import VertexInspection
 from .report.data import describe_input, format_value, inputs
-from .scene.spec import SceneSpec
+from .scene.spec import SceneSpec, parse_points
 from .types import State
 
 #: where heatmaps of failed assertions go (the pytest plugin's --shaderdbg-failures sets it)
@@ -76,7 +76,7 @@ def _pixels(insp: Inspection, at) -> tuple[np.ndarray, np.ndarray]:
     """(ys, xs) of the pixels to check: the `at` pixels, or every rendered one."""
     if at is None:
         return np.nonzero(insp.states != State.NOT_RENDERED)
-    points = np.array([tuple(p) for p in at], int).reshape(-1, 2)
+    points = np.array(parse_points(at), int).reshape(-1, 2)
     return points[:, 1], points[:, 0]
 
 

@@ -53,6 +53,26 @@ def test_array_expected_and_at_pixels(gl, path):
     assert_var(path, "twice", want, vary={"t": ("0", "1")}, size=(4, 1), at=[(0, 0), (3, 0)])
 
 
+@pytest.mark.parametrize("at", [(1, 0), [1, 0], "1,0", [(1, 0)], ["1,0", (3, 0)], np.array([1, 0])],
+                         ids=["tuple", "list", "text", "one-in-a-list", "mixed", "array"])
+def test_at_takes_one_point_or_a_list_everywhere(gl, path, at):
+    """One point as people write it, or several: every helper that takes `at` agrees."""
+    t = (np.arange(4) + 0.5) / 4           # t = 0.375 at x = 1 and 0.875 at x = 3: one kept, one discarded
+    want = np.broadcast_to(2 * t, (1, 4))
+    assert_var(path, "twice", want, vary={"t": ("0", "1")}, size=(4, 1), at=at)
+    assert_finite(path, "inv", vary={"t": ("0", "1")}, size=(4, 1), at=at)
+    assert_state(path, "c", "ok", vary={"t": ("0", "0.25")}, size=(4, 1), at=at)
+    with pytest.raises(AssertionError, match="is not unreached"):
+        assert_state(path, "c", "unreached", vary={"t": ("0", "0.25")}, size=(4, 1), at=at)
+
+
+def test_at_that_is_no_point_is_one_clear_error(gl, path):
+    with pytest.raises(UsageError, match="bad pixel"):
+        assert_state(path, "c", "ok", at=(0.5, 1))
+    with pytest.raises(UsageError, match="bad pixel"):
+        assert_state(path, "c", "ok", at="0;1")
+
+
 def test_failure_message_reads_like_numpy_testing(gl, path, tmp_path, monkeypatch):
     """A mismatch names the variable, tolerance, the count, the pixels, the largest error and the heatmaps."""
     import shaderdbg.testing as testing

@@ -5,7 +5,7 @@ from __future__ import annotations
 from .. import render
 from ..errors import UsageError
 from ..scene.file import load_scene
-from ..scene.spec import SceneSpec, parse_point, parse_size
+from ..scene.spec import SceneSpec, parse_points, parse_size
 from .shader import Shader
 
 
@@ -31,8 +31,7 @@ def pixel_regions(at, size) -> list[render.Region] | None:
         return None
     w, h = size
     out = []
-    for p in at:
-        x, y = parse_point(p) if isinstance(p, str) else (int(p[0]), int(p[1]))
+    for x, y in parse_points(at):
         if not (0 <= x < w and 0 <= y < h):
             raise UsageError(f"pixel ({x}, {y}) is outside the {w}x{h} frame.")
         out.append(render.Region(x, y, 1, 1))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numbers
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -141,6 +142,37 @@ def parse_point(text: str) -> tuple[int, int]:
     if not m:
         raise BadValue(f"bad pixel '{text}': expected X,Y (GL window coordinates, origin bottom-left).")
     return int(m.group(1)), int(m.group(2))
+
+
+def parse_points(at) -> list[tuple[int, int]] | None:
+    """The pixels an `at=` names, as people write them: one point or several.
+
+    Args:
+        at: None; one point, ``(x, y)`` or ``"x,y"``; or a list of such points.
+
+    Returns:
+        [(x, y)], or None for None.
+
+    Raises:
+        BadValue: something that is not a point.
+    """
+    if at is None:
+        return None
+    if isinstance(at, str) or (len(at) == 2 and all(isinstance(c, numbers.Integral) for c in at)):
+        at = [at]
+    out = []
+    for p in at:
+        if isinstance(p, str):
+            out.append(parse_point(p))
+            continue
+        try:
+            x, y = p
+        except (TypeError, ValueError):
+            raise BadValue(f"bad pixel {p!r}: expected (x, y) (GL window coordinates, origin bottom-left).") from None
+        if not all(isinstance(c, numbers.Integral) for c in (x, y)):
+            raise BadValue(f"bad pixel {p!r}: x and y must be whole numbers.")
+        out.append((int(x), int(y)))
+    return out
 
 
 def value_of(text, gtype: GlslType, name: str) -> np.ndarray:
