@@ -22,6 +22,7 @@ class Mesh:
         uvs: (N, 2) texture coordinates.
         indices: (M, 3) vertex indices, counter-clockwise seen from outside.
         tangents: (N, 4) per-vertex tangents, handedness in w (computed on demand).
+        given: positions (and uvs) given per vertex by the user; the normals are their faces'.
     """
 
     name: str
@@ -30,6 +31,7 @@ class Mesh:
     uvs: np.ndarray
     indices: np.ndarray
     _tangents: np.ndarray | None = field(default=None, repr=False)
+    given: bool = False
 
     @property
     def count(self) -> int:

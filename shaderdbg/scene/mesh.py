@@ -103,6 +103,7 @@ def resolve_vertex(vinfo: ShaderInfo, spec: SceneSpec, mesh_name: str = "quad", 
         counts = {len(_vertex_list(v, n)) for n, v in vertices.items()}
         if counts == {3}:
             m = make_mesh("triangle")
+        m = _given_shape(m, attrs, vertices)
     scene = VertexScene(m)
     for name, var in attrs.items():
         gtype = glsl_type(var.type)
@@ -138,7 +139,37 @@ def _attribute(name, var, gtype: GlslType, spec: SceneSpec, vertices, m: Mesh, v
         raise UsageError(f"attribute '{name}' ({vert_name} line {var.line}) is not one the mesh can "
                          f"supply (position, normal, uv, tangent); give it with --vertex, --set or --vary.")
     data = m.semantic(semantic)
-    return _fit(data, gtype), f"mesh {semantic}"
+    derived = m.given and semantic in ("normal", "tangent")
+    return _fit(data, gtype), f"{semantic} of the given vertices" if derived else f"mesh {semantic}"
+
+
+def _given_shape(m: Mesh, attrs: dict, vertices: dict) -> Mesh:
+    """The mesh with the positions (and uvs) given by hand: its normals become the faces' normals
+    of those positions (averaged per vertex), its tangents follow from them, as GL's user would
+    compute them for that winding. Without a position given, the mesh itself."""
+    def given(semantic):
+        name = next((n for n in vertices if n in attrs and semantic_of(n) == semantic), None)
+        if name is None:
+            return None
+        rows = [value_of(v, glsl_type(attrs[name].type), name) for v in _vertex_list(vertices[name], name)]
+        return np.array(rows, np.float64) if len(rows) == m.count else None
+    p = given("position")
+    if p is None or p.ndim != 2 or p.shape[1] < 2:
+        return m
+    if p.shape[1] == 4:       # homogeneous: the point is xyz / w (a w of 0 is a direction: kept)
+        w = np.where(p[:, 3:] == 0, 1.0, p[:, 3:])
+        p = p[:, :3] / w
+    positions = np.concatenate([p[:, :3], np.zeros((len(p), 3 - min(3, p.shape[1])))], -1)
+    uv = given("uv")
+    uvs = m.uvs if uv is None or uv.shape[1] < 2 else uv[:, :2]
+    corners = positions[m.indices]
+    faces = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    normals = np.zeros_like(positions)
+    for k in range(3):              # area-weighted: the cross product's length is twice the area
+        np.add.at(normals, m.indices[:, k], faces)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        normals = normals / np.linalg.norm(normals, axis=-1, keepdims=True)
+    return Mesh(m.name, positions, normals, np.asarray(uvs, np.float64), m.indices, given=True)
 
 
 def _fit(data: np.ndarray, gtype: GlslType) -> np.ndarray:

@@ -86,6 +86,28 @@ def test_mesh_tangents_reach_the_shader(gl):
     assert r.stage.mesh.sources["a_tangent"] == "mesh tangent"
 
 
+HANDOUT_TRIANGLE = "0,20,0,1;20,20,0,1;0,0,0,1"      # the lab's triangle, wound clockwise seen from +z
+
+
+def test_hand_given_vertices_get_their_own_face_normal(gl):
+    """gl_Vertex given by hand: gl_Normal is that winding's face normal (0, 0, -1), not the mesh's +z."""
+    r = gl.inspect(None, "n", vert=str(SHADERS / "legacy" / "bump_map.vert"), mesh="triangle",
+                   vertices={"gl_Vertex": HANDOUT_TRIANGLE})
+    np.testing.assert_array_equal(r.values, np.tile(F32([0, 0, -1]), (3, 1)))
+    assert r.stage.mesh.sources["sdbg_gl_Normal"] == "normal of the given vertices"
+
+
+def test_hand_given_positions_give_their_tangent(gl):
+    """Positions given per vertex: normal, tangent and handedness are worked out from them.
+
+    P = (0,0) (0,1) (1,0), the mesh's uvs (0,0) (1,0) (0,1): N = (0,0,-1), T = +y, B = +x, and
+    N × T = +x agrees with B (w = +1), so the shader's bitangent is +x (the mesh's own is +y)."""
+    r = gl.inspect(None, "bitangent", vert=vert("tangent.vert"), mesh="triangle",
+                   vertices={"a_position": "0,0,0;0,1,0;1,0,0"})
+    np.testing.assert_array_equal(r.values, np.tile(F32([1, 0, 0]), (3, 1)))
+    assert r.stage.mesh.sources["a_tangent"] == "tangent of the given vertices"
+
+
 def test_big_sphere_feedback_covers_every_vertex(gl):
     """On a 10k-vertex sphere every vertex reports, and n·l matches numpy within normalize's error."""
     r = gl.inspect(str(STAGE / "gouraud.frag"), "lambert", vert=vert("gouraud.vert"), mesh="sphere",
