@@ -6,6 +6,7 @@ import json
 
 import click
 
+from .. import render
 from ..decode.encodings import ENCODINGS
 from ..pipeline.inspector import Inspector
 from ..report import data as report
@@ -79,7 +80,8 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
 
     Inspects the bundled blinn_phong's diffuse, half_vector and spec_power in
     its default scene with each encoding: time per inspection, warm, with the
-    compile out (program cached) and in (cache emptied first); and the error
+    compile out (program cached) and in (cache emptied first, Mesa's disk
+    cache off: a real compile, not a cache hit); and the error
     against the exact value (the bits encoding), max and mean, absolute and in
     ULPs. Writes every run as CSV and a PNG chart; prints the summary.
 
@@ -93,6 +95,7 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     from ..measure import bench as bench_mod
+    render.disk_cache_off()        # compile-in times are compiles, not hits in Mesa's disk cache
     if not no_chart:
         check_writable(chart_path, force, option="--chart")
     chosen = tuple(parse_size(s) for s in sizes) or (bench_mod.QUICK_SIZES if quick else bench_mod.SIZES)
@@ -102,7 +105,8 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
         task = bar.add_task("bench", total=len(runs))
         rows = bench_mod.run(chosen, encodings=encodings or None, quick=quick, inspector=Inspector(renderer),
                              progress=lambda what, done: bar.update(task, advance=done, description=what))
-    summary = bench_mod.summary(rows)
+    cache = render.disk_cache()
+    summary = [{**s, "mesa_disk_cache": cache} for s in bench_mod.summary(rows)]
     written = [str(bench_mod.write_csv(rows, csv_path))]
     if not no_chart:
         from ..report.chart import write_chart

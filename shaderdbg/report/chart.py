@@ -15,6 +15,12 @@ ZERO_AT = 0.03
 ZERO_SPREAD = 1.5
 
 
+def _cache_note(summary: list[dict]) -> str:
+    """Which compile the compile-in times are: Mesa's disk cache off (a compile) or on (mostly hits)."""
+    cache = summary[0].get("mesa_disk_cache") if summary else None
+    return {"off": ", Mesa disk cache off", "on": ", Mesa disk cache ON: hits"}.get(cache, "")
+
+
 def write_chart(summary: list[dict], path: str | Path, title: str = "") -> Path:
     """Two panels, time per inspection (warm) against max error in ULP and absolute.
 
@@ -78,7 +84,8 @@ def write_chart(summary: list[dict], path: str | Path, title: str = "") -> Path:
             low, high = np.floor(np.log10(min(nonzero))), np.ceil(np.log10(max(nonzero)))
             ax.yaxis.set_major_locator(FixedLocator(10.0 ** np.arange(low, high + 1)))
             ax.yaxis.set_minor_locator(NullLocator())
-        ax.set_xlabel("time per inspection, ms (marker: warm, compile out; line end: compile in)")
+        ax.set_xlabel("time per inspection, ms (marker: warm, compile out; line end: compile in"
+                      f"{_cache_note(summary)})")
         ax.set_ylim(bottom=band[0])
         ax.set_ylabel(label)
         ax.grid(True, which="major", alpha=0.3)
@@ -87,7 +94,7 @@ def write_chart(summary: list[dict], path: str | Path, title: str = "") -> Path:
                 for sz in sizes]
     handles += [Line2D([], [], marker="o", ls=":", color="black", mfc="none", ms=11,
                        label="Pareto front (per size)"),
-                Line2D([], [], color="dimgrey", marker="|", lw=1, label="compile in")]
+                Line2D([], [], color="dimgrey", marker="|", lw=1, label="compile in" + _cache_note(summary))]
     fig.legend(handles=handles, loc="outside right center", fontsize=9, frameon=False)
     if title:
         fig.suptitle(title)

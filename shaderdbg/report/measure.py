@@ -29,7 +29,10 @@ def print_wide(console: Console, table: Table) -> None:
 
 def print_bench(console: Console, summary: list[dict]) -> None:
     """Encoding × size: warm time (compile out, compile in), errors, flags, Pareto front."""
-    table = Table(box=box.SIMPLE_HEAD, title="time per inspection against error (over the bench's variables)",
+    cache = summary[0].get("mesa_disk_cache") if summary else None
+    note = {"off": "; compile in with Mesa's disk cache off",
+            "on": "; compile in with Mesa's disk cache ON (mostly cache hits)"}.get(cache, "")
+    table = Table(box=box.SIMPLE_HEAD, title=f"time per inspection against error (over the bench's variables{note})",
                   title_justify="left")
     for col in ("encoding", "size", "warm ms", "compile-in ms", "max abs", "mean abs", "max ULP", "mean ULP",
                 "flagged", "Pareto"):
