@@ -73,6 +73,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         shaderdbg inspect n_dot_h --shader blinn_phong --paper --size 8x8
     """
     points = [parse_point(p) for p in at]
+    default_note = None
     every = hit == "all"
     if every:
         hit = None
@@ -82,9 +83,11 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         check_writable(image, force)
     if shader is None and scene_file is None and vert is None:
         shader = DEFAULT_SHADER
+        if variable in resources.bundled_shaders():   # `inspect diffuse`: the variable, not the shader diffuse
+            default_note = f"the default; the bundled shader {variable} is --shader {variable}"
     with_mesh = vert is not None or scene_file is not None
     if paper:
-        from .cli_paper import paper_first
+        from .paper import paper_first
         paper_first(shader, variable)
     if vertex_lists:
         from ..pipeline.vertex import parse_vertex_option  # loaded when the command runs: cold start-up
@@ -115,7 +118,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         click.echo(json.dumps({**doc, **({"paper": print_paper(insp, pixels, True)} if paper else {})}))
     else:
         from ..report import tables
-        tables.print_inspection(console(), insp, pixels, history)
+        tables.print_inspection(console(), insp, pixels, history, default_note)
         if paper:
             print_paper(insp, pixels, False)
 

@@ -137,8 +137,8 @@ def paper_first(shader: str | None, variable: str) -> None:
     """
     if shader is None:          # named by a scene file: print_paper checks once it is known
         return
-    from . import paper
-    from .check import named_steps
+    from ..check.run import named_steps  # loaded when the command runs: cold start-up
+    from ..compare import paper
     paper.paper_of(shader)
     steps = [s.variable for s in named_steps(shader)]
     if variable not in steps:

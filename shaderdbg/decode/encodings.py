@@ -68,6 +68,12 @@ class Encoding:
     range: tuple[float, float] | None = None
     step_abs: float | None = None
     step_rel: float | None = None
+    plain: str = ""
+
+    def sentence(self) -> str:
+        """The promise in one plain sentence, for a person reading a report."""
+        lo, hi = self.range or (0.0, 1.0)
+        return self.plain.format(lo=f"{lo:g}", hi=f"{hi:g}")
 
     def source(self) -> str:
         """The GLSL half: this encoding's resources, joined."""
@@ -238,27 +244,35 @@ ENCODINGS: dict[str, Encoding] = {
     "float32": Encoding(
         "float32", ("flags", "float_targets", "encode_float32"), "f4", exact=True, flagged=True,
         promise="the float32 value: ±0, ±Inf and NaN kept (NaN payloads not promised); integers "
-                "exact up to 2^24 (beyond, flagged rounded); a subnormal the target flushes is flagged"),
+                "exact up to 2^24 (beyond, flagged rounded); a subnormal the target flushes is flagged",
+        plain="The values are exact: each is the float32 the shader computed (anything it could not "
+              "bring back whole is flagged)."),
     "bits": BitsEncoding(
         "bits", ("encode_bits",), "u4", exact=True,
-        promise="bit-exact: raw IEEE patterns, NaN payloads and -0.0 kept"),
+        promise="bit-exact: raw IEEE patterns, NaN payloads and -0.0 kept",
+        plain="The values are bit-exact: each one's 32 bits as the shader held them."),
     "half": Encoding(
         "half", ("flags", "float_targets", "encode_half"), "f2", exact=False, flagged=True,
         range=(-65504.0, 65504.0), step_rel=2.0 ** -10, step_abs=2.0 ** -24,
         promise="RGBA16F: off by less than one half-precision step (2^-10 relative; 2^-24 absolute "
                 "below 2^-14); -0, ±Inf and NaN kept (not its payload); beyond ±65504 flagged "
-                "saturated, a nonzero value that comes back 0 flagged flushed"),
+                "saturated, a nonzero value that comes back 0 flagged flushed",
+        plain="The values went through 16-bit floats: each is off by less than 1 part in 1024 "
+              "(anything beyond ±65504, or lost to 0, is flagged)."),
     "rgba8": UnormEncoding(
         "rgba8", ("flags", "float_targets", "encode_rgba8"), "f1", exact=False, flagged=True,
         range=(0.0, 1.0), step_abs=1.0 / 255.0,
         promise="the lab's 8-bit colour: LO..HI (--range, default 0:1) onto 0..255, off by at most "
                 "half a step; outside the range flagged clamped-low/clamped-high, NaN and ±Inf "
-                "flagged nan-lost/inf-lost"),
+                "flagged nan-lost/inf-lost",
+        plain="The values went through the lab's 8-bit colour: {lo} to {hi} in 255 steps, each off by at "
+              "most half a step (anything outside {lo} to {hi} is flagged)."),
     "rgba8-packed": PackedEncoding(
         "rgba8-packed", ("encode_rgba8_packed",), "f1", exact=True, per_texel=1,
         promise="bit-exact through 8-bit RGBA targets only (no float attachments): each component's "
                 "32 bits in the 4 bytes of one texel; 4 components per draw, so a matrix takes "
-                "ceil(C/4) draws"),
+                "ceil(C/4) draws",
+        plain="The values are bit-exact, packed four bytes to a component into 8-bit colour."),
 }
 
 

@@ -183,7 +183,8 @@ def _binding_entries(scene, reported: dict | None) -> dict[str, dict]:
         else:
             entry["value"] = _flat(np.atleast_1d(np.array(gl, dtype=np.float64))) if gl is not None else 0
         if reported is not None and b.variable.storage == "uniform" and not b.swept and gl is None:
-            entry["note"] = "not used by the compiled probe"
+            # the GL compiler dropped it from the probe's program: nothing the probe sees reads it
+            entry["note"] = "does not affect this value"
         out[path] = entry
     return out
 
@@ -273,7 +274,7 @@ def describe_input(entry: dict) -> str:
     value = entry["value"]
     if entry["how"].startswith("vary"):
         return (f"{_list(value['from'])} → {_list(value['to'])} across {value['along']}")
-    text = _list(value) if isinstance(value, list) else str(value)
+    text = _list(value) if isinstance(value, (list, bool, int, float)) else str(value)
     if entry["how"] == "default":
         text += " (default)"
     elif entry["how"] == "shader":

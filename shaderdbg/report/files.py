@@ -10,8 +10,11 @@ from ..errors import UsageError
 
 
 def format_number(v) -> str:
-    """Floats as their shortest float32 spelling (the value GL holds)."""
-    return str(np.float32(v)) if isinstance(v, float) else str(v)
+    """A number as GLSL writes it: floats by their shortest float32 spelling (the value GL holds,
+    ``0.9444444``), booleans ``true``/``false``."""
+    if isinstance(v, (bool, np.bool_)):
+        return "true" if v else "false"
+    return str(np.float32(v)) if isinstance(v, (float, np.floating)) else str(v)
 
 
 PNG_MARK = ("Software", "shaderdbg")

@@ -23,19 +23,20 @@ _STATE_STYLE = {State.OK: "green", State.DISCARDED: "yellow", State.UNREACHED: "
 
 
 def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int, int]],
-                     history: dict | None = None) -> None:
-    """The terminal report: chosen pixels, per-component statistics, held inputs.
+                     history: dict | None = None, shader_note: str | None = None) -> None:
+    """The terminal report: which variable of which shader; the chosen pixels, the held inputs,
+    per-component statistics, the encoding's promise.
 
     Args:
         history: pixel -> the trace's steps that assigned the variable there (``--hit all``).
+        shader_note: words after the shader's name (that it is the default one).
     """
     gtype = insp.gtype
     type_name = gtype.name if gtype else "unknown (no pixel reached it)"
     console.print(Text.assemble(
-        (insp.variable, "bold"), f"  {type_name}  in {insp.shader}, captured {insp.plan.when}",
-        f", hit {insp.plan.probe.hit}" if insp.plan.probe.hit else ""))
-    console.print(Text(f"encoding {insp.encoding.name} ({insp.encoding.describe()}): {insp.encoding.promise}",
-                       style="dim"))
+        "variable ", (insp.variable, "bold"), f" ({type_name}) of shader ", (insp.shader, "bold"),
+        f" ({shader_note})" if shader_note else "",
+        f", captured {insp.plan.when}", f", hit {insp.plan.probe.hit}" if insp.plan.probe.hit else ""))
 
     table = Table(box=box.SIMPLE_HEAD)
     for col in ("x", "y", "state", "value", "hits"):
@@ -79,8 +80,9 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         held.add_row(Text(name), entry["type"], Text(report.describe_input(entry)))
     console.print(Group(
         Text("pixels (GL window coordinates, origin bottom-left)", style="bold"), keep_whole(table, "state"),
+        Text("held constant / swept", style="bold"), keep_whole(held, "name"),
         Text(f"statistics over the {s['ok']} ok pixels", style="bold"), keep_whole(st, "component"), counts,
-        Text(""), Text("held constant / swept", style="bold"), keep_whole(held, "name")))
+        Text(""), Text(f"{insp.encoding.sentence()} (--encoding {insp.encoding.name})", style="dim")))
     if insp.hazards is not None:
         print_hazards(console, insp.hazards)
     if insp.legacy is not None:

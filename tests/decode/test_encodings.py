@@ -263,7 +263,7 @@ def test_table_says_clamped_not_the_number(gl):
     out = run("inspect", "v", "--shader", SWEEP, "--set", "t=1.5", "--size", "1x1", "--encoding", "rgba8").stdout
     row = next(line for line in out.splitlines() if line.split()[:3] == ["0", "0", "ok"])
     assert "clamped-high (> 1.0)" in row
-    assert "range [0, 1]" in out
+    assert "0 to 1 in 255 steps" in out
 
 
 @pytest.mark.parametrize("args, needle", [
