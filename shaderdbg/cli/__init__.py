@@ -11,7 +11,7 @@ import sys
 import click
 
 from . import inspect, measure, paper, trace
-from .common import ErrorsToExitCodes
+from .common import ErrorsToExitCodes, click_error
 
 
 @click.group(cls=ErrorsToExitCodes, context_settings={"help_option_names": ["-h", "--help"]})
@@ -40,7 +40,7 @@ def main() -> None:
     except click.exceptions.Exit as e:
         code = e.exit_code
     except click.ClickException as e:
-        e.show()
+        click_error(e)
         code = e.exit_code
     except click.Abort:
         click.echo("Aborted!", err=True)

@@ -43,8 +43,31 @@ def _source_of(path: str) -> str | None:
         return None
 
 
+def click_error(e: click.ClickException) -> None:
+    """click's own errors (a bad option, a missing argument) in the style of ours: `error:` first."""
+    out = console(stderr=True)
+    out.print(f"[bold red]error:[/] {e.format_message()}", markup=True, highlight=False)
+    ctx = getattr(e, "ctx", None)
+    if ctx is not None:
+        out.print(f"Try '{ctx.command_path} -h' for help.", markup=False, highlight=False)
+
+
 class ErrorsToExitCodes(click.Group):
     """Runs a command and turns library errors into one-line messages with their exit codes."""
+
+    def main(self, *args, standalone_mode: bool = True, **kwargs):
+        if not standalone_mode:
+            return super().main(*args, standalone_mode=False, **kwargs)
+        # click's standalone mode would print its own "Error:"; ours does, then exits as click would
+        try:
+            returned = super().main(*args, standalone_mode=False, **kwargs)
+        except click.ClickException as e:
+            click_error(e)
+            sys.exit(e.exit_code)
+        except click.Abort:
+            click.echo("Aborted!", err=True)
+            sys.exit(1)
+        sys.exit(returned if isinstance(returned, int) else 0)
 
     def invoke(self, ctx):
         try:

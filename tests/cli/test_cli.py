@@ -122,6 +122,11 @@ def test_shaders_lists_the_bundled_default():
     (["inspect", "diffuse", "--hit", "0"], 2, "--hit must be 1 or more"),
     (["inspect", "diffuse", "--image", "out.txt"], 2, "name the file *.png"),
     (["inspect", "foo(normal)", "--line", "24"], 2, "cannot be captured here"),
+    # click's own usage errors speak as ours do
+    (["inspect", "diffuse", "--nope"], 2, "No such option '--nope'"),
+    (["inspect"], 2, "Missing argument 'VARIABLE'"),
+    (["inspect", "diffuse", "--line", "x"], 2, "'x' is not a valid integer"),
+    (["vars", "--json", "extra"], 2, "unexpected extra argument"),
 ])
 def test_bad_input_gets_one_clear_line(gl, shader_file, args, code, needle):
     """Every bad input exits with its documented code and a one-line message on stderr, no traceback."""
@@ -178,3 +183,14 @@ def test_error_on_the_probes_own_line_is_the_shaders(gl, shader_file):
                        "    float x = dot(n, n) + undefined_thing;\n    c = vec4(x);\n}\n")
     err = run("inspect", "x", "--shader", path, code=4).stderr
     assert err.startswith(f"error: {path}:5: fragment shader does not compile: `undefined_thing' undeclared")
+
+
+def test_the_console_script_speaks_click_errors_as_ours():
+    """Through `python -m shaderdbg` (os._exit path): `error:` first, the help hint after, exit 2."""
+    import subprocess
+    import sys
+    out = subprocess.run([sys.executable, "-m", "shaderdbg", "inspect", "diffuse", "--nope"],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 2 and out.stdout == ""
+    first, hint = out.stderr.splitlines()
+    assert first.startswith("error: No such option '--nope'") and hint == "Try 'shaderdbg inspect -h' for help."
