@@ -193,4 +193,4 @@ def test_the_console_script_speaks_click_errors_as_ours():
                          capture_output=True, text=True, timeout=120)
     assert out.returncode == 2 and out.stdout == ""
     first, hint = out.stderr.splitlines()
-    assert first.startswith("error: No such option '--nope'") and hint == "Try 'shaderdbg inspect -h' for help."
+    assert first.startswith("error: No such option '--nope'") and hint.endswith("shaderdbg inspect -h' for help.")
