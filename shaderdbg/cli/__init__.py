@@ -11,18 +11,26 @@ import sys
 import click
 
 from . import inspect, measure, paper, trace
-from .common import ErrorsToExitCodes, click_error
+from .common import COLOR, ErrorsToExitCodes, click_error
 
 
 @click.group(cls=ErrorsToExitCodes, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="shaderdbg")
-def cli():
+@click.option("--color", type=click.Choice(["auto", "always", "never"]), default="auto", show_default=True,
+              help="Style the output: at a terminal (auto; NO_COLOR drops the colours), always, or never "
+                   "(no colour, bold or dim).")
+def cli(color):
     """Make GLSL fragment shaders show their numbers.
 
     Every command takes a shader as a file path or a bundled shader's name
     (see `shaderdbg shaders`). Exit codes: 0 ok, 1 a check did not hold,
     2 usage, 3 no GL context, 4 the shader is at fault.
+
+    Example:
+
+        shaderdbg --color never inspect diffuse
     """
+    COLOR["mode"] = color
 
 
 for command in (inspect.inspect, inspect.vars_command, inspect.shaders, measure.hazards, measure.bench,

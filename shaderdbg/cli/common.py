@@ -15,11 +15,16 @@ EXIT_CODES = {0: "ok", 1: "a check did not hold", 2: "usage: a bad option, name,
               3: "no GL context could be made", 4: "the shader is at fault (does not compile or link)"}
 
 
+#: --color: "auto" (styles at a terminal, colours unless NO_COLOR), "always", "never" (no styling at all)
+COLOR = {"mode": "auto"}
+
+
 def console(stderr: bool = False):
     # rich is imported only for people: --json output never pays for it
     from rich.console import Console
+    styling = {"never": {"color_system": None}, "always": {"force_terminal": True}}.get(COLOR["mode"], {})
     # messages on stderr never hard-wrap, so that a long path or line stays greppable
-    return Console(stderr=stderr, highlight=False, soft_wrap=stderr)
+    return Console(stderr=stderr, highlight=False, soft_wrap=stderr, **styling)
 
 
 def fail(err: ShaderDbgError) -> None:

@@ -194,3 +194,16 @@ def test_the_console_script_speaks_click_errors_as_ours():
     assert out.returncode == 2 and out.stdout == ""
     first, hint = out.stderr.splitlines()
     assert first.startswith("error: No such option '--nope'") and hint.endswith("shaderdbg inspect -h' for help.")
+
+
+def test_color_never_drops_every_style_and_always_keeps_them(gl, monkeypatch):
+    """--color never: no escape at all, even where the terminal is forced; --color always styles a pipe."""
+    monkeypatch.setenv("FORCE_COLOR", "1")
+    monkeypatch.setenv("NO_COLOR", "1")        # colours off by convention, bold and dim kept
+    styled = run("inspect", "diffuse", "--size", "1x1").stdout
+    assert "\x1b[1m" in styled and "\x1b[3" not in styled
+    assert "\x1b" not in run("--color", "never", "inspect", "diffuse", "--size", "1x1").stdout
+    assert "\x1b" not in run("--color", "never", "inspect", "diffusx", code=2).stderr
+    monkeypatch.delenv("FORCE_COLOR")
+    monkeypatch.delenv("NO_COLOR")
+    assert "\x1b[1;31merror:" in run("--color", "always", "inspect", "diffusx", code=2).stderr
