@@ -33,7 +33,7 @@ def cli(color):
     COLOR["mode"] = color
 
 
-for command in (inspect.inspect, inspect.vars_command, inspect.shaders, measure.hazards, measure.bench,
+for command in (inspect.inspect, inspect.vars_command, inspect.shaders, inspect.new, measure.hazards, measure.bench,
                 measure.stability, paper.check, paper.tangent, trace.trace, trace.coverage, trace.where):
     cli.add_command(command)
 

@@ -15,6 +15,7 @@ from ..report import data as report
 from ..report.files import check_writable
 from ..scene.geometry import MESHES
 from ..scene.spec import parse_point
+from ..scene.starter import copy_bundled
 from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options
 
 
@@ -184,18 +185,55 @@ def vars_command(shader, at, line, sets, vary, vary_y, texture, size, renderer, 
         tables.vars_table(console(), sh.info, sh.name, sh.legacy)
 
 
+#: the lab's topic of each paper family (``shaderdbg.compare.paper``)
+TOPICS = {"lighting": "light sources", "texture": "texturing", "bump": "bump mapping",
+          "bump_vertex": "bump mapping", "shading": "shading models"}
+
+
 @click.command()
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a list.")
 def shaders(as_json):
-    """List the bundled shaders, by the names that --shader takes.
+    """List the bundled shaders by the names that --shader takes: each one's topic in the lab
+    and what it computes.
 
     Example:
 
         shaderdbg shaders
     """
-    names = sorted(resources.bundled_shaders())
+    from ..compare.paper import PAPERS  # loaded when the command runs: cold start-up
+    rows = []
+    for name in sorted(resources.bundled_shaders()):
+        paper = PAPERS.get(name)
+        rows.append({"name": name, "topic": TOPICS.get(paper.family, paper.family) if paper else "",
+                     "description": paper.summary if paper else ""})
     if as_json:
-        click.echo(json.dumps(names))
-    else:
-        for name in names:
-            click.echo(name)
+        click.echo(json.dumps(rows))
+        return
+    width = max(len(r["name"]) for r in rows)
+    topic_w = max(len(r["topic"]) for r in rows)
+    for r in rows:
+        click.echo(f"{r['name']:<{width}}  {r['topic']:<{topic_w}}  {r['description']}".rstrip())
+
+
+@click.command()
+@click.argument("name")
+@click.argument("dest", required=False)
+def new(name, dest):
+    """Copy bundled shader NAME, with its scene, vertex stage and textures, to start from.
+
+    The files go into DEST (default: a new folder NAME), laid out as they are
+    bundled; the scene names its shader, so `--scene DEST/NAME.toml` drives
+    the copy as the original is driven. No file is ever replaced.
+
+    Example:
+
+        shaderdbg new blinn_phong my_blinn
+
+        shaderdbg inspect diffuse --scene my_blinn/blinn_phong.toml
+    """
+    written = copy_bundled(name, dest or name)
+    for path in written:
+        click.echo(str(path))
+    scene = next((p for p in written if p.suffix == ".toml"), None)
+    if scene is not None:
+        console(stderr=True).print(f"start with: shaderdbg inspect VARIABLE --scene {scene}", highlight=False)

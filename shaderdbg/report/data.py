@@ -272,7 +272,7 @@ def _short(v, kind: str) -> str:
 
 def describe_input(entry: dict) -> str:
     value = entry["value"]
-    if entry["how"].startswith("vary"):
+    if entry["how"].startswith("vary") and isinstance(value, dict):     # a swept attribute is a sentence
         return (f"{_list(value['from'])} → {_list(value['to'])} across {value['along']}")
     text = _list(value) if isinstance(value, (list, bool, int, float)) else str(value)
     if entry["how"] == "default":

@@ -126,9 +126,9 @@ def print_vertices(console: Console, insp, indices: list[int]) -> None:
     """The terminal report of a vertex-stage inspection: chosen vertices with their attributes."""
     gtype = insp.gtype
     type_name = gtype.name if gtype else "unknown (no vertex reached it)"
-    console.print(Text.assemble((insp.variable, "bold"), f"  {type_name}  in {insp.shader} (vertex stage), "
-                                f"captured {insp.plan.when}, on the {insp.stage.mesh.mesh.name} "
-                                f"({len(insp.states)} vertices)"))
+    console.print(Text.assemble("variable ", (insp.variable, "bold"), f" ({type_name}) of vertex shader ",
+                                (insp.shader, "bold"), f", captured {insp.plan.when}, on the "
+                                f"{insp.stage.mesh.mesh.name} ({len(insp.states)} vertices)"))
     table = Table(box=box.SIMPLE_HEAD)
     for col in ("vertex", "state", "value", "hits"):
         table.add_column(col, justify="right" if col in ("vertex", "hits") else "left")

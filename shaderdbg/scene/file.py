@@ -20,6 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .. import resources
 from ..errors import BadValue
 from .spec import SceneSpec, parse_size
 
@@ -87,16 +88,34 @@ def parse_scene(text: str, origin: str = "<scene>", base: Path | None = None) ->
 
 
 def load_scene(file) -> SceneFile:
-    """Read a scene file.
+    """Read a scene file, or a bundled shader's default scene by the shader's name.
+
+    A bundled scene without a ``shader`` key names its own shader, so that
+    ``--scene blinn_phong`` alone inspects blinn_phong, and beside ``--shader my_copy.frag``
+    drives the copy as the original is driven.
 
     Raises:
         BadValue: missing or unreadable file, or bad contents (see ``parse_scene``).
     """
     p = Path(file)
     if not p.is_file():
-        raise BadValue(f"scene file '{file}' does not exist.")
+        bundled = _bundled_scene(str(file))
+        if bundled is not None:
+            return bundled
+        raise BadValue(f"scene file '{file}' does not exist (nor is it a bundled shader's name).")
     try:
         text = p.read_text()
     except (OSError, UnicodeDecodeError) as e:
         raise BadValue(f"cannot read scene file '{file}': {e}") from None
     return parse_scene(text, str(file), p.parent)
+
+
+def _bundled_scene(name: str) -> SceneFile | None:
+    shaders = resources.bundled_shaders()
+    text = resources.bundled_text(f"{name}.toml") if name in shaders else None
+    if text is None:
+        return None
+    sf = parse_scene(text, f"{name}.toml", resources.bundled_folder())
+    if sf.shader is None:
+        sf.shader = name
+    return sf

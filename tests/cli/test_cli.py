@@ -102,6 +102,20 @@ def test_shaders_lists_the_bundled_default():
     assert "blinn_phong" in run("shaders").stdout.split()
 
 
+def test_shaders_says_what_each_computes_and_its_lab_topic():
+    """One line a shader: its name, its topic in the lab, its paper's one-line description."""
+    from shaderdbg import resources
+    rows = json.loads(run("shaders", "--json").stdout)
+    assert [r["name"] for r in rows] == sorted(resources.bundled_shaders())
+    assert all(r["topic"] and r["description"] for r in rows)
+    by = {r["name"]: r for r in rows}
+    assert by["spot_light"]["topic"] == "light sources" and by["bump_point"]["topic"] == "bump mapping"
+    lines = run("shaders").stdout.splitlines()
+    assert len(lines) == len(rows)
+    line = next(l for l in lines if l.split()[0] == "grayscale")
+    assert "texturing" in line and "0.299, 0.587, 0.114" in line
+
+
 @pytest.mark.parametrize("args, code, needle", [
     (["inspect", "x", "--shader", "{bad}"], 4, "{bad}:6: fragment shader does not compile: `y' undeclared"),
     (["inspect", "diffus"], 2, "Did you mean diffuse"),
