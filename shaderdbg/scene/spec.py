@@ -125,6 +125,15 @@ def parse_assignment(text: str, option: str = "--set") -> tuple[str, str]:
     return name.strip(), value.strip()
 
 
+def _sweep_components_hint(var: Variable | None, path: str, options: set[str]) -> str:
+    """For a vector swept across both axes: sweep one component each way."""
+    m = re.fullmatch(r"[biu]?vec([234])", var.type) if var is not None and not var.array else None
+    if options != {"--vary", "--vary-y"} or m is None:
+        return ""
+    rest = f" (--set {path}.z=… holds the rest)" if int(m.group(1)) > 2 else ""
+    return f" To sweep its components one along each axis: --vary {path}.x=A:B --vary-y {path}.y=A:B{rest}."
+
+
 def parse_sweep(name: str, text) -> tuple[str, str]:
     """'A:B' (components comma-separated) -> (A, B) as strings; a pair passes through."""
     if isinstance(text, (tuple, list)) and len(text) == 2:
@@ -266,7 +275,8 @@ def resolve(info: ShaderInfo, spec: SceneSpec) -> Scene:
         for path, raw in table.items():
             path = path.replace(" ", "")
             if path in seen:
-                raise BadValue(f"'{path}' is given by both {seen[path]} and {option}; give it once.")
+                raise BadValue(f"'{path}' is given by both {seen[path]} and {option}; give it once."
+                               + _sweep_components_hint(holdable.get(path), path, {seen[path], option}))
             seen[path] = option
             for elem_path, var, gtype, elem_raw in _expand(info, holdable, path, raw, option):
                 if elem_path in bindings:

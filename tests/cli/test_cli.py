@@ -97,6 +97,13 @@ def test_vars_lists_struct_fields(shader_file):
     assert "u_l[i].color" in names and "u_l[i].k" in names
 
 
+def test_a_vectors_components_sweep_one_along_each_axis(gl):
+    """The suggestion works as given: v_uv.x across x and v_uv.y across y reach the shader exactly."""
+    doc = json.loads(run("inspect", "v_uv", "--shader", "texture", "--vary", "v_uv.x=0:1", "--vary-y", "v_uv.y=0:1",
+                         "--size", "4x2", "--at", "3,1", "--json").stdout)
+    assert doc["pixels"][0]["value"] == [0.875, 0.75]        # (3 + 0.5)/4 and (1 + 0.5)/2, exact in binary
+
+
 def test_shaders_lists_the_bundled_default():
     """The bundled shader that is the default is listed by name."""
     assert "blinn_phong" in run("shaders").stdout.split()
@@ -141,6 +148,9 @@ def test_shaders_says_what_each_computes_and_its_lab_topic():
     (["inspect"], 2, "Missing argument 'VARIABLE'"),
     (["inspect", "diffuse", "--line", "x"], 2, "'x' is not a valid integer"),
     (["vars", "--json", "extra"], 2, "unexpected extra argument"),
+    # a vector swept both ways: sweep a component each way
+    (["inspect", "texel", "--shader", "texture", "--vary", "v_uv=0:1", "--vary-y", "v_uv=0:1"], 2,
+     "To sweep its components one along each axis: --vary v_uv.x=A:B --vary-y v_uv.y=A:B."),
 ])
 def test_bad_input_gets_one_clear_line(gl, shader_file, args, code, needle):
     """Every bad input exits with its documented code and a one-line message on stderr, no traceback."""
