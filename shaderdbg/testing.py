@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import re
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,6 +27,7 @@ from .pipeline.results import Inspection
 from .pipeline.shader import load
 from .pipeline.vertex import VertexInspection
 from .report.data import describe_input, format_value, inputs
+from .resources import SHADER_SUFFIXES
 from .scene.spec import SceneSpec, parse_points
 from .types import State
 
@@ -63,8 +65,49 @@ def _inspector(inspector: Inspector | None) -> Inspector:
     return inspector or default_inspector()
 
 
+def _calling_test() -> Path | None:
+    """The file of the first caller outside shaderdbg: the test that called a helper."""
+    frame = sys._getframe(1)
+    package = Path(__file__).parent
+    while frame is not None:
+        f = Path(frame.f_code.co_filename)
+        if package not in f.parents and f.suffix == ".py":
+            return f
+        frame = frame.f_back
+    return None
+
+
+def _here(path):
+    """A relative file path given to a helper, resolved beside the calling test first, then in the
+    working directory; a bundled shader's name and an absolute path pass through.
+
+    Raises (through pytest, one line): the file is in neither place.
+    """
+    if path is None or not isinstance(path, (str, Path)) or Path(path).is_absolute():
+        return path
+    text = str(path)
+    if "/" not in text and Path(text).suffix not in SHADER_SUFFIXES + (".toml", ".png", ".jpg"):
+        return path                                     # a bundled shader's name
+    test = _calling_test()
+    beside = test.parent / path if test is not None else None
+    if beside is not None and beside.is_file():
+        return str(beside)
+    if Path(path).is_file():
+        return path
+    import pytest
+    where = f"beside {test} ({beside}) nor " if beside is not None else ""
+    pytest.fail(f"shaderdbg: file '{path}' not found {where}in the working directory ({Path.cwd() / path}).",
+                pytrace=False)
+
+
 def _run(shader, variable, inspector, **kw) -> Inspection:
     """Inspect, skipping the calling test (with the reason) where no GL context can be made."""
+    shader = _here(shader)
+    for key in ("vert", "scene"):
+        if key in kw:
+            kw[key] = _here(kw[key])
+    if kw.get("textures"):
+        kw["textures"] = {name: _here(file) for name, file in kw["textures"].items()}
     try:
         return _inspector(inspector).inspect(shader, variable, **kw)
     except NoContext as e:
@@ -277,6 +320,7 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
             fragment was discarded before it (or where no triangle covers the pixel).
     """
     __tracebackhide__ = True
+    shader = _here(shader)
     name = against or str(shader)
     base = load(name).default_scene
     spec = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}),

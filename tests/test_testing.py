@@ -215,3 +215,34 @@ def test_readme_example_runs(pytester):
     pytester.makepyfile(test_readme=textwrap.dedent(block))
     result = pytester.runpytest_subprocess("-p", "no:cacheprovider")
     result.assert_outcomes(passed=block.count("def test_"))
+
+
+STUDENT_TESTS = """
+from shaderdbg.testing import assert_paper, assert_var
+
+def test_student_copy():
+    assert_paper("student.frag", "gray", against="grayscale")
+
+def test_beside_the_test(tmp_path):
+    assert_var("student.frag", "gray", 0.0, set={"v_uv": "0.5,0.5"}, textures={"u_texture": "black.png"},
+               size=(1, 1))
+
+def test_missing():
+    assert_var("nosuch.frag", "x", 0.0)
+"""
+
+
+def test_helper_paths_resolve_beside_the_calling_test(pytester):
+    """`pytest ta/test_student.py` from the folder above: ta/student.frag is found beside the test;
+    a missing file fails in one line that says where it looked."""
+    from PIL import Image
+    from shaderdbg import resources
+    ta = pytester.mkdir("ta")
+    (ta / "student.frag").write_text(resources.bundled_text("grayscale.frag"))
+    Image.new("RGB", (2, 2), (0, 0, 0)).save(ta / "black.png")
+    (ta / "test_student.py").write_text(STUDENT_TESTS)
+    result = pytester.runpytest_subprocess("-p", "no:cacheprovider", "ta/test_student.py")
+    result.assert_outcomes(passed=2, failed=1)
+    result.stdout.fnmatch_lines(["*shaderdbg: file 'nosuch.frag' not found beside *test_student.py* nor in the "
+                                 "working directory*"])
+    assert "Traceback" not in result.stdout.str() and "ShaderNotFound" not in result.stdout.str()
