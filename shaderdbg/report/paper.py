@@ -101,6 +101,15 @@ def _ulps(x: float) -> str:
     return f"{x:.3g}"
 
 
+def _steps(absolute: float, paper) -> str:
+    """An absolute error, and how many float32 steps it is at the paper's value: `2.4e-07 (4 steps)`."""
+    if paper is None or not np.isfinite(absolute):
+        return _ulps(absolute)
+    finite = [abs(float(v)) for v in paper if isinstance(v, (int, float)) and np.isfinite(v)]
+    step = float(np.spacing(np.float32(max(finite, default=0.0))))
+    return f"{absolute:.2g} ({absolute / step:.3g} steps)"
+
+
 def _pixels_text(pixels: list[tuple[int, int]], total: int, vertices: bool = False) -> str:
     shown = " ".join(str(x) if vertices else f"({x}, {y})" for x, y in pixels[:SHOWN_PIXELS])
     return shown + (" …" if total > SHOWN_PIXELS else "")
@@ -144,23 +153,23 @@ def print_check(console, c: ShaderCheck) -> None:
         table.add_column("stage", no_wrap=True)
     table.add_column("variable", no_wrap=True)
     table.add_column("line", justify="right", no_wrap=True)
-    table.add_column("ULP err/tol", justify="right", no_wrap=True)
-    table.add_column("abs err/tol", justify="right", no_wrap=True)
+    table.add_column("error/tolerance", justify="right", no_wrap=True)
     table.add_column("worst in", no_wrap=True, overflow="ellipsis")
     table.add_column("verdict", no_wrap=True)
     for s in c.steps:
         w = s.worst
         first = [s.stage[:4]] if staged else []
         if w is None:
-            table.add_row(*first, s.variable, str(s.line or "—"), "—", "—", "—", Text("missing", style="red"))
+            table.add_row(*first, s.variable, str(s.line or "—"), "—", "—", Text("missing", style="red"))
             continue
         v = w.verdict
         used = f"{100 * v.used:.0f}%" if v.used < 10 else f"{min(v.used, 999):.0f}×"
         verdict = Text(f"ok {used}", style="green") if s.passed else Text(f"FAIL {used}", style="bold red")
-        table.add_row(*first, s.variable, str(s.line or "—"), f"{_ulps(v.error_ulp)}/{_ulps(v.tolerance_ulp)}",
-                      f"{v.error_abs:.2g}/{v.tolerance_abs:.2g}", w.probe + (f" #{w.hit}" if w.hit else ""),
-                      verdict)
+        table.add_row(*first, s.variable, str(s.line or "—"), f"{v.error_abs:.2g}/{v.tolerance_abs:.2g}",
+                      w.probe + (f" #{w.hit}" if w.hit else ""), verdict)
     console.print(keep_whole(table, "variable", "verdict"))
+    console.print(Text("error/tolerance: absolute, at the pixel that used most of its budget; verdict: the "
+                       "share of the GLSL 4.60 budget used (ULPs in --json)", style="dim"))
     console.print(Text(failure_text(c), style="green" if c.passed else "bold red"))
 
 
@@ -210,19 +219,21 @@ def print_side_by_side(console, insp: Inspection, step: Step, pixels: list[tuple
     verdict, rows = side_by_side(insp, step, pixels)
     table = Table(box=box.SIMPLE_HEAD, title=f"`{insp.variable}` in {insp.shader}: GPU beside the paper "
                   f"(ops: {', '.join(sorted(step.ops)) or 'none'})", title_justify="left")
-    for col in ("x", "y", "state", "GPU", "paper", "error ULP", "tolerance ULP", "verdict"):
-        table.add_column(col, justify="right" if col in ("x", "y") or "ULP" in col else "left")
+    for col in ("x", "y", "state", "GPU", "paper", "error", "tolerance", "verdict"):
+        table.add_column(col, justify="right" if col in ("x", "y", "error", "tolerance") else "left")
     for r in rows:
         gpu = format_value(None if r["gpu"] is None else np.array(r["gpu"], np.float32), insp.gtype)
         paper = "not run" if r["paper"] is None else format_value(np.array(r["paper"], np.float32), insp.gtype)
         table.add_row(str(r["x"]), str(r["y"]), r["state"], gpu, paper,
-                      "—" if r["error_ulp"] is None else _ulps(float(r["error_ulp"])),
-                      _ulps(float(r["tolerance_ulp"])),
+                      "—" if r["error_abs"] is None else _steps(float(r["error_abs"]), r["paper"]),
+                      _steps(float(r["tolerance_abs"]), r["paper"]),
                       Text("ok", style="green") if r["ok"] else Text("FAIL", style="bold red"))
     console.print(keep_whole(table, "verdict"))
-    whole = (f"whole frame: {verdict.compared} pixels compared, worst error {_ulps(verdict.error_ulp)} ULP "
-             f"({verdict.error_abs:.3g} absolute) against a tolerance of {_ulps(verdict.tolerance_ulp)} ULP "
-             f"({verdict.tolerance_abs:.3g} absolute)")
+    console.print(Text("error, tolerance: absolute, and in float32 steps at the paper's value (its ULP)",
+                       style="dim"))
+    whole = (f"whole frame: {verdict.compared} pixels compared, worst error {verdict.error_abs:.3g} against a "
+             f"tolerance of {verdict.tolerance_abs:.3g} (absolute; {_ulps(verdict.error_ulp)} and "
+             f"{_ulps(verdict.tolerance_ulp)} ULP of the operands' magnitude, the budget's unit)")
     console.print(Text(whole + (": ok" if verdict.passed else f": {len(verdict.failing)} pixels FAIL"),
                        style="green" if verdict.passed else "bold red"))
 

@@ -226,6 +226,20 @@ def test_inspect_paper_refuses_before_it_renders(tmp_path):
         assert result.stdout == ""
 
 
+def test_inspect_paper_says_errors_in_steps_of_the_value_and_absolutely(gl):
+    """0.8008547 against 0.80085444 is 4 float32 steps at 0.8 (2.4e-07), not a bare '0.0625 ULP' (that is
+    of the operands' magnitude, and the sentence below says so)."""
+    out = run("inspect", "spot_rolloff", "--shader", "spot_light", "--set", "v_position=0.3,0,0", "--set",
+              "v_normal=0,0,1", "--at", "0,0", "--paper").stdout
+    doc = json.loads(run("inspect", "spot_rolloff", "--shader", "spot_light", "--set", "v_position=0.3,0,0",
+                         "--set", "v_normal=0,0,1", "--at", "0,0", "--paper", "--json").stdout)["paper"]["pixels"][0]
+    steps = doc["error_abs"] / float(np.spacing(np.float32(doc["paper"][0])))
+    assert f"{doc['error_abs']:.2g} ({steps:.3g} steps)" in " ".join(out.split())
+    assert "ULP of the operands' magnitude" in " ".join(out.split())
+    table = run("check", "spot_light").stdout
+    assert "error/tolerance" in table and "ULP err/tol" not in table and "absolute" in table
+
+
 def test_tangent_prints_the_handouts_steps():
     """shaderdbg tangent on the handout's triangle: each step with the handout's numbers."""
     out = run("tangent", "0,20,0:0,0", "20,20,0:1,0", "0,0,0:0,1").stdout
