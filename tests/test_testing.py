@@ -85,8 +85,32 @@ def test_failure_message_reads_like_numpy_testing(gl, path, tmp_path, monkeypatc
     assert "Mismatched pixels: 4 / 4 (100.0%)" in text
     assert " (0, 0): 0.25 (ACTUAL), 0.5 (EXPECTED)" in text
     assert "Max error among mismatches:" in text and "Held inputs: t = 0.0 → 1.0 across x" in text
-    written = sorted(p.name for p in (tmp_path / "failures").iterdir())
-    assert [n.rsplit("-", 1)[1] for n in written] == ["actual.png", "error.png", "expected.png"]
+    (written,) = (tmp_path / "failures").iterdir()
+    assert written.name.endswith("-twice.png") and f"Heatmaps written to {written}" in text
+
+
+def test_a_failure_is_one_figure_with_a_shared_scale_and_the_failing_pixels_marked(gl, path):
+    """Actual and expected on one colour scale (equal values, equal colours), the error in ULP with
+    the failing pixel framed red; the expected 9 at x = 0 stretches both rows' scale alike."""
+    import shaderdbg.testing as testing
+    from shaderdbg.report import heatmap as hm
+    t = (np.arange(4) + 0.5) / 4
+    want = (2 * t).reshape(1, 4, 1).copy()
+    want[0, 0] = 9.0
+    insp = gl.inspect(path, "twice", vary={"t": ("0", "1")}, size=(4, 1))
+    failing = np.array([[True, False, False, False]])
+    img = testing.failure_figure(insp, want, testing.Tolerance(ulps=4), failing)
+    a = np.asarray(img)
+    s = img.info["scale"]
+
+    def block(panel, x):
+        left, top = img.info["panels"][panel][:2]
+        return a[top:top + s, left + x * s:left + (x + 1) * s]
+    for x in (1, 2, 3):       # equal values: equal colours in the actual and the expected row
+        np.testing.assert_array_equal(block(0, x), block(1, x))
+    assert not np.array_equal(block(0, 0), block(1, 0))
+    assert (block(2, 0) == hm.MARK_RGB).all(-1).any() and not (block(2, 1) == hm.MARK_RGB).all(-1).any()
+    assert img.info["panels"][0][1] < img.info["panels"][1][1] < img.info["panels"][2][1]   # three rows
 
 
 def test_tolerance_in_ulps(gl, path):

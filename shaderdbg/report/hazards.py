@@ -52,9 +52,14 @@ def print_hazards(console, hmap: HazardMap, limit: int = 3) -> None:
     print_wide(console, table)
 
 
+#: the hazard map's two categories: yes/no data, no colour scale
+FIRED = {0.0: ("did not fire", (60, 60, 110)), 1.0: ("fired", (250, 200, 40))}
+
+
 def write_map(insp, path: str | Path) -> Path:
-    """A PNG: where any hazard fired, then one panel per site that fired (1 = fired), GL's
-    bottom row at the bottom; discarded pixels chequered as in the heatmaps.
+    """A PNG: where any hazard fired, then one panel per site that fired, in two colours with a
+    legend (fired, did not fire), GL's bottom row at the bottom; discarded pixels chequered as in
+    the heatmaps.
 
     Returns:
         The path written.
@@ -67,4 +72,6 @@ def write_map(insp, path: str | Path) -> Path:
                               f"line {s.line} {s.call}: {s.kind}" for s in fired]
     values = np.stack(panels, axis=-1).astype(np.float64)
     title = f"hazard map of {insp.shader} ({len(fired)} of {len(hmap.sites)} conditions fired)"
-    return save_png(heatmap(values, hmap.states, title=title, component_names=names, limits=(0.0, 1.0)), path)
+    from .data import axis_labels
+    return save_png(heatmap(values, hmap.states, title=title, component_names=names, categories=FIRED,
+                            axes=axis_labels(insp)), path)

@@ -29,6 +29,8 @@ UNREACHED_RGB = (128, 128, 128)
 NOT_RENDERED_RGB = (42, 48, 60)
 DISCARD_GREY = (192, 192, 192)  # checker cells laid over a discarded pixel's own colour
 NO_VALUE_RGB = (150, 150, 150)  # under the checker of a pixel discarded before any value was captured
+STRIPE_LIGHT, STRIPE_DARK = (255, 255, 255), (0, 0, 0)   # stripes over a colour clamped to 0..1
+MARK_RGB = (230, 20, 20)        # the frame of a marked (failing) pixel
 
 BACKGROUND = (232, 232, 232)
 TEXT_RGB = (20, 20, 20)
@@ -146,6 +148,37 @@ def _panel_pixels(v: np.ndarray, st: np.ndarray, s: int, limits: tuple[float, fl
     rgb[shown & np.isnan(v)] = NAN_RGB
     rgb[shown & (v == np.inf)] = POS_INF_RGB
     rgb[shown & (v == -np.inf)] = NEG_INF_RGB
+    return _finish(rgb, st, shown, s), lo, hi
+
+
+def _colour_pixels(values: np.ndarray, st: np.ndarray, s: int,
+                   captured: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The value as the colour itself: (r, g, b) clamped to 0..1, striped where a component was
+    clamped (outside 0..1, or not finite). Returns the upscaled RGB and the clamped pixels."""
+    shown = _shown(st, captured)
+    rgb3 = values[..., :3]
+    with np.errstate(invalid="ignore"):
+        clamped = shown & (~np.isfinite(rgb3) | (rgb3 < 0) | (rgb3 > 1)).any(-1)
+    rgb = np.rint(np.clip(np.nan_to_num(rgb3, nan=0.0), 0.0, 1.0) * 255).astype(np.uint8)
+    out = _finish(rgb, st, shown, s)
+    light, dark = _stripes(np.repeat(np.repeat(clamped, s, axis=0), s, axis=1), s)
+    out[light], out[dark] = STRIPE_LIGHT, STRIPE_DARK
+    return out, clamped
+
+
+def _category_pixels(v: np.ndarray, st: np.ndarray, s: int, categories: dict,
+                     captured: np.ndarray | None = None) -> np.ndarray:
+    """Upscaled RGB for categorical data: each value its category's colour (others as NaN)."""
+    shown = _shown(st, captured)
+    rgb = np.empty(v.shape + (3,), dtype=np.uint8)
+    rgb[shown] = NAN_RGB
+    for value, (_, colour) in categories.items():
+        rgb[shown & (v == value)] = colour
+    return _finish(rgb, st, shown, s)
+
+
+def _finish(rgb: np.ndarray, st: np.ndarray, shown: np.ndarray, s: int) -> np.ndarray:
+    """State colours over the values, upscaled s times, discarded pixels chequered."""
     rgb[st == State.UNREACHED] = UNREACHED_RGB
     rgb[st == State.NOT_RENDERED] = NOT_RENDERED_RGB
     rgb[(st == State.DISCARDED) & ~shown] = NO_VALUE_RGB
@@ -155,7 +188,25 @@ def _panel_pixels(v: np.ndarray, st: np.ndarray, s: int, limits: tuple[float, fl
     cell = max(1, s // 2)
     yy, xx = np.indices(out.shape[:2])
     out[discarded & (((yy // cell + xx // cell) % 2) == 1)] = DISCARD_GREY
-    return out, lo, hi
+    return out
+
+
+def _stripes(mask: np.ndarray, s: int) -> tuple[np.ndarray, np.ndarray]:
+    """Diagonal stripes inside `mask` (upscaled), light and dark by turns, so that they show on
+    any colour."""
+    yy, xx = np.indices(mask.shape)
+    period = max(4, s)        # thin lines, so that the colour between them reads
+    k = (xx + yy) % period
+    return mask & (k == 0), mask & (k == period // 2)
+
+
+def _frame_marks(pixels: np.ndarray, marked: np.ndarray, s: int) -> None:
+    """Frame each marked source pixel (flipped like the panel) in MARK_RGB; fill it when s < 3."""
+    up = np.repeat(np.repeat(marked, s, axis=0), s, axis=1)
+    if s >= 3:
+        yy, xx = np.indices(up.shape)
+        up &= (yy % s == 0) | (yy % s == s - 1) | (xx % s == 0) | (xx % s == s - 1)
+    pixels[up] = MARK_RGB
 
 
 def _text_w(font, text: str) -> int:
@@ -174,16 +225,42 @@ def _draw_text(draw: ImageDraw.ImageDraw, xy: tuple[float, float], text: str, fo
     draw.text((xy[0] - left, xy[1] - top), text, fill=TEXT_RGB, font=font)
 
 
-def _swatch(kind: str, size: int) -> Image.Image:
+def _swatch(kind, size: int) -> Image.Image:
+    """A legend swatch: a state or special value by name, or an RGB tuple (a category)."""
+    if isinstance(kind, tuple):
+        return Image.new("RGB", (size, size), kind)
     colours = {"nan": NAN_RGB, "+inf": POS_INF_RGB, "-inf": NEG_INF_RGB,
-               "unreached": UNREACHED_RGB, "not_rendered": NOT_RENDERED_RGB}
+               "unreached": UNREACHED_RGB, "not_rendered": NOT_RENDERED_RGB, "marked": MARK_RGB}
+    yy, xx = np.indices((size, size))
     if kind in ("discarded", "discarded_empty"):
         # Checker over a sample viridis colour: "hatched over whatever value it had" (or over grey: none).
-        yy, xx = np.indices((size, size))
         under = colormap(np.array(0.5)) if kind == "discarded" else np.array(NO_VALUE_RGB, np.uint8)
         sw = np.where((((yy // 3 + xx // 3) % 2) == 1)[..., None], np.array(DISCARD_GREY, np.uint8), under)
         return Image.fromarray(sw.astype(np.uint8), "RGB")
+    if kind == "clamped":
+        sw = np.broadcast_to(np.array((200, 120, 40), np.uint8), (size, size, 3)).copy()
+        light, dark = _stripes(np.ones((size, size), bool), 6)
+        sw[light], sw[dark] = STRIPE_LIGHT, STRIPE_DARK
+        return Image.fromarray(sw, "RGB")
     return Image.new("RGB", (size, size), colours[kind])
+
+
+def _limits_of(limits, count: int) -> list:
+    """One (lo, hi) or None per component, from one pair for all or a list."""
+    if limits is None or (len(limits) == 2 and all(isinstance(v, (int, float)) for v in limits)):
+        return [limits] * count
+    limits = list(limits)
+    if len(limits) != count:
+        raise ValueError(f"{len(limits)} limits for {count} components")
+    return limits
+
+
+def _rotated_text(text: str, font) -> Image.Image:
+    """`text` turned a quarter left (reading bottom to top), on the background."""
+    w, h = _text_w(font, text) + 2, _line_h(font) + 2
+    im = Image.new("RGB", (w, h), BACKGROUND)
+    _draw_text(ImageDraw.Draw(im), (1, 1), text, font)
+    return im.rotate(90, expand=True)
 
 
 def heatmap(
@@ -193,8 +270,14 @@ def heatmap(
     title: str = "",
     component_names: Sequence[str] | None = None,
     scale: int | None = None,
-    limits: tuple[float, float] | None = None,
+    limits=None,
     captured: np.ndarray | None = None,
+    colour: bool = False,
+    axes: tuple[str | None, str | None] = (None, None),
+    categories: dict | None = None,
+    marked: np.ndarray | None = None,
+    columns: int | None = None,
+    notes: Sequence[str] = (),
 ) -> Image.Image:
     """Draw one false-colour panel per component, with colour bars and a legend.
 
@@ -206,14 +289,23 @@ def heatmap(
             With the default names, matrices are laid out as written (grid row = matrix row).
         scale: integer nearest-neighbour upscale; by default small frames grow to about
             256 px per panel and frames of 512 px or more stay 1:1.
-        limits: (lo, hi) of every panel's colour scale; default each panel's own finite range.
+        limits: (lo, hi) of every panel's colour scale, or a list of one (lo, hi) or None per
+            component; default each panel's own finite range.
         captured: bool (H, W), whether a value was captured; a discarded pixel without one is
             drawn as "discarded before any value" (never as NaN). Default: every pixel was.
+        colour: with 3 or 4 components, a first panel shows the value as the colour itself
+            (r, g, b clamped to 0..1, striped where a component was clamped; alpha not drawn).
+        axes: what x and y sweep, written under and beside every panel (None: nothing).
+        categories: value -> (label, RGB): every panel is categorical, with a legend instead
+            of colour bars (a value of no category is drawn as NaN).
+        marked: bool (H, W) or (H, W, C): pixels framed in red (per component with C).
+        columns: panels per row (default at most 4; the colour panel counts).
+        notes: lines under the caption.
 
     Returns:
         An RGB image. ``image.info["panels"]`` holds each component's panel box
-        ``(left, top, right, bottom)`` (right/bottom exclusive) and ``image.info["scale"]``
-        the scale used, so callers can map image pixels back to GL pixels.
+        ``(left, top, right, bottom)`` (right/bottom exclusive; the colour panel's last) and
+        ``image.info["scale"]`` the scale used, so callers can map image pixels back to GL pixels.
     """
     values = np.asarray(values)
     if values.ndim == 2:
@@ -234,52 +326,75 @@ def heatmap(
     s = _auto_scale(h, w) if scale is None else int(scale)
     if s < 1:
         raise ValueError("scale must be >= 1")
+    limits = _limits_of(limits, count)
 
     # GL window coordinates start at the bottom-left; images start at the top-left.
     values = values[::-1].astype(np.float64)
     states = states[::-1]
     if captured is not None:
         captured = np.asarray(captured, dtype=bool)[::-1]
+    if marked is not None:
+        marked = np.asarray(marked, dtype=bool)[::-1]
+        marked = np.broadcast_to(marked[..., None] if marked.ndim == 2 else marked, values.shape)
 
     title_font, label_font, tick_font, legend_font = _font(18), _font(14), _font(12), _font(13)
     panels = []
     for k in range(count):
-        pixels, lo, hi = _panel_pixels(values[..., k], states, s, limits, captured)
-        if lo is None:
-            ticks = ["no finite", "values"]
-        elif lo == hi:
-            ticks = [f"{lo:.6g}"]
+        if categories is not None:
+            pixels, lo, hi, ticks = _category_pixels(values[..., k], states, s, categories, captured), None, None, []
         else:
-            ticks = _tick_labels(lo, hi)
-        panels.append((pixels, lo, hi, ticks))
+            pixels, lo, hi = _panel_pixels(values[..., k], states, s, limits[k], captured)
+            ticks = (["no finite", "values"] if lo is None else [f"{lo:.6g}"] if lo == hi else _tick_labels(lo, hi))
+        if marked is not None:
+            _frame_marks(pixels, marked[..., k], s)
+        panels.append((names[k], pixels, lo, hi, ticks))
+    clamped = None
+    if colour and count in (3, 4):
+        pixels, clamped = _colour_pixels(values, states, s, captured)
+        panels.insert(0, ("colour (0..1)" + (", alpha not drawn" if count == 4 else ""), pixels, None, None, []))
+    shown_count = len(panels)
 
+    xlabel, ylabel = axes
     pw, ph = w * s, h * s
-    tick_w = max(_text_w(tick_font, t) for p in panels for t in p[3])
+    tick_w = max([_text_w(tick_font, t) for p in panels for t in p[4]] + [0])
     label_h, tick_h = _line_h(label_font), _line_h(tick_font)
     bar_h = max(ph, BAR_MIN_H)
-    cell_w = max(pw + BAR_GAP + BAR_W + TICK_LEN + 3 + tick_w,
-                 max(_text_w(label_font, n) for n in names))
-    cell_h = label_h + 5 + bar_h
-    cells, ncols, nrows = _grid_cells(count, matrix)
+    y_room = tick_h + 6 if ylabel else 0
+    bar_room = 0 if categories is not None else BAR_GAP + BAR_W + TICK_LEN + 3 + tick_w
+    cell_w = max(y_room + pw + bar_room, max(_text_w(label_font, p[0]) for p in panels),
+                 y_room + (_text_w(tick_font, xlabel) if xlabel else 0))
+    cell_h = label_h + 5 + (bar_h if categories is None else ph) + (tick_h + 6 if xlabel else 0)
+    if matrix:
+        cells, ncols, nrows = _grid_cells(count, True)
+    else:
+        ncols = columns or min(shown_count, 4 + (clamped is not None))   # a vec4 and its colour: one row
+        cells, nrows = [(k // ncols, k % ncols) for k in range(shown_count)], math.ceil(shown_count / ncols)
     grid_w = ncols * cell_w + (ncols - 1) * GAP_X
     grid_h = nrows * cell_h + (nrows - 1) * GAP_Y
 
     caption = f"{w}x{h} px shown at {s}x; GL pixel (0,0) is bottom-left"
     header = [(title, title_font)] if title else []
     header.append((caption, tick_font))
+    header += [(note, tick_font) for note in notes]
     header_h = sum(_line_h(f) + 6 for _, f in header) + 4
 
     # Legend lists only what occurs: state counts are pixels, value counts are pixel-components.
     shown = _shown(states, captured)
     items = []
+    if categories is not None:
+        items += [(rgb, label) for label, rgb in categories.values()]
     for kind, label, test in (("nan", "NaN", np.isnan), ("+inf", "+Inf", lambda a: a == np.inf),
                               ("-inf", "-Inf", lambda a: a == -np.inf)):
         per = [int(np.count_nonzero(shown & test(values[..., k]))) for k in range(count)]
-        if sum(per):
+        if sum(per) and categories is None:
             text = f"{label} {sum(per)}"
             if count > 1:
                 text += " (" + ", ".join(f"{n}: {c}" for n, c in zip(names, per) if c) + ")"
             items.append((kind, text))
+    if clamped is not None and clamped.any():
+        items.append(("clamped", f"clamped to 0..1 in the colour {int(np.count_nonzero(clamped))} (striped)"))
+    if marked is not None and marked.any():
+        items.append(("marked", f"failing {int(np.count_nonzero(marked.any(-1)))} (framed)"))
     for kind, state, label in (("discarded", State.DISCARDED, "discarded"),
                                ("unreached", State.UNREACHED, "unreached"),
                                ("not_rendered", State.NOT_RENDERED, "not rendered")):
@@ -297,7 +412,7 @@ def heatmap(
             items.append((kind, f"{label} {n}{note}"))
     sw = _line_h(legend_font) + 4
     legend_w_limit = max(grid_w, 360)
-    lines: list[list[tuple[str, str, int]]] = []
+    lines: list[list[tuple]] = []
     x = 0
     for kind, text in items:
         item_w = sw + 6 + _text_w(legend_font, text)
@@ -320,18 +435,25 @@ def heatmap(
         y += _line_h(font) + 6
     grid_top = MARGIN + header_h
 
-    boxes = []
-    for k, (pixels, lo, hi, ticks) in enumerate(panels):
+    boxes = {}
+    y_image = _rotated_text(ylabel, tick_font) if ylabel else None
+    for k, (name, pixels, lo, hi, ticks) in enumerate(panels):
         r, c = cells[k]
         cx = MARGIN + c * (cell_w + GAP_X)
         cy = grid_top + r * (cell_h + GAP_Y)
-        _draw_text(draw, (cx, cy), names[k], label_font)
-        px, py = cx, cy + label_h + 5
+        _draw_text(draw, (cx, cy), name, label_font)
+        px, py = cx + y_room, cy + label_h + 5
         # Frame sits outside the panel so edge pixels (white +Inf especially) stay visible.
         draw.rectangle((px - 1, py - 1, px + pw, py + ph), outline=FRAME_RGB)
         img.paste(Image.fromarray(pixels, "RGB"), (px, py))
-        boxes.append((px, py, px + pw, py + ph))
+        boxes[k] = (px, py, px + pw, py + ph)
+        if xlabel:
+            _draw_text(draw, (px, py + ph + 4), xlabel, tick_font)
+        if y_image is not None:
+            img.paste(y_image, (cx, py + max(0, (ph - y_image.height) // 2)))
 
+        if categories is not None or (lo is None and not ticks):
+            continue
         bx = px + pw + BAR_GAP
         tx = bx + BAR_W + TICK_LEN + 3
         if lo is None:
@@ -361,7 +483,8 @@ def heatmap(
             _draw_text(draw, (MARGIN + x + sw + 6, ly + (sw - _line_h(legend_font)) / 2), text, legend_font)
         ly += sw + 6
 
-    img.info["panels"] = boxes
+    colour_first = clamped is not None
+    img.info["panels"] = [boxes[k + colour_first] for k in range(count)] + ([boxes[0]] if colour_first else [])
     img.info["scale"] = s
     return img
 

@@ -344,3 +344,55 @@ def test_save_heatmap_writes_png(tmp_path):
         expected = hm.heatmap(v, ok(12, 12), title="saved", scale=3)
         assert back.size == expected.size
         assert np.array_equal(np.asarray(back.convert("RGB")), np.asarray(expected))
+
+
+def test_a_colour_is_drawn_as_the_colour_itself_striped_where_clamped():
+    """vec3 (0.2, 0.4, 0.6) is that colour; (1.5, 0.5, -1) is drawn (1, 0.5, 0), striped, and counted."""
+    v = np.zeros((2, 2, 3))
+    v[..., :] = (0.2, 0.4, 0.6)
+    v[1, 1] = (1.5, 0.5, -1.0)
+    img = hm.heatmap(v, ok(2, 2), colour=True)
+    s = img.info["scale"]
+    assert len(img.info["panels"]) == 4          # x, y, z, then the colour
+    box = img.info["panels"][3]
+    assert colours(block(img, box, s, 2, 0, 0)) == {(51, 102, 153)}
+    clamped = colours(block(img, box, s, 2, 1, 1))
+    assert clamped == {(255, 128, 0), hm.STRIPE_LIGHT, hm.STRIPE_DARK}
+    assert hm.heatmap(v[..., :2], ok(2, 2), colour=True).info["panels"].__len__() == 2   # a vec2 has none
+
+
+def test_axes_say_what_was_swept(gl):
+    """The swept inputs and their ranges label x and y, a vector by the component that changes."""
+    from shaderdbg.report.data import axis_labels
+    insp = gl.inspect("blinn_phong", "diffuse", size=(8, 8))
+    assert axis_labels(insp) == ("x: v_normal.x -1.0 to 1.0", "y: v_position.y -1.0 to 1.0")
+    held = gl.inspect("blinn_phong", "diffuse", size=(8, 8), set={"v_normal": "0,0,1", "v_position": "0,0,0"})
+    assert axis_labels(held) == (None, None)
+    plain = hm.heatmap(ramp(8, 8), ok(8, 8))
+    labelled = hm.heatmap(ramp(8, 8), ok(8, 8), axes=axis_labels(insp))
+    assert labelled.height > plain.height and labelled.width > plain.width
+
+
+def test_categories_replace_the_colour_bar():
+    """Yes/no data: two colours and a legend, no viridis anywhere in the image."""
+    v = np.zeros((4, 4))
+    v[1:3, 1:3] = 1.0
+    cats = {0.0: ("no", (10, 20, 30)), 1.0: ("yes", (200, 100, 0))}
+    img = hm.heatmap(v, ok(4, 4), categories=cats)
+    s, box = img.info["scale"], img.info["panels"][0]
+    assert colours(block(img, box, s, 4, 0, 0)) == {(10, 20, 30)}
+    assert colours(block(img, box, s, 4, 1, 1)) == {(200, 100, 0)}
+    assert solid_squares(img, VIRIDIS_HI, np.ones((img.height, img.width), bool), k=3) == 0
+
+
+def test_the_hazard_map_is_categorical(gl, tmp_path):
+    """hazards --image: fired / did not fire in their two colours, no colour bar."""
+    from shaderdbg.report.hazards import FIRED
+    from tests.conftest import run_cli
+    path = tmp_path / "h.png"
+    run_cli("hazards", "--set", "v_normal=0,0,0", "--vary", "v_position=-1,0,0:1,0,0", "--size", "8x8",
+            "--image", str(path))
+    img = Image.open(path).convert("RGB")
+    everywhere = np.ones((img.height, img.width), bool)
+    assert solid_squares(img, FIRED[1.0][1], everywhere) > 0
+    assert solid_squares(img, VIRIDIS_HI, everywhere, k=3) == 0 and solid_squares(img, VIRIDIS_LO, everywhere, k=3) == 0
