@@ -18,33 +18,9 @@ RENDERER_ENV = "SHADERDBG_RENDERER"
 
 _context = None
 _context_renderer: str | None = None
-#: Mesa's on-disk shader cache: off where this variable says so when the driver starts
-DISK_CACHE_ENV = "MESA_SHADER_CACHE_DISABLE"
-_disk_cache_on: bool | None = None
-
-
-def _cache_disabled_by_env() -> bool:
-    return os.environ.get(DISK_CACHE_ENV, "").strip().lower() in ("1", "true", "yes")
-
-
-def disk_cache_off() -> bool:
-    """Turn Mesa's on-disk shader cache off for this process, if its context is not made yet.
-
-    A compile then costs what a first compile costs, not a cache hit (a timing asks for this).
-
-    Returns:
-        Whether the cache is off for this process's context.
-    """
-    if _context is None:
-        os.environ[DISK_CACHE_ENV] = "true"
-        return True
-    return not _disk_cache_on
-
-
-def disk_cache() -> str:
-    """"on" or "off": Mesa's on-disk shader cache for the process's context (made now if need be)."""
-    context()
-    return "on" if _disk_cache_on else "off"
+def context_made() -> bool:
+    """Whether the process's context exists (Mesa reads its environment once, when it is made)."""
+    return _context is not None
 
 
 def context(renderer: str | None = None):
@@ -78,8 +54,6 @@ def context(renderer: str | None = None):
     except Exception as e:  # moderngl raises plain Exceptions for missing libraries
         raise NoContext(f"{type(e).__name__}: {e}") from None
     _context, _context_renderer = ctx, renderer or _detect(ctx)
-    global _disk_cache_on
-    _disk_cache_on = not _cache_disabled_by_env()
     return ctx
 
 

@@ -26,7 +26,8 @@ from .pipeline.inspector import Inspector, default_inspector
 from .pipeline.results import Inspection
 from .pipeline.shader import load
 from .pipeline.vertex import VertexInspection
-from .report.data import axis_labels, describe_input, format_value, inputs
+from .report.axes import axis_labels
+from .report.data import describe_input, format_value, inputs
 from .resources import SHADER_SUFFIXES
 from .scene.spec import SceneSpec, parse_points
 from .types import State

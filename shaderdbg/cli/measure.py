@@ -6,7 +6,6 @@ import json
 
 import click
 
-from .. import render
 from ..decode.encodings import ENCODINGS
 from ..pipeline.inspector import Inspector
 from ..report import data as report
@@ -95,7 +94,7 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     from ..measure import bench as bench_mod
-    render.disk_cache_off()        # compile-in times are compiles, not hits in Mesa's disk cache
+    cache = bench_mod.disk_cache_off()     # compile-in times are compiles, not hits in Mesa's disk cache
     if not no_chart:
         check_writable(chart_path, force, option="--chart")
     chosen = tuple(parse_size(s) for s in sizes) or (bench_mod.QUICK_SIZES if quick else bench_mod.SIZES)
@@ -105,7 +104,6 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
         task = bar.add_task("bench", total=len(runs))
         rows = bench_mod.run(chosen, encodings=encodings or None, quick=quick, inspector=Inspector(renderer),
                              progress=lambda what, done: bar.update(task, advance=done, description=what))
-    cache = render.disk_cache()
     summary = [{**s, "mesa_disk_cache": cache} for s in bench_mod.summary(rows)]
     written = [str(bench_mod.write_csv(rows, csv_path))]
     if not no_chart:

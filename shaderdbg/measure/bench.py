@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import os
 import statistics
 import time
 from dataclasses import asdict, dataclass
@@ -10,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import render
 from ..compare.verdict import ulp_distance
 from ..decode.encodings import ENCODINGS
 from ..pipeline.inspector import Inspector
@@ -22,6 +24,8 @@ VARIABLES: tuple[tuple[str, tuple[float, float]], ...] = (
     ("spec_power", (0.0, 1.0)),      # pow(n·h, 32): down to ~1e-30, where only relative steps hold
 )
 SIZES = ((1, 1), (16, 16), (64, 64), (256, 256), (1024, 1024))
+#: Mesa's on-disk shader cache is off where this variable says so when the context is made
+DISK_CACHE_ENV = "MESA_SHADER_CACHE_DISABLE"
 QUICK_SIZES = ((1, 1), (64, 64), (256, 256))
 
 
@@ -50,6 +54,19 @@ class BenchRow:
     mean_ulp: float
     flagged: int
     values: int
+
+
+def disk_cache_off() -> str:
+    """Turn Mesa's on-disk shader cache off, if this process's context is not made yet, so that
+    compile-in times are compiles, not cache hits.
+
+    Returns:
+        "off" or "on": the cache for the process's context (Mesa reads the variable when the
+        context is made; a context made before keeps what the variable said then).
+    """
+    if not render.context_made():
+        os.environ[DISK_CACHE_ENV] = "true"
+    return "off" if os.environ.get(DISK_CACHE_ENV, "").strip().lower() in ("1", "true", "yes") else "on"
 
 
 def plan(sizes=SIZES, variables=VARIABLES, encodings=None) -> list[tuple]:

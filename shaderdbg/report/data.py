@@ -11,6 +11,7 @@ from ..decode.encodings import Flag
 from ..pipeline.results import Inspection, PixelValue
 from ..syntax.model import ShaderInfo
 from ..types import GlslType, State
+from .axes import axis_labels
 from .files import format_number, save_png
 from .hazards import sites_json
 
@@ -312,23 +313,6 @@ def write_heatmap(insp: Inspection, path: str | Path) -> Path:
     colour = gtype is not None and gtype.kind == "float" and gtype.name in ("vec3", "vec4")
     return save_png(heatmap(values, insp.states, title=title, component_names=names,
                             captured=insp.frame.captured, colour=colour, axes=axis_labels(insp)), path)
-
-
-def axis_labels(insp: Inspection) -> tuple[str | None, str | None]:
-    """What x and y sweep, in words for a picture's axes: ``x: v_normal.x -1.0 to 1.0`` (a vector by
-    the components that change; several swept inputs joined), or None for an axis that sweeps nothing."""
-    out = {"vary-x": [], "vary-y": []}
-    for b in insp.scene.bindings.values():
-        if b.how not in out or b.ends is None:
-            continue
-        a, z = (np.atleast_1d(e).astype(np.float64) for e in b.ends)
-        changing = [i for i in range(a.size) if a[i] != z[i]] if 1 < a.size <= 4 else []
-        if changing:
-            out[b.how] += [f"{b.path}.{'xyzw'[i]} {_list(float(a[i]))} to {_list(float(z[i]))}" for i in changing]
-        else:
-            out[b.how].append(f"{b.path} {_list(a.tolist())} to {_list(z.tolist())}")
-    return tuple((f"{axis}: " + "; ".join(out[how])) if out[how] else None
-                 for axis, how in (("x", "vary-x"), ("y", "vary-y")))
 
 
 def vars_rows(info: ShaderInfo, legacy=None) -> list[dict]:

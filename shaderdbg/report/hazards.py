@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from ..instrument.hazards import HazardMap, HazardSite
+from .axes import axis_labels
 from .files import save_png
 
 
@@ -72,6 +73,5 @@ def write_map(insp, path: str | Path) -> Path:
                               f"line {s.line} {s.call}: {s.kind}" for s in fired]
     values = np.stack(panels, axis=-1).astype(np.float64)
     title = f"hazard map of {insp.shader} ({len(fired)} of {len(hmap.sites)} conditions fired)"
-    from .data import axis_labels
     return save_png(heatmap(values, hmap.states, title=title, component_names=names, categories=FIRED,
                             axes=axis_labels(insp)), path)

@@ -10,27 +10,9 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 from ..types import State
-
-# Viridis sampled at t = 0, 1/8, ..., 1 (matplotlib's values); linear interpolation
-# between these nine anchors stays within a few RGB levels of the full 256-entry table.
-VIRIDIS_ANCHORS = np.array(
-    [
-        (68, 1, 84), (71, 44, 122), (59, 81, 139), (44, 113, 142), (33, 145, 140),
-        (40, 174, 128), (94, 201, 98), (173, 220, 48), (253, 231, 37),
-    ],
-    dtype=np.float64,
-)
-
-# Special colours are achromatic or magenta, so none can be read as a viridis value.
-NAN_RGB = (255, 0, 255)
-POS_INF_RGB = (255, 255, 255)
-NEG_INF_RGB = (0, 0, 0)
-UNREACHED_RGB = (128, 128, 128)
-NOT_RENDERED_RGB = (42, 48, 60)
-DISCARD_GREY = (192, 192, 192)  # checker cells laid over a discarded pixel's own colour
-NO_VALUE_RGB = (150, 150, 150)  # under the checker of a pixel discarded before any value was captured
-STRIPE_LIGHT, STRIPE_DARK = (255, 255, 255), (0, 0, 0)   # stripes over a colour clamped to 0..1
-MARK_RGB = (230, 20, 20)        # the frame of a marked (failing) pixel
+from .panels import (DISCARD_GREY, MARK_RGB, NAN_RGB, NEG_INF_RGB, NO_VALUE_RGB, NOT_RENDERED_RGB,  # noqa: F401
+                     POS_INF_RGB, STRIPE_DARK, STRIPE_LIGHT, UNREACHED_RGB, VIRIDIS_ANCHORS, category_pixels,
+                     colour_pixels, frame_marks, panel_pixels, shown_pixels, stripes, colormap)
 
 BACKGROUND = (232, 232, 232)
 TEXT_RGB = (20, 20, 20)
@@ -48,24 +30,6 @@ MAX_UPSCALED = 1024  # keep tall, narrow frames from growing without bound
 NO_UPSCALE_FROM = 512
 
 _MATRIX_SHAPES = {4: (2, 2), 6: (2, 3), 8: (2, 4), 9: (3, 3), 12: (3, 4), 16: (4, 4)}
-
-
-def colormap(t: np.ndarray) -> np.ndarray:
-    """Map normalised values to viridis colours.
-
-    Args:
-        t: array of floats in [0, 1] (values outside are clamped).
-
-    Returns:
-        uint8 array of shape ``t.shape + (3,)``; t=0 and t=1 give the exact end anchors.
-    """
-    t = np.clip(np.asarray(t, dtype=np.float64), 0.0, 1.0)
-    pos = t * (len(VIRIDIS_ANCHORS) - 1)
-    # Clamping the lower index keeps t=1 inside the last segment at frac=1.
-    i = np.minimum(np.floor(pos).astype(np.intp), len(VIRIDIS_ANCHORS) - 2)
-    frac = (pos - i)[..., None]
-    rgb = VIRIDIS_ANCHORS[i] * (1.0 - frac) + VIRIDIS_ANCHORS[i + 1] * frac
-    return np.rint(rgb).astype(np.uint8)
 
 
 def default_component_names(count: int) -> list[str]:
@@ -120,95 +84,6 @@ def _tick_labels(lo: float, hi: float) -> list[str]:
     return labels  # 17 digits round-trip any float64, so the loop always ends distinct or exact
 
 
-def _normalise(v: np.ndarray, lo: float, hi: float) -> np.ndarray:
-    # Halving avoids inf spans for ranges near the float64 limits.
-    span = hi / 2 - lo / 2
-    return (v / 2 - lo / 2) / span
-
-
-def _shown(st: np.ndarray, captured: np.ndarray | None) -> np.ndarray:
-    """The pixels that carry a value: ok, or discarded after the capture ran."""
-    discarded = st == State.DISCARDED
-    return (st == State.OK) | (discarded if captured is None else discarded & captured)
-
-
-def _panel_pixels(v: np.ndarray, st: np.ndarray, s: int, limits: tuple[float, float] | None = None,
-                  captured: np.ndarray | None = None) -> tuple[np.ndarray, float | None, float | None]:
-    """Upscaled RGB for one component (already flipped), with its finite range (or `limits`)."""
-    shown = _shown(st, captured)
-    finite = shown & np.isfinite(v)
-    rgb = np.empty(v.shape + (3,), dtype=np.uint8)
-    lo = hi = None
-    if finite.any():
-        lo, hi = limits or (float(v[finite].min()), float(v[finite].max()))
-        if lo == hi:
-            rgb[finite] = colormap(np.array(0.5))
-        else:
-            rgb[finite] = colormap(_normalise(v[finite], lo, hi))
-    rgb[shown & np.isnan(v)] = NAN_RGB
-    rgb[shown & (v == np.inf)] = POS_INF_RGB
-    rgb[shown & (v == -np.inf)] = NEG_INF_RGB
-    return _finish(rgb, st, shown, s), lo, hi
-
-
-def _colour_pixels(values: np.ndarray, st: np.ndarray, s: int,
-                   captured: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """The value as the colour itself: (r, g, b) clamped to 0..1, striped where a component was
-    clamped (outside 0..1, or not finite). Returns the upscaled RGB and the clamped pixels."""
-    shown = _shown(st, captured)
-    rgb3 = values[..., :3]
-    with np.errstate(invalid="ignore"):
-        clamped = shown & (~np.isfinite(rgb3) | (rgb3 < 0) | (rgb3 > 1)).any(-1)
-    rgb = np.rint(np.clip(np.nan_to_num(rgb3, nan=0.0), 0.0, 1.0) * 255).astype(np.uint8)
-    out = _finish(rgb, st, shown, s)
-    light, dark = _stripes(np.repeat(np.repeat(clamped, s, axis=0), s, axis=1), s)
-    out[light], out[dark] = STRIPE_LIGHT, STRIPE_DARK
-    return out, clamped
-
-
-def _category_pixels(v: np.ndarray, st: np.ndarray, s: int, categories: dict,
-                     captured: np.ndarray | None = None) -> np.ndarray:
-    """Upscaled RGB for categorical data: each value its category's colour (others as NaN)."""
-    shown = _shown(st, captured)
-    rgb = np.empty(v.shape + (3,), dtype=np.uint8)
-    rgb[shown] = NAN_RGB
-    for value, (_, colour) in categories.items():
-        rgb[shown & (v == value)] = colour
-    return _finish(rgb, st, shown, s)
-
-
-def _finish(rgb: np.ndarray, st: np.ndarray, shown: np.ndarray, s: int) -> np.ndarray:
-    """State colours over the values, upscaled s times, discarded pixels chequered."""
-    rgb[st == State.UNREACHED] = UNREACHED_RGB
-    rgb[st == State.NOT_RENDERED] = NOT_RENDERED_RGB
-    rgb[(st == State.DISCARDED) & ~shown] = NO_VALUE_RGB
-    out = np.repeat(np.repeat(rgb, s, axis=0), s, axis=1)
-    discarded = np.repeat(np.repeat(st == State.DISCARDED, s, axis=0), s, axis=1)
-    # Cells of half a source pixel put both colours inside every discarded pixel once s >= 2.
-    cell = max(1, s // 2)
-    yy, xx = np.indices(out.shape[:2])
-    out[discarded & (((yy // cell + xx // cell) % 2) == 1)] = DISCARD_GREY
-    return out
-
-
-def _stripes(mask: np.ndarray, s: int) -> tuple[np.ndarray, np.ndarray]:
-    """Diagonal stripes inside `mask` (upscaled), light and dark by turns, so that they show on
-    any colour."""
-    yy, xx = np.indices(mask.shape)
-    period = max(4, s)        # thin lines, so that the colour between them reads
-    k = (xx + yy) % period
-    return mask & (k == 0), mask & (k == period // 2)
-
-
-def _frame_marks(pixels: np.ndarray, marked: np.ndarray, s: int) -> None:
-    """Frame each marked source pixel (flipped like the panel) in MARK_RGB; fill it when s < 3."""
-    up = np.repeat(np.repeat(marked, s, axis=0), s, axis=1)
-    if s >= 3:
-        yy, xx = np.indices(up.shape)
-        up &= (yy % s == 0) | (yy % s == s - 1) | (xx % s == 0) | (xx % s == s - 1)
-    pixels[up] = MARK_RGB
-
-
 def _text_w(font, text: str) -> int:
     left, _, right, _ = font.getbbox(text)
     return right - left
@@ -239,7 +114,7 @@ def _swatch(kind, size: int) -> Image.Image:
         return Image.fromarray(sw.astype(np.uint8), "RGB")
     if kind == "clamped":
         sw = np.broadcast_to(np.array((200, 120, 40), np.uint8), (size, size, 3)).copy()
-        light, dark = _stripes(np.ones((size, size), bool), 6)
+        light, dark = stripes(np.ones((size, size), bool), 6)
         sw[light], sw[dark] = STRIPE_LIGHT, STRIPE_DARK
         return Image.fromarray(sw, "RGB")
     return Image.new("RGB", (size, size), colours[kind])
@@ -341,16 +216,16 @@ def heatmap(
     panels = []
     for k in range(count):
         if categories is not None:
-            pixels, lo, hi, ticks = _category_pixels(values[..., k], states, s, categories, captured), None, None, []
+            pixels, lo, hi, ticks = category_pixels(values[..., k], states, s, categories, captured), None, None, []
         else:
-            pixels, lo, hi = _panel_pixels(values[..., k], states, s, limits[k], captured)
+            pixels, lo, hi = panel_pixels(values[..., k], states, s, limits[k], captured)
             ticks = (["no finite", "values"] if lo is None else [f"{lo:.6g}"] if lo == hi else _tick_labels(lo, hi))
         if marked is not None:
-            _frame_marks(pixels, marked[..., k], s)
+            frame_marks(pixels, marked[..., k], s)
         panels.append((names[k], pixels, lo, hi, ticks))
     clamped = None
     if colour and count in (3, 4):
-        pixels, clamped = _colour_pixels(values, states, s, captured)
+        pixels, clamped = colour_pixels(values, states, s, captured)
         panels.insert(0, ("colour (0..1)" + (", alpha not drawn" if count == 4 else ""), pixels, None, None, []))
     shown_count = len(panels)
 
@@ -379,7 +254,7 @@ def heatmap(
     header_h = sum(_line_h(f) + 6 for _, f in header) + 4
 
     # Legend lists only what occurs: state counts are pixels, value counts are pixel-components.
-    shown = _shown(states, captured)
+    shown = shown_pixels(states, captured)
     items = []
     if categories is not None:
         items += [(rgb, label) for label, rgb in categories.values()]

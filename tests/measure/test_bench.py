@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from shaderdbg import render
 from shaderdbg.errors import UsageError
 from shaderdbg.measure import bench
 from shaderdbg.report import chart
@@ -95,7 +94,7 @@ def test_bench_command_writes_csv_and_chart(gl, tmp_path):
 def test_bench_says_whether_mesa_disk_cache_was_on(gl, tmp_path):
     """In this process the context already exists: the compile-in times are labelled with the cache's state."""
     args = ["bench", "--size", "1x1", "-e", "float32", "--csv", str(tmp_path / "b.csv"), "--no-chart"]
-    state = render.disk_cache()
+    state = bench.disk_cache_off()     # the context exists: the cache stays as it was
     assert {s["mesa_disk_cache"] for s in json.loads(run(*args, "--json").stdout)} == {state}
     table = run(*args).stdout
     assert ("Mesa's disk cache off" if state == "off" else "Mesa's disk cache ON") in table
@@ -103,7 +102,7 @@ def test_bench_says_whether_mesa_disk_cache_was_on(gl, tmp_path):
 
 def test_bench_in_its_own_process_compiles_with_mesa_disk_cache_off(tmp_path):
     """The command line's bench turns Mesa's disk cache off before its context: compiles, not hits."""
-    env = {k: v for k, v in os.environ.items() if k != render.DISK_CACHE_ENV}
+    env = {k: v for k, v in os.environ.items() if k != bench.DISK_CACHE_ENV}
     out = subprocess.run([sys.executable, "-m", "shaderdbg", "bench", "--size", "1x1", "-e", "float32",
                           "--csv", str(tmp_path / "b.csv"), "--no-chart", "--json"],
                          capture_output=True, text=True, env=env, timeout=300)

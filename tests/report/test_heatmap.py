@@ -363,7 +363,7 @@ def test_a_colour_is_drawn_as_the_colour_itself_striped_where_clamped():
 
 def test_axes_say_what_was_swept(gl):
     """The swept inputs and their ranges label x and y, a vector by the component that changes."""
-    from shaderdbg.report.data import axis_labels
+    from shaderdbg.report.axes import axis_labels
     insp = gl.inspect("blinn_phong", "diffuse", size=(8, 8))
     assert axis_labels(insp) == ("x: v_normal.x -1.0 to 1.0", "y: v_position.y -1.0 to 1.0")
     held = gl.inspect("blinn_phong", "diffuse", size=(8, 8), set={"v_normal": "0,0,1", "v_position": "0,0,0"})
