@@ -24,7 +24,8 @@ def console(stderr: bool = False):
     from rich.console import Console
     styling = {"never": {"color_system": None}, "always": {"force_terminal": True}}.get(COLOR["mode"], {})
     # messages on stderr never hard-wrap, so that a long path or line stays greppable
-    return Console(stderr=stderr, highlight=False, soft_wrap=stderr, **styling)
+    # emoji=False: no :code: in our text, and the emoji table is 2 ms of a cold start
+    return Console(stderr=stderr, highlight=False, soft_wrap=stderr, emoji=False, **styling)
 
 
 def fail(err: ShaderDbgError) -> None:

@@ -65,8 +65,9 @@ def stats(insp: Inspection) -> dict:
                 "mean": number(finite.mean()) if finite.size else None,
                 "nan": int(np.count_nonzero(np.isnan(col))),
                 "inf": int(np.count_nonzero(np.isinf(col))),
-                "flags": {Flag(f).label: int(np.count_nonzero(codes[:, i] == f))
-                          for f in np.unique(codes[:, i]) if f},
+                # bincount, not np.unique: unique imports numpy.ma, a quarter of a cold start's report
+                "flags": {Flag(f).label: int(n) for f, n in enumerate(np.bincount(codes[:, i].astype(np.intp)))
+                          if f and n},
             })
     return {"components": comps, "flagged": flagged, **counts}
 

@@ -231,3 +231,19 @@ def test_color_never_drops_every_style_and_always_keeps_them(gl, monkeypatch):
     monkeypatch.delenv("FORCE_COLOR")
     monkeypatch.delenv("NO_COLOR")
     assert "\x1b[1;31merror:" in run("--color", "always", "inspect", "diffusx", code=2).stderr
+
+
+def test_a_cold_report_loads_no_more_than_it_needs():
+    """`inspect diffuse` as a user first runs it: the table's statistics do not pull in numpy.ma (np.unique
+    does; 25 ms of a cold start), and nothing loads emoji tables or the vertex-stage modules."""
+    import subprocess
+    import sys
+    code = ("import sys; from shaderdbg.cli import cli\n"
+            "try: cli(['inspect', 'diffuse', '--size', '2x2'])\n"
+            "except SystemExit: pass\n"
+            "print(' '.join(sorted(sys.modules)), file=sys.stderr)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    loaded = set(out.stderr.split())
+    assert "shaderdbg.report.tables" in loaded          # it did print the report
+    assert {"numpy.ma", "rich._emoji_codes", "shaderdbg.pipeline.vertex"}.isdisjoint(loaded), \
+        {"numpy.ma", "rich._emoji_codes", "shaderdbg.pipeline.vertex"} & loaded
