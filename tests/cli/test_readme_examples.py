@@ -60,8 +60,6 @@ def test_a_readme_example_runs_as_written(gl, root_copy, monkeypatch, command):
     args = shlex.split(command, comments=True)
     if " ".join(args) in LONG:
         pytest.skip(LONG[" ".join(args)])
-    if "# (planned)" in command:       # announced in the README as not yet built
-        pytest.skip("marked (planned) in the README")
     monkeypatch.chdir(root_copy)
     if "--renderer" in args:       # a second renderer needs a process of its own
         out = subprocess.run([sys.executable, "-m", "shaderdbg", *args[1:]], capture_output=True, text=True,
