@@ -45,8 +45,8 @@ def copy_bundled(name: str, dest: str | Path) -> list[Path]:
         The files written.
 
     Raises:
-        UsageError: a file to be written exists already (nothing is written then), or `dest`
-            is a file.
+        UsageError: a file to be written exists already (nothing is written then), `dest`
+            is a file, or a file cannot be written (its folder cannot be made).
         ShaderNotFound: no bundled shader of that name.
     """
     files = bundled_files(name)
@@ -61,11 +61,14 @@ def copy_bundled(name: str, dest: str | Path) -> list[Path]:
     written = []
     for f in files:
         target = dest / f
-        target.parent.mkdir(parents=True, exist_ok=True)
-        if f == f"{name}.toml":
-            target.write_text(_own_shader(resources.bundled_text(f), files[0]))
-        else:
-            shutil.copyfile(root / f, target)
+        try:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            if f == f"{name}.toml":
+                target.write_text(_own_shader(resources.bundled_text(f), files[0]))
+            else:
+                shutil.copyfile(root / f, target)
+        except OSError as e:
+            raise UsageError(f"cannot write '{target}': {e.strerror or e}.") from None
         written.append(target)
     return written
 

@@ -59,3 +59,11 @@ def test_new_of_an_unknown_name_suggests(tmp_path):
     err = run("new", "blinn_phonk", str(tmp_path / "x"), code=2).stderr
     assert err.startswith("error: no bundled shader 'blinn_phonk'") and "Did you mean blinn_phong" in err
     assert not (tmp_path / "x").exists()
+
+
+def test_new_where_no_folder_can_be_made_is_one_line(tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    result = run("new", "blinn_phong", str(blocker / "sub"), code=2)
+    assert result.stderr.startswith("error: cannot write '") and "Traceback" not in result.stderr
+    assert len(result.stderr.splitlines()) == 1
