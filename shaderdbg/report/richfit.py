@@ -20,7 +20,7 @@ def keep_whole(table, *headers: str):
     from rich.cells import cell_len
     for column in table.columns:
         if str(column.header) in headers:
-            cells = [str(column.header), *(str(c) for c in column._cells)]
+            cells = [str(column.header), *(str(c) for c in column.cells)]
             column.min_width = max(cell_len(line) for c in cells for line in c.splitlines() or [""])
             column.no_wrap = True
         else:
