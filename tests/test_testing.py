@@ -53,6 +53,26 @@ def test_array_expected_and_at_pixels(gl, path):
     assert_var(path, "twice", want, vary={"t": ("0", "1")}, size=(4, 1), at=[(0, 0), (3, 0)])
 
 
+@pytest.mark.parametrize("at", [(1, 0), [1, 0], "1,0", [(1, 0)], ["1,0", (3, 0)], np.array([1, 0])],
+                         ids=["tuple", "list", "text", "one-in-a-list", "mixed", "array"])
+def test_at_takes_one_point_or_a_list_everywhere(gl, path, at):
+    """One point as people write it, or several: every helper that takes `at` agrees."""
+    t = (np.arange(4) + 0.5) / 4           # t = 0.375 at x = 1 and 0.875 at x = 3: one kept, one discarded
+    want = np.broadcast_to(2 * t, (1, 4))
+    assert_var(path, "twice", want, vary={"t": ("0", "1")}, size=(4, 1), at=at)
+    assert_finite(path, "inv", vary={"t": ("0", "1")}, size=(4, 1), at=at)
+    assert_state(path, "c", "ok", vary={"t": ("0", "0.25")}, size=(4, 1), at=at)
+    with pytest.raises(AssertionError, match="is not unreached"):
+        assert_state(path, "c", "unreached", vary={"t": ("0", "0.25")}, size=(4, 1), at=at)
+
+
+def test_at_that_is_no_point_is_one_clear_error(gl, path):
+    with pytest.raises(UsageError, match="bad pixel"):
+        assert_state(path, "c", "ok", at=(0.5, 1))
+    with pytest.raises(UsageError, match="bad pixel"):
+        assert_state(path, "c", "ok", at="0;1")
+
+
 def test_failure_message_reads_like_numpy_testing(gl, path, tmp_path, monkeypatch):
     """A mismatch names the variable, tolerance, the count, the pixels, the largest error and the heatmaps."""
     import shaderdbg.testing as testing
@@ -65,8 +85,32 @@ def test_failure_message_reads_like_numpy_testing(gl, path, tmp_path, monkeypatc
     assert "Mismatched pixels: 4 / 4 (100.0%)" in text
     assert " (0, 0): 0.25 (ACTUAL), 0.5 (EXPECTED)" in text
     assert "Max error among mismatches:" in text and "Held inputs: t = 0.0 → 1.0 across x" in text
-    written = sorted(p.name for p in (tmp_path / "failures").iterdir())
-    assert [n.rsplit("-", 1)[1] for n in written] == ["actual.png", "error.png", "expected.png"]
+    (written,) = (tmp_path / "failures").iterdir()
+    assert written.name.endswith("-twice.png") and f"Heatmaps written to {written}" in text
+
+
+def test_a_failure_is_one_figure_with_a_shared_scale_and_the_failing_pixels_marked(gl, path):
+    """Actual and expected on one colour scale (equal values, equal colours), the error in ULP with
+    the failing pixel framed red; the expected 9 at x = 0 stretches both rows' scale alike."""
+    import shaderdbg.testing as testing
+    from shaderdbg.report import heatmap as hm
+    t = (np.arange(4) + 0.5) / 4
+    want = (2 * t).reshape(1, 4, 1).copy()
+    want[0, 0] = 9.0
+    insp = gl.inspect(path, "twice", vary={"t": ("0", "1")}, size=(4, 1))
+    failing = np.array([[True, False, False, False]])
+    img = testing.failure_figure(insp, want, testing.Tolerance(ulps=4), failing)
+    a = np.asarray(img)
+    s = img.info["scale"]
+
+    def block(panel, x):
+        left, top = img.info["panels"][panel][:2]
+        return a[top:top + s, left + x * s:left + (x + 1) * s]
+    for x in (1, 2, 3):       # equal values: equal colours in the actual and the expected row
+        np.testing.assert_array_equal(block(0, x), block(1, x))
+    assert not np.array_equal(block(0, 0), block(1, 0))
+    assert (block(2, 0) == hm.MARK_RGB).all(-1).any() and not (block(2, 1) == hm.MARK_RGB).all(-1).any()
+    assert img.info["panels"][0][1] < img.info["panels"][1][1] < img.info["panels"][2][1]   # three rows
 
 
 def test_tolerance_in_ulps(gl, path):
@@ -195,3 +239,34 @@ def test_readme_example_runs(pytester):
     pytester.makepyfile(test_readme=textwrap.dedent(block))
     result = pytester.runpytest_subprocess("-p", "no:cacheprovider")
     result.assert_outcomes(passed=block.count("def test_"))
+
+
+STUDENT_TESTS = """
+from shaderdbg.testing import assert_paper, assert_var
+
+def test_student_copy():
+    assert_paper("student.frag", "gray", against="grayscale")
+
+def test_beside_the_test(tmp_path):
+    assert_var("student.frag", "gray", 0.0, set={"v_uv": "0.5,0.5"}, textures={"u_texture": "black.png"},
+               size=(1, 1))
+
+def test_missing():
+    assert_var("nosuch.frag", "x", 0.0)
+"""
+
+
+def test_helper_paths_resolve_beside_the_calling_test(pytester):
+    """`pytest ta/test_student.py` from the folder above: ta/student.frag is found beside the test;
+    a missing file fails in one line that says where it looked."""
+    from PIL import Image
+    from shaderdbg import resources
+    ta = pytester.mkdir("ta")
+    (ta / "student.frag").write_text(resources.bundled_text("grayscale.frag"))
+    Image.new("RGB", (2, 2), (0, 0, 0)).save(ta / "black.png")
+    (ta / "test_student.py").write_text(STUDENT_TESTS)
+    result = pytester.runpytest_subprocess("-p", "no:cacheprovider", "ta/test_student.py")
+    result.assert_outcomes(passed=2, failed=1)
+    result.stdout.fnmatch_lines(["*shaderdbg: file 'nosuch.frag' not found beside *test_student.py* nor in the "
+                                 "working directory*"])
+    assert "Traceback" not in result.stdout.str() and "ShaderNotFound" not in result.stdout.str()

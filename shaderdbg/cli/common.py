@@ -15,11 +15,17 @@ EXIT_CODES = {0: "ok", 1: "a check did not hold", 2: "usage: a bad option, name,
               3: "no GL context could be made", 4: "the shader is at fault (does not compile or link)"}
 
 
+#: --color: "auto" (styles at a terminal, colours unless NO_COLOR), "always", "never" (no styling at all)
+COLOR = {"mode": "auto"}
+
+
 def console(stderr: bool = False):
     # rich is imported only for people: --json output never pays for it
     from rich.console import Console
+    styling = {"never": {"color_system": None}, "always": {"force_terminal": True}}.get(COLOR["mode"], {})
     # messages on stderr never hard-wrap, so that a long path or line stays greppable
-    return Console(stderr=stderr, highlight=False, soft_wrap=stderr)
+    # emoji=False: no :code: in our text, and the emoji table is 2 ms of a cold start
+    return Console(stderr=stderr, highlight=False, soft_wrap=stderr, emoji=False, **styling)
 
 
 def fail(err: ShaderDbgError) -> None:
@@ -43,8 +49,31 @@ def _source_of(path: str) -> str | None:
         return None
 
 
+def click_error(e: click.ClickException) -> None:
+    """click's own errors (a bad option, a missing argument) in the style of ours: `error:` first."""
+    out = console(stderr=True)
+    out.print(f"[bold red]error:[/] {e.format_message()}", markup=True, highlight=False)
+    ctx = getattr(e, "ctx", None)
+    if ctx is not None:
+        out.print(f"Try '{ctx.command_path} -h' for help.", markup=False, highlight=False)
+
+
 class ErrorsToExitCodes(click.Group):
     """Runs a command and turns library errors into one-line messages with their exit codes."""
+
+    def main(self, *args, standalone_mode: bool = True, **kwargs):
+        if not standalone_mode:
+            return super().main(*args, standalone_mode=False, **kwargs)
+        # click's standalone mode would print its own "Error:"; ours does, then exits as click would
+        try:
+            returned = super().main(*args, standalone_mode=False, **kwargs)
+        except click.ClickException as e:
+            click_error(e)
+            sys.exit(e.exit_code)
+        except click.Abort:
+            click.echo("Aborted!", err=True)
+            sys.exit(1)
+        sys.exit(returned if isinstance(returned, int) else 0)
 
     def invoke(self, ctx):
         try:

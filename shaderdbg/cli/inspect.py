@@ -15,6 +15,7 @@ from ..report import data as report
 from ..report.files import check_writable
 from ..scene.geometry import MESHES
 from ..scene.spec import parse_point
+from ..scene.starter import copy_bundled
 from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options
 
 
@@ -73,6 +74,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         shaderdbg inspect n_dot_h --shader blinn_phong --paper --size 8x8
     """
     points = [parse_point(p) for p in at]
+    default_note = None
     every = hit == "all"
     if every:
         hit = None
@@ -82,7 +84,12 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         check_writable(image, force)
     if shader is None and scene_file is None and vert is None:
         shader = DEFAULT_SHADER
+        if variable in resources.bundled_shaders():   # `inspect diffuse`: the variable, not the shader diffuse
+            default_note = f"the default; the bundled shader {variable} is --shader {variable}"
     with_mesh = vert is not None or scene_file is not None
+    if paper:
+        from .paper import paper_first
+        paper_first(shader, variable)
     if vertex_lists:
         from ..pipeline.vertex import parse_vertex_option  # loaded when the command runs: cold start-up
     insp = Inspector(renderer).inspect(
@@ -112,7 +119,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         click.echo(json.dumps({**doc, **({"paper": print_paper(insp, pixels, True)} if paper else {})}))
     else:
         from ..report import tables
-        tables.print_inspection(console(), insp, pixels, history)
+        tables.print_inspection(console(), insp, pixels, history, default_note)
         if paper:
             print_paper(insp, pixels, False)
 
@@ -178,18 +185,55 @@ def vars_command(shader, at, line, sets, vary, vary_y, texture, size, renderer, 
         tables.vars_table(console(), sh.info, sh.name, sh.legacy)
 
 
+#: the lab's topic of each paper family (``shaderdbg.compare.paper``)
+TOPICS = {"lighting": "light sources", "texture": "texturing", "bump": "bump mapping",
+          "bump_vertex": "bump mapping", "shading": "shading models"}
+
+
 @click.command()
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a list.")
 def shaders(as_json):
-    """List the bundled shaders, by the names that --shader takes.
+    """List the bundled shaders by the names that --shader takes: each one's topic in the lab
+    and what it computes.
 
     Example:
 
         shaderdbg shaders
     """
-    names = sorted(resources.bundled_shaders())
+    from ..compare.paper import PAPERS  # loaded when the command runs: cold start-up
+    rows = []
+    for name in sorted(resources.bundled_shaders()):
+        paper = PAPERS.get(name)
+        rows.append({"name": name, "topic": TOPICS.get(paper.family, paper.family) if paper else "",
+                     "description": paper.summary if paper else ""})
     if as_json:
-        click.echo(json.dumps(names))
-    else:
-        for name in names:
-            click.echo(name)
+        click.echo(json.dumps(rows))
+        return
+    width = max(len(r["name"]) for r in rows)
+    topic_w = max(len(r["topic"]) for r in rows)
+    for r in rows:
+        click.echo(f"{r['name']:<{width}}  {r['topic']:<{topic_w}}  {r['description']}".rstrip())
+
+
+@click.command()
+@click.argument("name")
+@click.argument("dest", required=False)
+def new(name, dest):
+    """Copy bundled shader NAME, with its scene, vertex stage and textures, to start from.
+
+    The files go into DEST (default: a new folder NAME), laid out as they are
+    bundled; the scene names its shader, so `--scene DEST/NAME.toml` drives
+    the copy as the original is driven. No file is ever replaced.
+
+    Example:
+
+        shaderdbg new blinn_phong my_blinn
+
+        shaderdbg inspect diffuse --scene my_blinn/blinn_phong.toml
+    """
+    written = copy_bundled(name, dest or name)
+    for path in written:
+        click.echo(str(path))
+    scene = next((p for p in written if p.suffix == ".toml"), None)
+    if scene is not None:
+        console(stderr=True).print(f"start with: shaderdbg inspect VARIABLE --scene {scene}", highlight=False)

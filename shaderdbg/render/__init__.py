@@ -18,6 +18,9 @@ RENDERER_ENV = "SHADERDBG_RENDERER"
 
 _context = None
 _context_renderer: str | None = None
+def context_made() -> bool:
+    """Whether the process's context exists (Mesa reads its environment once, when it is made)."""
+    return _context is not None
 
 
 def context(renderer: str | None = None):

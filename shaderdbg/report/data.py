@@ -11,6 +11,7 @@ from ..decode.encodings import Flag
 from ..pipeline.results import Inspection, PixelValue
 from ..syntax.model import ShaderInfo
 from ..types import GlslType, State
+from .axes import axis_labels
 from .files import format_number, save_png
 from .hazards import sites_json
 
@@ -64,8 +65,9 @@ def stats(insp: Inspection) -> dict:
                 "mean": number(finite.mean()) if finite.size else None,
                 "nan": int(np.count_nonzero(np.isnan(col))),
                 "inf": int(np.count_nonzero(np.isinf(col))),
-                "flags": {Flag(f).label: int(np.count_nonzero(codes[:, i] == f))
-                          for f in np.unique(codes[:, i]) if f},
+                # bincount, not np.unique: unique imports numpy.ma, a quarter of a cold start's report
+                "flags": {Flag(f).label: int(n) for f, n in enumerate(np.bincount(codes[:, i].astype(np.intp)))
+                          if f and n},
             })
     return {"components": comps, "flagged": flagged, **counts}
 
@@ -183,7 +185,8 @@ def _binding_entries(scene, reported: dict | None) -> dict[str, dict]:
         else:
             entry["value"] = _flat(np.atleast_1d(np.array(gl, dtype=np.float64))) if gl is not None else 0
         if reported is not None and b.variable.storage == "uniform" and not b.swept and gl is None:
-            entry["note"] = "not used by the compiled probe"
+            # the GL compiler dropped it from the probe's program: nothing the probe sees reads it
+            entry["note"] = "does not affect this value"
         out[path] = entry
     return out
 
@@ -271,9 +274,9 @@ def _short(v, kind: str) -> str:
 
 def describe_input(entry: dict) -> str:
     value = entry["value"]
-    if entry["how"].startswith("vary"):
+    if entry["how"].startswith("vary") and isinstance(value, dict):     # a swept attribute is a sentence
         return (f"{_list(value['from'])} → {_list(value['to'])} across {value['along']}")
-    text = _list(value) if isinstance(value, list) else str(value)
+    text = _list(value) if isinstance(value, (list, bool, int, float)) else str(value)
     if entry["how"] == "default":
         text += " (default)"
     elif entry["how"] == "shader":
@@ -308,7 +311,9 @@ def write_heatmap(insp: Inspection, path: str | Path) -> Path:
     if flagged:
         title += f" — {insp.encoding.name}: {flagged} components flagged (shown as read back)"
     from .heatmap import heatmap  # Pillow only when an image is asked for
-    return save_png(heatmap(values, insp.states, title=title, component_names=names), path)
+    colour = gtype is not None and gtype.kind == "float" and gtype.name in ("vec3", "vec4")
+    return save_png(heatmap(values, insp.states, title=title, component_names=names,
+                            captured=insp.frame.captured, colour=colour, axes=axis_labels(insp)), path)
 
 
 def vars_rows(info: ShaderInfo, legacy=None) -> list[dict]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numbers
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -124,6 +125,15 @@ def parse_assignment(text: str, option: str = "--set") -> tuple[str, str]:
     return name.strip(), value.strip()
 
 
+def _sweep_components_hint(var: Variable | None, path: str, options: set[str]) -> str:
+    """For a vector swept across both axes: sweep one component each way."""
+    m = re.fullmatch(r"[biu]?vec([234])", var.type) if var is not None and not var.array else None
+    if options != {"--vary", "--vary-y"} or m is None:
+        return ""
+    rest = f" (--set {path}.z=… holds the rest)" if int(m.group(1)) > 2 else ""
+    return f" To sweep its components one along each axis: --vary {path}.x=A:B --vary-y {path}.y=A:B{rest}."
+
+
 def parse_sweep(name: str, text) -> tuple[str, str]:
     """'A:B' (components comma-separated) -> (A, B) as strings; a pair passes through."""
     if isinstance(text, (tuple, list)) and len(text) == 2:
@@ -141,6 +151,37 @@ def parse_point(text: str) -> tuple[int, int]:
     if not m:
         raise BadValue(f"bad pixel '{text}': expected X,Y (GL window coordinates, origin bottom-left).")
     return int(m.group(1)), int(m.group(2))
+
+
+def parse_points(at) -> list[tuple[int, int]] | None:
+    """The pixels an `at=` names, as people write them: one point or several.
+
+    Args:
+        at: None; one point, ``(x, y)`` or ``"x,y"``; or a list of such points.
+
+    Returns:
+        [(x, y)], or None for None.
+
+    Raises:
+        BadValue: something that is not a point.
+    """
+    if at is None:
+        return None
+    if isinstance(at, str) or (len(at) == 2 and all(isinstance(c, numbers.Integral) for c in at)):
+        at = [at]
+    out = []
+    for p in at:
+        if isinstance(p, str):
+            out.append(parse_point(p))
+            continue
+        try:
+            x, y = p
+        except (TypeError, ValueError):
+            raise BadValue(f"bad pixel {p!r}: expected (x, y) (GL window coordinates, origin bottom-left).") from None
+        if not all(isinstance(c, numbers.Integral) for c in (x, y)):
+            raise BadValue(f"bad pixel {p!r}: x and y must be whole numbers.")
+        out.append((int(x), int(y)))
+    return out
 
 
 def value_of(text, gtype: GlslType, name: str) -> np.ndarray:
@@ -234,7 +275,8 @@ def resolve(info: ShaderInfo, spec: SceneSpec) -> Scene:
         for path, raw in table.items():
             path = path.replace(" ", "")
             if path in seen:
-                raise BadValue(f"'{path}' is given by both {seen[path]} and {option}; give it once.")
+                raise BadValue(f"'{path}' is given by both {seen[path]} and {option}; give it once."
+                               + _sweep_components_hint(holdable.get(path), path, {seen[path], option}))
             seen[path] = option
             for elem_path, var, gtype, elem_raw in _expand(info, holdable, path, raw, option):
                 if elem_path in bindings:

@@ -97,9 +97,30 @@ def test_vars_lists_struct_fields(shader_file):
     assert "u_l[i].color" in names and "u_l[i].k" in names
 
 
+def test_a_vectors_components_sweep_one_along_each_axis(gl):
+    """The suggestion works as given: v_uv.x across x and v_uv.y across y reach the shader exactly."""
+    doc = json.loads(run("inspect", "v_uv", "--shader", "texture", "--vary", "v_uv.x=0:1", "--vary-y", "v_uv.y=0:1",
+                         "--size", "4x2", "--at", "3,1", "--json").stdout)
+    assert doc["pixels"][0]["value"] == [0.875, 0.75]        # (3 + 0.5)/4 and (1 + 0.5)/2, exact in binary
+
+
 def test_shaders_lists_the_bundled_default():
     """The bundled shader that is the default is listed by name."""
     assert "blinn_phong" in run("shaders").stdout.split()
+
+
+def test_shaders_says_what_each_computes_and_its_lab_topic():
+    """One line a shader: its name, its topic in the lab, its paper's one-line description."""
+    from shaderdbg import resources
+    rows = json.loads(run("shaders", "--json").stdout)
+    assert [r["name"] for r in rows] == sorted(resources.bundled_shaders())
+    assert all(r["topic"] and r["description"] for r in rows)
+    by = {r["name"]: r for r in rows}
+    assert by["spot_light"]["topic"] == "light sources" and by["bump_point"]["topic"] == "bump mapping"
+    lines = run("shaders").stdout.splitlines()
+    assert len(lines) == len(rows)
+    line = next(l for l in lines if l.split()[0] == "grayscale")
+    assert "texturing" in line and "0.299, 0.587, 0.114" in line
 
 
 @pytest.mark.parametrize("args, code, needle", [
@@ -122,6 +143,14 @@ def test_shaders_lists_the_bundled_default():
     (["inspect", "diffuse", "--hit", "0"], 2, "--hit must be 1 or more"),
     (["inspect", "diffuse", "--image", "out.txt"], 2, "name the file *.png"),
     (["inspect", "foo(normal)", "--line", "24"], 2, "cannot be captured here"),
+    # click's own usage errors speak as ours do
+    (["inspect", "diffuse", "--nope"], 2, "No such option '--nope'"),
+    (["inspect"], 2, "Missing argument 'VARIABLE'"),
+    (["inspect", "diffuse", "--line", "x"], 2, "'x' is not a valid integer"),
+    (["vars", "--json", "extra"], 2, "unexpected extra argument"),
+    # a vector swept both ways: sweep a component each way
+    (["inspect", "texel", "--shader", "texture", "--vary", "v_uv=0:1", "--vary-y", "v_uv=0:1"], 2,
+     "To sweep its components one along each axis: --vary v_uv.x=A:B --vary-y v_uv.y=A:B."),
 ])
 def test_bad_input_gets_one_clear_line(gl, shader_file, args, code, needle):
     """Every bad input exits with its documented code and a one-line message on stderr, no traceback."""
@@ -178,3 +207,43 @@ def test_error_on_the_probes_own_line_is_the_shaders(gl, shader_file):
                        "    float x = dot(n, n) + undefined_thing;\n    c = vec4(x);\n}\n")
     err = run("inspect", "x", "--shader", path, code=4).stderr
     assert err.startswith(f"error: {path}:5: fragment shader does not compile: `undefined_thing' undeclared")
+
+
+def test_the_console_script_speaks_click_errors_as_ours():
+    """Through `python -m shaderdbg` (os._exit path): `error:` first, the help hint after, exit 2."""
+    import subprocess
+    import sys
+    out = subprocess.run([sys.executable, "-m", "shaderdbg", "inspect", "diffuse", "--nope"],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 2 and out.stdout == ""
+    first, hint = out.stderr.splitlines()
+    assert first.startswith("error: No such option '--nope'") and hint.endswith("shaderdbg inspect -h' for help.")
+
+
+def test_color_never_drops_every_style_and_always_keeps_them(gl, monkeypatch):
+    """--color never: no escape at all, even where the terminal is forced; --color always styles a pipe."""
+    monkeypatch.setenv("FORCE_COLOR", "1")
+    monkeypatch.setenv("NO_COLOR", "1")        # colours off by convention, bold and dim kept
+    styled = run("inspect", "diffuse", "--size", "1x1").stdout
+    assert "\x1b[1m" in styled and "\x1b[3" not in styled
+    assert "\x1b" not in run("--color", "never", "inspect", "diffuse", "--size", "1x1").stdout
+    assert "\x1b" not in run("--color", "never", "inspect", "diffusx", code=2).stderr
+    monkeypatch.delenv("FORCE_COLOR")
+    monkeypatch.delenv("NO_COLOR")
+    assert "\x1b[1;31merror:" in run("--color", "always", "inspect", "diffusx", code=2).stderr
+
+
+def test_a_cold_report_loads_no_more_than_it_needs():
+    """`inspect diffuse` as a user first runs it: the table's statistics do not pull in numpy.ma (np.unique
+    does; 25 ms of a cold start), and nothing loads emoji tables or the vertex-stage modules."""
+    import subprocess
+    import sys
+    code = ("import sys; from shaderdbg.cli import cli\n"
+            "try: cli(['inspect', 'diffuse', '--size', '2x2'])\n"
+            "except SystemExit: pass\n"
+            "print(' '.join(sorted(sys.modules)), file=sys.stderr)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    loaded = set(out.stderr.split())
+    assert "shaderdbg.report.tables" in loaded          # it did print the report
+    assert {"numpy.ma", "rich._emoji_codes", "shaderdbg.pipeline.vertex"}.isdisjoint(loaded), \
+        {"numpy.ma", "rich._emoji_codes", "shaderdbg.pipeline.vertex"} & loaded

@@ -187,6 +187,38 @@ def test_discarded_pixels_are_checkered_over_their_value():
     assert colours(block(img, box, s, h, 0, 5)) != {VIRIDIS_LO}
 
 
+def test_a_pixel_discarded_before_any_capture_is_not_a_nan():
+    """Discarded with nothing captured: checker on plain grey, never NaN's magenta (the NaN is a filler)."""
+    h, w = 8, 8
+    v = ramp(h, w)
+    st = ok(h, w)
+    st[3, 3] = st[4, 4] = State.DISCARDED
+    v[3, 3, 0] = v[4, 4, 0] = np.nan
+    captured = np.ones((h, w), dtype=bool)
+    captured[3, 3] = False                      # (4, 4) captured a real NaN before it was discarded
+    img = hm.heatmap(v, st, captured=captured)
+    s, box = img.info["scale"], img.info["panels"][0]
+    assert colours(block(img, box, s, h, 3, 3)) == {hm.NO_VALUE_RGB, DISCARD_GREY}
+    assert colours(block(img, box, s, h, 4, 4)) == {MAGENTA, DISCARD_GREY}
+    outside = outside_panels(img)
+    assert solid_squares(img, MAGENTA, outside) > 0       # the legend's NaN swatch: the one real NaN
+
+
+def test_inspect_image_of_discarded_fragments_shows_no_nan(gl, tmp_path):
+    """texture_discard swept over its uv: the discarded corners and hole are drawn without NaN magenta."""
+    from click.testing import CliRunner
+    from shaderdbg.cli import cli
+    path = tmp_path / "d.png"
+    result = CliRunner().invoke(cli, ["inspect", "texel", "--shader", "texture_discard", "--vary", "v_uv.x=0:1",
+                                      "--vary-y", "v_uv.y=0:1", "--size", "16x16", "--image", str(path)],
+                                catch_exceptions=False)
+    assert result.exit_code == 0, result.stderr
+    assert "discarded" in result.stdout and " NaN " in result.stdout
+    img = Image.open(path).convert("RGB")
+    assert not np.all(np.asarray(img) == np.array(MAGENTA, np.uint8), axis=-1).any()
+    assert solid_squares(img, hm.NO_VALUE_RGB, np.ones((img.height, img.width), bool), k=2) > 0
+
+
 def test_constant_frame_is_flat_with_flat_bar():
     h, w = 16, 16
     img = hm.heatmap(np.full((h, w, 1), 3.25), ok(h, w))
@@ -312,3 +344,55 @@ def test_save_heatmap_writes_png(tmp_path):
         expected = hm.heatmap(v, ok(12, 12), title="saved", scale=3)
         assert back.size == expected.size
         assert np.array_equal(np.asarray(back.convert("RGB")), np.asarray(expected))
+
+
+def test_a_colour_is_drawn_as_the_colour_itself_striped_where_clamped():
+    """vec3 (0.2, 0.4, 0.6) is that colour; (1.5, 0.5, -1) is drawn (1, 0.5, 0), striped, and counted."""
+    v = np.zeros((2, 2, 3))
+    v[..., :] = (0.2, 0.4, 0.6)
+    v[1, 1] = (1.5, 0.5, -1.0)
+    img = hm.heatmap(v, ok(2, 2), colour=True)
+    s = img.info["scale"]
+    assert len(img.info["panels"]) == 4          # x, y, z, then the colour
+    box = img.info["panels"][3]
+    assert colours(block(img, box, s, 2, 0, 0)) == {(51, 102, 153)}
+    clamped = colours(block(img, box, s, 2, 1, 1))
+    assert clamped == {(255, 128, 0), hm.STRIPE_LIGHT, hm.STRIPE_DARK}
+    assert hm.heatmap(v[..., :2], ok(2, 2), colour=True).info["panels"].__len__() == 2   # a vec2 has none
+
+
+def test_axes_say_what_was_swept(gl):
+    """The swept inputs and their ranges label x and y, a vector by the component that changes."""
+    from shaderdbg.report.axes import axis_labels
+    insp = gl.inspect("blinn_phong", "diffuse", size=(8, 8))
+    assert axis_labels(insp) == ("x: v_normal.x -1.0 to 1.0", "y: v_position.y -1.0 to 1.0")
+    held = gl.inspect("blinn_phong", "diffuse", size=(8, 8), set={"v_normal": "0,0,1", "v_position": "0,0,0"})
+    assert axis_labels(held) == (None, None)
+    plain = hm.heatmap(ramp(8, 8), ok(8, 8))
+    labelled = hm.heatmap(ramp(8, 8), ok(8, 8), axes=axis_labels(insp))
+    assert labelled.height > plain.height and labelled.width > plain.width
+
+
+def test_categories_replace_the_colour_bar():
+    """Yes/no data: two colours and a legend, no viridis anywhere in the image."""
+    v = np.zeros((4, 4))
+    v[1:3, 1:3] = 1.0
+    cats = {0.0: ("no", (10, 20, 30)), 1.0: ("yes", (200, 100, 0))}
+    img = hm.heatmap(v, ok(4, 4), categories=cats)
+    s, box = img.info["scale"], img.info["panels"][0]
+    assert colours(block(img, box, s, 4, 0, 0)) == {(10, 20, 30)}
+    assert colours(block(img, box, s, 4, 1, 1)) == {(200, 100, 0)}
+    assert solid_squares(img, VIRIDIS_HI, np.ones((img.height, img.width), bool), k=3) == 0
+
+
+def test_the_hazard_map_is_categorical(gl, tmp_path):
+    """hazards --image: fired / did not fire in their two colours, no colour bar."""
+    from shaderdbg.report.hazards import FIRED
+    from tests.conftest import run_cli
+    path = tmp_path / "h.png"
+    run_cli("hazards", "--set", "v_normal=0,0,0", "--vary", "v_position=-1,0,0:1,0,0", "--size", "8x8",
+            "--image", str(path))
+    img = Image.open(path).convert("RGB")
+    everywhere = np.ones((img.height, img.width), bool)
+    assert solid_squares(img, FIRED[1.0][1], everywhere) > 0
+    assert solid_squares(img, VIRIDIS_HI, everywhere, k=3) == 0 and solid_squares(img, VIRIDIS_LO, everywhere, k=3) == 0
