@@ -255,29 +255,24 @@ class Checker:
         return evaluated[probe.name]
 
     def _capture(self, stages: Stages, step: StepCheck, probe: ProbeScene, hit: int | None) -> Captured:
-        """A step's values in a probe scene: from the probe scene's one whole-frame trace (a fragment
-        shader alone: one program and one draw for all its steps), else from an inspection of it."""
+        """A step's values in a probe scene, from the probe scene's one trace of its stage: every pixel
+        (a pair's on its mesh) or every vertex — one program and one draw for all the stage's steps."""
         spec = probe.spec
-        scene = {"set": spec.set, "vary": spec.vary, "vary_y": spec.vary_y, "textures": spec.textures,
-                 "size": spec.size}
-        if stages.vertex is None:
-            key = (id(stages.fragment), probe.name)
-            if key not in self._traces:
-                self._traces[key] = self.inspector.trace(stages.fragment, **scene)
-            trace = self._traces[key]
-            if not stages.fragment.info.named(step.variable):
-                raise UnknownVariable(step.variable, [v.name for v in stages.fragment.info.variables])
-            values, captured, gtype = trace.frame(step.variable, hit)
-            if self.timings is not None:
-                self.timings.inspections += 1
-            return Captured(values, captured, gtype, trace.renderer, trace)
-        insp = self.inspector.inspect(stages.fragment, step.variable, hit=hit, vert=stages.vertex,
-                                      stage=step.stage, **probe.geometry(), **scene)
+        key = (id(stages.fragment), id(stages.vertex), probe.name, step.stage)
+        if key not in self._traces:
+            staged = {} if stages.vertex is None else {"vert": stages.vertex, "stage": step.stage,
+                                                         **probe.geometry()}
+            self._traces[key] = self.inspector.trace(stages.fragment, set=spec.set, vary=spec.vary,
+                                                     vary_y=spec.vary_y, textures=spec.textures, size=spec.size,
+                                                     **staged)
+        trace = self._traces[key]
+        own = _stage_shader(stages, step.stage).info
+        if not own.named(step.variable):
+            raise UnknownVariable(step.variable, [v.name for v in own.variables])
+        values, captured, gtype = trace.frame(step.variable, hit)
         if self.timings is not None:
             self.timings.inspections += 1
-        values, captured = (insp.values, insp.captured) if step.stage == "vertex" else (insp.values,
-                                                                                       insp.frame.captured)
-        return Captured(values, captured, insp.gtype, insp.renderer, insp)
+        return Captured(values, captured, gtype, trace.renderer, trace)
 
     def _check_step(self, stages: Stages, name: str, paper, probes, evaluated, step: StepCheck, label: str) -> None:
         """One step in every probe scene, once per run; a step that cannot be captured gets a problem."""

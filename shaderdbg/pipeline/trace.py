@@ -145,17 +145,20 @@ class Trace:
         return out
 
     def frame(self, name: str, hit: int | None = None) -> tuple[np.ndarray, np.ndarray, GlslType | None]:
-        """`name`'s value at every traced pixel of a whole-frame trace, as an inspection captures it.
+        """`name`'s value at every traced pixel of a whole-frame trace (every vertex of a vertex
+        trace), as an inspection captures it.
 
         Args:
             name: a variable (or input) the trace records.
             hit: its hit-th assignment at each pixel (1-based); None: the last.
 
         Returns:
-            (values (H, W, C) — NaN where a float was not assigned —, assigned (H, W), type).
+            (values (H, W, C) — NaN where a float was not assigned —, assigned (H, W), type);
+            a vertex trace's are (N, C) and (N,).
         """
         w, h = self.size
-        if len(self.pixels) != w * h:
+        shape = (len(self.pixels),) if self.shader_stage == "vertex" else (h, w)
+        if self.shader_stage != "vertex" and len(self.pixels) != w * h:
             raise UsageError("frame values need a trace of the whole frame (at=None).")
         ids = [s.id for s in self.plan.sites if s.kind in ("assign", "input") and s.name == name]
         mask = np.isin(self.log.sites, ids)
@@ -171,11 +174,11 @@ class Trace:
         codes = self.log.codes[rows, pick] if mask.shape[1] else total
         gtype = type_by_code(int(codes[assigned][0])) if assigned.any() else None
         if gtype is None:
-            return np.zeros((h, w, 0), np.float32), assigned.reshape(h, w), None
+            return np.zeros((*shape, 0), np.float32), assigned.reshape(shape), None
         values = typed(self.log.components(rows, pick, gtype.components), gtype)
         if gtype.kind == "float":
             values = np.where(assigned[:, None], values, np.float32(np.nan))
-        return values.reshape(h, w, gtype.components), assigned.reshape(h, w), gtype
+        return values.reshape(*shape, gtype.components), assigned.reshape(shape), gtype
 
     def _decode_steps(self, row: int) -> list[Step]:
         sites = {s.id: s for s in self.plan.sites}

@@ -10,9 +10,26 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 from ..types import State
-from .panels import (DISCARD_GREY, MARK_RGB, NAN_RGB, NEG_INF_RGB, NO_VALUE_RGB, NOT_RENDERED_RGB,  # noqa: F401
-                     POS_INF_RGB, STRIPE_DARK, STRIPE_LIGHT, UNREACHED_RGB, VIRIDIS_ANCHORS, category_pixels,
-                     colour_pixels, frame_marks, panel_pixels, shown_pixels, stripes, colormap)
+from .panels import (  # noqa: F401
+    DISCARD_GREY,
+    MARK_RGB,
+    NAN_RGB,
+    NEG_INF_RGB,
+    NO_VALUE_RGB,
+    NOT_RENDERED_RGB,
+    POS_INF_RGB,
+    STRIPE_DARK,
+    STRIPE_LIGHT,
+    UNREACHED_RGB,
+    VIRIDIS_ANCHORS,
+    category_pixels,
+    colormap,
+    colour_pixels,
+    frame_marks,
+    panel_pixels,
+    shown_pixels,
+    stripes,
+)
 
 BACKGROUND = (232, 232, 232)
 TEXT_RGB = (20, 20, 20)

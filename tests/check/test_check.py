@@ -16,7 +16,6 @@ from shaderdbg.check.run import bundled_with_papers, named_steps
 from shaderdbg.check.targets import bundled_pair, probe_scenes
 from shaderdbg.cli import cli
 from shaderdbg.compare.paper import Inputs, evaluate
-from shaderdbg.pipeline.shader import load
 from shaderdbg.testing import assert_paper
 from tests.conftest import run_cli as run
 
@@ -141,15 +140,11 @@ def test_check_everything_json_passes_and_is_consistent(gl):
         for step in shader["steps"]:
             assert step["passed"] and step["error_abs"] <= step["tolerance_abs"], (shader["shader"], step)
             assert step["line"] and step["type"] and len(step["probes"]) >= 2 * step["runs"]
-    # a fragment shader alone: one traced program per probe scene at most (probes that sweep the same
-    # inputs share it); a pair: one program a step, and one per fragment input (what the rasterizer
-    # delivered, captured once)
-    pairs = [s for s in bundled_with_papers() if bundled_pair(s)]
-    alone = [s for s in bundled_with_papers() if not bundled_pair(s)]
-    received = sum(sum(v.storage == "in" for v in load(s).info.globals) for s in pairs)
-    per_pair = sum(1 for s, _, _, _ in STEPS if s in pairs) + received
+    # one traced program per stage and probe scene at most (probes that sweep the same inputs share it):
+    # a fragment shader alone has one stage, a pair two (its fragments on the mesh, its vertices)
+    stages = {s: 2 if bundled_pair(s) else 1 for s in bundled_with_papers()}
     t = out["timings"]
-    assert len(alone) + per_pair <= t["programs"] <= sum(len(probe_scenes(s)) for s in alone) + per_pair
+    assert sum(stages.values()) <= t["programs"] <= sum(n * len(probe_scenes(s)) for s, n in stages.items())
     assert t["compile_s"] <= t["total_s"]
 
 
