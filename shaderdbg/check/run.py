@@ -23,6 +23,7 @@ from ..compare.verdict import Verdict, judge
 from ..errors import NotCapturable, NotInScope, UnknownVariable, UsageError
 from ..pipeline.inspector import Inspector
 from ..pipeline.shader import Shader, load
+from ..render import tracing
 from ..scene.spec import resolve
 from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, probe_scenes, stages_of
 
@@ -258,13 +259,21 @@ class Checker:
         """A step's values in a probe scene, from the probe scene's one trace of its stage: every pixel
         (a pair's on its mesh) or every vertex — one program and one draw for all the stage's steps."""
         spec = probe.spec
+        scene = {"set": spec.set, "vary": spec.vary, "vary_y": spec.vary_y, "textures": spec.textures,
+                 "size": spec.size}
+        if stages.vertex is not None and not tracing.has_storage(self.inspector.renderer):
+            # a vertex stage is traced through storage buffers only (softpipe has none): one inspection a step
+            insp = self.inspector.inspect(stages.fragment, step.variable, hit=hit, vert=stages.vertex,
+                                          stage=step.stage, **probe.geometry(), **scene)
+            if self.timings is not None:
+                self.timings.inspections += 1
+            captured = insp.captured if step.stage == "vertex" else insp.frame.captured
+            return Captured(insp.values, captured, insp.gtype, insp.renderer, insp)
         key = (id(stages.fragment), id(stages.vertex), probe.name, step.stage)
         if key not in self._traces:
             staged = {} if stages.vertex is None else {"vert": stages.vertex, "stage": step.stage,
                                                          **probe.geometry()}
-            self._traces[key] = self.inspector.trace(stages.fragment, set=spec.set, vary=spec.vary,
-                                                     vary_y=spec.vary_y, textures=spec.textures, size=spec.size,
-                                                     **staged)
+            self._traces[key] = self.inspector.trace(stages.fragment, **scene, **staged)
         trace = self._traces[key]
         own = _stage_shader(stages, step.stage).info
         if not own.named(step.variable):
