@@ -16,6 +16,7 @@ from .errors import (
     ShaderDbgError,
     ShaderNotFound,
     UnknownVariable,
+    Unsupported,
     UsageError,
 )
 from .instrument.plan import Probe
@@ -31,5 +32,5 @@ __all__ = [
     "inspect", "variables", "load", "parse", "Inspector", "default_inspector", "Inspection",
     "PixelValue", "Shader", "ShaderInfo", "Probe", "SceneSpec", "State", "GlslType", "GLSL_TYPES",
     "ENCODINGS", "Encoding", "Flag", "ShaderDbgError", "UsageError", "BadValue", "CompileError", "NoContext",
-    "NoStatement", "NotCapturable", "NotInScope", "ShaderNotFound", "UnknownVariable",
+    "NoStatement", "NotCapturable", "NotInScope", "ShaderNotFound", "UnknownVariable", "Unsupported",
 ]

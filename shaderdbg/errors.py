@@ -63,6 +63,11 @@ class NotCapturable(UsageError):
     """A struct, array or sampler that cannot be captured whole."""
 
 
+class Unsupported(UsageError):
+    """The shader uses what shaderdbg cannot run on OpenGL: a subpass input, a bindless array, a
+    Shadertoy buffer pass (a limit of the tool, not the shader's fault: exit 2)."""
+
+
 class CompileError(ShaderDbgError):
     """The user's shader does not compile or link: points at the user's own file and line.
 

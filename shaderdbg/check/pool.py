@@ -19,13 +19,14 @@ from .targets import Target, probe_scenes, stages_of
 _SUMMED = ("link", "jit", "draw", "readback", "paper", "programs", "inspections")
 
 
-def _work(index: int, group: list, renderer: str | None, fail_fast: bool, timed: bool, out) -> None:
+def _work(index: int, group: list, renderer: str | None, fail_fast: bool, timed: bool, out,
+          precision: str | None = None) -> None:
     """A worker: check its group and send ("tick", …) messages, then ("done", …) or ("error", …)."""
     def tick(done: int, total: int, what: str) -> None:
         out.put(("tick", index, done, what))
     timings = Timings() if timed else None
     try:
-        checks = Checker(Inspector(renderer), tick, timings, fail_fast).run(group)
+        checks = Checker(Inspector(renderer), tick, timings, fail_fast, precision).run(group)
     except ShaderDbgError:
         out.put(("error", index, None, None))
         return
@@ -59,7 +60,7 @@ def _groups(targets: list, weights: list[int], jobs: int) -> list[list[int]]:
 
 def run(targets: list, jobs: int, renderer: str | None = None,
         progress: Progress | None = None, timings: Timings | None = None,
-        fail_fast: bool = False) -> list[ShaderCheck]:
+        fail_fast: bool = False, precision: str | None = None) -> list[ShaderCheck]:
     """Check targets (``Target``s, or (shader, against) pairs) in `jobs` worker processes; results in their order.
 
     Timings are summed over the workers (their parts can add up to more than the
@@ -75,7 +76,7 @@ def run(targets: list, jobs: int, renderer: str | None = None,
     ctx = multiprocessing.get_context("spawn")         # a forked GL context is not safe
     out = ctx.Queue()
     workers = [ctx.Process(target=_work, args=(i, [targets[j] for j in g], renderer, fail_fast,
-                                               timings is not None, out), daemon=True)
+                                               timings is not None, out, precision), daemon=True)
                for i, g in enumerate(groups)]
     for w in workers:
         w.start()
@@ -99,7 +100,8 @@ def run(targets: list, jobs: int, renderer: str | None = None,
     for w in workers:
         w.join()
     for i in failed:         # raise the worker's error here, where the CLI can report it
-        results[i] = (Checker(Inspector(renderer), fail_fast=fail_fast).run([targets[j] for j in groups[i]]),
+        results[i] = (Checker(Inspector(renderer), fail_fast=fail_fast, precision=precision).run(
+            [targets[j] for j in groups[i]]),
                       Timings())
     by_target = {}
     for i, g in enumerate(groups):

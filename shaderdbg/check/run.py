@@ -184,14 +184,17 @@ class Checker:
         progress: called as (done, total, what) while checking.
         timings: filled in when given.
         fail_fast: stop checking a shader at its first step that diverges.
+        precision: "mediump=fp16": every step captured as a 16-bit GPU computes it (see
+            ``Inspector.inspect``), so the table says which steps a phone moves off the paper, by how much.
     """
 
     def __init__(self, inspector: Inspector | None = None, progress: Progress | None = None,
-                 timings: Timings | None = None, fail_fast: bool = False):
+                 timings: Timings | None = None, fail_fast: bool = False, precision: str | None = None):
         self.inspector = inspector or Inspector()
         self.progress = progress
         self.timings = timings
         self.fail_fast = fail_fast
+        self.precision = precision
         self._done = self._total = 0
         self._renderer = ""
         self._traces: dict = {}      # the target's whole-frame trace per probe scene
@@ -257,22 +260,24 @@ class Checker:
 
     def _capture(self, stages: Stages, step: StepCheck, probe: ProbeScene, hit: int | None) -> Captured:
         """A step's values in a probe scene, from the probe scene's one trace of its stage: every pixel
-        (a pair's on its mesh) or every vertex — one program and one draw for all the stage's steps."""
+        (a pair's on its mesh) or every vertex — one program and one draw for all the stage's steps; with
+        ``precision``, an inspection of the step."""
         spec = probe.spec
         scene = {"set": spec.set, "vary": spec.vary, "vary_y": spec.vary_y, "textures": spec.textures,
                  "size": spec.size}
-        if stages.vertex is not None and not tracing.has_storage(self.inspector.renderer):
-            # a vertex stage is traced through storage buffers only (softpipe has none): one inspection a step
-            insp = self.inspector.inspect(stages.fragment, step.variable, hit=hit, vert=stages.vertex,
-                                          stage=step.stage, **probe.geometry(), **scene)
+        staged = {} if stages.vertex is None else {"vert": stages.vertex, "stage": step.stage, **probe.geometry()}
+        untraced = stages.vertex is not None and not tracing.has_storage(self.inspector.renderer)
+        if self.precision is not None or untraced:
+            # a vertex stage is traced through storage buffers only (softpipe has none), and a trace has no
+            # fp16 emulation: one inspection a step
+            insp = self.inspector.inspect(stages.fragment, step.variable, hit=hit, precision=self.precision,
+                                          **staged, **scene)
             if self.timings is not None:
                 self.timings.inspections += 1
             captured = insp.captured if step.stage == "vertex" else insp.frame.captured
             return Captured(insp.values, captured, insp.gtype, insp.renderer, insp)
         key = (id(stages.fragment), id(stages.vertex), probe.name, step.stage)
         if key not in self._traces:
-            staged = {} if stages.vertex is None else {"vert": stages.vertex, "stage": step.stage,
-                                                         **probe.geometry()}
             self._traces[key] = self.inspector.trace(stages.fragment, **scene, **staged)
         trace = self._traces[key]
         own = _stage_shader(stages, step.stage).info

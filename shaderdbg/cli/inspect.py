@@ -50,10 +50,12 @@ from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options
               help="Which shader VARIABLE is in, when both declare it.")
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
 @click.option("--paper", is_flag=True, help="Set the paper's value (a bundled shader's) beside the GPU's.")
+@click.option("--precision", metavar="mediump=fp16", help="Round every mediump (and default-precision) float "
+              "operation to half precision, as a phone's 16-bit GPU would; the report says how far it moved.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
 def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, size, at, image, force,
             encoding, range_text, hazards, renderer, vert, mesh, detail, vertex_lists, stage, scene_file,
-            paper, as_json):
+            paper, precision, as_json):
     """Show VARIABLE's value at every pixel, every other input held constant.
 
     VARIABLE is a variable, a GLSL path (u_lights[1].color, n.xy) or an
@@ -72,6 +74,8 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         shaderdbg inspect lambert --shader g.frag --vert g.vert --mesh sphere --json
 
         shaderdbg inspect n_dot_h --shader blinn_phong --paper --size 8x8
+
+        shaderdbg inspect attenuation --shader point_light --precision mediump=fp16
     """
     points = [parse_point(p) for p in at]
     default_note = None
@@ -96,7 +100,8 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         shader, variable, line=line, hit=hit, function=function, **scene_kwargs(sets, vary, vary_y, texture, size),
         at=None if (image or not points or with_mesh) else points, encoding=encoding,
         range=parse_range(range_text) if range_text else None, hazards=hazards, vert=vert,
-        mesh=mesh, detail=detail, vertices=parse_vertex_option(vertex_lists) if vertex_lists else None, stage=stage, scene=scene_file)
+        mesh=mesh, detail=detail, vertices=parse_vertex_option(vertex_lists) if vertex_lists else None, stage=stage,
+        scene=scene_file, precision=precision)
     if insp.per_vertex:
         _report_vertices(insp, as_json)
         return
@@ -177,12 +182,14 @@ def vars_command(shader, at, line, sets, vary, vary_y, texture, size, renderer, 
         return
     sh = load(shader)
     if as_json:
-        click.echo(json.dumps({"shader": sh.name, "variables": report.vars_rows(sh.info, sh.legacy),
+        click.echo(json.dumps({"shader": sh.name, "variables": report.vars_rows(sh.info, sh.legacy or sh.dialect),
                                "legacy": sh.legacy.rows() if sh.legacy else [],
+                               **({"dialect": {**sh.dialect.to_json(), "inputs": sh.dialect.rows()}}
+                                  if sh.dialect else {}),
                                "parse_gaps": [{"line": l, "text": t} for l, t in sh.info.errors]}))
     else:
         from ..report import tables  # loaded when the command runs: cold start-up
-        tables.vars_table(console(), sh.info, sh.name, sh.legacy)
+        tables.vars_table(console(), sh.info, sh.name, sh.legacy, sh.dialect)
 
 
 #: the lab's topic of each paper family (``shaderdbg.compare.paper``)

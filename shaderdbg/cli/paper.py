@@ -40,8 +40,10 @@ def _progress_bar():
 @click.option("--fail-fast", is_flag=True, help="Stop checking a shader at its first step that diverges.")
 @click.option("--jobs", "-j", type=click.IntRange(min=1), metavar="N",
               help="Worker processes, one GL context each (default: one per CPU, at most one per shader).")
+@click.option("--precision", metavar="mediump=fp16", help="Capture every step as a phone's 16-bit GPU computes "
+              "mediump: the table says which steps move off the paper, and by how much.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
-def check(shaders, against, renderer, timings, fail_fast, jobs, as_json):
+def check(shaders, against, renderer, timings, fail_fast, jobs, precision, as_json):
     """Check every named step of bundled shaders against its values on paper.
 
     Each step is captured on the GPU in the shader's default scene and its
@@ -68,6 +70,8 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, as_json):
         shaderdbg check my_bump.vert --against bump_point
 
         shaderdbg check my_gouraud.vert my_gouraud.frag --against gouraud
+
+        shaderdbg check point_light --precision mediump=fp16
     """
     from ..check.run import Checker, Timings, bundled_with_papers  # loaded when the command runs: cold start-up
     from ..check.targets import targets as targets_of
@@ -83,9 +87,9 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, as_json):
     with bar:
         if jobs > 1:
             from ..check import pool as checkpool
-            checks = checkpool.run(targets, jobs, renderer, advance, measured, fail_fast)
+            checks = checkpool.run(targets, jobs, renderer, advance, measured, fail_fast, precision)
         else:
-            checks = Checker(Inspector(renderer), advance, measured, fail_fast).run(targets)
+            checks = Checker(Inspector(renderer), advance, measured, fail_fast, precision).run(targets)
     if as_json:
         click.echo(json.dumps(paperview.check_json(checks, measured)))
     else:

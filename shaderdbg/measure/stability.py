@@ -53,15 +53,21 @@ class RegimeResult:
     verdict: str
 
 
+#: the matrix's column for a value held at mediump on a 16-bit GPU (``--precision mediump=fp16``, float32 out)
+MEDIUMP = "mediump=fp16"
+
+
 def encoding_matrix(inspector: Inspector | None = None, encodings=None) -> list[RegimeResult]:
-    """Send every regime through every encoding (rgba8 with its default range 0:1).
+    """Send every regime through every encoding (rgba8 with its default range 0:1), and through
+    a mediump variable on a 16-bit GPU (``MEDIUMP``: read back as float32).
 
     Args:
         inspector: the Inspector to use (default: the shared one).
-        encodings: names; default all.
+        encodings: names (``MEDIUMP`` among them); default all, and ``MEDIUMP``.
 
     Returns:
-        One RegimeResult per (encoding, regime), encodings in order.
+        One RegimeResult per (encoding, regime), encodings in order. ``MEDIUMP``'s verdict is
+        "exact", "as fp16" (numpy's float16 of the value, NaN for NaN) or "SILENT".
     """
     inspector = inspector or default_inspector()
     source = resources.glsl("stability_values")
@@ -69,9 +75,12 @@ def encoding_matrix(inspector: Inspector | None = None, encodings=None) -> list[
     patterns = [p for _, p in REGIMES]
     expected = np.array(patterns, np.uint32).view(np.float32)
     out = []
-    for name in encodings or ENCODINGS:
-        insp = inspector.inspect(shader, "value", set={"u_bits": patterns + [0] * (16 - len(patterns))},
-                                 size=(len(patterns), 1), encoding=name)
+    given = {"u_bits": patterns + [0] * (16 - len(patterns))}
+    for name in encodings or [*ENCODINGS, MEDIUMP]:
+        if name == MEDIUMP:
+            out += _mediump_column(inspector, shader, given, expected, patterns)
+            continue
+        insp = inspector.inspect(shader, "value", set=given, size=(len(patterns), 1), encoding=name)
         got, bits, codes = insp.values[0, :, 0], insp.frame.bits[0, :, 0], insp.frame.flags[0, :, 0]
         holds = insp.encoding.holds(expected, got)
         for i, (regime, _) in enumerate(REGIMES):
@@ -83,6 +92,20 @@ def encoding_matrix(inspector: Inspector | None = None, encodings=None) -> list[
             else:
                 verdict = "within promise" if holds[i] else "SILENT"
             out.append(RegimeResult(regime, name, expected[i], got[i], int(bits[i]), flags, verdict))
+    return out
+
+
+def _mediump_column(inspector: Inspector, shader: Shader, given: dict, expected: np.ndarray,
+                    patterns: list[int]) -> list[RegimeResult]:
+    insp = inspector.inspect(shader, "value", set=given, size=(len(patterns), 1), precision=MEDIUMP)
+    got, bits = insp.values[0, :, 0], insp.frame.bits[0, :, 0]
+    with np.errstate(over="ignore"):
+        fp16 = expected.astype(np.float16).astype(np.float32)
+    out = []
+    for i, (regime, _) in enumerate(REGIMES):
+        same = np.isnan(fp16[i]) and np.isnan(got[i]) or fp16[i].view(np.uint32) == got[i].view(np.uint32)
+        verdict = "exact" if int(bits[i]) == patterns[i] else "as fp16" if same else "SILENT"
+        out.append(RegimeResult(regime, MEDIUMP, expected[i], got[i], int(bits[i]), [], verdict))
     return out
 
 

@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .. import legacy, render, resources
+from ..dialects import mediump
 from ..instrument import hazards as hazard_map
 
 if TYPE_CHECKING:
@@ -25,7 +26,8 @@ from .blame import compile_error, vertex_error
 from .coverage import Coverage, coverage
 from .request import frame_size, pixel_regions, with_scene_file
 from .results import Inspection
-from .shader import Shader, _bundled_scene_file, _linked, load
+from . import precision as precision_run
+from .shader import Shader, _bundled_scene_file, _linked, load, specialized
 from .trace import Trace
 from .tracer import trace_shader
 
@@ -57,7 +59,7 @@ class Inspector:
                 vary_y: dict | None = None, textures: dict | None = None, size=None,
                 at=None, encoding: str = "float32", range=None, hazards: bool = False, vert=None, mesh: str | None = None,
                 detail: int | None = None, vertices: dict | None = None, stage: str | None = None,
-                scene=None):
+                scene=None, precision: str | None = None):
         """Capture `variable` at every pixel of a scene.
 
         Args:
@@ -82,6 +84,9 @@ class Inspector:
             vertices: attribute -> explicit per-vertex values ("v;v;v" or a list).
             stage: "vertex" or "fragment", when the name is declared in both.
             scene: a scene file (TOML, see ``scene.file``); what is given here wins over it.
+            precision: "mediump=fp16": round every mediump (and default-precision) float
+                operation to half precision, as a 16-bit GPU would (``dialects.mediump``); the
+                Inspection's ``precision`` compares the values with the shader's at full precision.
 
         Returns:
             The Inspection (a VertexInspection for a vertex-stage variable).
@@ -89,6 +94,9 @@ class Inspector:
         Raises:
             ShaderDbgError: any bad input, a shader that does not compile, no GL context.
         """
+        if precision is not None:
+            args = {k: v for k, v in locals().items() if k not in ("self", "precision")}
+            return precision_run.at_precision(self, mediump.parse_mode(precision), args)
         given = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}))
         if scene is not None:
             shader, vert, mesh, detail, vertices, size, given = with_scene_file(
@@ -101,10 +109,12 @@ class Inspector:
             return self._inspect_staged(None, vsh, Probe(variable, line, hit, function), spec,
                                         ENCODINGS["bits"], mesh or "quad", detail or 16, vertices, "vertex")
         sh = load(shader, "fragment")
-        with legacy.own_names(sh.legacy):
+        with legacy.own_names(sh.legacy, sh.dialect):
             enc = _encoding(encoding, range)
             given.size = frame_size(size, sh)
             spec = given.merged_over(sh.default_scene) if sh.bundled else given
+            sh, spec, chosen = specialized(sh, spec)
+            sh = precision_run.emulated(self, sh)
             paired = _bundled_scene_file(sh.name) if sh.bundled and vert is None else None
             if paired is not None and paired.vert and hazards:   # the map runs on the fragment stage alone
                 from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
@@ -125,7 +135,9 @@ class Inspector:
             watch = hazard_map.plan(sh.info) if hazards else None
             inst = instrument(sh.info, plan, enc, scene.swept_paths, extension=watch.extension if watch else None)
             regions = pixel_regions(at, scene.size)
-            return legacy.attach(self._run(sh, inst, enc, scene, regions, watch=watch), held)
+            insp = legacy.attach(self._run(sh, inst, enc, scene, regions, watch=watch), held)
+            insp.dialect = chosen
+            return insp
 
     def trace(self, shader, *, at=None, set: dict | None = None, vary: dict | None = None,
               vary_y: dict | None = None, textures: dict | None = None, size=None, scene=None,
@@ -186,11 +198,19 @@ class Inspector:
         (``legacy.prepare_stages``), and the fragment's built-in inputs are interpolated.
         """
         sh, vsh = _linked(sh, vsh)
+        chosen = None
+        if sh is not None:
+            sh, spec, chosen = specialized(sh, spec)
+            sh = precision_run.emulated(self, sh)
+        vsh, spec, _ = specialized(vsh, spec)
+        vsh = precision_run.emulated(self, vsh)
         which = stage or _stage_of(probe.expression, sh, vsh)
         if which not in ("vertex", "fragment"):
             raise UsageError(f"unknown stage '{which}' (known: vertex, fragment).")
         fl = sh.legacy if sh else None
-        with legacy.own_names(*((vsh.legacy, fl) if which == "vertex" else (fl, vsh.legacy))):
+        fd = sh.dialect if sh else None
+        with legacy.own_names(*((vsh.legacy, vsh.dialect, fl, fd) if which == "vertex" else
+                                (fl, fd, vsh.legacy, vsh.dialect))):
             spec, expression, vertices, held, vheld = legacy.prepare_stages(fl, vsh.legacy, spec, probe.expression,
                                                                            which, vertices)
             probe = dataclasses.replace(probe, expression=expression)
@@ -210,6 +230,7 @@ class Inspector:
             insp = self._run(sh, inst, enc, scene, None, vstage)
             insp.stage = vstage
             insp.received = self._received(sh, enc, scene, vstage)
+            insp.dialect = chosen
             return legacy.attach(insp, held)
 
     def _received(self, sh: Shader, enc: Encoding, scene: Scene, vstage) -> dict[str, np.ndarray]:
@@ -229,7 +250,7 @@ class Inspector:
         from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
         r = self.renderer
         try:
-            prog = r.program((vsh.legacy.preamble if vsh.legacy else "") + inst.source, None, vertexstage.VARYINGS)
+            prog = r.program(vsh.preamble + inst.source, None, vertexstage.VARYINGS)
         except render.ShaderFailed as e:
             raise compile_error(vsh, inst, e.failure) from None
         uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0, **vstage.gl_uniforms()}
@@ -347,7 +368,7 @@ class Inspector:
 
     def _program(self, sh: Shader, inst: Instrumented, vstage=None):
         vertex = resources.glsl("fullscreen_vert") if vstage is None else vstage.source
-        preamble = sh.legacy.preamble if sh.legacy else ""
+        preamble = sh.preamble
         try:
             return self.renderer.program(vertex, preamble + inst.source)
         except render.ShaderFailed as e:

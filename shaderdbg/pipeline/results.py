@@ -12,6 +12,7 @@ from .. import legacy
 from ..instrument import hazards as hazard_map
 
 if TYPE_CHECKING:
+    from .. import dialects
     from . import vertex as vertexstage
 from ..decode.encodings import Encoding
 from ..decode.frame import Frame
@@ -67,6 +68,8 @@ class Inspection:
     received: dict = dataclasses.field(default_factory=dict)
     hazards: "hazard_map.HazardMap | None" = None
     legacy: "legacy.LegacyState | None" = None     # a GLSL 1.x shader: what was translated, its state
+    dialect: "dialects.DialectState | None" = None   # a GLSL ES, Shadertoy or Vulkan shader: its translation, values
+    precision: dict | None = None     # --precision mediump=fp16: the emulation against full precision
 
     @property
     def variable(self) -> str:

@@ -1,4 +1,4 @@
-"""A shader loaded: its source, its parse, its legacy translation and its default scene."""
+"""A shader loaded: its source, its parse, its legacy or dialect translation and its default scene."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from .. import legacy, resources
+from .. import dialects, legacy, resources
 
 if TYPE_CHECKING:
     pass
@@ -26,6 +26,18 @@ class Shader:
     info: ShaderInfo
     bundled: bool
     legacy: "legacy.Translation | None" = None    # a GLSL 1.x shader's translation (info is its parse)
+    dialect: "dialects.Dialect | None" = None     # a GLSL ES, Shadertoy or Vulkan shader's translation
+
+    @property
+    def preamble(self) -> str:
+        """What goes before the compiled source (a #version for a shader without one)."""
+        return self.legacy.preamble if self.legacy else self.dialect.preamble if self.dialect else ""
+
+    @property
+    def program_source(self) -> str:
+        """The shader as compiled, not instrumented: the preamble and the translated source."""
+        return self.preamble + (self.legacy.source if self.legacy else self.dialect.source if self.dialect
+                                else self.source)
 
     @property
     def default_scene(self) -> SceneSpec:
@@ -59,8 +71,18 @@ def load(shader: str | Path | Shader, stage: str | None = None) -> Shader:
         return shader
     name, source, bundled = resources.load_shader(shader)
     stage = stage or ("vertex" if name.endswith(".vert") else "fragment")
-    info, translation = legacy.parsed(source, name, stage)
-    return Shader(name, source, info, bundled, translation)
+    info, translation, dialect = dialects.parsed(source, name, stage)
+    return Shader(name, source, info, bundled, translation, dialect)
+
+
+def specialized(sh: Shader, spec: SceneSpec) -> tuple[Shader, SceneSpec, "dialects.DialectState | None"]:
+    """A dialect shader with its specialization constants as given and its dialect's inputs held."""
+    if sh.dialect is None:
+        return sh, spec, None
+    d, spec, chosen = dialects.prepare(sh.dialect, spec)
+    if d is not sh.dialect:
+        sh = dataclasses.replace(sh, info=dialects.reparse(d), dialect=d)
+    return sh, spec, chosen
 
 
 def _linked(sh: Shader | None, vsh: Shader) -> tuple[Shader | None, Shader]:
@@ -70,6 +92,6 @@ def _linked(sh: Shader | None, vsh: Shader) -> tuple[Shader | None, Shader]:
         return sh, vsh
 
     def again(s: Shader) -> Shader:
-        info, translation = legacy.parsed(s.source, s.name, s.legacy.stage, sizes)
+        info, translation = legacy.parsed(s.dialect.source if s.dialect else s.source, s.name, s.legacy.stage, sizes)
         return dataclasses.replace(s, info=info, legacy=translation)
     return again(sh), again(vsh)

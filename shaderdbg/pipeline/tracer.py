@@ -15,7 +15,7 @@ from ..render import tracing
 from ..scene.spec import Scene, SceneSpec, resolve
 from .blame import vertex_error
 from .request import frame_size, pixel_regions, with_scene_file
-from .shader import Shader, _bundled_scene_file, _linked, load
+from .shader import Shader, _bundled_scene_file, _linked, load, specialized
 from .trace import Trace
 
 #: words per pixel when one pixel (or a few) is traced: the first try (16 KiB), and the most a second
@@ -50,9 +50,10 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
         return _trace_staged(inspector, None, vsh, spec, mesh or "quad", detail or 16, vertices, "vertex",
                              at, vertex, capacity)
     sh = load(shader, "fragment")
-    with legacy.own_names(sh.legacy):
+    with legacy.own_names(sh.legacy, sh.dialect):
         given.size = frame_size(size, sh)
         spec = given.merged_over(sh.default_scene) if sh.bundled else given
+        sh, spec, _ = specialized(sh, spec)
         paired = _bundled_scene_file(sh.name) if sh.bundled and vert is None else None
         if paired is not None and paired.vert:         # a bundled pair: its vertex stage and mesh, as inspect
             vert, mesh, detail = paired.vert, mesh or paired.mesh, detail or paired.detail
@@ -78,6 +79,9 @@ def _trace_staged(inspector, sh, vsh: Shader, spec: SceneSpec, mesh: str, detail
     the mesh, each pixel's log the fragment the framebuffer keeps, its interpolated inputs first."""
     from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
     sh, vsh = _linked(sh, vsh)
+    if sh is not None:
+        sh, spec, _ = specialized(sh, spec)
+    vsh, spec, _ = specialized(vsh, spec)
     which = stage or ("fragment" if sh is not None else "vertex")
     if which not in ("vertex", "fragment"):
         raise UsageError(f"unknown stage '{which}' (known: vertex, fragment).")
@@ -86,14 +90,16 @@ def _trace_staged(inspector, sh, vsh: Shader, spec: SceneSpec, mesh: str, detail
     if not tracing.has_storage(r) or mechanism == MECHANISMS[1]:
         raise UsageError(f"a trace with a vertex stage needs storage buffers (GL 4.3); "
                          f"{render.describe(r.ctx)} has none.")
-    with legacy.own_names(*((vsh.legacy, fl) if which == "vertex" else (fl, vsh.legacy))):
+    fd = sh.dialect if sh else None
+    with legacy.own_names(*((vsh.legacy, vsh.dialect, fl, fd) if which == "vertex" else
+                            (fl, fd, vsh.legacy, vsh.dialect))):
         spec, _, vertices, _, _ = legacy.prepare_stages(fl, vsh.legacy, spec, "gl_Position", which, vertices)
         vstage, f_spec = vertexstage.prepare(vsh, sh.info if sh else None, spec, mesh, detail, vertices,
                                              sh.name if sh else "", fl)
         uniforms = vstage.gl_uniforms()
         if which == "vertex":
             inst, plan = _instrumented(vsh, (), True, "vertex")
-            source = (vsh.legacy.preamble if vsh.legacy else "") + inst.source
+            source = vsh.preamble + inst.source
             try:
                 prog = r.program(source, None)
             except render.ShaderFailed as e:
@@ -191,9 +197,10 @@ def _instrumented(sh: Shader, sweep: tuple[str, ...], storage: bool, stage: str 
         if len(_INSTRUMENTED) >= 64:
             _INSTRUMENTED.pop(next(iter(_INSTRUMENTED)))
         inst, plan = instrument_trace(sh.info, sweep, fed_inputs=fed, storage=storage, stage=stage)
-        if sh.legacy is not None:       # the user's names and lines, not the translation's
+        if sh.legacy is not None or sh.dialect is not None:     # the user's names and lines, not the translation's
             lines = sh.source.splitlines()
-            plan.sites = [dataclasses.replace(s, name=sh.legacy.legacy_path(s.name) if s.name else s.name,
+            plan.sites = [dataclasses.replace(s, name=sh.legacy.legacy_path(s.name) if s.name and sh.legacy
+                                              else s.name,
                                               text=lines[s.line - 1].strip() if s.line <= len(lines) else s.text)
                           for s in plan.sites]
         _INSTRUMENTED[key] = (sh.info, inst, plan)      # the parse kept alive: its id stays its own

@@ -167,7 +167,7 @@ def prepare(vert, finfo: ShaderInfo | None, spec: SceneSpec, mesh: str, detail: 
         uniforms.bindings.pop(name, None)
     for name in [p for p, b in uniforms.bindings.items() if b.variable.storage == "in"]:
         del uniforms.bindings[name]    # attributes live in the mesh scene
-    source = vert.legacy.preamble + vert.legacy.source if vert.legacy is not None else vert.source
+    source = vert.program_source
     return VertexStage(vert.name, source, vert.info, mesh_scene, uniforms), f_spec
 
 

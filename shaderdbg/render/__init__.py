@@ -343,7 +343,9 @@ class Renderer:
         for unit, (name, tex) in enumerate(textures.items()):
             member = prog.get(name, None)
             if member is not None:
-                member.value = unit
+                # an array of samplers: every element reads this texture
+                length = getattr(member, "array_length", 1)
+                member.value = [unit] * length if length > 1 else unit
                 tex.use(location=unit)
 
     def _mesh_vao(self, prog, attributes: dict[str, np.ndarray], indices):
@@ -421,7 +423,11 @@ def uniform_value(prog, name: str):
         member = prog.get(m.group(1), None) if m else None
         if member is None:
             return None
-        return member.value[int(m.group(2))]
+        length, index = getattr(member, "array_length", 1), int(m.group(2))
+        if index >= length:
+            return None     # the compiler kept the array only up to the elements it reads
+        # moderngl gives a one-element array as its element
+        return member.value if length == 1 else member.value[index]
     return member.value
 
 

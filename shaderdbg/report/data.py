@@ -127,6 +127,8 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
         "stats": stats(insp),
         **({"hazards": _hazard_json(insp)} if insp.hazards is not None else {}),
         **({"legacy": insp.legacy.to_json()} if insp.legacy is not None else {}),
+        **({"dialect": insp.dialect.to_json()} if insp.dialect is not None else {}),
+        **({"precision": insp.precision} if insp.precision is not None else {}),
         **({"vertex_legacy": insp.stage.legacy.to_json()} if insp.stage is not None and
            insp.stage.legacy is not None else {}),
     }
@@ -155,6 +157,8 @@ def inputs(insp: Inspection) -> dict[str, dict]:
     out = _binding_entries(insp.scene, insp.uniforms)
     if insp.legacy is not None:      # a GLSL 1.x shader: its built-ins by their own names
         out = insp.legacy.entries(out)
+    if getattr(insp, "dialect", None) is not None:     # Shadertoy's defaults, specialization constants
+        out = insp.dialect.entries(out)
     for name, (desc, pixels) in insp.scene.textures.items():
         out[name] = {"type": "sampler2D", "how": "texture", "storage": "uniform",
                      "value": f"{desc} ({pixels.shape[1]}x{pixels.shape[0]})"}

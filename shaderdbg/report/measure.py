@@ -9,7 +9,8 @@ from rich.text import Text
 
 from .files import format_number
 
-_VERDICT_STYLE = {"exact": "green", "within promise": "cyan", "flagged": "yellow", "SILENT": "bold red"}
+_VERDICT_STYLE = {"exact": "green", "within promise": "cyan", "flagged": "yellow", "as fp16": "magenta",
+                  "SILENT": "bold red"}
 #: these tables are wide; where the output is not a terminal (a pipe, a file) they get this width
 PIPE_WIDTH = 160
 

@@ -85,11 +85,35 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         Text(""), Text(f"{insp.encoding.sentence()} (--encoding {insp.encoding.name})", style="dim")))
     if insp.hazards is not None:
         print_hazards(console, insp.hazards)
+    if insp.precision is not None:
+        console.print(Text(precision_line(insp.precision), style="bold"))
+    if insp.dialect is not None:
+        _dialect_table(console, insp.dialect.dialect)
     if insp.legacy is not None:
         _translated(console, insp.legacy.translation, "")
     if insp.stage is not None and insp.stage.legacy is not None:
         _translated(console, insp.stage.legacy.translation, f"{Path(insp.stage.name).name}: ")
     console.print(Text(f"{insp.size[0]}x{insp.size[1]} on {insp.renderer}", style="dim"))
+
+
+def precision_line(p: dict) -> str:
+    """One line: how far --precision mediump=fp16 moved the values from full precision."""
+    head = f"{p['mode']}: {p['operations']} operations rounded to half precision; "
+    if not p["changed"]:
+        return head + f"the value is the same at all {p['compared']} pixels."
+    return head + (f"{p['changed']} of {p['compared']} pixels change, by up to {report.format_number(p['max_abs'])}"
+                   f" ({report.format_number(p['max_rel'])} relative) against full precision.")
+
+
+def _dialect_table(console: Console, dialect) -> None:
+    """What a GLSL ES, Shadertoy or Vulkan shader's translation to desktop GLSL changed."""
+    table = Table(box=box.SIMPLE_HEAD, title=f"{dialect.title}, run as GLSL {dialect.version} core",
+                  title_justify="left")
+    for col in ("was", "became", "lines"):
+        table.add_column(col, overflow="fold")
+    for c in dialect.changes:
+        table.add_row(c.name, c.became, ", ".join(map(str, c.lines)))
+    console.print(table)
 
 
 def _translated(console: Console, translation, prefix: str) -> None:
@@ -99,15 +123,15 @@ def _translated(console: Console, translation, prefix: str) -> None:
 
 
 def _glsl(version: int | None) -> str:
-    return f"GLSL {version}" if version else "GLSL 110 (no #version)"
+    return "GLSL ES 1.00" if version == 100 else f"GLSL {version}" if version else "GLSL 110 (no #version)"
 
 
-def _legacy_table(console: Console, rows: list[dict], title: str) -> None:
+def _legacy_table(console: Console, rows: list[dict], title: str, first: str = "legacy") -> None:
     """Legacy built-ins: name, kind, type and value (``vars``) or what it became (a report), lines."""
     listing = "type" in rows[0]
     table = Table(box=box.SIMPLE_HEAD, title=title, title_justify="left")
-    for col in ("legacy", "kind", *(("type", "value") if listing else ("became",)), "lines"):
-        table.add_column(col, no_wrap=col == "legacy", overflow="fold")
+    for col in (first, "kind", *(("type", "value") if listing else ("became",)), "lines"):
+        table.add_column(col, no_wrap=col == first, overflow="fold")
     for row in rows:
         middle = [row["type"], row["value"]] if listing else [row["became"]]
         table.add_row(Text(row["name"]), row["kind"].removeprefix("legacy "), *map(Text, middle), ", ".join(map(str, row["lines"])))
@@ -160,15 +184,16 @@ def _stat(v) -> str:
     return "—" if v is None else format_number(v)
 
 
-def vars_table(console: Console, info: ShaderInfo, name: str, legacy=None) -> None:
+def vars_table(console: Console, info: ShaderInfo, name: str, legacy=None, dialect=None) -> None:
     """Every inspectable name of a shader: kind, type, function, declaration and assignment lines.
 
-    A legacy shader's built-ins follow in a table of their own, by the names --set takes.
+    A legacy shader's built-ins follow in a table of their own, by the names --set takes; a
+    dialect's inputs (Shadertoy's) and specialization constants in another.
     """
     table = Table(box=box.SIMPLE_HEAD, title=f"inspectable names in {name}", title_justify="left")
     for col in ("name", "kind", "type", "function", "declared", "assigned on"):
         table.add_column(col)
-    for row in report.vars_rows(info, legacy):
+    for row in report.vars_rows(info, legacy or dialect):
         # a name is text, never markup: rich would read the `[i]` of `u_lights[i].color` as italics
         table.add_row(Text(row["name"]), row["kind"], Text(row["type"]), row["function"] or "",
                       str(row["line"]), ", ".join(map(str, row["assigned"])))
@@ -176,6 +201,9 @@ def vars_table(console: Console, info: ShaderInfo, name: str, legacy=None) -> No
     if legacy is not None and legacy.rows():
         _legacy_table(console, legacy.rows(), f"legacy built-ins ({_glsl(legacy.version)}): "
                       f"set and inspect them by these names")
+    if dialect is not None and dialect.rows():
+        _legacy_table(console, dialect.rows(), f"{dialect.title}: set these with --set (run as GLSL "
+                      f"{dialect.version} core)", "name")
     if info.errors:
         console.print(Text("parse gaps (the GL compiler decides): "
                            + ", ".join(f"line {l}" for l, _ in info.errors), style="yellow"))

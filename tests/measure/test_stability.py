@@ -174,8 +174,20 @@ def test_stability_command_json(gl):
     result = CliRunner().invoke(cli, ["stability", "--json"], catch_exceptions=False)
     assert result.exit_code == 0, result.stderr
     doc = json.loads(result.stdout)
-    assert len(doc["encodings"]) == len(stability.REGIMES) * 5
-    assert {e["verdict"] for e in doc["encodings"]} <= {"exact", "within promise", "flagged"}
+    assert len(doc["encodings"]) == len(stability.REGIMES) * 6      # 5 encodings and mediump=fp16
+    assert {e["verdict"] for e in doc["encodings"]} <= {"exact", "within promise", "flagged", "as fp16"}
     assert [s["scene"] for s in doc["scenes"]] == [s.name for s in stability.SCENES]
     table = CliRunner().invoke(cli, ["stability"], catch_exceptions=False).stdout
-    assert re.search(r"70000 \(beyond half\).*saturated", table)
+    assert re.search(r"70000 \(beyond half\).*saturated.*inf  as fp16", table)
+
+
+def test_mediump_column_is_numpys_float16(matrix):
+    """A value held in a mediump variable on a 16-bit GPU (--precision mediump=fp16) is numpy's
+    float16 of it: 0.33 rounded, 70000 and 3.4e38 +Inf, 1e-30 and the subnormals 0, -0 and NaN kept."""
+    rows, got, flags = results(matrix, stability.MEDIUMP)
+    with np.errstate(over="ignore"):
+        want = EXPECTED.astype(np.float16).astype(F32)
+    nan = np.isnan(want)
+    assert np.isnan(got[nan]).all()
+    np.testing.assert_array_equal(got[~nan].view(np.uint32), want[~nan].view(np.uint32))
+    assert {r.verdict for r in rows} == {"exact", "as fp16"} and not any(flags)
