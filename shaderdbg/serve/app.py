@@ -1,0 +1,343 @@
+"""The server: the page, its JSON API over the render worker, file access within the session's
+folders, uploads, and pushes (file changes, worker restarts) over a websocket.
+
+Every request carries the session's token (``?token=`` or the ``X-ShaderDbg-Token`` header).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import json
+import math
+import re
+import secrets
+import tempfile
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from urllib.parse import parse_qs
+
+from starlette.applications import Starlette
+from starlette.concurrency import run_in_threadpool
+from starlette.requests import Request
+from starlette.responses import FileResponse, HTMLResponse, Response
+from starlette.routing import Route, WebSocketRoute
+from starlette.websockets import WebSocket, WebSocketDisconnect
+
+from .. import resources as shipped
+from ..errors import UsageError
+from ..scene.file import load_scene
+from .worker import DEFAULT_TIMEOUT, Worker, WorkerLost
+
+#: the most bytes an uploaded texture may have, and a JSON request body
+UPLOAD_LIMIT, BODY_LIMIT = 8 << 20, 1 << 20
+TOKEN_HEADER = "x-shaderdbg-token"
+_STATIC = {"app.js": "text/javascript", "style.css": "text/css"}
+_UPLOAD_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,80}\.(png|jpg|jpeg)$", re.IGNORECASE)
+
+
+@dataclass
+class Session:
+    """What one `serve` was given: the files, the folders it may read, its token.
+
+    Attributes:
+        shader: the fragment shader (an absolute path, or a bundled shader's name).
+        vert, scene: the vertex shader and scene file (absolute paths), if given.
+        token: the secret every request must carry.
+        roots: the folders whose files may be read (those of the given files, and the uploads).
+        watched: the files whose changes re-render the page.
+        uploads: where uploaded textures go.
+    """
+
+    shader: str
+    vert: str | None
+    scene: str | None
+    token: str
+    roots: list[Path]
+    watched: list[Path]
+    uploads: Path
+    upload_limit: int = UPLOAD_LIMIT
+    scene_textures: list[Path] = field(default_factory=list)
+
+    def allowed(self, path: str) -> Path:
+        """A file the page may name (a relative path starts at the shader's folder).
+
+        Raises:
+            Refused: a path outside the session's folders.
+        """
+        p = Path(path)
+        if not p.is_absolute():
+            p = self.roots[0] / p
+        p = p.resolve()
+        if not any(p == r or r in p.parents for r in self.roots):
+            raise Refused(f"'{path}' is outside the folders this session serves.")
+        return p
+
+    def library_args(self) -> dict:
+        return {"shader": self.shader, "vert": self.vert, "scene": self.scene}
+
+
+class Refused(Exception):
+    """A request for something the session does not serve."""
+
+
+def new_session(shader: str | None, vert: str | None = None, scene: str | None = None,
+                token: str | None = None) -> Session:
+    """Check the given files and make a session over them.
+
+    Raises:
+        UsageError: a file that does not exist, a name that is not a bundled shader.
+    """
+    files, roots = [], []
+
+    def given(path: str, what: str) -> Path:
+        p = Path(path)
+        if not p.is_file():
+            raise UsageError(f"{what} '{path}' does not exist.")
+        p = p.resolve()
+        files.append(p)
+        roots.append(p.parent)
+        return p
+    scene_path = given(scene, "scene file") if scene else None
+    sf = load_scene(scene_path) if scene_path else None
+    shader = shader or (sf.shader if sf else None) or "blinn_phong"
+    vert = vert or (sf.vert if sf else None)
+    if Path(shader).is_file() or not _bundled_name(shader):
+        shader_text = str(given(shader, "shader"))
+    else:
+        shipped.load_shader(shader)      # a bundled name, or ShaderNotFound
+        shader_text = shader
+        roots.insert(0, shipped.bundled_folder().resolve())
+    vert_text = str(given(vert, "vertex shader")) if vert and not _bundled_name(vert) else vert
+    textures = [Path(t).resolve() for t in (sf.spec.textures.values() if sf else [])]
+    roots += [t.parent for t in textures]
+    uploads = Path(tempfile.mkdtemp(prefix="shaderdbg-serve-"))
+    ordered = list(dict.fromkeys(roots + [uploads]))
+    # the shader's folder first: relative paths from the page start there
+    return Session(shader_text, vert_text, str(scene_path) if scene_path else None, token or secrets.token_urlsafe(24),
+                   ordered, list(dict.fromkeys(files)), uploads, scene_textures=textures)
+
+
+def _bundled_name(name: str) -> bool:
+    return not Path(name).is_file() and name in shipped.bundled_shaders()
+
+
+class TokenGate:
+    """ASGI middleware: a request without the session's token is refused (403; a websocket is closed)."""
+
+    def __init__(self, app, token: str):
+        self.app, self.token = app, token
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] not in ("http", "websocket"):
+            return await self.app(scope, receive, send)
+        query = parse_qs(scope.get("query_string", b"").decode("latin-1"))
+        given = (query.get("token") or [""])[0]
+        for name, value in scope.get("headers", []):
+            if name.decode("latin-1").lower() == TOKEN_HEADER:
+                given = value.decode("latin-1")
+        if secrets.compare_digest(given.encode(), self.token.encode()):
+            return await self.app(scope, receive, send)
+        if scope["type"] == "websocket":
+            await send({"type": "websocket.close", "code": 1008})
+            return
+        await Response("forbidden: this page needs the token printed by `shaderdbg serve`.\n", 403,
+                       media_type="text/plain")(scope, receive, send)
+
+
+class Hub:
+    """The open websockets; a push goes to all of them."""
+
+    def __init__(self):
+        self.sockets: set[WebSocket] = set()
+
+    async def push(self, message: dict) -> None:
+        for ws in list(self.sockets):
+            try:
+                await ws.send_text(json.dumps(message))
+            except Exception:        # a closed page: forget it
+                self.sockets.discard(ws)
+
+
+def json_safe(value):
+    """NaN and infinities as strings (JSON has no literal for them)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    return value
+
+
+def reply(content, status: int = 200) -> Response:
+    return Response(json.dumps(json_safe(content), allow_nan=False), status, media_type="application/json")
+
+
+def create_app(session: Session, worker: Worker | None = None, *, renderer: str | None = None,
+               timeout: float = DEFAULT_TIMEOUT, watch: bool = True):
+    """The ASGI application of one session.
+
+    Args:
+        session: what is served (``new_session``).
+        worker: the render worker (a new one by default, started with the app).
+        renderer, timeout: the new worker's renderer and per-request limit.
+        watch: push a change of the session's files to the page.
+
+    Returns:
+        The application, wrapped in the token gate; ``app.state`` of the inner one holds
+        ``worker``, ``hub`` and ``session``.
+    """
+    worker = worker or Worker(renderer, timeout)
+    hub = Hub()
+
+    async def call(op: str, args: dict) -> Response:
+        try:
+            status, result = await run_in_threadpool(worker.call, op, args)
+        except WorkerLost as e:
+            await hub.push({"event": "worker", "message": e.message})
+            return reply({"error": e.message, "kind": "WorkerLost", "detail": "", "line": None}, 503)
+        if status == "ok":
+            return reply(result)
+        return reply(result, 500 if result.get("kind") == "internal" else 400)
+
+    async def body(request: Request) -> dict:
+        declared = int(request.headers.get("content-length") or 0)
+        if declared > BODY_LIMIT:
+            raise Refused(f"request body over {BODY_LIMIT} bytes.")
+        raw = await request.body()
+        if len(raw) > BODY_LIMIT:
+            raise Refused(f"request body over {BODY_LIMIT} bytes.")
+        try:
+            doc = json.loads(raw or b"{}")
+        except json.JSONDecodeError as e:
+            raise UsageError(f"the request is not JSON: {e}") from None
+        if not isinstance(doc, dict):
+            raise UsageError("the request must be a JSON object.")
+        return doc
+
+    def scene_args(doc: dict) -> dict:
+        def names(key: str) -> dict:
+            d = doc.get(key) or {}
+            if not isinstance(d, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in d.items()):
+                raise UsageError(f"'{key}' must map names to strings.")
+            return {k: v for k, v in d.items() if v.strip()}
+        textures = {k: str(session.allowed(v)) for k, v in names("textures").items()}
+        size = doc.get("size") or None
+        if size is not None and not isinstance(size, str):
+            raise UsageError("'size' must be a string such as 64x64.")
+        return {**session.library_args(), "set": names("set"), "vary": names("vary"), "vary_y": names("vary_y"),
+                "textures": textures, "size": size}
+
+    def guarded(handler):
+        async def wrapped(request: Request) -> Response:
+            try:
+                return await handler(request)
+            except Refused as e:
+                return reply({"error": str(e), "kind": "Refused", "detail": "", "line": None}, 403)
+            except UsageError as e:
+                return reply({"error": e.message, "kind": type(e).__name__, "detail": e.detail, "line": None}, 400)
+        return wrapped
+
+    async def index(request: Request) -> Response:
+        page = resources.files("shaderdbg.serve").joinpath("static/index.html").read_text()
+        return HTMLResponse(page.replace("{{TOKEN}}", session.token),
+                            headers={"Cache-Control": "no-store", "Referrer-Policy": "no-referrer"})
+
+    async def static(request: Request) -> Response:
+        name = request.path_params["name"]
+        if name not in _STATIC:
+            return Response("not found\n", 404, media_type="text/plain")
+        text = resources.files("shaderdbg.serve").joinpath(f"static/{name}").read_text()
+        return Response(text, media_type=_STATIC[name], headers={"Cache-Control": "no-store"})
+
+    async def session_info(request: Request) -> Response:
+        return await call("session", session.library_args())
+
+    async def frame(request: Request) -> Response:
+        doc = await body(request)
+        variable = doc.get("variable")
+        if not isinstance(variable, str) or not variable.strip():
+            raise UsageError("no variable given.")
+        colour = doc.get("colour")
+        return await call("frame", {**scene_args(doc), "variable": variable.strip(),
+                                    "component": int(doc.get("component") or 0),
+                                    "colour": colour if isinstance(colour, str) and colour else None})
+
+    async def trace(request: Request) -> Response:
+        doc = await body(request)
+        try:
+            x, y = int(doc["x"]), int(doc["y"])
+        except (KeyError, TypeError, ValueError):
+            raise UsageError("a trace needs the pixel's integer x and y.") from None
+        line = doc.get("line")
+        return await call("trace", {**scene_args(doc), "x": x, "y": y, "line": int(line) if line else None})
+
+    async def file(request: Request) -> Response:
+        p = session.allowed(request.query_params.get("path", ""))
+        if not p.is_file():
+            return reply({"error": f"no file '{request.query_params.get('path')}'.", "kind": "NotFound"}, 404)
+        return FileResponse(p, headers={"Cache-Control": "no-store"})
+
+    async def upload(request: Request) -> Response:
+        name = request.query_params.get("name", "")
+        if not _UPLOAD_NAME.match(name):
+            raise UsageError("an upload needs a plain file name ending in .png or .jpg (?name=…).")
+        if int(request.headers.get("content-length") or 0) > session.upload_limit:
+            raise Refused(f"upload over the limit of {session.upload_limit} bytes.")
+        data = bytearray()
+        async for chunk in request.stream():
+            data += chunk
+            if len(data) > session.upload_limit:
+                raise Refused(f"upload over the limit of {session.upload_limit} bytes.")
+        target = session.uploads / name
+        target.write_bytes(bytes(data))
+        return reply({"path": str(target), "bytes": len(data)})
+
+    async def pushes(ws: WebSocket) -> None:
+        await ws.accept()
+        hub.sockets.add(ws)
+        try:
+            while True:
+                await ws.receive_text()       # the page sends nothing that matters; this waits for its close
+        except WebSocketDisconnect:
+            pass
+        finally:
+            hub.sockets.discard(ws)
+
+    @contextlib.asynccontextmanager
+    async def lifespan(app):
+        await run_in_threadpool(worker.start)
+        stop = asyncio.Event()
+        watcher = asyncio.create_task(watch_files(session, hub, stop)) if watch and session.watched else None
+        try:
+            yield
+        finally:
+            stop.set()
+            if watcher is not None:
+                watcher.cancel()
+                with contextlib.suppress(asyncio.CancelledError, Exception):
+                    await watcher
+            await run_in_threadpool(worker.close)
+
+    routes = [Route("/", index), Route("/static/{name}", static),
+              Route("/api/session", guarded(session_info)), Route("/api/frame", guarded(frame), methods=["POST"]),
+              Route("/api/trace", guarded(trace), methods=["POST"]), Route("/api/file", guarded(file)),
+              Route("/api/upload", guarded(upload), methods=["POST"]), WebSocketRoute("/ws", pushes)]
+    inner = Starlette(routes=routes, lifespan=lifespan)
+    inner.state.worker, inner.state.hub, inner.state.session = worker, hub, session
+    gated = TokenGate(inner, session.token)
+    gated.state = inner.state
+    return gated
+
+
+async def watch_files(session: Session, hub: Hub, stop: asyncio.Event) -> None:
+    """Push {"event": "changed", "files": [...]} when a watched file is saved."""
+    from watchfiles import awatch
+    watched = {str(p) for p in session.watched}
+    folders = sorted({str(p.parent) for p in session.watched})
+    async for changes in awatch(*folders, stop_event=stop, debounce=40, step=20, recursive=False):
+        names = sorted({Path(path).name for _, path in changes if str(Path(path).resolve()) in watched})
+        if names:
+            await hub.push({"event": "changed", "files": names})
