@@ -165,10 +165,8 @@ def trace(inspector: Inspector, *, shader: str, x: int, y: int, line: int | None
         {"trace": trace_json, "produced": [one line per step], "locals": [...], "hints": {line: text},
         "source": the shader's source}.
     """
-    if vert is not None:
-        raise ShaderDbgError("tracing with --vert is not built yet: serve the fragment shader alone to trace it.")
     traced = inspector.trace(shader, at=[(int(x), int(y))], set=set, vary=vary, vary_y=vary_y,
-                             textures=textures, size=size, scene=scene)
+                             textures=textures, size=size, scene=scene, vert=vert)
     steps = traced.steps(int(x), int(y))
     hints: dict[int, list[str]] = {}
     for s in steps:

@@ -82,6 +82,11 @@ class Worker:
         """
         limit = self.timeout if timeout is None else timeout
         with self._lock:
+            if self._process is not None and not self._process.is_alive():
+                code = self._process.exitcode
+                self._replace()
+                raise WorkerLost(f"the render worker had died since the last request (exit code {code}); "
+                                 "a new worker was started.")
             self._ensure()
             started = time.monotonic()
             try:
