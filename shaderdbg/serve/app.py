@@ -172,7 +172,8 @@ def json_safe(value):
 
 
 def reply(content, status: int = 200) -> Response:
-    return Response(json.dumps(json_safe(content), allow_nan=False), status, media_type="application/json")
+    return Response(json.dumps(json_safe(content), allow_nan=False), status, media_type="application/json",
+                    headers={"Cache-Control": "no-store"})     # a saved shader must never show an old answer
 
 
 def create_app(session: Session, worker: Worker | None = None, *, renderer: str | None = None,

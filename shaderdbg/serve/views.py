@@ -18,6 +18,7 @@ from ..pipeline.shader import load
 from ..report import data as report
 from ..report.heatmap import colormap
 from ..report.trace import produced, trace_json
+from ..scene.file import load_scene
 from ..types import State
 
 #: colours of the pixels without a finite value in the false-colour frame
@@ -49,6 +50,11 @@ def session(inspector: Inspector, *, shader: str, vert: str | None = None, scene
     """The shader's source, its variables (as ``vars``), its inputs and uniforms with their held values."""
     sh = load(shader, "fragment")
     spec = sh.default_scene
+    if scene is not None:          # the scene file's entries over the bundled shader's own
+        given = load_scene(scene)
+        spec = given.spec.merged_over(spec)
+        if not given.sized:
+            spec.size = sh.default_scene.size
     inputs = []
     for v in sh.info.globals:
         if v.storage not in ("in", "uniform") or v.name in (sh.legacy.names if sh.legacy else {}):

@@ -125,7 +125,7 @@ async function render() {
   try {
     frame = await api("api/frame", doc);
   } catch (e) {
-    if (seq === state.renderSeq) showError(e);
+    if (seq === state.renderSeq) { showError(e); state.trace = null; showTrace(null); }   // no stale values
     return;
   }
   if (seq !== state.renderSeq) return;     // a newer render is on its way
@@ -199,7 +199,7 @@ function showTrace(t) {
   body.replaceChildren();
   $("locals").tBodies[0].replaceChildren();
   state.step = -1;
-  if (!t) { showInlays({}); $("step-label").textContent = ""; return; }
+  if (!t) { showInlays({}); $("step-label").textContent = ""; $("trace-note").textContent = ""; return; }
   t.trace.steps.forEach((s, i) => {
     const row = el("tr", {}, el("td", { textContent: s.step }), el("td", { textContent: s.line }),
                    el("td", { textContent: s.function || "(entry)" }), el("td", { textContent: s.iteration || "" }),
