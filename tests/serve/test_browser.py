@@ -106,6 +106,8 @@ def test_a_lab_session_in_the_browser(server, browser, gl, tmp_path):
     wait.until(lambda d: (d.find_element(By.ID, "heatmap").get_attribute("src") or "").startswith("data:image/png"))
     Select(browser.find_element(By.ID, "variable")).select_by_value("acc")
     wait.until(lambda d: d.find_element(By.ID, "heatmap-name").text.startswith("acc (float)"))
+    wait.until(lambda d: d.find_element(By.ID, "colour-name").text == "frag_color"
+               and (d.find_element(By.ID, "colour").get_attribute("src") or "").startswith("data:image/png"))
 
     # click a pixel: its trace, step by step, as the library traces it
     _click_pixel(browser, 5, 3)

@@ -118,8 +118,11 @@ function commandLine(doc) {
 
 async function render() {
   const seq = ++state.renderSeq;
-  const doc = { ...request(), variable: $("variable").value, component: Number($("component").value || 0),
-                colour: state.session.outputs[0] || null };
+  const output = state.session.outputs[0] || null;
+  const variable = $("variable").value;
+  // the chosen variable first; the output's colour (a second program) follows
+  const doc = { ...request(), variable, component: Number($("component").value || 0),
+                colour: variable === output ? output : null };
   $("command").textContent = commandLine(doc);
   let frame;
   try {
@@ -137,7 +140,7 @@ async function render() {
   $("heatmap").src = frame.heatmap;
   $("heatmap-name").textContent = `${frame.variable} (${frame.type})` +
     (frame.components.length > 1 ? ` · ${frame.components[frame.component]}` : "") + " · false colour";
-  if (frame.colour) { $("colour").src = frame.colour; $("colour-name").textContent = frame.colour_variable; }
+  if (frame.colour) showColour(frame);
   $("range-hi").textContent = frame.range[1] === null ? "" : fmt(frame.range[1]);
   $("range-lo").textContent = frame.range[0] === null ? "no finite values" : fmt(frame.range[0]);
   const component = $("component");
@@ -146,7 +149,16 @@ async function render() {
     component.replaceChildren(...frame.components.map((n, i) => el("option", { value: i, textContent: n })));
     component.value = frame.component;
   }
+  if (output && !frame.colour) {
+    api("api/frame", { ...doc, variable: output, component: 0, colour: output })
+      .then((c) => { if (seq === state.renderSeq) showColour(c); }, () => {});
+  }
   if (state.pixel) await traceAt(...state.pixel);
+}
+
+function showColour(frame) {
+  $("colour").src = frame.colour;
+  $("colour-name").textContent = frame.colour_variable;
 }
 
 function fmt(v) {
