@@ -306,6 +306,8 @@ function listen() {
     const event = JSON.parse(message.data);
     if (event.event === "changed") {
       banner(`${event.files.join(", ")} changed: rendered again`);
+      const scene = state.session.scene && state.session.scene.split("/").pop();
+      if (scene && event.files.includes(scene)) $("inputs").tBodies[0].replaceChildren();  // its values anew
       await loadSession();
       await render();
     } else if (event.event === "worker") {
