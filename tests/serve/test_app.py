@@ -150,3 +150,14 @@ def test_saving_the_shader_is_pushed_to_the_page(served):
     with client.websocket_connect("/ws", params={"token": session.token}) as ws:
         path.write_text(path.read_text() + "\n")
         assert json.loads(ws.receive_text()) == {"event": "changed", "files": ["loop.frag"]}
+
+
+def test_the_page_fetches_nothing_from_elsewhere():
+    """Labs and CI often have no network: the page's files name no other host (no CDN, no fonts)."""
+    from importlib import resources
+    static = resources.files("shaderdbg.serve").joinpath("static")
+    names = sorted(f.name for f in static.iterdir() if f.name.endswith((".html", ".js", ".css")))
+    assert names == ["app.js", "index.html", "style.css"]
+    for name in names:
+        text = static.joinpath(name).read_text()
+        assert "http://" not in text and "https://" not in text and "//cdn" not in text, name
