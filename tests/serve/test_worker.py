@@ -39,7 +39,7 @@ def worker():
 def test_a_killed_worker_is_replaced(worker):
     first = worker.call("ping", {})[1]["pid"]
     os.kill(first, signal.SIGKILL)          # what a driver crash looks like from outside
-    with pytest.raises(WorkerLost, match="died during ping"):
+    with pytest.raises(WorkerLost, match="died"):     # during the request, or before it (a race)
         worker.call("ping", {})
     status, answer = worker.call("ping", {})
     assert status == "ok" and answer["pid"] != first and worker.restarts == 1
