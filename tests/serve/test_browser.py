@@ -121,6 +121,14 @@ def test_a_lab_session_in_the_browser(server, browser, gl, tmp_path):
     assert inlay.startswith("// acc = ") and inlay.count("acc = ") == 3     # three iterations of line 8
     browser.find_element(By.ID, "next").click()
     assert "current" in browser.find_element(By.CSS_SELECTOR, "#trace tbody tr").get_attribute("class")
+    # the loop's later iterations are folded behind one row, and open on a click
+    fold = browser.find_element(By.CSS_SELECTOR, "#trace tbody tr.fold")
+    assert fold.text.startswith("▸ iterations 2–3 (7 steps)")
+    later = browser.find_elements(By.CSS_SELECTOR, '#trace tbody tr[data-index="5"]')[0]    # step 6: iteration 2
+    assert not later.is_displayed()
+    fold.click()
+    assert later.is_displayed() and fold.text.startswith("▾")
+    fold.click()
     _screenshot(browser, tmp_path, "serve-trace.png")
 
     # change a held uniform: the pinned pixel's trace follows

@@ -212,12 +212,29 @@ function showTrace(t) {
   $("locals").tBodies[0].replaceChildren();
   state.step = -1;
   if (!t) { showInlays({}); $("step-label").textContent = ""; $("trace-note").textContent = ""; return; }
+  let fold = null;                  // the folded later iterations of the loop being listed
   t.trace.steps.forEach((s, i) => {
     const row = el("tr", {}, el("td", { textContent: s.step }), el("td", { textContent: s.line }),
                    el("td", { textContent: s.function || "(entry)" }), el("td", { textContent: s.iteration || "" }),
                    el("td", { className: "statement", textContent: s.text }),
                    el("td", { className: `produced kind-${s.kind}`, textContent: t.produced[i] }));
+    row.dataset.index = i;
     row.addEventListener("click", () => goTo(i));
+    if (!s.iteration) fold = null;
+    else if (s.iteration > 1) {
+      if (!fold) {              // a loop's second iteration: its later iterations fold behind one row
+        const summary = el("tr", { className: "fold" }, el("td", { colSpan: 6 }));
+        fold = { summary, rows: [], first: s.iteration, last: s.iteration };
+        const group = fold;
+        summary.addEventListener("click", () => unfold(group, !group.open));
+        body.append(summary);
+      }
+      fold.rows.push(row);
+      fold.last = Math.max(fold.last, s.iteration);
+      row.hidden = true;
+      row.fold = fold;
+      labelFold(fold);
+    }
     body.append(row);
   });
   const notes = [`${t.trace.steps.length} steps`, `log: ${t.trace.mechanism}`];
@@ -236,15 +253,28 @@ function showLocals(locals, where) {
     el("td", { textContent: v.text }))));
 }
 
+function labelFold(group) {
+  group.summary.firstChild.textContent = `${group.open ? "▾" : "▸"} iterations ${group.first}–${group.last} ` +
+    `(${group.rows.length} steps): click to ${group.open ? "fold" : "show"} them`;
+}
+
+function unfold(group, open) {
+  group.open = open;
+  for (const r of group.rows) r.hidden = !open;
+  labelFold(group);
+}
+
 function goTo(i) {
   if (!state.trace) return;
   const steps = state.trace.trace.steps;
   if (!steps.length) return;
   state.step = Math.max(0, Math.min(steps.length - 1, i));
-  const rows = $("trace").tBodies[0].rows;
+  const rows = $("trace").tBodies[0].querySelectorAll("tr[data-index]");
   for (const r of rows) r.classList.remove("current");
-  rows[state.step].classList.add("current");
-  rows[state.step].scrollIntoView({ block: "nearest" });
+  const row = rows[state.step];
+  if (row.fold && !row.fold.open) unfold(row.fold, true);     // stepping into a folded iteration shows it
+  row.classList.add("current");
+  row.scrollIntoView({ block: "nearest" });
   const s = steps[state.step];
   $("step-label").textContent = `step ${s.step} of ${steps.length}: line ${s.line}`;
   for (const line of document.querySelectorAll(".src-line")) line.classList.toggle("current", line.dataset.line == s.line);
