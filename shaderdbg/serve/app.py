@@ -12,6 +12,7 @@ import json
 import math
 import re
 import secrets
+import shutil
 import tempfile
 from dataclasses import dataclass, field
 from importlib import resources
@@ -321,6 +322,7 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
                 with contextlib.suppress(asyncio.CancelledError, Exception):
                     await watcher
             await run_in_threadpool(worker.close)
+            shutil.rmtree(session.uploads, ignore_errors=True)     # the uploads live as long as the session
 
     routes = [Route("/", index), Route("/static/{name}", static),
               Route("/api/session", guarded(session_info)), Route("/api/frame", guarded(frame), methods=["POST"]),

@@ -161,3 +161,15 @@ def test_the_page_fetches_nothing_from_elsewhere():
     for name in names:
         text = static.joinpath(name).read_text()
         assert "http://" not in text and "https://" not in text and "//cdn" not in text, name
+
+
+def test_the_uploads_go_when_the_session_ends(tmp_path):
+    from starlette.testclient import TestClient
+
+    from shaderdbg.serve.app import create_app, new_session
+    (tmp_path / "s.frag").write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n")
+    session = new_session(str(tmp_path / "s.frag"))
+    with TestClient(create_app(session, watch=False)) as client:
+        assert _post_bytes(client, session, "t.png", b"\x89PNG").status_code == 200
+        assert (session.uploads / "t.png").is_file()
+    assert not session.uploads.exists()

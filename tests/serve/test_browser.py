@@ -151,6 +151,12 @@ def test_a_lab_session_in_the_browser(server, browser, gl, tmp_path):
     wait.until(lambda d: _produced_column(d) == _expected(gl, path, "2", 5, 3))
     assert "changed" in browser.find_element(By.ID, "banner").text
 
+    # save the scene file: its values fill the inputs again, and the trace follows them
+    (path.parent / "loop.toml").write_text(SCENE_TOML.replace("u_gain = 0.5", "u_gain = 3"))
+    want = _expected(gl, path, "3", 5, 3)
+    wait.until(lambda d: d.execute_script('return document.querySelector(\'tr[data-name="u_gain"] input.value\').value')
+               == "3" and _produced_column(d) == want)
+
 
 def test_the_page_without_its_token_is_refused(server, browser):
     url, _, _ = server
