@@ -154,8 +154,8 @@ def test_a_lab_session_in_the_browser(server, browser, gl, tmp_path):
     # save the scene file: its values fill the inputs again, and the trace follows them
     (path.parent / "loop.toml").write_text(SCENE_TOML.replace("u_gain = 0.5", "u_gain = 3"))
     want = _expected(gl, path, "3", 5, 3)
-    wait.until(lambda d: d.execute_script('return document.querySelector(\'tr[data-name="u_gain"] input.value\').value')
-               == "3" and _produced_column(d) == want)
+    gain_now = "return document.querySelector('tr[data-name=\"u_gain\"] input.value').value"
+    wait.until(lambda d: d.execute_script(gain_now) == "3" and _produced_column(d) == want)
 
 
 def test_the_page_without_its_token_is_refused(server, browser):
