@@ -25,6 +25,8 @@ from ..pipeline.inspector import Inspector
 from ..pipeline.shader import Shader, load
 from ..render import tracing
 from ..scene.spec import resolve
+from .correspond import correspond
+from .diagnose import diagnose, worst_samples
 from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, probe_scenes, stages_of
 
 __all__ = ["Checker", "ShaderCheck", "StepCheck", "ProbeResult", "Timings", "Target", "ProbeScene", "NamedStep",
@@ -49,6 +51,7 @@ class ProbeResult:
     probe: str
     hit: int | None
     verdict: Verdict
+    samples: list = field(default_factory=list)     # [(x, y, GPU value, paper value)] at the worst pixels
 
 
 @dataclass
@@ -73,6 +76,12 @@ class StepCheck:
     results: list[ProbeResult] = field(default_factory=list)
     problem: str | None = None
     stage: str = "fragment"    # "vertex": judged per vertex (a verdict's pixels are (vertex, 0))
+    student: str | None = None  # the checked shader's name for it, where that is another (``correspond``)
+
+    @property
+    def name(self) -> str:
+        """The variable captured in the checked shader."""
+        return self.student or self.variable
 
     @property
     def passed(self) -> bool:
@@ -109,6 +118,8 @@ class ShaderCheck:
     steps: list[StepCheck]
     renderer: str
     sources: dict = field(default_factory=dict)
+    correspondence: object = None   # a copy's names for the paper's (``correspond.Correspondence``)
+    diagnosis: object = None        # what the first failure looks like (``diagnose.Diagnosis``)
 
     @property
     def passed(self) -> bool:
@@ -198,6 +209,7 @@ class Checker:
         self._done = self._total = 0
         self._renderer = ""
         self._traces: dict = {}      # the target's whole-frame trace per probe scene
+        self._corr = None            # a copy's names for the paper's (``correspond``)
 
     def run(self, targets: list) -> list[ShaderCheck]:
         """Check each target (a ``Target``, or a (shader, against) pair; against None: a bundled
@@ -231,10 +243,11 @@ class Checker:
 
     def _check(self, target: Target, stages: Stages, name: str, paper, probes, steps) -> ShaderCheck:
         label = target.label
-        results = [StepCheck(s.variable, _line_of(_stage_shader(stages, s.stage), s.variable), runs=s.runs,
-                             stage=s.stage) for s in steps]
         evaluated: dict[str, papers.Steps] = {}     # the paper, once per probe scene
-        self._traces = {}
+        self._traces, self._corr = {}, None
+        if target.shader != name and stages.vertex is None and stages.fragment.legacy is None:
+            self._correspond(target, stages, name, probes, evaluated)
+        results = [_step_check(stages, s, self._corr) for s in steps]
         self._renderer, stopped, kept = "", False, []
         for step in results:
             if stopped:
@@ -246,7 +259,20 @@ class Checker:
         sources = {"fragment": _shown(stages.fragment)}
         if stages.vertex is not None:
             sources["vertex"] = _shown(stages.vertex)
-        return ShaderCheck(label, name, probes, kept, self._renderer, sources)
+        out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr)
+        if self._corr is not None and not out.passed:
+            out.diagnosis = d = diagnose(out, self._corr)
+            failed = out.first_failure
+            if d is not None and failed.line is None and d.student:     # judged as the nearest variable
+                failed.student, failed.line, failed.problem = d.student, d.line, None
+                self._check_step(stages, name, paper, probes, evaluated, failed, label)
+        return out
+
+    def _correspond(self, target: Target, stages: Stages, name: str, probes, evaluated) -> None:
+        """A copy's names for the paper's inputs and steps (``correspond``), its traces and paper kept."""
+        self._corr = correspond(self.inspector, stages.fragment, name, probes, target.map)
+        self._traces = {(id(stages.fragment), id(None), p, "fragment"): t for p, t in self._corr.traces.items()}
+        evaluated.update(self._corr.worked)
 
     def _paper(self, name: str, paper, probe: ProbeScene, stages: Stages, insp, evaluated) -> papers.Steps:
         """The paper in a probe scene (worked once per scene): a pair's from its scene, without GL."""
@@ -262,7 +288,7 @@ class Checker:
         """A step's values in a probe scene, from the probe scene's one trace of its stage: every pixel
         (a pair's on its mesh) or every vertex — one program and one draw for all the stage's steps; with
         ``precision``, an inspection of the step."""
-        spec = probe.spec
+        spec = probe.spec if self._corr is None else self._corr.spec(probe.spec)
         scene = {"set": spec.set, "vary": spec.vary, "vary_y": spec.vary_y, "textures": spec.textures,
                  "size": spec.size}
         staged = {} if stages.vertex is None else {"vert": stages.vertex, "stage": step.stage, **probe.geometry()}
@@ -270,7 +296,7 @@ class Checker:
         if self.precision is not None or untraced:
             # a vertex stage is traced through storage buffers only (softpipe has none), and a trace has no
             # fp16 emulation: one inspection a step
-            insp = self.inspector.inspect(stages.fragment, step.variable, hit=hit, precision=self.precision,
+            insp = self.inspector.inspect(stages.fragment, step.name, hit=hit, precision=self.precision,
                                           **staged, **scene)
             if self.timings is not None:
                 self.timings.inspections += 1
@@ -281,15 +307,18 @@ class Checker:
             self._traces[key] = self.inspector.trace(stages.fragment, **scene, **staged)
         trace = self._traces[key]
         own = _stage_shader(stages, step.stage).info
-        if not own.named(step.variable):
-            raise UnknownVariable(step.variable, [v.name for v in own.variables])
-        values, captured, gtype = trace.frame(step.variable, hit)
+        if not own.named(step.name):
+            raise UnknownVariable(step.name, [v.name for v in own.variables])
+        values, captured, gtype = trace.frame(step.name, hit)
         if self.timings is not None:
             self.timings.inspections += 1
         return Captured(values, captured, gtype, trace.renderer, trace)
 
     def _check_step(self, stages: Stages, name: str, paper, probes, evaluated, step: StepCheck, label: str) -> None:
         """One step in every probe scene, once per run; a step that cannot be captured gets a problem."""
+        if self._corr is not None and step.line is None and step.problem is None:
+            self._tick(f"{label}: {step.variable} (in an expression)", step.runs * len(probes))
+            return      # a student's step in an expression: its output is judged
         for probe in probes:
             for k in range(step.runs):
                 hit = k + 1 if step.runs > 1 else None
@@ -308,14 +337,33 @@ class Checker:
                     raise UsageError(f"the paper of {name} runs `{step.variable}` {len(want)} times in probe "
                                      f"'{probe.name}', {step.runs} in its default scene.")
                 step.type = captured.gtype.name if captured.gtype else step.type
+                if captured.values.shape[-1] != want[k].value.components:
+                    step.problem = (f"`{step.name}` is a {step.type}, the paper's `{step.variable}` has "
+                                    f"{want[k].value.components} components")
+                    continue
                 step.ops = tuple(sorted(want[k].ops))
-                if step.stage == "vertex":
-                    verdict = judge(captured.values[None], captured.captured[None], want[k].value)
-                else:
-                    verdict = judge(captured.values, captured.captured, want[k].value, want[k].reached)
-                step.results.append(ProbeResult(probe.name, hit, verdict))
-        if step.line is None and step.problem is None:
+                values = captured.values[None] if step.stage == "vertex" else captured.values
+                gpu = captured.captured[None] if step.stage == "vertex" else captured.captured
+                verdict = judge(values, gpu, want[k].value, None if step.stage == "vertex" else want[k].reached)
+                step.results.append(ProbeResult(probe.name, hit, verdict, worst_samples(values, want[k].value,
+                                                                                        verdict)))
+        if step.line is None and step.problem is None and self._corr is None:
             step.problem = f"not assigned in {_stage_shader(stages, step.stage).name}"
+
+
+def _step_check(stages: Stages, s: NamedStep, corr) -> StepCheck:
+    """A step to check, under the checked shader's name for it (``correspond``: found by value or name)."""
+    sh = _stage_shader(stages, s.stage)
+    match = corr.step(s.variable) if corr is not None else None
+    if match is None:
+        return StepCheck(s.variable, _line_of(sh, s.variable), runs=s.runs, stage=s.stage)
+    if match.student is None:
+        if corr.steps[-1].how in ("value", "given"):    # the output is right: the step is in an expression
+            return StepCheck(s.variable, None, runs=s.runs, stage=s.stage)
+        return StepCheck(s.variable, None, runs=s.runs, stage=s.stage, student=None,
+                         problem=f"no variable of {sh.name} agrees with it, and none has its name")
+    return StepCheck(s.variable, match.line, runs=s.runs, stage=s.stage,
+                     student=None if match.student == s.variable else match.student)
 
 
 class Captured(NamedTuple):

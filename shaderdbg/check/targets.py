@@ -40,11 +40,13 @@ class Target:
         shader: the fragment stage: a bundled name, or a path to an edited copy.
         against: whose paper (None: `shader`'s own, a bundled name).
         vert: a path to an edited copy of the pair's vertex stage (None: the bundled one).
+        map: (paper name, the copy's name) pairs that override the correspondence.
     """
 
     shader: str
     against: str | None = None
     vert: str | None = None
+    map: tuple = ()     # (paper, student) names given by --map (``correspond``)
 
     @property
     def name(self) -> str:

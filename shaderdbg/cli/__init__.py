@@ -10,7 +10,7 @@ import sys
 
 import click
 
-from . import inspect, measure, paper, serve, trace
+from . import grade, inspect, measure, paper, serve, trace
 from .common import COLOR, ErrorsToExitCodes, click_error
 
 
@@ -34,7 +34,7 @@ def cli(color):
 
 
 for command in (inspect.inspect, inspect.vars_command, inspect.shaders, inspect.new, measure.hazards, measure.bench,
-                measure.stability, paper.check, paper.tangent, trace.trace, trace.coverage, trace.where,
+                measure.stability, paper.check, paper.tangent, grade.grade, trace.trace, trace.coverage, trace.where,
                 serve.serve):
     cli.add_command(command)
 

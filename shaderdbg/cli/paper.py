@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import sys
@@ -10,6 +11,7 @@ import click
 
 from ..errors import UsageError
 from .common import console
+from .grade import map_options
 
 RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                         help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
@@ -42,8 +44,9 @@ def _progress_bar():
               help="Worker processes, one GL context each (default: one per CPU, at most one per shader).")
 @click.option("--precision", metavar="mediump=fp16", help="Capture every step as a phone's 16-bit GPU computes "
               "mediump: the table says which steps move off the paper, and by how much.")
+@map_options
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
-def check(shaders, against, renderer, timings, fail_fast, jobs, precision, as_json):
+def check(shaders, against, renderer, timings, fail_fast, jobs, precision, maps, map_file, as_json):
     """Check every named step of bundled shaders against its values on paper.
 
     Each step is captured on the GPU in the shader's default scene and its
@@ -67,6 +70,8 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, precision, as_js
 
         shaderdbg check my_phong.frag --against phong --fail-fast
 
+        shaderdbg check lab.frag --against diffuse --map u_light_direction=lightDir
+
         shaderdbg check my_bump.vert --against bump_point
 
         shaderdbg check my_gouraud.vert my_gouraud.frag --against gouraud
@@ -81,6 +86,10 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, precision, as_js
         raise UsageError("--against NAME checks a shader file against NAME's paper: give the file, "
                          "e.g. shaderdbg check my.frag --against phong.")
     targets = targets_of(list(shaders or bundled_with_papers()), against)
+    if maps or map_file:
+        from ..check.names import parse_maps
+        given = parse_maps(maps, map_file)
+        targets = [dataclasses.replace(t, map=given) for t in targets]
     measured = Timings() if timings else None
     jobs = min(jobs or os.cpu_count() or 1, len(targets))
     bar, advance = _progress_bar()

@@ -11,6 +11,7 @@ from ..compare.paper.tangent import FaceTangent, TriangleTangent
 from ..compare.verdict import Verdict, judge, ulp_unit
 from ..pipeline.results import Inspection
 from ..types import State
+from . import student
 from .data import format_value, number
 from .richfit import keep_whole
 
@@ -33,7 +34,8 @@ def _verdict_json(v: Verdict) -> dict:
 
 def _step_json(s: StepCheck) -> dict:
     worst = s.worst
-    out = {"variable": s.variable, "stage": s.stage, "line": s.line, "type": s.type, "ops": list(s.ops),
+    out = {"variable": s.variable, "step": s.variable, "student": s.name if s.line else None, "stage": s.stage,
+           "line": s.line, "type": s.type, "ops": list(s.ops),
            "runs": s.runs, "passed": s.passed, "problem": s.problem}
     summary = _verdict_json(worst.verdict) if worst else {}
     for key in ("error_ulp", "error_abs", "tolerance_ulp", "tolerance_abs", "used"):
@@ -42,6 +44,8 @@ def _step_json(s: StepCheck) -> dict:
     out["max_error_abs"] = number(max((r.verdict.max_error_abs for r in s.results), default=0.0))
     out["worst"] = None if worst is None or worst.verdict.worst is None else {
         "probe": worst.probe, "hit": worst.hit, "x": worst.verdict.worst[0], "y": worst.verdict.worst[1]}
+    out["verdict"] = "pass" if s.passed else "fail"
+    out["values"] = student.values_json(s)
     out["probes"] = [{"probe": r.probe, "hit": r.hit, **_verdict_json(r.verdict)} for r in s.results]
     return out
 
@@ -51,7 +55,9 @@ def _failure_json(c: ShaderCheck) -> dict | None:
     if step is None:
         return None
     r = step.first_failure
-    return {"variable": step.variable, "stage": step.stage, "source": c.sources.get(step.stage),
+    return {"variable": step.variable, "step": step.variable, "student": step.name if step.line else None,
+            "diagnosis": c.diagnosis.text if c.diagnosis else None,
+            "stage": step.stage, "source": c.sources.get(step.stage),
             "line": step.line, "problem": step.problem,
             "probe": r.probe if r else None, "hit": r.hit if r else None,
             "pixels": [list(p) for p in r.verdict.failing[:64]] if r else [],
@@ -76,7 +82,7 @@ def check_json(checks: list[ShaderCheck], timings: Timings | None = None) -> dic
                         "first_failure": _failure_json(c),
                         "probes": [{"name": p.name, "note": p.note, "size": list(p.spec.size),
                                     **({"mesh": p.mesh} if p.mesh else {})} for p in c.probes],
-                        "steps": [_step_json(s) for s in c.steps]} for c in checks]}
+                        "steps": [_step_json(s) for s in c.steps], **student.student_json(c)} for c in checks]}
     if timings is not None:
         out["timings"] = timings_json(timings)
     return out
@@ -123,8 +129,11 @@ def failure_text(c: ShaderCheck) -> str:
     where = f"line {step.line}" if step.line else "no line"
     if step.stage == "vertex":
         where = f"vertex stage, {where} of {c.sources.get('vertex')}"
+    named = f"`{step.variable}`" + (f" (`{step.student}`)" if step.student else "")
+    diagnosis = student.diagnosis_text(c)
+    said = f"\n{diagnosis}" if diagnosis else ""
     if step.problem:
-        return f"FAIL: {c.shader}: the first step that diverges is `{step.variable}` ({where}): {step.problem}"
+        return f"FAIL: {c.shader}: the first step that diverges is {named} ({where}): {step.problem}{said}"
     r = step.first_failure
     v = r.verdict
     hit = f", run {r.hit}" if r.hit else ""
@@ -132,9 +141,17 @@ def failure_text(c: ShaderCheck) -> str:
         f"error up to {_ulps(v.max_error_ulp)} ULP ({v.max_error_abs:.3g} absolute)")
     per_vertex = step.stage == "vertex"
     units, frame = ("vertices", "vertex indices") if per_vertex else ("pixels", "GL window coordinates")
-    return (f"FAIL: {c.shader}: the first step that diverges is `{step.variable}` ({where}), probe "
+    beside = ""
+    if r.samples:
+        x, y, gpu, paper = r.samples[0]
+        beside = f"; at ({x}, {y}) the GPU has {student.vector_text(gpu)}, the paper {student.vector_text(paper)}"
+    return (f"FAIL: {c.shader}: the first step that diverges is {named} ({where}), probe "
             f"'{r.probe}'{hit}: {len(v.failing)} of {v.compared + v.reach_mismatch} {units}, {what}; "
-            f"at {_pixels_text(v.failing, len(v.failing), per_vertex)} [{frame}]")
+            f"at {_pixels_text(v.failing, len(v.failing), per_vertex)} [{frame}]{beside}{said}")
+
+
+def _named(s: StepCheck) -> str:
+    return s.variable + (f" ({s.student})" if s.student else "")
 
 
 def print_check(console, c: ShaderCheck) -> None:
@@ -148,6 +165,7 @@ def print_check(console, c: ShaderCheck) -> None:
     staged = "vertex" in c.sources
     if staged:
         title += f"; the vertex stage {c.sources['vertex']} per vertex, then {c.sources['fragment']} per pixel"
+    student.print_mapping(console, c)
     table = Table(box=box.SIMPLE_HEAD, title=title, title_justify="left", pad_edge=False, collapse_padding=True)
     if staged:
         table.add_column("stage", no_wrap=True)
@@ -160,16 +178,20 @@ def print_check(console, c: ShaderCheck) -> None:
         w = s.worst
         first = [s.stage[:4]] if staged else []
         if w is None:
-            table.add_row(*first, s.variable, str(s.line or "—"), "—", "—", Text("missing", style="red"))
+            gone = Text("missing", style="red") if s.problem or not s.passed else Text("in an expression",
+                                                                                          style="yellow")
+            table.add_row(*first, _named(s), str(s.line or "—"), "—", "—", gone)
             continue
         v = w.verdict
         used = f"{100 * v.used:.0f}%" if v.used < 10 else f"{min(v.used, 999):.0f}×"
         verdict = Text(f"ok {used}", style="green") if s.passed else Text(f"FAIL {used}", style="bold red")
-        table.add_row(*first, s.variable, str(s.line or "—"), f"{v.error_abs:.2g}/{v.tolerance_abs:.2g}",
+        table.add_row(*first, _named(s), str(s.line or "—"), f"{v.error_abs:.2g}/{v.tolerance_abs:.2g}",
                       w.probe + (f" #{w.hit}" if w.hit else ""), verdict)
     console.print(keep_whole(table, "variable", "verdict"))
     console.print(Text("error/tolerance: absolute, at the pixel that used most of its budget; verdict: the "
                        "share of the GLSL 4.60 budget used (ULPs in --json)", style="dim"))
+    if c.correspondence is not None or not c.passed:
+        student.print_values(console, c)
     console.print(Text(failure_text(c), style="green" if c.passed else "bold red"))
 
 

@@ -179,13 +179,15 @@ def test_check_of_a_copy_that_does_not_compile_exits_4(gl, tmp_path):
     assert result.exit_code == 4 and "broken.frag:15" in result.stderr
 
 
-def test_check_of_a_copy_without_a_step_says_it_is_missing(gl, tmp_path):
-    """A renamed step cannot be checked: the check fails and says why."""
+def test_check_of_a_copy_with_a_renamed_step_finds_it_by_value(gl, tmp_path):
+    """A renamed step is found by its values (``correspond``): the check passes and the mapping says so."""
     path = tmp_path / "renamed.frag"
     path.write_text(resources.bundled_text("ambient.frag").replace("light_term", "lamp_term"))
-    out = json.loads(run("check", str(path), "--against", "ambient", "--json", code=1).stdout)
-    failure = out["shaders"][0]["first_failure"]
-    assert failure["variable"] == "light_term" and "light_term" in failure["problem"]
+    out = json.loads(run("check", str(path), "--against", "ambient", "--json").stdout)
+    (checked,) = out["shaders"]
+    assert checked["verdict"] == "pass" and checked["first_failure"] is None
+    row = next(m for m in checked["mapping"] if m["paper"] == "light_term")
+    assert (row["student"], row["how"]) == ("lamp_term", "value")
 
 
 def test_inspect_paper_sets_the_paper_beside_the_gpu(gl):

@@ -1,0 +1,203 @@
+"""What a student's first diverging step looks like beside the paper: a missing normalize, a flipped sign, a clamp…
+
+A step that fails is set beside its paper value transformed the ways a lab's shaders go wrong:
+normalized (the student's is not unit length), negated, clamped at 0 (or not), at (c + 1)/2
+(a texel's expansion forgotten), scaled by a constant, or another paper step altogether (two
+vectors swapped; Phong's R·V for Blinn-Phong's N·H, through the sibling paper). The first
+transform under which a student variable agrees with the paper, loosely (1e-3 relative),
+names the mistake; without one, the nearest variable and its values beside the paper's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..compare import paper as papers
+from .correspond import Frames, candidates
+from .names import similarity
+
+#: bundled papers that compute the same scene another way: a student's step may follow the other
+SIBLINGS = {"blinn_phong": "phong", "phong": "blinn_phong"}
+#: how close a transformed value must come to the paper's to name a mistake (absolute, relative)
+LOOSE = (1e-4, 1e-3)
+
+
+@dataclass
+class Diagnosis:
+    """The first diverging step and what it looks like.
+
+    Attributes:
+        step: the paper step; student, line: the student's variable it was set beside, and its line.
+        kind: "normalize", "negated", "unclamped", "clamped", "half_range", "factor", "other_step",
+            "sibling" or "nearest".
+        text: one sentence.
+        probe, pixel: where it shows best.
+    """
+
+    step: str
+    student: str | None
+    line: int | None
+    kind: str
+    text: str
+    probe: str | None = None
+    pixel: tuple[int, int] | None = None
+
+
+def worst_samples(values: np.ndarray, want, verdict, n: int = 4) -> list[tuple]:
+    """(x, y, GPU value, paper value) at the worst pixel, then at failing ones (n in all)."""
+    pixels = ([verdict.worst] if verdict.worst else []) + [p for p in verdict.failing if p != verdict.worst]
+    expected = want.expected(values.shape).astype(np.float64)
+    return [(x, y, values[y, x].tolist(), expected[y, x].tolist()) for x, y in pixels[:n]]
+
+
+class _Sample:
+    """A variable's values beside a paper value over every probe scene: rows (N, C) and where each is."""
+
+    def __init__(self, frames: Frames, name: str, step: str, worked: dict, other=None):
+        a, p, where = [], [], []
+        for probe, steps in worked.items():
+            values, assigned, gtype = frames.get(name, probe, None)
+            want = other(steps) if other is not None else steps.runs(step)[-1]
+            if gtype is None or want is None or values.shape[-1] != want.value.components:
+                continue
+            expected = want.value.expected(values.shape).astype(np.float64)
+            ok = assigned & (want.reached == 1 if want.reached is not None else True)
+            ok = ok & np.isfinite(expected).all(-1) & np.isfinite(values).all(-1)
+            ys, xs = np.nonzero(ok)
+            a.append(values[ys, xs].astype(np.float64))
+            p.append(expected[ys, xs])
+            where += [(probe, int(x), int(y)) for x, y in zip(xs, ys)]
+        self.a = np.concatenate(a) if a else np.zeros((0, 1))
+        self.p = np.concatenate(p) if p else np.zeros((0, 1))
+        self.where = where
+
+    def __bool__(self) -> bool:
+        return len(self.where) > 0
+
+    def close(self, x: np.ndarray, y: np.ndarray | None = None) -> bool:
+        y = self.p if y is None else y
+        return bool(len(x)) and bool(np.all(np.abs(x - y) <= LOOSE[0] + LOOSE[1] * np.abs(y)))
+
+    def at(self, i: int) -> tuple[str, int, int]:
+        return self.where[i]
+
+
+def _fmt(v) -> str:
+    v = np.atleast_1d(np.asarray(v, np.float64))
+    return f"{v[0]:.4g}" if v.size == 1 else "(" + ", ".join(f"{c:.4g}" for c in v) + ")"
+
+
+def _explain(s: _Sample, name: str, step: str) -> tuple[str, str, int | None] | None:
+    """(kind, text, row) of the first transform of the paper value that the student's values follow."""
+    a, p = s.a, s.p
+    if s.close(a):
+        return None
+    lengths, plen = np.linalg.norm(a, axis=-1), np.linalg.norm(p, axis=-1)
+    if a.shape[-1] > 1 and np.all(np.abs(plen - 1) < 1e-3) and np.all(lengths > 0):
+        if s.close(a / lengths[:, None]):
+            i = int(np.argmax(np.abs(lengths - 1)))
+            return ("normalize", f"`{name}` is not unit length where the paper's `{step}` is: length "
+                    f"{lengths[i]:.3g} at ({s.at(i)[1]}, {s.at(i)[2]}) in probe '{s.at(i)[0]}' — a missing "
+                    f"normalize()", i)
+    if np.any(np.abs(p) > 1e-6) and s.close(-a):
+        return ("negated", f"`{name}` is the negation of the paper's `{step}`: a flipped direction (a missing "
+                f"minus, or a subtraction's operands swapped)", int(np.argmax(np.abs(p).max(-1))))
+    if np.any(a < 0) and s.close(np.maximum(a, 0.0)):
+        i = int(np.argmin(a.min(-1)))
+        return ("unclamped", f"`{name}` is not clamped where the paper clamps: {_fmt(a[i])} at ({s.at(i)[1]}, "
+                f"{s.at(i)[2]}) in probe '{s.at(i)[0]}' where the paper has {_fmt(p[i])} — a missing "
+                f"max(…, 0.0)", i)
+    outside = (p < 0) | (p > 1)
+    if np.any(outside) and (s.close(a, np.clip(p, 0, 1)) or s.close(a, np.maximum(p, 0))):
+        i = int(np.argmax(outside.any(-1)))
+        return ("clamped", f"`{name}` is clamped where the paper is not: {_fmt(a[i])} at ({s.at(i)[1]}, "
+                f"{s.at(i)[2]}) in probe '{s.at(i)[0]}' where the paper has {_fmt(p[i])}", i)
+    if s.close(a, (p + 1) / 2):
+        return ("half_range", f"`{name}` is the paper's `{step}` at (c + 1)/2: the expansion c·2 − 1 "
+                f"(of a texel into [-1, 1]) is missing", 0)
+    big = np.abs(p) > 1e-6
+    if big.sum() > 1 and len(np.unique(np.round(p[big], 6))) > 1:
+        k = float(np.median(a[big] / p[big]))
+        if abs(k - 1) > 1e-3 and k != 0 and s.close(a, k * p):
+            return ("factor", f"`{name}` is off by a factor of {k:.4g} from the paper's `{step}`", 0)
+    return None
+
+
+def diagnose(check, corr) -> Diagnosis | None:
+    """The first failing step of a ``ShaderCheck`` explained, from the correspondence's traces.
+
+    Args:
+        check: the ShaderCheck (its first failure is explained).
+        corr: its ``correspond.Correspondence`` (the traces and the worked paper per probe).
+
+    Returns:
+        The Diagnosis, or None when every step passed.
+    """
+    failed = check.first_failure
+    if failed is None:
+        return None
+    frames = Frames(corr.traces)
+    lines = candidates(next(iter(corr.traces.values())))
+    own = failed.name if failed.name in lines else None
+    placed = {m.student for m in corr.steps if m.how in ("value", "given")}     # right where they are
+    order = {n: i for i, n in enumerate(lines)}
+    ranked = ([own] if own else []) + sorted((n for n in lines if n != own and n not in placed),
+                                             key=lambda n: (-similarity(failed.variable, n), order[n]))
+    step = failed.variable
+    for name in ranked:
+        s = _Sample(frames, name, step, corr.worked)
+        if not s:
+            continue
+        found = _explain(s, name, step)
+        if found is None:
+            found = _other_step(frames, name, step, corr)
+        if found is not None:
+            kind, text, i = found
+            probe, x, y = s.at(i) if i is not None and i < len(s.where) else (None, None, None)
+            return Diagnosis(step, name, lines[name], kind, text, probe, None if x is None else (x, y))
+    return _nearest(frames, ranked, lines, step, corr)
+
+
+def _other_step(frames: Frames, name: str, step: str, corr):
+    """A student variable that holds another paper step (its own paper's, or the sibling paper's)."""
+    first = next(iter(corr.worked.values()))
+    for other in first.steps:
+        if other == step:
+            continue
+        s = _Sample(frames, name, step, corr.worked, lambda steps, o=other: steps.runs(o)[-1])
+        mine = _Sample(frames, name, step, corr.worked)
+        if s and s.close(s.a) and not mine.close(mine.a):
+            return ("other_step", f"`{name}` holds the paper's `{other}` where `{step}` belongs (two values "
+                    f"swapped?)", None)
+    sibling = SIBLINGS.get(corr.against)
+    if sibling is not None:
+        worked = {probe: papers.paper_of(sibling).evaluate(steps.inputs) for probe, steps in corr.worked.items()}
+        for other in next(iter(worked.values())).steps:
+            s = _Sample(frames, name, step, worked, lambda steps, o=other: steps.runs(o)[-1])
+            if s and s.close(s.a) and other not in first.steps:
+                return ("sibling", f"`{name}` is {sibling}'s `{other}` where {corr.against}'s `{step}` belongs",
+                        None)
+    return None
+
+
+def _nearest(frames: Frames, ranked: list[str], lines: dict, step: str, corr) -> Diagnosis | None:
+    """No transform fits: the variable nearest the paper's value (median relative error), values beside."""
+    best = None
+    for name in ranked:
+        s = _Sample(frames, name, step, corr.worked)
+        if not s:
+            continue
+        rel = np.abs(s.a - s.p).max(-1) / (1e-6 + np.abs(s.p).max(-1))
+        key = float(np.median(rel))
+        if best is None or key < best[0]:
+            best = (key, name, s, int(np.argmax(rel)))
+    if best is None:
+        return Diagnosis(step, None, None, "nearest", f"no variable of the shader has the type of the paper's "
+                         f"`{step}`")
+    _, name, s, i = best
+    probe, x, y = s.at(i)
+    return Diagnosis(step, name, lines[name], "nearest",
+                     f"the nearest variable is `{name}` (line {lines[name]}): {_fmt(s.a[i])} on the GPU beside "
+                     f"{_fmt(s.p[i])} on paper at ({x}, {y}) in probe '{probe}'", probe, (x, y))

@@ -1,0 +1,89 @@
+"""Names as students write them: `u_light_position` ~ `lightPos` ~ `uLightPosition`, and the --map overrides.
+
+A name is split into lower-case words (underscores and camelCase), a storage prefix (`u`,
+`v`, `a`, `in`, `out`…) dropped; two names are alike when their words are, a word standing
+for another that it abbreviates (`pos` for `position`, `dir` for `direction`).
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from pathlib import Path
+
+from ..errors import BadValue, UsageError
+
+try:
+    import tomllib
+except ModuleNotFoundError:  # Python 3.10
+    import tomli as tomllib
+
+#: the words a name may start with to say where it is stored, not what it is
+_PREFIXES = {"u", "v", "a", "i", "o", "f", "in", "out", "frag", "vs", "fs", "uni", "var"}
+#: abbreviations that are not a prefix of their word
+_SYNONYMS = {"colour": "color", "col": "color", "clr": "color", "norm": "normal", "nrm": "normal",
+             "lgt": "light", "pt": "point", "eye": "view", "camera": "view", "cam": "view",
+             "shine": "shininess", "shiny": "shininess", "exp": "shininess", "tex": "texture"}
+#: how alike two names must be for an input to be matched by name
+NAME_MATCH = 0.75
+
+
+def words(name: str) -> list[str]:
+    """The words of a name, lower case, its storage prefix dropped: ``uLightPos`` -> [light, pos]."""
+    parts = [p.lower() for chunk in re.split(r"[_\W]+", name) if chunk
+             for p in re.findall(r"[A-Z]+(?![a-z])|[A-Z]?[a-z]+|\d+", chunk)]
+    while len(parts) > 1 and parts[0] in _PREFIXES:
+        parts = parts[1:]
+    return [_SYNONYMS.get(p, p) for p in parts]
+
+
+def _same_word(a: str, b: str) -> bool:
+    short, long_ = sorted((a, b), key=len)
+    return short == long_ or (len(short) >= 3 and long_.startswith(short))
+
+
+def similarity(a: str, b: str) -> float:
+    """How alike two names are, 0 … 1: 1 the same words, 0.9 one abbreviates the other word by word,
+    0.85 one is the other's initials (``Ld``, ``light_diffuse``), else their letters' likeness
+    (difflib), scaled below 0.8."""
+    wa, wb = words(a), words(b)
+    if wa == wb:
+        return 1.0
+    if len(wa) == len(wb) and all(_same_word(x, y) for x, y in zip(wa, wb)):
+        return 0.9
+    for one, many in ((wa, wb), (wb, wa)):      # initials: Ld for light_diffuse
+        if len(one) == 1 and len(many) > 1 and one[0] == "".join(w[0] for w in many):
+            return 0.85
+    return 0.8 * difflib.SequenceMatcher(None, "".join(wa), "".join(wb)).ratio()
+
+
+def parse_maps(items: tuple[str, ...] | list[str], map_file: str | None = None) -> tuple[tuple[str, str], ...]:
+    """``--map PAPER=STUDENT`` (repeatable) over a ``--map-file`` (a TOML table ``paper = "student"``, at
+    the top or under ``[map]``); a --map wins over the file.
+
+    Raises:
+        BadValue: a --map without '=', an unreadable or malformed file, a name given twice.
+    """
+    out: dict[str, str] = {}
+    if map_file is not None:
+        try:
+            data = tomllib.loads(Path(map_file).read_text())
+        except OSError as e:
+            raise BadValue(f"--map-file {map_file}: {e.strerror or e}.") from None
+        except tomllib.TOMLDecodeError as e:
+            raise BadValue(f"--map-file {map_file}: not valid TOML: {e}") from None
+        table = data.get("map", data)
+        for paper, student in table.items():
+            if not isinstance(student, str):
+                raise BadValue(f"--map-file {map_file}: '{paper}' must name a variable as a string.")
+            out[paper] = student
+    given: set[str] = set()
+    for item in items:
+        paper, eq, student = (part.strip() for part in item.partition("="))
+        if not eq or not paper or not student:
+            raise BadValue(f"--map '{item}': give PAPER=STUDENT, e.g. --map u_light_direction=lightDir.")
+        if paper in given:
+            raise UsageError(f"--map {paper} is given twice.")
+        given.add(paper)
+        out[paper] = student
+    return tuple(out.items())

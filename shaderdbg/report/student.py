@@ -1,0 +1,137 @@
+"""A student's shader beside the paper: the mapping of names, GPU values beside paper values, the diagnosis; grading rows."""
+
+from __future__ import annotations
+
+from ..check.run import ShaderCheck, StepCheck
+from .data import number
+
+HOW = {"given": "given (--map)", "name": "by name", "value": "by value", "none": "not found"}
+
+
+def vector_text(v) -> str:
+    v = v if isinstance(v, list) else [v]
+    text = ", ".join(f"{c:.4g}" if isinstance(c, float) else str(c) for c in v)
+    return text if len(v) == 1 else f"({text})"
+
+
+def mapping_json(c: ShaderCheck) -> list[dict]:
+    corr = c.correspondence
+    if corr is None:
+        return []
+    return [{"paper": m.paper, "kind": m.kind, "student": m.student, "line": m.line, "how": m.how,
+             "score": round(m.score, 3)} for m in corr.rows]
+
+
+def values_json(s: StepCheck) -> list[dict]:
+    """The GPU value beside the paper's at the worst pixels of the step's worst probe."""
+    w = s.worst
+    if w is None:
+        return []
+    return [{"probe": w.probe, "x": x, "y": y, "gpu": [number(g) for g in gpu], "paper": [number(p) for p in paper]}
+            for x, y, gpu, paper in w.samples]
+
+
+def diagnosis_json(c: ShaderCheck) -> dict | None:
+    d = c.diagnosis
+    if d is None:
+        return None
+    return {"step": d.step, "student": d.student, "line": d.line, "kind": d.kind, "text": d.text,
+            "probe": d.probe, "pixel": list(d.pixel) if d.pixel else None}
+
+
+def student_json(c: ShaderCheck) -> dict:
+    """The keys a check of a student's shader adds to its shader entry in ``check --json``."""
+    return {"verdict": "pass" if c.passed else "fail", "mapping": mapping_json(c),
+            "ambiguities": list(c.correspondence.ambiguities) if c.correspondence else [],
+            "diagnosis": diagnosis_json(c)}
+
+
+def print_mapping(console, c: ShaderCheck) -> None:
+    """The mapping table: each paper input and step, the student's name for it, its line, how it was found."""
+    corr = c.correspondence
+    if corr is None:
+        return
+    from rich import box  # only where a person reads the output
+    from rich.table import Table
+    from rich.text import Text
+    table = Table(box=box.SIMPLE_HEAD, title=f"{c.shader}: its names for the paper of {c.against}",
+                  title_justify="left", pad_edge=False, collapse_padding=True)
+    for column in ("paper", "", "student", "line", "found"):
+        table.add_column(column, no_wrap=True)
+    for m in corr.rows:
+        found = Text(HOW[m.how], style="red" if m.how == "none" else "")
+        table.add_row(m.paper, m.kind, m.student or "—", str(m.line or "—"), found)
+    console.print(table)
+    for sentence in corr.ambiguities:
+        console.print(Text(f"ambiguous: {sentence}", style="yellow"))
+
+
+def print_values(console, c: ShaderCheck) -> None:
+    """Per step, the GPU value beside the paper's at the worst pixel of its worst probe scene."""
+    from rich import box  # only where a person reads the output
+    from rich.table import Table
+    table = Table(box=box.SIMPLE_HEAD, title="at each step's worst pixel (GL window coordinates)",
+                  title_justify="left", pad_edge=False, collapse_padding=True)
+    table.add_column("step", no_wrap=True)
+    table.add_column("probe, pixel", overflow="fold")
+    table.add_column("GPU", overflow="fold")
+    table.add_column("paper", overflow="fold")
+    for s in c.steps:
+        w = s.worst
+        if w is None or not w.samples:
+            continue
+        x, y, gpu, paper = w.samples[0]
+        table.add_row(s.variable, f"{w.probe} ({x}, {y})", vector_text(gpu), vector_text(paper))
+    console.print(table)
+
+
+def diagnosis_text(c: ShaderCheck) -> str | None:
+    d = c.diagnosis
+    if d is None:
+        return None
+    where = f" (line {d.line})" if d.line else ""
+    return f"diagnosis of `{d.step}`{where}: {d.text}."
+
+
+# -- grade ---------------------------------------------------------------------------------------
+
+
+def grade_row(submission: str, c: ShaderCheck | None, error: str | None = None) -> dict:
+    """One submission's row: compiled?, steps matched and passed, the first failure and its diagnosis."""
+    if c is None:
+        return {"submission": submission, "compiled": False, "matched": 0, "passed": 0, "steps": 0,
+                "score": 0, "max_score": 0, "verdict": "fail", "first_failure": None, "error": error}
+    corr = c.correspondence
+    matched = sum(1 for m in (corr.steps if corr else []) if m.how in ("value", "given")) if corr else len(c.steps)
+    passed = sum(s.passed for s in c.steps)
+    failed = c.first_failure
+    first = None
+    if failed is not None:
+        first = {"step": failed.variable, "student": failed.student or (failed.variable if failed.line else None),
+                 "line": failed.line, "diagnosis": c.diagnosis.text if c.diagnosis else failed.problem}
+    return {"submission": submission, "compiled": True, "matched": matched, "passed": passed,
+            "steps": len(c.steps), "score": passed, "max_score": len(c.steps),
+            "verdict": "pass" if c.passed else "fail", "first_failure": first, "error": error}
+
+
+def print_grades(console, rows: list[dict], against: str) -> None:
+    """The summary table: one row per submission."""
+    from rich import box  # only where a person reads the output
+    from rich.table import Table
+    from rich.text import Text
+    table = Table(box=box.SIMPLE_HEAD, title=f"{len(rows)} submissions against the paper of {against}",
+                  title_justify="left", pad_edge=False, collapse_padding=True)
+    for column in ("submission", "compiled", "matched", "passed", "first divergence"):
+        table.add_column(column, no_wrap=column != "first divergence", overflow="fold")
+    for r in rows:
+        if not r["compiled"]:
+            table.add_row(r["submission"], Text("no", style="bold red"), "—", "—", r["error"] or "")
+            continue
+        f = r["first_failure"]
+        first = "—" if f is None else (f"{f['step']} (line {f['line'] or '—'}): {f['diagnosis'] or 'differs'}")
+        passed = Text(f"{r['passed']}/{r['steps']}", style="green" if r["verdict"] == "pass" else "bold red")
+        table.add_row(r["submission"], "yes", f"{r['matched']}/{r['steps']}", passed, first)
+    console.print(table)
+    good = sum(r["verdict"] == "pass" for r in rows)
+    console.print(Text(f"{good} of {len(rows)} submissions pass every step.",
+                       style="green" if good == len(rows) else "bold red"))
