@@ -104,9 +104,9 @@ def _root(path: str) -> str:
     return path
 
 
-def interface(sh: Shader) -> dict[str, tuple[str, int]]:
-    """A shader's inputs and uniforms (samplers too): name -> (type, line), in declaration order."""
-    return {v.name: (v.full_type, v.line) for v in sh.info.variables if v.storage in ("in", "uniform")}
+def interface(sh: Shader) -> dict[str, tuple[str, int, str]]:
+    """A shader's inputs and uniforms (samplers too): name -> (type, line, storage), in declaration order."""
+    return {v.name: (v.full_type, v.line, v.storage) for v in sh.info.variables if v.storage in ("in", "uniform")}
 
 
 def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene],
@@ -193,12 +193,12 @@ def _by_name(inputs: dict[str, Match], own, theirs) -> None:
 
 
 def _assignments(free_paper, free_student, own, theirs) -> tuple[list[dict], list[str]]:
-    """Every assignment of the unmatched paper inputs to unmatched student inputs of the same type
-    (an input with no candidate stays unmatched); too many: none tried, and a sentence saying so."""
+    """Every assignment of the unmatched paper inputs to unmatched student inputs of the same type and
+    storage (an input with no candidate stays unmatched); too many: none tried, and a sentence saying so."""
     groups = []
-    for gtype in dict.fromkeys(own[p][0] for p in free_paper):
-        ps = [p for p in free_paper if own[p][0] == gtype]
-        ss = [s for s in free_student if theirs[s][0] == gtype]
+    for kind in dict.fromkeys((own[p][0], own[p][2]) for p in free_paper):
+        ps = [p for p in free_paper if (own[p][0], own[p][2]) == kind]
+        ss = [s for s in free_student if (theirs[s][0], theirs[s][2]) == kind]
         k = min(len(ps), len(ss))
         groups.append([dict(zip(chosen_p, perm)) for chosen_p in itertools.combinations(ps, k)
                        for perm in itertools.permutations(ss, k)] or [{}])

@@ -58,9 +58,9 @@ def grade(paths, against, maps, map_file, as_json):
 
     Example:
 
-        shaderdbg grade submissions/ --against diffuse
+        shaderdbg grade examples/lab --against diffuse
 
-        shaderdbg grade submissions/ --against phong --json
+        shaderdbg grade submissions/ --against blinn_phong --json
 
         shaderdbg grade a.frag b.frag --against diffuse --map u_light_direction=lightDir
     """

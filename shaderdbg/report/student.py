@@ -58,8 +58,11 @@ def print_mapping(console, c: ShaderCheck) -> None:
                   title_justify="left", pad_edge=False, collapse_padding=True)
     for column in ("paper", "", "student", "line", "found"):
         table.add_column(column, no_wrap=True)
+    inlined = corr.steps[-1].how in ("value", "given") if corr.steps else False    # the output agrees
     for m in corr.rows:
         found = Text(HOW[m.how], style="red" if m.how == "none" else "")
+        if m.how == "none" and m.kind == "step" and inlined:
+            found = Text("in an expression", style="yellow")
         table.add_row(m.paper, m.kind, m.student or "—", str(m.line or "—"), found)
     console.print(table)
     for sentence in corr.ambiguities:
