@@ -247,6 +247,9 @@ class Checker:
         self._traces, self._corr = {}, None
         if target.shader != name and stages.vertex is None and stages.fragment.legacy is None:
             self._correspond(target, stages, name, probes, evaluated)
+        if self._corr is not None:      # in the paper's order: a copy's own names do not place its steps
+            order = [m.paper for m in self._corr.steps]
+            steps = sorted(steps, key=lambda s: order.index(s.variable) if s.variable in order else len(order))
         results = [_step_check(stages, s, self._corr) for s in steps]
         self._renderer, stopped, kept = "", False, []
         for step in results:
@@ -266,6 +269,8 @@ class Checker:
             if d is not None and failed.line is None and d.student:     # judged as the nearest variable
                 failed.student, failed.line, failed.problem = d.student, d.line, None
                 self._check_step(stages, name, paper, probes, evaluated, failed, label)
+        if self._corr is not None:
+            self._corr.traces, self._corr.worked = {}, {}     # checked: a report (or a worker's reply) is light
         return out
 
     def _correspond(self, target: Target, stages: Stages, name: str, probes, evaluated) -> None:

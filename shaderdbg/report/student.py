@@ -1,4 +1,4 @@
-"""A student's shader beside the paper: the mapping of names, GPU values beside paper values, the diagnosis; grading rows."""
+"""A student's shader beside the paper: the mapping of names, GPU beside paper values, the diagnosis; grade rows."""
 
 from __future__ import annotations
 
@@ -111,7 +111,8 @@ def grade_row(submission: str, c: ShaderCheck | None, error: str | None = None) 
     first = None
     if failed is not None:
         first = {"step": failed.variable, "student": failed.student or (failed.variable if failed.line else None),
-                 "line": failed.line, "diagnosis": c.diagnosis.text if c.diagnosis else failed.problem}
+                 "line": failed.line, "diagnosis": c.diagnosis.text if c.diagnosis else failed.problem,
+                 "kind": c.diagnosis.kind if c.diagnosis else None}
     return {"submission": submission, "compiled": True, "matched": matched, "passed": passed,
             "steps": len(c.steps), "score": passed, "max_score": len(c.steps),
             "verdict": "pass" if c.passed else "fail", "first_failure": first, "error": error}

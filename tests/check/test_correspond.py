@@ -1,4 +1,4 @@
-"""Students' shaders on GL: their names matched to the paper's (by name, value or --map), planted bugs diagnosed, grade."""
+"""Students' shaders on GL: names matched to the paper's (by name, value or --map), planted bugs diagnosed, grade."""
 
 from __future__ import annotations
 
@@ -128,7 +128,8 @@ def test_steps_in_an_expression_pass_through_the_output_and_an_ambiguity_says_wh
 def test_map_overrides_what_is_found(gl, tmp_path):
     given = checked(student("diffuse_ab.frag"), "diffuse", "--map", "u_light_diffuse=a", "--map",
                     "u_material_diffuse=b")
-    assert mapping(given)["u_light_diffuse"] == ("a", "given") and mapping(given)["u_material_diffuse"] == ("b", "given")
+    assert mapping(given)["u_light_diffuse"] == ("a", "given")
+    assert mapping(given)["u_material_diffuse"] == ("b", "given")
     assert given["ambiguities"] == [] and given["verdict"] == "pass"
     f = tmp_path / "map.toml"
     f.write_text('n_dot_l = "n"\n')          # a wrong step given by hand is judged, and fails
@@ -162,6 +163,8 @@ def test_correspond_reuses_one_program_per_assignment(gl):
     ("diffuse_no_normalize.frag", "diffuse", "normal", "N", 13, "normalize",
      r"`N` is not unit length where the paper's `normal` is: length 11 at \(0, 0\) in probe 'long_normals' — a "
      r"missing normalize\(\)"),
+    ("diffuse_prefixed_no_normalize.frag", "diffuse", "normal", "n", 10, "normalize",      # found before frag_color
+     r"`n` is not unit length where the paper's `normal` is"),
     ("diffuse_flipped.frag", "diffuse", "light_dir", "L", 14, "negated", r"`L` is the negation of the paper's "
                                                                           r"`light_dir`"),
     ("diffuse_unclamped.frag", "diffuse", "n_dot_l", "NdotL", 15, "unclamped",
@@ -214,6 +217,7 @@ def test_grade_a_folder_one_row_per_submission(gl, tmp_path):
     assert bad["verdict"] == "fail" and bad["passed"] == 1 and bad["matched"] == 1      # light_dir only
     assert (bad["first_failure"]["step"], bad["first_failure"]["line"]) == ("normal", 13)
     assert "missing normalize()" in bad["first_failure"]["diagnosis"]
+    assert bad["first_failure"]["kind"] == "normalize"
     assert by["diffuse_ab.frag"]["verdict"] == "pass" and by["diffuse_ab.frag"]["matched"] == 3
     table = " ".join(run("grade", str(folder), "--against", "diffuse", code=1).stdout.split())
     assert "4 submissions against the paper of diffuse" in table and "2 of 4 submissions pass every step." in table
