@@ -302,8 +302,9 @@ def _width(frames: Frames, name: str, worked: dict) -> int | None:
 
 
 def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict) -> list[Match]:
-    """Each paper step's variable: given, else the one that agrees (its own name first, then the most
-    alike, then the first in source order), else one with its name (to be judged and fail)."""
+    """Each paper step's variable: given, else one with its name (judged as it is, right or wrong), else
+    the one that agrees (the most alike name first, then the first in source order), else one with a
+    name alike (to be judged and fail)."""
     first = next(iter(traces.values()))
     lines = candidates(first)
     frames = Frames(traces)
@@ -313,6 +314,10 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict)
             out.append(Match(step, "step", given[step], lines.get(given[step]), "given",
                              similarity(step, given[step])))
             continue
+        width = next(iter(worked.values())).runs(step)[-1].value.components
+        if step in lines and _width(frames, step, worked) == width:     # its own name: judged as it is
+            out.append(Match(step, "step", step, lines[step], "name", 1.0))
+            continue
         order = {n: i for i, n in enumerate(lines)}
         ranked = sorted(lines, key=lambda n: (n != step, -similarity(step, n), order[n]))
         found = next((n for n in ranked if agrees(frames, n, step, worked)), None)
@@ -320,7 +325,6 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict)
             how = "name" if found == step else "value"
             out.append(Match(step, "step", found, lines[found], how, similarity(step, found)))
             continue
-        width = next(iter(worked.values())).runs(step)[-1].value.components
         alike = next((n for n in ranked if similarity(step, n) >= 0.9 and _width(frames, n, worked) == width), None)
         out.append(Match(step, "step", alike, lines.get(alike), "name" if alike else "none",
                          similarity(step, alike) if alike else 0.0))

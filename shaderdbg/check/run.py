@@ -247,9 +247,8 @@ class Checker:
         self._traces, self._corr = {}, None
         if target.shader != name and stages.vertex is None and stages.fragment.legacy is None:
             self._correspond(target, stages, name, probes, evaluated)
-        if self._corr is not None:      # in the paper's order: a copy's own names do not place its steps
-            order = [m.paper for m in self._corr.steps]
-            steps = sorted(steps, key=lambda s: order.index(s.variable) if s.variable in order else len(order))
+        if self._corr is not None:
+            steps = sorted(steps, key=_student_order(self._corr))
         results = [_step_check(stages, s, self._corr) for s in steps]
         self._renderer, stopped, kept = "", False, []
         for step in results:
@@ -354,6 +353,16 @@ class Checker:
                                                                                         verdict)))
         if step.line is None and step.problem is None and self._corr is None:
             step.problem = f"not assigned in {_stage_shader(stages, step.stage).name}"
+
+
+def _student_order(corr):
+    """Steps in the copy's source order (the line of the variable found for each), a step without one
+    right after the paper's step before it."""
+    place, last = {}, 0
+    for i, m in enumerate(corr.steps):
+        last = m.line or last
+        place[m.paper] = (last, m.line is None, i)
+    return lambda s: place.get(s.variable, (1 << 30, True, 0))
 
 
 def _step_check(stages: Stages, s: NamedStep, corr) -> StepCheck:
