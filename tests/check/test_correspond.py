@@ -113,6 +113,20 @@ def test_a_correct_blinn_phong_with_a_helper_passes_with_the_right_mapping(gl):
     assert m["spec_power"] == ("sp", "value") and m["frag_color"] == ("FragColor", "value")
 
 
+@pytest.mark.parametrize("file, against, expected", [
+    ("bump_own_names.frag", "bump_map", {"u_normal_map": ("normalMap", "name"), "v_uv": ("texCoord", "value"),
+                                         "v_light_dir": ("lightTS", "value"), "v_eye_dir": ("eyeTS", "value"),
+                                         "bump_normal": ("bumped", "value"), "spec_power": ("ks", "value")}),
+    ("grayscale_own_names.frag", "grayscale", {"u_texture": ("image", "value"), "texel": ("px", "value"),
+                                               "gray": ("y", "value"), "frag_color": ("result", "value")}),
+])
+def test_a_correct_textured_shader_with_its_own_names_passes(gl, file, against, expected):
+    """Samplers are matched too (by value: the texture bound under the student's name)."""
+    out = checked(student(file), against)
+    assert out["verdict"] == "pass"
+    assert {p: m for p, m in mapping(out).items() if p in expected} == expected
+
+
 def test_steps_in_an_expression_pass_through_the_output_and_an_ambiguity_says_which_map_settles_it(gl):
     """a·b is Ld·Md either way round: the mapping says so, with the --map that settles it; the inlined steps are
     'in an expression', not failures."""
@@ -171,6 +185,9 @@ def test_correspond_reuses_one_program_per_assignment(gl):
      r"`NdotL` is not clamped where the paper clamps: -0\.\d+ at \(\d+, \d+\) in probe '\w+' where the paper has 0"),
     ("diffuse_doubled.frag", "diffuse", "diffuse", "result", 16, "factor",
      r"`result` is off by a factor of 2 from the paper's `diffuse`"),
+    ("bump_no_expansion.frag", "bump_map", "bump_normal", "c", 15, "half_range",
+     r"`c` is the paper's `bump_normal` at \(c \+ 1\)/2: the expansion c·2 − 1 \(of a texel into "
+     r"\[-1, 1\]\) is missing"),
     ("blinn_uses_phong.frag", "blinn_phong", "half_vector", "R", 27, "sibling",
      r"`R` is phong's `reflect_dir` where blinn_phong's `half_vector` belongs"),
 ])
