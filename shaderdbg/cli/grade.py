@@ -45,7 +45,11 @@ def submissions(paths: tuple[str, ...]) -> list[Path]:
                                                                 "should match.")
 @map_options
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON list of rows on stdout instead of the table.")
-def grade(paths, against, maps, map_file, as_json):
+@click.option("--junit-xml", type=click.Path(dir_okay=False), metavar="FILE",
+              help="Also write JUnit XML: a test suite per submission, a test case per step.")
+@click.option("--gradescope", type=click.Path(dir_okay=False), metavar="FILE",
+              help="Also write Gradescope's results.json: the score and a test per step.")
+def grade(paths, against, maps, map_file, as_json, junit_xml, gradescope):
     """Check every student's fragment shader in a folder against a paper, whatever it names things.
 
     Each .frag is checked as `check PATH --against NAME` does: its inputs,
@@ -53,8 +57,9 @@ def grade(paths, against, maps, map_file, as_json):
     step judged in every probe scene. One row per submission: did it
     compile, how many of the paper's steps were found and how many pass,
     the first step that diverges with its line and diagnosis. A shader that
-    does not compile costs its row, not the batch. Exit 1 when a submission
-    fails.
+    does not compile costs its row, not the batch. --junit-xml and
+    --gradescope also write what CI and Gradescope read. Exit 1 when a
+    submission fails.
 
     Example:
 
@@ -63,12 +68,14 @@ def grade(paths, against, maps, map_file, as_json):
         shaderdbg grade submissions/ --against blinn_phong --json
 
         shaderdbg grade a.frag b.frag --against diffuse --map u_light_direction=lightDir
+
+        shaderdbg grade submission/ --against diffuse --gradescope results/results.json --junit-xml grade.xml
     """
     from ..check.names import parse_maps  # loaded when the command runs: cold start-up
     from ..check.run import Checker
     from ..check.targets import Target, paper_name
     from ..pipeline.inspector import Inspector
-    from ..report import student
+    from ..report import grades, student
     paper_name(against, None)
     given = parse_maps(maps, map_file)
     files = submissions(paths)
@@ -82,9 +89,25 @@ def grade(paths, against, maps, map_file, as_json):
                 rows.append(student.grade_row(str(f), None, f"does not compile: {e.message}"))
             except ShaderDbgError as e:
                 rows.append(student.grade_row(str(f), None, e.message))
+    _write(junit_xml, lambda: grades.junit_xml(rows, against))
+    _write(gradescope, lambda: json.dumps(grades.gradescope(rows), indent=1))
     if as_json:
         click.echo(json.dumps(rows))
     else:
         student.print_grades(console(), rows, against)
     if any(r["verdict"] != "pass" for r in rows):
         sys.exit(1)     # the documented code: a check did not hold
+
+
+def _write(path: str | None, text) -> None:
+    """Write a report file (the text made only when asked for).
+
+    Raises:
+        UsageError: the file cannot be written.
+    """
+    if path is None:
+        return
+    try:
+        Path(path).write_text(text())
+    except OSError as e:
+        raise UsageError(f"cannot write {path}: {e.strerror or e}.") from None

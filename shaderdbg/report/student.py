@@ -103,7 +103,8 @@ def grade_row(submission: str, c: ShaderCheck | None, error: str | None = None) 
     """One submission's row: compiled?, steps matched and passed, the first failure and its diagnosis."""
     if c is None:
         return {"submission": submission, "compiled": False, "matched": 0, "passed": 0, "steps": 0,
-                "score": 0, "max_score": 0, "verdict": "fail", "first_failure": None, "error": error}
+                "score": 0, "max_score": 0, "verdict": "fail", "first_failure": None, "error": error,
+                "tests": [{"name": "compiles", "student": None, "line": None, "passed": False, "output": error}]}
     corr = c.correspondence
     matched = sum(1 for m in (corr.steps if corr else []) if m.how in ("value", "given")) if corr else len(c.steps)
     passed = sum(s.passed for s in c.steps)
@@ -113,9 +114,28 @@ def grade_row(submission: str, c: ShaderCheck | None, error: str | None = None) 
         first = {"step": failed.variable, "student": failed.student or (failed.variable if failed.line else None),
                  "line": failed.line, "diagnosis": c.diagnosis.text if c.diagnosis else failed.problem,
                  "kind": c.diagnosis.kind if c.diagnosis else None}
+    tests = [{"name": s.variable, "student": s.name if s.line else None, "line": s.line, "passed": s.passed,
+              "output": _step_output(c, s)} for s in c.steps]
     return {"submission": submission, "compiled": True, "matched": matched, "passed": passed,
             "steps": len(c.steps), "score": passed, "max_score": len(c.steps),
-            "verdict": "pass" if c.passed else "fail", "first_failure": first, "error": error}
+            "verdict": "pass" if c.passed else "fail", "first_failure": first, "error": error, "tests": tests}
+
+
+def _step_output(c: ShaderCheck, s: StepCheck) -> str:
+    """What a grader's test output says of one step: where it was found, and why it fails."""
+    where = f"`{s.name}` (line {s.line})" if s.line else "in an expression"
+    if s.passed:
+        return f"{s.variable}: {where}, within its budget in every probe scene"
+    if c.diagnosis is not None and c.diagnosis.step == s.variable:
+        return f"{s.variable}: {where}: {c.diagnosis.text}"
+    w = s.first_failure
+    if s.problem or w is None:
+        return f"{s.variable}: {s.problem or 'no value'}"
+    beside = ""
+    if w.samples:
+        x, y, gpu, paper = w.samples[0]
+        beside = f"; at ({x}, {y}) the GPU has {vector_text(gpu)}, the paper {vector_text(paper)}"
+    return f"{s.variable}: {where}: differs in probe '{w.probe}' at {len(w.verdict.failing)} pixels{beside}"
 
 
 def print_grades(console, rows: list[dict], against: str) -> None:

@@ -240,6 +240,29 @@ def test_grade_a_folder_one_row_per_submission(gl, tmp_path):
     assert "4 submissions against the paper of diffuse" in table and "2 of 4 submissions pass every step." in table
 
 
+def test_grade_writes_junit_xml_and_gradescope_results(gl, tmp_path):
+    """The JUnit XML parses, with a suite per submission and a failure where a step fails; results.json has
+    Gradescope's fields, and its score is the steps passed."""
+    import xml.etree.ElementTree as ET
+    files = [student("diffuse_own_names.frag"), student("diffuse_unclamped.frag")]
+    xml, results = tmp_path / "grade.xml", tmp_path / "results.json"
+    rows = json.loads(run("grade", *files, "--against", "diffuse", "--json", "--junit-xml", str(xml),
+                          "--gradescope", str(results), code=1).stdout)
+    root = ET.parse(xml).getroot()
+    assert root.tag == "testsuites" and (root.get("tests"), root.get("failures")) == ("10", "3")
+    suites = {Path(s.get("name")).name: s for s in root.findall("testsuite")}
+    assert [c.get("name") for c in suites["diffuse_own_names.frag"]] == ["normal", "light_dir", "n_dot_l", "diffuse",
+                                                                         "frag_color"]
+    assert not suites["diffuse_own_names.frag"].findall("testcase/failure")
+    failures = {c.get("name"): c.find("failure") for c in suites["diffuse_unclamped.frag"]}
+    assert failures["normal"] is None and "missing max(…, 0.0)" in failures["n_dot_l"].get("message")
+    out = json.loads(results.read_text())
+    assert out["score"] == sum(r["passed"] for r in rows) == 7
+    assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in out["tests"])
+    assert [t["status"] for t in out["tests"]].count("failed") == 3
+    assert next(t for t in out["tests"] if t["name"] == "diffuse_unclamped.frag: n_dot_l")["score"] == 0
+
+
 def test_grade_passes_when_every_submission_does(gl, tmp_path):
     result = run("grade", student("diffuse_own_names.frag"), student("diffuse_ab.frag"), "--against", "diffuse")
     assert "2 of 2 submissions pass every step." in " ".join(result.stdout.split())
