@@ -332,7 +332,7 @@ class Checker:
                 try:
                     captured = self._capture(stages, step, probe, hit)
                 except (UnknownVariable, NotInScope, NotCapturable) as e:
-                    step.problem = f"cannot be captured in {_stage_shader(stages, step.stage).name}: {e.message}"
+                    step.problem = _uncaptured(e, step, probe, name, _stage_shader(stages, step.stage).name)
                     continue
                 self._renderer = captured.renderer
                 worked = self._paper(name, paper, probe, stages, captured.source, evaluated)
@@ -353,6 +353,17 @@ class Checker:
                                                                                         verdict)))
         if step.line is None and step.problem is None and self._corr is None:
             step.problem = f"not assigned in {_stage_shader(stages, step.stage).name}"
+
+
+def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, shown: str) -> str:
+    """Why a step could not be captured; a probe scene's input the copy lacks is said to be the probe's
+    (no option the user passed names it)."""
+    if isinstance(e, UnknownVariable) and e.name != step.name:
+        alike = f" (did you mean {', '.join(e.matches)}?)" if e.matches else ""
+        return (f"{name}'s probe scene '{probe.name}' gives `{e.name}`, which {shown} does not declare{alike}; "
+                f"only a core fragment shader alone is matched by other names (a copy with a vertex stage, or "
+                f"in GLSL 1.x, keeps the bundled shader's)")
+    return f"cannot be captured in {shown}: {e.message}"
 
 
 def _student_order(corr):

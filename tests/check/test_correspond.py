@@ -103,6 +103,16 @@ def test_one_renamed_uniform_is_mapped_by_name_and_nothing_blames_an_option(gl, 
     assert {p: m for p, m in mapping(out).items() if m[1] != "name"} == {}
 
 
+def test_a_pair_copy_with_a_renamed_uniform_blames_the_probe_scene_not_an_option(gl, tmp_path):
+    path = tmp_path / "g.vert"
+    path.write_text(resources.bundled_text("gouraud.vert").replace("u_light_position", "u_lightPos"))
+    result = run("check", str(path), "--against", "gouraud", "--json", code=1)
+    problem = json.loads(result.stdout)["shaders"][0]["first_failure"]["problem"]
+    assert "--set" not in problem and "--vary" not in problem
+    assert re.search(r"gouraud's probe scene '\w+' gives `u_light_position`, which .*g\.vert does not declare "
+                     r"\(did you mean u_lightPos", problem)
+
+
 def test_a_correct_blinn_phong_with_a_helper_passes_with_the_right_mapping(gl):
     out = checked(student("blinn_own_names.frag"), "blinn_phong")
     assert out["verdict"] == "pass"
