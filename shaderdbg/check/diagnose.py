@@ -3,7 +3,8 @@
 A step that fails is set beside its paper value transformed the ways a lab's shaders go wrong:
 normalized (the student's is not unit length), negated, clamped at 0 (or not), at (c + 1)/2
 (a texel's expansion forgotten), scaled by a constant, or another paper step altogether (two
-vectors swapped; Phong's R·V for Blinn-Phong's N·H, through the sibling paper). The first
+vectors swapped; Phong's R·V for Blinn-Phong's N·H, through the sibling paper); or right in some
+probe scenes only (a constant where the paper reads a uniform that a probe changes). The first
 transform under which a student variable agrees with the paper, loosely (1e-3 relative),
 names the mistake; without one, the nearest variable and its values beside the paper's.
 """
@@ -16,7 +17,7 @@ import numpy as np
 
 from ..compare import paper as papers
 from .correspond import Frames, candidates
-from .names import similarity
+from .names import NAME_MATCH, similarity
 
 #: bundled papers that compute the same scene another way: a student's step may follow the other
 SIBLINGS = {"blinn_phong": "phong", "phong": "blinn_phong"}
@@ -31,7 +32,7 @@ class Diagnosis:
     Attributes:
         step: the paper step; student, line: the student's variable it was set beside, and its line.
         kind: "normalize", "negated", "unclamped", "clamped", "half_range", "factor", "other_step",
-            "sibling" or "nearest".
+            "sibling", "probes" (right in some probe scenes only) or "nearest".
         text: one sentence.
         probe, pixel: where it shows best.
     """
@@ -153,6 +154,8 @@ def diagnose(check, corr) -> Diagnosis | None:
         found = _explain(s, name, step)
         if found is None:
             found = _other_step(frames, name, step, corr)
+        if found is None and (name == own or similarity(step, name) >= NAME_MATCH):
+            found = _some_probes(frames, name, step, corr, check.probes)
         if found is not None:
             kind, text, i = found
             probe, x, y = s.at(i) if i is not None and i < len(s.where) else (None, None, None)
@@ -163,8 +166,9 @@ def diagnose(check, corr) -> Diagnosis | None:
 def _other_step(frames: Frames, name: str, step: str, corr):
     """A student variable that holds another paper step (its own paper's, or the sibling paper's)."""
     first = next(iter(corr.worked.values()))
+    placed = {m.paper for m in corr.steps if m.how in ("value", "given")}
     for other in first.steps:
-        if other == step:
+        if other == step or other in placed:       # that value is where it belongs already
             continue
         s = _Sample(frames, name, step, corr.worked, lambda steps, o=other: steps.runs(o)[-1])
         mine = _Sample(frames, name, step, corr.worked)
@@ -180,6 +184,21 @@ def _other_step(frames: Frames, name: str, step: str, corr):
                 return ("sibling", f"`{name}` is {sibling}'s `{other}` where {corr.against}'s `{step}` belongs",
                         None)
     return None
+
+
+def _some_probes(frames: Frames, name: str, step: str, corr, probes):
+    """A variable right in some probe scenes and wrong in others: the probes' notes say what differs
+    there (a constant where the paper reads a uniform the probe changes, a case left out)."""
+    right = {p: _Sample(frames, name, step, {p: w}) for p, w in corr.worked.items()}
+    good = [p for p, s in right.items() if s and s.close(s.a)]
+    bad = [p for p, s in right.items() if s and not s.close(s.a)]
+    if not good or not bad:
+        return None
+    notes = {p.name: p.note for p in probes}
+    said = "; ".join(f"'{p}'" + (f" ({notes[p]})" if notes.get(p) else "") for p in bad)
+    probe_s = "probe" if len(good) == 1 else "probes"
+    return ("probes", f"`{name}` agrees with the paper's `{step}` in {probe_s} {', '.join(repr(p) for p in good)} "
+            f"but not in {said}", None)
 
 
 def _nearest(frames: Frames, ranked: list[str], lines: dict, step: str, corr) -> Diagnosis | None:

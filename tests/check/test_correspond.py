@@ -198,6 +198,9 @@ def test_correspond_reuses_one_program_per_assignment(gl):
     ("bump_no_expansion.frag", "bump_map", "bump_normal", "c", 15, "half_range",
      r"`c` is the paper's `bump_normal` at \(c \+ 1\)/2: the expansion c·2 − 1 \(of a texel into "
      r"\[-1, 1\]\) is missing"),
+    ("blinn_constant_shininess.frag", "blinn_phong", "spec_power", "sp", 31, "probes",
+     r"`sp` agrees with the paper's `spec_power` in probes 'default', .* but not in 'shininess_8' \(the lab's broad "
+     r"highlight\); 'shininess_128'"),
     ("blinn_uses_phong.frag", "blinn_phong", "half_vector", "R", 27, "sibling",
      r"`R` is phong's `reflect_dir` where blinn_phong's `half_vector` belongs"),
 ])
