@@ -215,7 +215,7 @@ def test_a_planted_bug_fails_at_its_line_with_its_diagnosis(gl, file, against, s
     first = next(s for s in out["steps"] if s["step"] == step)
     assert first["verdict"] == "fail" and first["values"]
     worst = first["values"][0]
-    assert not np.allclose(worst["gpu"], worst["paper"], rtol=1e-4)
+    assert not np.allclose(worst["gpu"], worst["paper"], rtol=1e-4, atol=0)
 
 
 def test_the_diagnosis_is_said_in_words(gl):
