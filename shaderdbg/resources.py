@@ -37,6 +37,13 @@ def bundled_shaders() -> dict[str, str]:
     return out
 
 
+@functools.cache
+def bundled_vertex_shaders() -> list[str]:
+    """The bundled vertex shaders' names (``gouraud`` for ``gouraud.vert``)."""
+    return sorted(Path(f.name).stem for f in resources.files("shaderdbg.shaders").iterdir()
+                  if f.name.endswith(".vert"))
+
+
 def _paired_fragment(scene_text: str) -> str | None:
     """The fragment shader a scene file names (its ``shader`` key's file name), if any."""
     try:
@@ -62,11 +69,12 @@ def bundled_text(filename: str) -> str | None:
     return f.read_text() if f.is_file() else None
 
 
-def load_shader(spec: str | Path) -> tuple[str, str, bool]:
+def load_shader(spec: str | Path, stage: str | None = None) -> tuple[str, str, bool]:
     """Find a shader by path or by bundled name.
 
     Args:
         spec: a file path, or the name of a bundled shader (``blinn_phong``).
+        stage: "vertex": a bundled name means its vertex stage (``gouraud`` is ``gouraud.vert``).
 
     Returns:
         (display name, source text, whether it is bundled).
@@ -75,13 +83,31 @@ def load_shader(spec: str | Path) -> tuple[str, str, bool]:
         ShaderNotFound: neither a readable file nor a bundled name.
     """
     path = Path(spec)
-    if path.is_file():
-        try:
-            return str(spec), path.read_text(), False
-        except (OSError, UnicodeDecodeError) as e:
-            raise ShaderNotFound(f"cannot read shader file '{spec}': {e}") from None
     bundled = bundled_shaders()
     name = str(spec)
+    try:
+        is_file, exists = path.is_file(), path.exists()
+    except OSError:        # a name too long for the file system, a path through a non-folder
+        is_file = exists = False
+    if is_file:
+        try:
+            text = path.read_text()
+        except (OSError, UnicodeDecodeError) as e:
+            raise ShaderNotFound(f"cannot read shader file '{spec}': {e}") from None
+        if not text.strip():
+            raise ShaderNotFound(f"shader file '{spec}' is empty.")
+        return str(spec), text, False
+    if stage == "vertex" and not exists:
+        stem = name[: -len(".vert")] if name.endswith(".vert") else name
+        text = bundled_text(f"{stem}.vert") if "/" not in stem and stem else None
+        if text is not None:
+            return f"{stem}.vert", text, True
+        if stem in bundled:
+            raise ShaderNotFound(f"the bundled shader '{stem}' has no vertex stage (no {stem}.vert); "
+                                 f"bundled vertex shaders: {', '.join(bundled_vertex_shaders())}.")
+    if exists and name not in bundled:
+        what = "a folder" if path.is_dir() else "a device or other special file"
+        raise ShaderNotFound(f"'{spec}' is not a shader file: it is {what}.")
     if name in bundled:
         return name, bundled_text(bundled[name]), True
     if path.suffix in SHADER_SUFFIXES or "/" in name:

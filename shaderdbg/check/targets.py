@@ -209,7 +209,7 @@ def paper_inputs(name: str, probe: ProbeScene) -> StageInputs:
     """
     own = bundled_stages(name)
     vstage, f_spec = prepare_vertex(own.vertex, own.fragment.info, probe.spec, probe.mesh or "quad",
-                                    probe.detail or 16, probe.vertices, own.fragment.name)
+                                    16 if probe.detail is None else probe.detail, probe.vertices, own.fragment.name)
     scene = resolve(own.fragment.info, f_spec)
     for path in [p for p, b in scene.bindings.items() if b.variable.storage == "in"]:
         del scene.bindings[path]      # interpolated from the vertex stage

@@ -10,6 +10,7 @@ import sys
 
 import click
 
+from .. import guard
 from . import grade, inspect, measure, paper, serve, trace
 from .common import COLOR, ErrorsToExitCodes, click_error
 
@@ -24,7 +25,8 @@ def cli(color):
 
     Every command takes a shader as a file path or a bundled shader's name
     (see `shaderdbg shaders`). Exit codes: 0 ok, 1 a check did not hold,
-    2 usage, 3 no GL context, 4 the shader is at fault.
+    2 usage, 3 no GL context, 4 the shader is at fault, 5 the GL driver
+    crashed or hung on it.
 
     Example:
 
@@ -42,6 +44,7 @@ for command in (inspect.inspect, inspect.vars_command, inspect.shaders, inspect.
 def main() -> None:
     """The console script. Exits without tearing down the interpreter and the GL context
     (a third of a cold run's time); output is flushed first."""
+    guard.allow()
     try:
         # without standalone mode, click returns a command's ctx.exit(code) as the value
         returned = cli(standalone_mode=False)

@@ -6,13 +6,23 @@ import sys
 
 import click
 
-from .. import resources
+from .. import guard, resources
 from ..errors import CompileError, ShaderDbgError, UsageError
 from ..scene.spec import parse_assignment
 
 DEFAULT_SHADER = "blinn_phong"
 EXIT_CODES = {0: "ok", 1: "a check did not hold", 2: "usage: a bad option, name, value or file",
-              3: "no GL context could be made", 4: "the shader is at fault (does not compile or link)"}
+              3: "no GL context could be made", 4: "the shader is at fault (does not compile or link)",
+              5: "the GL driver crashed or hung on the shader (--timeout)"}
+
+
+def timeout_option(command):
+    """--timeout: how long the GL work may take, watched from a second process (``guard``)."""
+    return click.option("--timeout", type=click.FloatRange(min=0), default=guard.DEFAULT_TIMEOUT,
+                        show_default=True, metavar="SECONDS",
+                        help="Give the GL driver this long, watched from a second process; a driver "
+                             "that crashes or hangs on the shader is then a one-line error (exit 5). "
+                             "0: no watch.")(command)
 
 
 #: --color: "auto" (styles at a terminal, colours unless NO_COLOR), "always", "never" (no styling at all)
@@ -44,7 +54,7 @@ def fail(err: ShaderDbgError) -> None:
 
 def _source_of(path: str) -> str | None:
     try:
-        return resources.load_shader(path)[1]
+        return resources.load_shader(path, "vertex" if str(path).endswith(".vert") else None)[1]
     except ShaderDbgError:
         return None
 
@@ -76,8 +86,12 @@ class ErrorsToExitCodes(click.Group):
         sys.exit(returned if isinstance(returned, int) else 0)
 
     def invoke(self, ctx):
+        import warnings
         try:
-            return super().invoke(ctx)
+            with warnings.catch_warnings():
+                # floating-point warnings (a user's Inf or NaN in numpy) are no message of ours
+                warnings.simplefilter("ignore", RuntimeWarning)
+                return super().invoke(ctx)
         except ShaderDbgError as e:
             fail(e)
 

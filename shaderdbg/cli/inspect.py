@@ -6,7 +6,7 @@ import json
 
 import click
 
-from .. import resources
+from .. import guard, resources
 from ..decode.encodings import ENCODINGS, parse_range
 from ..errors import UsageError
 from ..pipeline.inspector import Inspector
@@ -16,7 +16,7 @@ from ..report.files import check_writable
 from ..scene.geometry import MESHES
 from ..scene.spec import parse_point
 from ..scene.starter import copy_bundled
-from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options
+from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options, timeout_option
 
 
 @click.command()
@@ -53,9 +53,10 @@ from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options
 @click.option("--precision", metavar="mediump=fp16", help="Round every mediump (and default-precision) float "
               "operation to half precision, as a phone's 16-bit GPU would; the report says how far it moved.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
+@timeout_option
 def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, size, at, image, force,
             encoding, range_text, hazards, renderer, vert, mesh, detail, vertex_lists, stage, scene_file,
-            paper, precision, as_json):
+            paper, precision, as_json, timeout):
     """Show VARIABLE's value at every pixel, every other input held constant.
 
     VARIABLE is a variable, a GLSL path (u_lights[1].color, n.xy) or an
@@ -86,6 +87,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
             raise UsageError("--hit all reads a trace of the fragment stage; it does not take --vert yet.")
     if image:
         check_writable(image, force)
+    guard.run_guarded(timeout)
     if shader is None and scene_file is None and vert is None:
         shader = DEFAULT_SHADER
         if variable in resources.bundled_shaders():   # `inspect diffuse`: the variable, not the shader diffuse

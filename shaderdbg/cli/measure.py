@@ -11,7 +11,8 @@ from ..pipeline.inspector import Inspector
 from ..report import data as report
 from ..report.files import check_writable
 from ..scene.spec import parse_point, parse_size
-from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options
+from .. import guard
+from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options, timeout_option
 
 RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                         help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
@@ -27,7 +28,8 @@ RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]
 @click.option("--force", is_flag=True, help="Let --image replace a file that shaderdbg did not write.")
 @RENDERER
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a table.")
-def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, force, renderer, as_json):
+@timeout_option
+def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, force, renderer, as_json, timeout):
     """Map where the shader's maths is undefined, and where NaN or Inf appear.
 
     Every call to pow, sqrt, inversesqrt, log, log2, normalize, asin, acos,
@@ -50,6 +52,7 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
     if image:
         check_writable(image, force)
     points = [parse_point(p) for p in at]
+    guard.run_guarded(timeout)
     insp = Inspector(renderer).hazard_map(shader, **scene_kwargs(sets, vary, vary_y, texture, size),
                                           at=points or None, scene=scene_file)
     if image:

@@ -285,7 +285,7 @@ def texture(pixels: np.ndarray, uv) -> Approx:
     """texture(sampler2D, uv) with linear filtering and repeat wrapping, on RGBA8 texels.
 
     Args:
-        pixels: (Ht, Wt, 4) uint8, row 0 the texture's bottom row (t = 0), as GL stores it.
+        pixels: (Ht, Wt, 4) uint8 (or uint16: RGBA16), row 0 the texture's bottom row (t = 0), as GL stores it.
         uv: texture coordinates (H, W, 2).
 
     Returns:
@@ -293,7 +293,8 @@ def texture(pixels: np.ndarray, uv) -> Approx:
     """
     uv = lift(uv)
     th, tw = pixels.shape[:2]
-    texels = pixels.astype(np.float64) / 255.0
+    levels = 65535.0 if pixels.dtype == np.uint16 else 255.0     # a 16-bit image is an RGBA16 texture
+    texels = pixels.astype(np.float64) / levels
     x, y = uv.value[..., 0] * tw - 0.5, uv.value[..., 1] * th - 0.5
     x0, y0 = np.floor(x), np.floor(y)
     fx, fy = x - x0, y - y0
@@ -308,7 +309,7 @@ def texture(pixels: np.ndarray, uv) -> Approx:
     spread = _norm(near.max(axis=0) - near.min(axis=0))
     blended = (fx != 0) | (fy != 0)
     fine = np.isin(fx, (0.0, 0.5)) & np.isin(fy, (0.0, 0.5))
-    filtering = np.where(blended, 1.0 / 255 + np.where(fine, 0.0, SUBTEXEL * spread), 0.0)
+    filtering = np.where(blended, 1.0 / levels + np.where(fine, 0.0, SUBTEXEL * spread), 0.0)
     moved = uv.err * (tw + th) * spread
     err = _rounding(v, 1.0) + filtering + moved
     return Approx(v, err, _norm(v), uv.ops | {"texture"})

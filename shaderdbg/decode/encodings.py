@@ -23,7 +23,7 @@ class Flag(enum.IntEnum):
     NAN_LOST = 4        #: a NaN the target could not hold
     INF_LOST = 5        #: an infinity the target could not hold
     FLUSHED = 6         #: a nonzero value that came back 0
-    ROUNDED = 7         #: an integer the float32 target cannot hold exactly
+    ROUNDED = 7         #: an integer a float target cannot hold exactly (no encoding flags it now)
 
     @property
     def label(self) -> str:
@@ -56,6 +56,8 @@ class Encoding:
         range: (low, high) of the values promised; None: every value of the type.
         step_abs: the largest absolute error within the promise (None: exact).
         step_rel: the largest relative error within the promise (None: not relative).
+        split_integers: an int or uint component travels as two floats, its high and low
+            16 bits (float32: exact over the whole range).
     """
 
     name: str
@@ -69,6 +71,7 @@ class Encoding:
     step_abs: float | None = None
     step_rel: float | None = None
     plain: str = ""
+    split_integers: bool = False
 
     def sentence(self) -> str:
         """The promise in one plain sentence, for a person reading a report."""
@@ -81,7 +84,11 @@ class Encoding:
 
     def texels(self, gtype: GlslType) -> int:
         """How many value texels a value of `gtype` takes (one value target each, 4 per draw)."""
-        return -(-gtype.components // self.per_texel)
+        floats = gtype.components * (2 if self._splits(gtype) else 1)
+        return -(-floats // self.per_texel)
+
+    def _splits(self, gtype: GlslType) -> bool:
+        return self.split_integers and gtype.kind in ("int", "uint")
 
     def uniforms(self) -> dict:
         """The GL uniforms the encoding's GLSL reads (name -> value)."""
@@ -97,6 +104,10 @@ class Encoding:
         Returns:
             values (H, W, C) in the kind's numpy dtype, and their 32-bit patterns (H, W, C) uint32.
         """
+        if self._splits(gtype):
+            halves = raw[..., : 2 * gtype.components].astype(np.float64).reshape(raw.shape[:-1] + (gtype.components, 2))
+            bits = (halves[..., 0].astype(np.uint32) << np.uint32(16)) | halves[..., 1].astype(np.uint32)
+            return _from_bits(bits, gtype)
         return _from_floats(raw[..., : gtype.components].astype(np.float32, copy=False), gtype)
 
     def flags(self, codes: np.ndarray, values: np.ndarray) -> np.ndarray:
@@ -243,8 +254,9 @@ def _from_floats(floats: np.ndarray, gtype: GlslType) -> tuple[np.ndarray, np.nd
 ENCODINGS: dict[str, Encoding] = {
     "float32": Encoding(
         "float32", ("flags", "float_targets", "encode_float32"), "f4", exact=True, flagged=True,
-        promise="the float32 value: ±0, ±Inf and NaN kept (NaN payloads not promised); integers "
-                "exact up to 2^24 (beyond, flagged rounded); a subnormal the target flushes is flagged",
+        split_integers=True,
+        promise="the float32 value: ±0, ±Inf and NaN kept (NaN payloads not promised); ints and uints "
+                "exact over their whole range; a subnormal the target flushes is flagged",
         plain="The values are exact: each is the float32 the shader computed (anything it could not "
               "bring back whole is flagged)."),
     "bits": BitsEncoding(

@@ -1,5 +1,6 @@
 // Encoding half: each component as a 16-bit float in RGBA16F targets (float_targets.glsl).
 // The target converts (llvmpipe: toward zero, finite overflow to ±65504).
+bool _sdbg_split_integers() { return false; }
 vec4 _sdbg_map(vec4 v) { return v; }
 
 uvec4 _sdbg_flags4(uvec4 b, uint kind) {

@@ -2,6 +2,7 @@
 // (float_targets.glsl); the target clamps to [0, 1] and rounds to 1/255.
 uniform vec2 _sdbg_range;   // (LO, HI)
 
+bool _sdbg_split_integers() { return false; }
 vec4 _sdbg_map(vec4 v) { return (v - _sdbg_range.x) / (_sdbg_range.y - _sdbg_range.x); }
 
 uvec4 _sdbg_flags4(uvec4 b, uint kind) {

@@ -128,7 +128,8 @@ def plan(info: ShaderInfo) -> HazardPlan:
     # variable checks first: a wrap's "{ " must open before a call inside the statement is renamed
     for var in info.variables:
         gtype = glsl_type(var.type)
-        if gtype is None or gtype.kind != "float" or var.array or var.storage in ("in", "uniform", "const"):
+        if (gtype is None or gtype.kind != "float" or var.array or var.storage in ("in", "uniform", "const")
+                or "const" in var.qualifier.split()):      # a const local: a constant expression
             continue
         for site in var.assignments:
             if site.kind == "entry":
@@ -154,10 +155,19 @@ def plan(info: ShaderInfo) -> HazardPlan:
     return HazardPlan(sites, Extension(edits, runtime_glsl(), "    _sdbg_hz_emit();"))
 
 
-def _walk(node, data: bytes, function: str, user_functions, add, edits) -> None:
-    """Pre-order, so that an outer call's insertions come before an inner one's at the same byte."""
-    if node.type in _SKIP or (node.type == "local_declaration" and _is_const(node, data)):
-        return
+def _walk(root, data: bytes, function: str, user_functions, add, edits) -> None:
+    """Pre-order, so that an outer call's insertions come before an inner one's at the same byte;
+    with a stack, not recursion (a shader may nest deeper than Python's recursion limit)."""
+    stack = [root]
+    while stack:
+        node = stack.pop()
+        if node.type in _SKIP or (node.type == "local_declaration" and _is_const(node, data)):
+            continue
+        _visit(node, data, function, user_functions, add, edits)
+        stack.extend(reversed(node.children))
+
+
+def _visit(node, data: bytes, function: str, user_functions, add, edits) -> None:
     if node.type == "function_call":
         callee = node.child_by_field_name("function")
         args = node.child_by_field_name("arguments")
@@ -178,8 +188,6 @@ def _walk(node, data: bytes, function: str, user_functions, add, edits) -> None:
                     _short(data[node.start_byte:node.end_byte]))
             edits.append((right.start_byte, right.start_byte, f"_sdbg_hz_den({k}u, "))
             edits.append((right.end_byte, right.end_byte, ")"))
-    for child in node.children:
-        _walk(child, data, function, user_functions, add, edits)
 
 
 def _is_const(node, data: bytes) -> bool:

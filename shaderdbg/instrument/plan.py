@@ -16,6 +16,7 @@ _PATH_RE = re.compile(r"^\s*([A-Za-z_]\w*)((?:\s*(?:\.\s*[A-Za-z_]\w*|\[\s*\w+\s
 _PART_RE = re.compile(r"\.\s*([A-Za-z_]\w*)|\[\s*(\w+)\s*\]")
 _SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
 _HELD = {"in", "uniform"}
+MAX_HIT = 2 ** 32 - 1
 #: built-ins that the shader writes: captured when main returns
 BUILTIN_OUTPUTS = {"gl_Position", "gl_PointSize", "gl_ClipDistance", "gl_FragDepth"}
 
@@ -63,8 +64,8 @@ def plan_capture(info: ShaderInfo, probe: Probe) -> CapturePlan:
         UnknownVariable, NotInScope, NoStatement, NotCapturable, UsageError: a probe that
             cannot be placed, saying why and what to do instead.
     """
-    if probe.hit is not None and probe.hit < 1:
-        raise BadValue(f"--hit must be 1 or more (got {probe.hit}).")
+    if probe.hit is not None and not 1 <= probe.hit <= MAX_HIT:
+        raise BadValue(f"--hit must be 1 to {MAX_HIT} (got {probe.hit}): the hit count is a uint.")
     path = _PATH_RE.match(probe.expression)
     if probe.line is not None:
         return _plan_at_line(info, probe, path)
@@ -85,6 +86,8 @@ def plan_capture(info: ShaderInfo, probe: Probe) -> CapturePlan:
     if not sites:
         raise UsageError(f"'{var.name}' ({var.where}, line {var.line}) is never assigned; "
                          f"choose a --line to capture it at.")
+    if probe.function is None:
+        when += _elsewhere(info, var)
     return CapturePlan(probe, var, gtype, sites, when)
 
 
@@ -147,6 +150,8 @@ def _plan_expression(info: ShaderInfo, probe: Probe) -> CapturePlan:
 def _choose_variable(info: ShaderInfo, name: str, function: str | None) -> Variable | None:
     found = info.named(name)
     if function is not None:
+        if info.function(function) is None:
+            raise UnknownVariable(function, [f.name for f in info.functions], what="function for --function")
         found = [v for v in found if v.function == function]
     if not found:
         if name.startswith("gl_"):
@@ -154,10 +159,23 @@ def _choose_variable(info: ShaderInfo, name: str, function: str | None) -> Varia
         raise UnknownVariable(name, [v.name for v in info.variables]
                               + [f"{v.name}.{f[0]}" for v in info.globals for f in info.structs.get(v.type, [])])
     if len(found) > 1:
+        in_main = [v for v in found if v.function == "main"]
+        if function is None and len(in_main) == 1:
+            return in_main[0]       # main's, by default; the plan says where else it is declared
         where = "; ".join(f"{v.where} line {v.line}" for v in found)
         raise UsageError(f"'{name}' is declared {len(found)} times ({where}); "
                          f"pick one with --line or --function.")
     return found[0]
+
+
+def _elsewhere(info: ShaderInfo, var: Variable) -> str:
+    """Where else the chosen variable's name is declared, for the plan's words ('' if nowhere)."""
+    others = [v for v in info.named(var.name) if v is not var]
+    if not others:
+        return ""
+    where = "; ".join(f"{v.where} line {v.line}" + (f" (--function {v.function})" if v.function else "")
+                      for v in others)
+    return f"; main()'s {var.name}, also declared in {where}"
 
 
 def path_type(info: ShaderInfo, var: Variable, name: str, rest: str) -> GlslType | None:
@@ -172,19 +190,23 @@ def path_type(info: ShaderInfo, var: Variable, name: str, rest: str) -> GlslType
     type_name, array, shown = var.type, list(var.array), name
     for field_name, index in _PART_RE.findall(rest):
         if index:
-            shown += f"[{index}]"
             if array:
+                _in_range(shown, index, array[0], "element")
+                shown += f"[{index}]"
                 array.pop(0)
                 continue
             t = glsl_type(type_name)
             if t is None:
                 return None
             if t.is_matrix:
+                _in_range(shown, index, str(t.columns), "column")
                 type_name = f"vec{t.rows}"
             elif t.rows > 1:
+                _in_range(shown, index, str(t.rows), "component")
                 type_name = t.kind
             else:
-                raise NotCapturable(f"'{shown}' indexes a scalar of type {t.name}.")
+                raise NotCapturable(f"'{shown}[{index}]' indexes a scalar of type {t.name}.")
+            shown += f"[{index}]"
             continue
         shown += f".{field_name}"
         if array:
@@ -206,8 +228,11 @@ def path_type(info: ShaderInfo, var: Variable, name: str, rest: str) -> GlslType
         type_name = t.kind if len(field_name) == 1 else f"{prefix}vec{len(field_name)}"
     if array:
         n = array[0]
+        if not n:
+            raise NotCapturable(f"'{shown}' is an array of {type_name} sized by its initializer; "
+                                f"name an element: {shown}[0], {shown}[1], ….")
         last = f"{shown}[{int(n) - 1}]" if n.isdigit() else f"{shown}[{n} - 1]"
-        raise NotCapturable(f"'{shown}' is an array of {n or '?'} {type_name}; name an element: "
+        raise NotCapturable(f"'{shown}' is an array of {n} {type_name}; name an element: "
                             f"{shown}[0] … {last}.")
     if type_name in info.structs:
         fields = ", ".join(f"{shown}.{f[0]}" for f in info.structs[type_name])
@@ -216,6 +241,18 @@ def path_type(info: ShaderInfo, var: Variable, name: str, rest: str) -> GlslType
         raise NotCapturable(f"'{shown}' is a {type_name}; capture a lookup instead, "
                             f"e.g. \"texture({shown}, uv)\" at a --line.")
     return glsl_type(type_name)
+
+
+def _in_range(shown: str, index: str, size: str, what: str) -> None:
+    """An index written as a number must be inside a size written as a number.
+
+    Raises:
+        BadValue: out of range, with the range.
+    """
+    if index.isdigit() and size.isdigit() and int(index) >= int(size):
+        n = int(size)
+        raise BadValue(f"'{shown}[{index}]' is out of range: '{shown}' has {n} {what}{'s' if n != 1 else ''} "
+                       f"({shown}[0] … {shown}[{n - 1}]).")
 
 
 def leaf_paths(info: ShaderInfo, var: Variable, limit: int = 256) -> list[tuple[str, GlslType]]:

@@ -75,6 +75,11 @@ class _Translator:
         """Edit one node; True when it was replaced whole (its children are done)."""
         t = node.type
         if t == "preproc_version":
+            written = self.text(node).strip()
+            if not re.fullmatch(r"#[ \t]*version[ \t]+(100|110|120|130|140|150)([ \t]+\w+)?", written):
+                # the driver's word on a version line the translation would replace
+                raise _Fault(node.start_point[0] + 1, f"'{written}' is not a #version this shader can have "
+                                                      f"(GLSL 1.10 to 1.50: #version 110, 120, …)")
             self.use("#version", "version", node, CORE_VERSION)
             self.edits.append((node.start_byte, node.end_byte, CORE_VERSION))
             return True

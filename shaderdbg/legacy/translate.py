@@ -55,6 +55,16 @@ def translate(source: str, stage: str = "fragment", name: str = "<shader>",
     info = parse(source)
     if info.version is not None and (info.version >= 330 or info.version_profile == "es"):
         return None
+    if info.version in (None, 110, 120):
+        for var in info.globals:
+            words = re.sub(r"layout\s*\([^)]*\)", " ", var.qualifier).split()
+            if var.block is None and ({"in", "out"} & set(words)):
+                word = "in" if "in" in words else "out"
+                version = f"GLSL {info.version / 100:.2f}" if info.version else "GLSL 1.10 (no #version)"
+                message = (f"`{word}' qualifier in declaration of `{var.name}' only valid for function "
+                           f"parameters in {version}")
+                raise CompileError(stage, f"{name}:{var.line}: error: {message}", name, var.line,
+                                   info.line_text(var.line), first=message)
     t = _Translator(source, stage, sizes)
     try:
         t.walk(syntax_tree(source).root_node)

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .. import legacy, render, resources
+from .. import guard, legacy, render, resources
 from ..dialects import mediump
 from ..instrument import hazards as hazard_map
 
@@ -16,12 +16,12 @@ if TYPE_CHECKING:
     from . import vertex as vertexstage
 from ..decode.encodings import ENCODINGS, Encoding, encoding
 from ..decode.frame import CAPTURED_BIT, FLAGGED_BIT, decode_frame
-from ..errors import CompileError, NotCapturable, UsageError
-from ..instrument.plan import Probe, plan_capture
+from ..errors import CompileError, NotCapturable, ShaderDbgError, UsageError
+from ..instrument.plan import Probe, leaf_paths, plan_capture
 from ..instrument.rewrite import Instrumented, instrument
 from ..scene.spec import Scene, SceneSpec, resolve
 from ..syntax.model import ShaderInfo
-from ..types import GlslType, type_by_code
+from ..types import GlslType, State, type_by_code
 from .blame import compile_error, vertex_error
 from .coverage import Coverage, coverage
 from .request import frame_size, pixel_regions, with_scene_file
@@ -30,6 +30,7 @@ from . import precision as precision_run
 from .shader import Shader, _bundled_scene_file, _linked, load, specialized
 from .trace import Trace
 from .tracer import trace_shader
+from .written import check_as_written, check_names, stage_names
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
 META_DTYPE = "u4"
@@ -51,6 +52,7 @@ class Inspector:
     @property
     def renderer(self) -> render.Renderer:
         if self._renderer is None:
+            guard.phase("making the GL context")
             self._renderer = render.Renderer(render.context(self._renderer_name))
         return self._renderer
 
@@ -107,9 +109,10 @@ class Inspector:
             vsh = load(vert, "vertex")
             spec = dataclasses.replace(given, size=frame_size(size, vsh))
             return self._inspect_staged(None, vsh, Probe(variable, line, hit, function), spec,
-                                        ENCODINGS["bits"], mesh or "quad", detail or 16, vertices, "vertex")
+                                        ENCODINGS["bits"], mesh or "quad", _detail(detail), vertices, "vertex")
         sh = load(shader, "fragment")
         with legacy.own_names(sh.legacy, sh.dialect):
+            check_as_written(self.renderer, sh, "fragment")
             enc = _encoding(encoding, range)
             given.size = frame_size(size, sh)
             spec = given.merged_over(sh.default_scene) if sh.bundled else given
@@ -121,13 +124,14 @@ class Inspector:
                 spec = given.merged_over(vertexstage.split_scene(sh.default_scene, sh.info,
                                                                  load(paired.vert, "vertex").info)[0])
             elif paired is not None and paired.vert:               # a bundled pair: its vertex stage and mesh
-                vert, mesh, detail = paired.vert, mesh or paired.mesh, detail or paired.detail
+                vert, mesh = paired.vert, mesh or paired.mesh
+                detail = detail if detail is not None else paired.detail
                 vertices = {**paired.vertices, **(vertices or {})}
             if vert is not None:
                 if hazards:
                     raise UsageError("the hazard map runs without --vert (a full-screen scene).")
                 return self._inspect_staged(sh, load(vert, "vertex"), Probe(variable, line, hit, function), spec,
-                                            enc, mesh or "quad", detail or 16, vertices, stage)
+                                            enc, mesh or "quad", _detail(detail), vertices, stage)
             spec, variable, held = legacy.prepare(sh.legacy, spec, variable)
             probe = Probe(variable, line, hit, function)
             scene = resolve(sh.info, spec)
@@ -211,6 +215,9 @@ class Inspector:
         fd = sh.dialect if sh else None
         with legacy.own_names(*((vsh.legacy, vsh.dialect, fl, fd) if which == "vertex" else
                                 (fl, fd, vsh.legacy, vsh.dialect))):
+            if sh is not None:
+                check_as_written(self.renderer, sh, "fragment")
+            check_as_written(self.renderer, vsh, "vertex")
             spec, expression, vertices, held, vheld = legacy.prepare_stages(fl, vsh.legacy, spec, probe.expression,
                                                                            which, vertices)
             probe = dataclasses.replace(probe, expression=expression)
@@ -228,17 +235,37 @@ class Inspector:
             plan = plan_capture(sh.info, probe)
             inst = instrument(sh.info, plan, enc, scene.swept_paths, fed_inputs=False)
             insp = self._run(sh, inst, enc, scene, None, vstage)
+            if (insp.frame.states == State.NOT_RENDERED).all():
+                raise self._nothing_rendered(vsh, vstage)
             insp.stage = vstage
             insp.received = self._received(sh, enc, scene, vstage)
             insp.dialect = chosen
             return legacy.attach(insp, held)
+
+    def _nothing_rendered(self, vsh: Shader, vstage) -> UsageError:
+        """No fragment of the mesh reached the frame: say where gl_Position put the vertices."""
+        why = "its triangles are degenerate or all clipped"
+        try:
+            plan = plan_capture(vsh.info, Probe("gl_Position"))
+            clip = self._run_vertex(vsh, instrument(vsh.info, plan, ENCODINGS["bits"], stage="vertex"), vstage)
+            p = np.asarray(clip.values, np.float64).reshape(-1, 4)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                inside = np.all(np.abs(p[:, :3]) <= p[:, 3:4], axis=1) & (p[:, 3] > 0)
+            lo, hi = np.nanmin(p, axis=0), np.nanmax(p, axis=0)
+            ranges = ", ".join(f"{c} {a:.4g}…{b:.4g}" for c, a, b in zip("xyzw", lo, hi))
+            why = (f"{int(inside.sum())} of {len(p)} vertices are inside the clip volume "
+                   f"(-w ≤ x, y, z ≤ w); gl_Position spans {ranges}")
+        except (ShaderDbgError, ValueError):     # the diagnosis is a courtesy; the error stands without it
+            pass
+        return UsageError(f"no fragment of the {vstage.mesh.mesh.name} mesh reached the frame: {why}. "
+                          f"See gl_Position per vertex: shaderdbg inspect gl_Position --vert {vsh.name}.")
 
     def _received(self, sh: Shader, enc: Encoding, scene: Scene, vstage) -> dict[str, np.ndarray]:
         """Each fragment input as the rasterizer delivered it, per pixel (one capture per input, an
         array's per element), by the user's names (a legacy shader's ``gl_TexCoord[0]``)."""
         out = {}
         for var in (v for v in sh.info.globals if v.storage == "in"):
-            for path in _elements(var, sh.legacy):
+            for path in _elements(var, sh.legacy, sh.info):
                 plan = plan_capture(sh.info, Probe(path))
                 inst = instrument(sh.info, plan, enc, scene.swept_paths, fed_inputs=False)
                 name = sh.legacy.legacy_path(path) if sh.legacy else path
@@ -249,10 +276,12 @@ class Inspector:
         """Run an instrumented vertex shader once per mesh vertex; decode the capture per vertex."""
         from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
         r = self.renderer
+        guard.phase(f"compiling and linking {vsh.name} instrumented, then running it per vertex")
         try:
             prog = r.program(vsh.preamble + inst.source, None, vertexstage.VARYINGS)
         except render.ShaderFailed as e:
             raise compile_error(vsh, inst, e.failure) from None
+        check_names(stage_names(vstage), inst)
         uniforms = {"_sdbg_hit": inst.plan.probe.hit or 0, **vstage.gl_uniforms()}
         render.set_array_elements(prog, uniforms)
         raw = r.transform(prog, uniforms, vstage.mesh.attributes, vstage.mesh.count, len(vertexstage.VARYINGS))
@@ -275,6 +304,7 @@ class Inspector:
         uniforms["_sdbg_hit"] = inst.plan.probe.hit or 0
         uniforms.update(enc.uniforms())
         layout = _layout(enc, watch is not None)
+        guard.phase(f"drawing {sh.name}")
         if vstage is None:
             fbo = r.framebuffer(scene.size, layout)
             r.draw(prog, fbo, uniforms, textures, regions)
@@ -312,6 +342,8 @@ class Inspector:
             `prog` already (moderngl sets arrays whole).
         """
         r = self.renderer
+        check_names([_gl_name(inst, p) for p in scene.bindings] + list(scene.textures) + list(scene.samplers)
+                    + (stage_names(vstage) if vstage is not None else []), inst)
         uniforms, textures = {}, {}
         for path, b in scene.bindings.items():
             if b.part_of is not None:
@@ -369,6 +401,7 @@ class Inspector:
     def _program(self, sh: Shader, inst: Instrumented, vstage=None):
         vertex = resources.glsl("fullscreen_vert") if vstage is None else vstage.source
         preamble = sh.preamble
+        guard.phase(f"compiling and linking {sh.name} instrumented")
         try:
             return self.renderer.program(vertex, preamble + inst.source)
         except render.ShaderFailed as e:
@@ -404,9 +437,11 @@ def _declares(sh: Shader, name: str) -> bool:
         sh.legacy is not None and name in sh.legacy.uses and sh.legacy.uses[name].kind in legacy.DATA_KINDS)
 
 
-def _elements(var, translation) -> list[str]:
-    """A fragment input's paths to capture one by one: itself, or an array's elements (a legacy
-    built-in's that the shader reads)."""
+def _elements(var, translation, info: ShaderInfo) -> list[str]:
+    """A fragment input's paths to capture one by one: itself, an interface block's members, or an
+    array's elements (a legacy built-in's that the shader reads)."""
+    if var.block is not None and var.type in info.structs:
+        return [path for path, _ in leaf_paths(info, var)]
     if not var.array:
         return [var.name]
     mine = translation.legacy_path(var.name) if translation is not None else var.name
@@ -415,6 +450,11 @@ def _elements(var, translation) -> list[str]:
         return [f"{var.name}[{i}]" for i in sorted(use.indices)]
     size = int(var.array[0]) if var.array[0].isdigit() else 0
     return [f"{var.name}[{i}]" for i in range(size)]
+
+
+def _detail(detail) -> int:
+    """The mesh detail given (0 and negatives are refused, not taken for the default), else 16."""
+    return 16 if detail is None else int(detail)
 
 
 def _encoding(name, range=None) -> Encoding:

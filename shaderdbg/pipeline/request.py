@@ -12,7 +12,7 @@ from .shader import Shader
 def with_scene_file(scene, shader, vert, mesh, detail, vertices, size, given: SceneSpec):
     """What a scene file gives, under what was given here (which wins)."""
     sf = load_scene(scene)
-    return (shader or sf.shader, vert or sf.vert, mesh or sf.mesh, detail or sf.detail,
+    return (shader or sf.shader, vert or sf.vert, mesh or sf.mesh, detail if detail is not None else sf.detail,
             {**sf.vertices, **(vertices or {})}, size or (sf.spec.size if sf.sized else None),
             given.merged_over(sf.spec))
 

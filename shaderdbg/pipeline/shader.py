@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from .. import dialects, legacy, resources
+from ..errors import UsageError
 
 if TYPE_CHECKING:
     pass
@@ -69,8 +71,9 @@ def load(shader: str | Path | Shader, stage: str | None = None) -> Shader:
     """
     if isinstance(shader, Shader):
         return shader
-    name, source, bundled = resources.load_shader(shader)
+    name, source, bundled = resources.load_shader(shader, stage)
     stage = stage or ("vertex" if name.endswith(".vert") else "fragment")
+    _no_includes(name, source)
     info, translation, dialect = dialects.parsed(source, name, stage)
     return Shader(name, source, info, bundled, translation, dialect)
 
@@ -83,6 +86,23 @@ def specialized(sh: Shader, spec: SceneSpec) -> tuple[Shader, SceneSpec, "dialec
     if d is not sh.dialect:
         sh = dataclasses.replace(sh, info=dialects.reparse(d), dialect=d)
     return sh, spec, chosen
+
+
+#: anywhere on a line, as moderngl looks for includes (even in a comment it would fail on one)
+_INCLUDE_RE = re.compile(r"#[ \t]*include\b[^\n]*")
+
+
+def _no_includes(name: str, source: str) -> None:
+    """An ``#include`` is not resolved: say so at its line (the driver would need the file).
+
+    Raises:
+        UsageError: naming the line.
+    """
+    m = _INCLUDE_RE.search(source)
+    if m is not None:
+        line = source.count("\n", 0, m.start()) + 1
+        raise UsageError(f"{name}:{line}: '{m.group(0).strip()}': shaderdbg does not resolve #include; "
+                         f"paste the included file's text in its place.")
 
 
 def _linked(sh: Shader | None, vsh: Shader) -> tuple[Shader | None, Shader]:

@@ -115,9 +115,16 @@ def check_interface(finfo: ShaderInfo, vinfo: ShaderInfo, fname: str, vname: str
         UsageError: naming the fragment shader's line.
     """
     fshow, vshow = _shown(flegacy), _shown(vlegacy)
-    outputs = {v.name: v for v in vinfo.globals if v.storage == "out"}
+    outputs = {v.name: v for v in vinfo.globals if v.storage == "out" and v.block is None}
+    out_blocks = {b.name: b for b in vinfo.blocks if b.storage == "out"}
     for var in finfo.globals:
         if var.storage != "in" or var.name.startswith("gl_"):
+            continue
+        if var.block is not None:      # blocks meet by block name (GLSL 4.3.9), not by instance name
+            if var.block not in out_blocks:
+                names = ", ".join(out_blocks) or "none"
+                raise UsageError(f"{fname}:{var.line}: fragment input block '{var.block}' is not an output "
+                                 f"block of {vname} (its output blocks: {names}).")
             continue
         mine = fshow(var.name)
         line = min(flegacy.uses[mine].lines) if flegacy is not None and mine in flegacy.uses else var.line

@@ -231,11 +231,15 @@ class Renderer:
         return tex
 
     def image_texture(self, key, pixels: np.ndarray):
-        """A texture from an 8-bit RGBA image (H, W, 4), row 0 at the bottom (GL's order), linear filtering."""
+        """A texture from an RGBA image (H, W, 4), row 0 at the bottom (GL's order), linear filtering:
+        RGBA8 from uint8 pixels, RGBA16 from uint16 ones. Raises BadValue past GL_MAX_TEXTURE_SIZE."""
         tex = self._textures.get(("image", key))
         if tex is None:
-            h, w, _ = pixels.shape
-            tex = self.ctx.texture((w, h), 4, np.ascontiguousarray(pixels, dtype=np.uint8).tobytes())
+            (h, w, _), limit = pixels.shape, int(self.ctx.info.get("GL_MAX_TEXTURE_SIZE", 16384))
+            if w > limit or h > limit:
+                raise BadValue(f"a {w}x{h} texture is larger than the driver holds ({limit}x{limit}).")
+            dtype, kind = (np.uint16, "nu2") if pixels.dtype == np.uint16 else (np.uint8, "f1")
+            tex = self.ctx.texture((w, h), 4, np.ascontiguousarray(pixels, dtype=dtype).tobytes(), dtype=kind)
             tex.filter = (self.ctx.LINEAR, self.ctx.LINEAR)
             self._textures[("image", key)] = tex
         return tex
@@ -272,7 +276,7 @@ class Renderer:
 
     def draw_mesh(self, prog, fbo, uniforms: dict, textures: dict, attributes: dict[str, np.ndarray],
                   indices: np.ndarray) -> None:
-        """Clear `fbo` (all zeros: "no fragment") and draw indexed triangles with depth testing.
+        """Clear `fbo` (all zeros: "no fragment") and draw indexed triangles with depth testing (LEQUAL).
 
         Args:
             attributes: vertex attribute name -> (N, C) float32/int32/uint32 array; names the
@@ -286,6 +290,7 @@ class Renderer:
             fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
             self.ctx.disable(self.ctx.BLEND | self.ctx.CULL_FACE)
             self.ctx.enable(self.ctx.DEPTH_TEST)
+            self.ctx.depth_func = "<="      # LEQUAL, as an application draws a skybox (depth exactly 1.0)
             self.ctx.scissor = None
             try:
                 vao.render(mode=self.ctx.TRIANGLES)

@@ -161,7 +161,8 @@ def inputs(insp: Inspection) -> dict[str, dict]:
         out = insp.dialect.entries(out)
     for name, (desc, pixels) in insp.scene.textures.items():
         out[name] = {"type": "sampler2D", "how": "texture", "storage": "uniform",
-                     "value": f"{desc} ({pixels.shape[1]}x{pixels.shape[0]})"}
+                     "value": f"{desc} ({pixels.shape[1]}x{pixels.shape[0]}"
+                              f"{', 16-bit' if pixels.dtype == np.uint16 else ''})"}
     for name, kind in insp.scene.samplers.items():
         shadow, integer = "Shadow" in kind, kind.startswith(("isampler", "usampler"))
         value = "1x1 depth 1.0 (default)" if shadow else "1x1 zero (default)" if integer else "1x1 white (default)"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -33,6 +34,12 @@ def check_writable(path: str | Path, force: bool = False, option: str = "--image
     p = Path(path)
     if p.suffix.lower() != ".png":
         raise UsageError(f"{option} '{path}': the image is a PNG; name the file *.png.")
+    if p.is_dir():
+        raise UsageError(f"{option} '{path}' is a folder; name a file *.png.")
+    folder = next((f for f in p.absolute().parents if f.exists()), None)
+    if folder is not None and (not folder.is_dir() or not os.access(folder, os.W_OK)
+                               or str(folder).startswith(("/proc", "/sys"))):
+        raise UsageError(f"{option} '{path}': cannot write in '{folder}'.")
     if not p.exists() or force:
         return
     try:
@@ -51,6 +58,9 @@ def save_png(image, path: str | Path) -> Path:
     meta = PngInfo()
     meta.add_text(*PNG_MARK)
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    image.save(path, pnginfo=meta)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        image.save(path, format="PNG", pnginfo=meta)
+    except OSError as e:
+        raise UsageError(f"cannot write '{path}': {e.strerror or e}.") from None
     return path

@@ -49,6 +49,10 @@ class Mesh:
                 "uv": lambda: self.uvs, "tangent": lambda: self.tangents}[name]()
 
 
+#: the most subdivisions of the plane and the sphere (checked before any mesh is built)
+MAX_DETAIL = 512
+
+
 @functools.lru_cache(maxsize=16)
 def mesh(name: str, detail: int = 16) -> Mesh:
     """A generated mesh by name (cached: its arrays are read-only).
@@ -60,10 +64,11 @@ def mesh(name: str, detail: int = 16) -> Mesh:
         detail: subdivisions for plane and sphere.
 
     Raises:
-        BadValue: an unknown name or a detail below 1.
+        BadValue: an unknown name or a detail outside 1 to ``MAX_DETAIL``.
     """
-    if detail < 1:
-        raise BadValue(f"mesh detail must be 1 or more (got {detail}).")
+    if not 1 <= detail <= MAX_DETAIL:
+        raise BadValue(f"mesh detail must be 1 to {MAX_DETAIL} (got {detail}); a sphere of detail "
+                       f"{MAX_DETAIL} has {(MAX_DETAIL + 1) * (2 * MAX_DETAIL + 1)} vertices.")
     builders = {"triangle": _triangle, "quad": lambda d: _plane(1, "quad"), "plane": _plane,
                 "cube": _cube, "sphere": _sphere}
     if name not in builders:

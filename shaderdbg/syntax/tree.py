@@ -159,6 +159,8 @@ class _Walker:
 
     def storage_of(self, qualifier: str, function: str | None) -> str:
         words = set(re.sub(r"layout\s*\([^)]*\)", " ", qualifier).split())
+        if function is not None:
+            return "local"          # a `const` local is a local: it exists only inside its function
         for word in ("uniform", "in", "out", "const", "buffer"):
             if word in words:
                 return word
@@ -252,7 +254,16 @@ class _Walker:
         for child in node.children:
             self.visit(child, function, scope, parent=node)
 
-    def visit(self, node, function, scope, parent) -> None:
+    def visit(self, root, function, scope, parent) -> None:
+        """Walk a subtree in source order with a stack, not recursion (400 nested ifs compile)."""
+        stack = [(root, scope, parent)]
+        while stack:
+            node, scope, parent = stack.pop()
+            children = self.visit_one(node, function, scope, parent)
+            stack.extend(reversed(children))
+
+    def visit_one(self, node, function, scope, parent) -> list:
+        """Record one node; returns its children to walk, each with its scope and parent."""
         t = node.type
         in_for_header = parent.type == "for_statement" and node != parent.child_by_field_name("body")
         if t in STATEMENT_TYPES and not in_for_header:
@@ -274,13 +285,15 @@ class _Walker:
             scope = (node.start_byte, node.end_byte)
         elif t == "for_statement":
             scope = (node.start_byte, node.end_byte)
+        children = []
         for child in node.children:
             if t == "local_declaration" and child.type == "declarator_list":
                 # initialisers may hold calls and assignments; declarators are done
                 for sub in descendants(child, "function_call"):
                     self.calls.append((sub, function))
                 continue
-            self.visit(child, function, scope, parent=node)
+            children.append((child, scope, node))
+        return children
 
     def find_errors(self, root) -> None:
         for node in descendants(root, "ERROR"):

@@ -140,7 +140,7 @@ def test_shaders_says_what_each_computes_and_its_lab_topic():
     (["inspect", "diffuse", "--shader", "missing.frag"], 2, "does not exist"),
     (["inspect", "diffuse", "--shader", "blinn_phonk"], 2, "Did you mean blinn_phong"),
     (["inspect", "diffuse", "--texture", "u_tex=x.png"], 2, "unknown sampler"),
-    (["inspect", "diffuse", "--hit", "0"], 2, "--hit must be 1 or more"),
+    (["inspect", "diffuse", "--hit", "0"], 2, "--hit must be 1 to 4294967295"),
     (["inspect", "diffuse", "--image", "out.txt"], 2, "name the file *.png"),
     (["inspect", "foo(normal)", "--line", "24"], 2, "cannot be captured here"),
     # click's own usage errors speak as ours do

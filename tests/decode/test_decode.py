@@ -115,17 +115,20 @@ def test_float32_floats_are_themselves():
 
 
 @pytest.mark.parametrize("type_, floats, values, bits", [
-    ("ivec2", [-3.0, 16777216.0], [-3, 16777216], [0xFFFFFFFD, 0x01000000]),
-    ("uint", [4000000000.0], [4000000000], [4000000000]),
+    ("ivec2", [65535.0, 65533.0, 256.0, 0.0], [-3, 16777216], [0xFFFFFFFD, 0x01000000]),
+    ("uint", [61035.0, 10240.0], [4000000000], [4000000000]),
+    ("int", [32767.0, 65535.0], [2147483647], [0x7FFFFFFF]),
     ("bvec3", [1.0, 0.0, 1.0], [True, False, True], [1, 0, 1]),
 ])
 def test_float32_integer_kinds_from_float_targets(type_, floats, values, bits):
-    """float32: ints, uints and bools were written as floats; they come back in their own dtype."""
+    """float32: ints and uints come as two exact floats each, their high and low 16 bits; bools as 0/1.
+    They come back in their own dtype, exact over the whole range."""
     t = glsl_type(type_)
     got, got_bits = F32.decode(targets(floats, dtype=np.float32), t)
     assert got.dtype == {"int": np.int32, "uint": np.uint32, "bool": np.bool_}[t.kind]
     assert got[0, 0].tolist() == values
     assert got_bits.dtype == np.uint32 and got_bits[0, 0].tolist() == bits
+    assert F32.texels(t) == 1 and F32.texels(glsl_type("ivec4")) == 2 and F32.texels(glsl_type("vec4")) == 1
 
 
 def test_bits_keeps_nan_payload_and_negative_zero():
@@ -196,7 +199,7 @@ def test_uncaptured_float_pixels_are_nan():
 def test_uncaptured_int_pixels_are_not_nan():
     """Integer kinds have no NaN: an uncaptured int pixel keeps its decoded (zero) value and dtype."""
     meta = meta_of([[State.OK, State.UNREACHED]])
-    frame = decode_frame(meta, targets([7.0], [0.0], dtype=np.float32), F32, glsl_type("int"))
+    frame = decode_frame(meta, targets([0.0, 7.0], [0.0, 0.0], dtype=np.float32), F32, glsl_type("int"))
     assert frame.values.dtype == np.int32
     assert frame.values[0, :, 0].tolist() == [7, 0]
 

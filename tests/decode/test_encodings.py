@@ -200,13 +200,13 @@ def test_half_flags_saturated_and_flushed(gl):
         np.testing.assert_array_equal(got, half_toward_zero(v))   # measured: toward zero, finite overflow to 65504
 
 
-@pytest.mark.parametrize("value, rounded", [(2 ** 24, False), (2 ** 24 + 1, True), (2 ** 25, False),
-                                            (-(2 ** 24 + 1), True), (-(2 ** 31), False), (2 ** 31 - 1, True)])
-def test_float32_flags_integers_it_cannot_hold(gl, value, rounded):
-    """float32 holds integers with 24 significant bits; one with more is flagged rounded (and is)."""
+@pytest.mark.parametrize("value", [2 ** 24, 2 ** 24 + 1, 2 ** 25, -(2 ** 24 + 1), -(2 ** 31), 2 ** 31 - 1, -1, 0])
+def test_float32_carries_every_int_exactly(gl, value):
+    """float32 carries an int as two exact 16-bit halves: every int comes back as it was, never
+    flagged, so ``exact`` holds (it used to flag those beyond 2^24 rounded)."""
     insp = gl.inspect(str(SHADERS / "capture_integers.frag"), "i", set={"u_i": value}, size=(1, 1))
-    assert (insp.frame.flags[0, 0, 0] == Flag.ROUNDED) == rounded
-    assert (int(insp.values[0, 0, 0]) != value) == rounded or value == 2 ** 31 - 1   # 2^31 overflows int32
+    assert insp.encoding.exact and not insp.frame.flags.any()
+    assert int(insp.values[0, 0, 0]) == value
 
 
 @pytest.mark.parametrize("pattern", [0x00000001, 0x807FFFFF, 0x7F800000, 0x7FC00123])

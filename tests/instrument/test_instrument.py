@@ -481,13 +481,23 @@ def test_never_assigned_variable():
 
 
 def test_ambiguous_name_across_functions():
-    """`a` declared in two functions needs --function or --line; --function settles it."""
+    """`a` declared in two helpers needs --function or --line; declared in main too, it is main's by
+    default (the plan names the others); --function settles it."""
+    src = ("#version 330\nout vec4 o;\nfloat f() { float a = 1.0; return a; }\n"
+           "float g() { float a = 2.0; return a; }\n"
+           "void main() {\n    float b = f() + g();\n    o = vec4(b);\n}\n")
+    with pytest.raises(UsageError, match=r"declared 2 times.*f\(\) line 3.*g\(\) line 4"):
+        plan_capture(parse(src), Probe("a"))
+    assert plan_capture(parse(src), Probe("a", function="g")).variable.function == "g"
     src = ("#version 330\nout vec4 o;\nfloat f() { float a = 1.0; return a; }\n"
            "void main() {\n    float a = f();\n    o = vec4(a);\n}\n")
-    with pytest.raises(UsageError, match=r"declared 2 times.*f\(\) line 3.*main\(\) line 5"):
-        plan_capture(parse(src), Probe("a"))
-    plan = plan_capture(parse(src), Probe("a", function="main"))
+    plan = plan_capture(parse(src), Probe("a"))
     assert plan.variable.function == "main" and [s.line for s in plan.sites] == [5]
+    assert "also declared in f() line 3 (--function f)" in plan.when
+    plan = plan_capture(parse(src), Probe("a", function="main"))
+    assert plan.variable.function == "main" and "also declared" not in plan.when
+    with pytest.raises(UsageError, match="unknown function for --function 'nosuch'"):
+        plan_capture(parse(src), Probe("a", function="nosuch"))
 
 
 @pytest.mark.parametrize("hit", [0, -1])

@@ -179,10 +179,12 @@ def test_inout_parameter_at_a_line_is_the_value_passed_in(gl):
     assert_values(insp, np.array([2.0], F32))
 
 
-def test_name_declared_in_two_functions_is_ambiguous(gl):
-    """`acc` lives in main and in scale(): naming it alone is a UsageError; function= picks one."""
-    with pytest.raises(shaderdbg.UsageError, match="acc"):
-        gl.inspect(shader(HELPERS), "acc", set=HELPERS_SET, size=(1, 1))
+def test_name_declared_in_two_functions_defaults_to_mains(gl):
+    """`acc` lives in main and in scale(): naming it alone is main's, and the plan says where else it
+    is declared; function= picks the other."""
+    insp = gl.inspect(shader(HELPERS), "acc", set=HELPERS_SET, size=(1, 1))
+    assert_values(insp, np.array([(F32(2) + _scaled()[0]) * F32(3)]))
+    assert insp.plan.variable.function == "main" and "also declared in scale() line 8" in insp.plan.when
     insp = gl.inspect(shader(HELPERS), "acc", function="scale", set=HELPERS_SET, size=(1, 1))
     assert_values(insp, np.array([F32(2) + _scaled()[0]]))
 

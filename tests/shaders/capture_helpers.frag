@@ -1,6 +1,6 @@
 #version 330 core
 // Values flowing through a helper's parameters: `in` (v, k), `out` (result)
-// and `inout` (acc). `acc` is also a local of main, so that name alone is ambiguous.
+// and `inout` (acc). `acc` is also a local of main: that name alone is main's.
 uniform vec3 u_a;
 uniform float u_k;
 out vec4 frag_color;
