@@ -6,7 +6,7 @@
                                                       # a segfault or a hang shows as one
     .venv/bin/python bench/fuzz.py --json /tmp/fuzz.json
 
-The cases and the property are ``shaderdbg.fuzz``'s (the suite's ``tests/measure/test_fuzz.py`` runs 300 of
+The cases and the property are ``shaderdbg.measure.fuzz``'s (the suite's ``tests/measure/test_fuzz.py`` runs 300 of
 them under Hypothesis): exit 0 with the values the shader itself gives (its output drawn as
 written with moderngl alone, within ``fuzz.ULPS``) where the scene allows a reference, or a
 non-zero exit with one ``error:`` line; never a traceback. Prints the counts by verdict and by

@@ -6,11 +6,12 @@ import json
 
 import click
 
+from .. import guard
 from ..errors import UsageError
 from ..pipeline.inspector import Inspector
 from ..scene.geometry import MESHES
 from ..scene.spec import parse_point
-from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options
+from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options, timeout_option
 
 _RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                          help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
@@ -42,8 +43,10 @@ _CAPACITY = click.option("--capacity", type=click.IntRange(min=16), metavar="WOR
               help="Trace the vertex shader's run for vertex N instead of a pixel's.")
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a table.")
+@timeout_option
 def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first, last, capacity, renderer,
-          vert, mesh, detail, vertex_lists, vertex_index, scene_file, as_json):
+          vert, mesh, detail, vertex_lists, vertex_index, scene_file, as_json,
+          timeout):
     """Show every step a pixel's fragment ran: each statement, loop iteration, branch taken, call,
     return and discard, with the value it produced — recorded on the GL driver in one draw.
 
@@ -68,6 +71,7 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
         from ..pipeline.vertex import parse_vertex_option  # loaded when the command runs: cold start-up
         staged["vertices"] = parse_vertex_option(vertex_lists)
     points = [parse_point(p) for p in at]
+    guard.run_guarded(timeout)
     traced = Inspector(renderer).trace(shader, at=points or "centre", **scene_kwargs(sets, vary, vary_y, texture, size),
                                        scene=scene_file, capacity=capacity, **staged)
     points = traced.pixels
@@ -94,7 +98,9 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
 @_RENDERER
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
-def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, renderer, scene_file, as_json):
+@timeout_option
+def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, renderer, scene_file, as_json,
+             timeout):
     """Map which lines ran at which pixels and how often, the side each branch took, loop trip
     counts and the steps each pixel executed (a cost map) — from one trace of the whole frame.
 
@@ -108,6 +114,7 @@ def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, 
     from ..report.files import check_writable
     if image:
         check_writable(image, force)
+    guard.run_guarded(timeout)
     cov = Inspector(renderer).coverage(shader or (None if scene_file else DEFAULT_SHADER), scene=scene_file,
                                        capacity=capacity, **scene_kwargs(sets, vary, vary_y, texture, size))
     if image:
@@ -130,7 +137,9 @@ def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, 
 @_RENDERER
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a summary.")
-def where(expression, shader, line, sets, vary, vary_y, texture, size, image, force, renderer, scene_file, as_json):
+@timeout_option
+def where(expression, shader, line, sets, vary, vary_y, texture, size, image, force, renderer, scene_file, as_json,
+          timeout):
     """Show the pixels where a condition holds at a point of the shader (a conditional breakpoint
     over the whole frame): EXPRESSION is any GLSL boolean expression.
 
@@ -144,6 +153,7 @@ def where(expression, shader, line, sets, vary, vary_y, texture, size, image, fo
     from ..report.files import check_writable
     if image:
         check_writable(image, force)
+    guard.run_guarded(timeout)
     insp = Inspector(renderer).inspect(shader or (None if scene_file else DEFAULT_SHADER), expression, line=line,
                                        scene=scene_file, **scene_kwargs(sets, vary, vary_y, texture, size))
     if insp.gtype is not None and insp.gtype.name != "bool":

@@ -17,6 +17,7 @@ from .blame import vertex_error
 from .request import frame_size, pixel_regions, with_scene_file
 from .shader import Shader, _bundled_scene_file, _linked, load, specialized
 from .trace import Trace
+from .written import check_as_written
 
 #: words per pixel when one pixel (or a few) is traced: the first try (16 KiB), and the most a second
 #: draw may take when a run needs more (16 MiB)
@@ -47,10 +48,11 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
     if shader is None:                  # a vertex shader alone: its run per vertex
         vsh = load(vert, "vertex")
         spec = dataclasses.replace(given, size=frame_size(size, vsh))
-        return _trace_staged(inspector, None, vsh, spec, mesh or "quad", detail or 16, vertices, "vertex",
+        return _trace_staged(inspector, None, vsh, spec, mesh or "quad", 16 if detail is None else detail, vertices, "vertex",
                              at, vertex, capacity)
     sh = load(shader, "fragment")
     with legacy.own_names(sh.legacy, sh.dialect):
+        check_as_written(inspector.renderer, sh, "fragment")
         given.size = frame_size(size, sh)
         spec = given.merged_over(sh.default_scene) if sh.bundled else given
         sh, spec, _ = specialized(sh, spec)
@@ -59,7 +61,7 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
             vert, mesh, detail = paired.vert, mesh or paired.mesh, detail or paired.detail
             vertices = {**paired.vertices, **(vertices or {})}
         if vert is not None:
-            return _trace_staged(inspector, sh, load(vert, "vertex"), spec, mesh or "quad", detail or 16, vertices,
+            return _trace_staged(inspector, sh, load(vert, "vertex"), spec, mesh or "quad", 16 if detail is None else detail, vertices,
                                  stage, at, vertex, capacity, mechanism)
         spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
         resolved = resolve(sh.info, spec)
@@ -93,6 +95,9 @@ def _trace_staged(inspector, sh, vsh: Shader, spec: SceneSpec, mesh: str, detail
     fd = sh.dialect if sh else None
     with legacy.own_names(*((vsh.legacy, vsh.dialect, fl, fd) if which == "vertex" else
                             (fl, fd, vsh.legacy, vsh.dialect))):
+        if sh is not None:
+            check_as_written(r, sh, "fragment")
+        check_as_written(r, vsh, "vertex")
         spec, _, vertices, _, _ = legacy.prepare_stages(fl, vsh.legacy, spec, "gl_Position", which, vertices)
         vstage, f_spec = vertexstage.prepare(vsh, sh.info if sh else None, spec, mesh, detail, vertices,
                                              sh.name if sh else "", fl)

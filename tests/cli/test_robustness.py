@@ -509,3 +509,12 @@ def test_a_bad_option_is_one_error_line_too(args, needle):
     result = cli_run(*args)
     assert result.exit_code == 2 and result.stderr.strip().splitlines() == [result.stderr.strip()]
     assert result.stderr.startswith(needle) and "--help" in result.stderr
+
+
+def test_trace_compiles_the_shader_as_written_too(shader_file):
+    """trace, coverage and where read the same driver's word first."""
+    body, line = WRITTEN["no_flat"]
+    path = shader_file("#version 330 core\n" + body)
+    for command in (("trace",), ("coverage",), ("where", "a")):
+        first = one_line_error(cli_run(*command, "--shader", path), 4)
+        assert first.startswith(f"error: {path}:{line + 1}: fragment shader does not compile:"), first
