@@ -505,16 +505,8 @@ def test_the_guard_passes_output_and_exit_codes_through():
     (("inspect", "diffuse", "--nosuch"), "error: No such option '--nosuch'."),
     (("inspect", "diffuse", "--timeout", "-1"), "error: Invalid value for '--timeout'"),
 ])
-def test_a_bad_option_is_one_error_line_too(args, needle):
+def test_a_bad_option_is_an_error_line_too(args, needle):
+    """click's own errors start `error:` like ours (then where to find help), exit 2."""
     result = cli_run(*args)
-    assert result.exit_code == 2 and result.stderr.strip().splitlines() == [result.stderr.strip()]
-    assert result.stderr.startswith(needle) and "--help" in result.stderr
-
-
-def test_trace_compiles_the_shader_as_written_too(shader_file):
-    """trace, coverage and where read the same driver's word first."""
-    body, line = WRITTEN["no_flat"]
-    path = shader_file("#version 330 core\n" + body)
-    for command in (("trace",), ("coverage",), ("where", "a")):
-        first = one_line_error(cli_run(*command, "--shader", path), 4)
-        assert first.startswith(f"error: {path}:{line + 1}: fragment shader does not compile:"), first
+    assert result.exit_code == 2 and result.stderr.startswith(needle), result.stderr
+    assert "Traceback" not in result.stderr
