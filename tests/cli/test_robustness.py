@@ -510,3 +510,10 @@ def test_a_bad_option_is_an_error_line_too(args, needle):
     result = cli_run(*args)
     assert result.exit_code == 2 and result.stderr.startswith(needle), result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_an_include_anywhere_on_a_line_is_a_clear_error(shader_file):
+    """moderngl resolves `#include "…"` wherever it stands (a stray one mid-line too): said, not a KeyError."""
+    path = shader_file('#version 330 core\nout vec4 c;\nvoid main() {\n    float a = 1.0; #include "x.glsl"\n'
+                       '    c = vec4(a);\n}\n')
+    one_line_error(cli_run("inspect", "a", "--shader", path), 2, f"{path}:4: '#include \"x.glsl\"'")
