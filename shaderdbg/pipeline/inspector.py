@@ -16,7 +16,7 @@ if TYPE_CHECKING:
     from . import vertex as vertexstage
 from ..decode.encodings import ENCODINGS, Encoding, encoding
 from ..decode.frame import CAPTURED_BIT, FLAGGED_BIT, decode_frame
-from ..errors import CompileError, NotCapturable, ShaderDbgError, UsageError
+from ..errors import CompileError, NotCapturable, UsageError
 from ..instrument.plan import Probe, leaf_paths, plan_capture
 from ..instrument.rewrite import Instrumented, instrument
 from ..scene.spec import Scene, SceneSpec, resolve
@@ -30,7 +30,7 @@ from . import precision as precision_run
 from .shader import Shader, _bundled_scene_file, _linked, load, specialized
 from .trace import Trace
 from .tracer import trace_shader
-from .written import check_as_written, check_names, stage_names
+from .written import check_as_written, check_names, nothing_rendered, stage_names
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
 META_DTYPE = "u4"
@@ -236,29 +236,11 @@ class Inspector:
             inst = instrument(sh.info, plan, enc, scene.swept_paths, fed_inputs=False)
             insp = self._run(sh, inst, enc, scene, None, vstage)
             if (insp.frame.states == State.NOT_RENDERED).all():
-                raise self._nothing_rendered(vsh, vstage)
+                raise nothing_rendered(self, vsh, vstage)
             insp.stage = vstage
             insp.received = self._received(sh, enc, scene, vstage)
             insp.dialect = chosen
             return legacy.attach(insp, held)
-
-    def _nothing_rendered(self, vsh: Shader, vstage) -> UsageError:
-        """No fragment of the mesh reached the frame: say where gl_Position put the vertices."""
-        why = "its triangles are degenerate or all clipped"
-        try:
-            plan = plan_capture(vsh.info, Probe("gl_Position"))
-            clip = self._run_vertex(vsh, instrument(vsh.info, plan, ENCODINGS["bits"], stage="vertex"), vstage)
-            p = np.asarray(clip.values, np.float64).reshape(-1, 4)
-            with np.errstate(invalid="ignore", divide="ignore"):
-                inside = np.all(np.abs(p[:, :3]) <= p[:, 3:4], axis=1) & (p[:, 3] > 0)
-            lo, hi = np.nanmin(p, axis=0), np.nanmax(p, axis=0)
-            ranges = ", ".join(f"{c} {a:.4g}…{b:.4g}" for c, a, b in zip("xyzw", lo, hi))
-            why = (f"{int(inside.sum())} of {len(p)} vertices are inside the clip volume "
-                   f"(-w ≤ x, y, z ≤ w); gl_Position spans {ranges}")
-        except (ShaderDbgError, ValueError):     # the diagnosis is a courtesy; the error stands without it
-            pass
-        return UsageError(f"no fragment of the {vstage.mesh.mesh.name} mesh reached the frame: {why}. "
-                          f"See gl_Position per vertex: shaderdbg inspect gl_Position --vert {vsh.name}.")
 
     def _received(self, sh: Shader, enc: Encoding, scene: Scene, vstage) -> dict[str, np.ndarray]:
         """Each fragment input as the rasterizer delivered it, per pixel (one capture per input, an

@@ -5,9 +5,13 @@ from __future__ import annotations
 import functools
 import re
 
+import numpy as np
+
 from .. import guard, rawgl, render
-from ..errors import CompileError, UsageError
-from ..instrument.rewrite import Instrumented
+from ..decode.encodings import ENCODINGS
+from ..errors import CompileError, ShaderDbgError, UsageError
+from ..instrument.plan import Probe, plan_capture
+from ..instrument.rewrite import Instrumented, instrument
 from .shader import Shader
 
 #: the longest name moderngl reads back from the driver (a 256-byte buffer, with its NUL)
@@ -76,3 +80,23 @@ def check_names(names, inst: Instrumented) -> None:
 def stage_names(vstage) -> list[str]:
     """The GL names a vertex stage sets: its uniforms, matrices and attributes."""
     return list(vstage.uniforms.bindings) + list(vstage.mesh.matrices) + list(vstage.mesh.attributes)
+
+
+def nothing_rendered(inspector, vsh: Shader, vstage) -> UsageError:
+    """No fragment of the mesh reached the frame: the error, saying where gl_Position put the vertices
+    (``inspector`` runs the vertex stage once more to see)."""
+    why = "its triangles are degenerate or all clipped"
+    try:
+        plan = plan_capture(vsh.info, Probe("gl_Position"))
+        clip = inspector._run_vertex(vsh, instrument(vsh.info, plan, ENCODINGS["bits"], stage="vertex"), vstage)
+        p = np.asarray(clip.values, np.float64).reshape(-1, 4)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            inside = np.all(np.abs(p[:, :3]) <= p[:, 3:4], axis=1) & (p[:, 3] > 0)
+        lo, hi = np.nanmin(p, axis=0), np.nanmax(p, axis=0)
+        ranges = ", ".join(f"{c} {a:.4g}…{b:.4g}" for c, a, b in zip("xyzw", lo, hi))
+        why = (f"{int(inside.sum())} of {len(p)} vertices are inside the clip volume "
+               f"(-w ≤ x, y, z ≤ w); gl_Position spans {ranges}")
+    except (ShaderDbgError, ValueError):     # the diagnosis is a courtesy; the error stands without it
+        pass
+    return UsageError(f"no fragment of the {vstage.mesh.mesh.name} mesh reached the frame: {why}. "
+                      f"See gl_Position per vertex: shaderdbg inspect gl_Position --vert {vsh.name}.")
