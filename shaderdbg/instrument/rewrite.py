@@ -245,7 +245,26 @@ def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented, feed: bool =
             for path in (p for p in sweep if _root(p) == var.name):
                 m = _PATH_RE.match(path)
                 feed_path(path, path_type(info, var, var.name, m.group(2) if m else "") or _no_type(path))
+    if feed:
+        statements += _global_initialisers(info, edits)
     return {"declarations": declarations, "statements": statements}
+
+
+def _global_initialisers(info: ShaderInfo, edits) -> list[str]:
+    """A global's initialiser runs before main, before the wrapper has fed the inputs: one that reads
+    an input (``vec3 c = v_color;``, which Mesa accepts) would see zero. Each moves into the wrapper,
+    after the feeding and in declaration order; its line keeps its newlines."""
+    data = info.source.encode()
+    out = []
+    for var in info.globals:
+        if (var.storage != "global" or var.init_span is None or "const" in var.qualifier.split()
+                or any(not a for a in var.array)):
+            continue
+        start, end = var.init_span
+        text = data[start:end].decode()
+        edits.append((start, end, "\n" * text.count("\n")))
+        out.append(f"    {var.name} = {' '.join(text[1:].split())};")
+    return out
 
 
 def _root(path: str) -> str:

@@ -61,6 +61,7 @@ class Variable:
     qualifier_span: tuple[int, int] | None = None
     name_span: tuple[int, int] = (0, 0)
     block: str | None = None        # the interface block it belongs to
+    init_span: tuple[int, int] | None = None   # `= value` of a declaration with an initializer
     assignments: list[Site] = field(default_factory=list)
 
     @property

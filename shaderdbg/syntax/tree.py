@@ -134,7 +134,7 @@ class _Walker:
                 scope=(decl.end_byte, scope[1]) if function else scope, qualifier=qualifier,
                 decl=(node.start_byte, node.end_byte),
                 qualifier_span=(qual_node.start_byte, qual_node.end_byte) if qual_node else None,
-                name_span=(name.start_byte, name.end_byte),
+                name_span=(name.start_byte, name.end_byte), init_span=_init_span(decl),
             )
             out.append(var)
             if decl.child_by_field_name("value") is not None and function is not None:
@@ -381,3 +381,10 @@ def _strip_array(type_name: str) -> str:
 
 def _type_array(type_name: str) -> tuple[str, ...]:
     return tuple(m.strip() for m in re.findall(r"\[([^\]]*)\]", type_name))
+
+
+def _init_span(decl):
+    """The bytes of a declarator's `= value`, or None without an initializer."""
+    value = decl.child_by_field_name("value")
+    equals = next((c for c in decl.children if c.type == "="), None)
+    return (equals.start_byte, value.end_byte) if value is not None and equals is not None else None

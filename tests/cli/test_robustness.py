@@ -517,3 +517,14 @@ def test_an_include_anywhere_on_a_line_is_a_clear_error(shader_file):
     path = shader_file('#version 330 core\nout vec4 c;\nvoid main() {\n    float a = 1.0; #include "x.glsl"\n'
                        '    c = vec4(a);\n}\n')
     one_line_error(cli_run("inspect", "a", "--shader", path), 2, f"{path}:4: '#include \"x.glsl\"'")
+
+
+def test_a_global_initialised_from_an_input_sees_the_input(gl, shader_file):
+    """`vec3 color = v_color;` at global scope (Mesa accepts it) runs after the inputs are fed, as the
+    driver runs it before main: the value set, not 0 (the fuzzer's find)."""
+    path = shader_file("#version 330 core\nin vec3 v_color;\nout vec4 c;\nvec3 color = v_color * 2.0,\n"
+                       "     other = vec3(1.0);\nvoid main() {\n    c = vec4(color + other, 1.0);\n}\n")
+    insp = gl.inspect(path, "c", set={"v_color": [0.5, 0.125, 0.25]}, size=(1, 1))
+    assert insp.values[0, 0].tolist() == [2.0, 1.25, 1.5, 1.0]
+    assert gl.inspect(path, "color", set={"v_color": [0.5, 0.125, 0.25]}, size=(1, 1)).values[0, 0].tolist() \
+        == [1.0, 0.25, 0.5]
