@@ -8,6 +8,7 @@ import click
 
 from .. import guard, resources
 from ..errors import CompileError, ShaderDbgError, UsageError
+from ..scene.geometry import MESHES
 from ..scene.spec import parse_assignment
 
 DEFAULT_SHADER = "blinn_phong"
@@ -118,6 +119,21 @@ def scene_options(command):
     ]):
         command = option(command)
     return command
+
+
+def vertex_options(vert_help: str):
+    """The options of a run with the user's vertex stage: --vert (with its help), --mesh, --detail, --vertex."""
+    def decorate(command):
+        for option in reversed([
+            click.option("--vert", help=vert_help),
+            click.option("--mesh", type=click.Choice(MESHES), help="The mesh with --vert (default quad)."),
+            click.option("--detail", type=int, help="Subdivisions of the plane and the sphere (default 16)."),
+            click.option("--vertex", "vertex_lists", multiple=True, metavar="NAME=V1;V2;V3",
+                         help="Give an attribute per vertex (three vertices make a triangle)."),
+        ]):
+            command = option(command)
+        return command
+    return decorate
 
 
 def scene_kwargs(sets, vary, vary_y, texture, size) -> dict:

@@ -13,10 +13,9 @@ from ..pipeline.inspector import Inspector
 from ..pipeline.shader import load
 from ..report import data as report
 from ..report.files import check_writable
-from ..scene.geometry import MESHES
 from ..scene.spec import parse_point
 from ..scene.starter import copy_bundled
-from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options, timeout_option
+from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options, timeout_option, vertex_options
 
 
 @click.command()
@@ -40,12 +39,8 @@ from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options, t
               "(pow, sqrt, log, normalize, /, ...) and NaN/Inf entered a variable.")
 @click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
               help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
-@click.option("--vert", help="Your vertex shader: the scene becomes a mesh and fragment inputs are "
-              "interpolated from it; --set/--vary also take its attributes and uniforms.")
-@click.option("--mesh", type=click.Choice(MESHES), help="The mesh with --vert (default quad).")
-@click.option("--detail", type=int, help="Subdivisions of the plane and the sphere (default 16).")
-@click.option("--vertex", "vertex_lists", multiple=True, metavar="NAME=V1;V2;V3",
-              help="Give an attribute per vertex (three vertices make a triangle).")
+@vertex_options("Your vertex shader: the scene becomes a mesh and fragment inputs are interpolated from it; "
+                "--set/--vary also take its attributes and uniforms.")
 @click.option("--stage", type=click.Choice(["vertex", "fragment"]),
               help="Which shader VARIABLE is in, when both declare it.")
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")

@@ -6,12 +6,12 @@ import json
 
 import click
 
+from .. import guard
 from ..decode.encodings import ENCODINGS
 from ..pipeline.inspector import Inspector
 from ..report import data as report
 from ..report.files import check_writable
 from ..scene.spec import parse_point, parse_size
-from .. import guard
 from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options, timeout_option
 
 RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),

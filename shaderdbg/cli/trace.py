@@ -9,9 +9,8 @@ import click
 from .. import guard
 from ..errors import UsageError
 from ..pipeline.inspector import Inspector
-from ..scene.geometry import MESHES
 from ..scene.spec import parse_point
-from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options, timeout_option
+from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options, timeout_option, vertex_options
 
 _RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                          help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
@@ -33,12 +32,8 @@ _CAPACITY = click.option("--capacity", type=click.IntRange(min=16), metavar="WOR
 @click.option("--to", "last", type=int, metavar="LINE", help="Only steps on this line or before.")
 @_CAPACITY
 @_RENDERER
-@click.option("--vert", help="Your vertex shader: the fragments are drawn on its mesh (each pixel's log is the "
-              "fragment the framebuffer keeps, its interpolated inputs first).")
-@click.option("--mesh", type=click.Choice(MESHES), help="The mesh with --vert (default quad).")
-@click.option("--detail", type=int, help="Subdivisions of the plane and the sphere (default 16).")
-@click.option("--vertex", "vertex_lists", multiple=True, metavar="NAME=V1;V2;V3",
-              help="Give an attribute per vertex (three vertices make a triangle).")
+@vertex_options("Your vertex shader: the fragments are drawn on its mesh (each pixel's log is the fragment "
+                "the framebuffer keeps, its interpolated inputs first).")
 @click.option("--vertex-index", "vertex_index", type=click.IntRange(min=0), metavar="N",
               help="Trace the vertex shader's run for vertex N instead of a pixel's.")
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")

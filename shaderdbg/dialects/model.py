@@ -10,7 +10,6 @@ import numpy as np
 
 from ..syntax.tree import parse
 
-
 #: added to a Shadertoy shader's "undeclared" errors: the usual cause
 COMMON = " (in a Shadertoy shader such a name often comes from the Common tab: paste that tab into the file)"
 

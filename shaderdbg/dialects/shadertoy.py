@@ -7,8 +7,8 @@ import re
 from .. import resources
 from ..errors import Unsupported
 from ..scene.spec import load_image
-from .model import Dialect, Fault, Input
 from .es import DESKTOP, extensions, gl_es
+from .model import Dialect, Fault, Input
 from .tree import Edits, first_code, nodes
 
 #: before the source of a shader with no #version: Shadertoy's GLSL ES 3.00 as desktop 3.30, with

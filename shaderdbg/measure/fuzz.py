@@ -17,8 +17,8 @@ from __future__ import annotations
 import json
 import random
 import re
-from struct import error as struct_error
 from dataclasses import dataclass, field
+from struct import error as struct_error
 
 import numpy as np
 
@@ -406,6 +406,7 @@ class Reference:
         if drawn is None or isinstance(drawn, str):
             return drawn
         import tempfile
+
         from ..errors import ShaderDbgError
         from ..pipeline.inspector import default_inspector
         ref = case.reference

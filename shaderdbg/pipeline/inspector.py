@@ -22,11 +22,11 @@ from ..instrument.rewrite import Instrumented, instrument
 from ..scene.spec import Scene, SceneSpec, resolve
 from ..syntax.model import ShaderInfo
 from ..types import GlslType, State, type_by_code
+from . import precision as precision_run
 from .blame import compile_error, vertex_error
 from .coverage import Coverage, coverage
 from .request import frame_size, pixel_regions, with_scene_file
 from .results import Inspection
-from . import precision as precision_run
 from .shader import Shader, _bundled_scene_file, _linked, load, specialized
 from .trace import Trace
 from .tracer import trace_shader

@@ -8,7 +8,6 @@ import numpy as np
 
 from ..errors import BadValue
 
-
 #: the widest and tallest texture read (Mesa's GL_MAX_TEXTURE_SIZE; the renderer checks its own driver's too)
 MAX_TEXTURE_SIZE = 16384
 #: the most pixels a texture may have (a 16-bit RGBA one of this size is 512 MiB)

@@ -25,7 +25,7 @@ class WorkerLost(Exception):
 
 def _serve(conn, renderer: str | None) -> None:
     """The worker's loop: (operation, arguments) in, ("ok", result) or ("error", error) out."""
-    from . import views   # the GL stack is loaded here, in the worker, never in the server
+    from . import views  # the GL stack is loaded here, in the worker, never in the server
     inspector = views.new_inspector(renderer)
     while True:
         try:
