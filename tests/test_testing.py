@@ -260,6 +260,7 @@ def test_helper_paths_resolve_beside_the_calling_test(pytester):
     """`pytest ta/test_student.py` from the folder above: ta/student.frag is found beside the test;
     a missing file fails in one line that says where it looked."""
     from PIL import Image
+
     from shaderdbg import resources
     ta = pytester.mkdir("ta")
     (ta / "student.frag").write_text(resources.bundled_text("grayscale.frag"))

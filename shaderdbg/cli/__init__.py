@@ -1,6 +1,7 @@
 """The command line: parses options, calls the library, prints; errors become messages and exit codes.
 
-One module per command group, each command registered here (importing a module registers nothing).
+One module per command group, each command registered here by name (importing a module registers
+nothing); a command's module is imported only when that command runs or is listed (cold start-up).
 """
 
 from __future__ import annotations
@@ -11,11 +12,19 @@ import sys
 import click
 
 from .. import guard
-from . import grade, inspect, measure, paper, serve, trace
 from .common import COLOR, ErrorsToExitCodes, click_error
 
+#: command name -> (module in shaderdbg.cli, the click command in it)
+COMMANDS = {
+    "inspect": ("inspect", "inspect"), "vars": ("inspect", "vars_command"), "shaders": ("inspect", "shaders"),
+    "new": ("inspect", "new"), "hazards": ("measure", "hazards"), "bench": ("measure", "bench"),
+    "stability": ("measure", "stability"), "check": ("paper", "check"), "tangent": ("paper", "tangent"),
+    "grade": ("grade", "grade"), "trace": ("trace", "trace"), "coverage": ("trace", "coverage"),
+    "where": ("trace", "where"), "serve": ("serve", "serve"),
+}
 
-@click.group(cls=ErrorsToExitCodes, context_settings={"help_option_names": ["-h", "--help"]})
+
+@click.group(cls=ErrorsToExitCodes, commands_at=COMMANDS, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="shaderdbg")
 @click.option("--color", type=click.Choice(["auto", "always", "never"]), default="auto", show_default=True,
               help="Style the output: at a terminal (auto; NO_COLOR drops the colours), always, or never "
@@ -33,12 +42,6 @@ def cli(color):
         shaderdbg --color never inspect diffuse
     """
     COLOR["mode"] = color
-
-
-for command in (inspect.inspect, inspect.vars_command, inspect.shaders, inspect.new, measure.hazards, measure.bench,
-                measure.stability, paper.check, paper.tangent, grade.grade, trace.trace, trace.coverage, trace.where,
-                serve.serve):
-    cli.add_command(command)
 
 
 def main() -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 import sys
 
 import click
@@ -70,7 +71,24 @@ def click_error(e: click.ClickException) -> None:
 
 
 class ErrorsToExitCodes(click.Group):
-    """Runs a command and turns library errors into one-line messages with their exit codes."""
+    """Runs a command and turns library errors into one-line messages with their exit codes.
+
+    Args:
+        commands_at: command name -> (module of shaderdbg.cli, attribute): each imported when needed.
+    """
+
+    def __init__(self, *args, commands_at: dict | None = None, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.commands_at = dict(commands_at or {})
+
+    def list_commands(self, ctx) -> list[str]:
+        return sorted({*self.commands, *self.commands_at})
+
+    def get_command(self, ctx, name: str):
+        if name not in self.commands and name in self.commands_at:
+            module, attr = self.commands_at[name]
+            self.add_command(getattr(importlib.import_module(f"shaderdbg.cli.{module}"), attr), name)
+        return self.commands.get(name)
 
     def main(self, *args, standalone_mode: bool = True, **kwargs):
         if not standalone_mode:

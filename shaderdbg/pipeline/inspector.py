@@ -14,6 +14,8 @@ from ..instrument import hazards as hazard_map
 
 if TYPE_CHECKING:
     from . import vertex as vertexstage
+    from .coverage import Coverage
+    from .trace import Trace
 from ..decode.encodings import ENCODINGS, Encoding, encoding
 from ..decode.frame import CAPTURED_BIT, FLAGGED_BIT, decode_frame
 from ..errors import CompileError, NotCapturable, UsageError
@@ -24,12 +26,9 @@ from ..syntax.model import ShaderInfo
 from ..types import GlslType, State, type_by_code
 from . import precision as precision_run
 from .blame import compile_error, vertex_error
-from .coverage import Coverage, coverage
 from .request import frame_size, pixel_regions, with_scene_file
 from .results import Inspection
 from .shader import Shader, _bundled_scene_file, _linked, load, specialized
-from .trace import Trace
-from .tracer import trace_shader
 from .written import check_as_written, check_names, nothing_rendered, stage_names
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
@@ -147,7 +146,7 @@ class Inspector:
               vary_y: dict | None = None, textures: dict | None = None, size=None, scene=None,
               capacity: int | None = None, mechanism: str | None = None, vert=None, mesh: str | None = None,
               detail: int | None = None, vertices: dict | None = None, stage: str | None = None,
-              vertex=None) -> Trace:
+              vertex=None) -> "Trace":
         """Record the whole run of the fragments at some pixels (or of some vertices), in one draw: every
         statement that produced a value, every branch taken, every call, return and discard.
 
@@ -168,11 +167,12 @@ class Inspector:
             The Trace: steps per pixel (per vertex: at (index, 0)), values by name, line and hit,
             locals at a line.
         """
+        from .tracer import trace_shader  # a trace's modules load only when a trace runs: cold start-up
         return trace_shader(self, shader, at=at, set=set, vary=vary, vary_y=vary_y, textures=textures, size=size,
                             scene=scene, capacity=capacity, mechanism=mechanism, vert=vert, mesh=mesh,
                             detail=detail, vertices=vertices, stage=stage, vertex=vertex)
 
-    def coverage(self, shader, **scene) -> Coverage:
+    def coverage(self, shader, **scene) -> "Coverage":
         """Which lines ran at which pixels and how often, the sides branches took, loop trip counts and
         steps per pixel — from one trace of the whole frame.
 
@@ -180,6 +180,7 @@ class Inspector:
             shader: a path, a bundled shader's name, or a loaded Shader.
             **scene: ``set``, ``vary``, ``vary_y``, ``textures``, ``size``, ``scene``, ``capacity`` as for ``trace``.
         """
+        from .coverage import coverage  # as for trace
         return coverage(self.trace(shader, at=None, **scene))
 
     def hazard_map(self, shader, **scene) -> Inspection:

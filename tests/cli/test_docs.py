@@ -13,7 +13,7 @@ from shaderdbg.cli.common import EXIT_CODES
 README = (Path(__file__).parents[2] / "README.md").read_text()
 
 
-@pytest.mark.parametrize("name", sorted(cli.commands))
+@pytest.mark.parametrize("name", cli.list_commands(None))
 def test_every_command_has_help_and_an_example(name):
     """`shaderdbg NAME -h` prints help that holds an Example: block."""
     result = CliRunner().invoke(cli, [name, "-h"], catch_exceptions=False)
@@ -21,7 +21,7 @@ def test_every_command_has_help_and_an_example(name):
     assert "Example:" in result.stdout
 
 
-@pytest.mark.parametrize("name", sorted(cli.commands))
+@pytest.mark.parametrize("name", cli.list_commands(None))
 def test_every_command_is_in_the_readme(name):
     """The README shows every command in use."""
     assert f"shaderdbg {name}" in README

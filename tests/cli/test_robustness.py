@@ -16,7 +16,7 @@ from click.testing import CliRunner
 from PIL import Image
 
 from shaderdbg.cli import cli
-from shaderdbg.errors import BadValue, CompileError, ShaderNotFound, UsageError
+from shaderdbg.errors import CompileError, UsageError
 
 
 def cli_run(*args):

@@ -10,12 +10,12 @@ from __future__ import annotations
 import pytest
 
 hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import HealthCheck, event, given, seed, settings, strategies as st  # noqa: E402
-
 from click.testing import CliRunner  # noqa: E402
+from hypothesis import HealthCheck, event, given, seed, settings  # noqa: E402
+from hypothesis import strategies as st
 
-from shaderdbg.measure import fuzz  # noqa: E402
 from shaderdbg.cli import cli  # noqa: E402
+from shaderdbg.measure import fuzz  # noqa: E402
 
 
 class HypothesisPicker(fuzz.Picker):

@@ -15,7 +15,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import shaderdbg
 from shaderdbg import State
 from tests.conftest import SHADERS
 

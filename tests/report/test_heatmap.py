@@ -207,6 +207,7 @@ def test_a_pixel_discarded_before_any_capture_is_not_a_nan():
 def test_inspect_image_of_discarded_fragments_shows_no_nan(gl, tmp_path):
     """texture_discard swept over its uv: the discarded corners and hole are drawn without NaN magenta."""
     from click.testing import CliRunner
+
     from shaderdbg.cli import cli
     path = tmp_path / "d.png"
     result = CliRunner().invoke(cli, ["inspect", "texel", "--shader", "texture_discard", "--vary", "v_uv.x=0:1",
