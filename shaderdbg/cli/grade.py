@@ -8,7 +8,7 @@ from pathlib import Path
 
 import click
 
-from ..errors import CompileError, ShaderDbgError, UsageError
+from ..errors import UsageError
 from .common import console
 
 
@@ -49,7 +49,10 @@ def submissions(paths: tuple[str, ...]) -> list[Path]:
               help="Also write JUnit XML: a test suite per submission, a test case per step.")
 @click.option("--gradescope", type=click.Path(dir_okay=False), metavar="FILE",
               help="Also write Gradescope's results.json: the score and a test per step.")
-def grade(paths, against, maps, map_file, as_json, junit_xml, gradescope):
+@click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=60.0, show_default=True,
+              metavar="SECONDS", help="The most one submission may take; one that crashes or hangs the GL "
+              "driver fails its own row and the grading goes on.")
+def grade(paths, against, maps, map_file, as_json, junit_xml, gradescope, timeout):
     """Check every student's fragment shader in a folder against a paper, whatever it names things.
 
     Each .frag is checked as `check PATH --against NAME` does: its inputs,
@@ -57,7 +60,9 @@ def grade(paths, against, maps, map_file, as_json, junit_xml, gradescope):
     step judged in every probe scene. One row per submission: did it
     compile, how many of the paper's steps were found and how many pass,
     the first step that diverges with its line and diagnosis. A shader that
-    does not compile costs its row, not the batch. --junit-xml and
+    does not compile costs its row, not the batch, and so does one that
+    crashes or hangs the GL driver: every submission is checked in a
+    worker process, replaced when lost. --junit-xml and
     --gradescope also write what CI and Gradescope read. Exit 1 when a
     submission fails.
 
@@ -72,23 +77,23 @@ def grade(paths, against, maps, map_file, as_json, junit_xml, gradescope):
         shaderdbg grade submission/ --against diffuse --gradescope results/results.json --junit-xml grade.xml
     """
     from ..check.names import parse_maps  # loaded when the command runs: cold start-up
-    from ..check.run import Checker
-    from ..check.targets import Target, paper_name
-    from ..pipeline.inspector import Inspector
+    from ..check.targets import paper_name
     from ..report import grades, student
+    from ..serve.worker import Worker, WorkerLost
     paper_name(against, None)
     given = parse_maps(maps, map_file)
     files = submissions(paths)
-    inspector, rows = Inspector(), []
-    with click.progressbar(files, label="grading", file=sys.stderr) as bar:
-        for f in bar:
-            try:
-                (checked,) = Checker(inspector).run([Target(str(f), against, map=given)])
-                rows.append(student.grade_row(str(f), checked))
-            except CompileError as e:
-                rows.append(student.grade_row(str(f), None, f"does not compile: {e.message}"))
-            except ShaderDbgError as e:
-                rows.append(student.grade_row(str(f), None, e.message))
+    worker, rows = Worker(timeout=timeout), []
+    try:
+        with click.progressbar(files, label="grading", file=sys.stderr) as bar:
+            for f in bar:
+                try:
+                    status, row = worker.call("grade", {"submission": str(f), "against": against, "maps": given})
+                except WorkerLost as e:
+                    status, row = "error", {"error": f"the GL driver crashed or hung on it: {e.message}"}
+                rows.append(row if status == "ok" else student.grade_row(str(f), None, row["error"]))
+    finally:
+        worker.close()
     _write(junit_xml, lambda: grades.junit_xml(rows, against))
     _write(gradescope, lambda: json.dumps(grades.gradescope(rows), indent=1))
     if as_json:
