@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import functools
 import importlib
 import sys
+from pathlib import Path
 
 import click
 
@@ -175,3 +177,77 @@ class HitParam(click.ParamType):
 
 
 HIT = HitParam()
+
+
+def watchable(files_of):
+    """Give a command --watch: run it, then again each time one of its files is saved, until Ctrl-C.
+
+    Args:
+        files_of: the command's parameters -> the shader, scene and texture names it reads (paths or
+            bundled names; those that are not files are skipped).
+    """
+    def decorate(command):
+        callback = command.callback
+
+        @functools.wraps(callback)
+        def run(*args, watch: bool = False, **params):
+            if not watch:
+                return callback(*args, **params)
+            paths = watched_paths(files_of(params))
+            if "timeout" in params:           # the guard's child would be stopped at the limit: watched runs are not forked
+                params["timeout"] = 0
+            if not paths:
+                raise UsageError("--watch: none of the command's shader or scene files is a file to watch.")
+            watch_loop(lambda: callback(*args, **params), paths)
+
+        command.callback = run
+        command.params.append(click.Option(["--watch"], is_flag=True,
+                                           help="Run again each time the shader or scene file is saved (Ctrl-C stops)."))
+        return command
+    return decorate
+
+
+def watched_paths(names) -> list[str]:
+    """The files among shader, scene and texture names: a path as given, a bundled name as its file."""
+    bundled = resources.bundled_shaders()
+    out = []
+    for name in (n for n in names if n):
+        path = Path(name)
+        if path.is_file():
+            out.append(str(path.resolve()))
+        elif name in bundled:
+            out.append(str(resources.bundled_folder() / bundled[name]))
+    return sorted(set(out))
+
+
+def watch_loop(run, paths: list[str], stop=None) -> None:
+    """Run, then wait for a change to one of `paths` and run again; a run's error is printed, not fatal.
+
+    Args:
+        run: the command's work. paths: the files to watch.
+        stop: a threading.Event that ends the loop (tests); None: until Ctrl-C.
+    """
+    try:
+        import watchfiles
+    except ImportError:
+        raise UsageError("--watch needs watchfiles: pip install -e \".[serve]\"") from None
+    out = console(stderr=True)
+    try:
+        while True:
+            try:
+                run()
+            except ShaderDbgError as e:
+                try:
+                    fail(e)
+                except SystemExit:
+                    pass
+            except SystemExit:            # a check that did not hold: its report stands, the watch goes on
+                pass
+            out.print(f"watching {', '.join(Path(p).name for p in paths)} (Ctrl-C stops)", style="dim")
+            changed = next(iter(watchfiles.watch(*paths, stop_event=stop, debounce=100, rust_timeout=500,
+                                                 yield_on_timeout=False)), None)
+            if changed is None or (stop is not None and stop.is_set()):
+                return
+            out.rule(f"{', '.join(sorted({Path(p).name for _, p in changed}))} changed", style="dim")
+    except KeyboardInterrupt:
+        return

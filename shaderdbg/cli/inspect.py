@@ -15,9 +15,11 @@ from ..report import data as report
 from ..report.files import check_writable
 from ..scene.spec import parse_point
 from ..scene.starter import copy_bundled
-from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options, timeout_option, vertex_options
+from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options, timeout_option, vertex_options, watchable
 
 
+@watchable(lambda p: [p["shader"] or DEFAULT_SHADER, p["vert"], p["scene_file"],
+                      *(t.split("=", 1)[-1] for t in p["texture"])])
 @click.command()
 @click.argument("variable")
 @click.option("--shader", "-s", default=None,
@@ -70,6 +72,8 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         shaderdbg inspect lambert --shader g.frag --vert g.vert --mesh sphere --json
 
         shaderdbg inspect n_dot_h --shader blinn_phong --paper --size 8x8
+
+        shaderdbg inspect diffuse --shader my.frag --watch
 
         shaderdbg inspect attenuation --shader point_light --precision mediump=fp16
     """

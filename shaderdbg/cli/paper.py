@@ -10,7 +10,7 @@ import sys
 import click
 
 from ..errors import UsageError
-from .common import console
+from .common import console, watchable
 from .grade import map_options
 
 RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
@@ -31,6 +31,7 @@ def _progress_bar():
     return bar, advance
 
 
+@watchable(lambda p: list(p["shaders"]))
 @click.command()
 @click.argument("shaders", nargs=-1, metavar="[NAME|PATH]...")
 @click.option("--against", metavar="NAME",
@@ -71,6 +72,8 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, precision, maps,
         shaderdbg check my_phong.frag --against phong --fail-fast
 
         shaderdbg check lab.frag --against diffuse --map u_light_direction=lightDir
+
+        shaderdbg check my_phong.frag --against phong --watch
 
         shaderdbg check my_bump.vert --against bump_point
 
