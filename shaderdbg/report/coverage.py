@@ -93,12 +93,18 @@ def print_where(console: Console, expression: str, line: int | None, insp, shown
         console.print(Text(f"pixels: {first}{', …' if len(xs) > shown else ''}", style="dim"))
 
 
+#: a condition's two categories: yes/no data, no colour scale
+HOLDS = {0.0: ("does not hold", (60, 60, 110)), 1.0: ("holds", (250, 200, 40))}
+
+
 def write_where_map(insp, path: str | Path, expression: str) -> Path:
-    """Where the condition held (1), did not (0); unreached and discarded pixels marked."""
+    """Where the condition held and where it did not, in two colours with a legend; unreached and
+    discarded pixels marked as in the heatmaps."""
+    from .axes import axis_labels
     from .heatmap import heatmap  # Pillow only where an image is asked for
-    values = np.where(insp.frame.captured, insp.values[..., 0].astype(np.float32), np.float32(np.nan))[..., None]
-    return save_png(heatmap(values, insp.states, title=f"where {expression}", component_names=["holds"],
-                            limits=(0.0, 1.0)), path)
+    values = np.where(insp.frame.captured, insp.values[..., 0].astype(np.float64), np.nan)[..., None]
+    return save_png(heatmap(values, insp.states, title=f"where {expression}", component_names=["condition"],
+                            categories=HOLDS, axes=axis_labels(insp)), path)
 
 
 def _where_masks(insp) -> tuple[np.ndarray, np.ndarray]:

@@ -60,9 +60,14 @@ def test_coverage_and_where_commands(gl, tmp_path):
     assert lines[34]["pixels"] + lines[37]["pixels"] + 64 == 256   # early return, the rest, and 64 discarded
     with Image.open(image) as im:
         assert im.info.get("Software") == "shaderdbg" and im.width > 16
+    where_png = tmp_path / "where.png"
     where = json.loads(run_cli("where", "whole > 1.5", "--shader", HELPERS, "--line", "30", "--vary",
                                "v_uv.x=0:1", "--vary-y", "v_uv.y=0:1", "--set", "u_limit=2", "--size", "16x16",
-                               "--json").stdout)
+                               "--image", str(where_png), "--json").stdout)
+    with Image.open(where_png) as im:       # two categories with a legend: exactly the two colours in the map
+        assert im.info.get("Software") == "shaderdbg"
+        colours = {c for _, c in im.convert("RGB").getcolors(1 << 16)}
+        assert (250, 200, 40) in colours and (60, 60, 110) in colours
     # p.x = 3 * (x + 0.5) / 16 has floor 2 from x = 11 on: 5 columns of 16
     assert where["true"] == 80 and where["false"] == 176 and all(x >= 11 for x, _ in where["pixels"])
     bad = run_cli("where", "whole", "--shader", HELPERS, "--line", "30", code=2)
