@@ -43,6 +43,13 @@ def console(stderr: bool = False):
 
 
 def fail(err: ShaderDbgError) -> None:
+    """Say what went wrong (``show_error``) and exit with the error's code."""
+    show_error(err)
+    sys.exit(err.exit_code)
+
+
+def show_error(err: ShaderDbgError) -> None:
+    """One line of what went wrong, then the user's own line of a compile error, then the detail."""
     out = console(stderr=True)
     out.print(f"[bold red]error:[/] {err.message}", markup=True, highlight=False)
     if isinstance(err, CompileError) and err.line:
@@ -53,7 +60,6 @@ def fail(err: ShaderDbgError) -> None:
                              line_range=(max(1, err.line - 2), err.line + 2)))
     if err.detail:
         out.print(err.detail, markup=False, highlight=False)
-    sys.exit(err.exit_code)
 
 
 def _source_of(path: str) -> str | None:
@@ -194,15 +200,15 @@ def watchable(files_of):
             if not watch:
                 return callback(*args, **params)
             paths = watched_paths(files_of(params))
-            if "timeout" in params:           # the guard's child would be stopped at the limit: watched runs are not forked
+            if "timeout" in params:       # the guard's child would be stopped at its limit: a watch is not forked
                 params["timeout"] = 0
             if not paths:
                 raise UsageError("--watch: none of the command's shader or scene files is a file to watch.")
             watch_loop(lambda: callback(*args, **params), paths)
 
         command.callback = run
-        command.params.append(click.Option(["--watch"], is_flag=True,
-                                           help="Run again each time the shader or scene file is saved (Ctrl-C stops)."))
+        command.params.append(click.Option(
+            ["--watch"], is_flag=True, help="Run again each time the shader or scene file is saved (Ctrl-C stops)."))
         return command
     return decorate
 
@@ -237,10 +243,7 @@ def watch_loop(run, paths: list[str], stop=None) -> None:
             try:
                 run()
             except ShaderDbgError as e:
-                try:
-                    fail(e)
-                except SystemExit:
-                    pass
+                show_error(e)
             except SystemExit:            # a check that did not hold: its report stands, the watch goes on
                 pass
             out.print(f"watching {', '.join(Path(p).name for p in paths)} (Ctrl-C stops)", style="dim")

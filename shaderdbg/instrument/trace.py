@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 
 from .. import resources
 from ..syntax.model import ShaderInfo, Site, Variable
-from ..syntax.tree import descendants, syntax_tree
+from ..syntax.tree import descendants, syntax_tree, walk
 from ..types import glsl_type
 from .plan import leaf_paths
 from .rewrite import Instrumented, rewrite_base, site_edits
@@ -84,10 +84,10 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
     vertex = stage == "vertex"
     plan = TracePlan()
     tree = syntax_tree(info.source)
-    loops = _loop_spans(tree)
+    loops: list[tuple[int, int, int]] = []      # (start, end, entry mark) of each loop marked so far
 
     def loop_of(offset: int) -> int | None:
-        inside = [(s, e, mark) for s, e, mark in loops if s <= offset < e and mark is not None]
+        inside = [(s, e, mark) for s, e, mark in loops if s <= offset < e]
         return min(inside, key=lambda t: t[1] - t[0])[2] if inside else None
 
     lines = info.source.splitlines()
@@ -99,11 +99,12 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
 
     edits = list(base.edits)
     # loop entries first: marks before the loop, so that its counter starts over
-    for i, (start, end, _) in enumerate(loops):
+    for node in (n for n in walk(tree.root_node) if n.type in LOOPS):     # outer loops first
+        start, end = node.start_byte, node.end_byte
         stmt = _statement_at(info, start)
         site = plan.add("loop", _line(base.data, start), stmt.function if stmt else None,
-                        LOOPS[_node_type(tree, start)], None, text_of(start, end), (start, end), loop_of(start))
-        loops[i] = (start, end, site)
+                        LOOPS[node.type], None, text_of(start, end), (start, end), loop_of(start))
+        loops.append((start, end, site))
         edits.extend(site_edits(Site("before" if stmt is None or stmt.in_list else "wrap-before", start, end,
                                      0, None), f"_sdbg_mark({site}u);", base.data))
     # calls: a mark at the top of every helper's body (before its parameters are recorded)
@@ -120,8 +121,8 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
                 site = plan.add("input", var.line, None, path, gtype.name, text_of(*var.decl), var.decl, None)
                 entry.append(f"    _sdbg_rec({site}u, {path});")
             continue
+        records = [(path, gtype.name) for path, gtype in _leaves(info, var)] if var.assignments else []
         for assigned in var.assignments:
-            records = [(path, gtype.name) for path, gtype in _leaves(info, var)]
             for path, type_name in records:
                 site = plan.add("assign", assigned.line, assigned.function, path, type_name,
                                 text_of(assigned.start, assigned.end), (assigned.start, assigned.end),
@@ -137,7 +138,7 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
                             None, text_of(stmt.start, stmt.end), (stmt.start, stmt.end), loop_of(stmt.start))
             edits.extend(site_edits(Site(kind, stmt.start, stmt.end, stmt.line, stmt.function),
                                     f"_sdbg_mark({site}u);", base.data))
-    edits.extend(_branch_edits(info, tree, base.data, plan, loops, loop_of, text_of))
+    edits.extend(_branch_edits(info, tree, plan, {s: mark for s, _, mark in loops}, loop_of, text_of))
     edits.extend(_return_edits(info, tree, base.data, plan, loop_of, text_of))
 
     def discard_mark(start: int, function: str) -> str:
@@ -146,7 +147,7 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
         return f"_sdbg_mark({site}u); "
 
     edits.extend(base.discard_edits(discard_mark))
-    plan.loops = {mark: cond for _, _, mark in loops for cond in [_condition_of(plan, mark)] if cond}
+    plan.loops = {mark: cond for _, _, mark in loops if (cond := _condition_of(plan, mark))}
     defines = ["#extension GL_ARB_shader_storage_buffer_object : require", "#define SDBG_TRACE_STORAGE"] \
         if storage or vertex else []
     defines += ["#define SDBG_VERTEX"] if vertex else ["#define SDBG_EARLY_TESTS"] if not fed_inputs else []
@@ -160,20 +161,18 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
 
 
 def _leaves(info: ShaderInfo, var: Variable) -> list:
-    """What an assignment of `var` records: the variable, or a struct's or array's leaves (a few)."""
-    gtype = glsl_type(var.type)
-    if gtype is not None and not var.array:
-        return [(var.name, gtype)]
+    """What an assignment of `var` records: the variable, or a struct's or array's leaves (a few);
+    nothing for a sampler or an unsized array, nor where the parse cannot tell the type's shape."""
     try:
         return leaf_paths(info, var, MAX_LEAVES)
-    except Exception:        # a sampler, an unsized array…: nothing to record
+    except Exception:        # a type the parse only half knows (a parse gap): a trace without it
         return []
 
 
-def _branch_edits(info, tree, data: bytes, plan: TracePlan, loops, loop_of, text_of) -> list:
+def _branch_edits(info, tree, plan: TracePlan, marks: dict[int, int], loop_of, text_of) -> list:
     """Each condition (if, loops, switch, ?:) passed through ``_sdbg_pass``: the side taken is recorded."""
     edits = []
-    for node in _walk(tree.root_node):
+    for node in walk(tree.root_node):
         kind = _BRANCHES.get(node.type) or ("?:" if node.type == "conditional_expression" else None)
         if kind is None:
             continue
@@ -184,7 +183,7 @@ def _branch_edits(info, tree, data: bytes, plan: TracePlan, loops, loop_of, text
         if function is None:
             continue           # a global initializer: constant, nothing runs there
         # a loop's condition counts its iterations: it belongs to the loop, not to the loop around it
-        loop = next((mark for s, e, mark in loops if s == node.start_byte), None) if kind in LOOPS else None
+        loop = marks.get(node.start_byte) if kind in LOOPS.values() else None
         site = plan.add("branch", cond.start_point[0] + 1, function, kind, None,
                         text_of(node.start_byte, node.end_byte), (cond.start_byte, cond.end_byte),
                         loop if loop is not None else loop_of(node.start_byte))
@@ -217,23 +216,6 @@ def _condition_of(plan: TracePlan, mark: int) -> int | None:
     """The condition site of the loop whose entry is `mark`."""
     return next((s.id for s in plan.sites if s.kind == "branch" and s.name in LOOPS.values() and s.loop == mark),
                 None)
-
-
-def _loop_spans(tree) -> list:
-    return [(n.start_byte, n.end_byte, None) for n in _walk(tree.root_node) if n.type in LOOPS]
-
-
-def _walk(node):
-    """Every node, pre-order, without recursion."""
-    stack = [node]
-    while stack:
-        n = stack.pop()
-        yield n
-        stack.extend(reversed(n.children))
-
-
-def _node_type(tree, start: int) -> str:
-    return next(n.type for n in _walk(tree.root_node) if n.start_byte == start and n.type in LOOPS)
 
 
 def _node_at(tree, start: int, type_name: str):

@@ -9,6 +9,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -91,11 +92,15 @@ class Trace:
     def size(self) -> tuple[int, int]:
         return self.scene.size
 
+    @functools.cached_property
+    def _rows(self) -> dict[tuple[int, int], int]:
+        return {p: i for i, p in enumerate(self.pixels)}
+
     def row(self, x: int, y: int) -> int:
         """The log row of a traced pixel."""
         try:
-            return self.pixels.index((x, y))
-        except ValueError:
+            return self._rows[(x, y)]
+        except KeyError:
             traced = ", ".join(f"{px},{py}" for px, py in self.pixels[:4])
             raise UsageError(f"pixel ({x}, {y}) was not traced (traced: {traced}"
                              f"{', …' if len(self.pixels) > 4 else ''}).") from None

@@ -8,7 +8,7 @@ import dataclasses
 import numpy as np
 
 from .. import legacy, render
-from ..decode.trace import decode_log
+from ..decode.trace import HEADER, decode_log
 from ..errors import BadValue, UsageError
 from ..instrument.trace import instrument_trace
 from ..render import tracing
@@ -30,7 +30,6 @@ MECHANISMS = ("storage buffer", "colour targets")
 FRAME_FIRST_CAPACITY = 64
 
 
-
 def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None, textures=None, size=None,
                  scene=None, capacity=None, mechanism=None, vert=None, mesh=None, detail=None, vertices=None,
                  stage=None, vertex=None) -> Trace:
@@ -48,8 +47,8 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
     if shader is None:                  # a vertex shader alone: its run per vertex
         vsh = load(vert, "vertex")
         spec = dataclasses.replace(given, size=frame_size(size, vsh))
-        return _trace_staged(inspector, None, vsh, spec, mesh or "quad", 16 if detail is None else detail, vertices, "vertex",
-                             at, vertex, capacity)
+        return _trace_staged(inspector, None, vsh, spec, mesh or "quad", 16 if detail is None else detail,
+                             vertices, "vertex", at, vertex, capacity)
     sh = load(shader, "fragment")
     with legacy.own_names(sh.legacy, sh.dialect):
         check_as_written(inspector.renderer, sh, "fragment")
@@ -61,8 +60,8 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
             vert, mesh, detail = paired.vert, mesh or paired.mesh, detail or paired.detail
             vertices = {**paired.vertices, **(vertices or {})}
         if vert is not None:
-            return _trace_staged(inspector, sh, load(vert, "vertex"), spec, mesh or "quad", 16 if detail is None else detail, vertices,
-                                 stage, at, vertex, capacity, mechanism)
+            return _trace_staged(inspector, sh, load(vert, "vertex"), spec, mesh or "quad",
+                                 16 if detail is None else detail, vertices, stage, at, vertex, capacity, mechanism)
         spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
         resolved = resolve(sh.info, spec)
         return run_trace(inspector, sh, resolved, _pixels(at, resolved.size), capacity, mechanism)
@@ -114,21 +113,18 @@ def _trace_staged(inspector, sh, vsh: Shader, spec: SceneSpec, mesh: str, detail
             for i in indices:
                 if not 0 <= i < count:
                     raise UsageError(f"vertex {i} is not in the mesh (vertices 0 to {count - 1}).")
-            cap = capacity or PIXEL_CAPACITY
             first, n = min(indices), max(indices) - min(indices) + 1
-            rows = tracing.trace_vertices(r, prog, uniforms, vstage.mesh.attributes, count, first, n, cap)
-            if capacity is None and int(rows[:, 1].max(initial=0)) + 3 > cap:
-                cap = min(int(rows[:, 1].max()) + 3, PIXEL_MAX_CAPACITY)
-                rows = tracing.trace_vertices(r, prog, uniforms, vstage.mesh.attributes, count, first, n, cap)
+            rows, cap = _drawn(lambda cap: tracing.trace_vertices(r, prog, uniforms, vstage.mesh.attributes, count,
+                                                                  first, n, cap),
+                               capacity, PIXEL_CAPACITY, PIXEL_MAX_CAPACITY)
             rows = rows[[i - first for i in indices]]
             return Trace(vsh.name, plan, decode_log(rows), [(i, 0) for i in indices], vstage.uniforms,
                          MECHANISMS[0], cap, render.describe(r.ctx), vsh.source, {}, shader_stage="vertex")
         scene = resolve(sh.info, f_spec)
         for path in [p for p, b in scene.bindings.items() if b.variable.storage == "in"]:
             del scene.bindings[path]    # interpolated from the vertex stage, not held
-        trace = run_trace(inspector, sh, scene, _pixels(at, scene.size), capacity, MECHANISMS[0],
-                          vstage=vstage, uniforms=uniforms)
-        return trace
+        return run_trace(inspector, sh, scene, _pixels(at, scene.size), capacity, MECHANISMS[0],
+                         vstage=vstage, uniforms=uniforms)
 
 
 def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = None,
@@ -159,36 +155,41 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
     held.update(uniforms or {})
     mesh = (vstage.mesh.attributes, vstage.mesh.mesh.indices) if vstage is not None else None
 
-    def draw(prog, size, held, textures, region, cap):
-        if storage:
-            return tracing.trace(r, prog, size, held, textures, region, cap, mesh)
-        return tracing.trace_windows(r, prog, size, held, textures, region, cap)
     if at is not None:
         pixels = [tuple(p) for p in at]
         regions = [render.Region(x, y, 1, 1) for x, y in pixels]
-        limit = PIXEL_MAX_CAPACITY
-        first = capacity or PIXEL_CAPACITY
+        first, limit = PIXEL_CAPACITY, PIXEL_MAX_CAPACITY
     else:
         w, h = scene.size
         pixels = [(x, y) for y in range(h) for x in range(w)]
         regions = [render.Region(0, 0, w, h)]
         limit = max(16, FRAME_BUDGET_WORDS // (w * h))
-        first = capacity or min(FRAME_FIRST_CAPACITY, limit)
+        first = min(FRAME_FIRST_CAPACITY, limit)
 
-    def draw_all(cap: int) -> np.ndarray:
-        parts = [draw(prog, scene.size, held, textures, region, cap) for region in regions]
+    def draw(cap: int) -> np.ndarray:
+        if storage:
+            parts = [tracing.trace(r, prog, scene.size, held, textures, region, cap, mesh) for region in regions]
+        else:
+            parts = [tracing.trace_windows(r, prog, scene.size, held, textures, region, cap) for region in regions]
         width = max(p.shape[1] for p in parts)       # the colour targets' logs are as long as needed
         return np.concatenate([np.pad(p, ((0, 0), (0, width - p.shape[1]))) for p in parts])
 
-    cap = first
-    rows = draw_all(cap)
-    needed = int(rows[:, 1].max(initial=0)) + 3
-    if capacity is None and needed > cap:         # a second draw, with room for the longest run
-        cap = min(needed, limit)
-        rows = draw_all(cap)
+    rows, cap = _drawn(draw, capacity, first, limit)
     log = decode_log(rows)
     return Trace(sh.name, plan, log, pixels, scene, MECHANISMS[0] if storage else MECHANISMS[1], cap,
                  render.describe(r.ctx), sh.source, inspector.reported(prog, inst, scene))
+
+
+def _drawn(draw, capacity: int | None, first: int, limit: int) -> tuple[np.ndarray, int]:
+    """The log rows of ``draw(capacity)``: at the capacity given, else at `first` and, when a run
+    needed more, once more with room for the longest (at most `limit`). Returns (rows, capacity)."""
+    cap = capacity or first
+    rows = draw(cap)
+    needed = int(rows[:, 1].max(initial=0)) + HEADER
+    if capacity is None and needed > cap:
+        cap = min(needed, limit)
+        rows = draw(cap)
+    return rows, cap
 
 
 _INSTRUMENTED: dict = {}

@@ -48,9 +48,9 @@ def trace_json(trace: Trace, x: int, y: int, steps: list[Step] | None = None) ->
     """
     steps = trace.steps(x, y) if steps is None else steps
     where = {"vertex": x} if trace.shader_stage == "vertex" else {"pixel": [x, y]}
-    return {**where, "stage": trace.shader_stage, "shader": trace.shader, "mechanism": trace.mechanism, "renderer": trace.renderer,
-            "capacity_words": trace.capacity, "discarded": trace.discarded(x, y), "overflow": trace.overflow(x, y),
-            "steps": [step_json(s) for s in steps]}
+    return {**where, "stage": trace.shader_stage, "shader": trace.shader, "mechanism": trace.mechanism,
+            "renderer": trace.renderer, "capacity_words": trace.capacity, "discarded": trace.discarded(x, y),
+            "overflow": trace.overflow(x, y), "steps": [step_json(s) for s in steps]}
 
 
 def step_json(s: Step) -> dict:
@@ -103,7 +103,8 @@ def _at(trace: Trace, x: int, y: int) -> str:
 
 
 def _footer(console: Console, trace: Trace, x: int, y: int) -> None:
-    notes = [f"log: {trace.mechanism}, {trace.capacity} words per {trace.shader_stage == 'vertex' and 'vertex' or 'pixel'}"]
+    each = "vertex" if trace.shader_stage == "vertex" else "pixel"
+    notes = [f"log: {trace.mechanism}, {trace.capacity} words per {each}"]
     if trace.discarded(x, y):
         notes.append("the fragment was discarded: nothing after the discard ran")
     if not trace.steps(x, y) and trace.shader_stage == "fragment":

@@ -358,14 +358,18 @@ class _Walker:
         return None
 
 
-def descendants(node, type_name: str):
-    """Every node of `type_name` under `node` (itself included), in source order."""
+def walk(node):
+    """Every node under `node` (itself included), in source order (pre-order), without recursion."""
     stack = [node]
     while stack:
         n = stack.pop()
-        if n.type == type_name:
-            yield n
+        yield n
         stack.extend(reversed(n.children))
+
+
+def descendants(node, type_name: str):
+    """Every node of `type_name` under `node` (itself included), in source order."""
+    return (n for n in walk(node) if n.type == type_name)
 
 
 def _base_identifier(node):
