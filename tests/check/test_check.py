@@ -132,7 +132,7 @@ def test_check_failure_names_the_first_divergence_in_words(gl, tmp_path):
 
 def test_check_everything_json_passes_and_is_consistent(gl):
     """Every bundled shader, every step: passed, with its error within its tolerance and ops listed."""
-    out = json.loads(run("check", "--json", "--timings").stdout)
+    out = json.loads(run("check", "--json", "--timings", "--jobs", "2").stdout)
     assert out["passed"] and sorted(s["shader"] for s in out["shaders"]) == bundled_with_papers()
     for shader in out["shaders"]:
         assert [(s["stage"], s["variable"]) for s in shader["steps"]] == [
@@ -145,7 +145,8 @@ def test_check_everything_json_passes_and_is_consistent(gl):
     stages = {s: 2 if bundled_pair(s) else 1 for s in bundled_with_papers()}
     t = out["timings"]
     assert sum(stages.values()) <= t["programs"] <= sum(n * len(probe_scenes(s)) for s, n in stages.items())
-    assert t["compile_s"] <= t["total_s"]
+    # each worker's parts are summed: each worker compiles within the wall time, so 2 workers within twice it
+    assert t["compile_s"] <= 2 * t["total_s"]
 
 
 def test_check_in_softpipe_passes_too():
