@@ -27,7 +27,8 @@ def _post(client, session, path, doc):
 def test_a_request_without_the_token_is_refused(served, path, params):
     client, session, _ = served
     assert client.get(path, params=params).status_code == 403
-    assert client.get(path, params={**params, "token": session.token[:-1] + "x"}).status_code == 403
+    wrong = session.token[:-1] + ("x" if session.token[-1] != "x" else "y")   # one character off
+    assert client.get(path, params={**params, "token": wrong}).status_code == 403
     assert client.get(path, params={**params, "token": session.token}).status_code == 200
     assert client.get(path, params=params, headers={"X-ShaderDbg-Token": session.token}).status_code == 200
 
