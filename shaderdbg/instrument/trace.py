@@ -7,6 +7,7 @@ import string
 from dataclasses import dataclass, field
 
 from .. import resources
+from ..errors import ShaderDbgError
 from ..syntax.model import ShaderInfo, Site, Variable
 from ..syntax.tree import descendants, syntax_tree, walk
 from ..types import glsl_type
@@ -165,7 +166,7 @@ def _leaves(info: ShaderInfo, var: Variable) -> list:
     nothing for a sampler or an unsized array, nor where the parse cannot tell the type's shape."""
     try:
         return leaf_paths(info, var, MAX_LEAVES)
-    except Exception:        # a type the parse only half knows (a parse gap): a trace without it
+    except (ShaderDbgError, KeyError, StopIteration):   # a type the parse only half knows: a trace without it
         return []
 
 
