@@ -311,18 +311,24 @@ class Renderer:
         Returns:
             (count, outputs * 4) uint32.
         """
+        out = self._buffer("feedback", count * outputs * 16)
+        with self.vertex_pass(prog, uniforms, attributes) as vao:
+            vao.transform(out, mode=self.ctx.POINTS, vertices=count)
+        return np.frombuffer(out.read(size=count * outputs * 16), np.uint32).reshape(count, outputs * 4)
+
+    @contextlib.contextmanager
+    def vertex_pass(self, prog, uniforms: dict, attributes: dict[str, np.ndarray]):
+        """A vertex program's uniforms and mesh bound for a pass that rasterizes nothing; yields the VAO."""
         with self._drawing(prog):
             self._bind(prog, uniforms, {})
             vao = self._mesh_vao(prog, attributes, None)
-            out = self._buffer("feedback", count * outputs * 16)
             # a surfaceless EGL context has no default framebuffer, and Mesa skips draws
             # (transform feedback too) while the bound one is incomplete
             self.framebuffer((1, 1), ("u4",)).use()
             try:
-                vao.transform(out, mode=self.ctx.POINTS, vertices=count)
+                yield vao
             finally:
                 vao.release()
-        return np.frombuffer(out.read(size=count * outputs * 16), np.uint32).reshape(count, outputs * 4)
 
     @contextlib.contextmanager
     def _drawing(self, prog):

@@ -45,16 +45,13 @@ def trace_vertices(r, prog, uniforms: dict, attributes: dict[str, np.ndarray], c
     """Run a traced vertex program once per vertex (no rasterizing): the log of vertices
     ``first .. first + n - 1``, one row each, as ``trace`` gives pixels'."""
     buf = _trace_buffer(r, n, capacity, clear=True)
-    with r._drawing(prog):
-        r._bind(prog, {**uniforms, "_sdbg_rect": (first, 0, n, 1), "_sdbg_capacity": capacity}, {})
-        vao = r._mesh_vao(prog, attributes, None)
-        r.framebuffer((1, 1), ("f1",)).use()     # a surfaceless context draws only into a complete one
+    with r.vertex_pass(prog, {**uniforms, "_sdbg_rect": (first, 0, n, 1), "_sdbg_capacity": capacity},
+                       attributes) as vao:
         r.ctx.enable(r.ctx.RASTERIZER_DISCARD)
         try:
             vao.render(mode=r.ctx.POINTS, vertices=count)
         finally:
             r.ctx.disable(r.ctx.RASTERIZER_DISCARD)
-            vao.release()
     return _trace_read(r, buf, n, capacity)
 
 
