@@ -40,6 +40,7 @@ class Match:
         line: the student's line (its declaration for an input, its last assignment for a step).
         how: "given" (--map), "name", "value" (behaviour), or "none".
         score: the names' likeness (``names.similarity``).
+        stage: the stage of a step: "fragment", or a pair's "vertex" (``pairs``).
     """
 
     paper: str
@@ -48,6 +49,7 @@ class Match:
     line: int | None = None
     how: str = "none"
     score: float = 0.0
+    stage: str = "fragment"
 
 
 @dataclass
@@ -76,8 +78,20 @@ class Correspondence:
     def student_of(self, paper: str) -> str | None:
         return next((m.student for m in self.rows if m.paper == paper), None)
 
-    def step(self, paper: str) -> Match | None:
-        return next((m for m in self.steps if m.paper == paper), None)
+    def step(self, paper: str, stage: str = "fragment") -> Match | None:
+        return next((m for m in self.steps if m.paper == paper and m.stage == stage), None)
+
+    def of_stage(self, stage: str) -> "Correspondence":
+        """The correspondence of one stage's steps, with that stage's traces (a fragment shader has one)."""
+        return self
+
+    def geometry(self, probe: ProbeScene) -> dict:
+        """A probe scene's mesh keywords, in the student's names."""
+        return probe.geometry()
+
+    def forget(self) -> None:
+        """Drop the traces and the paper, once checked (a report, or a worker's reply, is light)."""
+        self.traces, self.worked = {}, {}
 
     def spec(self, spec: SceneSpec) -> SceneSpec:
         """A probe scene (written in the paper's names) in the student's names; an input without a

@@ -139,6 +139,7 @@ def diagnose(check, corr) -> Diagnosis | None:
     failed = check.first_failure
     if failed is None:
         return None
+    corr = corr.of_stage(failed.stage)
     frames = Frames(corr.traces)
     lines = candidates(next(iter(corr.traces.values())))
     own = failed.name if failed.name in lines else None

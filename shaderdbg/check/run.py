@@ -27,6 +27,8 @@ from ..render import tracing
 from ..scene.spec import resolve
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
+from .interpolation import shading_rate
+from .pairs import correspond_pair
 from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, probe_scenes, stages_of
 
 __all__ = ["Checker", "ShaderCheck", "StepCheck", "ProbeResult", "Timings", "Target", "ProbeScene", "NamedStep",
@@ -247,6 +249,8 @@ class Checker:
         self._traces, self._corr = {}, None
         if target.shader != name and stages.vertex is None and stages.fragment.legacy is None:
             self._correspond(target, stages, name, probes, evaluated)
+        elif _student_pair(target, stages, self.inspector):
+            self._correspond_pair(target, stages, name, probes, evaluated)
         if self._corr is not None:
             steps = sorted(steps, key=_student_order(self._corr))
         results = [_step_check(stages, s, self._corr) for s in steps]
@@ -263,19 +267,27 @@ class Checker:
             sources["vertex"] = _shown(stages.vertex)
         out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr)
         if self._corr is not None and not out.passed:
-            out.diagnosis = d = diagnose(out, self._corr)
+            out.diagnosis = d = shading_rate(out, self._corr) or diagnose(out, self._corr)
             failed = out.first_failure
-            if d is not None and failed.line is None and d.student:     # judged as the nearest variable
+            if d is not None and failed.line is None and d.student and d.step == failed.variable:     # judged as the nearest variable
                 failed.student, failed.line, failed.problem = d.student, d.line, None
                 self._check_step(stages, name, paper, probes, evaluated, failed, label)
         if self._corr is not None:
-            self._corr.traces, self._corr.worked = {}, {}     # checked: a report (or a worker's reply) is light
+            self._corr.forget()     # checked: a report (or a worker's reply) is light
         return out
 
     def _correspond(self, target: Target, stages: Stages, name: str, probes, evaluated) -> None:
         """A copy's names for the paper's inputs and steps (``correspond``), its traces and paper kept."""
         self._corr = correspond(self.inspector, stages.fragment, name, probes, target.map)
         self._traces = {(id(stages.fragment), id(None), p, "fragment"): t for p, t in self._corr.traces.items()}
+        evaluated.update(self._corr.worked)
+
+    def _correspond_pair(self, target: Target, stages: Stages, name: str, probes, evaluated) -> None:
+        """A student's pair: both stages' names for the paper's (``pairs``), both stages' traces kept."""
+        self._corr = correspond_pair(self.inspector, stages, name, probes, target.map)
+        for stage, traces in (("fragment", self._corr.traces), ("vertex", self._corr.vertex_traces)):
+            for p, t in traces.items():
+                self._traces[(id(stages.fragment), id(stages.vertex), p, stage)] = getattr(t, "trace", t)
         evaluated.update(self._corr.worked)
 
     def _paper(self, name: str, paper, probe: ProbeScene, stages: Stages, insp, evaluated) -> papers.Steps:
@@ -295,7 +307,8 @@ class Checker:
         spec = probe.spec if self._corr is None else self._corr.spec(probe.spec)
         scene = {"set": spec.set, "vary": spec.vary, "vary_y": spec.vary_y, "textures": spec.textures,
                  "size": spec.size}
-        staged = {} if stages.vertex is None else {"vert": stages.vertex, "stage": step.stage, **probe.geometry()}
+        geometry = probe.geometry() if self._corr is None else self._corr.geometry(probe)
+        staged = {} if stages.vertex is None else {"vert": stages.vertex, "stage": step.stage, **geometry}
         untraced = stages.vertex is not None and not tracing.has_storage(self.inspector.renderer)
         if self.precision is not None or untraced:
             # a vertex stage is traced through storage buffers only (softpipe has none), and a trace has no
@@ -369,17 +382,25 @@ def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, shown: str) ->
 def _student_order(corr):
     """Steps in the copy's source order (the line of the variable found for each), a step without one
     right after the paper's step before it."""
-    place, last = {}, 0
+    place, last = {}, {}
     for i, m in enumerate(corr.steps):
-        last = m.line or last
-        place[m.paper] = (last, m.line is None, i)
-    return lambda s: place.get(s.variable, (1 << 30, True, 0))
+        last[m.stage] = m.line or last.get(m.stage, 0)
+        place[(m.paper, m.stage)] = (m.stage != "vertex", last[m.stage], m.line is None, i)
+    return lambda s: place.get((s.variable, s.stage), (True, 1 << 30, True, 0))
+
+
+def _student_pair(target: Target, stages: Stages, inspector) -> bool:
+    """Whether a target is a student's core pair (a copy of either stage), matched by ``pairs`` (its traces
+    need storage buffers: softpipe keeps the bundled names)."""
+    copied = target.vert is not None or target.shader != target.name
+    core = stages.vertex is not None and stages.vertex.legacy is None and stages.fragment.legacy is None
+    return copied and core and tracing.has_storage(inspector.renderer)
 
 
 def _step_check(stages: Stages, s: NamedStep, corr) -> StepCheck:
     """A step to check, under the checked shader's name for it (``correspond``: found by value or name)."""
     sh = _stage_shader(stages, s.stage)
-    match = corr.step(s.variable) if corr is not None else None
+    match = corr.step(s.variable, s.stage) if corr is not None else None
     if match is None:
         return StepCheck(s.variable, _line_of(sh, s.variable), runs=s.runs, stage=s.stage)
     if match.student is None:

@@ -5,7 +5,8 @@ from __future__ import annotations
 from ..check.run import ShaderCheck, StepCheck
 from .data import number
 
-HOW = {"given": "given (--map)", "name": "by name", "value": "by value", "none": "not found"}
+STAGE = {"vertex": "vert", "fragment": "frag"}
+HOW = {"given": "given (--map)", "name": "by name", "role": "by role", "value": "by value", "none": "not found"}
 
 
 def vector_text(v) -> str:
@@ -18,8 +19,8 @@ def mapping_json(c: ShaderCheck) -> list[dict]:
     corr = c.correspondence
     if corr is None:
         return []
-    return [{"paper": m.paper, "kind": m.kind, "student": m.student, "line": m.line, "how": m.how,
-             "score": round(m.score, 3)} for m in corr.rows]
+    return [{"paper": m.paper, "kind": m.kind, "stage": m.stage, "student": m.student, "line": m.line,
+             "how": m.how, "score": round(m.score, 3)} for m in corr.rows]
 
 
 def values_json(s: StepCheck) -> list[dict]:
@@ -27,8 +28,9 @@ def values_json(s: StepCheck) -> list[dict]:
     w = s.worst
     if w is None:
         return []
-    return [{"probe": w.probe, "x": x, "y": y, "gpu": [number(g) for g in gpu], "paper": [number(p) for p in paper]}
-            for x, y, gpu, paper in w.samples]
+    vertex = s.stage == "vertex"        # a vertex step's samples are at (vertex index, 0)
+    return [{"probe": w.probe, "x": x, "y": y, **({"vertex": x} if vertex else {}), "gpu": [number(g) for g in gpu],
+             "paper": [number(p) for p in paper]} for x, y, gpu, paper in w.samples]
 
 
 def diagnosis_json(c: ShaderCheck) -> dict | None:
@@ -56,14 +58,15 @@ def print_mapping(console, c: ShaderCheck) -> None:
     from rich.text import Text
     table = Table(box=box.SIMPLE_HEAD, title=f"{c.shader}: its names for the paper of {c.against}",
                   title_justify="left", pad_edge=False, collapse_padding=True)
-    for column in ("paper", "", "student", "line", "found"):
+    staged = any(m.stage == "vertex" for m in corr.rows)     # a pair: each row's stage
+    for column in ("stage",) * staged + ("paper", "", "student", "line", "found"):
         table.add_column(column, no_wrap=True)
     inlined = corr.steps[-1].how in ("value", "given") if corr.steps else False    # the output agrees
     for m in corr.rows:
         found = Text(HOW[m.how], style="red" if m.how == "none" else "")
         if m.how == "none" and m.kind == "step" and inlined:
             found = Text("in an expression", style="yellow")
-        table.add_row(m.paper, m.kind, m.student or "—", str(m.line or "—"), found)
+        table.add_row(*(STAGE[m.stage],) * staged, m.paper, m.kind, m.student or "—", str(m.line or "—"), found)
     console.print(table)
     for sentence in corr.ambiguities:
         console.print(Text(f"ambiguous: {sentence}", style="yellow"))
@@ -84,7 +87,8 @@ def print_values(console, c: ShaderCheck) -> None:
         if w is None or not w.samples:
             continue
         x, y, gpu, paper = w.samples[0]
-        table.add_row(s.variable, f"{w.probe} ({x}, {y})", vector_text(gpu), vector_text(paper))
+        where = f"vertex {x}" if s.stage == "vertex" else f"({x}, {y})"
+        table.add_row(s.variable, f"{w.probe} {where}", vector_text(gpu), vector_text(paper))
     console.print(table)
 
 

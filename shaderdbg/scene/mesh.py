@@ -15,12 +15,13 @@ from .geometry import Mesh
 from .geometry import mesh as make_mesh
 from .spec import SceneSpec, parse_sweep, value_of
 
-#: attribute names a mesh can supply, by what they mean (matched case-insensitively)
+#: attribute names a mesh can supply, by what they mean (matched case-insensitively, in this order:
+#: `vertexNormal` is a normal, `vertexPos` a position)
 SEMANTICS = {
-    "position": re.compile(r"pos|vertex|^(a_|in_|v_)?p$", re.I),
     "normal": re.compile(r"norm", re.I),
     "tangent": re.compile(r"tang", re.I),
     "uv": re.compile(r"uv|texcoord|tex_coord|coord|^(a_|in_)?st$", re.I),
+    "position": re.compile(r"pos|vertex|^(a_|in_|v_)?p$", re.I),
 }
 #: matrix uniforms by role; the normal matrix is derived from model-view unless given
 MATRIX_ROLES = {

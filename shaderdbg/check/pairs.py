@@ -1,0 +1,191 @@
+"""A student's vertex + fragment pair matched to a bundled pair's paper: both stages' inputs, the varyings, the steps.
+
+The vertex stage's attributes are matched by what the mesh feeds them (``scene.mesh.semantic_of``:
+a position, a normal…), its matrices by role (``scene.mesh.role_of``: model, view, projection,
+normal), the other uniforms of either stage as a fragment shader's are (``correspond``: given,
+by name, then by behaviour over every assignment of the same type). Each probe scene is traced
+twice, once per stage: the vertex steps are matched per vertex, the fragment steps per pixel.
+A varying is the student's vertex output that holds the paper's (by value), and the fragment
+input of its name.
+
+    corr = correspond_pair(Inspector(), stages_of(Target("my.frag", "gouraud", "my.vert")), "gouraud",
+                           probe_scenes("gouraud"))
+    corr.student_of("u_normal_matrix")      # 'normalMat'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..compare import paper as papers
+from ..pipeline.shader import Shader
+from ..scene.mesh import role_of, semantic_of
+from .correspond import (
+    Correspondence,
+    Match,
+    _assignments,
+    _by_name,
+    _given,
+    _match_steps,
+    _rival_text,
+    interface,
+    translate,
+)
+from .names import similarity
+from .targets import ProbeScene, Stages, bundled_stages, paper_inputs
+
+
+class PerVertex:
+    """A vertex-stage trace seen as a frame one row high: a vertex's values at (index, 0), as the paper's
+    vertex steps are (1, N, C)."""
+
+    def __init__(self, trace):
+        self.trace, self.plan = trace, trace.plan
+
+    def frame(self, name: str, hit: int | None = None):
+        values, assigned, gtype = self.trace.frame(name, hit)
+        return values[None], assigned[None], gtype
+
+
+@dataclass
+class PairCorrespondence(Correspondence):
+    """A Correspondence of both stages: its steps carry their stage; the vertex stage's traces and paper too.
+
+    Attributes:
+        vertex_traces: probe name -> the student's vertex-stage trace (``PerVertex``).
+        renamed: paper attribute -> the student's (for a probe's per-vertex lists).
+    """
+
+    vertex_traces: dict = field(default_factory=dict, repr=False)
+    renamed: dict = field(default_factory=dict)
+
+    def of_stage(self, stage: str) -> Correspondence:
+        if stage != "vertex":
+            return self
+        steps = [m for m in self.steps if m.stage == "vertex"]
+        worked = {p: w.of_stage("vertex") for p, w in self.worked.items()}
+        return Correspondence(self.against, self.inputs, steps, self.ambiguities, self.vertex_traces, worked)
+
+    def geometry(self, probe: ProbeScene) -> dict:
+        geo = probe.geometry()
+        return {**geo, "vertices": {self.renamed.get(k, k): v for k, v in geo["vertices"].items()}}
+
+    def forget(self) -> None:
+        super().forget()
+        self.vertex_traces = {}
+
+
+def _roles(own: dict, theirs: dict, own_sh: Shader, their_sh: Shader) -> dict[str, str]:
+    """Paper attribute and matrix -> the student's of the same meaning (what the mesh feeds it, its role)."""
+    def meaning(sh: Shader, names) -> dict[str, tuple]:
+        out = {}
+        for v in sh.info.globals:
+            if v.name not in names:
+                continue
+            if v.storage == "in":
+                out[v.name] = ("attribute", semantic_of(v.name))
+            elif role_of(v) is not None:
+                out[v.name] = ("matrix", role_of(v))
+        return out
+    mine, yours = meaning(own_sh, own), meaning(their_sh, theirs)
+    out = {}
+    for p, what in mine.items():
+        same = [s for s, w in yours.items() if w == what and w[1] is not None and theirs[s][0] == own[p][0]]
+        if len(same) == 1:
+            out[p] = same[0]
+    return out
+
+
+def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeScene],
+                    given: tuple[tuple[str, str], ...] = ()) -> PairCorrespondence:
+    """Match a student's pair (both stages loaded) to the bundled pair `against`'s paper.
+
+    Returns:
+        The PairCorrespondence: inputs (attributes, matrices, uniforms of both stages), the varyings,
+        the vertex steps (stage "vertex") then the fragment steps, with the chosen inputs' traces.
+
+    Raises:
+        UsageError: a --map naming something the paper or the shaders do not have.
+    """
+    own = bundled_stages(against)
+    varyings = [v.name for v in own.fragment.info.globals if v.storage == "in"]
+    mine = {**interface(own.vertex), **{k: v for k, v in interface(own.fragment).items() if k not in varyings}}
+    theirs_f = {k: v for k, v in interface(stages.fragment).items() if v[2] == "uniform"}
+    theirs = {**interface(stages.vertex), **theirs_f}
+    worked = {p.name: papers.paper_of(against).evaluate(paper_inputs(against, p)) for p in probes}
+    first = next(iter(worked.values()))
+    v_steps, f_steps = list(first.vertex.steps), list(first.steps)
+    v_given = tuple((p, s) for p, s in given if p in v_steps and p not in mine)
+    f_given = tuple((p, s) for p, s in given if (p, s) not in v_given)
+    given_inputs, given_f = _given(f_given, mine, theirs, f_steps, stages.fragment, against)
+    given_v = _given(v_given, {}, {}, v_steps, stages.vertex, against)[1] if v_given else {}
+    inputs = {p: Match(p, "input") for p in mine}
+    for p, s in given_inputs.items():
+        inputs[p] = Match(p, "input", s, theirs[s][1], "given", similarity(p, s))
+    roles = _roles(mine, theirs, own.vertex, stages.vertex)
+    for p, s in roles.items():
+        if inputs[p].student is None and s not in given_inputs.values():
+            inputs[p] = Match(p, "input", s, theirs[s][1], "role", similarity(p, s))
+    _by_name(inputs, mine, theirs)
+    free_paper = [p for p, m in inputs.items() if m.student is None]
+    taken = {m.student for m in inputs.values() if m.student}
+    tries, ambiguities = _assignments(free_paper, [s for s in theirs if s not in taken], mine, theirs)
+    renamed = {p: s for p, s in roles.items() if mine[p][2] == "in"}
+    best = None
+    for assignment in tries:
+        names = {**{p: m.student for p, m in inputs.items() if m.student}, **assignment}
+        traces, vtraces = _run(inspector, stages, probes, names, renamed)
+        vs = _match_steps(v_steps, vtraces, {p: w.vertex for p, w in worked.items()}, given_v)
+        fs = _match_steps(f_steps, traces, worked, given_f)
+        for m in vs:
+            m.stage = "vertex"
+        score = sum(m.how in ("value", "given") for m in vs + fs)
+        key = (score, sum(similarity(p, s) for p, s in assignment.items()))
+        if best is None or key > best[0]:
+            rivals = [] if best is None or best[0][0] < score else best[5] + [best[1]]
+            best = (key, assignment, (vs, fs), traces, vtraces, rivals)
+        elif key[0] == best[0][0] and assignment:
+            best[5].append(assignment)
+    _, chosen, (vs, fs), traces, vtraces, rivals = best
+    for p, s in chosen.items():
+        inputs[p] = Match(p, "input", s, theirs[s][1], "value", similarity(p, s))
+    in_vertex = interface(own.vertex)
+    for m in inputs.values():
+        m.stage = "vertex" if m.paper in in_vertex else "fragment"
+    rows = list(inputs.values()) + _varyings(varyings, vs, stages)
+    return PairCorrespondence(against, rows, vs + fs, ambiguities + _rival_text(chosen, rivals), traces, worked,
+                              vtraces, renamed)
+
+
+def _varyings(varyings: list[str], vertex_steps: list[Match], stages: Stages) -> list[Match]:
+    """Each paper varying: the student's vertex output that holds its value, when the fragment stage reads
+    it (by that name, as GL links them); else a fragment input of a name alike."""
+    outs = {v.name for v in stages.vertex.info.globals if v.storage == "out"}
+    ins = {v.name: v.line for v in stages.fragment.info.globals if v.storage == "in"}
+    found = {m.paper: m for m in vertex_steps if m.how in ("value", "given", "name")}
+    out = []
+    for p in varyings:
+        m = found.get(p)
+        if m is not None and m.student in outs and m.student in ins:
+            out.append(Match(p, "varying", m.student, ins[m.student], m.how, similarity(p, m.student)))
+            continue
+        alike = max(ins, key=lambda s: similarity(p, s), default=None)
+        if alike is not None and similarity(p, alike) >= 0.9:
+            out.append(Match(p, "varying", alike, ins[alike], "name", similarity(p, alike)))
+        else:
+            out.append(Match(p, "varying"))
+    return out
+
+
+def _run(inspector, stages: Stages, probes: list[ProbeScene], names: dict, renamed: dict):
+    """Per probe scene, the student's fragment trace (every pixel) and vertex trace (every vertex), inputs
+    renamed by `names`."""
+    traces, vtraces = {}, {}
+    for probe in probes:
+        spec = translate(probe.spec, names)
+        vertices = {renamed.get(k, k): v for k, v in probe.vertices.items()}
+        scene = dict(set=spec.set, vary=spec.vary, vary_y=spec.vary_y, textures=spec.textures, size=spec.size,
+                     vert=stages.vertex, mesh=probe.mesh or "quad", detail=probe.detail, vertices=vertices)
+        traces[probe.name] = inspector.trace(stages.fragment, stage="fragment", **scene)
+        vtraces[probe.name] = PerVertex(inspector.trace(stages.fragment, stage="vertex", **scene))
+    return traces, vtraces
