@@ -89,6 +89,15 @@ class Correspondence:
         """A probe scene's mesh keywords, in the student's names."""
         return probe.geometry()
 
+    def inlined(self, step: str, stage: str = "fragment") -> bool:
+        """Whether a step no variable holds is computed inside an expression: the output agrees with the paper."""
+        return bool(self.steps) and self.steps[-1].how in ("value", "given")
+
+    def ranks(self) -> dict[tuple[str, str], int]:
+        """(stage, student variable) -> when it is first assigned in the run (``run_order``)."""
+        first = next(iter(self.traces.values()), None)
+        return {("fragment", n): i for n, i in run_order(first).items()} if first is not None else {}
+
     def forget(self) -> None:
         """Drop the traces and the paper, once checked (a report, or a worker's reply, is light)."""
         self.traces, self.worked = {}, {}
@@ -277,6 +286,18 @@ def candidates(trace) -> dict[str, int]:
             if s.function not in ("main", None):
                 helper.add(s.name)
     return dict(sorted(lines.items(), key=lambda kv: (kv[0] in helper, kv[1])))
+
+
+def run_order(trace) -> dict[str, int]:
+    """The variables a trace assigns, in the order they are first assigned at its longest run (a helper's
+    where it is called, not where it is written)."""
+    trace = getattr(trace, "trace", trace)
+    row = int(trace.log.counts.argmax())
+    out: dict[str, int] = {}
+    for step in trace.steps(*trace.pixels[row]):
+        if step.kind == "assign" and step.name:
+            out.setdefault(step.name, len(out))
+    return out
 
 
 class Frames:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..compare import paper as papers
+from . import fits
 from .correspond import Frames, candidates
 from .names import NAME_MATCH, similarity
 
@@ -155,6 +156,8 @@ def diagnose(check, corr) -> Diagnosis | None:
         found = _explain(s, name, step)
         if found is None:
             found = _other_step(frames, name, step, corr)
+        if found is None:
+            found = _fitted(frames, name, step, corr, s)
         if found is None and (name == own or similarity(step, name) >= NAME_MATCH):
             found = _some_probes(frames, name, step, corr, check.probes)
         if found is not None:
@@ -184,6 +187,40 @@ def _other_step(frames: Frames, name: str, step: str, corr):
             if s and s.close(s.a) and other not in first.steps:
                 return ("sibling", f"`{name}` is {sibling}'s `{other}` where {corr.against}'s `{step}` belongs",
                         None)
+    return None
+
+
+def _values_at(frames: Frames, name: str, other: str, s: _Sample, worked: dict) -> np.ndarray:
+    """Another paper step's values at a sample's rows, (N, C)."""
+    parts = []
+    for probe, steps in worked.items():
+        rows = [(x, y) for p, x, y in s.where if p == probe]
+        if rows:
+            want = steps.runs(other)[-1].value
+            values = frames.get(name, probe, None)[0]
+            xs, ys = np.array(rows).T
+            parts.append(want.expected((*values.shape[:-1], want.components))[ys, xs].astype(np.float64))
+    return np.concatenate(parts)
+
+
+def _fitted(frames: Frames, name: str, step: str, corr, s: _Sample):
+    """A wrong constant: the student's value as the paper's weighted sum, or power, of another paper step with
+    other coefficients (``fits``)."""
+    others = {o: _values_at(frames, name, o, s, corr.worked) for o in next(iter(corr.worked.values())).steps
+              if o != step}
+    found = fits.weighted_sum(s.a, s.p, others, s.close)
+    if found is not None:
+        other, mine, paper = (found[0], *(np.where(np.abs(w) < 1e-6, 0.0, w) for w in found[1:]))
+        return ("weights", f"`{name}` is a weighted sum of the paper's `{other}` with weights {_fmt(mine)} where the "
+                f"paper's are {_fmt(paper)}: a wrong constant", None)
+    found = fits.exponent(s.a, s.p, [w[0] for w in s.where], others, s.close)
+    if found is not None:
+        other, mine, paper = found
+        held = len({f"{k:.4g}" for k in mine.values()}) == 1 < len({f"{k:.4g}" for k in paper.values()})
+        said = (f"to a fixed power {next(iter(mine.values())):.4g} in every probe scene" if held else
+                f"to the power {fits.by_value(mine)}")
+        return ("exponent", f"`{name}` is the paper's `{other}` {said}, where the paper's exponent is "
+                f"{fits.by_value(paper)}" + (" (a constant where the paper reads a uniform)" if held else ""), None)
     return None
 
 

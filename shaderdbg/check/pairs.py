@@ -17,7 +17,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from ..compare import paper as papers
+from ..compare.paper.registry import EITHER, RAN, Steps
 from ..pipeline.shader import Shader
 from ..scene.mesh import role_of, semantic_of
 from .correspond import (
@@ -29,6 +32,7 @@ from .correspond import (
     _match_steps,
     _rival_text,
     interface,
+    run_order,
     translate,
 )
 from .names import similarity
@@ -58,6 +62,20 @@ class PairCorrespondence(Correspondence):
 
     vertex_traces: dict = field(default_factory=dict, repr=False)
     renamed: dict = field(default_factory=dict)
+    covered: bool = False
+    varyings: tuple = ()
+    positions: tuple = ()
+
+    def inlined(self, step: str, stage: str = "fragment") -> bool:
+        """A vertex step no variable holds is inside an expression where the vertex stage's outputs agree with
+        the paper: gl_Position's value (``positions``) where the fragments fall where the paper's rasterizer puts
+        them (``covered``), the others where every varying agrees too; a varying never is (it is read)."""
+        if stage != "vertex":
+            return super().inlined(step, stage)
+        if step in self.varyings or not self.covered:
+            return False
+        outputs = [m for m in self.steps if m.stage == "vertex" and m.paper in self.varyings]
+        return step in self.positions or all(m.how in ("value", "given") for m in outputs)
 
     def of_stage(self, stage: str) -> Correspondence:
         if stage != "vertex":
@@ -69,6 +87,10 @@ class PairCorrespondence(Correspondence):
     def geometry(self, probe: ProbeScene) -> dict:
         geo = probe.geometry()
         return {**geo, "vertices": {self.renamed.get(k, k): v for k, v in geo["vertices"].items()}}
+
+    def ranks(self) -> dict[tuple[str, str], int]:
+        vertex = next(iter(self.vertex_traces.values()), None)
+        return {**super().ranks(), **({("vertex", n): i for n, i in run_order(vertex).items()} if vertex else {})}
 
     def forget(self) -> None:
         super().forget()
@@ -154,7 +176,8 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
         m.stage = "vertex" if m.paper in in_vertex else "fragment"
     rows = list(inputs.values()) + _varyings(varyings, vs, stages)
     return PairCorrespondence(against, rows, vs + fs, ambiguities + _rival_text(chosen, rivals), traces, worked,
-                              vtraces, renamed)
+                              vtraces, renamed, covered(traces, worked), tuple(varyings),
+                              positions(against, probes[0]))
 
 
 def _varyings(varyings: list[str], vertex_steps: list[Match], stages: Stages) -> list[Match]:
@@ -175,6 +198,27 @@ def _varyings(varyings: list[str], vertex_steps: list[Match], stages: Stages) ->
         else:
             out.append(Match(p, "varying"))
     return out
+
+
+def positions(against: str, probe: ProbeScene) -> tuple[str, ...]:
+    """The paper's vertex steps that hold gl_Position (what its vertex paper returns)."""
+    vs = Steps(paper_inputs(against, probe).vertex)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        clip = papers.paper_of(against).vertex(vs)
+    return tuple(n for n, runs in vs.steps.items() if np.array_equal(runs[-1].value.value, clip.value))
+
+
+def covered(traces: dict, worked: dict) -> bool:
+    """Whether the student's fragments are where the paper's rasterizer puts them, in every probe scene (where
+    the paper is sure): gl_Position right, whatever expression computes it."""
+    for probe, trace in traces.items():
+        w, h = trace.size
+        ran = (trace.log.counts > 0).reshape(h, w)
+        reached = worked[probe].raster.reached
+        sure = reached != EITHER
+        if not np.array_equal(ran[sure], reached[sure] == RAN):
+            return False
+    return True
 
 
 def _run(inspector, stages: Stages, probes: list[ProbeScene], names: dict, renamed: dict):

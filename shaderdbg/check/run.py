@@ -380,11 +380,12 @@ def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, shown: str) ->
 
 
 def _student_order(corr):
-    """Steps in the copy's source order (the line of the variable found for each), a step without one
-    right after the paper's step before it."""
-    place, last = {}, {}
+    """Steps in the order the copy runs them (the variable found for each, first assigned; a helper's where
+    it is called), else in its source order; a step without a variable right after the paper's step before it."""
+    place, last, ranks = {}, {}, corr.ranks()
     for i, m in enumerate(corr.steps):
-        last[m.stage] = m.line or last.get(m.stage, 0)
+        here = ranks.get((m.stage, m.student), m.line) if m.line else None
+        last[m.stage] = here if here is not None else last.get(m.stage, -1)
         place[(m.paper, m.stage)] = (m.stage != "vertex", last[m.stage], m.line is None, i)
     return lambda s: place.get((s.variable, s.stage), (True, 1 << 30, True, 0))
 
@@ -404,7 +405,7 @@ def _step_check(stages: Stages, s: NamedStep, corr) -> StepCheck:
     if match is None:
         return StepCheck(s.variable, _line_of(sh, s.variable), runs=s.runs, stage=s.stage)
     if match.student is None:
-        if corr.steps[-1].how in ("value", "given"):    # the output is right: the step is in an expression
+        if corr.inlined(s.variable, s.stage):    # the output is right: the step is in an expression
             return StepCheck(s.variable, None, runs=s.runs, stage=s.stage)
         return StepCheck(s.variable, None, runs=s.runs, stage=s.stage, student=None,
                          problem=f"no variable of {sh.name} agrees with it, and none has its name")

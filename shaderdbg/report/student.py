@@ -61,10 +61,9 @@ def print_mapping(console, c: ShaderCheck) -> None:
     staged = any(m.stage == "vertex" for m in corr.rows)     # a pair: each row's stage
     for column in ("stage",) * staged + ("paper", "", "student", "line", "found"):
         table.add_column(column, no_wrap=True)
-    inlined = corr.steps[-1].how in ("value", "given") if corr.steps else False    # the output agrees
     for m in corr.rows:
         found = Text(HOW[m.how], style="red" if m.how == "none" else "")
-        if m.how == "none" and m.kind == "step" and inlined:
+        if m.how == "none" and m.kind == "step" and corr.inlined(m.paper, m.stage):     # the output agrees
             found = Text("in an expression", style="yellow")
         table.add_row(*(STAGE[m.stage],) * staged, m.paper, m.kind, m.student or "—", str(m.line or "—"), found)
     console.print(table)
