@@ -93,10 +93,10 @@ class Correspondence:
         """Whether a step no variable holds is computed inside an expression: the output agrees with the paper."""
         return bool(self.steps) and self.steps[-1].how in ("value", "given")
 
-    def ranks(self) -> dict[tuple[str, str], int]:
-        """(stage, student variable) -> when it is first assigned in the run (``run_order``)."""
+    def ranks(self) -> dict[tuple[str, str, int], int]:
+        """(stage, student variable, line) -> when that line first assigns it in the run (``run_order``)."""
         first = next(iter(self.traces.values()), None)
-        return {("fragment", n): i for n, i in run_order(first).items()} if first is not None else {}
+        return {("fragment", *k): i for k, i in run_order(first).items()} if first is not None else {}
 
     def forget(self) -> None:
         """Drop the traces and the paper, once checked (a report, or a worker's reply, is light)."""
@@ -288,15 +288,15 @@ def candidates(trace) -> dict[str, int]:
     return dict(sorted(lines.items(), key=lambda kv: (kv[0] in helper, kv[1])))
 
 
-def run_order(trace) -> dict[str, int]:
-    """The variables a trace assigns, in the order they are first assigned at its longest run (a helper's
-    where it is called, not where it is written)."""
+def run_order(trace) -> dict[tuple[str, int], int]:
+    """Each (variable, line) a trace assigns, in the order it first runs at the trace's longest run (a helper's
+    lines where it is called, not where they are written; a loop's in its first iteration)."""
     trace = getattr(trace, "trace", trace)
     row = int(trace.log.counts.argmax())
-    out: dict[str, int] = {}
+    out: dict[tuple[str, int], int] = {}
     for step in trace.steps(*trace.pixels[row]):
         if step.kind == "assign" and step.name:
-            out.setdefault(step.name, len(out))
+            out.setdefault((step.name, step.line), len(out))
     return out
 
 

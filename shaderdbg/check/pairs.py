@@ -15,6 +15,7 @@ input of its name.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -88,9 +89,9 @@ class PairCorrespondence(Correspondence):
         geo = probe.geometry()
         return {**geo, "vertices": {self.renamed.get(k, k): v for k, v in geo["vertices"].items()}}
 
-    def ranks(self) -> dict[tuple[str, str], int]:
+    def ranks(self) -> dict[tuple[str, str, int], int]:
         vertex = next(iter(self.vertex_traces.values()), None)
-        return {**super().ranks(), **({("vertex", n): i for n, i in run_order(vertex).items()} if vertex else {})}
+        return {**super().ranks(), **({("vertex", *k): i for k, i in run_order(vertex).items()} if vertex else {})}
 
     def forget(self) -> None:
         super().forget()
@@ -171,9 +172,9 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
     _, chosen, (vs, fs), traces, vtraces, rivals = best
     for p, s in chosen.items():
         inputs[p] = Match(p, "input", s, theirs[s][1], "value", similarity(p, s))
-    in_vertex = interface(own.vertex)
-    for m in inputs.values():
-        m.stage = "vertex" if m.paper in in_vertex else "fragment"
+    in_vertex, theirs_v = interface(own.vertex), interface(stages.vertex)
+    for m in inputs.values():       # where the student's is declared (its line's stage), else the paper's
+        m.stage = "vertex" if (m.student in theirs_v if m.student else m.paper in in_vertex) else "fragment"
     rows = list(inputs.values()) + _varyings(varyings, vs, stages)
     return PairCorrespondence(against, rows, vs + fs, ambiguities + _rival_text(chosen, rivals), traces, worked,
                               vtraces, renamed, covered(traces, worked), tuple(varyings),
@@ -225,11 +226,14 @@ def _run(inspector, stages: Stages, probes: list[ProbeScene], names: dict, renam
     """Per probe scene, the student's fragment trace (every pixel) and vertex trace (every vertex), inputs
     renamed by `names`."""
     traces, vtraces = {}, {}
+    # a bundled fragment stage beside a copied vertex stage: the probe scene is given whole, in the copy's names
+    # (not over the bundled stage's default scene, in the paper's)
+    fragment = dataclasses.replace(stages.fragment, bundled=False)
     for probe in probes:
         spec = translate(probe.spec, names)
         vertices = {renamed.get(k, k): v for k, v in probe.vertices.items()}
         scene = dict(set=spec.set, vary=spec.vary, vary_y=spec.vary_y, textures=spec.textures, size=spec.size,
                      vert=stages.vertex, mesh=probe.mesh or "quad", detail=probe.detail, vertices=vertices)
-        traces[probe.name] = inspector.trace(stages.fragment, stage="fragment", **scene)
-        vtraces[probe.name] = PerVertex(inspector.trace(stages.fragment, stage="vertex", **scene))
+        traces[probe.name] = inspector.trace(fragment, stage="fragment", **scene)
+        vtraces[probe.name] = PerVertex(inspector.trace(fragment, stage="vertex", **scene))
     return traces, vtraces

@@ -374,8 +374,8 @@ def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, shown: str) ->
     if isinstance(e, UnknownVariable) and e.name != step.name:
         alike = f" (did you mean {', '.join(e.matches)}?)" if e.matches else ""
         return (f"{name}'s probe scene '{probe.name}' gives `{e.name}`, which {shown} does not declare{alike}; "
-                f"only a core fragment shader alone is matched by other names (a copy with a vertex stage, or "
-                f"in GLSL 1.x, keeps the bundled shader's)")
+                f"only a core copy (a fragment shader, or a pair where GL has storage buffers) is matched by "
+                f"other names (a copy in GLSL 1.x keeps the bundled shader's)")
     return f"cannot be captured in {shown}: {e.message}"
 
 
@@ -384,7 +384,7 @@ def _student_order(corr):
     it is called), else in its source order; a step without a variable right after the paper's step before it."""
     place, last, ranks = {}, {}, corr.ranks()
     for i, m in enumerate(corr.steps):
-        here = ranks.get((m.stage, m.student), m.line) if m.line else None
+        here = ranks.get((m.stage, m.student, m.line), m.line) if m.line else None
         last[m.stage] = here if here is not None else last.get(m.stage, -1)
         place[(m.paper, m.stage)] = (m.stage != "vertex", last[m.stage], m.line is None, i)
     return lambda s: place.get((s.variable, s.stage), (True, 1 << 30, True, 0))

@@ -103,14 +103,16 @@ def test_one_renamed_uniform_is_mapped_by_name_and_nothing_blames_an_option(gl, 
     assert {p: m for p, m in mapping(out).items() if m[1] != "name"} == {}
 
 
-def test_a_pair_copy_with_a_renamed_uniform_blames_the_probe_scene_not_an_option(gl, tmp_path):
+def test_a_pair_copy_with_a_renamed_uniform_is_matched_by_name_and_passes(gl, tmp_path):
+    """A vertex-stage copy is matched as a fragment shader is: the renamed uniform by name, the rest as it is."""
     path = tmp_path / "g.vert"
     path.write_text(resources.bundled_text("gouraud.vert").replace("u_light_position", "u_lightPos"))
-    result = run("check", str(path), "--against", "gouraud", "--json", code=1)
-    problem = json.loads(result.stdout)["shaders"][0]["first_failure"]["problem"]
-    assert "--set" not in problem and "--vary" not in problem
-    assert re.search(r"gouraud's probe scene '\w+' gives `u_light_position`, which .*g\.vert does not declare "
-                     r"\(did you mean u_lightPos", problem)
+    result = run("check", str(path), "--against", "gouraud", "--json")
+    (out,) = json.loads(result.stdout)["shaders"]
+    assert out["verdict"] == "pass" and "--set" not in result.stdout
+    rows = {(m["stage"], m["paper"]): (m["student"], m["how"]) for m in out["mapping"]}
+    assert rows[("vertex", "u_light_position")] == ("u_lightPos", "name")
+    assert rows[("vertex", "n_dot_h")] == ("n_dot_h", "name") and rows[("fragment", "color")] == ("color", "name")
 
 
 def test_a_correct_blinn_phong_with_a_helper_passes_with_the_right_mapping(gl):
@@ -198,9 +200,9 @@ def test_correspond_reuses_one_program_per_assignment(gl):
     ("bump_no_expansion.frag", "bump_map", "bump_normal", "c", 15, "half_range",
      r"`c` is the paper's `bump_normal` at \(c \+ 1\)/2: the expansion c·2 − 1 \(of a texel into "
      r"\[-1, 1\]\) is missing"),
-    ("blinn_constant_shininess.frag", "blinn_phong", "spec_power", "sp", 31, "probes",
-     r"`sp` agrees with the paper's `spec_power` in probes 'default', .* but not in 'shininess_8' \(the lab's broad "
-     r"highlight\); 'shininess_128'"),
+    ("blinn_constant_shininess.frag", "blinn_phong", "spec_power", "sp", 31, "exponent",
+     r"`sp` is the paper's `n_dot_h` to a fixed power 32 in every probe scene, where the paper's exponent is 32 in "
+     r"'default', .*; 8 in 'shininess_8'; 128 in 'shininess_128' \(a constant where the paper reads a uniform\)"),
     ("blinn_uses_phong.frag", "blinn_phong", "half_vector", "R", 27, "sibling",
      r"`R` is phong's `reflect_dir` where blinn_phong's `half_vector` belongs"),
 ])
