@@ -205,6 +205,15 @@ def test_correspond_reuses_one_program_per_assignment(gl):
      r"'default', .*; 8 in 'shininess_8'; 128 in 'shininess_128' \(a constant where the paper reads a uniform\)"),
     ("blinn_uses_phong.frag", "blinn_phong", "half_vector", "R", 27, "sibling",
      r"`R` is phong's `reflect_dir` where blinn_phong's `half_vector` belongs"),
+    ("spot_axis_not_normalized.frag", "spot_light", "spot_dir", "axis", 19, "normalize",
+     r"`axis` is not unit length where the paper's `spot_dir` is: length 2\.07 at \(\d+, \d+\) in probe "
+     r"'aimed_aside' — a missing normalize\(\)"),
+    ("grayscale_equal_weights.frag", "grayscale", "gray", "lum", 18, "weights",
+     r"`lum` is a weighted sum of the paper's `texel` with weights \(0\.3333, 0\.3333, 0\.3333, 0\) where the "
+     r"paper's are \(0\.299, 0\.587, 0\.114, 0\): a wrong constant"),
+    ("blinn_fixed_shininess.frag", "blinn_phong", "spec_power", "highlight", 27, "exponent",
+     r"`highlight` is the paper's `n_dot_h` to a fixed power 20 in every probe scene, where the paper's exponent is "
+     r"32 in 'default', 'grazing', 'highlight'; 8 in 'shininess_8'; 128 in 'shininess_128'"),
 ])
 def test_a_planted_bug_fails_at_its_line_with_its_diagnosis(gl, file, against, step, variable, line, kind, text):
     out = checked(student(file), against, code=1)

@@ -175,28 +175,6 @@ def test_a_spot_light_with_a_helper_passes_with_the_right_mapping(gl):
     assert found["dir_to_surface"] == ("toFrag", "value")        # the helper's parameter
 
 
-@pytest.mark.parametrize("file, against, step, variable, line, kind, text", [
-    ("spot_axis_not_normalized.frag", "spot_light", "spot_dir", "axis", 19, "normalize",
-     r"`axis` is not unit length where the paper's `spot_dir` is: length 2\.07 at \(\d+, \d+\) in probe "
-     r"'aimed_aside' — a missing normalize\(\)"),
-    ("grayscale_equal_weights.frag", "grayscale", "gray", "lum", 18, "weights",
-     r"`lum` is a weighted sum of the paper's `texel` with weights \(0\.3333, 0\.3333, 0\.3333, 0\) where the "
-     r"paper's are \(0\.299, 0\.587, 0\.114, 0\): a wrong constant"),
-    ("blinn_fixed_shininess.frag", "blinn_phong", "spec_power", "highlight", 27, "exponent",
-     r"`highlight` is the paper's `n_dot_h` to a fixed power 20 in every probe scene, where the paper's exponent is "
-     r"32 in 'default', 'grazing', 'highlight'; 8 in 'shininess_8'; 128 in 'shininess_128'"),
-])
-def test_a_wrong_constant_or_direction_fails_at_its_line_with_its_diagnosis(gl, file, against, step, variable, line,
-                                                                           kind, text):
-    (out,) = json.loads(run("check", student(file), "--against", against, "--json", code=1).stdout)["shaders"]
-    failure = out["first_failure"]
-    assert (failure["step"], failure["student"], failure["line"]) == (step, variable, line)
-    assert re.search(text, failure["diagnosis"]), failure["diagnosis"]
-    assert out["diagnosis"]["kind"] == kind
-    steps = [s["step"] for s in out["steps"]]
-    assert all(s["verdict"] == "pass" for s in out["steps"][:steps.index(step)])
-
-
 def test_fits_find_the_coefficients_and_only_when_they_differ():
     rng = np.random.default_rng(7)
     x = rng.uniform(0, 1, (50, 4))

@@ -7,7 +7,7 @@ in vec3 position_eye;
 uniform vec3 light_pos;
 uniform vec3 light_color;
 uniform vec3 eye_pos;
-uniform vec3 ambient_light;
+uniform vec3 ambient;
 uniform vec3 diffuse_material;
 uniform vec3 specular_material;
 uniform float shininess;
@@ -25,7 +25,7 @@ void main()
     float highlight = 0.0;
     if (diff_term > 0.0)
         highlight = pow(spec_term, 20.0);
-    vec3 ambient_part = ambient_light * diffuse_material;
+    vec3 ambient_part = ambient * diffuse_material;
     vec3 diffuse_part = diff_term * light_color * diffuse_material;
     vec3 specular_part = highlight * light_color * specular_material;
     out_color = vec4(ambient_part + diffuse_part + specular_part, 1.0);
