@@ -140,7 +140,8 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
     v_steps, f_steps = list(first.vertex.steps), list(first.steps)
     v_given = tuple((p, s) for p, s in given if p in v_steps and p not in mine)
     f_given = tuple((p, s) for p, s in given if (p, s) not in v_given)
-    given_inputs, given_f = _given(f_given, mine, theirs, f_steps, stages.fragment, against)
+    both = dataclasses.replace(stages.fragment, name=f"{stages.vertex.name} + {stages.fragment.name}")
+    given_inputs, given_f = _given(f_given, mine, theirs, f_steps, both, against)
     given_v = _given(v_given, {}, {}, v_steps, stages.vertex, against)[1] if v_given else {}
     inputs = {p: Match(p, "input") for p in mine}
     for p, s in given_inputs.items():

@@ -196,3 +196,19 @@ def test_fits_find_the_coefficients_and_only_when_they_differ():
     assert name == "n_dot_h" and ka == pytest.approx({"a": 32.0, "b": 32.0}) and kp == pytest.approx({"a": 16, "b": 64})
     assert fits.exponent(b ** shin, b ** shin, probes, {"n_dot_h": b}, close) is None
     assert fits.by_value({"a": 32.0, "b": 32.0, "c": 8.0}) == "32 in 'a', 'b'; 8 in 'c'"
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--map", "u_light_position=nothing"], r"unknown input or uniform of .*gouraud_own_names\.vert \+ "
+                                            r".*gouraud_own_names\.frag .*'nothing'"),
+    (["--map", "normal=zzz"], r"unknown variable of .*gouraud_own_names\.vert \(--map normal=…\) 'zzz'")])
+def test_a_bad_map_of_a_pair_is_a_one_line_usage_error(gl, args, message):
+    result = run("check", student("gouraud_own_names.vert"), student("gouraud_own_names.frag"), "--against",
+                 "gouraud", *args, code=2)
+    assert result.stderr.startswith("error:") and re.search(message, result.stderr) and "Traceback" not in result.stderr
+
+
+def test_a_vertex_step_given_by_map_is_judged_there(gl):
+    out = json.loads(run("check", student("gouraud_own_names.vert"), student("gouraud_own_names.frag"), "--against",
+                         "gouraud", "--map", "normal=N", "--json").stdout)["shaders"][0]
+    assert rows(out)[("vertex", "step", "normal")] == ("N", "given") and out["verdict"] == "pass"
