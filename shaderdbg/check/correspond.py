@@ -93,11 +93,6 @@ class Correspondence:
         """Whether a step no variable holds is computed inside an expression: the output agrees with the paper."""
         return bool(self.steps) and self.steps[-1].how in ("value", "given")
 
-    def ranks(self) -> dict[tuple[str, str, int], int]:
-        """(stage, student variable, line) -> when that line first assigns it in the run (``run_order``)."""
-        first = next(iter(self.traces.values()), None)
-        return {("fragment", *k): i for k, i in run_order(first).items()} if first is not None else {}
-
     def forget(self) -> None:
         """Drop the traces and the paper, once checked (a report, or a worker's reply, is light)."""
         self.traces, self.worked = {}, {}
@@ -286,18 +281,6 @@ def candidates(trace) -> dict[str, int]:
             if s.function not in ("main", None):
                 helper.add(s.name)
     return dict(sorted(lines.items(), key=lambda kv: (kv[0] in helper, kv[1])))
-
-
-def run_order(trace) -> dict[tuple[str, int], int]:
-    """Each (variable, line) a trace assigns, in the order it first runs at the trace's longest run (a helper's
-    lines where it is called, not where they are written; a loop's in its first iteration)."""
-    trace = getattr(trace, "trace", trace)
-    row = int(trace.log.counts.argmax())
-    out: dict[tuple[str, int], int] = {}
-    for step in trace.steps(*trace.pixels[row]):
-        if step.kind == "assign" and step.name:
-            out.setdefault((step.name, step.line), len(out))
-    return out
 
 
 class Frames:

@@ -23,6 +23,7 @@ import numpy as np
 from ..compare import paper as papers
 from ..compare.paper.registry import EITHER, RAN, Steps
 from ..pipeline.shader import Shader
+from ..render import tracing
 from ..scene.mesh import role_of, semantic_of
 from .correspond import (
     Correspondence,
@@ -33,11 +34,10 @@ from .correspond import (
     _match_steps,
     _rival_text,
     interface,
-    run_order,
     translate,
 )
 from .names import similarity
-from .targets import ProbeScene, Stages, bundled_stages, paper_inputs
+from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs
 
 
 class PerVertex:
@@ -88,10 +88,6 @@ class PairCorrespondence(Correspondence):
     def geometry(self, probe: ProbeScene) -> dict:
         geo = probe.geometry()
         return {**geo, "vertices": {self.renamed.get(k, k): v for k, v in geo["vertices"].items()}}
-
-    def ranks(self) -> dict[tuple[str, str, int], int]:
-        vertex = next(iter(self.vertex_traces.values()), None)
-        return {**super().ranks(), **({("vertex", *k): i for k, i in run_order(vertex).items()} if vertex else {})}
 
     def forget(self) -> None:
         super().forget()
@@ -180,6 +176,14 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
     return PairCorrespondence(against, rows, vs + fs, ambiguities + _rival_text(chosen, rivals), traces, worked,
                               vtraces, renamed, covered(traces, worked), tuple(varyings),
                               positions(against, probes[0]))
+
+
+def student_pair(target: Target, stages: Stages, renderer) -> bool:
+    """Whether a target is a student's core pair (a copy of either stage), matched here (its traces need
+    storage buffers: on softpipe a pair keeps the bundled names)."""
+    copied = target.vert is not None or target.shader != target.name
+    core = stages.vertex is not None and stages.vertex.legacy is None and stages.fragment.legacy is None
+    return copied and core and tracing.has_storage(renderer)
 
 
 def _varyings(varyings: list[str], vertex_steps: list[Match], stages: Stages) -> list[Match]:

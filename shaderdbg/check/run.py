@@ -28,7 +28,8 @@ from ..scene.spec import resolve
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
 from .interpolation import shading_rate
-from .pairs import correspond_pair
+from .order import student_order
+from .pairs import correspond_pair, student_pair
 from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, probe_scenes, stages_of
 
 __all__ = ["Checker", "ShaderCheck", "StepCheck", "ProbeResult", "Timings", "Target", "ProbeScene", "NamedStep",
@@ -249,10 +250,10 @@ class Checker:
         self._traces, self._corr = {}, None
         if target.shader != name and stages.vertex is None and stages.fragment.legacy is None:
             self._correspond(target, stages, name, probes, evaluated)
-        elif _student_pair(target, stages, self.inspector):
+        elif student_pair(target, stages, self.inspector.renderer):
             self._correspond_pair(target, stages, name, probes, evaluated)
         if self._corr is not None:
-            steps = sorted(steps, key=_student_order(self._corr))
+            steps = sorted(steps, key=student_order(self._corr))
         results = [_step_check(stages, s, self._corr) for s in steps]
         self._renderer, stopped, kept = "", False, []
         for step in results:
@@ -377,25 +378,6 @@ def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, shown: str) ->
                 f"only a core copy (a fragment shader, or a pair where GL has storage buffers) is matched by "
                 f"other names (a copy in GLSL 1.x keeps the bundled shader's)")
     return f"cannot be captured in {shown}: {e.message}"
-
-
-def _student_order(corr):
-    """Steps in the order the copy runs them (the variable found for each, first assigned; a helper's where
-    it is called), else in its source order; a step without a variable right after the paper's step before it."""
-    place, last, ranks = {}, {}, corr.ranks()
-    for i, m in enumerate(corr.steps):
-        here = ranks.get((m.stage, m.student, m.line), m.line) if m.line else None
-        last[m.stage] = here if here is not None else last.get(m.stage, -1)
-        place[(m.paper, m.stage)] = (m.stage != "vertex", last[m.stage], m.line is None, i)
-    return lambda s: place.get((s.variable, s.stage), (True, 1 << 30, True, 0))
-
-
-def _student_pair(target: Target, stages: Stages, inspector) -> bool:
-    """Whether a target is a student's core pair (a copy of either stage), matched by ``pairs`` (its traces
-    need storage buffers: softpipe keeps the bundled names)."""
-    copied = target.vert is not None or target.shader != target.name
-    core = stages.vertex is not None and stages.vertex.legacy is None and stages.fragment.legacy is None
-    return copied and core and tracing.has_storage(inspector.renderer)
 
 
 def _step_check(stages: Stages, s: NamedStep, corr) -> StepCheck:
