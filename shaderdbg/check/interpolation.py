@@ -20,6 +20,7 @@ import numpy as np
 from ..compare import paper as papers
 from ..compare.paper.pair import PairPaper
 from ..compare.paper.registry import Inputs, Step, Steps
+from ..errors import UsageError
 from .correspond import Frames, candidates
 from .diagnose import Diagnosis, _Sample
 
@@ -80,18 +81,18 @@ class _Worked:
 RATES = {
     "per_vertex": (per_vertex, "the lighting is computed per vertex and interpolated: `{name}` agrees with the "
                                "paper's `{step}` worked at the vertices and interpolated between them, not with "
-                               "the paper's per fragment (Gouraud shading where {against} lights every fragment)"),
+                               "the paper's, worked at every fragment"),
     "per_fragment": (per_fragment, "the lighting is computed per fragment: `{name}` agrees with the paper's `{step}` "
-                                   "worked at every pixel from the interpolated attributes, not with the paper's "
-                                   "colour lit at the vertices and interpolated (Phong shading where {against} is "
-                                   "Gouraud shading)"),
+                                   "worked at every pixel from the interpolated attributes, not with the paper's, "
+                                   "worked at the vertices and interpolated"),
 }
 
 
 def shading_rate(check, corr) -> Diagnosis | None:
     """A pair's fragment variable that follows the paper at the other rate (per vertex or per fragment)."""
     paper = papers.paper_of(corr.against)
-    if not isinstance(paper, PairPaper) or not corr.traces or not corr.worked:
+    if not isinstance(paper, PairPaper) or not corr.traces or not corr.worked or \
+            any(mode != "smooth" for _, mode in paper.modes):     # flat: one vertex's value, no rate to tell
         return None
     frames = Frames(corr.traces)
     lines = candidates(next(iter(corr.traces.values())))
@@ -99,7 +100,7 @@ def shading_rate(check, corr) -> Diagnosis | None:
     for kind, (rate, text) in RATES.items():
         try:
             other = {probe: _Worked(rate(paper, worked)) for probe, worked in corr.worked.items()}
-        except (KeyError, ValueError):      # a paper this rate cannot be worked at
+        except (KeyError, ValueError, UsageError):      # a paper this rate cannot be worked at
             continue
         for m in order:
             for name in ([m.student] if m.student in lines else []) + [n for n in lines if n != m.student]:
