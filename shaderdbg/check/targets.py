@@ -60,11 +60,11 @@ class Target:
         return " + ".join(copies) or self.shader
 
 
-def targets(paths: list[str], against: str | None) -> list[Target]:
+def targets(paths: list[str], against: str | None, vert: str | None = None) -> list[Target]:
     """The targets of ``check PATH... --against NAME`` (or of bundled names, without `against`).
 
-    A ``.vert`` path is a copy of NAME's vertex stage: given with fragment-shader paths it
-    is their vertex stage (one at most), given alone it is checked with NAME's fragment stage.
+    A ``.vert`` path (or `vert`, ``--vert``) is a copy of NAME's vertex stage: given with fragment-shader
+    paths it is their vertex stage (one at most), given alone it is checked with NAME's fragment stage.
 
     Raises:
         UsageError: a path without `against`, or several vertex copies beside fragment ones.
@@ -73,7 +73,7 @@ def targets(paths: list[str], against: str | None) -> list[Target]:
         for p in paths:
             paper_name(p, None)
         return [Target(p) for p in paths]
-    verts = [p for p in paths if str(p).endswith(".vert")]
+    verts = [p for p in paths if str(p).endswith(".vert")] + ([vert] if vert is not None else [])
     frags = [p for p in paths if not str(p).endswith(".vert")]
     if verts and not bundled_pair(against):
         raise UsageError(f"{against} has no vertex stage: a .vert copy cannot be checked against it.")

@@ -31,12 +31,14 @@ def _progress_bar():
     return bar, advance
 
 
-@watchable(lambda p: list(p["shaders"]))
+@watchable(lambda p: list(p["shaders"]) + ([p["vert"]] if p.get("vert") else []))
 @click.command()
 @click.argument("shaders", nargs=-1, metavar="[NAME|PATH]...")
 @click.option("--against", metavar="NAME",
               help="Check PATH, an edited copy of a bundled shader, against NAME's paper (a .vert PATH: "
                    "a copy of NAME's vertex stage, checked with the fragment PATHs or NAME's own).")
+@click.option("--vert", metavar="PATH", help="With --against: the vertex stage of the fragment PATHs (a copy of "
+              "NAME's, as a .vert PATH is).")
 @RENDERER
 @click.option("--timings", is_flag=True,
               help="Say where the time went: compile, draw, readback, paper (stderr; 'timings' in --json).")
@@ -47,7 +49,7 @@ def _progress_bar():
               "mediump: the table says which steps move off the paper, and by how much.")
 @map_options
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
-def check(shaders, against, renderer, timings, fail_fast, jobs, precision, maps, map_file, as_json):
+def check(shaders, against, vert, renderer, timings, fail_fast, jobs, precision, maps, map_file, as_json):
     """Check every named step of bundled shaders against its values on paper.
 
     Each step is captured on the GPU in the shader's default scene and its
@@ -79,6 +81,8 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, precision, maps,
 
         shaderdbg check my_gouraud.vert my_gouraud.frag --against gouraud
 
+        shaderdbg check my_gouraud.frag --vert my_gouraud.vert --against gouraud
+
         shaderdbg check point_light --precision mediump=fp16
     """
     from ..check.run import Checker, Timings, bundled_with_papers  # loaded when the command runs: cold start-up
@@ -88,7 +92,10 @@ def check(shaders, against, renderer, timings, fail_fast, jobs, precision, maps,
     if against is not None and not shaders:
         raise UsageError("--against NAME checks a shader file against NAME's paper: give the file, "
                          "e.g. shaderdbg check my.frag --against phong.")
-    targets = targets_of(list(shaders or bundled_with_papers()), against)
+    if vert is not None and against is None:
+        raise UsageError("--vert PATH is the vertex stage of a copy checked against a pair's paper: give "
+                         "--against NAME too, e.g. shaderdbg check my.frag --vert my.vert --against gouraud.")
+    targets = targets_of(list(shaders or bundled_with_papers()), against, vert)
     if maps or map_file:
         from ..check.names import parse_maps
         given = parse_maps(maps, map_file)

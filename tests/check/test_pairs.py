@@ -212,3 +212,12 @@ def test_a_vertex_step_given_by_map_is_judged_there(gl):
     out = json.loads(run("check", student("gouraud_own_names.vert"), student("gouraud_own_names.frag"), "--against",
                          "gouraud", "--map", "normal=N", "--json").stdout)["shaders"][0]
     assert rows(out)[("vertex", "step", "normal")] == ("N", "given") and out["verdict"] == "pass"
+
+
+def test_vert_names_the_vertex_stage_as_a_vert_path_does(gl):
+    out = json.loads(run("check", student("gouraud_own_names.frag"), "--vert", student("gouraud_own_names.vert"),
+                         "--against", "gouraud", "--json").stdout)["shaders"][0]
+    assert out["verdict"] == "pass" and out["sources"]["vertex"].endswith("gouraud_own_names.vert")
+    assert rows(out)[("fragment", "varying", "v_color")] == ("shade", "value")
+    result = run("check", student("gouraud_own_names.frag"), "--vert", student("gouraud_own_names.vert"), code=2)
+    assert result.stderr.startswith("error: --vert PATH is the vertex stage of a copy checked against a pair's paper")
