@@ -82,7 +82,7 @@ def test_a_gouraud_pair_with_its_own_names_passes_with_both_stages_mapped(gl):
     beside_the_paper(out, "gouraud")
 
 
-def test_a_phong_shading_pair_with_its_own_names_passes(gl):
+def test_a_phong_shading_pair_with_its_own_names_passes(gl, monkeypatch):
     out = checked(["phong_shading_own_names.vert", "phong_shading_own_names.frag"], "phong_shading")
     assert out["verdict"] == "pass"
     found = rows(out)
@@ -96,6 +96,7 @@ def test_a_phong_shading_pair_with_its_own_names_passes(gl):
     assert found[("fragment", "step", "reflect_dir")] == ("R", "value")
     assert found[("fragment", "step", "r_dot_v")] == ("RdotV", "value")       # in the helper
     beside_the_paper(out, "phong_shading")
+    monkeypatch.setenv("COLUMNS", "200")       # the table whole, whatever the terminal
     text = " ".join(run("check", student("phong_shading_own_names.vert"), student("phong_shading_own_names.frag"),
                         "--against", "phong_shading").stdout.split())
     assert "vert u_normal_matrix input uNormalMatrix 10 by role" in text
