@@ -160,7 +160,8 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
         for m in vs:
             m.stage = "vertex"
         score = sum(m.how in ("value", "given") for m in vs + fs)
-        key = (score, sum(similarity(p, s) for p, s in assignment.items()))
+        key = (score, -_output_error(traces, worked, fs[-1].paper, fs[-1].student or _output(stages.fragment)),
+               sum(similarity(p, s) for p, s in assignment.items()))
         if best is None or key > best[0]:
             rivals = [] if best is None or best[0][0] < score else best[5] + [best[1]]
             best = (key, assignment, (vs, fs), traces, vtraces, rivals)
@@ -184,6 +185,25 @@ def student_pair(target: Target, stages: Stages, renderer) -> bool:
     copied = target.vert is not None or target.shader != target.name
     core = stages.vertex is not None and stages.vertex.legacy is None and stages.fragment.legacy is None
     return copied and core and tracing.has_storage(renderer)
+
+
+def _output(sh: Shader) -> str | None:
+    return next((v.name for v in sh.info.globals if v.storage == "out"), None)
+
+
+def _output_error(traces: dict, worked: dict, step: str, name: str | None) -> float:
+    """How far the student's output is from the paper's, on average over the pixels both cover: what breaks a
+    tie between assignments under which as many steps agree (the inputs that the output alone tells apart)."""
+    total, count = 0.0, 0
+    for probe, trace in traces.items():
+        values, assigned, gtype = trace.frame(name, None) if name else (None, None, None)
+        want = worked[probe].runs(step)[-1]
+        if gtype is None or values.shape[-1] != want.value.components:
+            return np.inf
+        both = assigned & (want.reached == RAN if want.reached is not None else True)
+        diff = np.abs(values[both] - want.value.expected(values.shape)[both])
+        total, count = total + float(np.nansum(diff)), count + diff.size
+    return total / count if count else np.inf
 
 
 def _varyings(varyings: list[str], vertex_steps: list[Match], stages: Stages) -> list[Match]:
