@@ -40,7 +40,7 @@ class Match:
         line: the student's line (its declaration for an input, its last assignment for a step).
         how: "given" (--map), "name", "value" (behaviour), or "none".
         score: the names' likeness (``names.similarity``).
-        stage: the stage of a step: "fragment", or a pair's "vertex" (``pairs``).
+        stage: "fragment", or a pair's "vertex" (``pairs``): a step's stage, an input's where the student declares it.
     """
 
     paper: str

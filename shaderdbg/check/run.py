@@ -270,7 +270,8 @@ class Checker:
         if self._corr is not None and not out.passed:
             out.diagnosis = d = shading_rate(out, self._corr) or diagnose(out, self._corr)
             failed = out.first_failure
-            if d is not None and failed.line is None and d.student and d.step == failed.variable:     # judged as the nearest variable
+            if d is not None and failed.line is None and d.student and d.step == failed.variable:
+                # judged as the nearest variable
                 failed.student, failed.line, failed.problem = d.student, d.line, None
                 self._check_step(stages, name, paper, probes, evaluated, failed, label)
         if self._corr is not None:

@@ -60,17 +60,17 @@ def test_a_gouraud_pair_with_its_own_names_passes_with_both_stages_mapped(gl):
     out = checked(["gouraud_own_names.vert", "gouraud_own_names.frag"], "gouraud")
     assert out["verdict"] == "pass" and out["first_failure"] is None
     found = rows(out)
-    assert {k: v for k, v in found.items() if k[1] == "input"} == {
-        ("vertex", "input", "a_position"): ("inPosition", "role"), ("vertex", "input", "a_normal"): ("inNormal", "role"),
-        ("vertex", "input", "u_model"): ("model", "role"), ("vertex", "input", "u_view"): ("view", "role"),
-        ("vertex", "input", "u_projection"): ("proj", "role"),
-        ("vertex", "input", "u_normal_matrix"): ("normalMat", "role"),
-        ("vertex", "input", "u_light_position"): ("lightPos", "name"),
-        ("vertex", "input", "u_light_color"): ("lightColor", "name"),
-        ("vertex", "input", "u_ambient"): ("ambientLight", "value"), ("vertex", "input", "u_diffuse_color"): ("Kd", "value"),
-        ("vertex", "input", "u_specular_color"): ("Ks", "value"), ("vertex", "input", "u_shininess"): ("shininess", "name")}
+    inputs = {k[2]: v for k, v in found.items() if k[1] == "input" and k[0] == "vertex"}
+    assert inputs == {
+        "a_position": ("inPosition", "role"), "a_normal": ("inNormal", "role"), "u_model": ("model", "role"),
+        "u_view": ("view", "role"), "u_projection": ("proj", "role"), "u_normal_matrix": ("normalMat", "role"),
+        "u_light_position": ("lightPos", "name"), "u_light_color": ("lightColor", "name"),
+        "u_ambient": ("ambientLight", "value"), "u_diffuse_color": ("Kd", "value"),
+        "u_specular_color": ("Ks", "value"), "u_shininess": ("shininess", "name")}
+    assert len([k for k in found if k[1] == "input"]) == 12        # the vertex stage declares them all
     assert found[("fragment", "varying", "v_color")] == ("shade", "value")
-    assert found[("vertex", "step", "normal")] == ("N", "value") and found[("vertex", "step", "n_dot_h")] == ("blinn", "value")
+    assert found[("vertex", "step", "normal")] == ("N", "value")
+    assert found[("vertex", "step", "n_dot_h")] == ("blinn", "value")
     assert found[("vertex", "step", "spec_power")] == ("sp", "value")
     assert found[("vertex", "step", "v_color")] == ("shade", "value")
     assert found[("fragment", "step", "frag_color")] == ("outColor", "value")
