@@ -276,7 +276,16 @@ class Checker:
                 self._check_step(stages, name, paper, probes, evaluated, failed, label)
         if self._corr is not None:
             self._corr.forget()     # checked: a report (or a worker's reply) is light
+        self._last = (stages, name, paper, {p.name: p for p in probes}, evaluated)
         return out
+
+    def beside(self, step: StepCheck, probe: str, hit: int | None = None) -> tuple[Captured, papers.Step]:
+        """The last checked shader's values of `step` in probe scene `probe` (run `hit` of a loop) and the
+        paper's step there: the arrays its verdict judged (``serve``'s GPU beside the paper)."""
+        stages, name, paper, probes, evaluated = self._last
+        captured = self._capture(stages, step, probes[probe], hit)
+        worked = self._paper(name, paper, probes[probe], stages, captured.source, evaluated)
+        return captured, worked.of_stage(step.stage).runs(step.variable)[(hit or 1) - 1]
 
     def _correspond(self, target: Target, stages: Stages, name: str, probes, evaluated) -> None:
         """A copy's names for the paper's inputs and steps (``correspond``), its traces and paper kept."""

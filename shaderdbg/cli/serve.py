@@ -17,6 +17,10 @@ from .common import DEFAULT_SHADER
 @click.argument("shader", required=False)
 @click.option("--vert", help="Your vertex shader (the page shows fragment values over its mesh).")
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file: the held inputs to start from.")
+@click.option("--against", metavar="NAME",
+              help="Set the paper of NAME (a bundled shader) beside the GPU, as `check --against NAME` does: "
+                   "the mapping of names, each step's verdict, the first failing step; a bundled shader has "
+                   "its own paper without it.")
 @click.option("--port", type=click.IntRange(0, 65535), default=0, show_default=True,
               help="The port to listen on; 0 picks a free one.")
 @click.option("--host", default="127.0.0.1", show_default=True,
@@ -27,7 +31,7 @@ from .common import DEFAULT_SHADER
               help="Seconds a render may take before its worker is stopped and replaced.")
 @click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
               help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
-def serve(shader, vert, scene_file, port, host, no_open, timeout, renderer):
+def serve(shader, vert, scene_file, against, port, host, no_open, timeout, renderer):
     """Open a lab session in the browser: the frame of a chosen variable, the variables, a clicked
     pixel's trace and locals, the inputs held or swept, the source with each line's values, and a
     re-render whenever the shader file is saved.
@@ -42,6 +46,8 @@ def serve(shader, vert, scene_file, port, host, no_open, timeout, renderer):
         shaderdbg serve my.frag --scene my.toml --no-open
 
         shaderdbg serve spot_light --port 8765
+
+        shaderdbg serve my_diffuse.frag --against diffuse
     """
     try:
         import uvicorn
@@ -50,7 +56,8 @@ def serve(shader, vert, scene_file, port, host, no_open, timeout, renderer):
     except ImportError as e:
         raise UsageError(f"shaderdbg serve needs its extra ({e.name} is missing): "
                          "pip install 'shaderdbg[serve]'") from None
-    session = served.new_session(shader or (None if scene_file else DEFAULT_SHADER), vert, scene_file)
+    session = served.new_session(shader or (None if scene_file else DEFAULT_SHADER), vert, scene_file,
+                                 against=against)
     try:
         sock = socket.create_server((host, port))
     except OSError as e:
@@ -60,7 +67,8 @@ def serve(shader, vert, scene_file, port, host, no_open, timeout, renderer):
     url = f"http://{shown}:{bound}/?token={session.token}"
     click.echo(url)
     sys.stdout.flush()
-    click.echo(f"serving {session.shader} from {session.roots[0]} — Ctrl-C stops it", err=True)
+    paper = f" beside the paper of {session.against}" if session.against else ""
+    click.echo(f"serving {session.shader}{paper} from {session.roots[0]} — Ctrl-C stops it", err=True)
     app = served.create_app(session, renderer=renderer, timeout=timeout)
     if not no_open:
         threading.Timer(0.5, webbrowser.open, (url,)).start()

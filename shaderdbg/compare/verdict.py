@@ -82,15 +82,7 @@ def judge(actual: np.ndarray, captured: np.ndarray, paper: Approx, reached: np.n
     h, w, c = actual.shape
     where = np.ones((h, w), bool) if where is None else where
     reached = np.ones((h, w), np.int8) if reached is None else np.broadcast_to(reached, (h, w))
-    expected = paper.expected((h, w, c)).astype(np.float64)
-    tol = paper.tolerance((h, w))
-    a = actual.astype(np.float64)
-    with np.errstate(invalid="ignore"):
-        diff = np.abs(a - expected)
-    same = (a == expected) | (np.isnan(a) & np.isnan(expected))
-    diff = np.where(same, 0.0, np.where(np.isnan(diff), np.inf, diff))
-    err = diff.max(axis=-1)
-    unit = ulp_unit(np.maximum(np.broadcast_to(paper.mag, (h, w)), _norm(np.nan_to_num(expected))))
+    err, unit, tol = pixel_errors(actual, paper)
     valued = where & (reached == 1) & captured
     undefined = valued & ~np.isfinite(tol)
     compared = valued & ~undefined
@@ -112,6 +104,28 @@ def judge(actual: np.ndarray, captured: np.ndarray, paper: Approx, reached: np.n
         verdict.max_error_abs = float(err[compared].max())
         verdict.max_error_ulp = float((err / unit)[compared].max())
     return verdict
+
+
+def pixel_errors(actual: np.ndarray, paper: Approx) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each pixel's error against the paper, as ``judge`` weighs it.
+
+    Args:
+        actual: (H, W, C) the GPU's values.
+        paper: the paper value, broadcastable to (H, W, C).
+
+    Returns:
+        (H, W) arrays: the absolute error (the largest component's; a NaN where the paper has a number
+        is infinite), one ULP of the operands' magnitude (the error in ULPs is err / unit), the tolerance.
+    """
+    h, w, c = actual.shape
+    expected = paper.expected((h, w, c)).astype(np.float64)
+    a = actual.astype(np.float64)
+    with np.errstate(invalid="ignore"):
+        diff = np.abs(a - expected)
+    same = (a == expected) | (np.isnan(a) & np.isnan(expected))
+    diff = np.where(same, 0.0, np.where(np.isnan(diff), np.inf, diff))
+    unit = ulp_unit(np.maximum(np.broadcast_to(paper.mag, (h, w)), _norm(np.nan_to_num(expected))))
+    return diff.max(axis=-1), unit, paper.tolerance((h, w))
 
 
 def ulp_distance(actual: np.ndarray, expected: np.ndarray) -> np.ndarray:

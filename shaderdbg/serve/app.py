@@ -49,6 +49,7 @@ class Session:
         roots: the folders whose files may be read (those of the given files, and the uploads).
         watched: the files whose changes re-render the page.
         uploads: where uploaded textures go.
+        against: whose paper the page sets beside the GPU (``--against``; a bundled shader's own), or None.
     """
 
     shader: str
@@ -60,6 +61,7 @@ class Session:
     uploads: Path
     upload_limit: int = UPLOAD_LIMIT
     scene_textures: list[Path] = field(default_factory=list)
+    against: str | None = None
 
     def allowed(self, path: str) -> Path:
         """A file the page may name (a relative path starts at the shader's folder).
@@ -84,11 +86,16 @@ class Refused(Exception):
 
 
 def new_session(shader: str | None, vert: str | None = None, scene: str | None = None,
-                token: str | None = None) -> Session:
+                token: str | None = None, against: str | None = None) -> Session:
     """Check the given files and make a session over them.
 
+    Args:
+        against: the bundled shader whose paper the page sets beside the GPU (default: a bundled
+            shader's own, where it has one).
+
     Raises:
-        UsageError: a file that does not exist, a name that is not a bundled shader.
+        UsageError: a file that does not exist, a name that is not a bundled shader, an `against`
+            without a paper (with the close names).
     """
     files, roots = [], []
 
@@ -111,13 +118,18 @@ def new_session(shader: str | None, vert: str | None = None, scene: str | None =
         shader_text = shader
         roots.insert(0, shipped.bundled_folder().resolve())
     vert_text = str(given(vert, "vertex shader")) if vert and not _bundled_name(vert) else vert
+    from ..compare.paper import PAPERS, paper_of  # the paper's names only: no GL here
+    if against is not None:
+        paper_of(against)
+    elif shader_text == shader and shader in PAPERS and vert_text is None:
+        against = shader
     textures = [Path(t).resolve() for t in (sf.spec.textures.values() if sf else [])]
     roots += [t.parent for t in textures]
     uploads = Path(tempfile.mkdtemp(prefix="shaderdbg-serve-"))
     ordered = list(dict.fromkeys(roots + [uploads]))
     # the shader's folder first: relative paths from the page start there
     return Session(shader_text, vert_text, str(scene_path) if scene_path else None, token or secrets.token_urlsafe(24),
-                   ordered, list(dict.fromkeys(files)), uploads, scene_textures=textures)
+                   ordered, list(dict.fromkeys(files)), uploads, scene_textures=textures, against=against)
 
 
 def _bundled_name(name: str) -> bool:
@@ -255,7 +267,22 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
         return Response(text, media_type=_STATIC[name], headers={"Cache-Control": "no-store"})
 
     async def session_info(request: Request) -> Response:
-        return await call("session", session.library_args())
+        return await call("session", {**session.library_args(), "against": session.against})
+
+    async def against(request: Request) -> Response:
+        if session.against is None:
+            raise UsageError("this session has no paper to set beside the GPU: start it with "
+                             "`shaderdbg serve FILE --against NAME`.")
+        doc = await body(request)
+        variable, probe = doc.get("variable"), doc.get("probe")
+        if not isinstance(variable, str) or (probe is not None and not isinstance(probe, str)):
+            raise UsageError("the paper's view needs the variable (and a probe scene's name, if any) as strings.")
+        return await call("against", {"shader": session.shader, "vert": session.vert, "against": session.against,
+                                      "variable": variable, "probe": probe or None,
+                                      "component": int(doc.get("component") or 0)})
+
+    async def hazards(request: Request) -> Response:
+        return await call("hazards", scene_args(await body(request)))
 
     async def frame(request: Request) -> Response:
         doc = await body(request)
@@ -327,7 +354,9 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
     routes = [Route("/", index), Route("/static/{name}", static),
               Route("/api/session", guarded(session_info)), Route("/api/frame", guarded(frame), methods=["POST"]),
               Route("/api/trace", guarded(trace), methods=["POST"]), Route("/api/file", guarded(file)),
-              Route("/api/upload", guarded(upload), methods=["POST"]), WebSocketRoute("/ws", pushes)]
+              Route("/api/upload", guarded(upload), methods=["POST"]), WebSocketRoute("/ws", pushes),
+              Route("/api/against", guarded(against), methods=["POST"]),
+              Route("/api/hazards", guarded(hazards), methods=["POST"])]
     inner = Starlette(routes=routes, lifespan=lifespan)
     inner.state.worker, inner.state.hub, inner.state.session = worker, hub, session
     gated = TokenGate(inner, session.token)

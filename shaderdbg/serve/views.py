@@ -6,23 +6,22 @@ These run inside the worker process (``worker.py``), on its one Inspector.
 from __future__ import annotations
 
 import base64
-import io
+import contextlib
 import os
+import re
 import traceback
 
 import numpy as np
 
+from .. import resources as shipped
 from ..errors import CompileError, ShaderDbgError
 from ..pipeline.inspector import Inspector
 from ..pipeline.shader import load
 from ..report import data as report
-from ..report.heatmap import colormap
 from ..report.trace import produced, trace_json
 from ..scene.file import load_scene
-from ..types import State
-
-#: colours of the pixels without a finite value in the false-colour frame
-NAN_RGB, POS_INF_RGB, NEG_INF_RGB, NO_VALUE_RGB = (255, 0, 255), (255, 255, 255), (0, 0, 0), (48, 48, 48)
+from ..types import State, glsl_type
+from .pictures import actual_colour, colour_bar, false_colour, png_data_url
 
 
 def new_inspector(renderer: str | None) -> Inspector:
@@ -46,8 +45,10 @@ def error_json(e: ShaderDbgError) -> dict:
             "line": e.line if isinstance(e, CompileError) else None, "exit_code": e.exit_code}
 
 
-def session(inspector: Inspector, *, shader: str, vert: str | None = None, scene: str | None = None) -> dict:
-    """The shader's source, its variables (as ``vars``), its inputs and uniforms with their held values."""
+def session(inspector: Inspector, *, shader: str, vert: str | None = None, scene: str | None = None,
+            against: str | None = None) -> dict:
+    """The shader's source, its variables (as ``vars``), its inputs and uniforms with their held values (a
+    struct's or an array's by each field's ``--set`` path), and each number's slider range."""
     sh = load(shader, "fragment")
     spec = sh.default_scene
     if scene is not None:          # the scene file's entries over the bundled shader's own
@@ -55,19 +56,66 @@ def session(inspector: Inspector, *, shader: str, vert: str | None = None, scene
         spec = given.spec.merged_over(spec)
         if not given.sized:
             spec.size = sh.default_scene.size
+    known = _probed(against or shader, spec)
     inputs = []
     for v in sh.info.globals:
         if v.storage not in ("in", "uniform") or v.name in (sh.legacy.names if sh.legacy else {}):
             continue
         kind = "texture" if v.type.startswith(("sampler", "isampler", "usampler")) else \
             {"in": "input", "uniform": "uniform"}[v.storage]
-        held = spec.textures.get(v.name) if kind == "texture" else spec.set.get(v.name)
-        inputs.append({"name": v.name, "kind": kind, "type": v.full_type,
-                       "value": "" if held is None else _text(held),
-                       "vary": _range_text(spec.vary.get(v.name)), "vary_y": _range_text(spec.vary_y.get(v.name))})
+        for path, gtype in _paths(sh.info, v, spec) if kind != "texture" else [(v.name, None)]:
+            held = spec.textures.get(path) if kind == "texture" else spec.set.get(path)
+            entry = {"name": path, "kind": kind, "type": gtype.name if gtype else v.full_type,
+                     "value": "" if held is None else _text(held),
+                     "vary": _range_text(spec.vary.get(path)), "vary_y": _range_text(spec.vary_y.get(path))}
+            if gtype is not None and gtype.kind in ("float", "int", "uint") and not gtype.is_matrix:
+                entry["slider"] = _slider(gtype, known.get(path, []))
+            inputs.append(entry)
     return {"shader": sh.name, "source": sh.source, "variables": report.vars_rows(sh.info, sh.legacy),
             "inputs": inputs, "outputs": _outputs(sh), "size": list(spec.size), "vert": vert, "scene": scene,
-            "colour_bar": png_data_url(colour_bar())}
+            "against": against, "colour_bar": png_data_url(colour_bar())}
+
+
+def _paths(info, v, spec) -> list:
+    """An input's or uniform's ``--set`` paths and types: itself, or each field and element of a struct or
+    array (those its declaration spells out, and those the scene names)."""
+    if not v.array and v.type not in info.structs:
+        return [(v.name, glsl_type(v.type))]
+    from ..instrument.plan import leaf_paths, path_type
+    found = dict(leaf_paths(info, v))
+    for key in [*spec.set, *spec.vary, *spec.vary_y]:
+        if key.startswith((v.name + "[", v.name + ".")) and key not in found:
+            try:
+                found[key] = path_type(info, v, v.name, key[len(v.name):])
+            except ShaderDbgError:
+                continue
+    return list(found.items())
+
+
+def _probed(name: str, spec) -> dict[str, list[float]]:
+    """Every number each path takes in the scene and, for a bundled shader, in its probe scenes."""
+    tables = [spec.set, spec.vary, spec.vary_y]
+    if name in shipped.bundled_shaders() and shipped.bundled_text(f"{name}.probes.toml"):
+        from ..check.targets import probe_scenes  # a bundled shader's probe scenes: the ranges it is checked over
+        with contextlib.suppress(ShaderDbgError):
+            tables += [t for p in probe_scenes(name) for t in (p.spec.set, p.spec.vary, p.spec.vary_y)]
+    out: dict[str, list[float]] = {}
+    for table in tables:
+        for key, value in table.items():
+            out.setdefault(key.replace(" ", ""), []).extend(float(n) for n in _NUMBER.findall(_text(value)))
+    return out
+
+
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def _slider(gtype, numbers: list[float]) -> dict:
+    """A slider's range per component: 0..1 (0..10 for an integer), widened to every value the scenes give."""
+    lo, hi = min([0.0, *numbers]), max([1.0 if gtype.kind == "float" else 10.0, *numbers])
+    if gtype.kind == "float" and lo < 0 < hi:
+        lo, hi = min(lo, -hi), max(hi, -lo)      # a direction or a signed value: symmetric about 0
+    return {"min": lo, "max": hi, "step": (hi - lo) / 200 if gtype.kind == "float" else 1,
+            "components": gtype.components}
 
 
 def _outputs(sh) -> list[str]:
@@ -121,47 +169,6 @@ def frame(inspector: Inspector, *, shader: str, variable: str, component: int = 
     return result
 
 
-def false_colour(v: np.ndarray, states: np.ndarray) -> tuple[np.ndarray, float | None, float | None]:
-    """One component as a viridis picture (top row first), over its finite range where the probe ran.
-
-    Returns:
-        (RGB uint8 (H, W, 3), lo, hi); lo and hi are None when no pixel has a finite value.
-    """
-    ran = (states == State.OK) | (states == State.DISCARDED)
-    finite = ran & np.isfinite(v)
-    lo = float(v[finite].min()) if finite.any() else None
-    hi = float(v[finite].max()) if finite.any() else None
-    t = np.zeros(v.shape) if lo is None or hi == lo else (np.where(finite, v, lo) - lo) / (hi - lo)
-    rgb = colormap(np.where(finite, t, 0.5 if lo is not None and hi == lo else t)).copy()
-    rgb[ran & np.isnan(v)] = NAN_RGB
-    rgb[ran & (v == np.inf)] = POS_INF_RGB
-    rgb[ran & (v == -np.inf)] = NEG_INF_RGB
-    rgb[~ran] = NO_VALUE_RGB
-    return rgb[::-1], lo, hi
-
-
-def actual_colour(values: np.ndarray, states: np.ndarray) -> np.ndarray:
-    """The output as the screen would show it: RGB clamped to [0, 1] (a scalar as grey), top row first."""
-    v = np.nan_to_num(values.astype(np.float64), nan=0.0, posinf=1.0, neginf=0.0)
-    rgb = np.repeat(v[..., :1], 3, axis=2) if v.shape[2] < 3 else v[..., :3]
-    rgb = np.rint(np.clip(rgb, 0.0, 1.0) * 255).astype(np.uint8)
-    rgb[states != State.OK] = 0
-    return rgb[::-1]
-
-
-def colour_bar(height: int = 128, width: int = 12) -> np.ndarray:
-    """The false-colour scale, the maximum at the top."""
-    return np.ascontiguousarray(np.broadcast_to(colormap(np.linspace(1.0, 0.0, height))[:, None, :],
-                                                (height, width, 3)))
-
-
-def png_data_url(rgb: np.ndarray) -> str:
-    from PIL import Image
-    out = io.BytesIO()
-    Image.fromarray(np.ascontiguousarray(rgb), "RGB").save(out, format="PNG")
-    return "data:image/png;base64," + base64.b64encode(out.getvalue()).decode()
-
-
 def trace(inspector: Inspector, *, shader: str, x: int, y: int, line: int | None = None, vert: str | None = None,
           scene: str | None = None, set: dict | None = None, vary: dict | None = None, vary_y: dict | None = None,
           textures: dict | None = None, size: str | None = None) -> dict:
@@ -205,4 +212,46 @@ def grade(inspector: Inspector, submission: str, against: str, maps: dict) -> di
         return grade_row(submission, None, e.message)
 
 
-OPERATIONS = {"session": session, "frame": frame, "trace": trace, "ping": ping, "grade": grade}
+def against(inspector: Inspector, **args) -> dict:
+    """The check's view of the shader and the chosen step beside its paper (``against.against``)."""
+    from .against import against as view  # the check modules load when a page asks for the paper
+    return view(inspector, **args)
+
+
+#: the hazard overlay's colours: one per site that fired, in source order (then round again)
+HAZARD_RGB = [(230, 25, 75), (255, 225, 25), (0, 130, 200), (245, 130, 48), (145, 30, 180), (70, 240, 240),
+              (240, 50, 230), (60, 180, 75)]
+
+
+def hazards(inspector: Inspector, *, shader: str, vert: str | None = None, scene: str | None = None,
+            set: dict | None = None, vary: dict | None = None, vary_y: dict | None = None,
+            textures: dict | None = None, size: str | None = None) -> dict:
+    """The hazard map (``shaderdbg hazards``) as categories: each pixel's first site, in source order, that
+    fired there, as a see-through overlay (RGBA PNG, top row first) with its legend.
+
+    Returns:
+        {"overlay", "legend": [{"category", "line", "kind", "text", "count", "colour"}], "categories"
+        (base64 uint8 (H, W), 0: none fired, row 0 = GL's bottom row), "watched", "size"}.
+    """
+    insp = inspector.hazard_map(shader, set=set, vary=vary, vary_y=vary_y, textures=textures, size=size,
+                                scene=scene, vert=vert)
+    hmap = insp.hazards
+    fired = [s for s in sorted(hmap.sites, key=lambda s: (s.line, s.column, s.index)) if hmap.count(s)]
+    h, w = hmap.states.shape
+    category = np.zeros((h, w), np.uint8)
+    for i in reversed(range(len(fired))):
+        category[hmap.fired[..., fired[i].index]] = i + 1
+    overlay = np.zeros((h, w, 4), np.uint8)
+    legend = []
+    for i, site in enumerate(fired):
+        rgb = HAZARD_RGB[i % len(HAZARD_RGB)]
+        overlay[category == i + 1] = (*rgb, 255)
+        legend.append({"category": i + 1, "line": site.line, "kind": site.kind, "count": hmap.count(site),
+                       "text": f"{site.variable} = …" if site.variable else site.text,
+                       "colour": "#%02x%02x%02x" % rgb})
+    return {"overlay": png_data_url(overlay[::-1]), "legend": legend, "watched": len(hmap.sites),
+            "categories": base64.b64encode(category.tobytes()).decode(), "size": [w, h]}
+
+
+OPERATIONS = {"session": session, "frame": frame, "trace": trace, "ping": ping, "grade": grade, "against": against,
+              "hazards": hazards}
