@@ -1,0 +1,118 @@
+"""The paper beside the GPU through the API: the check's own JSON, the arrays its verdict judged, the
+hazard map's categories, slider ranges, and a name without a paper refused."""
+
+from __future__ import annotations
+
+import base64
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from ..conftest import run_cli
+
+STUDENT = Path(__file__).parent.parent / "shaders" / "students" / "diffuse_no_normalize.frag"
+
+
+@pytest.fixture(scope="module")
+def against(tmp_path_factory):
+    """A session over a student's diffuse (N never normalized) against diffuse's paper: (client, session, path)."""
+    from starlette.testclient import TestClient
+
+    from shaderdbg.serve.app import create_app, new_session
+    path = tmp_path_factory.mktemp("against") / STUDENT.name
+    shutil.copy(STUDENT, path)
+    session = new_session(str(path), against="diffuse")
+    with TestClient(create_app(session, watch=False)) as client:
+        yield client, session, path
+
+
+def _post(client, session, path, doc):
+    return client.post(path, params={"token": session.token}, json=doc)
+
+
+def _array(doc, key, dtype=np.float64):
+    return np.frombuffer(base64.b64decode(doc[key]), dtype)
+
+
+def test_the_against_view_is_the_checks_json_and_its_arrays(against):
+    client, session, path = against
+    cli = json.loads(run_cli("check", str(path), "--against", "diffuse", "--json", code=1).stdout)["shaders"][0]
+    normal = next(s for s in cli["steps"] if s["step"] == "normal")
+    worst = normal["values"][0]           # the GPU and the paper at the worst pixel of the worst probe
+    r = _post(client, session, "/api/against", {"variable": "N", "probe": worst["probe"]})
+    assert r.status_code == 200, r.text
+    doc = r.json()
+    assert doc["check"] == cli            # mapping, every step's numbers, the first failure, the diagnosis
+    assert doc["check"]["first_failure"]["line"] == 13 and doc["check"]["diagnosis"]["kind"] == "normalize"
+    step = doc["step"]
+    assert (step["variable"], step["student"], step["probe"]) == ("normal", "N", worst["probe"])
+    w, h = step["size"]
+    gpu, paper = (_array(step, k).reshape(h, w, 3) for k in ("gpu", "paper"))
+    x, y = worst["x"], worst["y"]
+    assert gpu[y, x].tolist() == worst["gpu"] and paper[y, x].tolist() == worst["paper"]     # bit for bit
+    probe = next(p for p in normal["probes"] if p["probe"] == worst["probe"])
+    assert step["verdict"]["max_error_ulp"] == probe["max_error_ulp"]
+    assert step["verdict"]["failing"] == probe["failing_count"] and not step["verdict"]["passed"]
+    ulps = _array(step, "error_ulp").reshape(h, w)
+    assert ulps.max() == probe["max_error_ulp"] and step["error_range"] == [0.0, probe["max_error_ulp"]]
+    # the paper's name for the step works too, and a variable that is no step says which are
+    assert _post(client, session, "/api/against", {"variable": "normal"}).json()["step"]["student"] == "N"
+    other = _post(client, session, "/api/against", {"variable": "result"}).json()
+    assert other["step"] is None and "not a step of diffuse's paper" in other["note"]
+
+
+def test_a_saved_fix_is_checked_again(against):
+    client, session, path = against
+    broken = path.read_text()
+    try:
+        path.write_text(broken.replace("vec3 N = vNormal;", "vec3 N = normalize(vNormal);"))
+        doc = _post(client, session, "/api/against", {"variable": "N"}).json()
+        assert doc["check"]["passed"] and doc["check"]["first_failure"] is None and doc["step"]["verdict"]["passed"]
+    finally:
+        path.write_text(broken)
+    assert not _post(client, session, "/api/against", {"variable": "N"}).json()["check"]["passed"]
+
+
+def test_a_name_without_a_paper_is_refused_with_close_names(tmp_path):
+    from shaderdbg.errors import UsageError
+    from shaderdbg.serve.app import new_session
+    with pytest.raises(UsageError, match="Did you mean diffuse"):
+        new_session(str(STUDENT), against="difuse")
+    result = run_cli("serve", str(STUDENT), "--against", "difuse", "--no-open", code=2)
+    assert result.stderr.startswith("error: no paper for 'difuse'") and "Did you mean diffuse?" in result.stderr
+    assert "Traceback" not in result.stderr
+
+
+def test_a_bundled_shader_has_its_own_paper_and_a_session_without_one_says_so(served):
+    from shaderdbg.serve.app import new_session
+    assert new_session("diffuse").against == "diffuse"
+    client, session, _ = served
+    r = _post(client, session, "/api/against", {"variable": "acc"})
+    assert r.status_code == 400 and "--against NAME" in r.json()["error"]
+
+
+def test_the_hazard_map_as_categories(served, gl):
+    from shaderdbg.serve import views
+    client, session, _ = served
+    r = _post(client, session, "/api/hazards", {"set": {"u_gain": "1"}, "size": "8x8"})
+    assert r.status_code == 200 and r.json()["legend"] == []          # the loop hits no hazard
+    insp = gl.hazard_map("diffuse", set={"v_normal": "0,0,0"}, size="8x8")
+    fired = sorted((s for s in insp.hazards.sites if insp.hazards.count(s)), key=lambda s: (s.line, s.column))
+    doc = views.hazards(gl, shader="diffuse", set={"v_normal": "0,0,0"}, size="8x8")
+    categories = np.frombuffer(base64.b64decode(doc["categories"]), np.uint8).reshape(8, 8)
+    assert fired and [(c["line"], c["kind"]) for c in doc["legend"]] == [(s.line, s.kind) for s in fired]
+    assert np.array_equal(categories > 0, insp.hazards.any)
+    assert (categories == 1).sum() == insp.hazards.count(fired[0])     # the first site, in source order, first
+
+
+def test_sliders_span_the_scenes_and_struct_fields_are_listed(gl):
+    from shaderdbg.serve import views
+    doc = views.session(gl, shader="light_review")
+    rows = {i["name"]: i for i in doc["inputs"]}
+    assert "u_lights" not in rows and rows["u_lights[1].diffuse"]["type"] == "vec3"
+    assert rows["u_lights[2].spot_arc"]["value"] == "0.95"
+    assert rows["u_shininess"]["slider"]["max"] == 128          # the probe scene 'shiny' sets 128
+    assert rows["v_position"]["slider"]["min"] == -1.5 and rows["v_position"]["slider"]["components"] == 3
