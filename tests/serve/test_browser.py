@@ -3,8 +3,10 @@ against `shaderdbg serve` started as a user starts it, on 127.0.0.1 with a port 
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import threading
@@ -14,7 +16,10 @@ import pytest
 
 from shaderdbg.report.trace import produced
 
+from ..conftest import run_cli
 from .conftest import LOOP
+
+STUDENT = Path(__file__).parent.parent / "shaders" / "students" / "diffuse_no_normalize.frag"
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 CHROMEDRIVER = shutil.which("chromedriver")
@@ -24,6 +29,7 @@ if CHROMIUM is None or CHROMEDRIVER is None:
 webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed (pip install -e '.[dev]')")
 from selenium.webdriver.common.action_chains import ActionChains  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
+from selenium.webdriver.common.keys import Keys  # noqa: E402
 from selenium.webdriver.support.ui import Select, WebDriverWait  # noqa: E402
 
 SCENE_TOML = """size = "16x16"
@@ -35,14 +41,9 @@ v_uv = "0, 0.25 : 1, 0.25"
 WAIT = 60      # seconds: a slow, shared machine; each wait ends as soon as the page shows the result
 
 
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    """`shaderdbg serve loop.frag --scene loop.toml --no-open --port 0`: (url, shader path, process)."""
-    folder = tmp_path_factory.mktemp("browser-lab")
-    (folder / "loop.frag").write_text(LOOP)
-    (folder / "loop.toml").write_text(SCENE_TOML)
-    proc = subprocess.Popen([sys.executable, "-m", "shaderdbg", "serve", str(folder / "loop.frag"),
-                             "--scene", str(folder / "loop.toml"), "--no-open", "--port", "0"],
+def _serve(*args: str):
+    """`shaderdbg serve ARGS --no-open --port 0`, as a user starts it: (url, process)."""
+    proc = subprocess.Popen([sys.executable, "-m", "shaderdbg", "serve", *args, "--no-open", "--port", "0"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     first = []
     reader = threading.Thread(target=lambda: first.append(proc.stdout.readline()), daemon=True)
@@ -51,12 +52,26 @@ def server(tmp_path_factory):
     if not first or not first[0].startswith("http://127.0.0.1:"):
         proc.kill()
         pytest.fail(f"serve did not print its URL first: {first!r} {proc.stderr.read() if proc.poll() is not None else ''}")
-    yield first[0].strip(), folder / "loop.frag", proc
+    return first[0].strip(), proc
+
+
+def _stop(proc) -> None:
     proc.terminate()
     try:
         proc.wait(15)
     except subprocess.TimeoutExpired:
         proc.kill()
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    """`shaderdbg serve loop.frag --scene loop.toml --no-open --port 0`: (url, shader path, process)."""
+    folder = tmp_path_factory.mktemp("browser-lab")
+    (folder / "loop.frag").write_text(LOOP)
+    (folder / "loop.toml").write_text(SCENE_TOML)
+    url, proc = _serve(str(folder / "loop.frag"), "--scene", str(folder / "loop.toml"))
+    yield url, folder / "loop.frag", proc
+    _stop(proc)
 
 
 @pytest.fixture(scope="module")
@@ -79,9 +94,10 @@ def _screenshot(driver, tmp_path: Path, name: str) -> None:
         shutil.copy(tmp_path / name, Path(os.environ["SHADERDBG_SCREENSHOTS"]) / name)
 
 
-def _click_pixel(driver, x: int, y: int, size: int = 16) -> None:
-    """Click GL pixel (x, y) of the false-colour frame (drawn 256 CSS px wide; GL's row 0 at the bottom)."""
-    img = driver.find_element(By.ID, "heatmap")
+def _click_pixel(driver, x: int, y: int, size: int = 16, image: str = "heatmap") -> None:
+    """Click GL pixel (x, y) of a frame (the false-colour one by default; GL's row 0 at the bottom)."""
+    img = driver.find_element(By.ID, image)
+    driver.execute_script("arguments[0].scrollIntoView({block: 'center'})", img)
     side = img.size["width"]
     top = size - 1 - y
     ActionChains(driver).move_to_element_with_offset(
@@ -162,3 +178,110 @@ def test_the_page_without_its_token_is_refused(server, browser):
     url, _, _ = server
     browser.get(url.split("?")[0])
     assert "forbidden" in browser.find_element(By.TAG_NAME, "body").text
+
+
+@pytest.fixture(scope="module")
+def student(tmp_path_factory):
+    """`shaderdbg serve diffuse_no_normalize.frag --against diffuse`: (url, shader path, process)."""
+    path = tmp_path_factory.mktemp("browser-against") / STUDENT.name
+    shutil.copy(STUDENT, path)
+    url, proc = _serve(str(path), "--against", "diffuse")
+    yield url, path, proc
+    _stop(proc)
+
+
+def _worker_pid(server_pid: int) -> int:
+    """The render worker: the server's child that multiprocessing spawned (not its resource tracker)."""
+    children = [pid for task in Path(f"/proc/{server_pid}/task").iterdir()      # started from any thread
+                for pid in (task / "children").read_text().split()]
+    for pid in children:
+        cmdline = Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ")
+        if b"spawn_main" in cmdline:
+            return int(pid)
+    raise AssertionError(f"no render worker among {children}")
+
+
+def _marker_pixel(driver, image: str, size: int = 16) -> list[int]:
+    """The GL pixel under the marker drawn over an image, from their places on the page."""
+    return driver.execute_script("""
+        const img = document.getElementById(arguments[0]), m = img.parentElement.querySelector('.marker');
+        if (m.hidden) return null;
+        const a = img.getBoundingClientRect(), b = m.getBoundingClientRect(), n = arguments[1];
+        const cx = b.left - a.left + 1, cy = b.top - a.top + 1;     // the marker's corner: the pixel's
+        return [Math.floor(cx / a.width * n), n - 1 - Math.floor(cy / a.height * n)];""", image, size)
+
+
+def test_the_paper_beside_the_gpu_sliders_hazards_and_a_lost_worker(student, browser, gl, tmp_path):
+    url, path, proc = student
+    wait = WebDriverWait(browser, WAIT)
+    cli = json.loads(run_cli("check", str(path), "--against", "diffuse", "--json", code=1).stdout)["shaders"][0]
+    browser.get(url)
+    wait.until(lambda d: d.find_elements(By.CSS_SELECTOR, "#steps tbody tr"))
+
+    # the check's mapping, its failing step with its line marked in the source
+    rows = [[td.text for td in r.find_elements(By.TAG_NAME, "td")]
+            for r in browser.find_elements(By.CSS_SELECTOR, "#mapping tbody tr")]
+    assert [(r[0], r[2]) for r in rows] == [(m["paper"], m["student"] or "—") for m in cli["mapping"]]
+    assert ["u_light_direction", "input", "lightDir", "5", "name"] in rows
+    failure = browser.find_element(By.ID, "against-failure").text
+    assert failure.startswith("first failing step: normal (yours: N) at line 13") and "normalize()" in failure
+    marked = browser.find_element(By.CSS_SELECTOR, ".src-line.check-failure")
+    assert marked.get_attribute("data-line") == "13" and "first failing step: normal" in marked.text
+
+    # clicking the failing step chooses it: GPU | paper | error; a clicked pixel's numbers are the check's
+    browser.find_element(By.CSS_SELECTOR, '#steps tbody tr[data-step="normal"]').click()
+    wait.until(lambda d: Select(d.find_element(By.ID, "variable")).first_selected_option.get_attribute("value")
+               == "N" and d.find_element(By.ID, "against-view").is_displayed())
+    worst = next(s for s in cli["steps"] if s["step"] == "normal")["values"][0]
+    Select(browser.find_element(By.ID, "against-probe")).select_by_value(worst["probe"])
+    wait.until(lambda d: f"probe '{worst['probe']}'" in d.find_element(By.ID, "against-caption").text)
+    _click_pixel(browser, worst["x"], worst["y"], image="against-gpu")
+    pinned = json.loads(browser.find_element(By.ID, "against-pixel").get_attribute("data-pixel"))
+    assert (pinned["x"], pinned["y"]) == (worst["x"], worst["y"]) and pinned["failing"]
+    assert pinned["gpu"] == worst["gpu"] and pinned["paper"] == worst["paper"]
+    assert _marker_pixel(browser, "against-paper") == [worst["x"], worst["y"]]
+    _screenshot(browser, tmp_path, "serve-against.png")
+
+    # a slider moved: the value field follows, and the frame is inspect's with that --set
+    slider = browser.find_element(By.CSS_SELECTOR, 'tr[data-name="vNormal"] input.slider[data-k="0"]')
+    slider.send_keys(Keys.END)            # the slider's greatest value
+    field = 'return document.querySelector(\'tr[data-name="vNormal"] input.value\').value'
+    top = float(slider.get_attribute("max"))
+    wait.until(lambda d: d.execute_script(field) == f"{top:g}, 0, 0")
+    value = browser.execute_script(field)
+    _click_pixel(browser, 3, 2, size=64)
+    want = gl.inspect(str(path), "N", set={"vNormal": value}, size="64x64").at(3, 2).value
+    locals_ = ("return Object.fromEntries([...document.querySelectorAll('#locals tbody tr')]"
+               ".map((r) => [r.cells[0].textContent, r.cells[3].textContent]))")
+    try:
+        wait.until(lambda d: "N" in d.execute_script(locals_) and d.find_element(By.ID, "pixel").text == "at pixel (3, 2)")
+    except Exception:
+        pytest.fail(f"{browser.find_element(By.ID, 'pixel').text!r} {browser.execute_script(locals_)!r} "
+                    f"{browser.find_element(By.ID, 'error').text!r}")
+    assert [float(c) for c in browser.execute_script(locals_)["N"].strip("()").split(",")] == [float(c) for c in want]
+    assert f"--set 'vNormal={value}'" in browser.find_element(By.ID, "command").text
+    # the pinned pixel's marker, on both frames, and still there after the next render
+    rects = browser.execute_script("""const img = document.getElementById('heatmap');
+        return [img.getBoundingClientRect().toJSON(), img.parentElement.getBoundingClientRect().toJSON(),
+                img.parentElement.querySelector('.marker').getBoundingClientRect().toJSON()]""")
+    assert _marker_pixel(browser, "heatmap", 64) == [3, 2] == _marker_pixel(browser, "colour", 64), rects
+    slider.send_keys(Keys.HOME)
+    wait.until(lambda d: d.execute_script(field) == f"{float(slider.get_attribute('min')):g}, 0, 0")
+    assert _marker_pixel(browser, "heatmap", 64) == [3, 2]
+    _screenshot(browser, tmp_path, "serve-slider.png")
+
+    # the hazard map: L = normalize(-lightDir) with lightDir held at 0
+    browser.find_element(By.ID, "hazards-toggle").click()
+    wait.until(lambda d: d.find_elements(By.CSS_SELECTOR, "#hazard-legend li"))
+    shown = {li.get_attribute("data-kind") for li in browser.find_elements(By.CSS_SELECTOR, "#hazard-legend li")}
+    hmap = gl.hazard_map(str(path), set={"vNormal": browser.execute_script(field)}, size="64x64").hazards
+    assert shown == {s.kind for s in hmap.sites if hmap.count(s)} and "zero length" in shown
+    assert browser.find_element(By.ID, "hazard-overlay").is_displayed()
+    _screenshot(browser, tmp_path, "serve-hazards.png")
+
+    # the worker killed between requests: the next request is sent again, to the new worker, and succeeds
+    os.kill(_worker_pid(proc.pid), signal.SIGKILL)
+    Select(browser.find_element(By.ID, "variable")).select_by_value("L")
+    wait.until(lambda d: d.find_element(By.ID, "heatmap-name").text.startswith("L (vec3)"))
+    assert "sent again to the new worker" in browser.find_element(By.ID, "banner").text
+    assert not browser.find_element(By.ID, "error").is_displayed()

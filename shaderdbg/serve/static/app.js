@@ -121,7 +121,8 @@ function placeSliders(row) {
   for (const s of row.querySelectorAll(".slider")) {
     const k = Number(s.dataset.k);
     const v = Number(parts.length === 1 ? parts[0] : parts[k]);
-    if (parts.length && Number.isFinite(v)) s.value = v;
+    // a field left empty holds 0 (an input not given is 0), so its slider starts there
+    s.value = parts.length && Number.isFinite(v) ? v : Math.min(Math.max(0, Number(s.min)), Number(s.max));
   }
 }
 
@@ -617,7 +618,7 @@ function listen() {
       await loadSession();
       await render();
     } else if (event.event === "worker") {
-      banner(event.message);
+      if (!$("banner").textContent.startsWith(event.message)) banner(event.message);   // not over "sent again"
     }
   };
   ws.onclose = () => setTimeout(listen, 1000);
