@@ -48,15 +48,22 @@ def error_json(e: ShaderDbgError) -> dict:
 def session(inspector: Inspector, *, shader: str, vert: str | None = None, scene: str | None = None,
             against: str | None = None) -> dict:
     """The shader's source, its variables (as ``vars``), its inputs and uniforms with their held values (a
-    struct's or an array's by each field's ``--set`` path), and each number's slider range."""
+    struct's or an array's by each field's ``--set`` path), and each number's slider range.
+
+    A copy checked against a paper (`against`) starts from the paper's default scene in the copy's own
+    names (as the check matched them), unless a scene file is given.
+    """
     sh = load(shader, "fragment")
     spec = sh.default_scene
+    names = _matched(inspector, shader, vert, against)
     if scene is not None:          # the scene file's entries over the bundled shader's own
         given = load_scene(scene)
         spec = given.spec.merged_over(spec)
         if not given.sized:
             spec.size = sh.default_scene.size
-    known = _probed(against or shader, spec)
+    elif names is not None:
+        spec = names.spec(_probe_scenes(against)[0].spec).merged_over(spec)
+    known = _probed(against or shader, spec, names)
     inputs = []
     for v in sh.info.globals:
         if v.storage not in ("in", "uniform") or v.name in (sh.legacy.names if sh.legacy else {}):
@@ -92,13 +99,29 @@ def _paths(info, v, spec) -> list:
     return list(found.items())
 
 
-def _probed(name: str, spec) -> dict[str, list[float]]:
-    """Every number each path takes in the scene and, for a bundled shader, in its probe scenes."""
+def _matched(inspector: Inspector, shader: str, vert: str | None, against: str | None):
+    """A copy's names for the paper's (``check``'s correspondence), or None: no paper, its own, or no check."""
+    if against is None or shader == against:
+        return None
+    from .against import checked  # the check modules load when a page asks for the paper
+    with contextlib.suppress(ShaderDbgError):
+        return checked(inspector, shader, against, (), vert)[1].correspondence
+    return None
+
+
+def _probe_scenes(name: str) -> list:
+    from ..check.targets import probe_scenes  # a bundled shader's probe scenes: the ranges it is checked over
+    return probe_scenes(name)
+
+
+def _probed(name: str, spec, names=None) -> dict[str, list[float]]:
+    """Every number each path takes in the scene and, for a bundled shader, in its probe scenes (in a copy's
+    own names, by `names`: a ``Correspondence``)."""
     tables = [spec.set, spec.vary, spec.vary_y]
     if name in shipped.bundled_shaders() and shipped.bundled_text(f"{name}.probes.toml"):
-        from ..check.targets import probe_scenes  # a bundled shader's probe scenes: the ranges it is checked over
         with contextlib.suppress(ShaderDbgError):
-            tables += [t for p in probe_scenes(name) for t in (p.spec.set, p.spec.vary, p.spec.vary_y)]
+            probes = [p.spec if names is None else names.spec(p.spec) for p in _probe_scenes(name)]
+            tables += [t for p in probes for t in (p.set, p.vary, p.vary_y)]
     out: dict[str, list[float]] = {}
     for table in tables:
         for key, value in table.items():

@@ -231,7 +231,7 @@ def test_the_paper_beside_the_gpu_sliders_hazards_and_a_lost_worker(student, bro
     # clicking the failing step chooses it: GPU | paper | error; a clicked pixel's numbers are the check's
     browser.find_element(By.CSS_SELECTOR, '#steps tbody tr[data-step="normal"]').click()
     wait.until(lambda d: Select(d.find_element(By.ID, "variable")).first_selected_option.get_attribute("value")
-               == "N" and d.find_element(By.ID, "against-view").is_displayed())
+               == "N" and d.find_element(By.ID, "against-caption").text.startswith("normal (yours: N)"))
     worst = next(s for s in cli["steps"] if s["step"] == "normal")["values"][0]
     Select(browser.find_element(By.ID, "against-probe")).select_by_value(worst["probe"])
     wait.until(lambda d: f"probe '{worst['probe']}'" in d.find_element(By.ID, "against-caption").text)
@@ -249,8 +249,8 @@ def test_the_paper_beside_the_gpu_sliders_hazards_and_a_lost_worker(student, bro
     top = float(slider.get_attribute("max"))
     wait.until(lambda d: d.execute_script(field) == f"{top:g}, 0, 0")
     value = browser.execute_script(field)
-    _click_pixel(browser, 3, 2, size=64)
-    want = gl.inspect(str(path), "N", set={"vNormal": value}, size="64x64").at(3, 2).value
+    _click_pixel(browser, 3, 2)      # the page starts from the paper's default scene, in the copy's names: 16x16
+    want = gl.inspect(str(path), "N", set={"vNormal": value}, size="16x16").at(3, 2).value
     locals_ = ("return Object.fromEntries([...document.querySelectorAll('#locals tbody tr')]"
                ".map((r) => [r.cells[0].textContent, r.cells[3].textContent]))")
     try:
@@ -264,17 +264,21 @@ def test_the_paper_beside_the_gpu_sliders_hazards_and_a_lost_worker(student, bro
     rects = browser.execute_script("""const img = document.getElementById('heatmap');
         return [img.getBoundingClientRect().toJSON(), img.parentElement.getBoundingClientRect().toJSON(),
                 img.parentElement.querySelector('.marker').getBoundingClientRect().toJSON()]""")
-    assert _marker_pixel(browser, "heatmap", 64) == [3, 2] == _marker_pixel(browser, "colour", 64), rects
+    assert _marker_pixel(browser, "heatmap") == [3, 2] == _marker_pixel(browser, "colour"), rects
     slider.send_keys(Keys.HOME)
     wait.until(lambda d: d.execute_script(field) == f"{float(slider.get_attribute('min')):g}, 0, 0")
-    assert _marker_pixel(browser, "heatmap", 64) == [3, 2]
+    assert _marker_pixel(browser, "heatmap") == [3, 2]
     _screenshot(browser, tmp_path, "serve-slider.png")
 
     # the hazard map: L = normalize(-lightDir) with lightDir held at 0
+    Select(browser.find_element(By.CSS_SELECTOR, 'tr[data-name="lightDir"] select.mode')).select_by_value("hold")
+    light = browser.find_element(By.CSS_SELECTOR, 'tr[data-name="lightDir"] input.value')
+    light.send_keys("0, 0, 0\n")
     browser.find_element(By.ID, "hazards-toggle").click()
     wait.until(lambda d: d.find_elements(By.CSS_SELECTOR, "#hazard-legend li"))
     shown = {li.get_attribute("data-kind") for li in browser.find_elements(By.CSS_SELECTOR, "#hazard-legend li")}
-    hmap = gl.hazard_map(str(path), set={"vNormal": browser.execute_script(field)}, size="64x64").hazards
+    hmap = gl.hazard_map(str(path), set={"vNormal": browser.execute_script(field), "lightDir": "0, 0, 0",
+                                         "Ld": "1, 1, 1", "Md": "0.8, 0.3, 0.2"}, size="16x16").hazards
     assert shown == {s.kind for s in hmap.sites if hmap.count(s)} and "zero length" in shown
     assert browser.find_element(By.ID, "hazard-overlay").is_displayed()
     _screenshot(browser, tmp_path, "serve-hazards.png")
