@@ -7,7 +7,11 @@
   `shaderdbg inspect VAR --size 256x256 --json` process (aim: ≤ 300 ms); then what follows it (the output's
   colour, the pinned pixel's trace: new programs, since the source changed);
 - click → trace: one pixel's trace asked of the running server (a new pixel each time, the shader unchanged),
-  against a fresh `shaderdbg trace --at X,Y --json` process (aim: ≤ 150 ms).
+  against a fresh `shaderdbg trace --at X,Y --json` process (aim: ≤ 150 ms);
+- save → the paper's view (GPU | paper | error of one step, the check's mapping and verdicts): the shader
+  saved, the push received, the view asked for (the check runs again: the file changed), against a fresh
+  `shaderdbg check FILE --against blinn_phong --json` process; then another step's view of the unchanged
+  file (the check kept: one step's arrays).
 
 The server runs as a user runs it (`shaderdbg serve FILE --scene FILE --no-open --port 0`), on 127.0.0.1.
 """
@@ -62,7 +66,8 @@ def main() -> None:
     shader.write_text(source)
     scene.write_text(resources.bundled_text("blinn_phong.toml").replace('size = "64x64"', f'size = "{SIZE}"'))
     proc = subprocess.Popen([sys.executable, "-m", "shaderdbg", "serve", str(shader), "--scene", str(scene),
-                             "--no-open", "--port", "0"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+                             "--against", "blinn_phong", "--no-open", "--port", "0"],
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     try:
         url = proc.stdout.readline().strip()
         ws_url = url.replace("http://", "ws://").replace("/?token=", "/ws?token=")
@@ -70,7 +75,9 @@ def main() -> None:
         colour = {"variable": "frag_color", "colour": "frag_color", "size": SIZE}
         pixel = {"x": 128, "y": 128, "size": SIZE}
         post(url, "api/frame", frame), post(url, "api/trace", pixel)        # warm: context, programs
+        post(url, "api/against", {"variable": "diffuse"})
         saves, follows, clicks, cli_frames, cli_traces = [], [], [], [], []
+        papers, steps, cli_checks = [], [], []
         with connect(ws_url) as ws:
             for i in range(reps):
                 t = time.perf_counter()
@@ -92,6 +99,16 @@ def main() -> None:
                                           "--size", SIZE, "--json"]))
                 cli_traces.append(cli_ms(["trace", "--shader", str(shader), "--scene", str(scene), "--size", SIZE,
                                           "--at", "128,128", "--json"]))
+                t = time.perf_counter()
+                shader.write_text(source + f"\n// save {i} again\n")
+                while json.loads(ws.recv(timeout=30)).get("event") != "changed":
+                    pass
+                post(url, "api/against", {"variable": "diffuse"})
+                papers.append((time.perf_counter() - t) * 1e3)
+                t = time.perf_counter()
+                post(url, "api/against", {"variable": ["half_vector", "n_dot_h", "specular"][i % 3]})
+                steps.append((time.perf_counter() - t) * 1e3)
+                cli_checks.append(cli_ms(["check", str(shader), "--against", "blinn_phong", "--json"]))
         med = statistics.median
         print(f"save → updated frame at {SIZE}: {med(s for s, _ in saves):.0f} ms median "
               f"(of which the push {med(p for _, p in saves):.0f} ms; aim ≤ 300) — "
@@ -99,6 +116,9 @@ def main() -> None:
         print(f"  … with the output's colour and the pinned pixel's trace after it: {med(follows):.0f} ms median")
         print(f"click → trace: {med(clicks):.0f} ms median (aim ≤ 150) — "
               f"`shaderdbg trace --at` process: {med(cli_traces):.0f} ms")
+        print(f"save → the paper's view (check again, one step's GPU | paper | error): {med(papers):.0f} ms median — "
+              f"`shaderdbg check --against` process: {med(cli_checks):.0f} ms")
+        print(f"  … another step of the unchanged file (the check kept): {med(steps):.0f} ms median")
         print(f"({reps} saves, {len(clicks)} clicks, interleaved with the processes)")
     finally:
         proc.terminate()

@@ -103,9 +103,9 @@ def _matched(inspector: Inspector, shader: str, vert: str | None, against: str |
     """A copy's names for the paper's (``check``'s correspondence), or None: no paper, its own, or no check."""
     if against is None or shader == against:
         return None
-    from .against import checked  # the check modules load when a page asks for the paper
+    from .against import names  # the check modules load when a page asks for the paper
     with contextlib.suppress(ShaderDbgError):
-        return checked(inspector, shader, against, (), vert)[1].correspondence
+        return names(inspector, shader, against, vert)
     return None
 
 
