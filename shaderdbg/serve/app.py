@@ -34,7 +34,7 @@ from .worker import DEFAULT_TIMEOUT, Worker, WorkerLost
 #: the most bytes an uploaded texture may have, and a JSON request body
 UPLOAD_LIMIT, BODY_LIMIT = 8 << 20, 1 << 20
 TOKEN_HEADER = "x-shaderdbg-token"
-_STATIC = {"app.js": "text/javascript", "style.css": "text/css"}
+_STATIC = {"app.js": "text/javascript", "paper.js": "text/javascript", "style.css": "text/css"}
 _UPLOAD_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,80}\.(png|jpg|jpeg)$", re.IGNORECASE)
 
 

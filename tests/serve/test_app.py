@@ -158,7 +158,7 @@ def test_the_page_fetches_nothing_from_elsewhere():
     from importlib import resources
     static = resources.files("shaderdbg.serve").joinpath("static")
     names = sorted(f.name for f in static.iterdir() if f.name.endswith((".html", ".js", ".css")))
-    assert names == ["app.js", "index.html", "style.css"]
+    assert names == ["app.js", "index.html", "paper.js", "style.css"]
     for name in names:
         text = static.joinpath(name).read_text()
         assert "http://" not in text and "https://" not in text and "//cdn" not in text, name
