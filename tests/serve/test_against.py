@@ -116,3 +116,28 @@ def test_sliders_span_the_scenes_and_struct_fields_are_listed(gl):
     assert rows["u_lights[2].spot_arc"]["value"] == "0.95"
     assert rows["u_shininess"]["slider"]["max"] == 128          # the probe scene 'shiny' sets 128
     assert rows["v_position"]["slider"]["min"] == -1.5 and rows["v_position"]["slider"]["components"] == 3
+
+
+NESTED = """#version 330 core
+struct Inner { vec3 a; float b; };
+struct Outer { Inner inner; vec2 c; };
+uniform Outer u_o;
+uniform float u_arr[2];
+out vec4 frag_color;
+void main() {
+    float v = u_o.inner.b + u_arr[1];
+    frag_color = vec4(u_o.inner.a, v);
+}
+"""
+
+
+def test_nested_struct_and_array_fields_are_fields_set_by_their_paths(gl, tmp_path):
+    from shaderdbg.serve import views
+    path = tmp_path / "nested.frag"
+    path.write_text(NESTED)
+    rows = {i["name"]: i for i in views.session(gl, shader=str(path))["inputs"]}
+    assert list(rows) == ["u_o.inner.a", "u_o.inner.b", "u_o.c", "u_arr[0]", "u_arr[1]"]
+    assert [rows[n]["slider"]["components"] for n in rows] == [3, 1, 2, 1, 1]
+    doc = views.frame(gl, shader=str(path), variable="v", set={"u_o.inner.b": "0.25", "u_arr[1]": "0.5"},
+                      size="2x2")
+    assert np.frombuffer(base64.b64decode(doc["values"]), np.float32).tolist() == [0.75] * 4
