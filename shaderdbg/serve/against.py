@@ -14,10 +14,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ..check.run import Checker, ShaderCheck, StepCheck
-from ..check.targets import Target
+from ..check.correspond import translate
+from ..check.run import Captured, Checker, ProbeResult, ShaderCheck, StepCheck
+from ..check.targets import Target, bundled_stages
+from ..compare import paper as papers
 from ..compare.verdict import judge, pixel_errors
 from ..report.paper import check_json
+from ..scene.file import load_scene
+from ..scene.spec import SceneSpec, resolve
 from ..types import State
 from .pictures import false_colour, finite_range, png_data_url
 
@@ -60,14 +64,21 @@ def step_of(c: ShaderCheck, variable: str | None) -> StepCheck | None:
     return next((s for s in c.steps if variable in (s.name, s.variable) and (s.line or s.results)), None)
 
 
+#: the probe name that stands for the page's own scene (its held and swept inputs)
+PAGE = "page"
+
+
 def against(inspector, *, shader: str, against: str, variable: str | None = None, probe: str | None = None,
-            component: int = 0, maps: list | None = None, vert: str | None = None, **_scene) -> dict:
+            component: int = 0, maps: list | None = None, vert: str | None = None, scene: str | None = None,
+            **page) -> dict:
     """The check's view of the shader, and the chosen step beside its paper in one probe scene.
 
     Args:
         shader, vert: the checked files (or bundled names); against: whose paper.
         variable: the page's variable (the shader's name, or the paper's).
-        probe: the probe scene to show (default: where the step first fails, else where it comes closest).
+        probe: the probe scene to show (default: where the step first fails, else where it comes closest);
+            "page": the page's own scene, `page` (``set``, ``vary``, ``vary_y``, ``textures``, ``size``) with
+            `scene`, the paper worked from it (in the paper's names, by the check's mapping).
         component: the component shown in false colour.
         maps: [[paper, student], …] as ``--map`` gives them.
 
@@ -90,11 +101,38 @@ def against(inspector, *, shader: str, against: str, variable: str | None = None
         out["note"] = (f"`{step.name}` is judged per vertex: the table has its verdict" if step.stage != "fragment"
                        else f"`{step.name}`: {step.problem or 'no value to show'}")
         return out
-    shown = next((r for r in step.results if r.probe == probe), None) or step.first_failure or step.worst
-    captured, want = checker.beside(step, shown.probe, shown.hit)
+    if probe == PAGE and vert is None:
+        shown = ProbeResult(PAGE, step.runs if step.runs > 1 else None, None)
+        captured, want = on_page(inspector, c, step, shader, against, shown.hit, scene, page)
+    else:
+        shown = next((r for r in step.results if r.probe == probe), None) or step.first_failure or step.worst
+        captured, want = checker.beside(step, shown.probe, shown.hit)
     out["step"] = beside(step, shown, captured, want, component)
     out["step"]["probes"] = [{"probe": r.probe, "hit": r.hit, "passed": r.verdict.passed} for r in step.results]
+    if vert is None:
+        out["step"]["probes"].insert(0, {"probe": PAGE, "hit": None, "passed": out["step"]["verdict"]["passed"]
+                                         if shown.probe == PAGE else None})
     return out
+
+
+def on_page(inspector, c: ShaderCheck, step: StepCheck, shader: str, against: str, hit: int | None,
+            scene: str | None, page: dict):
+    """A step's values in the page's own scene, and the paper's there: for a copy, the page's inputs in the
+    paper's names (the check's mapping) over the bundled shader's own scene."""
+    insp = inspector.inspect(shader, step.name, hit=hit, scene=scene, **page)
+    if c.correspondence is None:
+        inputs = papers.Inputs.of_inspection(insp)
+    else:
+        back = {m.student: m.paper for m in c.correspondence.inputs if m.student}
+        own = bundled_stages(against).fragment
+        given = SceneSpec(*(dict(page.get(k) or {}) for k in ("set", "vary", "vary_y", "textures")), insp.size)
+        if scene is not None:
+            given = given.merged_over(load_scene(scene).spec)
+        spec = translate(given, back).merged_over(own.default_scene)
+        spec.size = insp.size
+        inputs = papers.Inputs.of_scene(resolve(own.info, spec))
+    runs = papers.paper_of(against).evaluate(inputs).runs(step.variable)
+    return Captured(insp.values, insp.frame.captured, insp.gtype, insp.renderer, insp), runs[(hit or 1) - 1]
 
 
 def beside(step: StepCheck, shown, captured, want, component: int) -> dict:

@@ -277,9 +277,8 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
         variable, probe = doc.get("variable"), doc.get("probe")
         if not isinstance(variable, str) or (probe is not None and not isinstance(probe, str)):
             raise UsageError("the paper's view needs the variable (and a probe scene's name, if any) as strings.")
-        return await call("against", {"shader": session.shader, "vert": session.vert, "against": session.against,
-                                      "variable": variable, "probe": probe or None,
-                                      "component": int(doc.get("component") or 0)})
+        return await call("against", {**scene_args(doc), "against": session.against, "variable": variable,
+                                      "probe": probe or None, "component": int(doc.get("component") or 0)})
 
     async def hazards(request: Request) -> Response:
         return await call("hazards", scene_args(await body(request)))

@@ -64,6 +64,26 @@ def test_the_against_view_is_the_checks_json_and_its_arrays(against):
     assert other["step"] is None and "not a step of diffuse's paper" in other["note"]
 
 
+def test_the_pages_own_scene_beside_the_paper_of_that_scene(against, gl):
+    """The page's inputs (the copy's names) are the paper's (by the mapping): the paper there is
+    `inspect --paper`'s of the bundled shader in the same scene, and the GPU's is `inspect`'s of the copy."""
+    client, session, path = against
+    page = {"set": {"lightDir": "0.3,0.2,-1", "Ld": "1,1,1", "Md": "0.8,0.3,0.2"}, "vary": {"vNormal": "-1,0,1:1,0,1"},
+            "size": "8x8"}
+    doc = _post(client, session, "/api/against", {**page, "variable": "N", "probe": "page"}).json()
+    step = doc["step"]
+    assert step["probe"] == "page" and step["probes"][0]["probe"] == "page" and not step["verdict"]["passed"]
+    gpu, paper = (_array(step, k).reshape(8, 8, 3) for k in ("gpu", "paper"))
+    bundled = json.loads(run_cli("inspect", "normal", "--shader", "diffuse", "--set", "u_light_direction=0.3,0.2,-1",
+                                 "--set", "u_light_diffuse=1,1,1", "--set", "u_material_diffuse=0.8,0.3,0.2",
+                                 "--vary", "v_normal=-1,0,1:1,0,1", "--size", "8x8", "--paper", "--at", "2,3",
+                                 "--json").stdout)
+    assert paper[3, 2].tolist() == bundled["paper"]["pixels"][0]["paper"]
+    copy = gl.inspect(str(path), "N", set=page["set"], vary=page["vary"], size="8x8")
+    assert np.array_equal(gpu, copy.values.astype(np.float64))      # N unnormalized: (x, 0, 1)
+    assert gpu[3, 2].tolist() != paper[3, 2].tolist()
+
+
 def test_a_saved_fix_is_checked_again(against):
     client, session, path = against
     broken = path.read_text()

@@ -212,6 +212,7 @@ async function render() {
     component.value = frame.component;
   }
   drawMarkers();
+  showHover();
   if (output && !frame.colour) {
     api("api/frame", { ...doc, variable: output, component: 0, colour: output })
       .then((c) => { if (seq === state.renderSeq) showColour(c); }, () => {});
@@ -239,8 +240,16 @@ function pixelOf(event, size = state.frame.size) {
 
 function hover(event) {
   if (!state.frame) return;
-  const [x, y] = pixelOf(event);
-  const [w] = state.frame.size;
+  state.hovered = pixelOf(event);
+  showHover();
+}
+
+// the value under the cursor (read again when a render lands, the cursor still)
+function showHover() {
+  if (!state.hovered || !state.frame) return;
+  const [w, h] = state.frame.size;
+  const [x, y] = state.hovered;
+  if (x >= w || y >= h) return;
   const count = state.frame.components.length;
   const code = state.states[y * w + x];
   const label = state.frame.state_labels[code] || code;

@@ -75,7 +75,7 @@ async function renderAgainst() {
   const seq = ++state.againstSeq;
   let a;
   try {
-    a = await api("api/against", { variable: $("variable").value, probe: state.againstProbe || null,
+    a = await api("api/against", { ...request(), variable: $("variable").value, probe: state.againstProbe || null,
                                    component: Number($("component").value || 0) });
   } catch (e) {
     if (seq === state.againstSeq) {
@@ -136,14 +136,16 @@ function showAgainst(a) {
   if (!step) { drawMarkers(); return; }
   const v = step.verdict;
   $("against-caption").textContent = `${step.variable}` + (step.student !== step.variable ? ` (yours: ${step.student})` : "") +
-    ` · ${step.components[step.component]} · probe '${step.probe}'` + (step.hit ? ` run ${step.hit}` : "") + ": " +
+    ` · ${step.components[step.component]} · ` + (step.probe === "page" ? "this page's scene" : `probe '${step.probe}'`) +
+    (step.hit ? ` run ${step.hit}` : "") + ": " +
     (v.passed ? "pass" : "FAIL") + ` — max error ${fmt(v.max_error_ulp)} ULP (${fmt(v.max_error_abs)} absolute) ` +
     `against a tolerance of ${fmt(v.tolerance_ulp)} ULP (${fmt(v.tolerance_abs)}) at the worst pixel; ` +
     `${v.failing} of ${v.compared} pixels off`;
   $("against-caption").className = v.passed ? "pass" : "fail";
   const probe = $("against-probe");
   probe.replaceChildren(...step.probes.map((p) => el("option", { value: p.probe,
-    textContent: `${p.probe}${p.hit ? ` #${p.hit}` : ""}: ${p.passed ? "pass" : "FAIL"}` })));
+    textContent: (p.probe === "page" ? "this page's scene (its inputs, sliders)" : `${p.probe}${p.hit ? ` #${p.hit}` : ""}`) +
+      (p.passed === null ? "" : `: ${p.passed ? "pass" : "FAIL"}`) })));
   probe.value = step.probe;
   $("against-gpu").src = step.gpu_image;
   $("against-paper").src = step.paper_image;
