@@ -213,6 +213,7 @@ class Checker:
         self._renderer = ""
         self._traces: dict = {}      # the target's whole-frame trace per probe scene
         self._corr = None            # a copy's names for the paper's (``correspond``)
+        self._last = None            # the last checked shader's stages, paper and probes (``beside``)
 
     def run(self, targets: list) -> list[ShaderCheck]:
         """Check each target (a ``Target``, or a (shader, against) pair; against None: a bundled

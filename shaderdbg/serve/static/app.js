@@ -16,7 +16,6 @@ async function api(path, body) {
     if (!e.doc || e.doc.kind !== "WorkerLost") throw e;
     banner(`${e.doc.error} — the request was sent again to the new worker`);
     const doc = await send(path, body);
-    state.resent = (state.resent || 0) + 1;
     return doc;
   }
 }
