@@ -11,6 +11,7 @@ import click
 
 from ..errors import UsageError
 from .common import DEFAULT_SHADER
+from .grade import map_options
 
 
 @click.command()
@@ -31,7 +32,8 @@ from .common import DEFAULT_SHADER
               help="Seconds a render may take before its worker is stopped and replaced.")
 @click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
               help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
-def serve(shader, vert, scene_file, against, port, host, no_open, timeout, renderer):
+@map_options
+def serve(shader, vert, scene_file, against, port, host, no_open, timeout, renderer, maps, map_file):
     """Open a lab session in the browser: the frame of a chosen variable, the variables, a clicked
     pixel's trace and locals, the inputs held or swept, the source with each line's values, and a
     re-render whenever the shader file is saved.
@@ -48,6 +50,8 @@ def serve(shader, vert, scene_file, against, port, host, no_open, timeout, rende
         shaderdbg serve spot_light --port 8765
 
         shaderdbg serve my_diffuse.frag --against diffuse
+
+        shaderdbg serve lab.frag --against diffuse --map u_light_direction=lightDir
     """
     try:
         import uvicorn
@@ -56,8 +60,12 @@ def serve(shader, vert, scene_file, against, port, host, no_open, timeout, rende
     except ImportError as e:
         raise UsageError(f"shaderdbg serve needs its extra ({e.name} is missing): "
                          "pip install 'shaderdbg[serve]'") from None
+    given = ()
+    if maps or map_file:
+        from ..check.names import parse_maps
+        given = parse_maps(maps, map_file)
     session = served.new_session(shader or (None if scene_file else DEFAULT_SHADER), vert, scene_file,
-                                 against=against)
+                                 against=against, maps=given)
     try:
         sock = socket.create_server((host, port))
     except OSError as e:

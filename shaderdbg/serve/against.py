@@ -47,16 +47,16 @@ def checked(inspector, shader: str, against: str, maps: tuple = (), vert: str | 
         (result,) = checker.run([Target(shader, against, vert, map=maps)])
         _KEPT.clear()           # one session, one shader: the latest check is the one asked for
         _KEPT[key] = (checker, result, check_json([result])["shaders"][0])
-        _NAMES[(shader, against, vert)] = result.correspondence
+        _NAMES[(shader, against, vert, maps)] = result.correspondence
     return _KEPT[key]
 
 
-def names(inspector, shader: str, against: str, vert: str | None = None):
+def names(inspector, shader: str, against: str, vert: str | None = None, maps: tuple = ()):
     """A copy's names for the paper's (a ``Correspondence``), from its latest check: a save does not wait
     for a check to start the page's scene and sliders (the paper's view checks it again)."""
-    if (shader, against, vert) not in _NAMES:
-        checked(inspector, shader, against, (), vert)
-    return _NAMES[(shader, against, vert)]
+    if (shader, against, vert, maps) not in _NAMES:
+        checked(inspector, shader, against, maps, vert)
+    return _NAMES[(shader, against, vert, maps)]
 
 
 def step_of(c: ShaderCheck, variable: str | None) -> StepCheck | None:

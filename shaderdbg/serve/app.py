@@ -50,6 +50,7 @@ class Session:
         watched: the files whose changes re-render the page.
         uploads: where uploaded textures go.
         against: whose paper the page sets beside the GPU (``--against``; a bundled shader's own), or None.
+        maps: (paper, student) names the check is told (``--map``).
     """
 
     shader: str
@@ -62,6 +63,7 @@ class Session:
     upload_limit: int = UPLOAD_LIMIT
     scene_textures: list[Path] = field(default_factory=list)
     against: str | None = None
+    maps: tuple = ()
 
     def allowed(self, path: str) -> Path:
         """A file the page may name (a relative path starts at the shader's folder).
@@ -86,12 +88,13 @@ class Refused(Exception):
 
 
 def new_session(shader: str | None, vert: str | None = None, scene: str | None = None,
-                token: str | None = None, against: str | None = None) -> Session:
+                token: str | None = None, against: str | None = None, maps: tuple = ()) -> Session:
     """Check the given files and make a session over them.
 
     Args:
         against: the bundled shader whose paper the page sets beside the GPU (default: a bundled
             shader's own, where it has one).
+        maps: (paper, student) names for the check (``--map``); they need a paper.
 
     Raises:
         UsageError: a file that does not exist, a name that is not a bundled shader, an `against`
@@ -123,13 +126,16 @@ def new_session(shader: str | None, vert: str | None = None, scene: str | None =
         paper_of(against)
     elif shader_text == shader and shader in PAPERS and vert_text is None:
         against = shader
+    if maps and against is None:
+        raise UsageError("--map names the paper's inputs and steps: give the paper too (--against NAME).")
     textures = [Path(t).resolve() for t in (sf.spec.textures.values() if sf else [])]
     roots += [t.parent for t in textures]
     uploads = Path(tempfile.mkdtemp(prefix="shaderdbg-serve-"))
     ordered = list(dict.fromkeys(roots + [uploads]))
     # the shader's folder first: relative paths from the page start there
     return Session(shader_text, vert_text, str(scene_path) if scene_path else None, token or secrets.token_urlsafe(24),
-                   ordered, list(dict.fromkeys(files)), uploads, scene_textures=textures, against=against)
+                   ordered, list(dict.fromkeys(files)), uploads, scene_textures=textures, against=against,
+                   maps=tuple(maps))
 
 
 def _bundled_name(name: str) -> bool:
@@ -267,7 +273,7 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
         return Response(text, media_type=_STATIC[name], headers={"Cache-Control": "no-store"})
 
     async def session_info(request: Request) -> Response:
-        return await call("session", {**session.library_args(), "against": session.against})
+        return await call("session", {**session.library_args(), "against": session.against, "maps": session.maps})
 
     async def against(request: Request) -> Response:
         if session.against is None:
@@ -277,7 +283,8 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
         variable, probe = doc.get("variable"), doc.get("probe")
         if not isinstance(variable, str) or (probe is not None and not isinstance(probe, str)):
             raise UsageError("the paper's view needs the variable (and a probe scene's name, if any) as strings.")
-        return await call("against", {**scene_args(doc), "against": session.against, "variable": variable,
+        return await call("against", {**scene_args(doc), "against": session.against, "maps": session.maps,
+                                      "variable": variable,
                                       "probe": probe or None, "component": int(doc.get("component") or 0)})
 
     async def hazards(request: Request) -> Response:

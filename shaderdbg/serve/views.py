@@ -46,7 +46,7 @@ def error_json(e: ShaderDbgError) -> dict:
 
 
 def session(inspector: Inspector, *, shader: str, vert: str | None = None, scene: str | None = None,
-            against: str | None = None) -> dict:
+            against: str | None = None, maps: tuple = ()) -> dict:
     """The shader's source, its variables (as ``vars``), its inputs and uniforms with their held values (a
     struct's or an array's by each field's ``--set`` path), and each number's slider range.
 
@@ -55,7 +55,7 @@ def session(inspector: Inspector, *, shader: str, vert: str | None = None, scene
     """
     sh = load(shader, "fragment")
     spec = sh.default_scene
-    names = _matched(inspector, shader, vert, against)
+    names = _matched(inspector, shader, vert, against, maps)
     if scene is not None:          # the scene file's entries over the bundled shader's own
         given = load_scene(scene)
         spec = given.spec.merged_over(spec)
@@ -99,13 +99,13 @@ def _paths(info, v, spec) -> list:
     return list(found.items())
 
 
-def _matched(inspector: Inspector, shader: str, vert: str | None, against: str | None):
+def _matched(inspector: Inspector, shader: str, vert: str | None, against: str | None, maps: tuple = ()):
     """A copy's names for the paper's (``check``'s correspondence), or None: no paper, its own, or no check."""
     if against is None or shader == against:
         return None
     from .against import names  # the check modules load when a page asks for the paper
     with contextlib.suppress(ShaderDbgError):
-        return names(inspector, shader, against, vert)
+        return names(inspector, shader, against, vert, tuple(tuple(m) for m in maps))
     return None
 
 

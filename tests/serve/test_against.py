@@ -11,6 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from shaderdbg.errors import UsageError
+
 from ..conftest import run_cli
 
 STUDENT = Path(__file__).parent.parent / "shaders" / "students" / "diffuse_no_normalize.frag"
@@ -97,13 +99,14 @@ def test_a_saved_fix_is_checked_again(against):
 
 
 def test_a_name_without_a_paper_is_refused_with_close_names(tmp_path):
-    from shaderdbg.errors import UsageError
     from shaderdbg.serve.app import new_session
     with pytest.raises(UsageError, match="Did you mean diffuse"):
         new_session(str(STUDENT), against="difuse")
     result = run_cli("serve", str(STUDENT), "--against", "difuse", "--no-open", code=2)
     assert result.stderr.startswith("error: no paper for 'difuse'") and "Did you mean diffuse?" in result.stderr
     assert "Traceback" not in result.stderr
+    unpapered = run_cli("serve", str(STUDENT), "--map", "u_light_diffuse=Ld", "--no-open", code=2)
+    assert unpapered.stderr.startswith("error: --map names the paper's") and "Traceback" not in unpapered.stderr
 
 
 def test_a_bundled_shader_has_its_own_paper_and_a_session_without_one_says_so(served):
@@ -161,3 +164,23 @@ def test_nested_struct_and_array_fields_are_fields_set_by_their_paths(gl, tmp_pa
     doc = views.frame(gl, shader=str(path), variable="v", set={"u_o.inner.b": "0.25", "u_arr[1]": "0.5"},
                       size="2x2")
     assert np.frombuffer(base64.b64decode(doc["values"]), np.float32).tolist() == [0.75] * 4
+
+
+def test_names_given_by_map_are_the_checks(gl):
+    """`serve --map`: the names the check is told, as `check --map` takes them (its JSON, mapping and all)."""
+    from starlette.testclient import TestClient
+
+    from shaderdbg.serve.app import create_app, new_session
+    ab = STUDENT.parent / "diffuse_ab.frag"
+    maps = ["--map", "u_light_diffuse=a", "--map", "u_material_diffuse=b"]
+    cli = json.loads(run_cli("check", str(ab), "--against", "diffuse", *maps, "--json").stdout)["shaders"][0]
+    session = new_session(str(ab), against="diffuse", maps=(("u_light_diffuse", "a"), ("u_material_diffuse", "b")))
+    with TestClient(create_app(session, watch=False)) as client:
+        doc = _post(client, session, "/api/against", {"variable": "lambert"}).json()
+        inputs = {i["name"]: i["value"] for i in client.get("/api/session", params={"token": session.token})
+                  .json()["inputs"]}
+    assert doc["check"] == cli and doc["check"]["passed"]
+    assert {m["paper"]: (m["student"], m["how"]) for m in cli["mapping"]}["u_light_diffuse"] == ("a", "given")
+    assert inputs["a"] == "1, 1, 1" and inputs["b"] == "0.8, 0.3, 0.2"     # the paper's scene, in the copy's names
+    with pytest.raises(UsageError, match="--against NAME"):
+        new_session(str(ab), maps=(("u_light_diffuse", "a"),))
