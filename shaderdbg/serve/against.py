@@ -69,7 +69,7 @@ PAGE = "page"
 
 
 def against(inspector, *, shader: str, against: str, variable: str | None = None, probe: str | None = None,
-            component: int = 0, maps: list | None = None, vert: str | None = None, scene: str | None = None,
+            hit: int | None = None, component: int = 0, maps: list | None = None, vert: str | None = None, scene: str | None = None,
             **page) -> dict:
     """The check's view of the shader, and the chosen step beside its paper in one probe scene.
 
@@ -79,6 +79,7 @@ def against(inspector, *, shader: str, against: str, variable: str | None = None
         probe: the probe scene to show (default: where the step first fails, else where it comes closest);
             "page": the page's own scene, `page` (``set``, ``vary``, ``vary_y``, ``textures``, ``size``) with
             `scene`, the paper worked from it (in the paper's names, by the check's mapping).
+        hit: the run of a step in a loop, in that probe scene (default: the one its verdict weighs most).
         component: the component shown in false colour.
         maps: [[paper, student], …] as ``--map`` gives them.
 
@@ -105,7 +106,10 @@ def against(inspector, *, shader: str, against: str, variable: str | None = None
         shown = ProbeResult(PAGE, step.runs if step.runs > 1 else None, None)
         captured, want = on_page(inspector, c, step, shader, against, shown.hit, scene, page)
     else:
-        shown = next((r for r in step.results if r.probe == probe), None) or step.first_failure or step.worst
+        chosen = [r for r in step.results if r.probe == probe]
+        shown = next((r for r in chosen if r.hit == hit), None) or (
+            max(chosen, key=lambda r: (not r.verdict.passed, r.verdict.used)) if chosen else None) \
+            or step.first_failure or step.worst
         captured, want = checker.beside(step, shown.probe, shown.hit)
     out["step"] = beside(step, shown, captured, want, component)
     out["step"]["probes"] = [{"probe": r.probe, "hit": r.hit, "passed": r.verdict.passed} for r in step.results]

@@ -283,8 +283,9 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
         variable, probe = doc.get("variable"), doc.get("probe")
         if not isinstance(variable, str) or (probe is not None and not isinstance(probe, str)):
             raise UsageError("the paper's view needs the variable (and a probe scene's name, if any) as strings.")
+        hit = doc.get("hit")
         return await call("against", {**scene_args(doc), "against": session.against, "maps": session.maps,
-                                      "variable": variable,
+                                      "variable": variable, "hit": int(hit) if isinstance(hit, int) else None,
                                       "probe": probe or None, "component": int(doc.get("component") or 0)})
 
     async def hazards(request: Request) -> Response:

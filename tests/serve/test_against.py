@@ -184,3 +184,21 @@ def test_names_given_by_map_are_the_checks(gl):
     assert inputs["a"] == "1, 1, 1" and inputs["b"] == "0.8, 0.3, 0.2"     # the paper's scene, in the copy's names
     with pytest.raises(UsageError, match="--against NAME"):
         new_session(str(ab), maps=(("u_light_diffuse", "a"),))
+
+
+def test_a_step_in_a_loop_is_shown_run_by_run(gl):
+    """light_review's attenuation runs once per light: each (probe, run) its own view, its verdict the check's."""
+    from starlette.testclient import TestClient
+
+    from shaderdbg.serve.app import create_app, new_session
+    session = new_session("light_review")
+    with TestClient(create_app(session, watch=False)) as client:
+        runs = [_post(client, session, "/api/against", {"variable": "attenuation", "probe": "behind", "hit": k})
+                .json() for k in (1, 2, 3)]
+    step = next(s for s in runs[0]["check"]["steps"] if s["step"] == "attenuation")
+    checked = {(p["probe"], p["hit"]): p for p in step["probes"]}
+    for k, doc in zip((1, 2, 3), runs):
+        assert (doc["step"]["probe"], doc["step"]["hit"]) == ("behind", k)
+        assert doc["step"]["verdict"]["max_error_ulp"] == checked[("behind", k)]["max_error_ulp"]
+    first, second = (_array(d["step"], "gpu") for d in runs[:2])
+    assert not np.array_equal(first, second)        # the directional light's run and the point light's differ

@@ -75,7 +75,9 @@ async function renderAgainst() {
   const seq = ++state.againstSeq;
   let a;
   try {
-    a = await api("api/against", { ...request(), variable: $("variable").value, probe: state.againstProbe || null,
+    const [probe, hit] = (state.againstProbe || "").split("#");
+    a = await api("api/against", { ...request(), variable: $("variable").value, probe: probe || null,
+                                   hit: hit ? Number(hit) : null,
                                    component: Number($("component").value || 0) });
   } catch (e) {
     if (seq === state.againstSeq) {
@@ -143,10 +145,10 @@ function showAgainst(a) {
     `${v.failing} of ${v.compared} pixels off`;
   $("against-caption").className = v.passed ? "pass" : "fail";
   const probe = $("against-probe");
-  probe.replaceChildren(...step.probes.map((p) => el("option", { value: p.probe,
+  probe.replaceChildren(...step.probes.map((p) => el("option", { value: p.hit ? `${p.probe}#${p.hit}` : p.probe,
     textContent: (p.probe === "page" ? "this page's scene (its inputs, sliders)" : `${p.probe}${p.hit ? ` #${p.hit}` : ""}`) +
       (p.passed === null ? "" : `: ${p.passed ? "pass" : "FAIL"}`) })));
-  probe.value = step.probe;
+  probe.value = step.hit && step.probe !== "page" ? `${step.probe}#${step.hit}` : step.probe;
   $("against-gpu").src = step.gpu_image;
   $("against-paper").src = step.paper_image;
   $("against-error").src = step.error_image;
