@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import base64
 import contextlib
+import functools
 import os
 import re
 import traceback
@@ -109,9 +110,11 @@ def _matched(inspector: Inspector, shader: str, vert: str | None, against: str |
     return None
 
 
-def _probe_scenes(name: str) -> list:
+@functools.cache
+def _probe_scenes(name: str) -> tuple:
+    """A bundled shader's probe scenes (its files ship with the package: read once)."""
     from ..check.targets import probe_scenes  # a bundled shader's probe scenes: the ranges it is checked over
-    return probe_scenes(name)
+    return tuple(probe_scenes(name))
 
 
 def _probed(name: str, spec, names=None) -> dict[str, list[float]]:
