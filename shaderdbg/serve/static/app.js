@@ -4,9 +4,23 @@
 const token = document.querySelector('meta[name="shaderdbg-token"]').content;
 const $ = (id) => document.getElementById(id);
 const state = { session: null, frame: null, values: null, states: null, pixel: null, trace: null, step: -1,
-                renderSeq: 0, traceSeq: 0 };
+                renderSeq: 0, traceSeq: 0, rendering: false, pending: false, against: null, againstPixel: null,
+                againstSeq: 0, hazardSeq: 0 };
 
+// A request that finds the render worker lost (503: it died or hung, a new one was started) is sent
+// once more, to the new worker; the page says so. A second failure is shown as it is.
 async function api(path, body) {
+  try {
+    return await send(path, body);
+  } catch (e) {
+    if (!e.doc || e.doc.kind !== "WorkerLost") throw e;
+    banner(`${e.doc.error} — the request was sent again to the new worker`);
+    const doc = await send(path, body);
+    return doc;
+  }
+}
+
+async function send(path, body) {
   const options = { headers: { "X-ShaderDbg-Token": token } };
   if (body !== undefined) {
     options.method = "POST";
@@ -78,11 +92,58 @@ function buildInputs(inputs) {
       mode.value = input.vary ? "x" : input.vary_y ? "y" : "hold";
       if (input.kind === "texture") { mode.disabled = true; range.disabled = true; value.placeholder = "image path"; }
       for (const control of [value, mode, range]) control.addEventListener("change", render);
+      const sliders = el("td", { className: "slider-cell" });
+      if (input.slider) {
+        for (let k = 0; k < input.slider.components; k++) {
+          const s = el("input", { type: "range", className: "slider", min: input.slider.min, max: input.slider.max,
+                                  step: input.slider.step, title: `${input.name} component ${k}` });
+          s.dataset.k = k;
+          s.addEventListener("input", () => { slid(row, input, k, s.value); });
+          sliders.append(s);
+        }
+        value.addEventListener("change", () => placeSliders(row));
+      }
       row.append(el("td", { textContent: input.name }), el("td", { textContent: input.type }),
-                 el("td", {}, value), el("td", {}, mode), el("td", {}, range));
+                 el("td", {}, value), sliders, el("td", {}, mode), el("td", {}, range));
+      placeSliders(row);
     }
     body.append(row);
   }
+}
+
+function components(text) {
+  return text.replace(/^\s*\w+\(|\)\s*$/g, "").split(",").map((c) => c.trim()).filter((c) => c !== "");
+}
+
+function placeSliders(row) {
+  const parts = components(row.querySelector(".value").value);
+  for (const s of row.querySelectorAll(".slider")) {
+    const k = Number(s.dataset.k);
+    const v = Number(parts.length === 1 ? parts[0] : parts[k]);
+    // a field left empty holds 0 (an input not given is 0), so its slider starts there
+    s.value = parts.length && Number.isFinite(v) ? v : Math.min(Math.max(0, Number(s.min)), Number(s.max));
+  }
+}
+
+// a slider moved: its component of the value field follows, and the frame renders again (throttled)
+function slid(row, input, k, v) {
+  const field = row.querySelector(".value");
+  let parts = components(field.value);
+  const count = input.slider.components;
+  if (parts.length !== count) parts = Array.from({ length: count }, (_, i) => parts[parts.length === 1 ? 0 : i] || "0");
+  parts[k] = String(Number(v));
+  field.value = parts.join(", ");
+  row.querySelector(".mode").value = "hold";
+  scheduleRender();
+}
+
+function scheduleRender() {
+  if (state.rendering) { state.pending = true; return; }
+  state.rendering = true;
+  render().finally(() => {
+    state.rendering = false;
+    if (state.pending) { state.pending = false; scheduleRender(); }
+  });
 }
 
 function request() {
@@ -149,11 +210,13 @@ async function render() {
     component.replaceChildren(...frame.components.map((n, i) => el("option", { value: i, textContent: n })));
     component.value = frame.component;
   }
+  drawMarkers();
+  showHover();
   if (output && !frame.colour) {
     api("api/frame", { ...doc, variable: output, component: 0, colour: output })
       .then((c) => { if (seq === state.renderSeq) showColour(c); }, () => {});
   }
-  if (state.pixel) await traceAt(...state.pixel);
+  await Promise.all([state.pixel ? traceAt(...state.pixel) : null, renderAgainst(), renderHazards()]);
 }
 
 function showColour(frame) {
@@ -165,9 +228,9 @@ function fmt(v) {
   return typeof v === "number" ? Number(v.toPrecision(7)).toString() : String(v);
 }
 
-function pixelOf(event) {
+function pixelOf(event, size = state.frame.size) {
   const img = event.currentTarget;
-  const [w, h] = state.frame.size;
+  const [w, h] = size;
   const r = img.getBoundingClientRect();
   const x = Math.min(w - 1, Math.max(0, Math.floor((event.clientX - r.left) / r.width * w)));
   const top = Math.min(h - 1, Math.max(0, Math.floor((event.clientY - r.top) / r.height * h)));
@@ -176,15 +239,24 @@ function pixelOf(event) {
 
 function hover(event) {
   if (!state.frame) return;
-  const [x, y] = pixelOf(event);
-  const [w] = state.frame.size;
+  state.hovered = pixelOf(event);
+  showHover();
+}
+
+// the value under the cursor (read again when a render lands, the cursor still)
+function showHover() {
+  if (!state.hovered || !state.frame) return;
+  const [w, h] = state.frame.size;
+  const [x, y] = state.hovered;
+  if (x >= w || y >= h) return;
   const count = state.frame.components.length;
   const code = state.states[y * w + x];
   const label = state.frame.state_labels[code] || code;
   const value = [];
   for (let k = 0; k < count; k++) value.push(fmt(state.values[(y * w + x) * count + k]));
   $("hover").textContent = `(${x}, ${y}) ${label}: ${state.frame.variable} = ` +
-    (label === "ok" || label === "discarded" ? (count > 1 ? `(${value.join(", ")})` : value[0]) : "—");
+    (label === "ok" || label === "discarded" ? (count > 1 ? `(${value.join(", ")})` : value[0]) : "—") +
+    hazardAt(x, y);
 }
 
 // ---- a pixel's trace ----
@@ -192,6 +264,7 @@ function hover(event) {
 async function traceAt(x, y) {
   const seq = ++state.traceSeq;
   state.pixel = [x, y];
+  drawMarkers();
   $("pixel").textContent = `at pixel (${x}, ${y})`;
   $("command").textContent = commandLine({ ...request() });
   let t;
@@ -297,6 +370,7 @@ function showSource(text) {
     return row;
   }));
   if (state.trace) showInlays(state.trace.hints);
+  markCheckFailure();
 }
 
 function showInlays(hints) {
@@ -341,7 +415,7 @@ function listen() {
       await loadSession();
       await render();
     } else if (event.event === "worker") {
-      banner(event.message);
+      if (!$("banner").textContent.startsWith(event.message)) banner(event.message);   // not over "sent again"
     }
   };
   ws.onclose = () => setTimeout(listen, 1000);
@@ -364,6 +438,14 @@ async function start() {
     img.addEventListener("mousemove", hover);
     img.addEventListener("click", (event) => { if (state.frame) traceAt(...pixelOf(event)); });
   }
+  for (const img of [$("against-gpu"), $("against-paper"), $("against-error")]) {
+    img.addEventListener("mousemove", hoverAgainst);
+    img.addEventListener("click", (event) => {
+      if (state.against && state.against.step) pinAgainst(...pixelOf(event, state.against.step.size));
+    });
+  }
+  $("against-probe").addEventListener("change", () => { state.againstProbe = $("against-probe").value; renderAgainst(); });
+  $("hazards-toggle").addEventListener("change", renderHazards);
   $("variable").addEventListener("change", () => { $("component").value = 0; render(); });
   $("component").addEventListener("change", render);
   $("size").addEventListener("change", render);
