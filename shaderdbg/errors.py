@@ -39,7 +39,7 @@ class UnknownVariable(UsageError):
     """A name that the shader does not declare; offers close matches."""
 
     def __init__(self, name: str, known: list[str], what: str = "variable"):
-        self.name = name
+        self.name, self.known, self.what = name, list(known), what
         self.matches = close_matches(name, known)
         names = sorted(set(known))
         if self.matches:

@@ -14,15 +14,20 @@ per probe scene gives every variable's values), else a variable with the step's 
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
+import re
 from dataclasses import dataclass, field
 
 from ..compare import paper as papers
 from ..compare.paper.registry import Inputs
 from ..compare.verdict import judge
-from ..errors import UnknownVariable, UsageError
+from ..errors import CompileError, UnknownVariable, UsageError
+from ..instrument.expressions import Expression, subexpressions
 from ..pipeline.shader import Shader
 from ..scene.spec import SceneSpec, resolve
+from . import legacy_inputs
+from .legacy_inputs import Route
 from .names import NAME_MATCH, similarity
 from .targets import ProbeScene, bundled_stages
 
@@ -38,9 +43,11 @@ class Match:
         paper: the paper's name; kind: "input" or "step".
         student: the student's name (None: nothing found).
         line: the student's line (its declaration for an input, its last assignment for a step).
-        how: "given" (--map), "name", "value" (behaviour), or "none".
+        how: "given" (--map), "name", "value" (behaviour), "legacy" (a GLSL 1.x shader's fixed-function
+            field for the input), "expression" (a step inside a statement), or "none".
         score: the names' likeness (``names.similarity``).
         stage: "fragment", or a pair's "vertex" (``pairs``): a step's stage, an input's where the student declares it.
+        note: how the paper's value reaches the student's (a legacy field's conversion), if not as it is.
     """
 
     paper: str
@@ -50,6 +57,7 @@ class Match:
     how: str = "none"
     score: float = 0.0
     stage: str = "fragment"
+    note: str | None = None
 
 
 @dataclass
@@ -62,6 +70,9 @@ class Correspondence:
         ambiguities: sentences, each with the --map that would settle it.
         traces: probe name -> the whole-frame trace of the student's shader under the chosen inputs.
         worked: probe name -> the paper worked from the same inputs.
+        routes: paper input -> the fixed-function fields a GLSL 1.x shader reads it from.
+        held: sentences on fixed-function state held at a value no paper input gives.
+        student: the student's shader.
     """
 
     against: str
@@ -70,6 +81,9 @@ class Correspondence:
     ambiguities: list[str] = field(default_factory=list)
     traces: dict = field(default_factory=dict, repr=False)
     worked: dict = field(default_factory=dict, repr=False)
+    routes: dict = field(default_factory=dict)
+    held: list[str] = field(default_factory=list)
+    student: Shader | None = field(default=None, repr=False)
 
     @property
     def rows(self) -> list[Match]:
@@ -94,13 +108,14 @@ class Correspondence:
         return bool(self.steps) and self.steps[-1].how in ("value", "given")
 
     def forget(self) -> None:
-        """Drop the traces and the paper, once checked (a report, or a worker's reply, is light)."""
-        self.traces, self.worked = {}, {}
+        """Drop the traces, the paper and the shader, once checked (a report, or a worker's reply, is light)."""
+        self.traces, self.worked, self.student = {}, {}, None
 
     def spec(self, spec: SceneSpec) -> SceneSpec:
         """A probe scene (written in the paper's names) in the student's names; an input without a
-        student counterpart is left out."""
-        return translate(spec, {m.paper: m.student for m in self.inputs if m.student})
+        student counterpart is left out; a GLSL 1.x shader's fixed-function fields get their routed inputs."""
+        names = {m.paper: m.student for m in self.inputs if m.student and m.paper not in self.routes}
+        return legacy_inputs.apply(spec, translate(spec, names), self.routes, self.student)
 
 
 def translate(spec: SceneSpec, names: dict[str, str]) -> SceneSpec:
@@ -123,8 +138,11 @@ def _root(path: str) -> str:
 
 
 def interface(sh: Shader) -> dict[str, tuple[str, int, str]]:
-    """A shader's inputs and uniforms (samplers too): name -> (type, line, storage), in declaration order."""
-    return {v.name: (v.full_type, v.line, v.storage) for v in sh.info.variables if v.storage in ("in", "uniform")}
+    """A shader's inputs and uniforms (samplers too): name -> (type, line, storage), in declaration order;
+    a GLSL 1.x shader's translated built-ins are not its own (``legacy_inputs`` has them)."""
+    own = sh.legacy.names if sh.legacy is not None else {}
+    return {v.name: (v.full_type, v.line, v.storage) for v in sh.info.variables
+            if v.storage in ("in", "uniform") and v.name not in own}
 
 
 def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene],
@@ -149,20 +167,39 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
     step_names = list(_work(against, probes[0], {}, None).steps)
     given_inputs, given_steps = _given(given, own, theirs, step_names, student, against)
     inputs = {p: Match(p, "input") for p in own}
+    routes: dict[str, Route] = {}
     for p, s in given_inputs.items():
-        inputs[p] = Match(p, "input", s, theirs[s][1], "given", similarity(p, s))
+        if isinstance(s, Route):
+            routes[p] = s
+            inputs[p] = Match(p, "input", s.label, legacy_inputs.line_of(student, s), "given", 0.0, s.note)
+        else:
+            inputs[p] = Match(p, "input", s, theirs[s][1], "given", similarity(p, s))
     _by_name(inputs, own, theirs)
+    if student.legacy is not None:
+        for p, r in legacy_inputs.by_role([p for p, m in inputs.items() if m.student is None], own,
+                                          student).items():
+            routes[p] = r
+            inputs[p] = Match(p, "input", r.label, legacy_inputs.line_of(student, r), "legacy",
+                              similarity(p, r.label), r.note)
     free_paper = [p for p, m in inputs.items() if m.student is None]
     taken = {m.student for m in inputs.values() if m.student}
     free_student = [s for s in theirs if s not in taken]
-    tries, ambiguities = _assignments(free_paper, free_student, own, theirs)
+    if student.legacy is not None:
+        tries, count = legacy_inputs.assignments(free_paper, own, {s: theirs[s] for s in free_student}, student,
+                                                 {x for r in routes.values() for x in r.paths}, MAX_ASSIGNMENTS)
+        ambiguities = [] if count <= MAX_ASSIGNMENTS else [
+            f"{', '.join(free_paper)} could each be one of {', '.join(free_student) or 'no input'} or a "
+            f"fixed-function field ({count} ways or more, more than {MAX_ASSIGNMENTS} are tried): settle it "
+            f"with --map PAPER=STUDENT."]
+    else:
+        tries, ambiguities = _assignments(free_paper, free_student, own, theirs)
     best = None
     for assignment in tries:
-        names = {**{p: m.student for p, m in inputs.items() if m.student}, **assignment}
-        traces, worked = _run(inspector, student, against, probes, names)
+        tried = {**routes, **{p: r for p, r in assignment.items() if isinstance(r, Route)}}
+        traces, worked = _run(inspector, student, against, probes, names_of(assignment, inputs, routes), tried)
         steps = _match_steps(step_names, traces, worked, given_steps)
         score = sum(m.how in ("value", "given") for m in steps)
-        likeness = sum(similarity(p, s) for p, s in assignment.items())
+        likeness = sum(similarity(p, getattr(s, "label", s)) for p, s in assignment.items())
         key = (score, likeness)
         if best is None or key > best[0]:
             rivals = [] if best is None or best[0][0] < score else best[5] + [best[1]]
@@ -170,10 +207,49 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
         elif key[0] == best[0][0] and assignment:
             best[5].append(assignment)
     (_, chosen, steps, traces, worked, rivals) = best
+    inside = [e for e in given_steps.values() if isinstance(e, Expression)]
+    if inside or _homeless(steps, traces, worked, student):
+        # steps with no variable of their own: one more draw per probe scene records sub-expressions too
+        spans = tuple(e.span for e in subexpressions(student.info)) + tuple(e.span for e in inside)
+        try:
+            traces, worked = _run(inspector, student, against, probes, names_of(chosen, inputs, routes), {
+                **routes, **{p: r for p, r in chosen.items() if isinstance(r, Route)}}, spans)
+        except CompileError:
+            if inside:      # a sub-expression asked for by name that the trace cannot pass through
+                raise
+        else:
+            steps = _match_steps(step_names, traces, worked, given_steps)
     for p, s in chosen.items():
-        inputs[p] = Match(p, "input", s, theirs[s][1], "value", similarity(p, s))
-    ambiguities += _rival_text(chosen, rivals)
-    return Correspondence(against, list(inputs.values()), steps, ambiguities, traces, worked)
+        if isinstance(s, Route):
+            routes[p] = s
+            inputs[p] = Match(p, "input", s.label, legacy_inputs.line_of(student, s), "value",
+                              similarity(p, s.label), s.note)
+        else:
+            inputs[p] = Match(p, "input", s, theirs[s][1], "value", similarity(p, s))
+    ambiguities += _rival_text({p: getattr(s, "label", s) for p, s in chosen.items()},
+                               [{p: getattr(s, "label", s) for p, s in r.items()} for r in rivals])
+    held = [f"{p} is held at (1, 1, 1, 1): the paper has no input for it, and it multiplies"
+            for p in legacy_inputs.neutral(routes, student)] if student.legacy is not None else []
+    return Correspondence(against, list(inputs.values()), steps, ambiguities, traces, worked, routes, held, student)
+
+
+def _homeless(steps: list[Match], traces: dict, worked: dict, student: Shader) -> bool:
+    """Whether a step found no variable and may live in an expression: a GLSL 1.x shader's (its colours are
+    vec4s), or one for which no variable of its width is left over (else that variable is its home, wrong:
+    the diagnosis says how, and no program is compiled to look further)."""
+    missing = [m for m in steps if m.how == "none"]
+    if not missing or student.legacy is not None:
+        return bool(missing)
+    frames, placed = Frames(traces), {m.student for m in steps if m.student}
+    first = next(iter(worked.values()))
+    spare = {_width(frames, n, worked) for n in candidates(next(iter(traces.values()))) if n not in placed}
+    return any(first.runs(m.paper)[-1].value.components not in spare for m in missing)
+
+
+def names_of(assignment: dict, inputs: dict[str, Match], routes: dict) -> dict[str, str]:
+    """paper -> the student's own input under an assignment (routed inputs left out)."""
+    return {**{p: m.student for p, m in inputs.items() if m.student and p not in routes},
+            **{p: s for p, s in assignment.items() if not isinstance(s, Route)}}
 
 
 def _given(given, own, theirs, step_names, student: Shader, against: str):
@@ -181,12 +257,18 @@ def _given(given, own, theirs, step_names, student: Shader, against: str):
     inputs, steps = {}, {}
     for paper, name in given:
         if paper in own:
+            route = legacy_inputs.given(paper, name, own, student) if student.legacy is not None else None
+            if route is not None:
+                inputs[paper] = route
+                continue
             if name not in theirs:
                 raise UnknownVariable(name, list(theirs), f"input or uniform of {student.name} (--map {paper}=…)")
             if theirs[name][0] != own[paper][0]:
                 raise UsageError(f"--map {paper}={name}: {name} is a {theirs[name][0]}, the paper's {paper} "
                                  f"a {own[paper][0]}.")
             inputs[paper] = name
+        elif paper in step_names and _EXPRESSION.match(name):
+            steps[paper] = expression_at(student, name, paper)
         elif paper in step_names:
             known = [v.name for v in student.info.variables if v.storage in ("local", "out", "global")]
             if name not in known:
@@ -196,6 +278,31 @@ def _given(given, own, theirs, step_names, student: Shader, against: str):
             raise UsageError(f"--map {paper}=…: {against}'s paper has no input or step '{paper}' "
                              f"(inputs: {', '.join(own)}; steps: {', '.join(step_names)}).")
     return inputs, steps
+
+
+_EXPRESSION = re.compile(r"^\s*(\d+)\s*:(.+)$")
+
+
+def shown(student: Shader, e: Expression) -> str:
+    """An expression's text as the student wrote it (a legacy shader's names, not the translation's)."""
+    return student.legacy.shown(e.text) if student.legacy is not None else e.text
+
+
+def expression_at(student: Shader, given: str, paper: str) -> Expression:
+    """``--map STEP=LINE:EXPR``: the sub-expression of the student's line LINE written EXPR (spaces aside).
+
+    Raises:
+        UsageError: no such sub-expression there (the line's are listed).
+    """
+    line, text = _EXPRESSION.match(given).groups()
+    found = [e for e in subexpressions(student.info, None) if e.line == int(line)]
+    squeeze = "".join(text.split())
+    for e in found:
+        if "".join(shown(student, e).split()) == squeeze:
+            return dataclasses.replace(e, text=shown(student, e))
+    there = "; ".join(shown(student, e) for e in found) or "none"
+    raise UsageError(f"--map {paper}={given}: line {line} of {student.name} has no sub-expression "
+                     f"'{text.strip()}' (its sub-expressions: {there}).")
 
 
 def _by_name(inputs: dict[str, Match], own, theirs) -> None:
@@ -257,13 +364,15 @@ def _work(against: str, probe: ProbeScene, student_inputs: dict, names: dict | N
     return papers.paper_of(against).evaluate(base)
 
 
-def _run(inspector, student: Shader, against: str, probes: list[ProbeScene], names: dict):
-    """The student's whole-frame trace and the paper, per probe scene, with inputs renamed by `names`."""
+def _run(inspector, student: Shader, against: str, probes: list[ProbeScene], names: dict, routes: dict,
+         expressions: tuple = ()):
+    """The student's whole-frame trace and the paper, per probe scene, with inputs renamed by `names` (and
+    routed to a GLSL 1.x shader's fixed-function fields by `routes`)."""
     traces, worked = {}, {}
     for probe in probes:
-        spec = translate(probe.spec, names)
+        spec = legacy_inputs.apply(probe.spec, translate(probe.spec, names), routes, student)
         trace = inspector.trace(student, set=spec.set, vary=spec.vary, vary_y=spec.vary_y,
-                                textures=spec.textures, size=spec.size)
+                                textures=spec.textures, size=spec.size, expressions=expressions)
         given = Inputs.of_scene(trace.scene, trace.uniforms)
         traces[probe.name] = trace
         worked[probe.name] = _work(against, probe, {"arrays": given.arrays, "textures": given.textures}, names)
@@ -275,12 +384,30 @@ def candidates(trace) -> dict[str, int]:
     parameters and locals after them), each in source order."""
     lines: dict[str, int] = {}
     helper: set[str] = set()
+    inside: dict[str, int] = {}
     for s in trace.plan.sites:
         if s.kind == "assign" and s.name:
             lines[s.name] = max(lines.get(s.name, 0), s.line)
             if s.function not in ("main", None):
                 helper.add(s.name)
-    return dict(sorted(lines.items(), key=lambda kv: (kv[0] in helper, kv[1])))
+        elif s.kind == "expression":
+            inside.setdefault(s.name, s.line)
+    ordered = dict(sorted(lines.items(), key=lambda kv: (kv[0] in helper, kv[1])))
+    # with the sub-expressions, last: a vec4 variable's rgb (a GLSL 1.x shader's colours are vec4s)
+    colours = {f"{s.name}.rgb": ordered[s.name] for s in trace.plan.sites
+               if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
+    return ordered | {n: line for n, line in inside.items() if n not in ordered} | {
+        n: line for n, line in colours.items() if n not in inside}
+
+
+def tier(name: str, inside: set[str]) -> int:
+    """How late a candidate is tried: a variable, a sub-expression, a vec4's rgb."""
+    return 1 if name in inside else 2 if name.endswith(".rgb") else 0
+
+
+def expressions_of(trace) -> set[str]:
+    """The sub-expressions a trace records, by text."""
+    return {s.name for s in trace.plan.sites if s.kind == "expression"}
 
 
 class Frames:
@@ -325,25 +452,30 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict)
     name alike (to be judged and fail)."""
     first = next(iter(traces.values()))
     lines = candidates(first)
+    inside = expressions_of(first)
     frames = Frames(traces)
     out = []
     for step in step_names:
         if step in given:
-            out.append(Match(step, "step", given[step], lines.get(given[step]), "given",
-                             similarity(step, given[step])))
+            name = getattr(given[step], "text", given[step])
+            out.append(Match(step, "step", name, lines.get(name, getattr(given[step], "line", None)), "given",
+                             similarity(step, name)))
             continue
         width = next(iter(worked.values())).runs(step)[-1].value.components
         if step in lines and _width(frames, step, worked) == width:     # its own name: judged as it is
             out.append(Match(step, "step", step, lines[step], "name", 1.0))
             continue
         order = {n: i for i, n in enumerate(lines)}
-        ranked = sorted(lines, key=lambda n: (n != step, -similarity(step, n), order[n]))
+        # variables first, the most alike name first; then sub-expressions, outermost first; then vec4s' rgb
+        ranked = sorted(lines, key=lambda n: (n != step, tier(n, inside), 0 if n in inside else -similarity(step, n),
+                                              order[n]))
         found = next((n for n in ranked if agrees(frames, n, step, worked)), None)
         if found is not None:
-            how = "name" if found == step else "value"
+            how = "expression" if found in inside else "name" if found == step else "value"
             out.append(Match(step, "step", found, lines[found], how, similarity(step, found)))
             continue
-        alike = next((n for n in ranked if similarity(step, n) >= 0.9 and _width(frames, n, worked) == width), None)
+        alike = next((n for n in ranked if tier(n, inside) == 0 and similarity(step, n) >= 0.9
+                      and _width(frames, n, worked) == width), None)
         out.append(Match(step, "step", alike, lines.get(alike), "name" if alike else "none",
                          similarity(step, alike) if alike else 0.0))
     return out

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..compare import paper as papers
 from . import fits
-from .correspond import Frames, candidates
+from .correspond import Frames, candidates, expressions_of, tier
 from .names import NAME_MATCH, similarity
 
 #: bundled papers that compute the same scene another way: a student's step may follow the other
@@ -32,7 +32,8 @@ class Diagnosis:
 
     Attributes:
         step: the paper step; student, line: the student's variable it was set beside, and its line.
-        kind: "normalize", "negated", "unclamped", "clamped", "half_range", "factor", "other_step",
+        kind: "alpha" (right in rgb only), "normalize", "negated", "unclamped", "clamped", "half_range", "factor",
+            "other_step",
             "sibling", "probes" (right in some probe scenes only) or "nearest".
         text: one sentence.
         probe, pixel: where it shows best.
@@ -96,6 +97,10 @@ def _explain(s: _Sample, name: str, step: str) -> tuple[str, str, int | None] | 
     a, p = s.a, s.p
     if s.close(a):
         return None
+    if a.shape[-1] == 4 and s.close(a[:, :3], p[:, :3]):
+        i = int(np.argmax(np.abs(a[:, 3] - p[:, 3])))
+        return ("alpha", f"`{name}` agrees with the paper's `{step}` in rgb, but its alpha is {a[i, 3]:.4g} where "
+                f"the paper's is {p[i, 3]:.4g}: adding vec4 colours adds their alphas too", i)
     lengths, plen = np.linalg.norm(a, axis=-1), np.linalg.norm(p, axis=-1)
     if a.shape[-1] > 1 and np.all(np.abs(plen - 1) < 1e-3) and np.all(lengths > 0):
         if s.close(a / lengths[:, None]):
@@ -144,10 +149,12 @@ def diagnose(check, corr) -> Diagnosis | None:
     frames = Frames(corr.traces)
     lines = candidates(next(iter(corr.traces.values())))
     own = failed.name if failed.name in lines else None
-    placed = {m.student for m in corr.steps if m.how in ("value", "given")}     # right where they are
+    placed = {m.student for m in corr.steps if m.how in ("value", "given", "expression")}     # right there
     order = {n: i for i, n in enumerate(lines)}
+    inside = expressions_of(next(iter(corr.traces.values())))      # sub-expressions: after the variables
     ranked = ([own] if own else []) + sorted((n for n in lines if n != own and n not in placed),
-                                             key=lambda n: (-similarity(failed.variable, n), order[n]))
+                                             key=lambda n: (tier(n, inside), -similarity(failed.variable, n),
+                                                            order[n]))
     step = failed.variable
     for name in ranked:
         s = _Sample(frames, name, step, corr.worked)
@@ -170,7 +177,7 @@ def diagnose(check, corr) -> Diagnosis | None:
 def _other_step(frames: Frames, name: str, step: str, corr):
     """A student variable that holds another paper step (its own paper's, or the sibling paper's)."""
     first = next(iter(corr.worked.values()))
-    placed = {m.paper for m in corr.steps if m.how in ("value", "given")}
+    placed = {m.paper for m in corr.steps if m.how in ("value", "given", "expression")}
     for other in first.steps:
         if other == step or other in placed:       # that value is where it belongs already
             continue

@@ -9,6 +9,7 @@ against the paper's value and budget (``compare.judge``).
 from __future__ import annotations
 
 import contextlib
+import difflib
 import functools
 import time
 from dataclasses import dataclass, field
@@ -249,7 +250,7 @@ class Checker:
         label = target.label
         evaluated: dict[str, papers.Steps] = {}     # the paper, once per probe scene
         self._traces, self._corr = {}, None
-        if target.shader != name and stages.vertex is None and stages.fragment.legacy is None:
+        if target.shader != name and stages.vertex is None:
             self._correspond(target, stages, name, probes, evaluated)
         elif student_pair(target, stages, self.inspector.renderer):
             self._correspond_pair(target, stages, name, probes, evaluated)
@@ -335,9 +336,11 @@ class Checker:
         if key not in self._traces:
             self._traces[key] = self.inspector.trace(stages.fragment, **scene, **staged)
         trace = self._traces[key]
-        own = _stage_shader(stages, step.stage).info
-        if not own.named(step.name):
-            raise UnknownVariable(step.name, [v.name for v in own.variables])
+        sh = _stage_shader(stages, step.stage)
+        inside = any(s.kind == "expression" and s.name == step.name for s in trace.plan.sites)
+        name = step.name[:-4] if step.name.endswith(".rgb") else step.name       # a vec4's rgb
+        if not inside and not sh.info.named(sh.legacy.core_path(name) if sh.legacy else name):
+            raise UnknownVariable(step.name, [v.name for v in sh.info.variables])
         values, captured, gtype = trace.frame(step.name, hit)
         if self.timings is not None:
             self.timings.inspections += 1
@@ -357,7 +360,7 @@ class Checker:
                 try:
                     captured = self._capture(stages, step, probe, hit)
                 except (UnknownVariable, NotInScope, NotCapturable) as e:
-                    step.problem = _uncaptured(e, step, probe, name, _stage_shader(stages, step.stage).name)
+                    step.problem = _uncaptured(e, step, probe, name, _stage_shader(stages, step.stage))
                     continue
                 self._renderer = captured.renderer
                 worked = self._paper(name, paper, probe, stages, captured.source, evaluated)
@@ -380,14 +383,18 @@ class Checker:
             step.problem = f"not assigned in {_stage_shader(stages, step.stage).name}"
 
 
-def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, shown: str) -> str:
+def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, sh: Shader) -> str:
     """Why a step could not be captured; a probe scene's input the copy lacks is said to be the probe's
-    (no option the user passed names it)."""
+    (no option the user passed names it), a GLSL 1.x copy's close matches by the names --set takes."""
+    shown = sh.name
     if isinstance(e, UnknownVariable) and e.name != step.name:
-        alike = f" (did you mean {', '.join(e.matches)}?)" if e.matches else ""
+        matches = e.matches if sh.legacy is None else difflib.get_close_matches(
+            e.name, sorted(sh.legacy.reads()) + [v.name for v in sh.info.globals if v.name not in sh.legacy.names],
+            n=3, cutoff=0.4)
+        alike = f" (did you mean {', '.join(matches)}?)" if matches else ""
         return (f"{name}'s probe scene '{probe.name}' gives `{e.name}`, which {shown} does not declare{alike}; "
-                f"only a core copy (a fragment shader, or a pair where GL has storage buffers) is matched by "
-                f"other names (a copy in GLSL 1.x keeps the bundled shader's)")
+                f"only a core copy (a fragment shader, or a pair where GL has storage buffers) or a GLSL 1.x "
+                f"fragment shader is matched by other names (a GLSL 1.x pair keeps the bundled shader's)")
     return f"cannot be captured in {shown}: {e.message}"
 
 

@@ -15,8 +15,8 @@ from .plan import leaf_paths
 from .rewrite import Instrumented, rewrite_base, site_edits
 
 #: the kinds of record, as reports name them ("statement": one that produces no value, a void call or a
-#: break/continue, marked so that coverage sees it ran)
-KINDS = ("input", "assign", "branch", "call", "return", "discard", "statement", "loop")
+#: break/continue, marked so that coverage sees it ran; "expression": a sub-expression asked for)
+KINDS = ("input", "assign", "branch", "call", "return", "discard", "statement", "loop", "expression")
 #: loop statements: their entry is marked, so that iterations can be counted
 LOOPS = {"for_statement": "for", "while_statement": "while", "do_statement": "do"}
 _BRANCHES = {"if_statement": "if", "switch_statement": "switch", **LOOPS}
@@ -66,7 +66,8 @@ class TracePlan:
 
 
 def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool = True,
-                     storage: bool = True, stage: str = "fragment") -> tuple[Instrumented, TracePlan]:
+                     storage: bool = True, stage: str = "fragment",
+                     expressions: tuple[tuple[int, int], ...] = ()) -> tuple[Instrumented, TracePlan]:
     """Build the traced shader.
 
     Args:
@@ -77,6 +78,8 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
             before the shader, so that a pixel's log is the fragment the framebuffer keeps).
         storage: write the log to a storage buffer (GL 4.3+); else through the colour targets.
         stage: "fragment", or "vertex" (a region per vertex; storage buffers only).
+        expressions: byte ranges of sub-expressions to record as they pass (``expressions.subexpressions``),
+            each a site of kind "expression" named by its text.
 
     Returns:
         The instrumented shader and its trace plan.
@@ -148,6 +151,11 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
         return f"_sdbg_mark({site}u); "
 
     edits.extend(base.discard_edits(discard_mark))
+    for start, end in sorted(set(expressions), key=lambda span: (span[0], -span[1])):     # outermost first
+        text = " ".join(base.data[start:end].decode().split())
+        site = plan.add("expression", _line(base.data, start), _function_at(info, start), text, None,
+                        text_of(start, end), (start, end), loop_of(start))
+        edits += [(start, start, f"_sdbg_pass({site}u, "), (end, end, ")")]
     plan.loops = {mark: cond for _, _, mark in loops if (cond := _condition_of(plan, mark))}
     defines = ["#extension GL_ARB_shader_storage_buffer_object : require", "#define SDBG_TRACE_STORAGE"] \
         if storage or vertex else []

@@ -81,7 +81,7 @@ def _feed(stages: list[Translation], spec: SceneSpec, vertices: dict, probe: str
     values = fixed_function_state(given, held)
     for path, v in values.items():
         clash = swept & set(v.sources)
-        if clash:
+        if clash and any(path in s.reads() for s in stages):    # one no stage reads keeps GL's derivation
             raise BadValue(f"cannot sweep '{min(clash)}': {path}, which the shader reads, is derived from it "
                            f"and a derived value cannot follow a sweep; sweep {path} itself.")
     for path in held:

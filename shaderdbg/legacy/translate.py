@@ -292,10 +292,13 @@ def own_names(*translations: Translation | None):
     """
     try:
         yield
-    except ShaderDbgError as e:
+    except ShaderDbgError as raised:
+        e = raised
         for translation in (t for t in translations if t is not None):
             if isinstance(e, CompileError) and e.stage in BUILTINS and e.stage != translation.stage:
                 continue
+            if type(e) is UnknownVariable and not e.name.startswith(("gl_", PREFIX)):
+                e = _settable(e, translation)     # close matches by the names --set takes, not translated ones
             user, core = translation.user_source.splitlines(), translation.source.splitlines()
             for mine, theirs in zip(user, core):
                 if mine != theirs and theirs.strip() and theirs.strip() in e.message:
@@ -304,4 +307,13 @@ def own_names(*translations: Translation | None):
             e.args = (e.message,)
             if isinstance(e, CompileError) and e.line and e.line <= len(user):
                 e.source_line = user[e.line - 1]
-        raise
+        if e is raised:
+            raise
+        raise e from None
+
+
+def _settable(e: UnknownVariable, translation: Translation) -> UnknownVariable:
+    """`e` offering the user's own names and the legacy paths the shader reads (``gl_LightSource[0].position``),
+    in place of translated ones (``sdbg_gl_LightSource.position``, which no option takes)."""
+    known = [k for k in e.known if not k.startswith(PREFIX)] + sorted(translation.reads())
+    return UnknownVariable(e.name, known, e.what)

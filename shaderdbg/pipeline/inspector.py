@@ -146,7 +146,7 @@ class Inspector:
               vary_y: dict | None = None, textures: dict | None = None, size=None, scene=None,
               capacity: int | None = None, mechanism: str | None = None, vert=None, mesh: str | None = None,
               detail: int | None = None, vertices: dict | None = None, stage: str | None = None,
-              vertex=None) -> "Trace":
+              vertex=None, expressions: tuple = ()) -> "Trace":
         """Record the whole run of the fragments at some pixels (or of some vertices), in one draw: every
         statement that produced a value, every branch taken, every call, return and discard.
 
@@ -162,6 +162,8 @@ class Inspector:
             mechanism: "storage buffer" or "colour targets" (default: the storage buffer where GL has one).
             stage: "vertex" or "fragment", with a vertex stage.
             vertex: with stage "vertex", the vertex index (or indices) to trace; None: every vertex.
+            expressions: byte ranges, in the parsed source, of sub-expressions to record as they pass
+                (``instrument.expressions.subexpressions``); a fragment shader alone.
 
         Returns:
             The Trace: steps per pixel (per vertex: at (index, 0)), values by name, line and hit,
@@ -170,7 +172,8 @@ class Inspector:
         from .tracer import trace_shader  # a trace's modules load only when a trace runs: cold start-up
         return trace_shader(self, shader, at=at, set=set, vary=vary, vary_y=vary_y, textures=textures, size=size,
                             scene=scene, capacity=capacity, mechanism=mechanism, vert=vert, mesh=mesh,
-                            detail=detail, vertices=vertices, stage=stage, vertex=vertex)
+                            detail=detail, vertices=vertices, stage=stage, vertex=vertex,
+                            expressions=expressions)
 
     def coverage(self, shader, **scene) -> "Coverage":
         """Which lines ran at which pixels and how often, the sides branches took, loop trip counts and

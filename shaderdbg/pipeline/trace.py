@@ -18,7 +18,7 @@ from ..decode.trace import Log, typed
 from ..errors import UsageError
 from ..instrument.trace import TracePlan, TraceSite
 from ..scene.spec import Scene
-from ..types import GlslType, type_by_code
+from ..types import GlslType, glsl_type, type_by_code
 
 
 @dataclass
@@ -154,18 +154,25 @@ class Trace:
         trace), as an inspection captures it.
 
         Args:
-            name: a variable (or input) the trace records.
+            name: a variable (or input, or sub-expression) the trace records; ``v.rgb`` (``v.xyz``): the
+                first three components of a recorded vec4 `v`.
             hit: its hit-th assignment at each pixel (1-based); None: the last.
 
         Returns:
             (values (H, W, C) — NaN where a float was not assigned —, assigned (H, W), type);
             a vertex trace's are (N, C) and (N,).
         """
+        base, _, swizzle = name.rpartition(".")
+        if swizzle in ("rgb", "xyz") and not any(s.name == name for s in self.plan.sites):
+            values, assigned, gtype = self.frame(base, hit)
+            if gtype is not None and gtype.name == "vec4":
+                return values[..., :3], assigned, glsl_type("vec3")
+            return values[..., :0], assigned, None
         w, h = self.size
         shape = (len(self.pixels),) if self.shader_stage == "vertex" else (h, w)
         if self.shader_stage != "vertex" and len(self.pixels) != w * h:
             raise UsageError("frame values need a trace of the whole frame (at=None).")
-        ids = [s.id for s in self.plan.sites if s.kind in ("assign", "input") and s.name == name]
+        ids = [s.id for s in self.plan.sites if s.kind in ("assign", "input", "expression") and s.name == name]
         mask = np.isin(self.log.sites, ids)
         total = mask.sum(axis=1)
         if not mask.shape[1]:

@@ -32,7 +32,7 @@ FRAME_FIRST_CAPACITY = 64
 
 def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None, textures=None, size=None,
                  scene=None, capacity=None, mechanism=None, vert=None, mesh=None, detail=None, vertices=None,
-                 stage=None, vertex=None) -> Trace:
+                 stage=None, vertex=None, expressions=()) -> Trace:
     """``Inspector.trace``: the request checked and its scene resolved, then drawn and read back."""
     given = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}))
     if scene is not None:
@@ -64,7 +64,8 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
                                  16 if detail is None else detail, vertices, stage, at, vertex, capacity, mechanism)
         spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
         resolved = resolve(sh.info, spec)
-        return run_trace(inspector, sh, resolved, _pixels(at, resolved.size), capacity, mechanism)
+        return run_trace(inspector, sh, resolved, _pixels(at, resolved.size), capacity, mechanism,
+                         expressions=tuple(expressions))
 
 
 def _pixels(at, size) -> list[tuple[int, int]] | None:
@@ -128,7 +129,8 @@ def _trace_staged(inspector, sh, vsh: Shader, spec: SceneSpec, mesh: str, detail
 
 
 def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = None,
-              mechanism: str | None = None, vstage=None, uniforms: dict | None = None) -> Trace:
+              mechanism: str | None = None, vstage=None, uniforms: dict | None = None,
+              expressions: tuple[tuple[int, int], ...] = ()) -> Trace:
     """Trace a fragment shader's run at some pixels: of a full-screen scene, or of the user's mesh.
 
     Args:
@@ -140,6 +142,7 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
         mechanism: "storage buffer" or "colour targets"; default the storage buffer where GL has one.
         vstage: the user's vertex stage (a ``pipeline.vertex.VertexStage``), whose mesh is drawn.
         uniforms: the vertex stage's uniforms, set too.
+        expressions: byte ranges of sub-expressions recorded too (``instrument.expressions``).
 
     Returns:
         The Trace.
@@ -149,7 +152,7 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
     if storage and not tracing.has_storage(r):
         raise UsageError(f"this GL context ({render.describe(r.ctx)}) has no storage buffers; "
                          f"trace through the colour targets instead.")
-    inst, plan = _instrumented(sh, tuple(scene.swept_paths), storage, fed=vstage is None)
+    inst, plan = _instrumented(sh, tuple(scene.swept_paths), storage, fed=vstage is None, expressions=expressions)
     prog = inspector._program(sh, inst, vstage)
     held, textures = inspector.feed(prog, sh, inst, scene, vstage)
     held.update(uniforms or {})
@@ -195,18 +198,26 @@ def _drawn(draw, capacity: int | None, first: int, limit: int) -> tuple[np.ndarr
 _INSTRUMENTED: dict = {}
 
 
-def _instrumented(sh: Shader, sweep: tuple[str, ...], storage: bool, stage: str = "fragment", fed: bool = True):
+def _shown_name(sh: Shader, site) -> str | None:
+    """A site's name in the user's names: a legacy path, or an expression's text as written."""
+    if not site.name or sh.legacy is None:
+        return site.name
+    return sh.legacy.shown(site.name) if site.kind == "expression" else sh.legacy.legacy_path(site.name)
+
+
+def _instrumented(sh: Shader, sweep: tuple[str, ...], storage: bool, stage: str = "fragment", fed: bool = True,
+                  expressions: tuple[tuple[int, int], ...] = ()):
     """``instrument_trace``, kept for the shader (its parse object) as long as it lives here: a
     warm trace of the same shader and sweep rewrites nothing."""
-    key = (id(sh.info), sh.info.source, sweep, storage, stage, fed)
+    key = (id(sh.info), sh.info.source, sweep, storage, stage, fed, expressions)
     if key not in _INSTRUMENTED:
         if len(_INSTRUMENTED) >= 64:
             _INSTRUMENTED.pop(next(iter(_INSTRUMENTED)))
-        inst, plan = instrument_trace(sh.info, sweep, fed_inputs=fed, storage=storage, stage=stage)
+        inst, plan = instrument_trace(sh.info, sweep, fed_inputs=fed, storage=storage, stage=stage,
+                                      expressions=expressions)
         if sh.legacy is not None or sh.dialect is not None:     # the user's names and lines, not the translation's
             lines = sh.source.splitlines()
-            plan.sites = [dataclasses.replace(s, name=sh.legacy.legacy_path(s.name) if s.name and sh.legacy
-                                              else s.name,
+            plan.sites = [dataclasses.replace(s, name=_shown_name(sh, s),
                                               text=lines[s.line - 1].strip() if s.line <= len(lines) else s.text)
                           for s in plan.sites]
         _INSTRUMENTED[key] = (sh.info, inst, plan)      # the parse kept alive: its id stays its own

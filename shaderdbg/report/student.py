@@ -6,7 +6,8 @@ from ..check.run import ShaderCheck, StepCheck
 from .data import number
 
 STAGE = {"vertex": "vert", "fragment": "frag"}
-HOW = {"given": "given (--map)", "name": "by name", "role": "by role", "value": "by value", "none": "not found"}
+HOW = {"given": "given (--map)", "name": "by name", "role": "by role", "value": "by value", "legacy": "GL state",
+       "expression": "in an expression", "none": "not found"}
 
 
 def vector_text(v) -> str:
@@ -20,7 +21,7 @@ def mapping_json(c: ShaderCheck) -> list[dict]:
     if corr is None:
         return []
     return [{"paper": m.paper, "kind": m.kind, "stage": m.stage, "student": m.student, "line": m.line,
-             "how": m.how, "score": round(m.score, 3)} for m in corr.rows]
+             "how": m.how, "score": round(m.score, 3), **({"as": m.note} if m.note else {})} for m in corr.rows]
 
 
 def values_json(s: StepCheck) -> list[dict]:
@@ -45,6 +46,7 @@ def student_json(c: ShaderCheck) -> dict:
     """The keys a check of a student's shader adds to its shader entry in ``check --json``."""
     return {"verdict": "pass" if c.passed else "fail", "mapping": mapping_json(c),
             "ambiguities": list(c.correspondence.ambiguities) if c.correspondence else [],
+            "held": list(c.correspondence.held) if c.correspondence else [],
             "diagnosis": diagnosis_json(c)}
 
 
@@ -60,13 +62,16 @@ def print_mapping(console, c: ShaderCheck) -> None:
                   title_justify="left", pad_edge=False, collapse_padding=True)
     staged = any(m.stage == "vertex" for m in corr.rows)     # a pair: each row's stage
     for column in ("stage",) * staged + ("paper", "", "student", "line", "found"):
-        table.add_column(column, no_wrap=True)
+        table.add_column(column, no_wrap=column != "student", overflow="fold")    # a long field wraps
     for m in corr.rows:
         found = Text(HOW[m.how], style="red" if m.how == "none" else "")
         if m.how == "none" and m.kind == "step" and corr.inlined(m.paper, m.stage):     # the output agrees
             found = Text("in an expression", style="yellow")
-        table.add_row(*(STAGE[m.stage],) * staged, m.paper, m.kind, m.student or "—", str(m.line or "—"), found)
+        shown = f"{m.student} as {m.note}" if m.student and m.note else m.student or "—"
+        table.add_row(*(STAGE[m.stage],) * staged, m.paper, m.kind, shown, str(m.line or "—"), found)
     console.print(table)
+    for sentence in corr.held:
+        console.print(Text(f"held: {sentence}.", style="yellow"))
     for sentence in corr.ambiguities:
         console.print(Text(f"ambiguous: {sentence}", style="yellow"))
 
@@ -109,7 +114,8 @@ def grade_row(submission: str, c: ShaderCheck | None, error: str | None = None) 
                 "score": 0, "max_score": 0, "verdict": "fail", "first_failure": None, "error": error,
                 "tests": [{"name": "compiles", "student": None, "line": None, "passed": False, "output": error}]}
     corr = c.correspondence
-    matched = sum(1 for m in (corr.steps if corr else []) if m.how in ("value", "given")) if corr else len(c.steps)
+    matched = sum(1 for m in (corr.steps if corr else []) if m.how in ("value", "given", "expression")) if corr \
+        else len(c.steps)
     passed = sum(s.passed for s in c.steps)
     failed = c.first_failure
     first = None

@@ -139,14 +139,15 @@ def test_a_correct_textured_shader_with_its_own_names_passes(gl, file, against, 
     assert {p: m for p, m in mapping(out).items() if p in expected} == expected
 
 
-def test_steps_in_an_expression_pass_through_the_output_and_an_ambiguity_says_which_map_settles_it(gl):
+def test_steps_in_an_expression_are_found_there_and_an_ambiguity_says_which_map_settles_it(gl):
     """a·b is Ld·Md either way round: the mapping says so, with the --map that settles it; the inlined steps are
-    'in an expression', not failures."""
+    found 'in an expression' at their line, and judged there."""
     out = checked(student("diffuse_ab.frag"), "diffuse")
     assert out["verdict"] == "pass"
     (sentence,) = out["ambiguities"]
     assert "--map u_light_diffuse=" in sentence and "--map u_material_diffuse=" in sentence
-    assert mapping(out)["light_dir"] == (None, "none")
+    assert mapping(out)["light_dir"] == ("normalize(-dir)", "expression")
+    assert mapping(out)["diffuse"] == ("lambert * a * b", "expression")
     text = " ".join(run("check", student("diffuse_ab.frag"), "--against", "diffuse").stdout.split())
     assert "ambiguous: u_light_diffuse →" in text and "in an expression" in text
 
@@ -259,7 +260,7 @@ def test_grade_a_folder_one_row_per_submission(gl, tmp_path):
     assert (bad["first_failure"]["step"], bad["first_failure"]["line"]) == ("normal", 13)
     assert "missing normalize()" in bad["first_failure"]["diagnosis"]
     assert bad["first_failure"]["kind"] == "normalize"
-    assert by["diffuse_ab.frag"]["verdict"] == "pass" and by["diffuse_ab.frag"]["matched"] == 3
+    assert by["diffuse_ab.frag"]["verdict"] == "pass" and by["diffuse_ab.frag"]["matched"] == 5   # 2 inline
     table = " ".join(run("grade", str(folder), "--against", "diffuse", code=1).stdout.split())
     assert "4 submissions against the paper of diffuse" in table and "2 of 4 submissions pass every step." in table
 

@@ -558,3 +558,11 @@ def test_the_first_declaration_line_holds_no_statement_of_the_users(gl):
     with pytest.raises(shaderdbg.NoStatement) as err:
         gl.inspect(shader("bump_map.frag"), "diffuse", line=1, size=(1, 1))
     assert "uniform sampler2D BumpTex; //The bump-map" in err.value.message and "sdbg" not in err.value.message
+
+
+def test_an_unknown_set_name_is_offered_the_legacy_paths_set_takes(gl):
+    """Not the translated gl_LightSource.position (no index, not settable): gl_LightSource[0].position."""
+    shader = str(SHADERS / "legacy" / "lighting.frag")
+    out = run("inspect", "color", "--shader", shader, "--set", "u_light_position=1,2,3", code=2)
+    assert "Did you mean gl_LightSource[0].position?" in out.stderr and "sdbg_" not in out.stderr
+    run("inspect", "color", "--shader", shader, "--set", "gl_LightSource[0].position=1,2,3,0")   # as offered
