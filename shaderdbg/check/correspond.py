@@ -81,9 +81,10 @@ class Correspondence:
     ambiguities: list[str] = field(default_factory=list)
     traces: dict = field(default_factory=dict, repr=False)
     worked: dict = field(default_factory=dict, repr=False)
-    routes: dict = field(default_factory=dict)
-    held: list[str] = field(default_factory=list)
-    student: Shader | None = field(default=None, repr=False)
+    # keywords only: a subclass's own fields come after these positionally (``pairs.PairCorrespondence``)
+    routes: dict = field(default_factory=dict, kw_only=True)
+    held: list[str] = field(default_factory=list, kw_only=True)
+    student: Shader | None = field(default=None, repr=False, kw_only=True)
 
     @property
     def rows(self) -> list[Match]:
@@ -171,7 +172,7 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
     for p, s in given_inputs.items():
         if isinstance(s, Route):
             routes[p] = s
-            inputs[p] = Match(p, "input", s.label, legacy_inputs.line_of(student, s), "given", 0.0, s.note)
+            inputs[p] = Match(p, "input", s.label, legacy_inputs.line_of(student, s), "given", 0.0, note=s.note)
         else:
             inputs[p] = Match(p, "input", s, theirs[s][1], "given", similarity(p, s))
     _by_name(inputs, own, theirs)
@@ -180,7 +181,7 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
                                           student).items():
             routes[p] = r
             inputs[p] = Match(p, "input", r.label, legacy_inputs.line_of(student, r), "legacy",
-                              similarity(p, r.label), r.note)
+                              similarity(p, r.label), note=r.note)
     free_paper = [p for p, m in inputs.items() if m.student is None]
     taken = {m.student for m in inputs.values() if m.student}
     free_student = [s for s in theirs if s not in taken]
@@ -223,14 +224,15 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
         if isinstance(s, Route):
             routes[p] = s
             inputs[p] = Match(p, "input", s.label, legacy_inputs.line_of(student, s), "value",
-                              similarity(p, s.label), s.note)
+                              similarity(p, s.label), note=s.note)
         else:
             inputs[p] = Match(p, "input", s, theirs[s][1], "value", similarity(p, s))
     ambiguities += _rival_text({p: getattr(s, "label", s) for p, s in chosen.items()},
                                [{p: getattr(s, "label", s) for p, s in r.items()} for r in rivals])
     held = [f"{p} is held at (1, 1, 1, 1): the paper has no input for it, and it multiplies"
             for p in legacy_inputs.neutral(routes, student)] if student.legacy is not None else []
-    return Correspondence(against, list(inputs.values()), steps, ambiguities, traces, worked, routes, held, student)
+    return Correspondence(against, list(inputs.values()), steps, ambiguities, traces, worked, routes=routes,
+                          held=held, student=student)
 
 
 def _homeless(steps: list[Match], traces: dict, worked: dict, student: Shader) -> bool:
