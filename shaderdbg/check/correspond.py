@@ -14,9 +14,7 @@ per probe scene gives every variable's values), else a variable with the step's 
 
 from __future__ import annotations
 
-import dataclasses
 import itertools
-import re
 from dataclasses import dataclass, field
 
 from ..compare import paper as papers
@@ -27,6 +25,7 @@ from ..instrument.expressions import Expression, subexpressions
 from ..pipeline.shader import Shader
 from ..scene.spec import SceneSpec, resolve
 from . import legacy_inputs
+from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
 from .names import NAME_MATCH, similarity
 from .targets import ProbeScene, bundled_stages
@@ -269,7 +268,7 @@ def _given(given, own, theirs, step_names, student: Shader, against: str):
                 raise UsageError(f"--map {paper}={name}: {name} is a {theirs[name][0]}, the paper's {paper} "
                                  f"a {own[paper][0]}.")
             inputs[paper] = name
-        elif paper in step_names and _EXPRESSION.match(name):
+        elif paper in step_names and EXPRESSION.match(name):
             steps[paper] = expression_at(student, name, paper)
         elif paper in step_names:
             known = [v.name for v in student.info.variables if v.storage in ("local", "out", "global")]
@@ -280,31 +279,6 @@ def _given(given, own, theirs, step_names, student: Shader, against: str):
             raise UsageError(f"--map {paper}=…: {against}'s paper has no input or step '{paper}' "
                              f"(inputs: {', '.join(own)}; steps: {', '.join(step_names)}).")
     return inputs, steps
-
-
-_EXPRESSION = re.compile(r"^\s*(\d+)\s*:(.+)$")
-
-
-def shown(student: Shader, e: Expression) -> str:
-    """An expression's text as the student wrote it (a legacy shader's names, not the translation's)."""
-    return student.legacy.shown(e.text) if student.legacy is not None else e.text
-
-
-def expression_at(student: Shader, given: str, paper: str) -> Expression:
-    """``--map STEP=LINE:EXPR``: the sub-expression of the student's line LINE written EXPR (spaces aside).
-
-    Raises:
-        UsageError: no such sub-expression there (the line's are listed).
-    """
-    line, text = _EXPRESSION.match(given).groups()
-    found = [e for e in subexpressions(student.info, None) if e.line == int(line)]
-    squeeze = "".join(text.split())
-    for e in found:
-        if "".join(shown(student, e).split()) == squeeze:
-            return dataclasses.replace(e, text=shown(student, e))
-    there = "; ".join(shown(student, e) for e in found) or "none"
-    raise UsageError(f"--map {paper}={given}: line {line} of {student.name} has no sub-expression "
-                     f"'{text.strip()}' (its sub-expressions: {there}).")
 
 
 def _by_name(inputs: dict[str, Match], own, theirs) -> None:
@@ -400,16 +374,6 @@ def candidates(trace) -> dict[str, int]:
                if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
     return ordered | {n: line for n, line in inside.items() if n not in ordered} | {
         n: line for n, line in colours.items() if n not in inside}
-
-
-def tier(name: str, inside: set[str]) -> int:
-    """How late a candidate is tried: a variable, a sub-expression, a vec4's rgb."""
-    return 1 if name in inside else 2 if name.endswith(".rgb") else 0
-
-
-def expressions_of(trace) -> set[str]:
-    """The sub-expressions a trace records, by text."""
-    return {s.name for s in trace.plan.sites if s.kind == "expression"}
 
 
 class Frames:

@@ -17,7 +17,8 @@ import numpy as np
 
 from ..compare import paper as papers
 from . import fits
-from .correspond import Frames, candidates, expressions_of, tier
+from .correspond import Frames, candidates
+from .inline import expressions_of, tier
 from .names import NAME_MATCH, similarity
 
 #: bundled papers that compute the same scene another way: a student's step may follow the other

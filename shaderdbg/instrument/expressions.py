@@ -39,9 +39,10 @@ class Expression:
 def subexpressions(info: ShaderInfo, limit: int | None = MAX_EXPRESSIONS) -> list[Expression]:
     """The sub-expressions of the shader's statements a trace can record, outermost first, each text once.
 
-    Left out: names and literals (nothing computed), array elements and struct fields (a struct cannot pass through), a call of a
-    function returning a struct, and a node starting where a branch condition or a returned value
-    starts without being it (their own records wrap it: the order of the two would be ambiguous).
+    Left out: names and literals (nothing computed), array elements and struct fields (a struct cannot
+    pass through), a call of a function returning a struct, and a node starting where a branch condition
+    or a returned value starts without being it (their own records wrap it: the order of the two would
+    be ambiguous).
 
     Args:
         info: the parsed shader (3.30, a legacy shader's translation).
