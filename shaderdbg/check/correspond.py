@@ -70,8 +70,8 @@ class Correspondence:
         traces: probe name -> the whole-frame trace of the student's shader under the chosen inputs.
         worked: probe name -> the paper worked from the same inputs.
         routes: paper input -> the fixed-function fields a GLSL 1.x shader reads it from.
-        held: sentences on fixed-function state held at a value no paper input gives.
-        student: the student's shader.
+        neutral: the fixed-function colours held at 1 (no paper input gives them; they multiply).
+        held: sentences saying so.
     """
 
     against: str
@@ -82,8 +82,8 @@ class Correspondence:
     worked: dict = field(default_factory=dict, repr=False)
     # keywords only: a subclass's own fields come after these positionally (``pairs.PairCorrespondence``)
     routes: dict = field(default_factory=dict, kw_only=True)
+    neutral: list[str] = field(default_factory=list, kw_only=True)
     held: list[str] = field(default_factory=list, kw_only=True)
-    student: Shader | None = field(default=None, repr=False, kw_only=True)
 
     @property
     def rows(self) -> list[Match]:
@@ -108,14 +108,21 @@ class Correspondence:
         return bool(self.steps) and self.steps[-1].how in ("value", "given")
 
     def forget(self) -> None:
-        """Drop the traces, the paper and the shader, once checked (a report, or a worker's reply, is light)."""
-        self.traces, self.worked, self.student = {}, {}, None
+        """Drop the traces and the paper, once checked (a report, or a worker's reply, is light)."""
+        self.traces, self.worked = {}, {}
 
     def spec(self, spec: SceneSpec) -> SceneSpec:
         """A probe scene (written in the paper's names) in the student's names; an input without a
         student counterpart is left out; a GLSL 1.x shader's fixed-function fields get their routed inputs."""
         names = {m.paper: m.student for m in self.inputs if m.student and m.paper not in self.routes}
-        return legacy_inputs.apply(spec, translate(spec, names), self.routes, self.student)
+        return legacy_inputs.apply(spec, translate(spec, names), self.routes, self.neutral)
+
+
+    def back(self, spec: SceneSpec) -> SceneSpec:
+        """A scene in the student's names in the paper's (the inverse of ``spec``): a GLSL 1.x shader's
+        fixed-function fields read back as the paper's inputs."""
+        names = {m.student: m.paper for m in self.inputs if m.student and m.paper not in self.routes}
+        return legacy_inputs.unapply(spec, translate(spec, names), self.routes)
 
 
 def translate(spec: SceneSpec, names: dict[str, str]) -> SceneSpec:
@@ -228,10 +235,10 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
             inputs[p] = Match(p, "input", s, theirs[s][1], "value", similarity(p, s))
     ambiguities += _rival_text({p: getattr(s, "label", s) for p, s in chosen.items()},
                                [{p: getattr(s, "label", s) for p, s in r.items()} for r in rivals])
-    held = [f"{p} is held at (1, 1, 1, 1): the paper has no input for it, and it multiplies"
-            for p in legacy_inputs.neutral(routes, student)] if student.legacy is not None else []
+    neutral = legacy_inputs.neutral(routes, student)
+    held = [f"{p} is held at (1, 1, 1, 1): the paper has no input for it, and it multiplies" for p in neutral]
     return Correspondence(against, list(inputs.values()), steps, ambiguities, traces, worked, routes=routes,
-                          held=held, student=student)
+                          neutral=neutral, held=held)
 
 
 def _homeless(steps: list[Match], traces: dict, worked: dict, student: Shader) -> bool:
@@ -346,7 +353,8 @@ def _run(inspector, student: Shader, against: str, probes: list[ProbeScene], nam
     routed to a GLSL 1.x shader's fixed-function fields by `routes`)."""
     traces, worked = {}, {}
     for probe in probes:
-        spec = legacy_inputs.apply(probe.spec, translate(probe.spec, names), routes, student)
+        spec = legacy_inputs.apply(probe.spec, translate(probe.spec, names), routes,
+                                   legacy_inputs.neutral(routes, student))
         trace = inspector.trace(student, set=spec.set, vary=spec.vary, vary_y=spec.vary_y,
                                 textures=spec.textures, size=spec.size, expressions=expressions)
         given = Inputs.of_scene(trace.scene, trace.uniforms)

@@ -16,6 +16,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+import numpy as np
+
 from ..errors import UsageError
 from ..scene.spec import SceneSpec, parse_sweep
 from .names import words
@@ -68,6 +70,16 @@ class Route:
             items = [-x for x in items] + [0.0]
         elif self.form == "st01":
             items = items + [0.0, 1.0]
+        return ", ".join(repr(x) for x in items) if len(items) > 1 else items[0]
+
+    def invert(self, value):
+        """A legacy field's value back in the paper's form (the inverse of ``convert``)."""
+        items = [float(x) for x in str(value).strip().strip("()").split(",")] if isinstance(value, str) \
+            else [float(x) for x in np.ravel(value)]
+        if self.form in ("w1", "neg_w0", "st01"):
+            items = items[:2 if self.form == "st01" else 3]
+        if self.form == "neg_w0":
+            items = [-x for x in items]
         return ", ".join(repr(x) for x in items) if len(items) > 1 else items[0]
 
     def sweep(self, value) -> tuple:
@@ -202,11 +214,11 @@ def given(paper: str, text: str, own: dict, student) -> Route | None:
     return Route(paths, forms.pop())
 
 
-def apply(paper_spec: SceneSpec, spec: SceneSpec, routes: dict[str, Route], student) -> SceneSpec:
+def apply(paper_spec: SceneSpec, spec: SceneSpec, routes: dict[str, Route], held: list[str]) -> SceneSpec:
     """`spec` (a probe scene already in the student's own names) with each routed paper input of
-    `paper_spec` (the same scene in the paper's names) set at its legacy paths, converted; a
-    multiplying field with no paper input held at 1."""
-    if student is None or student.legacy is None:
+    `paper_spec` (the same scene in the paper's names) set at its legacy paths, converted; the multiplying
+    fields `held` (``neutral``) at 1."""
+    if not routes and not held:
         return spec
     out = SceneSpec(dict(spec.set), dict(spec.vary), dict(spec.vary_y), dict(spec.textures), spec.size)
     for paper, route in routes.items():
@@ -216,8 +228,23 @@ def apply(paper_spec: SceneSpec, spec: SceneSpec, routes: dict[str, Route], stud
                 value = route.convert(table[paper]) if table is paper_spec.set else route.sweep(table[paper])
                 for path in route.paths:
                     theirs[path] = value
-    for path in neutral(routes, student):
+    for path in held:
         out.set.setdefault(path, "1, 1, 1, 1")
+    return out
+
+
+def unapply(spec: SceneSpec, out: SceneSpec, routes: dict[str, Route]) -> SceneSpec:
+    """`out` (`spec`, a scene in the student's names, renamed for its own inputs) with each routed paper input
+    read back from its legacy field in `spec` (the inverse of ``apply``)."""
+    for paper, route in routes.items():
+        for table, theirs in ((spec.set, out.set), (spec.vary, out.vary), (spec.vary_y, out.vary_y)):
+            if route.paths[0] in table:
+                value = table[route.paths[0]]
+                if table is spec.set:
+                    theirs[paper] = route.invert(value)
+                else:
+                    a, b = parse_sweep(route.label, value)
+                    theirs[paper] = (route.invert(a), route.invert(b))
     return out
 
 

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import base64
 import os
+import re
 from pathlib import Path
 
 import numpy as np
 
-from ..check.correspond import translate
 from ..check.run import Captured, Checker, ProbeResult, ShaderCheck, StepCheck
 from ..check.targets import Target, bundled_stages
 from ..compare import paper as papers
@@ -123,16 +123,16 @@ def on_page(inspector, c: ShaderCheck, step: StepCheck, shader: str, against: st
             scene: str | None, page: dict):
     """A step's values in the page's own scene, and the paper's there: for a copy, the page's inputs in the
     paper's names (the check's mapping) over the bundled shader's own scene."""
-    insp = inspector.inspect(shader, step.name, hit=hit, scene=scene, **page)
+    inline = not re.match(r"^[A-Za-z_][\w.\[\]]*$", step.name)     # a step inside an expression: after its line
+    insp = inspector.inspect(shader, step.name, line=step.line if inline else None, hit=hit, scene=scene, **page)
     if c.correspondence is None:
         inputs = papers.Inputs.of_inspection(insp)
     else:
-        back = {m.student: m.paper for m in c.correspondence.inputs if m.student}
         own = bundled_stages(against).fragment
         given = SceneSpec(*(dict(page.get(k) or {}) for k in ("set", "vary", "vary_y", "textures")), insp.size)
         if scene is not None:
             given = given.merged_over(load_scene(scene).spec)
-        spec = translate(given, back).merged_over(own.default_scene)
+        spec = c.correspondence.back(given).merged_over(own.default_scene)
         spec.size = insp.size
         inputs = papers.Inputs.of_scene(resolve(own.info, spec))
     runs = papers.paper_of(against).evaluate(inputs).runs(step.variable)

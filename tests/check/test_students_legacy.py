@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from shaderdbg.check.correspond import interface
-from shaderdbg.check.legacy_inputs import Route, apply, by_role
+from shaderdbg.check.legacy_inputs import Route, apply, by_role, neutral
 from shaderdbg.check.targets import bundled_stages
 from shaderdbg.pipeline.shader import load
 from shaderdbg.scene.spec import SceneSpec
@@ -65,7 +65,7 @@ def test_a_diffuse_colour_no_paper_input_feeds_is_held_at_one():
     probe = SceneSpec({"u_light_diffuse": "1, 0.5, 0.25"}, {}, {"u_light_direction": "0, 0, -1 : 0, 1, -1"})
     routes = {"u_light_diffuse": Route(("gl_LightSource[0].diffuse",), "w1"),
               "u_light_direction": Route(("gl_LightSource[0].position",), "neg_w0")}
-    out = apply(probe, SceneSpec(), routes, sh)
+    out = apply(probe, SceneSpec(), routes, neutral(routes, sh))
     assert out.set == {"gl_LightSource[0].diffuse": "1.0, 0.5, 0.25, 1.0", "gl_FrontMaterial.diffuse": "1, 1, 1, 1"}
     assert out.vary_y == {"gl_LightSource[0].position": ("-0.0, -0.0, 1.0, 0.0", "-0.0, -1.0, 1.0, 0.0")}
 

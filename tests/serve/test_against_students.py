@@ -1,0 +1,51 @@
+"""The page's own scene beside the paper for a GLSL 1.x student (its fixed-function fields read back as the
+paper's inputs) and for a step inside an expression (captured after its line)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+STUDENTS = Path(__file__).parent.parent / "shaders" / "students"
+
+
+@pytest.fixture
+def session_of():
+    from starlette.testclient import TestClient
+
+    from shaderdbg.serve.app import create_app, new_session
+
+    def post(file: str, against: str, doc: dict) -> dict:
+        session = new_session(str(STUDENTS / file), against=against)
+        with TestClient(create_app(session, watch=False)) as client:
+            r = client.post("/api/against", params={"token": session.token}, json=doc)
+        assert r.status_code == 200, r.text
+        return r.json()
+    return post
+
+
+def test_a_legacy_students_page_scene_is_the_papers_through_its_fields(session_of):
+    """The page holds gl_FrontMaterial.diffuse and sweeps gl_LightSource[0].position (w = 0, towards the light):
+    the paper is worked from them as u_material_diffuse and u_light_direction = −xyz, so they agree everywhere,
+    and still do with the material moved off the default scene's."""
+    page = {"set": {"gl_LightSource[0].diffuse": "1, 1, 1, 1", "gl_FrontMaterial.diffuse": "0.1, 0.9, 0.5, 1"},
+            "vary": {"normal": "-1, 0, 1 : 1, 0, 1"},
+            "vary_y": {"gl_LightSource[0].position": "0.5, 0.5, 1, 0 : -0.5, -0.5, 1, 0"}, "size": "16x16"}
+    doc = session_of("legacy_diffuse.frag", "diffuse", {"variable": "col", "probe": "page", **page})
+    step = doc["step"]
+    assert (step["variable"], step["student"], step["probe"]) == ("diffuse", "col", "page")
+    assert step["verdict"]["passed"] and step["verdict"]["compared"] == 256
+    flipped = {**page, "vary_y": {"gl_LightSource[0].position": "-0.5, -0.5, -1, 0 : 0.5, 0.5, -1, 0"}}
+    doc = session_of("legacy_diffuse.frag", "diffuse", {"variable": "col", "probe": "page", **flipped})
+    assert doc["step"]["verdict"]["passed"]      # the paper follows the field: lit from behind, both are 0
+
+
+def test_an_inline_steps_page_scene_is_captured_after_its_line(session_of):
+    page = {"set": {"Ld": "1, 1, 1", "Md": "0.8, 0.3, 0.2"}, "vary": {"vNormal": "-1, 0, 1 : 1, 0, 1"},
+            "vary_y": {"lightDir": "-0.5, -0.5, -1 : 0.5, 0.5, -1"}, "size": "16x16"}
+    doc = session_of("inline_diffuse.frag", "diffuse",
+                     {"variable": "max(dot(N, normalize(-lightDir)), 0.0)", "probe": "page", **page})
+    step = doc["step"]
+    assert (step["variable"], step["line"]) == ("n_dot_l", 11)
+    assert step["verdict"]["passed"] and step["verdict"]["compared"] == 256
