@@ -1,31 +1,83 @@
-"""Grade rows in the formats graders read: JUnit XML (CI, GitHub Classroom) and Gradescope's results.json."""
+"""Grade rows: a submission's parts scored by its rubric, and the rows in the formats graders read: JUnit XML
+(CI, GitHub Classroom), Gradescope's results.json, CSV (a column per step's points)."""
 
 from __future__ import annotations
 
+import csv
+import io
 import xml.etree.ElementTree as ET
-from pathlib import Path
+
+from ..check.rubric import Rubric
 
 
-def junit_xml(rows: list[dict], against: str) -> str:
-    """One <testsuite> per submission, one <testcase> per paper step (or "compiles"), a <failure> where it fails.
+def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, dict]]) -> dict:
+    """One submission's row from its parts' check rows (``student.grade_row``, one per rubric part, in order).
 
     Args:
-        rows: from ``student.grade_row``.
-        against: whose paper.
+        parts: per part, (the file checked or None, its row).
+
+    Returns:
+        ``submission``, ``compiled`` (every part), ``matched``, ``passed``, ``steps``, ``points``, ``score``
+        (scaled to the rubric's total), ``max_score``, ``verdict``, ``first_failure`` (with its ``part``),
+        ``error`` (the first part's that failed to run), ``parts`` and ``tests``: per step of every part
+        ``name``, ``part``, ``step``, ``student``, ``line``, ``passed``, ``error`` (the part did not run),
+        ``points``, ``max_points`` and ``output``.
+    """
+    several = len(rubric.parts) > 1
+    scale = rubric.max_score / rubric.max_points if rubric.max_points else 0.0
+    tests, part_rows, first, error = [], [], None, None
+    for part, (file, row) in zip(rubric.parts, parts):
+        found = {t["name"]: t for t in row["tests"]}
+        earned = 0.0
+        for step, worth in part.points:
+            t = found.get(step) if row["compiled"] else None
+            passed = bool(t and t["passed"])
+            earned += worth if passed else 0
+            tests.append({"name": f"{part.name}: {step}" if several else step, "part": part.name, "step": step,
+                          "student": t["student"] if t else None, "line": t["line"] if t else None,
+                          "passed": passed, "error": not row["compiled"],
+                          "points": round(worth * scale, 2) if passed else 0, "max_points": round(worth * scale, 2),
+                          "output": (t["output"] if t else None) or f"{step}: {row['error'] or 'not checked'}"})
+        if row["error"] and error is None:
+            error = f"{part.name}: {row['error']}" if several else row["error"]
+        if row["first_failure"] and first is None:
+            first = {**row["first_failure"], "part": part.name}
+        part_rows.append({"name": part.name, "against": part.against, "file": file, "compiled": row["compiled"],
+                          "passed": row["passed"], "steps": len(part.points), "points": earned,
+                          "max_points": part.max_points, "error": row["error"]})
+    points = sum(p["points"] for p in part_rows)
+    return {"submission": submission, "compiled": all(p["compiled"] for p in part_rows),
+            "matched": sum(r["matched"] for _, r in parts), "passed": sum(t["passed"] for t in tests),
+            "steps": len(tests), "points": points, "score": rubric.score(points), "max_score": rubric.max_score,
+            "verdict": "pass" if all(t["passed"] for t in tests) else "fail", "first_failure": first,
+            "error": error, "parts": part_rows, "tests": tests}
+
+
+def junit_xml(rows: list[dict], title: str) -> str:
+    """<testsuites> of one <testsuite> per submission, a <testcase> per step; a <failure> where a step fails,
+    an <error> where its part could not be checked (did not compile, crashed, was not submitted).
+
+    Args:
+        rows: from ``rubric_row``.
+        title: the grading's name (whose paper, or the rubric).
 
     Returns:
         The XML document.
     """
-    suites = ET.Element("testsuites", name=f"shaderdbg grade --against {against}",
-                        tests=str(sum(len(r["tests"]) for r in rows)),
-                        failures=str(sum(not t["passed"] for r in rows for t in r["tests"])))
+    def counts(tests: list[dict]) -> dict:
+        return {"tests": str(len(tests)), "failures": str(sum(not t["passed"] and not t["error"] for t in tests)),
+                "errors": str(sum(t["error"] for t in tests))}
+
+    suites = ET.Element("testsuites", name=title, **counts([t for r in rows for t in r["tests"]]))
     for r in rows:
-        suite = ET.SubElement(suites, "testsuite", name=r["submission"], tests=str(len(r["tests"])),
-                              failures=str(sum(not t["passed"] for t in r["tests"])))
+        suite = ET.SubElement(suites, "testsuite", name=r["submission"], **counts(r["tests"]))
+        ET.SubElement(ET.SubElement(suite, "properties"), "property", name="score",
+                      value=f"{r['score']:g}/{r['max_score']:g}")
         for t in r["tests"]:
-            case = ET.SubElement(suite, "testcase", classname=Path(r["submission"]).stem, name=t["name"])
+            case = ET.SubElement(suite, "testcase", classname=r["submission"], name=t["name"])
             if not t["passed"]:
-                ET.SubElement(case, "failure", message=t["output"] or "failed").text = t["output"]
+                kind = "error" if t["error"] else "failure"
+                ET.SubElement(case, kind, message=t["output"] or kind).text = t["output"]
     return ET.tostring(suites, encoding="unicode", xml_declaration=True)
 
 
@@ -33,8 +85,32 @@ def gradescope(rows: list[dict]) -> dict:
     """Gradescope's results.json: the total `score`, and per step a test with `name`, `score`, `max_score`,
     `status` ("passed"/"failed") and `output` (a step's name is prefixed by its submission when several)."""
     several = len(rows) > 1
-    tests = [{"name": f"{Path(r['submission']).name}: {t['name']}" if several else t["name"],
-              "score": 1 if t["passed"] else 0, "max_score": 1 if r["compiled"] else 0,
+    tests = [{"name": f"{r['submission']}: {t['name']}" if several else t["name"],
+              "score": t["points"], "max_score": t["max_points"],
               "status": "passed" if t["passed"] else "failed", "output": t["output"] or ""}
              for r in rows for t in r["tests"]]
-    return {"score": sum(t["score"] for t in tests), "tests": tests}
+    return {"score": sum(r["score"] for r in rows), "tests": tests}
+
+
+def csv_text(rows: list[dict]) -> str:
+    """A header row, then per submission: its summary and a column per step with the points it earned."""
+    steps = list(dict.fromkeys(t["name"] for r in rows for t in r["tests"]))
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow(["submission", "compiled", "passed", "steps", "score", "max_score", "first_failure", *steps])
+    for r in rows:
+        earned = {t["name"]: t["points"] for t in r["tests"]}
+        w.writerow([r["submission"], "yes" if r["compiled"] else "no", r["passed"], r["steps"], f"{r['score']:g}",
+                    f"{r['max_score']:g}", failure_text(r), *(f"{earned[s]:g}" if s in earned else "" for s in steps)])
+    return out.getvalue()
+
+
+def failure_text(row: dict) -> str:
+    """The first thing wrong with a row, in one line: its error, or its first failing step and diagnosis."""
+    if row["error"]:
+        return row["error"]
+    f = row["first_failure"]
+    if f is None:
+        return ""
+    part = f"{f['part']}: " if len(row.get("parts", ())) > 1 else ""
+    return f"{part}{f['step']} (line {f['line'] or '—'}): {f['diagnosis'] or 'differs'}"

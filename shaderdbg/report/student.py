@@ -147,23 +147,24 @@ def _step_output(c: ShaderCheck, s: StepCheck) -> str:
     return f"{s.variable}: {where}: differs in probe '{w.probe}' at {len(w.verdict.failing)} pixels{beside}"
 
 
-def print_grades(console, rows: list[dict], against: str) -> None:
-    """The summary table: one row per submission."""
+def print_grades(console, rows: list[dict], title: str) -> None:
+    """The summary table: one row per submission (compiled?, steps found, steps passed, the first thing wrong
+    with its diagnosis, the score)."""
     from rich import box  # only where a person reads the output
     from rich.table import Table
     from rich.text import Text
-    table = Table(box=box.SIMPLE_HEAD, title=f"{len(rows)} submissions against the paper of {against}",
+
+    from .grades import failure_text
+    table = Table(box=box.SIMPLE_HEAD, title=f"{len(rows)} submissions {title}",
                   title_justify="left", pad_edge=False, collapse_padding=True)
-    for column in ("submission", "compiled", "matched", "passed", "first divergence"):
+    for column in ("submission", "compiled", "matched", "passed", "score", "first divergence"):
         table.add_column(column, no_wrap=column != "first divergence", overflow="fold")
     for r in rows:
-        if not r["compiled"]:
-            table.add_row(r["submission"], Text("no", style="bold red"), "—", "—", r["error"] or "")
-            continue
-        f = r["first_failure"]
-        first = "—" if f is None else (f"{f['step']} (line {f['line'] or '—'}): {f['diagnosis'] or 'differs'}")
+        score = f"{r['score']:g}/{r['max_score']:g}"
         passed = Text(f"{r['passed']}/{r['steps']}", style="green" if r["verdict"] == "pass" else "bold red")
-        table.add_row(r["submission"], "yes", f"{r['matched']}/{r['steps']}", passed, first)
+        compiled = Text("yes") if r["compiled"] else Text("no", style="bold red")
+        table.add_row(r["submission"], compiled, f"{r['matched']}/{r['steps']}", passed, score,
+                      failure_text(r) or "—")
     console.print(table)
     good = sum(r["verdict"] == "pass" for r in rows)
     console.print(Text(f"{good} of {len(rows)} submissions pass every step.",
