@@ -2,8 +2,8 @@
 of students' folders), the file each rubric part applies to, and a file's fitness to be read at all.
 
 A folder given holds students' folders (a subfolder with a .frag or .vert in it: one submission each,
-named by the folder) and loose .frag files (one submission each). With a rubric, a folder that holds
-no students' folders is itself one student's folder (Gradescope's ``/autograder/submission``).
+named by the folder) and loose .frag files (one submission each). With a rubric, a folder with a .frag
+or .vert in it is itself one student's folder (Gradescope's ``/autograder/submission``).
 """
 
 from __future__ import annotations
@@ -61,7 +61,7 @@ def find(paths: tuple[str, ...], whole_folder: bool = False) -> list[Submission]
     """The submissions in the paths given, in their order (a folder's entries sorted by name).
 
     Args:
-        whole_folder: a folder without students' folders is one submission (with a rubric), not one per file.
+        whole_folder: a folder with a .frag or .vert in it is one student's (with a rubric), not one per file.
 
     Raises:
         UsageError: a path that does not exist, or nothing to grade.
@@ -72,12 +72,11 @@ def find(paths: tuple[str, ...], whole_folder: bool = False) -> list[Submission]
         if p.is_file():
             out.append(Submission(given, p))
         elif p.is_dir():
+            if whole_folder and _holds_shaders(p):
+                out.append(Submission(p.resolve().name, p, folder=True))
+                continue
             entries = sorted((e for e in p.iterdir() if not e.name.startswith((".", "__"))), key=lambda e: e.name)
             students = [e for e in entries if e.is_dir() and _holds_shaders(e)]
-            if whole_folder and not students:
-                if _holds_shaders(p):
-                    out.append(Submission(p.resolve().name, p, folder=True))
-                continue
             for e in entries:
                 if e in students:
                     out.append(Submission(e.name, e, folder=True))

@@ -50,8 +50,9 @@ def fail(err: ShaderDbgError) -> None:
 
 def show_error(err: ShaderDbgError) -> None:
     """One line of what went wrong, then the user's own line of a compile error, then the detail."""
+    from rich.markup import escape  # a message's brackets (`[[part]]`, `u_l[1]`) are its own, not markup
     out = console(stderr=True)
-    out.print(f"[bold red]error:[/] {err.message}", markup=True, highlight=False)
+    out.print(f"[bold red]error:[/] {escape(err.message)}", markup=True, highlight=False)
     if isinstance(err, CompileError) and err.line:
         source = _source_of(err.path)
         if source:
@@ -71,8 +72,9 @@ def _source_of(path: str) -> str | None:
 
 def click_error(e: click.ClickException) -> None:
     """click's own errors (a bad option, a missing argument) in the style of ours: `error:` first."""
+    from rich.markup import escape
     out = console(stderr=True)
-    out.print(f"[bold red]error:[/] {e.format_message()}", markup=True, highlight=False)
+    out.print(f"[bold red]error:[/] {escape(e.format_message())}", markup=True, highlight=False)
     ctx = getattr(e, "ctx", None)
     if ctx is not None:
         out.print(f"Try '{ctx.command_path} -h' for help.", markup=False, highlight=False)

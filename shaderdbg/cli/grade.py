@@ -46,8 +46,8 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
 
     A submission is a .frag given, each .frag in a folder given, or a
     student's folder (a subfolder holding a .frag or .vert: its row is
-    named by the folder; with --rubric, a folder holding no students'
-    folders is one student's). Each is checked as `check PATH --against
+    named by the folder; with --rubric, a folder with a .frag or .vert
+    in it is one student's). Each is checked as `check PATH --against
     NAME` does: its inputs, uniforms and steps matched to the paper's by
     name or by value, each step judged in every probe scene. One row per
     submission: did it compile, how many of the paper's steps were found

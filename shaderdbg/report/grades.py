@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import io
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 from ..check.rubric import Rubric
 
@@ -71,8 +72,6 @@ def junit_xml(rows: list[dict], title: str) -> str:
     suites = ET.Element("testsuites", name=title, **counts([t for r in rows for t in r["tests"]]))
     for r in rows:
         suite = ET.SubElement(suites, "testsuite", name=r["submission"], **counts(r["tests"]))
-        ET.SubElement(ET.SubElement(suite, "properties"), "property", name="score",
-                      value=f"{r['score']:g}/{r['max_score']:g}")
         for t in r["tests"]:
             case = ET.SubElement(suite, "testcase", classname=r["submission"], name=t["name"])
             if not t["passed"]:
@@ -85,7 +84,7 @@ def gradescope(rows: list[dict]) -> dict:
     """Gradescope's results.json: the total `score`, and per step a test with `name`, `score`, `max_score`,
     `status` ("passed"/"failed") and `output` (a step's name is prefixed by its submission when several)."""
     several = len(rows) > 1
-    tests = [{"name": f"{r['submission']}: {t['name']}" if several else t["name"],
+    tests = [{"name": f"{Path(r['submission']).name}: {t['name']}" if several else t["name"],
               "score": t["points"], "max_score": t["max_points"],
               "status": "passed" if t["passed"] else "failed", "output": t["output"] or ""}
              for r in rows for t in r["tests"]]

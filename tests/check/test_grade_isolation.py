@@ -1,5 +1,6 @@
 """grade checks each submission in a worker process: one that crashes or hangs the GL driver fails its
-own row and the grading goes on (the worker is replaced)."""
+own row and the grading goes on (the worker is replaced); so does one that is empty, binary, not UTF-8,
+over 1 MiB or does not compile, each with its one-line reason."""
 
 from __future__ import annotations
 
@@ -23,13 +24,30 @@ def test_a_crashing_and_a_hanging_submission_fail_their_rows_only(gl, tmp_path):
     folder.mkdir()
     (folder / "a_crash.frag").write_text(CRASH)
     (folder / "b_hang.frag").write_text(HANG)
-    (folder / "c_good.frag").write_text((STUDENTS / "diffuse_own_names.frag").read_text())
+    good = (STUDENTS / "diffuse_own_names.frag").read_text()
+    (folder / "c_good.frag").write_text(good)
+    (folder / "d_empty.frag").write_text("\n  \n")
+    (folder / "e_binary.frag").write_bytes(bytes(range(256)) * 4)
+    (folder / "f_latin1.frag").write_bytes(good.replace("//", "// café", 1).encode("latin-1"))
+    (folder / "g_big.frag").write_text(good + "// padding\n" * 1_000_000)         # 11 MB
+    (folder / "h_broken.frag").write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(nope); }\n")
+    (folder / "i_good.frag").write_text(good)
     start = time.monotonic()
-    rows = json.loads(run_cli("grade", str(folder), "--against", "diffuse", "--timeout", "3", "--json",
-                              code=1).stdout)
+    rows = json.loads(run_cli("grade", str(folder), "--against", "diffuse", "--timeout", "3", "--jobs", "2",
+                              "--json", code=1).stdout)
     assert time.monotonic() - start < 60
     by = {Path(r["submission"]).name: r for r in rows}
-    assert by["c_good.frag"]["verdict"] == "pass"           # graded by a new worker, after both were lost
+    assert list(by) == sorted(by) and len(rows) == 9
+    for name in ("c_good.frag", "i_good.frag"):     # graded by new workers, after two were lost
+        assert (by[name]["verdict"], by[name]["score"], by[name]["max_score"]) == ("pass", 5, 5)
+    reasons = {"d_empty.frag": "d_empty.frag is empty", "e_binary.frag": "e_binary.frag is a binary file",
+               "f_latin1.frag": "f_latin1.frag is not UTF-8 text (byte 0xe9 at offset",
+               "g_big.frag": "g_big.frag is 10.5 MiB: a submission's file may be 1 MiB at most",
+               "h_broken.frag": "does not compile"}
+    for name, reason in reasons.items():
+        row = by[name]
+        assert (row["verdict"], row["score"], row["max_score"], row["compiled"]) == ("fail", 0, 5, False), row
+        assert reason in row["error"] and "\n" not in row["error"], row["error"]
     for name in ("a_crash.frag", "b_hang.frag"):
         row = by[name]
         assert row["verdict"] == "fail" and row["score"] == 0, row
