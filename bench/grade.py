@@ -1,18 +1,26 @@
-"""`shaderdbg grade` of generated submissions: a diffuse shader with its names and one planted bug varied.
+"""`shaderdbg grade` of generated submissions through the real command line, with --jobs 1 and --jobs 2.
 
-    .venv/bin/python bench/grade.py                  # 100 submissions, one fresh `grade` process
-    .venv/bin/python bench/grade.py --count 20 --json /tmp/grade.json
+    .venv/bin/python bench/grade.py                  # 100 submissions, Mesa's shader cache off, jobs 1 then 2
+    .venv/bin/python bench/grade.py --count 20 --jobs 1 2 3 --json /tmp/grade.json
+    .venv/bin/python bench/grade.py --mesa-cache     # Mesa's on-disk shader cache as the machine has it
 
-Each submission renames the inputs, uniforms and locals (from a few styles students use:
-camelCase, u_/v_ prefixes, single letters) and plants at most one bug: a missing normalize,
-the light direction not negated, N·L not clamped, a doubled term. The run's wall time, the
-time per submission, and whether each bug was diagnosed as planted are printed.
+Each submission is a diffuse shader that renames the inputs, uniforms and locals (from a few styles
+students use: camelCase, u_/v_ prefixes, single letters), half of them loose .frag files and half in a
+student's folder, with at most one planted bug: a missing normalize, the light direction not
+negated, N·L not clamped, a doubled term, a shader that does not compile; one submission hangs the
+driver (a 50-million-element local array: llvmpipe compiles it for minutes) and one crashes it (Mesa
+segfaults on a 20,000-term sum), both stopped by a short --timeout. Every --jobs value grades the same
+folder in a fresh `shaderdbg grade` process (start-up included); printed: the wall time in all and per
+submission, how many were graded as planted, the ratio to the first --jobs value, and the load average
+before and after (the machine may be shared). By default Mesa's shader cache is off
+(MESA_SHADER_CACHE_DISABLE=true), so every run compiles every program, as a first grading does.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import random
 import subprocess
 import sys
@@ -27,13 +35,20 @@ NAMES = [  # (normal in, light uniform, L_d, M_d, N, L, N·L, result, out)
      "colour", "fragColour"),
     ("normal_in", "light_direction", "lightDiffuse", "matDiffuse", "nn", "ll", "ndl", "d", "color"),
 ]
-BUGS = {  # name -> (how the source changes, the diagnosis kind expected)
+BUGS = {  # name -> (how the source changes, what the row must say: a diagnosis kind, or "error:" and a phrase)
     "none": (lambda s, n: s, None),
     "normalize": (lambda s, n: s.replace(f"normalize({n[0]})", n[0]), "normalize"),
     "sign": (lambda s, n: s.replace(f"normalize(-{n[1]})", f"normalize({n[1]})"), "negated"),
     "clamp": (lambda s, n: s.replace(f"max(dot({n[4]}, {n[5]}), 0.0)", f"dot({n[4]}, {n[5]})"), "unclamped"),
     "factor": (lambda s, n: s.replace(f"= {n[6]} *", f"= 2.0 * {n[6]} *"), "factor"),
+    "compile": (lambda s, n: s.replace(f"{n[6]} * {n[2]}", f"{n[6]} * {n[2]}x"), "error:does not compile"),
 }
+#: Mesa segfaults compiling a 20,000-term sum (llvmpipe 22.3); the same as tests/check/test_grade_isolation.py
+CRASH = ("#version 330 core\nuniform float u;\nout vec4 c;\nvoid main() {\n    float a = "
+         + " + ".join(f"u * {i}.0" for i in range(20000)) + ";\n    c = vec4(a);\n}\n")
+#: a 50-million-element local array keeps llvmpipe compiling for minutes
+HANG = ("#version 330 core\nuniform float u;\nout vec4 c;\nvoid main() {\n    float big[50000000];\n"
+        "    big[int(u)] = 1.0;\n    float a = big[int(u) + 1];\n    c = vec4(a);\n}\n")
 
 
 def source(names: tuple[str, ...]) -> str:
@@ -44,36 +59,85 @@ def source(names: tuple[str, ...]) -> str:
             f"    vec3 {res} = {ndl} * {ld} * {md};\n    {out} = vec4({res}, 1.0);\n}}\n")
 
 
+def generate(folder: Path, count: int) -> dict[str, str | None]:
+    """`count` submissions in `folder` (one hangs, one crashes); {row name: what its row must say}."""
+    rng = random.Random(14)
+    planted: dict[str, str | None] = {}
+    special = {count // 3: ("hang", HANG, "error:longer than"), 2 * count // 3: ("crash", CRASH, "error:")}
+    for i in range(count):
+        if i in special:
+            bug, text, want = special[i]
+        else:
+            names, bug = rng.choice(NAMES), rng.choice(list(BUGS))
+            text, want = BUGS[bug][0](source(names), names), BUGS[bug][1]
+            assert bug == "none" or text != source(names), bug
+        if i % 2:                   # a student's folder, named by the student
+            (folder / f"s{i:03d}_{bug}").mkdir()
+            (folder / f"s{i:03d}_{bug}" / "diffuse.frag").write_text(text)
+            planted[f"s{i:03d}_{bug}"] = want
+        else:
+            (folder / f"s{i:03d}_{bug}.frag").write_text(text)
+            planted[str(folder / f"s{i:03d}_{bug}.frag")] = want
+    return planted
+
+
+def as_planted(row: dict, want: str | None) -> bool:
+    """A pass where no bug was planted; the planted bug's diagnosis; the planted error's reason."""
+    if want is None:
+        return row["verdict"] == "pass"
+    if want.startswith("error:"):
+        return not row["compiled"] and want[len("error:"):] in (row["error"] or "")
+    return row["first_failure"] is not None and row["first_failure"]["kind"] == want
+
+
+def one_run(folder: str, jobs: int, timeout: float, env: dict) -> dict:
+    load = os.getloadavg()[0]
+    t = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-m", "shaderdbg", "grade", folder, "--against", "diffuse", "--json",
+                           "--jobs", str(jobs), "--timeout", str(timeout)], capture_output=True, text=True, env=env)
+    wall = time.perf_counter() - t
+    if proc.returncode not in (0, 1):
+        sys.exit(f"grade failed ({proc.returncode}):\n{proc.stderr}")
+    return {"jobs": jobs, "wall_s": wall, "rows": json.loads(proc.stdout), "load_before": load,
+            "load_after": os.getloadavg()[0]}
+
+
+def renderer(env: dict) -> str:
+    code = "from shaderdbg import render; print(render.describe(render.context()))"
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env).stdout.strip()
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--count", type=int, default=100)
+    ap.add_argument("--jobs", type=int, nargs="+", default=[1, 2], help="the --jobs values, in order (default 1 2)")
+    ap.add_argument("--timeout", type=float, default=5.0, help="grade's --timeout (default 5 s)")
+    ap.add_argument("--mesa-cache", action="store_true", help="keep Mesa's on-disk shader cache (default: off)")
     ap.add_argument("--json", metavar="FILE", help="Write the numbers as JSON.")
     args = ap.parse_args()
-    rng = random.Random(14)
-    planted = {}
+    env = dict(os.environ)
+    if not args.mesa_cache:
+        env["MESA_SHADER_CACHE_DISABLE"] = "true"
+    print(f"renderer: {renderer(env)}; Mesa shader cache {'as is' if args.mesa_cache else 'off'}; "
+          f"{os.cpu_count()} CPUs; grade --timeout {args.timeout:g}")
+    runs = []
     with tempfile.TemporaryDirectory() as folder:
-        for i in range(args.count):
-            names, bug = rng.choice(NAMES), rng.choice(list(BUGS))
-            text = BUGS[bug][0](source(names), names)
-            assert bug == "none" or text != source(names), bug
-            path = Path(folder) / f"s{i:03d}_{bug}.frag"
-            path.write_text(text)
-            planted[str(path)] = BUGS[bug][1]
-        t = time.perf_counter()
-        proc = subprocess.run([sys.executable, "-m", "shaderdbg", "grade", folder, "--against", "diffuse", "--json"],
-                              capture_output=True, text=True)
-        wall = time.perf_counter() - t
-    rows = json.loads(proc.stdout)
-    right = 0
-    for r in rows:
-        want = planted[r["submission"]]
-        got = r["first_failure"]
-        ok = (r["verdict"] == "pass") if want is None else (got is not None and got["kind"] == want)
-        right += ok
-    print(f"{len(rows)} submissions graded in {wall:.1f} s ({1000 * wall / len(rows):.0f} ms each, one process, "
-          f"start-up included); {right} graded as planted (a pass where no bug, the planted bug's diagnosis where one)")
+        planted = generate(Path(folder), args.count)
+        for jobs in args.jobs:
+            run = one_run(folder, jobs, args.timeout, env)
+            rows = run.pop("rows")
+            assert [r["submission"] for r in rows] == sorted(planted, key=lambda n: Path(n).name), "row order"
+            run["graded_as_planted"] = sum(as_planted(r, planted[r["submission"]]) for r in rows)
+            run["count"] = len(rows)
+            runs.append(run)
+            print(f"--jobs {jobs}: {run['count']} submissions in {run['wall_s']:.1f} s "
+                  f"({1000 * run['wall_s'] / run['count']:.0f} ms each, start-up included); "
+                  f"{run['graded_as_planted']} graded as planted; load average {run['load_before']:.2f} before, "
+                  f"{run['load_after']:.2f} after")
+    for run in runs[1:]:
+        print(f"--jobs {run['jobs']} / --jobs {runs[0]['jobs']}: {run['wall_s'] / runs[0]['wall_s']:.2f}× the time")
     if args.json:
-        Path(args.json).write_text(json.dumps({"count": len(rows), "wall_s": wall, "graded_as_planted": right}))
+        Path(args.json).write_text(json.dumps({"runs": runs, "mesa_cache": args.mesa_cache}, indent=1))
 
 
 if __name__ == "__main__":

@@ -20,7 +20,8 @@ def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, di
     Returns:
         ``submission``, ``compiled`` (every part), ``matched``, ``passed``, ``steps``, ``points``, ``score``
         (scaled to the rubric's total), ``max_score``, ``verdict``, ``first_failure`` (with its ``part``),
-        ``error`` (the first part's that failed to run), ``parts`` and ``tests``: per step of every part
+        ``error`` (the first part's that could not be checked), ``parts`` (each with its ``first_failure``) and
+        ``tests``: per step of every part
         ``name``, ``part``, ``step``, ``student``, ``line``, ``passed``, ``error`` (the part did not run),
         ``points``, ``max_points`` and ``output``.
     """
@@ -41,11 +42,11 @@ def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, di
                           "output": (t["output"] if t else None) or f"{step}: {row['error'] or 'not checked'}"})
         if row["error"] and error is None:
             error = f"{part.name}: {row['error']}" if several else row["error"]
-        if row["first_failure"] and first is None:
-            first = {**row["first_failure"], "part": part.name}
+        failure = {**row["first_failure"], "part": part.name} if row["first_failure"] else None
+        first = first or failure
         part_rows.append({"name": part.name, "against": part.against, "file": file, "compiled": row["compiled"],
                           "passed": row["passed"], "steps": len(part.points), "points": earned,
-                          "max_points": part.max_points, "error": row["error"]})
+                          "max_points": part.max_points, "error": row["error"], "first_failure": failure})
     points = sum(p["points"] for p in part_rows)
     return {"submission": submission, "compiled": all(p["compiled"] for p in part_rows),
             "matched": sum(r["matched"] for _, r in parts), "passed": sum(t["passed"] for t in tests),
@@ -105,11 +106,12 @@ def csv_text(rows: list[dict]) -> str:
 
 
 def failure_text(row: dict) -> str:
-    """The first thing wrong with a row, in one line: its error, or its first failing step and diagnosis."""
-    if row["error"]:
-        return row["error"]
-    f = row["first_failure"]
-    if f is None:
-        return ""
-    part = f"{f['part']}: " if len(row.get("parts", ())) > 1 else ""
-    return f"{part}{f['step']} (line {f['line'] or '—'}): {f['diagnosis'] or 'differs'}"
+    """What is wrong with a row, in one line: per part in order, why it was not checked, or its first failing
+    step and diagnosis (the part named when several)."""
+    said = []
+    for p in row["parts"]:
+        f = p["first_failure"]
+        text = p["error"] or (f and f"{f['step']} (line {f['line'] or '—'}): {f['diagnosis'] or 'differs'}")
+        if text:
+            said.append(f"{p['name']}: {text}" if len(row["parts"]) > 1 else text)
+    return "; ".join(said)
