@@ -13,6 +13,9 @@ import click
 from ..errors import UsageError
 from .common import console
 
+#: seconds a worker may take to start (interpreter, imports, its GL context) before a submission is timed
+STARTUP_S = 60.0
+
 
 def map_options(command):
     """--map PAPER=STUDENT (repeatable) and --map-file F.toml: names the correspondence is told."""
@@ -101,6 +104,10 @@ def _grade_one(worker, sub, plan, limit: float) -> dict:
     from ..report.grades import rubric_row
     from ..report.student import grade_row
     from ..serve.worker import WorkerLost
+    try:    # a worker just started (or replaced) makes its GL context first: not the submission's time
+        worker.call("ping", {}, timeout=max(limit, STARTUP_S))
+    except WorkerLost as e:
+        return rubric_row(sub.name, plan, [(None, grade_row(sub.name, None, e.message))] * len(plan.parts))
     deadline, parts = time.monotonic() + limit, []
     for k, part in enumerate(plan.parts):
         file, why = sub.pick(part.file, only_part=len(plan.parts) == 1)

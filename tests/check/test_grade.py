@@ -7,6 +7,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -17,6 +18,7 @@ import pytest
 
 from shaderdbg.serve.pool import WorkerPool
 from tests.check.test_correspond import STUDENTS
+from tests.check.test_grade_isolation import CRASH
 from tests.conftest import run_cli
 
 ROOT = Path(__file__).parent.parent.parent
@@ -104,24 +106,28 @@ def test_a_rubric_scores_students_folders_into_csv_junit_and_gradescope(gl, tmp_
 
 def test_jobs_give_the_same_rows_in_submission_order(gl, tmp_path):
     """Loose .frag files and students' folders side by side, graded by one worker and by two: the same rows,
-    in name order; --csv - prints the CSV alone on stdout."""
+    in name order, a worker lost to a driver crash replaced; --csv - prints the CSV alone on stdout."""
     folder = students(tmp_path / "lab", {"b_student": {"mine.frag": "diffuse_doubled.frag"},
                                          "d_student": {"diffuse.frag": "diffuse_own_names.frag"},
                                          "e_student": {"a.frag": "diffuse_ab.frag", "b.frag": "diffuse_ab.frag"}})
     shutil.copy(STUDENTS / "diffuse_no_normalize.frag", folder / "a_loose.frag")
     shutil.copy(STUDENTS / "diffuse_ab.frag", folder / "c_loose.frag")
+    (folder / "f_crash.frag").write_text(CRASH)
     one = json.loads(run_cli("grade", str(folder), "--against", "diffuse", "--jobs", "1", "--json", code=1).stdout)
     two = json.loads(run_cli("grade", str(folder), "--against", "diffuse", "--jobs", "2", "--json", code=1).stdout)
-    assert one == two
+    def timeless(rows):         # a lost worker's message says how long it ran
+        return re.sub(r"after [0-9.]+ s", "after … s", json.dumps(rows))
+    assert timeless(one) == timeless(two)
     assert [Path(r["submission"]).name for r in one] == ["a_loose.frag", "b_student", "c_loose.frag", "d_student",
-                                                         "e_student"]
-    assert [r["score"] for r in one] == [1, 3, 5, 5, 0] and {r["max_score"] for r in one} == {5}
+                                                         "e_student", "f_crash.frag"]
+    assert [r["score"] for r in one] == [1, 3, 5, 5, 0, 0] and {r["max_score"] for r in one} == {5}
+    assert "crashed or hung" in one[5]["error"] or "compile" in one[5]["error"]    # a driver may reject it instead
     assert one[4]["error"].startswith("2 files match '*.frag' (a.frag, b.frag)")     # which is the one? not guessed
     table = list(csv.reader(run_cli("grade", str(folder), "--against", "diffuse", "--csv", "-", code=1)
                             .stdout.splitlines()))
     assert table[0][:6] == ["submission", "compiled", "passed", "steps", "score", "max_score"]
     assert table[0][7:] == ["normal", "light_dir", "n_dot_l", "diffuse", "frag_color"]
-    assert [row[4] for row in table[1:]] == ["1", "3", "5", "5", "0"]
+    assert [row[4] for row in table[1:]] == ["1", "3", "5", "5", "0", "0"]
 
 
 def test_a_pool_hands_jobs_to_each_of_its_workers():

@@ -17,6 +17,9 @@ CRASH = ("#version 330 core\nuniform float u;\nout vec4 c;\nvoid main() {\n    f
 #: a 50-million-element local array keeps llvmpipe compiling for minutes
 HANG = ("#version 330 core\nuniform float u;\nout vec4 c;\nvoid main() {\n    float big[50000000];\n"
         "    big[int(u)] = 1.0;\n    float a = big[int(u) + 1];\n    c = vec4(a);\n}\n")
+#: a loop that never ends (a grows to +inf, which is >= 0): the draw never returns
+LOOP = ("#version 330 core\nuniform float u;\nout vec4 c;\nvoid main() {\n    float a = 0.0;\n"
+        "    while (a >= 0.0) {\n        a += u + 1.0;\n    }\n    c = vec4(a);\n}\n")
 
 
 def test_a_crashing_and_a_hanging_submission_fail_their_rows_only(gl, tmp_path):
@@ -32,13 +35,17 @@ def test_a_crashing_and_a_hanging_submission_fail_their_rows_only(gl, tmp_path):
     (folder / "g_big.frag").write_text(good + "// padding\n" * 1_000_000)         # 11 MB
     (folder / "h_broken.frag").write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(nope); }\n")
     (folder / "i_good.frag").write_text(good)
+    (folder / "j_loop.frag").write_text(LOOP)
+    (folder / "k_good.frag").write_text(good)
     start = time.monotonic()
-    rows = json.loads(run_cli("grade", str(folder), "--against", "diffuse", "--timeout", "3", "--jobs", "2",
+    # one worker: nothing of ours runs beside a hang, so a good submission's 3 s are its own
+    rows = json.loads(run_cli("grade", str(folder), "--against", "diffuse", "--timeout", "3", "--jobs", "1",
                               "--json", code=1).stdout)
     assert time.monotonic() - start < 60
     by = {Path(r["submission"]).name: r for r in rows}
-    assert list(by) == sorted(by) and len(rows) == 9
-    for name in ("c_good.frag", "i_good.frag"):     # graded by new workers, after two were lost
+    assert list(by) == sorted(by) and len(rows) == 11
+    assert "longer than 3 s" in by["j_loop.frag"]["error"] and by["j_loop.frag"]["score"] == 0
+    for name in ("c_good.frag", "i_good.frag", "k_good.frag"):     # graded by new workers, after some were lost
         assert (by[name]["verdict"], by[name]["score"], by[name]["max_score"]) == ("pass", 5, 5)
     reasons = {"d_empty.frag": "d_empty.frag is empty", "e_binary.frag": "e_binary.frag is a binary file",
                "f_latin1.frag": "f_latin1.frag is not UTF-8 text (byte 0xe9 at offset",
