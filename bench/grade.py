@@ -2,6 +2,7 @@
 
     .venv/bin/python bench/grade.py                  # 100 submissions, Mesa's shader cache off, jobs 1 then 2
     .venv/bin/python bench/grade.py --count 20 --jobs 1 2 3 --json /tmp/grade.json
+    .venv/bin/python bench/grade.py --jobs 1 2 1 2   # each twice, interleaved: the ratio of the medians
     .venv/bin/python bench/grade.py --mesa-cache     # Mesa's on-disk shader cache as the machine has it
 
 Each submission is a diffuse shader that renames the inputs, uniforms and locals (from a few styles
@@ -22,6 +23,7 @@ import argparse
 import json
 import os
 import random
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -134,8 +136,12 @@ def main() -> None:
                   f"({1000 * run['wall_s'] / run['count']:.0f} ms each, start-up included); "
                   f"{run['graded_as_planted']} graded as planted; load average {run['load_before']:.2f} before, "
                   f"{run['load_after']:.2f} after")
-    for run in runs[1:]:
-        print(f"--jobs {run['jobs']} / --jobs {runs[0]['jobs']}: {run['wall_s'] / runs[0]['wall_s']:.2f}× the time")
+    medians = {j: statistics.median(r["wall_s"] for r in runs if r["jobs"] == j) for j in dict.fromkeys(args.jobs)}
+    first = next(iter(medians))
+    for j, wall in list(medians.items())[1:]:
+        n = sum(r["jobs"] == j for r in runs)
+        print(f"--jobs {j} / --jobs {first}: {wall / medians[first]:.2f}× the time"
+              + (f" (medians of {n} runs each)" if n > 1 else ""))
     if args.json:
         Path(args.json).write_text(json.dumps({"runs": runs, "mesa_cache": args.mesa_cache}, indent=1))
 

@@ -30,7 +30,7 @@ def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, di
     tests, part_rows, first, error = [], [], None, None
     for part, (file, row) in zip(rubric.parts, parts):
         found = {t["name"]: t for t in row["tests"]}
-        earned = 0.0
+        earned = 0
         for step, worth in part.points:
             t = found.get(step) if row["compiled"] else None
             passed = bool(t and t["passed"])
