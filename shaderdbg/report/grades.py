@@ -38,7 +38,7 @@ def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, di
             tests.append({"name": f"{part.name}: {step}" if several else step, "part": part.name, "step": step,
                           "student": t["student"] if t else None, "line": t["line"] if t else None,
                           "passed": passed, "error": not row["compiled"],
-                          "points": round(worth * scale, 2) if passed else 0, "max_points": round(worth * scale, 2),
+                          "points": _number(worth * scale) if passed else 0, "max_points": _number(worth * scale),
                           "output": (t["output"] if t else None) or f"{step}: {row['error'] or 'not checked'}"})
         if row["error"] and error is None:
             error = f"{part.name}: {row['error']}" if several else row["error"]
@@ -50,9 +50,16 @@ def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, di
     points = sum(p["points"] for p in part_rows)
     return {"submission": submission, "compiled": all(p["compiled"] for p in part_rows),
             "matched": sum(r["matched"] for _, r in parts), "passed": sum(t["passed"] for t in tests),
-            "steps": len(tests), "points": points, "score": rubric.score(points), "max_score": rubric.max_score,
+            "steps": len(tests), "points": _number(points), "score": _number(rubric.score(points)),
+            "max_score": _number(rubric.max_score),
             "verdict": "pass" if all(t["passed"] for t in tests) else "fail", "first_failure": first,
             "error": error, "parts": part_rows, "tests": tests}
+
+
+def _number(x: float) -> float | int:
+    """Points to 2 decimals, whole ones as integers (5, not 5.0)."""
+    x = round(x, 2)
+    return int(x) if x == int(x) else x
 
 
 def junit_xml(rows: list[dict], title: str) -> str:

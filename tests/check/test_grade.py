@@ -7,7 +7,6 @@ from __future__ import annotations
 import csv
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -18,7 +17,7 @@ import pytest
 
 from shaderdbg.serve.pool import WorkerPool
 from tests.check.test_correspond import STUDENTS
-from tests.check.test_grade_isolation import CRASH
+from tests.check.test_grade_isolation import CRASH, LOOP
 from tests.conftest import run_cli
 
 ROOT = Path(__file__).parent.parent.parent
@@ -39,7 +38,6 @@ def test_a_rubric_scores_students_folders_into_csv_junit_and_gradescope(gl, tmp_
     """Two workers; a row per student folder in name order; the rubric's points (a step it lists not is worth
     0) scaled to its total; a part not handed in costs its points as an error; each report as its reader
     reads it."""
-    import junitparser
     folder = students(tmp_path / "class", {
         "ann": {"diffuse.frag": "diffuse_own_names.frag", "blinn_phong.frag": "blinn_own_names.frag"},
         "ben": {"diffuse.frag": "diffuse_flipped.frag", "blinn.frag": "blinn_uses_phong.frag"},
@@ -88,14 +86,6 @@ def test_a_rubric_scores_students_folders_into_csv_junit_and_gradescope(gl, tmp_
     assert len(root[2].findall("testcase/error")) == 12          # cat's blinn_phong part: every step an error
     assert int(root.get("tests")) == 51 and int(root.get("failures")) + int(root.get("errors")) == sum(
         17 - r["passed"] for r in rows)
-    parsed = junitparser.JUnitXml.fromfile(str(out / "grade.xml"))     # the parser CI's reporters use
-    written = [(s.name, s.tests, s.failures, s.errors) for s in parsed]
-    for s in parsed:
-        s.update_statistics()                                           # counted again from the cases
-    assert written == [(s.name, s.tests, s.failures, s.errors) for s in parsed]
-    kinds = {c.name: type(c.result[0]).__name__ for s in parsed if s.name == "cat" for c in s if c.result}
-    assert kinds["diffuse: n_dot_l"] == "Failure" and kinds["blinn_phong: normal"] == "Error"
-
     results = json.loads((out / "results.json").read_text())
     assert results["score"] == sum(r["score"] for r in rows)
     assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in results["tests"])
@@ -103,31 +93,52 @@ def test_a_rubric_scores_students_folders_into_csv_junit_and_gradescope(gl, tmp_
     step = next(t for t in results["tests"] if t["name"] == "cat: diffuse: diffuse")
     assert (step["score"], step["max_score"], step["status"]) == (0, 20, "failed") and step["output"]
 
+    # last, as the parser CI's reporters use reads it (the dev extra installs it; without, the rest has run)
+    junitparser = pytest.importorskip("junitparser")
+    parsed = junitparser.JUnitXml.fromfile(str(out / "grade.xml"))
+    written = [(s.name, s.tests, s.failures, s.errors) for s in parsed]
+    for s in parsed:
+        s.update_statistics()                                           # counted again from the cases
+    assert written == [(s.name, s.tests, s.failures, s.errors) for s in parsed]
+    kinds = {c.name: type(c.result[0]).__name__ for s in parsed if s.name == "cat" for c in s if c.result}
+    assert kinds["diffuse: n_dot_l"] == "Failure" and kinds["blinn_phong: normal"] == "Error"
+
+
+def test_the_rubric_time_limit_stops_a_submission_and_timeout_overrides_it(gl, tmp_path):
+    """One student's folder (a folder with a .frag in it, graded by a rubric): its shader loops for ever; the
+    rubric's time_limit stops it, and --timeout, where given, is the limit instead."""
+    (tmp_path / "submission").mkdir()
+    (tmp_path / "submission" / "diffuse.frag").write_text(LOOP)
+    (tmp_path / "rubric.toml").write_text("time_limit = 2\n[[part]]\nagainst = \"diffuse\"\nfile = \"diffuse.frag\"\n")
+    for extra, said in (((), "longer than 2 s"), (("--timeout", "1"), "longer than 1 s")):
+        (row,) = json.loads(run_cli("grade", str(tmp_path / "submission"), "--rubric", str(tmp_path / "rubric.toml"),
+                                    "--json", *extra, code=1).stdout)
+        assert row["submission"] == "submission" and row["score"] == 0 and said in row["error"], row["error"]
+
 
 def test_jobs_give_the_same_rows_in_submission_order(gl, tmp_path):
-    """Loose .frag files and students' folders side by side, graded by one worker and by two: the same rows,
-    in name order, a worker lost to a driver crash replaced; --csv - prints the CSV alone on stdout."""
+    """Loose .frag files and students' folders side by side, graded by two workers (JSON) and by one (CSV on
+    stdout, alone): the same rows and points, in name order, a worker lost to a driver crash replaced."""
     folder = students(tmp_path / "lab", {"b_student": {"mine.frag": "diffuse_doubled.frag"},
                                          "d_student": {"diffuse.frag": "diffuse_own_names.frag"},
                                          "e_student": {"a.frag": "diffuse_ab.frag", "b.frag": "diffuse_ab.frag"}})
     shutil.copy(STUDENTS / "diffuse_no_normalize.frag", folder / "a_loose.frag")
     shutil.copy(STUDENTS / "diffuse_ab.frag", folder / "c_loose.frag")
     (folder / "f_crash.frag").write_text(CRASH)
-    one = json.loads(run_cli("grade", str(folder), "--against", "diffuse", "--jobs", "1", "--json", code=1).stdout)
-    two = json.loads(run_cli("grade", str(folder), "--against", "diffuse", "--jobs", "2", "--json", code=1).stdout)
-    def timeless(rows):         # a lost worker's message says how long it ran
-        return re.sub(r"after [0-9.]+ s", "after … s", json.dumps(rows))
-    assert timeless(one) == timeless(two)
-    assert [Path(r["submission"]).name for r in one] == ["a_loose.frag", "b_student", "c_loose.frag", "d_student",
-                                                         "e_student", "f_crash.frag"]
-    assert [r["score"] for r in one] == [1, 3, 5, 5, 0, 0] and {r["max_score"] for r in one} == {5}
-    assert "crashed or hung" in one[5]["error"] or "compile" in one[5]["error"]    # a driver may reject it instead
-    assert one[4]["error"].startswith("2 files match '*.frag' (a.frag, b.frag)")     # which is the one? not guessed
-    table = list(csv.reader(run_cli("grade", str(folder), "--against", "diffuse", "--csv", "-", code=1)
-                            .stdout.splitlines()))
-    assert table[0][:6] == ["submission", "compiled", "passed", "steps", "score", "max_score"]
-    assert table[0][7:] == ["normal", "light_dir", "n_dot_l", "diffuse", "frag_color"]
-    assert [row[4] for row in table[1:]] == ["1", "3", "5", "5", "0", "0"]
+    rows = json.loads(run_cli("grade", str(folder), "--against", "diffuse", "--jobs", "2", "--json", code=1).stdout)
+    assert [Path(r["submission"]).name for r in rows] == ["a_loose.frag", "b_student", "c_loose.frag", "d_student",
+                                                          "e_student", "f_crash.frag"]
+    assert [r["score"] for r in rows] == [1, 3, 5, 5, 0, 0] and {r["max_score"] for r in rows} == {5}
+    assert rows[4]["error"].startswith("2 files match '*.frag' (a.frag, b.frag)")    # which is the one? not guessed
+    assert "crashed or hung" in rows[5]["error"] or "compile" in rows[5]["error"]   # a driver may reject it instead
+    table = list(csv.reader(run_cli("grade", str(folder), "--against", "diffuse", "--jobs", "1", "--csv", "-",
+                                    code=1).stdout.splitlines()))
+    assert table[0] == ["submission", "compiled", "passed", "steps", "score", "max_score", "first_failure",
+                        "normal", "light_dir", "n_dot_l", "diffuse", "frag_color"]
+    assert [line[0] for line in table[1:]] == [r["submission"] for r in rows]
+    assert [line[4] for line in table[1:]] == [str(r["score"]) for r in rows]
+    assert [line[7:] for line in table[1:]] == [[str(t["points"]) for t in r["tests"]] for r in rows]
+    assert table[3][6] == "" and "missing normalize()" in table[1][6]
 
 
 def test_a_pool_hands_jobs_to_each_of_its_workers():
