@@ -141,7 +141,7 @@ def test_jobs_give_the_same_rows_in_submission_order(gl, tmp_path):
     assert table[3][6] == "" and "missing normalize()" in table[1][6]
 
 
-def test_a_pool_hands_jobs_to_each_of_its_workers():
+def test_a_pool_hands_jobs_to_each_of_its_workers(gl):
     with WorkerPool(2) as pool:
         pids = dict(pool.run(lambda worker, _: worker.call("ping", {})[1]["pid"], range(4)))
     assert sorted(pids) == [0, 1, 2, 3] and len(set(pids.values())) == 2 and os.getpid() not in pids.values()
@@ -185,7 +185,7 @@ def test_a_report_over_a_submission_is_refused(tmp_path):
     assert (folder / "ann" / "diffuse.frag").read_bytes() == before and not (folder / "ann" / "r.json").exists()
 
 
-def test_the_gradescope_autograder_script_grades_a_submission(tmp_path):
+def test_the_gradescope_autograder_script_grades_a_submission(gl, tmp_path):
     """examples/autograder/run_autograder as Gradescope runs it, its /autograder pointed at a temporary folder:
     the results.json it leaves is the rubric's score; a submission it cannot grade scores 0 with the reason."""
     command = Path(sys.executable).parent / "shaderdbg"
