@@ -12,8 +12,9 @@ negated, N·L not clamped, a doubled term, a shader that does not compile; one s
 driver (a 50-million-element local array: llvmpipe compiles it for minutes) and one crashes it (Mesa
 segfaults on a 20,000-term sum), both stopped by a short --timeout. Every --jobs value grades the same
 folder in a fresh `shaderdbg grade` process (start-up included); printed: the wall time in all and per
-submission, how many were graded as planted, the ratio to the first --jobs value, and the load average
-before and after (the machine may be shared). By default Mesa's shader cache is off
+submission, how many were graded as planted, the CPU time of grade and its workers (and so how many
+cores they kept busy), the ratio to the first --jobs value, and the load average before and after (the
+machine may be shared). By default Mesa's shader cache is off
 (MESA_SHADER_CACHE_DISABLE=true), so every run compiles every program, as a first grading does.
 """
 
@@ -23,6 +24,7 @@ import argparse
 import json
 import os
 import random
+import resource
 import statistics
 import subprocess
 import sys
@@ -94,13 +96,16 @@ def as_planted(row: dict, want: str | None) -> bool:
 
 def one_run(folder: str, jobs: int, timeout: float, env: dict) -> dict:
     load = os.getloadavg()[0]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     proc = subprocess.run([sys.executable, "-m", "shaderdbg", "grade", folder, "--against", "diffuse", "--json",
                            "--jobs", str(jobs), "--timeout", str(timeout)], capture_output=True, text=True, env=env)
     wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)     # grade and its workers (each joined by grade)
     if proc.returncode not in (0, 1):
         sys.exit(f"grade failed ({proc.returncode}):\n{proc.stderr}")
-    return {"jobs": jobs, "wall_s": wall, "rows": json.loads(proc.stdout), "load_before": load,
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return {"jobs": jobs, "wall_s": wall, "cpu_s": cpu, "rows": json.loads(proc.stdout), "load_before": load,
             "load_after": os.getloadavg()[0]}
 
 
@@ -134,8 +139,9 @@ def main() -> None:
             runs.append(run)
             print(f"--jobs {jobs}: {run['count']} submissions in {run['wall_s']:.1f} s "
                   f"({1000 * run['wall_s'] / run['count']:.0f} ms each, start-up included); "
-                  f"{run['graded_as_planted']} graded as planted; load average {run['load_before']:.2f} before, "
-                  f"{run['load_after']:.2f} after")
+                  f"{run['graded_as_planted']} graded as planted; CPU {run['cpu_s']:.1f} s "
+                  f"({run['cpu_s'] / run['wall_s']:.2f} cores busy on average); load average "
+                  f"{run['load_before']:.2f} before, {run['load_after']:.2f} after")
     medians = {j: statistics.median(r["wall_s"] for r in runs if r["jobs"] == j) for j in dict.fromkeys(args.jobs)}
     first = next(iter(medians))
     for j, wall in list(medians.items())[1:]:
