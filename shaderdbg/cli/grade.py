@@ -56,7 +56,7 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
     submission: did it compile, how many of the paper's steps were found
     and how many pass, the first step that diverges with its line and
     diagnosis, the score. A submission that does not compile, is empty,
-    binary or over 1 MiB costs its row, not the batch, and so does one
+    binary, not UTF-8 or over 1 MiB costs its row, not the batch, and so does one
     that crashes or hangs the GL driver: submissions are checked in
     worker processes (--jobs), each replaced when lost. --csv,
     --junit-xml and --gradescope also write what spreadsheets, CI and
