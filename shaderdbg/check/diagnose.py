@@ -2,7 +2,8 @@
 
 A step that fails is set beside its paper value transformed the ways a lab's shaders go wrong:
 normalized (the student's is not unit length), negated, clamped at 0 (or not), at (c + 1)/2
-(a texel's expansion forgotten), scaled by a constant, or another paper step altogether (two
+(a texel's expansion forgotten), scaled by a constant, two rows, columns or components exchanged (T and
+B swapped in M_wt), or another paper step altogether (two
 vectors swapped; Phong's R·V for Blinn-Phong's N·H, through the sibling paper); or right in some
 probe scenes only (a constant where the paper reads a uniform that a probe changes). The first
 transform under which a student variable agrees with the paper, loosely (1e-3 relative),
@@ -11,6 +12,7 @@ names the mistake; without one, the nearest variable and its values beside the p
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -163,6 +165,8 @@ def diagnose(check, corr) -> Diagnosis | None:
             continue
         found = _explain(s, name, step)
         if found is None:
+            found = _swapped(frames, name, step, corr, s)
+        if found is None:
             found = _other_step(frames, name, step, corr)
         if found is None:
             found = _fitted(frames, name, step, corr, s)
@@ -196,6 +200,39 @@ def _other_step(frames: Frames, name: str, step: str, corr):
                 return ("sibling", f"`{name}` is {sibling}'s `{other}` where {corr.against}'s `{step}` belongs",
                         None)
     return None
+
+
+def _swapped(frames: Frames, name: str, step: str, corr, s: _Sample):
+    """The paper's value with two of its parts exchanged: a matrix's rows or columns (T and B in M_wt), a
+    vector's components; a matrix's two parts named by the paper steps they equal, where they do."""
+    a, p = s.a, s.p
+    n = {9: 3, 16: 4}.get(a.shape[-1])
+    if n:
+        grid, parts = p.reshape(len(p), n, n), (("row", 2), ("column", 1))   # GLSL's order: [:, column, row]
+    elif a.shape[-1] > 1:
+        grid, parts = p, (("component", 1),)
+    else:
+        return None
+    for part, axis in parts:
+        size = grid.shape[axis]
+        for i, j in itertools.combinations(range(size), 2):
+            order = list(range(size))
+            order[i], order[j] = j, i
+            moved = np.take(grid, order, axis=axis).reshape(p.shape)
+            if np.allclose(moved, p, atol=LOOSE[0]) or not s.close(a, moved):
+                continue
+            named = _named(frames, name, s, corr, np.moveaxis(np.take(grid, (i, j), axis=axis), axis, 0)) if n else ""
+            return ("swapped", f"`{name}` is the paper's `{step}` with {part}s {i + 1} and {j + 1} exchanged{named}: "
+                    f"two vectors swapped", None)
+    return None
+
+
+def _named(frames: Frames, name: str, s: _Sample, corr, pair: np.ndarray) -> str:
+    """" (the paper's `tangent` and `bitangent`)": the paper steps two exchanged parts (2, N, C) equal."""
+    first = next(iter(corr.worked.values()))
+    found = [next((f"`{other}`" for other in first.steps if first.runs(other)[-1].value.components == part.shape[-1]
+                   and s.close(part, _values_at(frames, name, other, s, corr.worked))), None) for part in pair]
+    return f" (the paper's {found[0]} and {found[1]})" if all(found) else ""
 
 
 def _values_at(frames: Frames, name: str, other: str, s: _Sample, worked: dict) -> np.ndarray:
