@@ -448,8 +448,9 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict)
             how = "expression" if found in inside else "name" if found == step else "value"
             out.append(Match(step, "step", found, lines[found], how, similarity(step, found)))
             continue
+        taken = {m.student for m in out}        # another step's variable is not this one too
         alike = next((n for n in ranked if tier(n, inside) == 0 and similarity(step, n) >= 0.9
-                      and _width(frames, n, worked) == width), None)
+                      and n not in taken and _width(frames, n, worked) == width), None)
         out.append(Match(step, "step", alike, lines.get(alike), "name" if alike else "none",
                          similarity(step, alike) if alike else 0.0))
     return out

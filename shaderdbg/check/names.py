@@ -43,13 +43,16 @@ def _same_word(a: str, b: str) -> bool:
 
 
 def similarity(a: str, b: str) -> float:
-    """How alike two names are, 0 … 1: 1 the same words, 0.9 one abbreviates the other word by word,
+    """How alike two names are, 0 … 1: 1 the same words, 0.9 one abbreviates the other word by word, or
+    the same letters split into words otherwise (``NdotL``: camelCase reads `Ndot`, `L`; ``n_dot_l``),
     0.85 one is the other's initials (``Ld``, ``light_diffuse``), else their letters' likeness
     (difflib), scaled below 0.8."""
     wa, wb = words(a), words(b)
     if wa == wb:
         return 1.0
     if len(wa) == len(wb) and all(_same_word(x, y) for x, y in zip(wa, wb)):
+        return 0.9
+    if len(wa) + len(wb) > 2 and "".join(wa) == "".join(wb):
         return 0.9
     for one, many in ((wa, wb), (wb, wa)):      # initials: Ld for light_diffuse
         if len(one) == 1 and len(many) > 1 and one[0] == "".join(w[0] for w in many):

@@ -26,6 +26,7 @@ from ..pipeline.inspector import Inspector
 from ..pipeline.shader import Shader, load
 from ..render import tracing
 from ..scene.spec import resolve
+from .attribute import attribute
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
 from .interpolation import shading_rate
@@ -270,16 +271,26 @@ class Checker:
             sources["vertex"] = _shown(stages.vertex)
         out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr)
         if self._corr is not None and not out.passed:
-            out.diagnosis = d = shading_rate(out, self._corr) or diagnose(out, self._corr)
-            failed = out.first_failure
-            if d is not None and failed.line is None and d.student and d.step == failed.variable:
-                # judged as the nearest variable
-                failed.student, failed.line, failed.problem = d.student, d.line, None
-                self._check_step(stages, name, paper, probes, evaluated, failed, label)
+            out.diagnosis = shading_rate(out, self._corr) or diagnose(out, self._corr)
+            self._attribute(out, stages, name, paper, probes, evaluated, label)
         if self._corr is not None:
             self._corr.forget()     # checked: a report (or a worker's reply) is light
         self._last = (stages, name, paper, {p.name: p for p in probes}, evaluated)
         return out
+
+    def _attribute(self, out: ShaderCheck, stages: Stages, name: str, paper, probes, evaluated, label: str) -> None:
+        """The steps no variable agrees with, given the student's variable that computes them (``attribute``)
+        and judged as it; the steps then in the order the copy runs them."""
+        own = bundled_stages(name)
+        for stage in dict.fromkeys(s.stage for s in out.steps):
+            for m in attribute(self._corr, _stage_shader(stages, stage), _stage_shader(own, stage), out.diagnosis,
+                               stage):
+                step = next((s for s in out.steps if (s.variable, s.stage) == (m.paper, m.stage)), None)
+                if step is not None:
+                    step.student = None if m.student == step.variable else m.student
+                    step.line, step.problem, step.results = m.line, None, []
+                    self._check_step(stages, name, paper, probes, evaluated, step, label)
+        out.steps.sort(key=student_order(self._corr))
 
     def beside(self, step: StepCheck, probe: str, hit: int | None = None) -> tuple[Captured, papers.Step]:
         """The last checked shader's values of `step` in probe scene `probe` (run `hit` of a loop) and the

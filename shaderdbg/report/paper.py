@@ -42,10 +42,14 @@ def _step_json(s: StepCheck) -> dict:
         out[key] = summary.get(key)
     out["max_error_ulp"] = number(max((r.verdict.max_error_ulp for r in s.results), default=0.0))
     out["max_error_abs"] = number(max((r.verdict.max_error_abs for r in s.results), default=0.0))
-    out["worst"] = None if worst is None or worst.verdict.worst is None else {
+    # the verdict judges each pixel's absolute error against its absolute tolerance: that is the unit that decides
+    out["max_error"] = None if worst is None else number(worst.verdict.error_abs)
+    out["tolerance"] = None if worst is None else number(worst.verdict.tolerance_abs)
+    out["unit"] = "absolute"
+    out["worst_at"] = None if worst is None or worst.verdict.worst is None else {
         "probe": worst.probe, "hit": worst.hit, "x": worst.verdict.worst[0], "y": worst.verdict.worst[1]}
+    out["worst"] = student.worst_json(s)
     out["verdict"] = "pass" if s.passed else "fail"
-    out["values"] = student.values_json(s)
     out["probes"] = [{"probe": r.probe, "hit": r.hit, **_verdict_json(r.verdict)} for r in s.results]
     return out
 

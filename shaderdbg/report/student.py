@@ -7,7 +7,8 @@ from .data import number
 
 STAGE = {"vertex": "vert", "fragment": "frag"}
 HOW = {"given": "given (--map)", "name": "by name", "role": "by role", "value": "by value", "legacy": "GL state",
-       "expression": "in an expression", "none": "not found"}
+       "expression": "in an expression", "diagnosis": "by diagnosis", "operands": "by its operands",
+       "position": "by position", "none": "not found"}
 
 
 def vector_text(v) -> str:
@@ -24,8 +25,8 @@ def mapping_json(c: ShaderCheck) -> list[dict]:
              "how": m.how, "score": round(m.score, 3), **({"as": m.note} if m.note else {})} for m in corr.rows]
 
 
-def values_json(s: StepCheck) -> list[dict]:
-    """The GPU value beside the paper's at the worst pixels of the step's worst probe."""
+def worst_json(s: StepCheck) -> list[dict]:
+    """The GPU value beside the paper's at the worst pixels of the step's worst probe (its worst pixel first)."""
     w = s.worst
     if w is None:
         return []

@@ -1,0 +1,122 @@
+"""Every paper step a student's variable: the one no variable agrees with is the one that computes it.
+
+``correspond`` finds a step's variable by its values (or its name); a step whose value is off
+because an earlier step is off agrees with nothing. After the check, each step still without a
+variable is attributed, in the paper's order, to:
+
+* the diagnosis' variable, for the first failing step ("diagnosis");
+* the variable of the step's width whose assignments read the student's variables of the
+  paper step's own operands, where those are known ("operands"): the operands are what the
+  bundled shader's statement for the step reads (its paper is written from it, step for
+  step, in the same names), e.g. ``n_dot_l = max(dot(normal, light_dir), 0.0)`` reads
+  `normal` and `light_dir`, so the student's ``NdotL = max(dot(N, L), 0.0)`` is it when `N`
+  and `L` are theirs; of several, the one that reads nothing else, then the most alike name;
+* else the one variable of its width that runs between the variables of the paper's steps
+  before and after it ("position").
+
+A variable already another step's is never attributed again, and no attribution is "value".
+"""
+
+from __future__ import annotations
+
+import re
+
+from ..pipeline.shader import Shader
+from .correspond import Correspondence, Frames, Match, _width, candidates
+from .names import similarity
+from .order import run_order
+
+_IDENTIFIER = re.compile(r"[A-Za-z_]\w*")
+
+
+def reads(sh: Shader, name: str) -> set[str]:
+    """The identifiers the statements that assign `name` in `sh` read (`main`'s declaration first)."""
+    data = sh.info.source.encode()
+    out: set[str] = set()
+    for var in sh.info.named(name):
+        if var.storage not in ("local", "out", "global"):
+            continue
+        for site in var.assignments:
+            if site.kind != "entry":
+                out |= set(_IDENTIFIER.findall(data[site.start:site.end].decode(errors="replace")))
+    out.discard(name)
+    return out
+
+
+def operands(own: Shader, step: str, known: set[str]) -> set[str]:
+    """The paper's inputs and steps that the bundled shader's statement for `step` reads."""
+    return reads(own, step) & known
+
+
+def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None,
+              stage: str = "fragment") -> list[Match]:
+    """Give each step of `stage` without a variable the student's variable that computes it (see above).
+
+    Args:
+        corr: the correspondence (its traces still held); its step Matches are updated in place.
+        student, own: the student's shader of that stage and the bundled one.
+        diagnosis: the check's ``Diagnosis`` (its step and variable), or None.
+
+    Returns:
+        The Matches given a variable here, in the paper's order.
+    """
+    view = corr.of_stage(stage)
+    if not view.traces:
+        return []
+    trace = next(iter(view.traces.values()))
+    every = candidates(trace)        # sub-expressions and vec4s' rgb too: a diagnosis may name one
+    lines = {n: line for n, line in every.items() if _IDENTIFIER.fullmatch(n)}
+    names = set(lines) | {m.student for m in corr.inputs if m.student}
+    frames, worked = Frames(view.traces), next(iter(view.worked.values()))
+    steps = [m for m in corr.steps if m.stage == stage]
+    taken = {m.student for m in corr.rows if m.student}
+    rank = {}
+    for (n, _line), i in run_order(trace).items():
+        rank.setdefault(n, i)
+    changed = []
+
+    def give(m: Match, name: str, how: str) -> None:
+        m.student, m.line, m.how, m.score = name, every.get(name, m.line), how, similarity(m.paper, name)
+        taken.add(name)
+        changed.append(m)
+
+    for i, m in enumerate(steps):
+        if m.student is not None or corr.inlined(m.paper, stage):
+            continue
+        if diagnosis is not None and diagnosis.step == m.paper and diagnosis.student in every \
+                and diagnosis.student not in taken:
+            give(m, diagnosis.student, "diagnosis")
+            continue
+        width = worked.runs(m.paper)[-1].value.components
+        free = [n for n in lines if n not in taken and _width(frames, n, view.worked) == width]
+        found = _by_operands(m.paper, corr, student, own, free, names)
+        if found is not None:
+            give(m, found, "operands")
+            continue
+        found = _by_position(steps, i, free, rank)
+        if found is not None:
+            give(m, found, "position")
+    return changed
+
+
+def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, free: list[str],
+                 names: set[str]) -> str | None:
+    """The free variable whose assignments read the student's names for every operand of the paper's step."""
+    mine = {m.paper: m.student for m in corr.rows if m.student and _IDENTIFIER.fullmatch(m.student)}
+    need = operands(own, step, {m.paper for m in corr.rows})
+    if not need or not need <= set(mine):
+        return None
+    want = {mine[p] for p in need}
+    fits = [n for n in free if want <= reads(student, n)]
+    # the one that reads no other variable of the student's first, then the most alike name, then the first run
+    return min(fits, key=lambda n: (len(reads(student, n) & names - want), -similarity(step, n), fits.index(n)),
+               default=None)
+
+
+def _by_position(steps: list[Match], i: int, free: list[str], rank: dict) -> str | None:
+    """The one free variable that runs after the previous placed step's variable and before the next's."""
+    before = [rank[m.student] for m in steps[:i] if m.student in rank]
+    after = [rank[m.student] for m in steps[i + 1:] if m.student in rank]
+    lo, hi = (max(before) if before else -1), (min(after) if after else 1 << 30)
+    between = [n for n in free if n in rank and lo < rank[n] < hi]
+    return between[0] if len(between) == 1 else None
