@@ -30,17 +30,8 @@ _IDENTIFIER = re.compile(r"[A-Za-z_]\w*")
 
 
 def reads(sh: Shader, name: str) -> set[str]:
-    """The identifiers the statements that assign `name` in `sh` read (`main`'s declaration first)."""
-    data = sh.info.source.encode()
-    out: set[str] = set()
-    for var in sh.info.named(name):
-        if var.storage not in ("local", "out", "global"):
-            continue
-        for site in var.assignments:
-            if site.kind != "entry":
-                out |= set(_IDENTIFIER.findall(data[site.start:site.end].decode(errors="replace")))
-    out.discard(name)
-    return out
+    """The identifiers the statements that assign `name` in `sh` read."""
+    return _identifiers(_texts(sh, name)) - {name}
 
 
 def operands(own: Shader, step: str, known: set[str]) -> set[str]:
@@ -88,7 +79,8 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
             give(m, diagnosis.student, "diagnosis")
             continue
         width = worked.runs(m.paper)[-1].value.components
-        free = [n for n in lines if n not in taken and _width(frames, n, view.worked) == width]
+        free = [n for n in every if n not in taken and not n.endswith(".rgb")
+                and _width(frames, n, view.worked) == width]
         found = _by_operands(m.paper, corr, student, own, free, names)
         if found is not None:
             give(m, found, "operands")
@@ -101,16 +93,40 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
 
 def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, free: list[str],
                  names: set[str]) -> str | None:
-    """The free variable whose assignments read the student's names for every operand of the paper's step."""
-    mine = {m.paper: m.student for m in corr.rows if m.student and _IDENTIFIER.fullmatch(m.student)}
+    """The free variable (or sub-expression) that reads the student's names for every operand of the paper's
+    step: a variable's name among the identifiers its assignments read, a sub-expression's text in theirs."""
+    mine = {m.paper: m.student for m in corr.rows if m.student}
     need = operands(own, step, {m.paper for m in corr.rows})
     if not need or not need <= set(mine):
         return None
     want = {mine[p] for p in need}
-    fits = [n for n in free if want <= reads(student, n)]
-    # the one that reads no other variable of the student's first, then the most alike name, then the first run
-    return min(fits, key=lambda n: (len(reads(student, n) & names - want), -similarity(step, n), fits.index(n)),
-               default=None)
+    texts = {n: _texts(student, n) for n in free}
+    fits = [n for n in free if all(_reads(texts[n], w) for w in want)]
+    # the one that reads no other variable of the student's first, then a variable before a sub-expression, the
+    # most alike name, the first
+    return min(fits, key=lambda n: (len(_identifiers(texts[n]) & names - want - {n}), not _IDENTIFIER.fullmatch(n),
+                                    -similarity(step, n), fits.index(n)), default=None)
+
+
+def _texts(sh: Shader, name: str) -> list[str]:
+    """What computes `name`: its assignments' statements (a variable), or its own text (a sub-expression)."""
+    if not _IDENTIFIER.fullmatch(name):
+        return [name]
+    data = sh.info.source.encode()
+    return [data[site.start:site.end].decode(errors="replace") for var in sh.info.named(name)
+            if var.storage in ("local", "out", "global") for site in var.assignments if site.kind != "entry"]
+
+
+def _identifiers(texts: list[str]) -> set[str]:
+    return {w for t in texts for w in _IDENTIFIER.findall(t)}
+
+
+def _reads(texts: list[str], operand: str) -> bool:
+    """Whether the statements read `operand`: a name as an identifier, a sub-expression as its text."""
+    if _IDENTIFIER.fullmatch(operand):
+        return operand in _identifiers(texts)
+    squeeze = "".join(operand.split())
+    return any(squeeze in "".join(t.split()) and "".join(t.split()) != squeeze for t in texts)
 
 
 def _by_position(steps: list[Match], i: int, free: list[str], rank: dict) -> str | None:

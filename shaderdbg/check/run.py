@@ -280,7 +280,7 @@ class Checker:
 
     def _attribute(self, out: ShaderCheck, stages: Stages, name: str, paper, probes, evaluated, label: str) -> None:
         """The steps no variable agrees with, given the student's variable that computes them (``attribute``)
-        and judged as it; the steps then in the order the copy runs them."""
+        and judged as it, where they stand (a step without a variable was placed after the paper's before it)."""
         own = bundled_stages(name)
         for stage in dict.fromkeys(s.stage for s in out.steps):
             for m in attribute(self._corr, _stage_shader(stages, stage), _stage_shader(own, stage), out.diagnosis,
@@ -290,7 +290,6 @@ class Checker:
                     step.student = None if m.student == step.variable else m.student
                     step.line, step.problem, step.results = m.line, None, []
                     self._check_step(stages, name, paper, probes, evaluated, step, label)
-        out.steps.sort(key=student_order(self._corr))
 
     def beside(self, step: StepCheck, probe: str, hit: int | None = None) -> tuple[Captured, papers.Step]:
         """The last checked shader's values of `step` in probe scene `probe` (run `hit` of a loop) and the

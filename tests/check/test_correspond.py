@@ -84,9 +84,9 @@ def test_own_names_all_found_and_the_values_beside_the_paper(gl):
         ("normal", "N", 13), ("light_dir", "L", 14), ("n_dot_l", "NdotL", 15), ("diffuse", "result", 16),
         ("frag_color", "outColor", 17)]
     for s in out["steps"]:
-        (worst, *_) = s["values"]
+        (worst, *_) = s["worst"]
         np.testing.assert_allclose(worst["gpu"], worst["paper"], rtol=1e-6, atol=1e-7)
-    normal = next(s for s in out["steps"] if s["step"] == "normal")["values"][0]
+    normal = next(s for s in out["steps"] if s["step"] == "normal")["worst"][0]
     assert abs(np.linalg.norm(normal["gpu"]) - 1) < 1e-6
 
 
@@ -225,8 +225,8 @@ def test_a_planted_bug_fails_at_its_line_with_its_diagnosis(gl, file, against, s
     steps = [s["step"] for s in out["steps"]]
     assert all(s["verdict"] == "pass" for s in out["steps"][:steps.index(step)])    # the steps before are right
     first = next(s for s in out["steps"] if s["step"] == step)
-    assert first["verdict"] == "fail" and first["values"]
-    worst = first["values"][0]
+    assert first["verdict"] == "fail" and first["worst"]
+    worst = first["worst"][0]
     assert not np.allclose(worst["gpu"], worst["paper"], rtol=1e-4, atol=0)
 
 

@@ -41,7 +41,7 @@ def paper_of(against: str, probe: str):
 def beside_the_paper(out: dict, against: str) -> None:
     """Every step's GPU value at its worst pixel (or vertex) is the paper's, worked here from the probe scene."""
     for s in out["steps"]:
-        for v in s["values"]:
+        for v in s["worst"]:
             worked = paper_of(against, v["probe"])
             if s["stage"] == "vertex":
                 assert v["vertex"] == v["x"] and v["y"] == 0

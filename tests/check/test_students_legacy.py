@@ -105,8 +105,8 @@ def test_glsl_1x_students_pass_with_their_fixed_function_fields_mapped(gl, file,
     assert {p: r for p, r in rows(out).items() if p in expected} == expected
     assert out["verdict"] == "pass" and out["first_failure"] is None
     for s in out["steps"]:          # every step judged on its values: GPU beside paper at its worst pixels
-        assert s["verdict"] == "pass" and s["line"] and s["values"], s["step"]
-        for v in s["values"]:
+        assert s["verdict"] == "pass" and s["line"] and s["worst"], s["step"]
+        for v in s["worst"]:
             assert v["gpu"] == pytest.approx(v["paper"], abs=1e-5)
 
 
@@ -160,7 +160,7 @@ def test_steps_written_inline_are_found_as_expressions_and_judged_there(gl):
     assert found["diffuse"] == ("max(dot(N, normalize(-lightDir)), 0.0) * Ld * Md", 11, "expression", None)
     n_dot_l = steps(out)["n_dot_l"]
     assert n_dot_l["student"] == "max(dot(N, normalize(-lightDir)), 0.0)" and n_dot_l["line"] == 11
-    assert n_dot_l["verdict"] == "pass" and n_dot_l["values"]       # judged on its own values
+    assert n_dot_l["verdict"] == "pass" and n_dot_l["worst"]       # judged on its own values
     assert out["verdict"] == "pass"
     text = " ".join(run("check", path("students/inline_diffuse.frag"), "--against", "diffuse").stdout.split())
     assert "in an expression" in text and "n_dot_l (max(dot(N, normalize(-lightDir)), 0.0))" in text
@@ -172,8 +172,8 @@ def test_an_inline_bug_fails_at_its_line_with_a_diagnosis(gl):
     assert (failure["step"], failure["student"], failure["line"]) == ("n_dot_l", "dot(N, L)", 12)
     assert out["diagnosis"]["kind"] == "unclamped" and "missing max(…, 0.0)" in failure["diagnosis"]
     n_dot_l = steps(out)["n_dot_l"]
-    assert n_dot_l["verdict"] == "fail" and min(v["gpu"][0] for v in n_dot_l["values"]) < 0   # GPU below 0
-    assert all(v["paper"][0] >= 0 for v in n_dot_l["values"])                                 # the paper clamps
+    assert n_dot_l["verdict"] == "fail" and min(v["gpu"][0] for v in n_dot_l["worst"]) < 0   # GPU below 0
+    assert all(v["paper"][0] >= 0 for v in n_dot_l["worst"])                                 # the paper clamps
 
 
 def test_map_names_an_expression_by_line_and_text(gl):

@@ -43,7 +43,7 @@ def test_the_against_view_is_the_checks_json_and_its_arrays(against):
     client, session, path = against
     cli = json.loads(run_cli("check", str(path), "--against", "diffuse", "--json", code=1).stdout)["shaders"][0]
     normal = next(s for s in cli["steps"] if s["step"] == "normal")
-    worst = normal["values"][0]           # the GPU and the paper at the worst pixel of the worst probe
+    worst = normal["worst"][0]           # the GPU and the paper at the worst pixel of the worst probe
     r = _post(client, session, "/api/against", {"variable": "N", "probe": worst["probe"]})
     assert r.status_code == 200, r.text
     doc = r.json()

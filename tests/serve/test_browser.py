@@ -232,7 +232,7 @@ def test_the_paper_beside_the_gpu_sliders_hazards_and_a_lost_worker(student, bro
     browser.find_element(By.CSS_SELECTOR, '#steps tbody tr[data-step="normal"]').click()
     wait.until(lambda d: Select(d.find_element(By.ID, "variable")).first_selected_option.get_attribute("value")
                == "N" and d.find_element(By.ID, "against-caption").text.startswith("normal (yours: N)"))
-    worst = next(s for s in cli["steps"] if s["step"] == "normal")["values"][0]
+    worst = next(s for s in cli["steps"] if s["step"] == "normal")["worst"][0]
     Select(browser.find_element(By.ID, "against-probe")).select_by_value(worst["probe"])
     wait.until(lambda d: f"probe '{worst['probe']}'" in d.find_element(By.ID, "against-caption").text)
     _click_pixel(browser, worst["x"], worst["y"], image="against-gpu")
