@@ -43,7 +43,8 @@ class Match:
         student: the student's name (None: nothing found).
         line: the student's line (its declaration for an input, its last assignment for a step).
         how: "given" (--map), "name", "value" (behaviour), "legacy" (a GLSL 1.x shader's fixed-function
-            field for the input), "expression" (a step inside a statement), or "none".
+            field for the input), "expression" (a step inside a statement), after a failing check "diagnosis",
+            "operands" or "position" (a step no variable agrees with: ``attribute``), or "none".
         score: the names' likeness (``names.similarity``).
         stage: "fragment", or a pair's "vertex" (``pairs``): a step's stage, an input's where the student declares it.
         note: how the paper's value reaches the student's (a legacy field's conversion), if not as it is.

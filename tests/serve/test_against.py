@@ -62,7 +62,9 @@ def test_the_against_view_is_the_checks_json_and_its_arrays(against):
     assert ulps.max() == probe["max_error_ulp"] and step["error_range"] == [0.0, probe["max_error_ulp"]]
     # the paper's name for the step works too, and a variable that is no step says which are
     assert _post(client, session, "/api/against", {"variable": "normal"}).json()["step"]["student"] == "N"
-    other = _post(client, session, "/api/against", {"variable": "result"}).json()
+    downstream = _post(client, session, "/api/against", {"variable": "result"}).json()["step"]     # off after N
+    assert (downstream["variable"], downstream["student"], downstream["line"]) == ("diffuse", "result", 16)
+    other = _post(client, session, "/api/against", {"variable": "vNormal"}).json()
     assert other["step"] is None and "not a step of diffuse's paper" in other["note"]
 
 

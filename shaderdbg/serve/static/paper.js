@@ -120,7 +120,7 @@ function showAgainst(a) {
   $("steps").tBodies[0].replaceChildren(...c.steps.map((s) => {
     const row = el("tr", {}, el("td", { textContent: s.step }), el("td", { textContent: s.student || "—" }),
                    el("td", { textContent: s.line || "—" }),
-                   el("td", { textContent: s.error_ulp === null ? "—" : `${fmt(s.error_ulp)} / ${fmt(s.tolerance_ulp)}` }),
+                   el("td", { textContent: s.max_error === null ? "—" : `${fmt(s.max_error)} / ${fmt(s.tolerance)}` }),
                    el("td", { className: s.passed ? "pass" : "fail", textContent: s.passed ? "pass" : "FAIL" }));
     row.dataset.step = s.step;
     row.dataset.variable = s.student || s.step;
