@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -123,3 +124,16 @@ def test_the_documented_json_keys_and_the_worst_samples_are_the_gpus_and_the_pap
             assert sample["gpu"] == insp.values[y, x].tolist()
             np.testing.assert_allclose(sample["paper"], paper[y, x], rtol=1e-12)
         assert not np.allclose(sample["gpu"], sample["paper"], atol=1e-3)      # the step does fail there
+
+
+def test_the_readmes_json_block_names_every_key_and_no_other(doc):
+    readme = (Path(__file__).parent.parent.parent / "README.md").read_text()
+    block = readme.split("one entry per\nchecked shader:\n\n```\n", 1)[1].split("```", 1)[0]
+    documented = set(re.findall(r'"(\w+)"', block)) - {"pass", "fail", "absolute"}
+
+    def keys(value) -> set[str]:
+        if isinstance(value, dict):
+            return set(value) | {k for v in value.values() for k in keys(v)}
+        return {k for v in value for k in keys(v)} if isinstance(value, list) else set()
+    optional = {"as", "mesh", "vertex"}         # a converted field's, a pair's probe mesh, a vertex step's sample
+    assert documented == keys(doc) | optional
