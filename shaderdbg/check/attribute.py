@@ -109,12 +109,22 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
 
 
 def _texts(sh: Shader, name: str) -> list[str]:
-    """What computes `name`: its assignments' statements (a variable), or its own text (a sub-expression)."""
-    if not _IDENTIFIER.fullmatch(name):
-        return [name]
+    """What computes `name`: its assignments' statements (a variable), or its own text (a sub-expression), and
+    the bodies of the shader's functions they call (a call reads what its function reads)."""
     data = sh.info.source.encode()
-    return [data[site.start:site.end].decode(errors="replace") for var in sh.info.named(name)
-            if var.storage in ("local", "out", "global") for site in var.assignments if site.kind != "entry"]
+    texts = [name] if not _IDENTIFIER.fullmatch(name) else [
+        data[site.start:site.end].decode(errors="replace") for var in sh.info.named(name)
+        if var.storage in ("local", "out", "global") for site in var.assignments if site.kind != "entry"]
+    bodies = {f.name: f.body for f in sh.info.functions if f.name != "main"}
+    called: set[str] = set()
+    todo = list(texts)
+    while todo:
+        for callee in set(_IDENTIFIER.findall(todo.pop())) & set(bodies) - called:
+            called.add(callee)
+            start, end = bodies[callee]
+            todo.append(data[start:end].decode(errors="replace"))
+            texts.append(todo[-1])
+    return texts
 
 
 def _identifiers(texts: list[str]) -> set[str]:
