@@ -43,7 +43,8 @@ class Match:
         student: the student's name (None: nothing found).
         line: the student's line (its declaration for an input, its last assignment for a step).
         how: "given" (--map), "name", "value" (behaviour), "legacy" (a GLSL 1.x shader's fixed-function
-            field for the input), "expression" (a step inside a statement), or "none".
+            field for the input), "expression" (a step inside a statement), after a failing check "diagnosis",
+            "operands" or "position" (a step no variable agrees with: ``attribute``), or "none".
         score: the names' likeness (``names.similarity``).
         stage: "fragment", or a pair's "vertex" (``pairs``): a step's stage, an input's where the student declares it.
         note: how the paper's value reaches the student's (a legacy field's conversion), if not as it is.
@@ -448,8 +449,9 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict)
             how = "expression" if found in inside else "name" if found == step else "value"
             out.append(Match(step, "step", found, lines[found], how, similarity(step, found)))
             continue
+        taken = {m.student for m in out}        # another step's variable is not this one too
         alike = next((n for n in ranked if tier(n, inside) == 0 and similarity(step, n) >= 0.9
-                      and _width(frames, n, worked) == width), None)
+                      and n not in taken and _width(frames, n, worked) == width), None)
         out.append(Match(step, "step", alike, lines.get(alike), "name" if alike else "none",
                          similarity(step, alike) if alike else 0.0))
     return out
