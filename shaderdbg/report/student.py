@@ -115,8 +115,7 @@ def grade_row(submission: str, c: ShaderCheck | None, error: str | None = None) 
                 "score": 0, "max_score": 0, "verdict": "fail", "first_failure": None, "error": error,
                 "tests": [{"name": "compiles", "student": None, "line": None, "passed": False, "output": error}]}
     corr = c.correspondence
-    matched = sum(1 for m in (corr.steps if corr else []) if m.how in ("value", "given", "expression")) if corr \
-        else len(c.steps)
+    matched = sum(1 for m in corr.steps if m.how != "none") if corr else len(c.steps)    # found in the submission
     passed = sum(s.passed for s in c.steps)
     failed = c.first_failure
     first = None

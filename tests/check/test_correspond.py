@@ -256,7 +256,7 @@ def test_grade_a_folder_one_row_per_submission(gl, tmp_path):
     assert (good["verdict"], good["matched"], good["passed"], good["steps"], good["first_failure"]) == (
         "pass", 5, 5, 5, None)
     bad = by["diffuse_no_normalize.frag"]
-    assert bad["verdict"] == "fail" and bad["passed"] == 1 and bad["matched"] == 1      # light_dir only
+    assert bad["verdict"] == "fail" and bad["passed"] == 1 and bad["matched"] == 5      # every step found; light_dir right
     assert (bad["first_failure"]["step"], bad["first_failure"]["line"]) == ("normal", 13)
     assert "missing normalize()" in bad["first_failure"]["diagnosis"]
     assert bad["first_failure"]["kind"] == "normalize"
