@@ -25,6 +25,7 @@ from ..compare.paper.registry import EITHER, RAN, Steps
 from ..pipeline.shader import Shader
 from ..render import tracing
 from ..scene.mesh import role_of, semantic_of
+from . import legacy_inputs, legacy_pairs
 from .correspond import (
     Correspondence,
     Match,
@@ -66,6 +67,9 @@ class PairCorrespondence(Correspondence):
     covered: bool = False
     varyings: tuple = ()
     positions: tuple = ()
+    builtin: dict = field(default_factory=dict)
+    matrices: dict = field(default_factory=dict)
+    unseen: tuple = ()
 
     def inlined(self, step: str, stage: str = "fragment") -> bool:
         """A vertex step no variable holds is inside an expression where the vertex stage's outputs agree with
@@ -73,6 +77,8 @@ class PairCorrespondence(Correspondence):
         them (``covered``), the others where every varying agrees too; a varying never is (it is read)."""
         if stage != "vertex":
             return super().inlined(step, stage)
+        if step in self.unseen:     # a GLSL 1.x stage's one model-view matrix has no world space
+            return True
         if step in self.varyings or not self.covered:
             return False
         outputs = [m for m in self.steps if m.stage == "vertex" and m.paper in self.varyings]
@@ -84,6 +90,18 @@ class PairCorrespondence(Correspondence):
         steps = [m for m in self.steps if m.stage == "vertex"]
         worked = {p: w.of_stage("vertex") for p, w in self.worked.items()}
         return Correspondence(self.against, self.inputs, steps, self.ambiguities, self.vertex_traces, worked)
+
+    def spec(self, spec):
+        """A probe scene in the student's names; a GLSL 1.x stage's built-in matrices worked out from the
+        paper's (``legacy_pairs.scene``), its fixed-function fields routed."""
+        names = {m.paper: m.student for m in self.inputs if m.student and m.paper not in self.routes
+                 and m.paper not in self.builtin}
+        return legacy_pairs.scene(spec, translate(spec, names), self.routes, self.neutral, self.matrices)
+
+    def back(self, spec):
+        names = {m.student: m.paper for m in self.inputs if m.student and m.paper not in self.routes
+                 and m.paper not in self.builtin}
+        return legacy_inputs.unapply(spec, translate(spec, names), self.routes)
 
     def geometry(self, probe: ProbeScene) -> dict:
         geo = probe.geometry()
@@ -146,16 +164,28 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
     for p, s in roles.items():
         if inputs[p].student is None and s not in given_inputs.values():
             inputs[p] = Match(p, "input", s, theirs[s][1], "role", similarity(p, s))
+    builtin, matrices = legacy_pairs.builtins(mine, own.vertex, stages)
+    inputs.update({p: m for p, m in builtin.items() if inputs[p].student is None})
     _by_name(inputs, mine, theirs)
+    routes = legacy_pairs.routes([p for p, m in inputs.items() if m.student is None], mine, stages)
+    for p, r in routes.items():
+        sh = stages.vertex if legacy_pairs.stage_of(r, stages) == "vertex" else stages.fragment
+        inputs[p] = Match(p, "input", r.label, legacy_inputs.line_of(sh, r), "legacy", similarity(p, r.label),
+                          note=r.note)
+    neutral = [f for sh in (stages.vertex, stages.fragment) if sh.legacy is not None
+               for f in legacy_inputs.neutral(routes, sh)]
+    fixed = set(builtin) | set(routes)
     free_paper = [p for p, m in inputs.items() if m.student is None]
     taken = {m.student for m in inputs.values() if m.student}
     tries, ambiguities = _assignments(free_paper, [s for s in theirs if s not in taken], mine, theirs)
     renamed = {p: s for p, s in roles.items() if mine[p][2] == "in"}
     best = None
     for assignment in tries:
-        names = {**{p: m.student for p, m in inputs.items() if m.student}, **assignment}
-        traces, vtraces = _run(inspector, stages, probes, names, renamed)
-        vs = _match_steps(v_steps, vtraces, {p: w.vertex for p, w in worked.items()}, given_v)
+        names = {**{p: m.student for p, m in inputs.items() if m.student and p not in fixed}, **assignment}
+        traces, vtraces = _run(inspector, stages, probes, names, renamed,
+                               lambda paper, spec: legacy_pairs.scene(paper, spec, routes, neutral, matrices))
+        carried = legacy_pairs.varyings(varyings, worked, vtraces) if stages.vertex.legacy is not None else {}
+        vs = _match_steps(v_steps, vtraces, {p: w.vertex for p, w in worked.items()}, {**carried, **given_v})
         fs = _match_steps(f_steps, traces, worked, given_f)
         for m in vs:
             m.stage = "vertex"
@@ -170,25 +200,30 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
     _, chosen, (vs, fs), traces, vtraces, rivals = best
     for p, s in chosen.items():
         inputs[p] = Match(p, "input", s, theirs[s][1], "value", similarity(p, s))
-    in_vertex, theirs_v = interface(own.vertex), interface(stages.vertex)
+    in_vertex, theirs_v = interface(own.vertex), {**interface(stages.vertex), **legacy_inputs.fields(stages.vertex)}
     for m in inputs.values():       # where the student's is declared (its line's stage), else the paper's
         m.stage = "vertex" if (m.student in theirs_v if m.student else m.paper in in_vertex) else "fragment"
-    rows = list(inputs.values()) + _varyings(varyings, vs, stages)
+        if m.paper in routes:
+            m.stage = legacy_pairs.stage_of(routes[m.paper], stages)
+    rows = list(inputs.values()) + legacy_pairs.carried(_varyings(varyings, vs, stages), vs, carried)
+    held = [f"{p} is held at (1, 1, 1, 1): the paper has no input for it, and it multiplies" for p in neutral]
     return PairCorrespondence(against, rows, vs + fs, ambiguities + _rival_text(chosen, rivals), traces, worked,
                               vtraces, renamed, covered(traces, worked), tuple(varyings),
-                              positions(against, probes[0]))
+                              positions(against, probes[0]), builtin, matrices,
+                              legacy_pairs.unseen(against, probes[0], matrices, first) if builtin else (),
+                              routes=routes, neutral=neutral, held=held)
 
 
 def student_pair(target: Target, stages: Stages, renderer) -> bool:
-    """Whether a target is a student's core pair (a copy of either stage), matched here (its traces need
+    """Whether a target is a student's pair (a copy of either stage; GLSL 1.x or core), matched here (its traces need
     storage buffers: on softpipe a pair keeps the bundled names)."""
     copied = target.vert is not None or target.shader != target.name
-    core = stages.vertex is not None and stages.vertex.legacy is None and stages.fragment.legacy is None
-    return copied and core and tracing.has_storage(renderer)
+    return copied and stages.vertex is not None and tracing.has_storage(renderer)
 
 
 def _output(sh: Shader) -> str | None:
-    return next((v.name for v in sh.info.globals if v.storage == "out"), None)
+    name = next((v.name for v in sh.info.globals if v.storage == "out"), None)
+    return sh.legacy.names.get(name, name) if sh.legacy is not None else name
 
 
 def _output_error(traces: dict, worked: dict, step: str, name: str | None) -> float:
@@ -247,15 +282,15 @@ def covered(traces: dict, worked: dict) -> bool:
     return True
 
 
-def _run(inspector, stages: Stages, probes: list[ProbeScene], names: dict, renamed: dict):
+def _run(inspector, stages: Stages, probes: list[ProbeScene], names: dict, renamed: dict, scene_of):
     """Per probe scene, the student's fragment trace (every pixel) and vertex trace (every vertex), inputs
-    renamed by `names`."""
+    renamed by `names` (and a GLSL 1.x stage's built-ins given by `scene_of(paper's spec, renamed spec)`)."""
     traces, vtraces = {}, {}
     # a bundled fragment stage beside a copied vertex stage: the probe scene is given whole, in the copy's names
     # (not over the bundled stage's default scene, in the paper's)
     fragment = dataclasses.replace(stages.fragment, bundled=False)
     for probe in probes:
-        spec = translate(probe.spec, names)
+        spec = scene_of(probe.spec, translate(probe.spec, names))
         vertices = {renamed.get(k, k): v for k, v in probe.vertices.items()}
         scene = dict(set=spec.set, vary=spec.vary, vary_y=spec.vary_y, textures=spec.textures, size=spec.size,
                      vert=stages.vertex, mesh=probe.mesh or "quad", detail=probe.detail, vertices=vertices)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import difflib
 import functools
+import re
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -348,8 +349,9 @@ class Checker:
         trace = self._traces[key]
         sh = _stage_shader(stages, step.stage)
         inside = any(s.kind == "expression" and s.name == step.name for s in trace.plan.sites)
-        name = step.name[:-4] if step.name.endswith(".rgb") else step.name       # a vec4's rgb
-        if not inside and not sh.info.named(sh.legacy.core_path(name) if sh.legacy else name):
+        name = re.sub(r"\.(rgb|xyz|st|xy)$", "", step.name)       # a vec4's rgb (a gl_TexCoord's st)
+        name = re.sub(r"\[\d+\]$", "", sh.legacy.core_path(name) if sh.legacy else name)     # gl_TexCoord[0]
+        if not inside and not sh.info.named(name):
             raise UnknownVariable(step.name, [v.name for v in sh.info.variables])
         values, captured, gtype = trace.frame(step.name, hit)
         if self.timings is not None:

@@ -155,7 +155,7 @@ class Trace:
 
         Args:
             name: a variable (or input, or sub-expression) the trace records; ``v.rgb`` (``v.xyz``): the
-                first three components of a recorded vec4 `v`.
+                first three components of a recorded vec4 `v`; ``v.st`` (``v.xy``) its first two.
             hit: its hit-th assignment at each pixel (1-based); None: the last.
 
         Returns:
@@ -163,10 +163,11 @@ class Trace:
             a vertex trace's are (N, C) and (N,).
         """
         base, _, swizzle = name.rpartition(".")
-        if swizzle in ("rgb", "xyz") and not any(s.name == name for s in self.plan.sites):
+        width = {"rgb": 3, "xyz": 3, "st": 2, "xy": 2}.get(swizzle)
+        if width and not any(s.name == name for s in self.plan.sites):
             values, assigned, gtype = self.frame(base, hit)
             if gtype is not None and gtype.name == "vec4":
-                return values[..., :3], assigned, glsl_type("vec3")
+                return values[..., :width], assigned, glsl_type(f"vec{width}")
             return values[..., :0], assigned, None
         w, h = self.size
         shape = (len(self.pixels),) if self.shader_stage == "vertex" else (h, w)
