@@ -13,6 +13,7 @@ The conversion follows GL's convention, not the student's, so a flipped light st
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 
@@ -23,7 +24,11 @@ from ..scene.spec import SceneSpec, parse_sweep
 from .names import words
 
 #: conversions: paper value -> legacy value, and how the mapping table shows them
-FORMS = {"same": "as it is", "w1": "(xyz, 1)", "neg_w0": "(−xyz, 0)", "st01": "(st, 0, 1)"}
+FORMS = {"same": "as it is", "w1": "(xyz, 1)", "neg_w0": "(−xyz, 0)", "st01": "(st, 0, 1)",
+         "split": "x, y, z one a field", "degrees": "acos, in degrees", "aim": "minus the light's position"}
+#: a point light's attenuation (k_c, k_l, k_q), one fixed-function field a coefficient
+ATTENUATION = ("gl_LightSource.constantAttenuation", "gl_LightSource.linearAttenuation",
+               "gl_LightSource.quadraticAttenuation")
 #: fields a student multiplies by where the paper has no input for them: held at 1, so that the
 #: product is the paper's single colour (GL would give a material diffuse of 0.8)
 NEUTRAL = ("diffuse",)
@@ -47,6 +52,7 @@ class Route:
 
     paths: tuple[str, ...]
     form: str
+    origin: str | None = None       # "aim": the paper input subtracted (the light's position)
 
     @property
     def label(self) -> str:
@@ -56,6 +62,19 @@ class Route:
     @property
     def note(self) -> str | None:
         return None if self.form == "same" else FORMS[self.form]
+
+    def values(self, value, origin=None) -> dict:
+        """Each legacy path's value for a paper value (``convert``'s; a split vector's components one a path,
+        an aimed point minus `origin`)."""
+        if self.form == "split":
+            items = _items(value)
+            return {p: items[i] for i, p in enumerate(self.paths)}
+        if self.form == "aim":
+            there = _items(origin if origin is not None else (0.0, 0.0, 0.0))
+            return {p: ", ".join(repr(a - b) for a, b in zip(_items(value), there)) for p in self.paths}
+        if self.form == "degrees":
+            return {p: math.degrees(math.acos(max(-1.0, min(1.0, _items(value)[0])))) for p in self.paths}
+        return {p: self.convert(value) for p in self.paths}
 
     def convert(self, value):
         """A probe scene's value (a --set string, a number, a list) in the legacy field's form."""
@@ -87,13 +106,22 @@ class Route:
         return self.convert(a), self.convert(b)
 
 
+def _items(value) -> list[float]:
+    if isinstance(value, str):
+        return [float(x) for x in value.strip().strip("()").split(",")]
+    return [float(x) for x in np.ravel(value)]
+
+
 def fields(student) -> dict[str, str]:
-    """The legacy paths a GLSL 1.x shader reads that can stand for a paper input: path -> type."""
+    """The legacy paths a GLSL 1.x shader reads that can stand for a paper input: path -> type (a spot's
+    cosine is read through its cut-off angle, which it derives from)."""
     t = student.legacy
     if t is None:
         return {}
     leaves = t.leaves()
-    return {p: leaves[p] for p in sorted(t.reads()) if p in leaves and _FIELD.match(p)
+    read = sorted(t.reads())
+    read += [p.replace("spotCosCutoff", "spotCutoff") for p in read if p.endswith(".spotCosCutoff")]
+    return {p: leaves[p] for p in sorted(set(read)) if p in leaves and _FIELD.match(p)
             and not p.endswith(("halfVector", "spotCosCutoff"))}     # derived: they follow their sources
 
 
@@ -106,6 +134,16 @@ def _role(paper: str, own: dict) -> list[str]:
         return ["gl_TexCoord"]
     if own[paper][2] == "in" and ptype == "vec4" and w == {"color"}:
         return ["gl_Color"]
+    if "attenuation" in w and ptype == "vec3":
+        return list(ATTENUATION)
+    if "spot" in w:
+        if w & {"target", "direction", "dir"} and ptype == "vec3":
+            return ["gl_LightSource.spotDirection"]
+        if w & {"arc", "cutoff", "cos", "angle"} and ptype == "float":
+            return ["gl_LightSource.spotCutoff"]
+        if "exponent" in w:
+            return ["gl_LightSource.spotExponent"]
+        return []
     if "light" in w:
         if w & {"direction", "position", "dir"} and own[paper][2] == "uniform":
             return ["gl_LightSource.position"]
@@ -130,6 +168,12 @@ def _role(paper: str, own: dict) -> list[str]:
 
 def _form(paper: str, ptype: str, path: str, ltype: str) -> str | None:
     """The conversion from a paper input of `ptype` to a legacy field (None: it cannot be that field)."""
+    if path.endswith("spotCutoff"):
+        return "degrees" if ptype == ltype == "float" else None      # the paper's cosine, GL's angle
+    if path.endswith("spotDirection") and ptype == ltype == "vec3":
+        return "same" if "direction" in words(paper) or "dir" in words(paper) else "aim"
+    if path.endswith("Attenuation") and ptype == "vec3" and ltype == "float":
+        return "split"
     if ptype == ltype:
         return "same"
     if ptype == "vec3" and ltype == "vec4":
@@ -169,11 +213,20 @@ def by_role(papers: list[str], own: dict, student) -> dict[str, Route]:
         if not paths:
             continue
         forms = {_form(paper, own[paper][0], p, read[p]) for p in paths}
-        if len(forms) != 1 or None in forms:
+        if len(forms) != 1 or None in forms or (forms == {"split"} and len(paths) != 3):
             continue
-        out[paper] = Route(tuple(paths), forms.pop())
+        form = forms.pop()
+        origin = _origin(own) if form == "aim" else None
+        if form == "aim" and origin is None:
+            continue
+        out[paper] = Route(tuple(paths), form, origin)
         taken |= set(paths)
     return out
+
+
+def _origin(own: dict) -> str | None:
+    """The paper's light position, which an aimed spot's target is taken from."""
+    return next((p for p in own if own[p][0] == "vec3" and {"light", "position"} <= set(words(p))), None)
 
 
 def candidates(paper: str, own: dict, student, taken: set[str]) -> list[Route]:
@@ -224,10 +277,12 @@ def apply(paper_spec: SceneSpec, spec: SceneSpec, routes: dict[str, Route], held
     for paper, route in routes.items():
         for table, theirs in ((paper_spec.set, out.set), (paper_spec.vary, out.vary),
                               (paper_spec.vary_y, out.vary_y)):
-            if paper in table:
-                value = route.convert(table[paper]) if table is paper_spec.set else route.sweep(table[paper])
-                for path in route.paths:
-                    theirs[path] = value
+            if paper in table and table is paper_spec.set:
+                theirs.update(route.values(table[paper], paper_spec.set.get(route.origin)))
+            elif paper in table:
+                a, b = parse_sweep(route.label, table[paper])
+                start, end = route.values(a), route.values(b)
+                theirs.update({path: (start[path], end[path]) for path in route.paths})
     for path in held:
         out.set.setdefault(path, "1, 1, 1, 1")
     return out
@@ -237,6 +292,9 @@ def unapply(spec: SceneSpec, out: SceneSpec, routes: dict[str, Route]) -> SceneS
     """`out` (`spec`, a scene in the student's names, renamed for its own inputs) with each routed paper input
     read back from its legacy field in `spec` (the inverse of ``apply``)."""
     for paper, route in routes.items():
+        if route.form in ("split", "aim", "degrees"):
+            _unapply_worked(spec, out, paper, route, routes)
+            continue
         for table, theirs in ((spec.set, out.set), (spec.vary, out.vary), (spec.vary_y, out.vary_y)):
             if route.paths[0] in table:
                 value = table[route.paths[0]]
@@ -246,6 +304,20 @@ def unapply(spec: SceneSpec, out: SceneSpec, routes: dict[str, Route]) -> SceneS
                     a, b = parse_sweep(route.label, value)
                     theirs[paper] = (route.invert(a), route.invert(b))
     return out
+
+
+def _unapply_worked(spec: SceneSpec, out: SceneSpec, paper: str, route: Route, routes: dict) -> None:
+    """A split, aimed or angled field's value read back as the paper's (held values only)."""
+    if not all(p in spec.set for p in route.paths):
+        return
+    if route.form == "split":
+        out.set[paper] = ", ".join(repr(_items(spec.set[p])[0]) for p in route.paths)
+    elif route.form == "degrees":
+        out.set[paper] = math.cos(math.radians(_items(spec.set[route.paths[0]])[0]))
+    else:
+        light = next((r for r in routes.values() if r.paths[0].endswith(".position")), None)
+        there = _items(light.invert(spec.set[light.paths[0]])) if light and light.paths[0] in spec.set else [0.0] * 3
+        out.set[paper] = ", ".join(repr(a + b) for a, b in zip(_items(spec.set[route.paths[0]]), there))
 
 
 def neutral(routes: dict[str, Route], student) -> list[str]:

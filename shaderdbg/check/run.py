@@ -405,8 +405,7 @@ def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, sh: Shader) ->
             n=3, cutoff=0.4)
         alike = f" (did you mean {', '.join(matches)}?)" if matches else ""
         return (f"{name}'s probe scene '{probe.name}' gives `{e.name}`, which {shown} does not declare{alike}; "
-                f"only a core copy (a fragment shader, or a pair where GL has storage buffers) or a GLSL 1.x "
-                f"fragment shader is matched by other names (a GLSL 1.x pair keeps the bundled shader's)")
+                f"only a fragment shader, or a pair where GL has storage buffers, is matched by other names")
     return f"cannot be captured in {shown}: {e.message}"
 
 

@@ -186,16 +186,21 @@ def test_map_names_an_expression_by_line_and_text(gl):
     assert "line 11" in line and "has no sub-expression 'dot(N, L)'" in line and "normalize(-lightDir)" in line
 
 
-def test_a_legacy_pairs_missing_probe_input_is_hinted_by_a_name_set_takes(gl):
-    """A GLSL 1.x pair keeps the bundled names; the input it lacks is hinted by a legacy path --set accepts
-    (gl_ModelViewMatrix), not by its translated name."""
+def test_the_handouts_bump_pair_against_bump_directional_diverges_where_it_lights_a_point(gl):
+    """Matched as a pair: the paper's direction of travel reaches gl_LightSource[0].position as (−xyz, 0); the
+    handout's vertex stage subtracts the vertex from it (a point light), so its tangent frame agrees and its
+    light vector does not."""
     (out,) = json.loads(run("check", path("legacy/bump_map.vert"), path("legacy/bump_map.frag"), "--against",
                             "bump_directional", "--json", code=1).stdout)["shaders"]
-    problem = out["first_failure"]["problem"]
-    assert "gives `u_model`" in problem and "(did you mean gl_ModelViewMatrix?)" in problem
-    assert "sdbg_" not in problem
+    mapping = {(m["stage"], m["paper"]): (m["student"], m["how"], m.get("as")) for m in out["mapping"]}
+    assert mapping[("vertex", "u_light_direction")] == ("gl_LightSource[0].position", "legacy", "(−xyz, 0)")
+    assert mapping[("vertex", "u_model")][:2] == ("gl_ModelViewMatrix", "role")
+    verdicts = {(s["stage"], s["step"]): s["verdict"] for s in out["steps"]}
+    assert verdicts[("vertex", "tangent")] == verdicts[("vertex", "bitangent")] == "pass"
+    assert verdicts[("vertex", "to_light")] == verdicts[("vertex", "v_light_dir")] == "fail"
+    assert "sdbg_" not in json.dumps(out)
     run("inspect", "gl_Position", "--vert", path("legacy/bump_map.vert"), "--mesh", "triangle",
-        "--set", "gl_ModelViewMatrix=1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1")     # the name offered is one --set takes
+        "--set", "gl_ModelViewMatrix=1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1")     # the field shown is one --set takes
 
 
 def test_the_handouts_lighting_sums_vec4_colours_so_its_alpha_is_three(gl):
