@@ -21,6 +21,7 @@ from ..compare import paper as papers
 from . import fits
 from .correspond import Frames, candidates
 from .inline import expressions_of, tier
+from .legacy_pairs import variable_of
 from .names import NAME_MATCH, similarity
 
 #: bundled papers that compute the same scene another way: a student's step may follow the other
@@ -152,7 +153,7 @@ def diagnose(check, corr) -> Diagnosis | None:
     frames = Frames(corr.traces)
     lines = candidates(next(iter(corr.traces.values())))
     own = failed.name if failed.name in lines else None
-    placed = {m.student for m in corr.steps if m.how in ("value", "given", "expression")}     # right there
+    placed = {variable_of(m.student) for m in corr.steps if m.how in ("value", "given", "expression")}  # right there
     order = {n: i for i, n in enumerate(lines)}
     inside = expressions_of(next(iter(corr.traces.values())))      # sub-expressions: after the variables
     ranked = ([own] if own else []) + sorted((n for n in lines if n != own and n not in placed),

@@ -25,7 +25,7 @@ from ..compare import paper as papers
 from ..scene.mesh import role_of, semantic_of
 from ..scene.spec import SceneSpec
 from . import legacy_inputs
-from .correspond import Match, candidates
+from .correspond import Frames, Match, _width, agrees, candidates
 from .legacy_inputs import Route
 from .names import similarity, words
 from .targets import paper_inputs
@@ -146,6 +146,33 @@ def carried(rows: list[Match], vertex_steps: list[Match], builtin: dict[str, Bui
         out.append(Match(row.paper, "varying", root, b.line, "legacy", similarity(row.paper, root),
                          note=f"its .{part}" if part else None))
     return out
+
+
+def variable_of(name: str | None) -> str | None:
+    """The variable a step's name reads: ``vec4(p, 1.0)``'s `p` (``points``), else the name."""
+    point = re.fullmatch(r"vec4\((\w+), 1\.0\)", name or "")
+    return point.group(1) if point else name
+
+
+def points(steps: list[Match], vtraces: dict, worked: dict) -> None:
+    """A paper vertex step that is a point (a vec4 whose w is 1 at every vertex) that no variable holds, held
+    by a student's vec3 as its xyz (GL 2.1's ``vec3(gl_ModelViewMatrix * gl_Vertex)``): judged as
+    ``vec4(p, 1.0)``, found by value."""
+    frames = Frames(vtraces)
+    lines = candidates(next(iter(vtraces.values())).trace)
+    placed = {m.student for m in steps if m.student}
+    for m in steps:
+        if m.how != "none":
+            continue
+        runs = [w.runs(m.paper)[-1].value for w in worked.values()]
+        if runs[0].components != 4 or not all(np.all(np.asarray(r.value)[..., 3] == 1.0) for r in runs):
+            continue
+        for n in lines:
+            name = f"vec4({n}, 1.0)"
+            if n not in placed and _width(frames, n, worked) == 3 and agrees(frames, name, m.paper, worked):
+                m.student, m.line, m.how, m.score = name, lines[n], "value", similarity(m.paper, n)
+                placed.add(n)
+                break
 
 
 def unseen(against: str, probe, roles: dict[str, str], worked) -> tuple[str, ...]:

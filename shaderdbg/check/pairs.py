@@ -187,6 +187,8 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
         carried = legacy_pairs.varyings(varyings, worked, vtraces) if stages.vertex.legacy is not None else {}
         vs = _match_steps(v_steps, vtraces, {p: w.vertex for p, w in worked.items()}, {**carried, **given_v})
         fs = _match_steps(f_steps, traces, worked, given_f)
+        if stages.vertex.legacy is not None:
+            legacy_pairs.points(vs, vtraces, {p: w.vertex for p, w in worked.items()})
         for m in vs:
             m.stage = "vertex"
         score = sum(m.how in ("value", "given") for m in vs + fs)

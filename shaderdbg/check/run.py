@@ -349,7 +349,7 @@ class Checker:
         trace = self._traces[key]
         sh = _stage_shader(stages, step.stage)
         inside = any(s.kind == "expression" and s.name == step.name for s in trace.plan.sites)
-        name = re.sub(r"\.(rgb|xyz|st|xy)$", "", step.name)       # a vec4's rgb (a gl_TexCoord's st)
+        name = re.sub(r"\.(rgb|xyz|st|xy)$|^vec4\((\w+), 1\.0\)$", r"\2", step.name)  # a vec4's rgb, a vec3 point
         name = re.sub(r"\[\d+\]$", "", sh.legacy.core_path(name) if sh.legacy else name)     # gl_TexCoord[0]
         if not inside and not sh.info.named(name):
             raise UnknownVariable(step.name, [v.name for v in sh.info.variables])

@@ -10,6 +10,7 @@
 from __future__ import annotations
 
 import functools
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -155,13 +156,20 @@ class Trace:
 
         Args:
             name: a variable (or input, or sub-expression) the trace records; ``v.rgb`` (``v.xyz``): the
-                first three components of a recorded vec4 `v`; ``v.st`` (``v.xy``) its first two.
+                first three components of a recorded vec4 `v`; ``v.st`` (``v.xy``) its first two;
+                ``vec4(p, 1.0)``: a recorded vec3 `p` as a point.
             hit: its hit-th assignment at each pixel (1-based); None: the last.
 
         Returns:
             (values (H, W, C) — NaN where a float was not assigned —, assigned (H, W), type);
             a vertex trace's are (N, C) and (N,).
         """
+        point = re.fullmatch(r"vec4\((\w+), 1\.0\)", name)
+        if point and not any(s.name == name for s in self.plan.sites):      # a vec3 point's (xyz, 1)
+            values, assigned, gtype = self.frame(point.group(1), hit)
+            if gtype is not None and gtype.name == "vec3":
+                return np.concatenate([values, np.ones(values.shape[:-1] + (1,))], -1), assigned, glsl_type("vec4")
+            return values[..., :0], assigned, None
         base, _, swizzle = name.rpartition(".")
         width = {"rgb": 3, "xyz": 3, "st": 2, "xy": 2}.get(swizzle)
         if width and not any(s.name == name for s in self.plan.sites):

@@ -48,8 +48,8 @@ def test_a_flipped_view_direction_fails_at_its_line_in_the_vertex_stage(gl):
 
 def test_the_handouts_bump_pair_against_bump_point_agrees_up_to_its_missing_eye_vector(gl):
     """The handout's pair lights a point light in tangent space (bump_point's, component by component): its
-    attributes, matrices, light and colour are GL's, its tangent-space light direction and expanded normal agree
-    with the paper; it has no eye direction (no specular) and keeps its eye position as a vec3."""
+    attributes, matrices, light and colour are GL's, its eye position (a vec3), tangent-space light direction and
+    expanded normal agree with the paper; it has no eye direction (no specular): it fails first at `to_eye`."""
     out = checked([str(LEGACY / "bump_map.vert"), str(LEGACY / "bump_map.frag")], "bump_point", code=1)
     r = rows(out)
     assert r[("vertex", "input", "a_tangent")] == ("tangent", "role")
@@ -65,8 +65,11 @@ def test_the_handouts_bump_pair_against_bump_point_agrees_up_to_its_missing_eye_
                               ("vertex", "v_light_dir", "LightDir"), ("vertex", "v_uv", "gl_TexCoord[0].st"),
                               ("fragment", "bump_normal", "BumpNorm"), ("fragment", "light_vec", "lVec")):
         assert verdicts[(stage, step)] == (name, "pass")
-    assert verdicts[("vertex", "v_eye_dir")] == (None, "fail")
-    assert out["first_failure"]["stage"] == "vertex" and out["first_failure"]["step"] == "eye_position"
+    # its eye position is a vec3, the paper's a point (w = 1)
+    assert verdicts[("vertex", "eye_position")] == ("vec4(vVertex, 1.0)", "pass")
+    assert verdicts[("vertex", "v_eye_dir")] == verdicts[("vertex", "to_eye")] == (None, "fail")
+    failure = out["first_failure"]
+    assert (failure["stage"], failure["step"], failure["student"]) == ("vertex", "to_eye", None)
     # the steps that agree, beside the paper at their worst vertex or pixel (the texel's is within a texel's
     # filtering, its budget: not compared here)
     agreed = dict(out, steps=[s for s in out["steps"] if s["verdict"] == "pass"
