@@ -106,6 +106,25 @@ def routes(free: list[str], mine: dict, stages) -> dict[str, Route]:
     return out
 
 
+def given(pairs: tuple, mine: dict, stages) -> tuple[dict[str, Route], tuple]:
+    """The --map pairs that give a paper input a fixed-function field (``gl_…``) of either GLSL 1.x stage (the
+    stage that reads it), as routes; the others as they were.
+
+    Raises:
+        UsageError: a field neither stage reads, or that cannot hold the paper's type (``legacy_inputs.given``).
+    """
+    legacy = [sh for sh in (stages.vertex, stages.fragment) if sh.legacy is not None]
+    out, rest = {}, []
+    for paper, text in pairs:
+        if paper in mine and text.strip().startswith("gl_") and legacy:
+            paths = [p.strip() for p in text.split(",")]
+            reads = [sh for sh in legacy if all(p in legacy_inputs.fields(sh) for p in paths)]
+            out[paper] = legacy_inputs.given(paper, text, mine, (reads or legacy)[0])
+        else:
+            rest.append((paper, text))
+    return out, tuple(rest)
+
+
 def stage_of(route: Route, stages) -> str:
     """Where a route's field is read: the vertex stage's fields first."""
     return "vertex" if stages.vertex.legacy is not None and route.paths[0] in legacy_inputs.fields(stages.vertex) \

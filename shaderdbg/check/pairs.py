@@ -154,6 +154,7 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
     v_steps, f_steps = list(first.vertex.steps), list(first.steps)
     v_given = tuple((p, s) for p, s in given if p in v_steps and p not in mine)
     f_given = tuple((p, s) for p, s in given if (p, s) not in v_given)
+    given_routes, f_given = legacy_pairs.given(f_given, mine, stages)
     both = dataclasses.replace(stages.fragment, name=f"{stages.vertex.name} + {stages.fragment.name}")
     given_inputs, given_f = _given(f_given, mine, theirs, f_steps, both, against)
     given_v = _given(v_given, {}, {}, v_steps, stages.vertex, against)[1] if v_given else {}
@@ -167,11 +168,12 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
     builtin, matrices = legacy_pairs.builtins(mine, own.vertex, stages)
     inputs.update({p: m for p, m in builtin.items() if inputs[p].student is None})
     _by_name(inputs, mine, theirs)
-    routes = legacy_pairs.routes([p for p, m in inputs.items() if m.student is None], mine, stages)
+    free = [p for p, m in inputs.items() if m.student is None and p not in given_routes]
+    routes = {**given_routes, **legacy_pairs.routes(free, mine, stages)}
     for p, r in routes.items():
         sh = stages.vertex if legacy_pairs.stage_of(r, stages) == "vertex" else stages.fragment
-        inputs[p] = Match(p, "input", r.label, legacy_inputs.line_of(sh, r), "legacy", similarity(p, r.label),
-                          note=r.note)
+        inputs[p] = Match(p, "input", r.label, legacy_inputs.line_of(sh, r), "given" if p in given_routes else
+                          "legacy", similarity(p, r.label), note=r.note)
     neutral = [f for sh in (stages.vertex, stages.fragment) if sh.legacy is not None
                for f in legacy_inputs.neutral(routes, sh)]
     fixed = set(builtin) | set(routes)

@@ -3,15 +3,25 @@ fixed-function state of both stages as the paper's inputs, built-in varyings; th
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
 
 from shaderdbg.check.legacy_inputs import ATTENUATION, Route, apply, unapply
 from shaderdbg.scene.spec import SceneSpec
-from tests.check.test_pairs import beside_the_paper, checked, rows
+from tests.check.test_pairs import STUDENTS, beside_the_paper, rows
+from tests.conftest import run_cli as run
 
 LEGACY = Path(__file__).parent.parent / "shaders" / "legacy"
+
+
+def checked(paths: list[str], against: str, *extra: str, code: int = 0) -> dict:
+    (out,) = json.loads(run("check", *(p if "/" in p else str(STUDENTS / p) for p in paths), "--against", against,
+                            "--json", *extra, code=code).stdout)["shaders"]
+    return out
+
+
 ATTENUATION_PATHS = tuple(p.replace("gl_LightSource.", "gl_LightSource[0].") for p in ATTENUATION)
 
 
@@ -44,6 +54,17 @@ def test_a_flipped_view_direction_fails_at_its_line_in_the_vertex_stage(gl):
     failure = out["first_failure"]
     assert (failure["step"], failure["student"], failure["stage"], failure["line"]) == ("view_dir", "V", "vertex", 9)
     assert "negation" in failure["diagnosis"] and "flipped direction" in failure["diagnosis"]
+
+
+def test_map_gives_a_pair_a_field_its_vertex_stage_reads_and_refuses_one_neither_stage_reads(gl):
+    out = checked(["legacy_gouraud.vert", "legacy_gouraud.frag"], "gouraud", "--map",
+                  "u_light_position=gl_LightSource[0].position")
+    assert out["verdict"] == "pass"
+    assert rows(out)[("vertex", "input", "u_light_position")] == ("gl_LightSource[0].position", "given")
+    bad = run("check", *(str(STUDENTS / f) for f in ("legacy_gouraud.vert", "legacy_gouraud.frag")), "--against",
+              "gouraud", "--map", "u_light_position=gl_LightSource[0].spotDirection", code=2)
+    (line,) = bad.stderr.strip().splitlines()
+    assert line.startswith("error: ") and "does not read gl_LightSource[0].spotDirection" in line
 
 
 def test_the_handouts_bump_pair_against_bump_point_agrees_up_to_its_missing_eye_vector(gl):
