@@ -44,7 +44,7 @@ def test_a_glsl1_gouraud_pair_with_its_own_names_passes_with_both_stages_mapped(
     assert r[("vertex", "step", "v_color")] == ("shade", "value")
     # GL 2.1 has no world space: the paper's world position is no step of the copy's
     assert r[("vertex", "step", "world_position")] == (None, "none")
-    vertex = [s for s in out["steps"] if s["stage"] == "vertex" and s["values"]]
+    vertex = [s for s in out["steps"] if s["stage"] == "vertex" and s["worst"]]
     assert {s["step"] for s in vertex} >= {"eye_position", "normal", "light_dir", "specular", "v_color"}
     beside_the_paper(out, "gouraud")
 
@@ -136,7 +136,7 @@ def test_glsl_1x_point_and_spot_lights_pass_with_gl_2_1s_fields_mapped(gl, file,
     found = {m["paper"]: (m["student"], m["how"], m.get("as")) for m in out["mapping"]}
     assert {p: r for p, r in found.items() if p in expected} == expected
     for s in out["steps"]:
-        for v in s["values"]:
+        for v in s["worst"]:
             assert v["gpu"] == pytest.approx(v["paper"], abs=1e-5)
 
 
