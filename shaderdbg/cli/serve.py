@@ -80,5 +80,7 @@ def serve(shader, vert, scene_file, against, port, host, no_open, timeout, rende
     app = served.create_app(session, renderer=renderer, timeout=timeout)
     if not no_open:
         threading.Timer(0.5, webbrowser.open, (url,)).start()
-    server = uvicorn.Server(uvicorn.Config(app, log_level="warning", ws="websockets", lifespan="on"))
+    # the websockets package's sans-I/O protocol where this uvicorn has it (its older one warns it is deprecated)
+    ws = "websockets-sansio" if "websockets-sansio" in uvicorn.config.WS_PROTOCOLS else "websockets"
+    server = uvicorn.Server(uvicorn.Config(app, log_level="warning", ws=ws, lifespan="on"))
     server.run(sockets=[sock])

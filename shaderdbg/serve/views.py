@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import resources as shipped
 from ..errors import CompileError, ShaderDbgError
+from ..legacy.builtins import PREFIX
 from ..pipeline.inspector import Inspector
 from ..pipeline.shader import load
 from ..report import data as report
@@ -72,16 +73,26 @@ def session(inspector: Inspector, *, shader: str, vert: str | None = None, scene
         kind = "texture" if v.type.startswith(("sampler", "isampler", "usampler")) else \
             {"in": "input", "uniform": "uniform"}[v.storage]
         for path, gtype in _paths(sh.info, v, spec) if kind != "texture" else [(v.name, None)]:
-            held = spec.textures.get(path) if kind == "texture" else spec.set.get(path)
-            entry = {"name": path, "kind": kind, "type": gtype.name if gtype else v.full_type,
-                     "value": "" if held is None else _text(held),
-                     "vary": _range_text(spec.vary.get(path)), "vary_y": _range_text(spec.vary_y.get(path))}
-            if gtype is not None and gtype.kind in ("float", "int", "uint") and not gtype.is_matrix:
-                entry["slider"] = _slider(gtype, known.get(path, []))
-            inputs.append(entry)
+            inputs.append(_input(path, kind, gtype, v.full_type, spec, known.get(path, [])))
+    for row in sh.legacy.rows() if sh.legacy else []:    # a GLSL 1.x shader's fixed-function fields it reads
+        if row["kind"] in ("legacy uniform", "legacy input") and row["value"].startswith("default "):
+            default = [float(x) for x in row["value"][len("default "):].split(",")]
+            inputs.append(_input(row["name"], row["kind"].split()[1], glsl_type(row["type"]), row["type"], spec,
+                                 known.get(row["name"], []) + default))
     return {"shader": sh.name, "source": sh.source, "variables": report.vars_rows(sh.info, sh.legacy),
             "inputs": inputs, "outputs": _outputs(sh), "size": list(spec.size), "vert": vert, "scene": scene,
             "against": against, "colour_bar": png_data_url(colour_bar())}
+
+
+def _input(path: str, kind: str, gtype, declared: str, spec, known: list) -> dict:
+    """One field of the page's inputs: its held value or sweeps, and a slider's range for a number."""
+    held = spec.textures.get(path) if kind == "texture" else spec.set.get(path)
+    entry = {"name": path, "kind": kind, "type": gtype.name if gtype else declared,
+             "value": "" if held is None else _text(held),
+             "vary": _range_text(spec.vary.get(path)), "vary_y": _range_text(spec.vary_y.get(path))}
+    if gtype is not None and gtype.kind in ("float", "int", "uint") and not gtype.is_matrix:
+        entry["slider"] = _slider(gtype, known)
+    return entry
 
 
 def _paths(info, v, spec) -> list:
@@ -145,7 +156,10 @@ def _slider(gtype, numbers: list[float]) -> dict:
 
 
 def _outputs(sh) -> list[str]:
+    """The shader's outputs by the names it writes: a GLSL 1.x shader's gl_FragColor, not its translation's."""
     outs = [v.name for v in sh.info.globals if v.storage == "out"]
+    if sh.legacy is not None:
+        outs = [n[len(PREFIX):] if n.startswith(PREFIX + "gl_") else n for n in outs]
     return outs or (["gl_FragColor"] if sh.legacy is not None else [])
 
 

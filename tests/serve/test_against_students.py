@@ -49,3 +49,37 @@ def test_an_inline_steps_page_scene_is_captured_after_its_line(session_of):
     step = doc["step"]
     assert (step["variable"], step["line"]) == ("n_dot_l", 11)
     assert step["verdict"]["passed"] and step["verdict"]["compared"] == 256
+
+
+def test_a_legacy_students_page_offers_its_fixed_function_fields_and_its_gl_fragcolor(gl):
+    """The inputs a GLSL 1.x shader reads from GL's state are the page's fields, by the paths --set takes (a
+    slider each, its range holding GL's default); the frame's colour is gl_FragColor, as written; a field set
+    on the page moves the value as `inspect --set` does."""
+    import base64
+
+    import numpy as np
+    from starlette.testclient import TestClient
+
+    from shaderdbg.serve.app import create_app, new_session
+
+    path = str(STUDENTS / "legacy_diffuse_flipped.frag")
+    session = new_session(path)
+    with TestClient(create_app(session, watch=False)) as client:
+        doc = client.get("/api/session", params={"token": session.token}).json()
+        fields = {i["name"]: i for i in doc["inputs"]}
+        assert doc["outputs"] == ["gl_FragColor"]
+        light = fields["gl_LightSource[0].position"]
+        assert (light["kind"], light["type"], light["slider"]["components"]) == ("uniform", "vec4", 4)
+        assert light["slider"]["min"] <= 0 and light["slider"]["max"] >= 1       # GL's default (0, 0, 1, 0)
+        assert {"gl_FrontMaterial.diffuse", "gl_LightSource[0].diffuse"} <= set(fields)
+        scene = {"set": {"gl_LightSource[0].position": "0, 0, -1, 0"}, "vary": {"normal": "-1, 0, 1 : 1, 0, 1"},
+                 "size": "16x16"}
+        r = client.post("/api/frame", params={"token": session.token},
+                        json={**scene, "variable": "lambert", "colour": "gl_FragColor"})
+    assert r.status_code == 200, r.text
+    frame = r.json()
+    assert frame["colour_variable"] == "gl_FragColor" and frame["colour"].startswith("data:image/png")
+    values = np.frombuffer(base64.b64decode(frame["values"]), np.float32).reshape(16, 16, 1)
+    want = gl.inspect(path, "lambert", set=scene["set"], vary=scene["vary"], size="16x16").values
+    np.testing.assert_array_equal(values, want)
+    assert values.max() > 0.5       # the light moved to (0, 0, -1): the flipped shader now lights the surface
