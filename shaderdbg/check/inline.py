@@ -36,6 +36,9 @@ def expression_at(student: Shader, given: str, paper: str) -> Expression:
     for e in found:
         if "".join(shown(student, e).split()) == squeeze:
             return dataclasses.replace(e, text=shown(student, e))
+    lines = student.source.count("\n") + 1
+    if not 1 <= int(line) <= lines:
+        raise UsageError(f"--map {paper}={given}: {student.name} has lines 1 to {lines}, not {line}.")
     there = "; ".join(shown(student, e) for e in found) or "none"
     raise UsageError(f"--map {paper}={given}: line {line} of {student.name} has no sub-expression "
                      f"'{text.strip()}' (its sub-expressions: {there}).")

@@ -184,6 +184,8 @@ def test_map_names_an_expression_by_line_and_text(gl):
               code=2)
     (line,) = bad.stderr.strip().splitlines()
     assert "line 11" in line and "has no sub-expression 'dot(N, L)'" in line and "normalize(-lightDir)" in line
+    past = run("check", path("students/inline_diffuse.frag"), "--against", "diffuse", "--map", "n_dot_l=99:x", code=2)
+    assert past.stderr.strip().endswith("inline_diffuse.frag has lines 1 to 13, not 99.")
 
 
 def test_the_handouts_bump_pair_against_bump_directional_diverges_where_it_lights_a_point(gl):
