@@ -24,8 +24,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import UsageError
+from .correspond import interface
 from .run import named_steps
-from .targets import bundled_scene_file, paper_name
+from .targets import bundled_scene_file, bundled_stages, paper_name
 
 _TOP = ("part", "time_limit", "total")
 _PART = ("against", "file", "map", "name", "steps", "vert")
@@ -88,20 +89,27 @@ def against(name: str, maps: tuple = ()) -> Rubric:
     in a student's folder its vertex stage, where NAME is a pair).
 
     Raises:
-        UsageError: a name without a paper.
+        UsageError: a name without a paper, or a --map naming something the paper does not have.
     """
     paper_name(name, None)
+    names = [*_inputs(name), *_steps(name)]
+    for paper_side, _ in maps:
+        if paper_side not in names:
+            raise UsageError(f"--map {paper_side}=…: {name}'s paper has no input or step '{paper_side}' (its inputs "
+                             f"and steps: {', '.join(names)}).")
     pair = bundled_scene_file(name).vert is not None
     return Rubric((Part(name, name, "*.frag", "*.vert" if pair else None, tuple(maps),
                         tuple((s, 1) for s in _steps(name)), vert_optional=pair),))
 
 
 def load_rubric(path: str, maps: tuple = ()) -> Rubric:
-    """Read and check a rubric file; `maps` (``--map``) are given to every part, over its own ``map``.
+    """Read and check a rubric file; `maps` (``--map``) are given to each part whose paper has the name, over
+    its own ``map``.
 
     Raises:
         UsageError: unreadable, not TOML, an unknown key, a paper or step that does not exist, points below 0,
-            a time limit or total that is not a positive number — in one line naming the key.
+            a time limit or total that is not a positive number, a map naming what no paper has — in one line
+            naming the key.
     """
     where = Path(path).name
     try:
@@ -117,6 +125,10 @@ def load_rubric(path: str, maps: tuple = ()) -> Rubric:
     if not isinstance(parts, list) or not parts or not all(isinstance(p, dict) for p in parts):
         raise UsageError(f"{where}: give at least one [[part]] table (with against = \"NAME\" and file = \"…\").")
     out = [_part(p, f"{where}: [[part]] {i + 1}", dict(maps)) for i, p in enumerate(parts)]
+    for paper_side, _ in maps:
+        if not any(paper_side in dict(p.map) for p in out):
+            raise UsageError(f"--map {paper_side}=…: no part's paper ({', '.join(p.against for p in out)}) has an "
+                             f"input or step '{paper_side}'.")
     names = [p.name for p in out]
     for n in names:
         if names.count(n) > 1:
@@ -142,6 +154,12 @@ def _part(table: dict, where: str, maps: dict) -> Part:
     if not isinstance(given, dict) or not all(isinstance(v, str) for v in given.values()):
         raise UsageError(f"{where}: map must be a table of PAPER = \"STUDENT\" names.")
     steps = _steps(paper)
+    names = [*_inputs(paper), *steps]
+    for name in given:
+        if name not in names:
+            raise UsageError(f"{where}: map.{name}: {paper}'s paper has no input or step '{name}' (its inputs "
+                             f"and steps: {', '.join(names)}).")
+    maps = {k: v for k, v in maps.items() if k in names}      # --map: given to the parts whose paper has the name
     listed = table.get("steps")
     if listed is None:
         points = tuple((s, 1) for s in steps)
@@ -161,6 +179,12 @@ def _part(table: dict, where: str, maps: dict) -> Part:
 
 def _steps(paper: str) -> list[str]:
     return [s.variable for s in named_steps(paper)]
+
+
+def _inputs(paper: str) -> list[str]:
+    """The paper's inputs a map may name: its shader's inputs and uniforms (both stages of a pair)."""
+    own = bundled_stages(paper)
+    return list(dict.fromkeys(n for sh in (own.vertex, own.fragment) if sh is not None for n in interface(sh)))
 
 
 def _known(table: dict, keys: tuple[str, ...], where: str) -> None:

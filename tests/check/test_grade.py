@@ -156,6 +156,8 @@ def test_a_pool_hands_jobs_to_each_of_its_workers(gl):
     ("time_limit = 0\n[[part]]\nagainst = \"diffuse\"\n", "time_limit = 0: give a number above 0"),
     ("[[part]\nagainst = \"diffuse\"\n", "is not valid TOML"),
     ("total = 10\n", "give at least one [[part]] table"),
+    ("[[part]]\nagainst = \"diffuse\"\nmap = { u_nosuch = \"lightDir\" }\n",
+     "map.u_nosuch: diffuse's paper has no input or step 'u_nosuch'"),
 ])
 def test_a_malformed_rubric_is_one_line_naming_the_key(tmp_path, rubric, message):
     (tmp_path / "rubric.toml").write_text(rubric)
@@ -169,6 +171,8 @@ def test_a_malformed_rubric_is_one_line_naming_the_key(tmp_path, rubric, message
     (["--against", "diffuse", "--rubric", str(RUBRIC)], "--against and --rubric exclude each other"),
     ([], "give --against NAME or --rubric FILE"),
     (["--against", "diffuse", "--json", "--csv", "-"], "--json and --csv - both print on stdout"),
+    (["--against", "diffuse", "--map", "u_nosuch=x"], "--map u_nosuch=…: diffuse's paper has no input or step"),
+    (["--rubric", str(RUBRIC), "--map", "u_nosuch=x"], "--map u_nosuch=…: no part's paper (diffuse, blinn_phong)"),
 ])
 def test_against_or_rubric_and_one_stdout(tmp_path, args, message):
     (tmp_path / "s.frag").write_text("void main() {}\n")
@@ -208,3 +212,13 @@ def test_the_gradescope_autograder_script_grades_a_submission(gl, tmp_path):
     assert done.returncode == 0, done.stderr
     results = json.loads((root / "results" / "results.json").read_text())
     assert results["score"] == 0 and results["output"].startswith("error: no .frag files")
+
+
+def test_a_map_goes_to_the_parts_whose_paper_has_the_name(gl, tmp_path):
+    """`--map u_light_diffuse=Ld` names diffuse's input (blinn_phong's paper has none of that name): the diffuse
+    part is told it, the blinn_phong part is checked as without it, and ann still scores everything."""
+    folder = tmp_path / "class"
+    shutil.copytree(ROOT / "examples" / "class" / "ann", folder / "ann")
+    (row,) = json.loads(run_cli("grade", str(folder), "--rubric", str(RUBRIC), "--map", "u_light_diffuse=Ld",
+                                "--json").stdout)
+    assert (row["submission"], row["score"], row["max_score"], row["verdict"]) == ("ann", 100, 100, "pass")
