@@ -3,6 +3,7 @@ one context and one Inspector for the session, a GL-error check around each test
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -50,3 +51,9 @@ def run_cli(*args: str, code: int = 0):
     result = CliRunner().invoke(cli, list(args), catch_exceptions=False)
     assert result.exit_code == code, (result.stdout, result.stderr)
     return result
+
+
+def checked_against(paths, against: str, *extra: str, code: int = 0) -> dict:
+    """`shaderdbg check PATH… --against NAME --json EXTRA…` (exit `code`): the one checked shader's entry."""
+    (out,) = json.loads(run_cli("check", *paths, "--against", against, "--json", *extra, code=code).stdout)["shaders"]
+    return out

@@ -17,6 +17,7 @@ from shaderdbg.errors import BadValue
 from shaderdbg.pipeline.inspector import Inspector
 from shaderdbg.pipeline.shader import load
 from shaderdbg.scene.spec import SceneSpec
+from tests.conftest import checked_against
 from tests.conftest import run_cli as run
 
 STUDENTS = Path(__file__).parent.parent / "shaders" / "students"
@@ -27,8 +28,7 @@ def student(name: str) -> str:
 
 
 def checked(path: str, against: str, *extra: str, code: int = 0) -> dict:
-    (out,) = json.loads(run("check", path, "--against", against, "--json", *extra, code=code).stdout)["shaders"]
-    return out
+    return checked_against([path], against, *extra, code=code)
 
 
 def mapping(out: dict) -> dict[str, tuple[str | None, str]]:

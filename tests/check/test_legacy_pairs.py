@@ -3,7 +3,6 @@ fixed-function state of both stages as the paper's inputs, built-in varyings; th
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pytest
@@ -11,15 +10,14 @@ import pytest
 from shaderdbg.check.legacy_inputs import ATTENUATION, Route, apply, unapply
 from shaderdbg.scene.spec import SceneSpec
 from tests.check.test_pairs import STUDENTS, beside_the_paper, rows
+from tests.conftest import checked_against
 from tests.conftest import run_cli as run
 
 LEGACY = Path(__file__).parent.parent / "shaders" / "legacy"
 
 
 def checked(paths: list[str], against: str, *extra: str, code: int = 0) -> dict:
-    (out,) = json.loads(run("check", *(p if "/" in p else str(STUDENTS / p) for p in paths), "--against", against,
-                            "--json", *extra, code=code).stdout)["shaders"]
-    return out
+    return checked_against((p if "/" in p else str(STUDENTS / p) for p in paths), against, *extra, code=code)
 
 
 ATTENUATION_PATHS = tuple(p.replace("gl_LightSource.", "gl_LightSource[0].") for p in ATTENUATION)

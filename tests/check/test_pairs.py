@@ -15,6 +15,7 @@ from shaderdbg.check.interpolation import per_fragment, per_vertex
 from shaderdbg.check.targets import paper_inputs, probe_scenes
 from shaderdbg.compare import paper as papers
 from shaderdbg.compare.paper.registry import RAN
+from tests.conftest import checked_against
 from tests.conftest import run_cli as run
 
 STUDENTS = Path(__file__).parent.parent / "shaders" / "students"
@@ -25,8 +26,7 @@ def student(name: str) -> str:
 
 
 def checked(paths: list[str], against: str, code: int = 0) -> dict:
-    (out,) = json.loads(run("check", *map(student, paths), "--against", against, "--json", code=code).stdout)["shaders"]
-    return out
+    return checked_against(map(student, paths), against, code=code)
 
 
 def rows(out: dict) -> dict[tuple[str, str, str], tuple[str | None, str]]:

@@ -13,6 +13,7 @@ from shaderdbg.check.legacy_inputs import Route, apply, by_role, neutral
 from shaderdbg.check.targets import bundled_stages
 from shaderdbg.pipeline.shader import load
 from shaderdbg.scene.spec import SceneSpec
+from tests.conftest import checked_against
 from tests.conftest import run_cli as run
 
 SHADERS = Path(__file__).parent.parent / "shaders"
@@ -23,8 +24,7 @@ def path(name: str) -> str:
 
 
 def checked(file: str, against: str, *extra: str, code: int = 0) -> dict:
-    (out,) = json.loads(run("check", file, "--against", against, "--json", *extra, code=code).stdout)["shaders"]
-    return out
+    return checked_against([file], against, *extra, code=code)
 
 
 def rows(out: dict) -> dict[str, tuple]:

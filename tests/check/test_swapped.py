@@ -3,22 +3,19 @@ Phong shader (and the paper's matrix checked on its own, with numpy)."""
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
 from shaderdbg.check.targets import paper_inputs, probe_scenes
 from shaderdbg.compare import paper as papers
-from tests.conftest import run_cli as run
+from tests.conftest import checked_against
 
 STUDENTS = Path(__file__).parent.parent / "shaders" / "students"
 
 
 def checked(files: list[str], against: str) -> dict:
-    paths = [str(STUDENTS / f) for f in files]
-    (out,) = json.loads(run("check", *paths, "--against", against, "--json", code=1).stdout)["shaders"]
-    return out
+    return checked_against((str(STUDENTS / f) for f in files), against, code=1)
 
 
 def test_t_and_b_swapped_in_the_vertex_stage_fail_there_as_two_vectors_swapped(gl):
