@@ -71,8 +71,8 @@ class Correspondence:
         traces: probe name -> the whole-frame trace of the student's shader under the chosen inputs.
         worked: probe name -> the paper worked from the same inputs.
         routes: paper input -> the fixed-function fields a GLSL 1.x shader reads it from.
-        neutral: the fixed-function colours held at 1 (no paper input gives them; they multiply).
-        held: sentences saying so.
+        neutral: the fixed-function colours held at 1 (no paper input gives them; they multiply); ``held``
+            says so in sentences.
     """
 
     against: str
@@ -84,7 +84,10 @@ class Correspondence:
     # keywords only: a subclass's own fields come after these positionally (``pairs.PairCorrespondence``)
     routes: dict = field(default_factory=dict, kw_only=True)
     neutral: list[str] = field(default_factory=list, kw_only=True)
-    held: list[str] = field(default_factory=list, kw_only=True)
+
+    @property
+    def held(self) -> list[str]:
+        return [f"{p} is held at (1, 1, 1, 1): the paper has no input for it, and it multiplies" for p in self.neutral]
 
     @property
     def rows(self) -> list[Match]:
@@ -201,20 +204,13 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
             f"with --map PAPER=STUDENT."]
     else:
         tries, ambiguities = _assignments(free_paper, free_student, own, theirs)
-    best = None
-    for assignment in tries:
-        tried = {**routes, **{p: r for p, r in assignment.items() if isinstance(r, Route)}}
-        traces, worked = _run(inspector, student, against, probes, names_of(assignment, inputs, routes), tried)
+    def tried(assignment: dict):
+        routed = {**routes, **{p: r for p, r in assignment.items() if isinstance(r, Route)}}
+        traces, worked = _run(inspector, student, against, probes, names_of(assignment, inputs, routes), routed)
         steps = _match_steps(step_names, traces, worked, given_steps)
-        score = sum(m.how in ("value", "given") for m in steps)
         likeness = sum(similarity(p, getattr(s, "label", s)) for p, s in assignment.items())
-        key = (score, likeness)
-        if best is None or key > best[0]:
-            rivals = [] if best is None or best[0][0] < score else best[5] + [best[1]]
-            best = (key, assignment, steps, traces, worked, rivals)
-        elif key[0] == best[0][0] and assignment:
-            best[5].append(assignment)
-    (_, chosen, steps, traces, worked, rivals) = best
+        return (sum(m.how in ("value", "given") for m in steps), likeness), (steps, traces, worked)
+    chosen, (steps, traces, worked), rivals = best_of(tries, tried)
     inside = [e for e in given_steps.values() if isinstance(e, Expression)]
     if inside or _homeless(steps, traces, worked, student):
         # steps with no variable of their own: one more draw per probe scene records sub-expressions too
@@ -236,10 +232,23 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
             inputs[p] = Match(p, "input", s, theirs[s][1], "value", similarity(p, s))
     ambiguities += _rival_text({p: getattr(s, "label", s) for p, s in chosen.items()},
                                [{p: getattr(s, "label", s) for p, s in r.items()} for r in rivals])
-    neutral = legacy_inputs.neutral(routes, student)
-    held = [f"{p} is held at (1, 1, 1, 1): the paper has no input for it, and it multiplies" for p in neutral]
     return Correspondence(against, list(inputs.values()), steps, ambiguities, traces, worked, routes=routes,
-                          neutral=neutral, held=held)
+                          neutral=legacy_inputs.neutral(routes, student))
+
+
+def best_of(tries: list[dict], tried) -> tuple[dict, object, list[dict]]:
+    """The assignment that explains most: `tried(assignment)` gives (key, result), key[0] the steps it explains
+    and the rest what breaks a tie. Returns (that assignment, its result, the assignments that explain as many
+    steps: the ambiguity to report)."""
+    best = None
+    for assignment in tries:
+        key, result = tried(assignment)
+        if best is None or key > best[0]:
+            rivals = [] if best is None or best[0][0] < key[0] else best[3] + [best[1]]
+            best = (key, assignment, result, rivals)
+        elif key[0] == best[0][0] and assignment:
+            best[3].append(assignment)
+    return best[1], best[2], best[3]
 
 
 def _homeless(steps: list[Match], traces: dict, worked: dict, student: Shader) -> bool:

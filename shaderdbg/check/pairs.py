@@ -34,6 +34,7 @@ from .correspond import (
     _given,
     _match_steps,
     _rival_text,
+    best_of,
     interface,
     translate,
 )
@@ -181,8 +182,7 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
     taken = {m.student for m in inputs.values() if m.student}
     tries, ambiguities = _assignments(free_paper, [s for s in theirs if s not in taken], mine, theirs)
     renamed = {p: s for p, s in roles.items() if mine[p][2] == "in"}
-    best = None
-    for assignment in tries:
+    def tried(assignment: dict):
         names = {**{p: m.student for p, m in inputs.items() if m.student and p not in fixed}, **assignment}
         traces, vtraces = _run(inspector, stages, probes, names, renamed,
                                lambda paper, spec: legacy_pairs.scene(paper, spec, routes, neutral, matrices))
@@ -193,15 +193,11 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
             legacy_pairs.points(vs, vtraces, {p: w.vertex for p, w in worked.items()})
         for m in vs:
             m.stage = "vertex"
-        score = sum(m.how in ("value", "given") for m in vs + fs)
-        key = (score, -_output_error(traces, worked, fs[-1].paper, fs[-1].student or _output(stages.fragment)),
+        key = (sum(m.how in ("value", "given") for m in vs + fs),
+               -_output_error(traces, worked, fs[-1].paper, fs[-1].student or _output(stages.fragment)),
                sum(similarity(p, s) for p, s in assignment.items()))
-        if best is None or key > best[0]:
-            rivals = [] if best is None or best[0][0] < score else best[5] + [best[1]]
-            best = (key, assignment, (vs, fs), traces, vtraces, rivals)
-        elif key[0] == best[0][0] and assignment:
-            best[5].append(assignment)
-    _, chosen, (vs, fs), traces, vtraces, rivals = best
+        return key, (vs, fs, traces, vtraces, carried)
+    chosen, (vs, fs, traces, vtraces, carried), rivals = best_of(tries, tried)
     for p, s in chosen.items():
         inputs[p] = Match(p, "input", s, theirs[s][1], "value", similarity(p, s))
     in_vertex, theirs_v = interface(own.vertex), {**interface(stages.vertex), **legacy_inputs.fields(stages.vertex)}
@@ -210,12 +206,11 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
         if m.paper in routes:
             m.stage = legacy_pairs.stage_of(routes[m.paper], stages)
     rows = list(inputs.values()) + legacy_pairs.carried(_varyings(varyings, vs, stages), vs, carried)
-    held = [f"{p} is held at (1, 1, 1, 1): the paper has no input for it, and it multiplies" for p in neutral]
     return PairCorrespondence(against, rows, vs + fs, ambiguities + _rival_text(chosen, rivals), traces, worked,
                               vtraces, renamed, covered(traces, worked), tuple(varyings),
                               positions(against, probes[0]), builtin, matrices,
                               legacy_pairs.unseen(against, probes[0], matrices, first) if builtin else (),
-                              routes=routes, neutral=neutral, held=held)
+                              routes=routes, neutral=neutral)
 
 
 def student_pair(target: Target, stages: Stages, renderer) -> bool:
