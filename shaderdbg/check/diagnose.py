@@ -251,7 +251,9 @@ def _values_at(frames: Frames, name: str, other: str, s: _Sample, worked: dict) 
 
 def _fitted(frames: Frames, name: str, step: str, corr, s: _Sample):
     """A wrong constant: the student's value as the paper's weighted sum, or power, of another paper step with
-    other coefficients (``fits``)."""
+    other coefficients (``fits``): a number's only."""
+    if s.a.shape[-1] != 1:
+        return None
     others = {o: _values_at(frames, name, o, s, corr.worked) for o in next(iter(corr.worked.values())).steps
               if o != step}
     found = fits.weighted_sum(s.a, s.p, others, s.close)

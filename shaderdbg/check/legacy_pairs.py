@@ -49,11 +49,6 @@ class Builtin(NamedTuple):
     line: int | None
 
 
-def is_legacy(stages) -> bool:
-    """Whether a pair has a GLSL 1.x stage."""
-    return stages.vertex is not None and (stages.vertex.legacy is not None or stages.fragment.legacy is not None)
-
-
 def builtins(mine: dict, own_vertex, stages) -> tuple[dict[str, Match], dict[str, str]]:
     """The paper's attributes and matrices the student's GLSL 1.x vertex stage reads as built-ins.
 

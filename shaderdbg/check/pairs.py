@@ -36,6 +36,7 @@ from .correspond import (
     _rival_text,
     best_of,
     interface,
+    names_of,
     translate,
 )
 from .names import similarity
@@ -183,7 +184,7 @@ def correspond_pair(inspector, stages: Stages, against: str, probes: list[ProbeS
     tries, ambiguities = _assignments(free_paper, [s for s in theirs if s not in taken], mine, theirs)
     renamed = {p: s for p, s in roles.items() if mine[p][2] == "in"}
     def tried(assignment: dict):
-        names = {**{p: m.student for p, m in inputs.items() if m.student and p not in fixed}, **assignment}
+        names = names_of(assignment, inputs, fixed)
         traces, vtraces = _run(inspector, stages, probes, names, renamed,
                                lambda paper, spec: legacy_pairs.scene(paper, spec, routes, neutral, matrices))
         carried = legacy_pairs.varyings(varyings, worked, vtraces) if stages.vertex.legacy is not None else {}

@@ -30,6 +30,7 @@ from ..scene.spec import resolve
 from .attribute import attribute
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
+from .inline import expressions_of
 from .interpolation import shading_rate
 from .order import student_order
 from .pairs import correspond_pair, student_pair
@@ -348,7 +349,7 @@ class Checker:
             self._traces[key] = self.inspector.trace(stages.fragment, **scene, **staged)
         trace = self._traces[key]
         sh = _stage_shader(stages, step.stage)
-        inside = any(s.kind == "expression" and s.name == step.name for s in trace.plan.sites)
+        inside = step.name in expressions_of(trace)
         name = re.sub(r"\.(rgb|xyz|st|xy)$|^vec4\((\w+), 1\.0\)$", r"\2", step.name)  # a vec4's rgb, a vec3 point
         name = re.sub(r"\[\d+\]$", "", sh.legacy.core_path(name) if sh.legacy else name)     # gl_TexCoord[0]
         if not inside and not sh.info.named(name):

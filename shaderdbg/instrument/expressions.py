@@ -12,7 +12,7 @@ import re
 from dataclasses import dataclass
 
 from ..syntax.model import ShaderInfo
-from ..syntax.tree import syntax_tree
+from ..syntax.tree import descendants, syntax_tree
 from ..types import glsl_type
 
 #: the most sub-expressions recorded by one trace (each adds a record per pixel)
@@ -89,7 +89,7 @@ def _values(stmt) -> list:
     """The values a statement computes: a declaration's initializers, an assignment's right side, a
     call statement's arguments, a returned value."""
     if stmt.type == "local_declaration":
-        return [d.named_children[-1] for d in _descend(stmt, "declarator")
+        return [d.named_children[-1] for d in descendants(stmt, "declarator")
                 if len(d.named_children) >= 3 or (d.named_children and d.named_children[-1].type not in
                                                   ("identifier", "type", "array_specifier"))]
     if stmt.type == "return_statement":
@@ -104,13 +104,6 @@ def _values(stmt) -> list:
                                                              if c.type == "argument_list"), None)
         return list(args.named_children) if args else []
     return []
-
-
-def _descend(node, type_name: str):
-    for c in node.named_children:
-        if c.type == type_name:
-            yield c
-        yield from _descend(c, type_name)
 
 
 def _inside(root):
