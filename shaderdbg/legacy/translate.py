@@ -240,7 +240,7 @@ class Translation:
             elif u.kind == "attribute" and _mesh_attribute(path):
                 value = "from the mesh: " + _mesh_attribute(path)
             else:
-                value = "default " + _format(v.value if v is not None else default(path))
+                value = "default " + _format(self.default_of(path, state))
             rows.append({"name": path, "kind": f"legacy {u.kind}", "type": leaves[path],
                          "line": lines[0], "lines": lines, "value": value})
         for name, u in self.uses.items():
@@ -250,6 +250,14 @@ class Translation:
                              "lines": sorted(u.lines), "value": u.became})
         settable = ("legacy uniform", "legacy input", "legacy attribute")
         return sorted(rows, key=lambda r: (r["kind"] not in settable, r["line"], r["name"]))
+
+    def default_of(self, path: str, state: dict | None = None):
+        """A built-in's value when nothing sets it: GL 2.1's fixed-function default (``state``: the state made
+        for the shader's reads, when the caller has it)."""
+        if state is None:
+            state = fixed_function_state({}, [p for p in self.reads() if PATH_RE.match(p).group(1) in UNIFORMS])
+        v = state.get(path)
+        return v.value if v is not None else default(path)
 
     def summary(self) -> list[dict]:
         """What was translated: name, what it became, kind and lines (for reports)."""

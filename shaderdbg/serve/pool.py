@@ -26,11 +26,6 @@ class WorkerPool:
             w.start()
             self._free.put(w)
 
-    @property
-    def restarts(self) -> int:
-        """How many workers were replaced."""
-        return sum(w.restarts for w in self.workers)
-
     def run(self, job: Callable, items: Iterable) -> Iterator[tuple[int, object]]:
         """``job(worker, item)`` for each item on the first free worker; (index, result) as each finishes.
 

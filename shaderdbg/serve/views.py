@@ -76,7 +76,7 @@ def session(inspector: Inspector, *, shader: str, vert: str | None = None, scene
             inputs.append(_input(path, kind, gtype, v.full_type, spec, known.get(path, [])))
     for row in sh.legacy.rows() if sh.legacy else []:    # a GLSL 1.x shader's fixed-function fields it reads
         if row["kind"] in ("legacy uniform", "legacy input") and row["value"].startswith("default "):
-            default = [float(x) for x in row["value"][len("default "):].split(",")]
+            default = np.ravel(sh.legacy.default_of(row["name"])).astype(float).tolist()
             inputs.append(_input(row["name"], row["kind"].split()[1], glsl_type(row["type"]), row["type"], spec,
                                  known.get(row["name"], []) + default))
     return {"shader": sh.name, "source": sh.source, "variables": report.vars_rows(sh.info, sh.legacy),

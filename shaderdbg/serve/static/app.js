@@ -5,7 +5,7 @@ const token = document.querySelector('meta[name="shaderdbg-token"]').content;
 const $ = (id) => document.getElementById(id);
 const state = { session: null, frame: null, values: null, states: null, pixel: null, trace: null, step: -1,
                 renderSeq: 0, traceSeq: 0, rendering: false, pending: false, against: null, againstPixel: null,
-                againstSeq: 0, hazardSeq: 0 };
+                againstSeq: 0, againstKey: null, hazardSeq: 0 };
 
 // A request that finds the render worker lost (503: it died or hung, a new one was started) is sent
 // once more, to the new worker; the page says so. A second failure is shown as it is.
@@ -412,6 +412,7 @@ function listen() {
       banner(`${event.files.join(", ")} changed: rendered again`);
       const scene = state.session.scene && state.session.scene.split("/").pop();
       if (scene && event.files.includes(scene)) $("inputs").tBodies[0].replaceChildren();  // its values anew
+      state.againstKey = null;      // the check runs again on the saved files
       await loadSession();
       await render();
     } else if (event.event === "worker") {

@@ -72,14 +72,21 @@ function hazardAt(x, y) {
 
 async function renderAgainst() {
   if (!state.session.against) return;
+  const [probe, hit] = (state.againstProbe || "").split("#");
+  const ask = { ...request(), variable: $("variable").value, probe: probe || null, hit: hit ? Number(hit) : null,
+                component: Number($("component").value || 0) };
+  // a probe scene's view does not follow the page's inputs (a slider's move): asked again only when what it
+  // shows changed, or a file did (state.againstKey is cleared then)
+  const key = JSON.stringify(probe === "page" ? ask : { ...ask, set: null, vary: null, vary_y: null,
+                                                        textures: null, size: null });
+  if (key === state.againstKey) return;
+  state.againstKey = key;
   const seq = ++state.againstSeq;
   let a;
   try {
-    const [probe, hit] = (state.againstProbe || "").split("#");
-    a = await api("api/against", { ...request(), variable: $("variable").value, probe: probe || null,
-                                   hit: hit ? Number(hit) : null,
-                                   component: Number($("component").value || 0) });
+    a = await api("api/against", ask);
   } catch (e) {
+    if (state.againstKey === key) state.againstKey = null;     // asked again next time
     if (seq === state.againstSeq) {
       $("against").hidden = false;
       $("against-view").hidden = true;
