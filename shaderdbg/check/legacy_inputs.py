@@ -101,6 +101,10 @@ class Route:
             items = [-x for x in items]
         return ", ".join(repr(x) for x in items) if len(items) > 1 else items[0]
 
+    def sweep(self, value) -> tuple:
+        a, b = parse_sweep(self.label, value)
+        return self.convert(a), self.convert(b)
+
 
 def _items(value) -> list[float]:
     if isinstance(value, str):
