@@ -22,7 +22,7 @@ from __future__ import annotations
 import re
 
 from ..pipeline.shader import Shader
-from .correspond import Correspondence, Frames, Match, _width, candidates
+from .correspond import Correspondence, Match, _width, candidates
 from .names import similarity
 from .order import run_order
 
@@ -58,7 +58,7 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
     every = candidates(trace)        # sub-expressions and vec4s' rgb too: a diagnosis may name one
     lines = {n: line for n, line in every.items() if _IDENTIFIER.fullmatch(n)}
     names = set(lines) | {m.student for m in corr.inputs if m.student}
-    frames, worked = Frames(view.traces), next(iter(view.worked.values()))
+    frames, worked = view.frames, next(iter(view.worked.values()))
     steps = [m for m in corr.steps if m.stage == stage]
     taken = {m.student for m in corr.rows if m.student}
     rank = {}

@@ -84,6 +84,14 @@ class Correspondence:
     # keywords only: a subclass's own fields come after these positionally (``pairs.PairCorrespondence``)
     routes: dict = field(default_factory=dict, kw_only=True)
     neutral: list[str] = field(default_factory=list, kw_only=True)
+    _frames: object = field(default=None, init=False, repr=False, compare=False)
+
+    @property
+    def frames(self) -> "Frames":
+        """The traces' values, each read once for all who ask (the diagnosis, the attribution, the rate)."""
+        if self._frames is None or self._frames.traces is not self.traces:
+            self._frames = Frames(self.traces)
+        return self._frames
 
     @property
     def held(self) -> list[str]:
@@ -113,7 +121,7 @@ class Correspondence:
 
     def forget(self) -> None:
         """Drop the traces and the paper, once checked (a report, or a worker's reply, is light)."""
-        self.traces, self.worked = {}, {}
+        self.traces, self.worked, self._frames = {}, {}, None
 
     def spec(self, spec: SceneSpec) -> SceneSpec:
         """A probe scene (written in the paper's names) in the student's names; an input without a

@@ -150,7 +150,7 @@ def diagnose(check, corr) -> Diagnosis | None:
     if failed is None:
         return None
     corr = corr.of_stage(failed.stage)
-    frames = Frames(corr.traces)
+    frames = corr.frames
     lines = candidates(next(iter(corr.traces.values())))
     own = failed.name if failed.name in lines else None
     placed = {variable_of(m.student) for m in corr.steps if m.how in ("value", "given", "expression")}  # right there

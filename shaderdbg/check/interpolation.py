@@ -21,7 +21,7 @@ from ..compare import paper as papers
 from ..compare.paper.pair import PairPaper
 from ..compare.paper.registry import Inputs, Step, Steps
 from ..errors import UsageError
-from .correspond import Frames, candidates
+from .correspond import candidates
 from .diagnose import Diagnosis, _Sample
 
 
@@ -94,7 +94,7 @@ def shading_rate(check, corr) -> Diagnosis | None:
     if not isinstance(paper, PairPaper) or not corr.traces or not corr.worked or \
             any(mode != "smooth" for _, mode in paper.modes):     # flat: one vertex's value, no rate to tell
         return None
-    frames = Frames(corr.traces)
+    frames = corr.frames
     lines = candidates(next(iter(corr.traces.values())))
     order = [m for m in reversed(corr.steps) if m.stage == "fragment"]     # the output first
     for kind, (rate, text) in RATES.items():
