@@ -132,6 +132,7 @@ class Renderer:
         self._textures: dict = {}
         self._vaos: dict = {}
         self._buffers: dict = {}
+        self._reads_vertex_id: set[int] = set()      # programs whose vertex stage reads gl_VertexID
         self.compiles = 0
         self.clock: Clock | None = None
 
@@ -161,6 +162,8 @@ class Renderer:
             self.clock.programs += 1
             self.clock.fresh.add(id(prog))
         self._programs[key] = prog
+        if "gl_VertexID" in vertex:
+            self._reads_vertex_id.add(id(prog))
         while len(self._programs) > self.max_programs:
             self._release(self._programs.popitem(last=False)[1])
         return prog
@@ -172,6 +175,7 @@ class Renderer:
             self._release(self._programs.popitem()[1])
 
     def _release(self, prog) -> None:
+        self._reads_vertex_id.discard(id(prog))
         vao = self._vaos.pop(id(prog), None)
         if vao is not None:
             vao.release()
@@ -276,7 +280,11 @@ class Renderer:
 
     def draw_mesh(self, prog, fbo, uniforms: dict, textures: dict, attributes: dict[str, np.ndarray],
                   indices: np.ndarray) -> None:
-        """Clear `fbo` (all zeros: "no fragment") and draw indexed triangles with depth testing (LEQUAL).
+        """Clear `fbo` (all zeros: "no fragment") and draw the triangles with depth testing (LEQUAL).
+
+        The triangles are drawn unindexed (each its own three vertices, in order: the same fragments, the
+        same provoking vertex) unless the vertex stage reads gl_VertexID: softpipe (Mesa 22.3) gives some
+        rows of an indexed draw another triangle's ``flat`` value, differently in each process.
 
         Args:
             attributes: vertex attribute name -> (N, C) float32/int32/uint32 array; names the
@@ -285,6 +293,9 @@ class Renderer:
         """
         with self._drawing(prog):
             self._bind(prog, uniforms, textures)
+            if id(prog) not in self._reads_vertex_id:
+                corners = np.asarray(indices).reshape(-1)
+                attributes, indices = {name: data[corners] for name, data in attributes.items()}, None
             vao = self._mesh_vao(prog, attributes, indices)
             fbo.use()
             fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
