@@ -170,6 +170,25 @@ def scene_kwargs(sets, vary, vary_y, texture, size) -> dict:
             "textures": pairs(texture, "--texture"), "size": size}
 
 
+def run_inputs(shader: str | None, vert: str | None, scene_file: str | None, textures: tuple = ()) -> dict:
+    """The files a command reads (label -> path), which its report files may never be: the shader and
+    vertex stage (files, not bundled names), the scene file and what it names, each --texture's image."""
+    found = {"the shader": shader, "the vertex shader (--vert)": vert, "the scene file (--scene)": scene_file}
+    if scene_file:
+        from ..scene.file import load_scene  # loaded when the command runs: cold start-up
+        try:
+            sf = load_scene(scene_file)
+        except ShaderDbgError:          # the command says what is wrong with it when it reads it
+            sf = None
+        if sf is not None:
+            found.update({"the scene's shader": sf.shader, "the scene's vertex shader": sf.vert})
+            found.update({f"the scene's texture {k}": v for k, v in sf.spec.textures.items()})
+    for t in textures:
+        name, _, path = t.partition("=")
+        found[f"--texture {name}"] = path or None
+    return {k: v for k, v in found.items() if v and Path(v).exists()}
+
+
 class HitParam(click.ParamType):
     """--hit: a run number (1 or more), or "all"."""
 

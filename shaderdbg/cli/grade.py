@@ -41,10 +41,12 @@ def map_options(command):
               help="Also write JUnit XML: a test suite per submission, a test case per step.")
 @click.option("--gradescope", type=click.Path(dir_okay=False), metavar="FILE",
               help="Also write Gradescope's results.json: the score and a test per step.")
+@click.option("--force", is_flag=True, help="Let --csv, --junit-xml and --gradescope replace a file that shaderdbg "
+              "did not write (never an input: the rubric, the map file, a submission).")
 @click.option("--timeout", type=click.FloatRange(min=0, min_open=True), metavar="SECONDS",
               help="The most one submission may take [default: the rubric's time_limit, else 60]; one that "
               "crashes or hangs the GL driver fails its own row and the grading goes on.")
-def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit_xml, gradescope, timeout):
+def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit_xml, gradescope, force, timeout):
     """Check every student's shaders against the paper, whatever they name things, and score them.
 
     A submission is a .frag given, each .frag in a folder given, or a
@@ -60,7 +62,9 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
     that crashes or hangs the GL driver: submissions are checked in
     worker processes (--jobs), each replaced when lost. --csv,
     --junit-xml and --gradescope also write what spreadsheets, CI and
-    Gradescope read. Exit 1 when a submission fails.
+    Gradescope read; an existing file there is replaced only when
+    shaderdbg wrote it (or with --force), and never the rubric, the map
+    file or a submission. Exit 1 when a submission fails.
 
     Example:
 
@@ -75,6 +79,7 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
     from ..check import rubric as rubrics  # loaded when the command runs: cold start-up
     from ..check import submissions
     from ..check.names import parse_maps
+    from ..report.files import check_outputs
     from ..serve.pool import WorkerPool
     if (against is None) == (rubric is None):
         raise UsageError("give --against NAME or --rubric FILE" if against is None else
@@ -84,7 +89,9 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
     given = parse_maps(maps, map_file)
     plan = rubrics.load_rubric(rubric, given) if rubric else rubrics.against(against, given)
     subs = submissions.find(paths, whole_folder=rubric is not None)
-    submissions.refuse_reports({"--csv": csv_file, "--junit-xml": junit_xml, "--gradescope": gradescope}, subs)
+    reports = {"--csv": csv_file, "--junit-xml": junit_xml, "--gradescope": gradescope}
+    submissions.refuse_reports(reports, subs)
+    check_outputs(reports, force=force, inputs={"the rubric (--rubric)": rubric, "the map file (--map-file)": map_file})
     limit = timeout or plan.time_limit or 60.0
     rows: list = [None] * len(subs)
     with WorkerPool(min(jobs or os.cpu_count() or 1, len(subs)), timeout=limit) as pool, \
@@ -149,14 +156,11 @@ def _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, gradescop
 
 
 def _write(path: str | None, text) -> None:
-    """Write a report file (the text made only when asked for).
+    """Write a report file (the text made only when asked for; the path checked before the grading).
 
     Raises:
         UsageError: the file cannot be written.
     """
-    if path is None:
-        return
-    try:
-        Path(path).write_text(text())
-    except OSError as e:
-        raise UsageError(f"cannot write {path}: {e.strerror or e}.") from None
+    if path is not None:
+        from ..report.files import write_text
+        write_text(path, text())

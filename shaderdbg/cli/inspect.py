@@ -15,7 +15,7 @@ from ..report import data as report
 from ..report.files import check_writable
 from ..scene.spec import parse_point
 from ..scene.starter import copy_bundled
-from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options, timeout_option, vertex_options, watchable
+from .common import DEFAULT_SHADER, HIT, console, run_inputs, scene_kwargs, scene_options, timeout_option, vertex_options, watchable
 
 
 @watchable(lambda p: [p["shader"] or DEFAULT_SHADER, p["vert"], p["scene_file"],
@@ -85,7 +85,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         if vert is not None:
             raise UsageError("--hit all reads a trace of the fragment stage; it does not take --vert yet.")
     if image:
-        check_writable(image, force)
+        check_writable(image, force, inputs=run_inputs(shader, vert, scene_file, texture))
     guard.run_guarded(timeout)
     if shader is None and scene_file is None and vert is None:
         shader = DEFAULT_SHADER

@@ -10,9 +10,9 @@ from .. import guard
 from ..decode.encodings import ENCODINGS
 from ..pipeline.inspector import Inspector
 from ..report import data as report
-from ..report.files import check_writable
+from ..report.files import check_outputs, check_writable
 from ..scene.spec import parse_point, parse_size
-from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options, timeout_option
+from .common import DEFAULT_SHADER, console, run_inputs, scene_kwargs, scene_options, timeout_option
 
 RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                         help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
@@ -50,7 +50,7 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
     """
     from ..report import hazards as hazard_report  # loaded when the command runs: cold start-up
     if image:
-        check_writable(image, force)
+        check_writable(image, force, inputs=run_inputs(shader, None, scene_file, texture))
     points = [parse_point(p) for p in at]
     guard.run_guarded(timeout)
     insp = Inspector(renderer).hazard_map(shader, **scene_kwargs(sets, vary, vary_y, texture, size),
@@ -74,7 +74,7 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
 @click.option("--chart", "chart_path", default="shaderdbg-bench.png", show_default=True, metavar="FILE.png",
               help="The chart: time against error, Pareto fronts marked (needs matplotlib).")
 @click.option("--no-chart", is_flag=True, help="Skip the chart.")
-@click.option("--force", is_flag=True, help="Let --chart replace a file that shaderdbg did not write.")
+@click.option("--force", is_flag=True, help="Let --csv and --chart replace a file that shaderdbg did not write.")
 @RENDERER
 @click.option("--json", "as_json", is_flag=True, help="Print the summary as JSON on stdout instead of a table.")
 def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, renderer, as_json):
@@ -98,8 +98,7 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
 
     from ..measure import bench as bench_mod
     cache = bench_mod.disk_cache_off()     # compile-in times are compiles, not hits in Mesa's disk cache
-    if not no_chart:
-        check_writable(chart_path, force, option="--chart")
+    check_outputs({"--csv": csv_path, "--chart": None if no_chart else chart_path}, force=force, png=("--chart",))
     chosen = tuple(parse_size(s) for s in sizes) or (bench_mod.QUICK_SIZES if quick else bench_mod.SIZES)
     runs = bench_mod.plan(chosen, encodings=encodings or None)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())

@@ -10,7 +10,7 @@ from .. import guard
 from ..errors import UsageError
 from ..pipeline.inspector import Inspector
 from ..scene.spec import parse_point
-from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options, timeout_option, vertex_options
+from .common import DEFAULT_SHADER, console, run_inputs, scene_kwargs, scene_options, timeout_option, vertex_options
 
 _RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                          help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
@@ -108,7 +108,7 @@ def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, 
     from ..report import coverage as report  # loaded when the command runs: cold start-up
     from ..report.files import check_writable
     if image:
-        check_writable(image, force)
+        check_writable(image, force, inputs=run_inputs(shader, None, scene_file, texture))
     guard.run_guarded(timeout)
     cov = Inspector(renderer).coverage(shader or (None if scene_file else DEFAULT_SHADER), scene=scene_file,
                                        capacity=capacity, **scene_kwargs(sets, vary, vary_y, texture, size))
@@ -147,7 +147,7 @@ def where(expression, shader, line, sets, vary, vary_y, texture, size, image, fo
     from ..report import coverage as report  # loaded when the command runs: cold start-up
     from ..report.files import check_writable
     if image:
-        check_writable(image, force)
+        check_writable(image, force, inputs=run_inputs(shader, None, scene_file, texture))
     guard.run_guarded(timeout)
     insp = Inspector(renderer).inspect(shader or (None if scene_file else DEFAULT_SHADER), expression, line=line,
                                        scene=scene_file, **scene_kwargs(sets, vary, vary_y, texture, size))

@@ -9,6 +9,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from ..check.rubric import Rubric
+from .files import JSON_MARK, mark_xml
 
 
 def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, dict]]) -> dict:
@@ -85,18 +86,19 @@ def junit_xml(rows: list[dict], title: str) -> str:
             if not t["passed"]:
                 kind = "error" if t["error"] else "failure"
                 ET.SubElement(case, kind, message=t["output"] or kind).text = t["output"]
-    return ET.tostring(suites, encoding="unicode", xml_declaration=True)
+    return mark_xml(ET.tostring(suites, encoding="unicode", xml_declaration=True))
 
 
 def gradescope(rows: list[dict]) -> dict:
     """Gradescope's results.json: the total `score`, and per step a test with `name`, `score`, `max_score`,
-    `status` ("passed"/"failed") and `output` (a step's name is prefixed by its submission when several)."""
+    `status` ("passed"/"failed") and `output` (a step's name is prefixed by its submission when several);
+    ``extra_data`` marks the file as shaderdbg's (``files.JSON_MARK``: a later grade may replace it)."""
     several = len(rows) > 1
     tests = [{"name": f"{Path(r['submission']).name}: {t['name']}" if several else t["name"],
               "score": t["points"], "max_score": t["max_points"],
               "status": "passed" if t["passed"] else "failed", "output": t["output"] or ""}
              for r in rows for t in r["tests"]]
-    return {"score": sum(r["score"] for r in rows), "tests": tests}
+    return {"score": sum(r["score"] for r in rows), "tests": tests, JSON_MARK[0]: dict(JSON_MARK[1])}
 
 
 def csv_text(rows: list[dict]) -> str:
