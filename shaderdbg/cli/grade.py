@@ -89,6 +89,8 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
     given = parse_maps(maps, map_file)
     plan = rubrics.load_rubric(rubric, given) if rubric else rubrics.against(against, given)
     subs = submissions.find(paths, whole_folder=rubric is not None)
+    for entry, why in subs.skipped:      # every entry given is a row or said here
+        click.echo(f"not graded: {entry}: {why}", err=True)
     reports = {"--csv": csv_file, "--junit-xml": junit_xml, "--gradescope": gradescope}
     submissions.refuse_reports(reports, subs)
     check_outputs(reports, force=force, inputs={"the rubric (--rubric)": rubric, "the map file (--map-file)": map_file})
