@@ -29,10 +29,12 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 from .. import resources as shipped
 from ..errors import UsageError
 from ..scene.file import load_scene
+from . import validate
+from .validate import BODY_LIMIT
 from .worker import DEFAULT_TIMEOUT, Worker, WorkerLost
 
-#: the most bytes an uploaded texture may have, and a JSON request body
-UPLOAD_LIMIT, BODY_LIMIT = 8 << 20, 1 << 20
+#: the most bytes an uploaded texture may have
+UPLOAD_LIMIT = 8 << 20
 TOKEN_HEADER = "x-shaderdbg-token"
 _STATIC = {"app.js": "text/javascript", "paper.js": "text/javascript", "style.css": "text/css"}
 _UPLOAD_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,80}\.(png|jpg|jpeg)$", re.IGNORECASE)
@@ -70,7 +72,10 @@ class Session:
 
         Raises:
             Refused: a path outside the session's folders.
+            UsageError: a path with a NUL byte, or too long to be one.
         """
+        if len(validate.no_nul(path, "the path")) > validate.MAX_TEXT:
+            raise UsageError(f"the path is longer than {validate.MAX_TEXT} characters.")
         p = Path(path)
         if not p.is_absolute():
             p = self.roots[0] / p
@@ -214,7 +219,15 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
 
     async def call(op: str, args: dict) -> Response:
         try:
-            status, result = await run_in_threadpool(worker.call, op, args)
+            try:
+                status, result = await run_in_threadpool(worker.call, op, args)
+            except WorkerLost as e:
+                if e.hung:      # sent again, it would hang the new worker as long
+                    raise
+                # a worker found dead (or dying under the request): once more, to the new one
+                await hub.push({"event": "worker", "message": f"{e.message} — the request was sent again to the "
+                                                              "new worker"})
+                status, result = await run_in_threadpool(worker.call, op, args)
         except WorkerLost as e:
             await hub.push({"event": "worker", "message": e.message})
             return reply({"error": e.message, "kind": "WorkerLost", "detail": "", "line": None}, 503)
@@ -223,32 +236,20 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
         return reply(result, 500 if result.get("kind") == "internal" else 400)
 
     async def body(request: Request) -> dict:
-        declared = int(request.headers.get("content-length") or 0)
-        if declared > BODY_LIMIT:
+        if validate.content_length(request.headers) > BODY_LIMIT:
             raise Refused(f"request body over {BODY_LIMIT} bytes.")
-        raw = await request.body()
-        if len(raw) > BODY_LIMIT:
-            raise Refused(f"request body over {BODY_LIMIT} bytes.")
-        try:
-            doc = json.loads(raw or b"{}")
-        except json.JSONDecodeError as e:
-            raise UsageError(f"the request is not JSON: {e}") from None
-        if not isinstance(doc, dict):
-            raise UsageError("the request must be a JSON object.")
-        return doc
+        raw = bytearray()
+        async for chunk in request.stream():       # never more than the limit held
+            raw += chunk
+            if len(raw) > BODY_LIMIT:
+                raise Refused(f"request body over {BODY_LIMIT} bytes.")
+        return validate.body(bytes(raw))
 
     def scene_args(doc: dict) -> dict:
-        def names(key: str) -> dict:
-            d = doc.get(key) or {}
-            if not isinstance(d, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in d.items()):
-                raise UsageError(f"'{key}' must map names to strings.")
-            return {k: v for k, v in d.items() if v.strip()}
-        textures = {k: str(session.allowed(v)) for k, v in names("textures").items()}
-        size = doc.get("size") or None
-        if size is not None and not isinstance(size, str):
-            raise UsageError("'size' must be a string such as 64x64.")
-        return {**session.library_args(), "set": names("set"), "vary": names("vary"), "vary_y": names("vary_y"),
-                "textures": textures, "size": size}
+        textures = {k: str(session.allowed(v)) for k, v in validate.names(doc, "textures").items()}
+        return {**session.library_args(), "set": validate.names(doc, "set"), "vary": validate.names(doc, "vary"),
+                "vary_y": validate.names(doc, "vary_y"), "textures": textures,
+                "size": validate.text(doc, "size") or None}
 
     def guarded(handler):
         async def wrapped(request: Request) -> Response:
@@ -276,39 +277,33 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
         return await call("session", {**session.library_args(), "against": session.against, "maps": session.maps})
 
     async def against(request: Request) -> Response:
+        doc = await body(request)
+        args = {**scene_args(doc), "variable": validate.text(doc, "variable", required=True),
+                "hit": validate.integer(doc, "hit", low=1), "probe": validate.text(doc, "probe") or None,
+                "component": validate.integer(doc, "component", high=15, default=0)}
         if session.against is None:
             raise UsageError("this session has no paper to set beside the GPU: start it with "
                              "`shaderdbg serve FILE --against NAME`.")
-        doc = await body(request)
-        variable, probe = doc.get("variable"), doc.get("probe")
-        if not isinstance(variable, str) or (probe is not None and not isinstance(probe, str)):
-            raise UsageError("the paper's view needs the variable (and a probe scene's name, if any) as strings.")
-        hit = doc.get("hit")
-        return await call("against", {**scene_args(doc), "against": session.against, "maps": session.maps,
-                                      "variable": variable, "hit": int(hit) if isinstance(hit, int) else None,
-                                      "probe": probe or None, "component": int(doc.get("component") or 0)})
+        return await call("against", {**args, "against": session.against, "maps": session.maps})
 
     async def hazards(request: Request) -> Response:
         return await call("hazards", scene_args(await body(request)))
 
     async def frame(request: Request) -> Response:
         doc = await body(request)
-        variable = doc.get("variable")
-        if not isinstance(variable, str) or not variable.strip():
+        if not isinstance(doc.get("variable"), str) or not doc["variable"].strip():
             raise UsageError("no variable given.")
-        colour = doc.get("colour")
-        return await call("frame", {**scene_args(doc), "variable": variable.strip(),
-                                    "component": int(doc.get("component") or 0),
-                                    "colour": colour if isinstance(colour, str) and colour else None})
+        return await call("frame", {**scene_args(doc), "variable": validate.text(doc, "variable").strip(),
+                                    "component": validate.integer(doc, "component", high=15, default=0),
+                                    "colour": validate.text(doc, "colour") or None})
 
     async def trace(request: Request) -> Response:
         doc = await body(request)
-        try:
-            x, y = int(doc["x"]), int(doc["y"])
-        except (KeyError, TypeError, ValueError):
-            raise UsageError("a trace needs the pixel's integer x and y.") from None
-        line = doc.get("line")
-        return await call("trace", {**scene_args(doc), "x": x, "y": y, "line": int(line) if line else None})
+        if "x" not in doc or "y" not in doc:
+            raise UsageError("a trace needs the pixel's integer x and y.")
+        x, y = validate.integer(doc, "x", required=True), validate.integer(doc, "y", required=True)
+        return await call("trace", {**scene_args(doc), "x": x, "y": y,
+                                    "line": validate.integer(doc, "line") or None})
 
     async def file(request: Request) -> Response:
         p = session.allowed(request.query_params.get("path", ""))
@@ -320,7 +315,7 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
         name = request.query_params.get("name", "")
         if not _UPLOAD_NAME.match(name):
             raise UsageError("an upload needs a plain file name ending in .png or .jpg (?name=…).")
-        if int(request.headers.get("content-length") or 0) > session.upload_limit:
+        if validate.content_length(request.headers) > session.upload_limit:
             raise Refused(f"upload over the limit of {session.upload_limit} bytes.")
         data = bytearray()
         async for chunk in request.stream():

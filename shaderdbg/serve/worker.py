@@ -16,11 +16,12 @@ class WorkerLost(Exception):
 
     Attributes:
         message: what happened, in one line, for the page.
+        hung: it took longer than the limit (sent again, the request would hang the new worker too).
     """
 
-    def __init__(self, message: str):
+    def __init__(self, message: str, hung: bool = False):
         super().__init__(message)
-        self.message = message
+        self.message, self.hung = message, hung
 
 
 def _serve(conn, renderer: str | None) -> None:
@@ -93,14 +94,14 @@ class Worker:
                 self._conn.send((op, args))
                 if self._conn.poll(limit):
                     return self._conn.recv()
-                what = f"the render worker took longer than {limit:g} s ({op}) and was stopped"
+                what, hung = f"the render worker took longer than {limit:g} s ({op}) and was stopped", True
             except (EOFError, OSError, BrokenPipeError):
                 self._process.join(1.0)
                 code = self._process.exitcode
-                what = (f"the render worker died during {op} (exit code {code}) after "
-                        f"{time.monotonic() - started:.1f} s — the shader may have crashed the driver")
+                what, hung = (f"the render worker died during {op} (exit code {code}) after "
+                              f"{time.monotonic() - started:.1f} s — the shader may have crashed the driver"), False
             self._replace()
-            raise WorkerLost(what + "; a new worker was started.")
+            raise WorkerLost(what + "; a new worker was started.", hung=hung)
 
     def _replace(self) -> None:
         self.close_locked()

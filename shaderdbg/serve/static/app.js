@@ -7,17 +7,10 @@ const state = { session: null, frame: null, values: null, states: null, pixel: n
                 renderSeq: 0, traceSeq: 0, rendering: false, pending: false, against: null, againstPixel: null,
                 againstSeq: 0, againstKey: null, hazardSeq: 0 };
 
-// A request that finds the render worker lost (503: it died or hung, a new one was started) is sent
-// once more, to the new worker; the page says so. A second failure is shown as it is.
+// A request that finds the render worker dead is sent once more, to the new worker, by the server (which
+// pushes what happened: the banner); a second failure, or a hang, comes back as a 503 and is shown as it is.
 async function api(path, body) {
-  try {
-    return await send(path, body);
-  } catch (e) {
-    if (!e.doc || e.doc.kind !== "WorkerLost") throw e;
-    banner(`${e.doc.error} — the request was sent again to the new worker`);
-    const doc = await send(path, body);
-    return doc;
-  }
+  return send(path, body);
 }
 
 async function send(path, body) {
