@@ -25,8 +25,8 @@ XML_MARK = "<!-- written by shaderdbg -->"            # a comment after the XML 
 JSON_MARK = ("extra_data", {"written_by": "shaderdbg"})  # a key of the top-level object (Gradescope's free field)
 #: a CSV has no comments: its header row is the mark (grade's, bench's)
 CSV_HEADERS = ("submission,compiled,passed,steps,score,max_score,first_failure", "encoding,width,height,variable")
-#: the most bytes read to tell whether an existing file is one of ours
-_SNIFF = 1 << 16
+#: the most bytes read to tell whether an existing file is one of ours (a JSON document's: the whole of it)
+_SNIFF, _JSON_LIMIT = 1 << 16, 64 << 20
 
 
 def written_by_us(path: str | Path) -> bool:
@@ -46,6 +46,8 @@ def written_by_us(path: str | Path) -> bool:
             return False
         with p.open("rb") as f:
             head = f.read(_SNIFF)
+            if head.lstrip().startswith(b"{"):      # a JSON object is read whole (a class's results run long)
+                head += f.read(_JSON_LIMIT)
             big = bool(f.read(1))
     except OSError:
         return False

@@ -382,7 +382,7 @@ def heatmap(
 
 
 def save_heatmap(path: str | Path, values: np.ndarray, states: np.ndarray, **kw) -> Path:
-    """Render ``heatmap(values, states, **kw)`` and write it as a PNG.
+    """Render ``heatmap(values, states, **kw)`` and write it as a PNG marked as shaderdbg's (``files.save_png``).
 
     Args:
         path: output file; missing parent folders are created.
@@ -393,7 +393,5 @@ def save_heatmap(path: str | Path, values: np.ndarray, states: np.ndarray, **kw)
     Returns:
         The path written, as a ``Path``.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    heatmap(values, states, **kw).save(path, format="PNG")
-    return path
+    from .files import save_png
+    return save_png(heatmap(values, states, **kw), path)

@@ -106,3 +106,8 @@ def test_an_image_never_replaces_the_texture_it_reads(tmp_path):
     result = run_cli("inspect", "diffuse", "--texture", f"u_tex={texture}", "--image", str(texture), "--force",
                      code=2)
     assert "is --texture u_tex, read by this run" in result.stderr and texture.read_bytes() == before
+
+
+def test_a_large_results_json_is_still_known_as_ours(tmp_path):
+    path = files.write_text(tmp_path / "results.json", json.dumps(grades.gradescope([ROW] * 3000), indent=1))
+    assert path.stat().st_size > 1 << 16 and files.written_by_us(path)
