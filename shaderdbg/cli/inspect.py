@@ -15,7 +15,8 @@ from ..report import data as report
 from ..report.files import check_writable
 from ..scene.spec import parse_point
 from ..scene.starter import copy_bundled
-from .common import DEFAULT_SHADER, HIT, console, run_inputs, scene_kwargs, scene_options, timeout_option, vertex_options, watchable
+from .common import (DEFAULT_SHADER, HIT, console, run_inputs, scene_kwargs, scene_options, timeout_option,
+                     vertex_options, watchable)
 
 
 @watchable(lambda p: [p["shader"] or DEFAULT_SHADER, p["vert"], p["scene_file"],
