@@ -4,10 +4,11 @@ of students' folders), the file each rubric part applies to, and a file's fitnes
 A folder given holds students' folders (a subfolder with a .frag or .vert in it: one submission each,
 named by the folder) and loose .frag files (one submission each). With a rubric, a folder with a .frag
 or .vert in it is itself one student's folder (Gradescope's ``/autograder/submission``). Suffixes match in
-any case (``UPPER.FRAG``). Everything a folder holds (hidden entries aside: .git, __MACOSX) is accounted for: a .frag that is no regular file (a
-FIFO, a link to a device, a dangling link, a link loop) or a folder that cannot be read is a row with its
-reason, and what is not graded (a loose .vert, notes, an empty folder) is said (``Found.skipped``). Nothing
-but a regular file is ever opened, and no more than ``MAX_BYTES`` of it is read.
+any case (``UPPER.FRAG``). Everything a folder holds (hidden entries aside: .git, __MACOSX) is accounted
+for: a .frag that is no regular file (a FIFO, a link to a device, a dangling link, a link loop) or a folder
+that cannot be read is a row with its reason, and what is not graded (a loose .vert, notes, an empty
+folder) is said (``Found.skipped``). Nothing but a regular file is ever opened, and no more than
+``MAX_BYTES`` of it is read.
 """
 
 from __future__ import annotations
