@@ -7,10 +7,12 @@ from __future__ import annotations
 import json
 
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
 
 from shaderdbg.serve.validate import BODY_LIMIT, MAX_DEPTH
+
+pytest.importorskip("hypothesis", reason="the dev extra is not installed (pip install -e '.[dev]')")
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
 
 POSTS = ["/api/frame", "/api/trace", "/api/against", "/api/hazards"]
 #: the fields the routes read: random documents use them most, beside names of their own
