@@ -129,7 +129,7 @@ void _sdbg_trace_begin() {
     _sdbg_on = v >= 0 && v < _sdbg_rect.z;
     _sdbg_base = uint(max(v, 0)) * _sdbg_capacity;
 #elif defined(SDBG_TRACE_STORAGE)
-    ivec2 p = ivec2(gl_FragCoord.xy) - _sdbg_rect.xy;
+    ivec2 p = SDBG_PIXEL - _sdbg_rect.xy;
     _sdbg_on = all(greaterThanEqual(p, ivec2(0))) && all(lessThan(p, _sdbg_rect.zw));
     _sdbg_base = uint(p.y * _sdbg_rect.z + p.x) * _sdbg_capacity;
 #else

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 from .. import resources
 from ..errors import BadValue, UnknownVariable, UsageError
 from ..syntax.model import ShaderInfo, Site, Variable
+from ..syntax.tree import syntax_tree, walk
 from ..types import GlslType
 from .plan import (
     _HELD,
@@ -117,6 +118,7 @@ class Base:
     declarations: list[str]
     statements: list[str]
     out: Instrumented
+    stage: str = "fragment"
 
     def discard_edits(self, before=lambda start, function: "") -> list[tuple[int, int, str]]:
         """Each `discard` made a flag (and a return, in a void function), `before(start, function)`
@@ -131,12 +133,40 @@ class Base:
     def assemble(self, edits: list[tuple[int, int, str]], runtime: str, wrapper: str) -> str:
         """The new source: the user's head (``#version``, extensions), the runtime, the edited user code
         on its own lines, then the wrapper ``main`` (each in its ``#line`` source string)."""
+        hoisted, edits = self._hoisted(edits)
         body = _apply(self.data, edits)
         cut = _line_start(self.data, self.info.first_declaration)
         first_line = self.data[:cut].count(b"\n") + 1
         head, tail = body[:cut].decode(), body[cut:].decode()
+        lines = runtime.split("\n")
+        k = next((i for i, line in enumerate(lines) if not line.startswith("#extension")), len(lines))
+        user = [f"#line {hoisted[1]} {SOURCE_USER}", hoisted[0], f"#line {k + 1} {SOURCE_RUNTIME}"] if hoisted else []
+        # after the runtime's #extension lines: GLSL wants those before any declaration
+        runtime = "\n".join([*lines[:k], *user, self._pixel(), *lines[k:]])
         return (f"{head}#line 1 {SOURCE_RUNTIME}\n{runtime}\n#line {first_line} {SOURCE_USER}\n{tail}"
                 f"\n#line 1 {SOURCE_WRAPPER}\n{wrapper}")
+
+
+    def _hoisted(self, edits: list[tuple[int, int, str]]) -> tuple[tuple[str, int] | None, list]:
+        """The user's redeclarations of built-ins, moved above the runtime (GLSL wants them before any
+        use, and the runtime reads gl_FragCoord), with the user's line of the first (None: there are
+        none); their lines stay in the user's code, empty."""
+        spans = list(dict.fromkeys(v.decl for v in self.info.redeclared))
+        if self.stage == "vertex" or not spans:
+            return None, edits
+        moved = "\n".join(self.data[a:b].decode() for a, b in spans)
+        blanks = [(a, b, "\n" * self.data[a:b].count(b"\n")) for a, b in spans]
+        return (moved, self.data[:spans[0][0]].count(b"\n") + 1), edits + blanks
+
+    def _pixel(self) -> str:
+        """``glsl/frag_coord.glsl`` (SDBG_PIXEL: the fragment's pixel from the bottom-left), told the
+        origin and pixel centre the user's gl_FragCoord declares; nothing in a vertex stage."""
+        if self.stage == "vertex":
+            return ""
+        layout = " ".join(v.qualifier for v in self.info.redeclared if v.name == "gl_FragCoord")
+        defines = [f"#define SDBG_{word.upper()}\n" for word in ("origin_upper_left", "pixel_center_integer")
+                   if re.search(rf"\b{word}\b", layout)]
+        return "".join(defines) + resources.glsl("frag_coord")
 
 
 def rewrite_base(info: ShaderInfo, sweep: list[str] = (), stage: str = "fragment", fed_inputs: bool = True) -> Base:
@@ -156,7 +186,7 @@ def rewrite_base(info: ShaderInfo, sweep: list[str] = (), stage: str = "fragment
     out = Instrumented("", None)
     vertex = stage == "vertex"
     inputs = _wire_inputs(info, sweep, edits, out, feed=fed_inputs and not vertex, demote=not vertex)
-    return Base(info, info.source.encode(), edits, inputs["declarations"], inputs["statements"], out)
+    return Base(info, info.source.encode(), edits, inputs["declarations"], inputs["statements"], out, stage)
 
 
 def site_edits(site: Site, statement: str, data: bytes) -> list[tuple[int, int, str]]:
@@ -217,7 +247,7 @@ def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented, feed: bool =
         sampler = {"float": "sampler2D", "int": "isampler2D"}.get(gtype.kind, "usampler2D")
         declarations.append(f"uniform {sampler} {tex};")
         swizzle = "xyzw"[: gtype.rows]
-        statements.append(f"    {path} = {gtype.name}(texelFetch({tex}, ivec2(gl_FragCoord.xy), 0).{swizzle});")
+        statements.append(f"    {path} = {gtype.name}(texelFetch({tex}, SDBG_PIXEL, 0).{swizzle});")
         out.swept[path] = tex
 
     for block in info.blocks:
@@ -247,7 +277,27 @@ def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented, feed: bool =
                 feed_path(path, path_type(info, var, var.name, m.group(2) if m else "") or _no_type(path))
     if feed:
         statements += _global_initialisers(info, edits)
+        declarations += _interpolations(info, edits)
     return {"declarations": declarations, "statements": statements}
+
+
+_INTERPOLATE_AT = {"interpolateAtCentroid": "_sdbg_at_centroid", "interpolateAtSample": "_sdbg_at_sample",
+                   "interpolateAtOffset": "_sdbg_at_offset"}
+
+
+def _interpolations(info: ShaderInfo, edits) -> list[str]:
+    """``interpolateAt*(v_uv, …)`` calls renamed to ``glsl/interpolate_at.glsl``'s: a held or swept
+    input is a plain global, which the built-ins refuse. Returns the runtime they need (none if none)."""
+    if "interpolateAt" not in info.source:
+        return []
+    found = False
+    for node in walk(syntax_tree(info.source).root_node):
+        if node.type == "function_call":
+            name = node.children[0] if node.children else None
+            if name is not None and name.type == "identifier" and name.text.decode() in _INTERPOLATE_AT:
+                edits.append((name.start_byte, name.end_byte, _INTERPOLATE_AT[name.text.decode()]))
+                found = True
+    return [resources.glsl("interpolate_at")] if found else []
 
 
 def _global_initialisers(info: ShaderInfo, edits) -> list[str]:

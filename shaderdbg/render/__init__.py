@@ -258,7 +258,7 @@ class Renderer:
             self._draw(prog, fbo, uniforms, textures, regions)
 
     def _draw(self, prog, fbo, uniforms: dict, textures: dict, regions: list[Region] | None) -> None:
-        self._bind(prog, uniforms, textures)
+        self._bind(prog, _with_height(uniforms, fbo), textures)
         vao = self._vaos.get(id(prog))
         if vao is None:
             vao = self.ctx.vertex_array(prog, [])
@@ -284,7 +284,7 @@ class Renderer:
             indices: (M, 3) triangle indices.
         """
         with self._drawing(prog):
-            self._bind(prog, uniforms, textures)
+            self._bind(prog, _with_height(uniforms, fbo), textures)
             vao = self._mesh_vao(prog, attributes, indices)
             fbo.use()
             fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
@@ -399,6 +399,12 @@ class Renderer:
         viewport = (region.x, region.y, region.width, region.height) if region else (0, 0, w, h)
         data = fbo.read(viewport=viewport, components=4, attachment=attachment, dtype=dtype)
         return np.frombuffer(data, dtype=_NUMPY[dtype]).reshape(viewport[3], viewport[2], 4)
+
+
+def _with_height(uniforms: dict, fbo) -> dict:
+    """The uniforms and the target's height, which a shader whose gl_FragCoord counts from the top
+    needs to find its pixel (``glsl/frag_coord.glsl``)."""
+    return {**uniforms, "_sdbg_frame_height": float(fbo.size[1])}
 
 
 def gl_value(value: np.ndarray):

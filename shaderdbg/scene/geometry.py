@@ -44,9 +44,11 @@ class Mesh:
         return self._tangents
 
     def semantic(self, name: str) -> np.ndarray:
-        """The per-vertex array for a semantic: "position", "normal", "uv" or "tangent"."""
+        """The per-vertex array for a semantic: "position", "normal", "uv", "tangent" or "color"
+        (opaque white: a generated mesh has no colours, and white leaves a colour product unchanged)."""
         return {"position": lambda: self.positions, "normal": lambda: self.normals,
-                "uv": lambda: self.uvs, "tangent": lambda: self.tangents}[name]()
+                "uv": lambda: self.uvs, "tangent": lambda: self.tangents,
+                "color": lambda: np.ones((self.count, 4))}[name]()
 
 
 #: the most subdivisions of the plane and the sphere (checked before any mesh is built)

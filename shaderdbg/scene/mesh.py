@@ -16,11 +16,12 @@ from .geometry import mesh as make_mesh
 from .spec import SceneSpec, parse_sweep, value_of
 
 #: attribute names a mesh can supply, by what they mean (matched case-insensitively, in this order:
-#: `vertexNormal` is a normal, `vertexPos` a position)
+#: `vertexNormal` is a normal, `vertexColor` a colour, `vertexPos` a position)
 SEMANTICS = {
     "normal": re.compile(r"norm", re.I),
     "tangent": re.compile(r"tang", re.I),
-    "uv": re.compile(r"uv|texcoord|tex_coord|coord|^(a_|in_)?st$", re.I),
+    "uv": re.compile(r"uv|texcoord|tex_coord|coord|^(a_?|in_?|v_?)?(st|tex|tc)\d?$", re.I),
+    "color": re.compile(r"colou?r|^(a_?|in_?|v_?)?col\d?$", re.I),
     "position": re.compile(r"pos|vertex|^(a_|in_|v_)?p$", re.I),
 }
 #: matrix uniforms by role; the normal matrix is derived from model-view unless given
@@ -138,7 +139,7 @@ def _attribute(name, var, gtype: GlslType, spec: SceneSpec, vertices, m: Mesh, v
     semantic = semantic_of(name)
     if semantic is None:
         raise UsageError(f"attribute '{name}' ({vert_name} line {var.line}) is not one the mesh can "
-                         f"supply (position, normal, uv, tangent); give it with --vertex, --set or --vary.")
+                         f"supply (position, normal, uv, tangent, color); give it with --vertex, --set or --vary.")
     data = m.semantic(semantic)
     derived = m.given and semantic in ("normal", "tangent")
     return _fit(data, gtype), f"{semantic} of the given vertices" if derived else f"mesh {semantic}"

@@ -122,6 +122,7 @@ class ShaderInfo:
     errors: list[tuple[int, str]]                 # (line, text) of each parse gap
     first_declaration: int                        # byte offset where user declarations begin
     blocks: list[Block] = field(default_factory=list)
+    redeclared: list[Variable] = field(default_factory=list)   # built-ins redeclared (gl_FragCoord's layout)
 
     @property
     def variables(self) -> list[Variable]:

@@ -68,6 +68,7 @@ class _Walker:
         self.discards: list[tuple[int, int, str]] = []
         self.errors: list[tuple[int, str]] = []
         self.blocks: list[Block] = []
+        self.redeclared: list[Variable] = []
         self.calls: list[tuple[tree_sitter.Node, str]] = []
         self.assigns: list[tuple[tree_sitter.Node, tree_sitter.Node, str]] = []
         self.inits: list[tuple[Variable, tree_sitter.Node, str]] = []
@@ -90,7 +91,7 @@ class _Walker:
             version_profile=match.group(2) if match else "",
             structs=self.structs, globals=self.globals, functions=self.functions,
             locals=self.locals, statements=self.statements, discards=self.discards,
-            errors=self.errors, first_declaration=first_decl, blocks=self.blocks,
+            errors=self.errors, first_declaration=first_decl, blocks=self.blocks, redeclared=self.redeclared,
         )
 
     # -- declarations -----------------------------------------------------------------
@@ -98,7 +99,8 @@ class _Walker:
     def top_level(self, node) -> None:
         if node.type == "declaration":
             for var in self.declaration(node, function=None, scope=(node.end_byte, len(self.data))):
-                self.globals.append(var)
+                # a built-in redeclared (`layout(origin_upper_left) in vec4 gl_FragCoord;`) stays the built-in
+                (self.redeclared if var.name.startswith("gl_") else self.globals).append(var)
         elif node.type == "function_definition":
             self.function_definition(node)
         elif node.type.startswith("preproc_") and node.type not in ("preproc_version",):
@@ -199,6 +201,8 @@ class _Walker:
         instance = node.child_by_field_name("instance_name")
         fields = self.fields(fields_node)
         arrays = tuple(self.array_dims(c) for c in node.children if c.type == "array_specifier")
+        if self.text(name).startswith("gl_"):     # `out gl_PerVertex { … };`: the built-ins, redeclared
+            return
         block = Block(self.text(name), storage, self.text(instance) if instance else None, arrays,
                       fields, (node.start_byte, node.end_byte))
         self.blocks.append(block)

@@ -228,7 +228,7 @@ def test_swept_input_reads_texel_fetch(path, type_, sampler, swizzle):
     assert out.swept == {path: "_sdbg_tex0"}
     assert path not in out.held and len(out.held) == 3
     assert f"uniform {sampler} _sdbg_tex0;" in part(out.source, 1)
-    assert (f"{path} = {type_}(texelFetch(_sdbg_tex0, ivec2(gl_FragCoord.xy), 0).{swizzle});"
+    assert (f"{path} = {type_}(texelFetch(_sdbg_tex0, SDBG_PIXEL, 0).{swizzle});"
             in part(out.source, 2))
 
 
@@ -267,7 +267,7 @@ def test_swept_struct_field_path():
     assert out.swept == {"u_lights[1].color": "_sdbg_tex0"}
     wrapper = part(out.source, 2)
     copy = wrapper.index("u_lights = _sdbg_u_u_lights;")
-    field = wrapper.index("u_lights[1].color = vec3(texelFetch(_sdbg_tex0, ivec2(gl_FragCoord.xy), 0).xyz);")
+    field = wrapper.index("u_lights[1].color = vec3(texelFetch(_sdbg_tex0, SDBG_PIXEL, 0).xyz);")
     assert copy < field
     assert "u_light =" not in wrapper            # the other Light uniform is untouched
     assert out.held.keys() == {"v_n", "v_id", "v_uv", "v_mask"}

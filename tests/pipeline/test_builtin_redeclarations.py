@@ -1,0 +1,106 @@
+"""Real-world GLSL as written: built-ins redeclared (gl_FragCoord's origin and pixel centre,
+gl_FragDepth's depth layout), interpolateAt*() on held and swept inputs, a mesh's colour and
+texture-coordinate attributes by their common names. Each value is checked against the
+rasterizer's own rule, worked out by hand, in `inspect` and in the trace alike."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from tests.conftest import run_cli
+
+SIZE = 8   # an 8×8 frame: every coordinate below is exact in float32
+
+
+def _inspect(path: str, variable: str, at: str, *extra: str) -> list[float]:
+    out = json.loads(run_cli("inspect", variable, "--shader", path, "--at", at, "--size", f"{SIZE}x{SIZE}",
+                             "--json", *extra).stdout)
+    (pixel,) = out["pixels"]
+    assert pixel["state"] == "ok"
+    return pixel["value"]
+
+
+def _traced(path: str, variable: str, at: str, *extra: str) -> list[float]:
+    out = json.loads(run_cli("trace", "--shader", path, "--at", at, "--size", f"{SIZE}x{SIZE}", "--json",
+                             *extra).stdout)
+    return [s["value"] for s in out["steps"] if s.get("variable") == variable][-1]
+
+
+@pytest.mark.parametrize("layout, row_value", [
+    ("origin_upper_left", lambda j: SIZE - j - 0.5),             # rows counted from the top, centres at .5
+    ("origin_upper_left, pixel_center_integer", lambda j: SIZE - j - 1.0),
+    ("pixel_center_integer", lambda j: float(j)),
+])
+def test_frag_coord_redeclared_keeps_its_layout(gl, shader_file, layout, row_value):
+    path = shader_file(f"""#version 330
+layout({layout}) in vec4 gl_FragCoord;
+in float v;
+out vec4 frag_color;
+void main() {{
+    float y = gl_FragCoord.y + 0.0 * v;
+    frag_color = vec4(y);
+}}
+""")
+    # the swept input still lands on the pixel shaderdbg counts from the bottom-left
+    for j in (0, 2, SIZE - 1):
+        assert _inspect(path, "y", f"3,{j}", "--vary-y", "v=0:1") == [row_value(j)]
+        assert _traced(path, "y", f"3,{j}", "--vary-y", "v=0:1") == [row_value(j)]
+        assert _inspect(path, "v", f"3,{j}", "--vary-y", "v=0:1") == [(j + 0.5) / SIZE]
+
+
+def test_frag_depth_redeclared_and_written(gl, shader_file):
+    path = shader_file("""#version 420
+layout(depth_greater) out float gl_FragDepth;
+out vec4 frag_color;
+void main() {
+    float d = 0.75;
+    gl_FragDepth = d;
+    frag_color = vec4(d);
+}
+""")
+    assert _inspect(path, "d", "1,1") == [0.75]
+    assert _traced(path, "d", "1,1") == [0.75]
+
+
+def test_interpolate_at_on_a_swept_input(gl, shader_file):
+    path = shader_file("""#version 400
+in vec2 v_uv;
+out vec4 frag_color;
+void main() {
+    vec2 c = interpolateAtCentroid(v_uv);
+    vec2 s = interpolateAtSample(v_uv, 0);
+    vec2 o = interpolateAtOffset(v_uv, vec2(0.5, 0.0));
+    frag_color = vec4(c + s, o);
+}
+""")
+    sweep = ("--vary", "v_uv=0,0:1,1")     # v_uv = (x + 0.5) / 8 in both components
+    centre = [5.5 / SIZE] * 2
+    assert _inspect(path, "c", "5,0", *sweep) == centre          # one sample per pixel: its centre
+    assert _inspect(path, "s", "5,0", *sweep) == centre
+    assert _inspect(path, "o", "5,0", *sweep) == [6.0 / SIZE] * 2  # half a pixel to the right
+    assert _traced(path, "o", "5,0", *sweep) == [6.0 / SIZE] * 2
+
+
+@pytest.mark.parametrize("name, semantic", [("tex", "uv"), ("aTexCoords", "uv"), ("inColor", "color"),
+                                            ("a_col", "color"), ("vertexColour", "color")])
+def test_attribute_roles_by_common_names(name, semantic):
+    from shaderdbg.scene.mesh import semantic_of
+    assert semantic_of(name) == semantic
+
+
+def test_colour_attribute_is_white_on_a_mesh(gl, shader_file, tmp_path):
+    vert = tmp_path / "c.vert"
+    vert.write_text("""#version 330
+in vec3 aPos;
+in vec4 inColor;
+out vec4 vColor;
+void main() { vColor = inColor; gl_Position = vec4(aPos, 1.0); }
+""")
+    frag = shader_file("""#version 330
+in vec4 vColor;
+out vec4 frag_color;
+void main() { vec4 c = vColor * 0.5; frag_color = c; }
+""")
+    assert _inspect(frag, "c", "4,4", "--vert", str(vert), "--mesh", "quad") == [0.5] * 4
