@@ -93,14 +93,34 @@ def _layout(e: Edits, node) -> None:
         raise Fault(line(node), f"layout({', '.join(words)}) has no OpenGL counterpart; shaderdbg cannot run "
                                 f"this shader.")
     drop = {"set", "push_constant", "constant_id"} | ({"std430"} if "push_constant" in words else set())
-    if not any(w in drop for w in words) and not _in_push_block(e, node):
+    packing = _default_packing(e, node, words)
+    if not any(w in drop for w in words) and not _in_push_block(e, node) and not packing:
         return
     if _in_push_block(e, node):
         drop |= {"offset"}
-    keep = [e.text(a) for a, w in zip(args, words) if w not in drop]
+    keep = [e.text(a) for a, w in zip(args, words) if w not in drop] + packing
     what = ", ".join(w for w in words if w in drop)
+    if packing and not what:
+        e.replace(node, f"layout({', '.join(keep)})", f"layout({', '.join(words)})",
+                  f"{packing[0]}, Vulkan's layout for the block")
+        return
     e.replace(node, f"layout({', '.join(keep)})" if keep else "", f"layout({what})",
               "dropped (a plain uniform block)" if "push_constant" in words else "dropped")
+
+
+def _default_packing(e: Edits, node, words: list[str]) -> list[str]:
+    """``["std140"]`` for a uniform block's own qualifier, ``["std430"]`` for a storage block's, where
+    it names no packing: those are Vulkan's layouts, and OpenGL's default (shared) refuses the members'
+    ``layout(offset = …)``. Empty for anything else."""
+    if "push_constant" in words or {"std140", "std430", "packed", "shared"} & set(words):
+        return []
+    decl = node.parent
+    while decl is not None and decl.type not in ("declaration", "field_declaration", "translation_unit"):
+        decl = decl.parent
+    if decl is None or decl.type != "declaration" or not any(c.type == "field_declaration_list" for c in decl.children):
+        return []
+    head = e.text(decl).split("{", 1)[0].split()
+    return ["std140"] if "uniform" in head else ["std430"] if "buffer" in head else []
 
 
 def _in_push_block(e: Edits, node) -> bool:

@@ -15,7 +15,7 @@ SOURCE_USER, SOURCE_RUNTIME, SOURCE_WRAPPER = 0, 1, 2   # GLSL source-string num
 _PATH_RE = re.compile(r"^\s*([A-Za-z_]\w*)((?:\s*(?:\.\s*[A-Za-z_]\w*|\[\s*\w+\s*\]))*)\s*$")
 _PART_RE = re.compile(r"\.\s*([A-Za-z_]\w*)|\[\s*(\w+)\s*\]")
 _SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
-_HELD = {"in", "uniform"}
+_HELD = {"in", "uniform", "buffer"}   # a storage block is held like an input
 MAX_HIT = 2 ** 32 - 1
 #: built-ins that the shader writes: captured when main returns
 BUILTIN_OUTPUTS = {"gl_Position", "gl_PointSize", "gl_ClipDistance", "gl_FragDepth"}

@@ -255,7 +255,10 @@ def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented, feed: bool =
             continue
         edits.append((*block.span, _plain_block(block, info, swept_roots)))
     for var in info.globals:
-        if var.storage == "in":
+        if var.storage == "buffer":     # a storage block: each fragment its own copy, held as the scene says
+            for path, gtype in leaf_paths(info, var):
+                feed_path(path, gtype)
+        elif var.storage == "in":
             if not feed:
                 continue
             if var.block is None:
@@ -277,27 +280,36 @@ def _wire_inputs(info: ShaderInfo, sweep, edits, out: Instrumented, feed: bool =
                 feed_path(path, path_type(info, var, var.name, m.group(2) if m else "") or _no_type(path))
     if feed:
         statements += _global_initialisers(info, edits)
-        declarations += _interpolations(info, edits)
+        declarations += _substitutes(info, edits)
     return {"declarations": declarations, "statements": statements}
 
 
-_INTERPOLATE_AT = {"interpolateAtCentroid": "_sdbg_at_centroid", "interpolateAtSample": "_sdbg_at_sample",
-                   "interpolateAtOffset": "_sdbg_at_offset"}
+#: built-ins that refuse the plain globals held inputs become, by the runtime file that replaces them
+_SUBSTITUTES = {
+    "interpolate_at": {"interpolateAtCentroid": "_sdbg_at_centroid", "interpolateAtSample": "_sdbg_at_sample",
+                       "interpolateAtOffset": "_sdbg_at_offset"},
+    "atomics": {f"atomic{op}": f"_sdbg_atomic{op}"
+                for op in ("Add", "Min", "Max", "And", "Or", "Xor", "Exchange", "CompSwap")},
+}
 
 
-def _interpolations(info: ShaderInfo, edits) -> list[str]:
-    """``interpolateAt*(v_uv, …)`` calls renamed to ``glsl/interpolate_at.glsl``'s: a held or swept
-    input is a plain global, which the built-ins refuse. Returns the runtime they need (none if none)."""
-    if "interpolateAt" not in info.source:
+def _substitutes(info: ShaderInfo, edits) -> list[str]:
+    """Calls of built-ins that want a shader input or a storage-block member (``interpolateAtSample``,
+    ``atomicAdd``) renamed to the runtime's (``glsl/interpolate_at.glsl``, ``glsl/atomics.glsl``):
+    a held or swept input, and a held storage block, are plain globals, which the built-ins refuse.
+    Returns the runtime files they need."""
+    if not any(name in info.source for table in _SUBSTITUTES.values() for name in table):
         return []
-    found = False
+    needed = []
     for node in walk(syntax_tree(info.source).root_node):
-        if node.type == "function_call":
-            name = node.children[0] if node.children else None
-            if name is not None and name.type == "identifier" and name.text.decode() in _INTERPOLATE_AT:
-                edits.append((name.start_byte, name.end_byte, _INTERPOLATE_AT[name.text.decode()]))
-                found = True
-    return [resources.glsl("interpolate_at")] if found else []
+        callee = node.children[0] if node.type == "function_call" and node.children else None
+        if callee is None or callee.type != "identifier":
+            continue
+        for file, table in _SUBSTITUTES.items():
+            if callee.text.decode() in table:
+                edits.append((callee.start_byte, callee.end_byte, table[callee.text.decode()]))
+                needed.append(file)
+    return [resources.glsl(file) for file in dict.fromkeys(needed)]
 
 
 def _global_initialisers(info: ShaderInfo, edits) -> list[str]:

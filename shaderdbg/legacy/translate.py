@@ -305,7 +305,8 @@ def own_names(*translations: Translation | None):
         for translation in (t for t in translations if t is not None):
             if isinstance(e, CompileError) and e.stage in BUILTINS and e.stage != translation.stage:
                 continue
-            if type(e) is UnknownVariable and not e.name.startswith(("gl_", PREFIX)):
+            if (type(e) is UnknownVariable and isinstance(translation, Translation)   # a dialect's names are the user's
+                    and not e.name.startswith(("gl_", PREFIX))):
                 e = _settable(e, translation)     # close matches by the names --set takes, not translated ones
             user, core = translation.user_source.splitlines(), translation.source.splitlines()
             for mine, theirs in zip(user, core):

@@ -282,7 +282,7 @@ def resolve(info: ShaderInfo, spec: SceneSpec) -> Scene:
         NotCapturable: a struct or array named where a field or element is needed.
     """
     w, h = spec.size
-    holdable = {v.name: v for v in info.globals if v.storage in ("in", "uniform")}
+    holdable = {v.name: v for v in info.globals if v.storage in ("in", "uniform", "buffer")}
     bindings: dict[str, Binding] = {}
     seen: dict[str, str] = {}       # as given -> option
     elements: dict[str, str] = {}   # as expanded -> what gave it
@@ -317,7 +317,7 @@ def resolve(info: ShaderInfo, spec: SceneSpec) -> Scene:
         for path, gtype in leaf_paths(info, var):
             if path in bindings:
                 continue
-            if var.storage == "in":
+            if var.storage in ("in", "buffer"):     # a storage block, held: zero unless given
                 zero = np.zeros(gtype.components, KIND_DTYPES[gtype.kind])
                 bindings[path] = Binding(path, var, gtype, zero, "default")
             else:

@@ -136,7 +136,7 @@ def test_vulkan_sets_push_constants_and_specialization_constants():
     lines = d.source.splitlines()
     # the redeclaration goes on the line of the first declaration
     assert lines[2] == "layout(origin_upper_left) in vec4 gl_FragCoord;  const int TAPS = 4;"
-    assert lines[4] == "layout(binding = 0) uniform Material { vec4 tint; float scale; } material;"
+    assert lines[4] == "layout(binding = 0, std140) uniform Material { vec4 tint; float scale; } material;"  # Vulkan's packing
     assert lines[5] == "layout(binding = 0) uniform sampler2D albedo;"
     assert lines[6] == " uniform Push {  vec4 color;  float exposure; } pc;"
     assert len(lines) == len(source("vulkan.frag").splitlines())

@@ -104,3 +104,38 @@ out vec4 frag_color;
 void main() { vec4 c = vColor * 0.5; frag_color = c; }
 """)
     assert _inspect(frag, "c", "4,4", "--vert", str(vert), "--mesh", "quad") == [0.5] * 4
+
+
+VULKAN_BLOCKS = """#version 450
+layout(location = 0) in vec2 inUV;
+layout(location = 0) out vec4 outColor;
+layout(set = 0, binding = 0) uniform UBO {
+    layout(offset = 0) vec4 tint;
+    layout(offset = 16) float scale;
+} ubo;
+layout(set = 0, binding = 1) buffer Counter { uint count; } counter;
+void main() {
+    float s = ubo.scale * 0.5;
+    uint prev = atomicAdd(counter.count, 3u);
+    uint now = counter.count;
+    outColor = ubo.tint * s + vec4(float(prev + now));
+}
+"""
+
+
+def test_vulkan_blocks_with_offsets_and_a_storage_counter(gl, shader_file):
+    """Vulkan's uniform blocks are std140 (member offsets allowed) and its storage blocks std430; a
+    storage block is held like an input, and an atomic on it does what it does for a lone fragment."""
+    path = shader_file(VULKAN_BLOCKS)
+    given = ("--set", "ubo.scale=3", "--set", "counter.count=7")
+    assert _inspect(path, "s", "0,0", *given) == [1.5]
+    assert _inspect(path, "prev", "0,0", *given) == [7]
+    assert _inspect(path, "now", "0,0", *given) == [10]
+    assert _traced(path, "now", "0,0", *given) == [10]
+    assert _inspect(path, "prev", "0,0") == [0]              # not given: zero, like an input
+
+
+def test_unknown_set_on_a_dialect_shader_is_a_usage_error(gl, shader_file):
+    path = shader_file(VULKAN_BLOCKS)
+    out = run_cli("inspect", "s", "--shader", path, "--set", "nosuch=1", code=2)
+    assert "unknown input or uniform for --set 'nosuch'" in out.stderr and "ubo.scale" in out.stderr
