@@ -80,6 +80,8 @@ def translate(source: str, info, root, stage: str, specialize: dict) -> Dialect 
     uniforms, wrapper = library.split("//main\n")
     lines = [l for l in uniforms.splitlines() if l.startswith("uniform")]
     mine = [l for l in lines if re.search(r"(\w+)(\[\d+\])?;$", l).group(1) in used]
+    cubes = _cube_channels(e, root, info)
+    mine = [l.replace("sampler2D", "samplerCube") if l.split()[-1].rstrip(";") in cubes else l for l in mine]
     names = [re.search(r"(\w+)(\[\d+\])?;$", l).group(1) for l in mine]
     if has_main and not names:
         return None
@@ -100,6 +102,62 @@ def translate(source: str, info, root, stage: str, specialize: dict) -> Dialect 
                    renamed={} if has_main else {OUTPUT: "fragColor"}, inputs=inputs,
                    functions=() if has_main else ("main",))
 
+
+
+#: the built-in lookups whose second argument is the coordinate; functions that keep their argument's size
+_LOOKUPS = {"texture", "textureLod", "textureGrad", "textureProj"}
+_KEEPS_SIZE = {"normalize", "reflect", "refract", "abs", "sign", "floor", "fract", "mod", "min", "max", "clamp",
+               "mix", "sin", "cos", "pow", "exp", "sqrt", "inversesqrt", "faceforward", "radians", "degrees"}
+
+
+def _cube_channels(e: Edits, root, info) -> set[str]:
+    """The channels read with a 3-component coordinate (``texture(iChannel1, dir)``): Shadertoy's cube
+    maps, which are samplerCube; the others are sampler2D."""
+    cubes = set()
+    for n in nodes(root):
+        if n.type != "function_call" or not n.children or e.text(n.children[0]) not in _LOOKUPS:
+            continue
+        args = next((c for c in n.children if c.type == "argument_list"), None)
+        named = [c for c in args.named_children] if args is not None else []
+        if len(named) >= 2 and named[0].type == "identifier" and re.fullmatch(r"iChannel\d", e.text(named[0])) \
+                and _size(e, named[1], info) == 3:
+            cubes.add(e.text(named[0]))
+    return cubes
+
+
+def _size(e: Edits, node, info) -> int | None:
+    """How many components an expression has, where the parse can tell (None: it cannot)."""
+    if node.type == "parenthesized_expression" and node.named_children:
+        return _size(e, node.named_children[0], info)
+    if node.type == "identifier":
+        types = {v.type for v in info.named(e.text(node))}
+        return _components(types.pop()) if len(types) == 1 else None
+    if node.type == "field_expression":
+        last = node.named_children[-1] if node.named_children else None
+        swizzle = e.text(last) if last is not None and last.type == "field_identifier" else ""
+        return len(swizzle) if re.fullmatch(r"[xyzw]{1,4}|[rgba]{1,4}|[stpq]{1,4}", swizzle) else None
+    if node.type == "function_call" and node.children:
+        callee = e.text(node.children[0]).replace(" ", "")
+        args = next((c for c in node.children if c.type == "argument_list"), None)
+        first = args.named_children[0] if args is not None and args.named_children else None
+        if _components(callee):
+            return _components(callee)
+        if callee == "cross":
+            return 3
+        if callee in _KEEPS_SIZE and first is not None:
+            return _size(e, first, info)
+        f = info.function(callee)
+        return _components(f.return_type) if f is not None else None
+    if node.type == "binary_expression":
+        sizes = [_size(e, c, info) for c in node.named_children]
+        known = [s for s in sizes if s]
+        return max(known) if known and (len(known) == len(sizes) or max(known) > 1) else None   # vec3 * x: vec3
+    return None
+
+
+def _components(type_name: str) -> int | None:
+    m = re.fullmatch(r"[biu]?vec([234])", type_name)
+    return int(m.group(1)) if m else 1 if type_name in ("float", "int", "uint", "bool") else None
 
 
 def check_channels(spec) -> None:

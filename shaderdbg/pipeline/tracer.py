@@ -13,6 +13,7 @@ from ..errors import BadValue, UsageError
 from ..instrument.trace import instrument_trace
 from ..render import tracing
 from ..scene.spec import Scene, SceneSpec, resolve
+from ..syntax.tree import later_keywords_as_names
 from .blame import vertex_error
 from .request import frame_size, pixel_regions, with_scene_file
 from .shader import Shader, _bundled_scene_file, _linked, load, specialized
@@ -26,6 +27,8 @@ PIXEL_CAPACITY, PIXEL_MAX_CAPACITY = 1 << 12, 1 << 22
 FRAME_BUDGET_WORDS = 1 << 24       # 64 MiB
 #: how the log leaves the shader: GL 4.3's storage buffers, or the 8 colour targets over several draws
 MECHANISMS = ("storage buffer", "colour targets")
+#: names GL_ARB_shader_storage_buffer_object makes keywords
+STORAGE_WORDS = {"buffer", "coherent", "restrict", "readonly", "writeonly"}
 #: the first try's capacity per pixel of a frame; a second draw gives what the longest log needed
 FRAME_FIRST_CAPACITY = 64
 
@@ -148,7 +151,9 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
         The Trace.
     """
     r = inspector.renderer
-    storage = tracing.has_storage(r) if mechanism is None else mechanism == MECHANISMS[0]
+    # a shader naming a variable `buffer` (GLSL < 4.30) cannot enable storage buffers: colour targets then
+    storage = (tracing.has_storage(r) and not STORAGE_WORDS & later_keywords_as_names(sh.info.source)
+               if mechanism is None else mechanism == MECHANISMS[0])
     if storage and not tracing.has_storage(r):
         raise UsageError(f"this GL context ({render.describe(r.ctx)}) has no storage buffers; "
                          f"trace through the colour targets instead.")

@@ -47,9 +47,44 @@ def syntax_tree(source: str) -> tree_sitter.Tree:
         source: the shader's text.
 
     Returns:
-        The tree; byte offsets are into ``source.encode()``.
+        The tree; byte offsets are into ``source.encode()``. A word that is a keyword only in later
+        GLSL and that this shader uses as a name (``float sample[3];`` in GLSL 3.30) reads in the
+        tree's own text with its last letter as ``_`` (``sampl_``): the grammar knows the keyword.
     """
-    return _parser().parse(source.encode())
+    return _parser().parse(_masked(source))
+
+
+#: qualifiers the grammar always takes as keywords, by the desktop (and ES) version that made them
+#: keywords and the extension that brings them earlier; before it, GLSL lets a shader use them as names
+_LATER_KEYWORDS = {
+    "sample": (400, 320, "GL_ARB_gpu_shader5"), "patch": (400, 320, "GL_ARB_tessellation_shader"),
+    "precise": (400, 320, "GL_ARB_gpu_shader5"), "subroutine": (400, 10_000, "GL_ARB_shader_subroutine"),
+    "coherent": (420, 310, "GL_ARB_shader_image_load_store"), "restrict": (420, 310, "GL_ARB_shader_image_load_store"),
+    "readonly": (420, 310, "GL_ARB_shader_image_load_store"), "writeonly": (420, 310, "GL_ARB_shader_image_load_store"),
+    "buffer": (430, 310, "GL_ARB_shader_storage_buffer_object"), "shared": (430, 310, "GL_ARB_compute_shader"),
+}
+_LATER_RE = re.compile(rb"\b(" + "|".join(_LATER_KEYWORDS).encode() + rb")\b")
+
+
+def later_keywords_as_names(source: str) -> set[str]:
+    """The words of ``_LATER_KEYWORDS`` that this shader's version lets it use as names, and that it
+    does (``buffer`` in GLSL 3.30: a program that enables storage buffers cannot compile it)."""
+    found = {k.decode() for k in _LATER_RE.findall(source.encode())}
+    if not found:
+        return set()
+    m = _VERSION_RE.search(source)
+    version, es = (int(m.group(1)), m.group(2) == "es") if m else (110, False)
+    return {w for w in found if version < _LATER_KEYWORDS[w][1 if es else 0] and _LATER_KEYWORDS[w][2] not in source}
+
+
+def _masked(source: str) -> bytes:
+    """The source as bytes, each later keyword used as a name made a name the grammar takes (the
+    same length, so every byte offset holds)."""
+    names = later_keywords_as_names(source)
+    data = source.encode()
+    if not names:
+        return data
+    return _LATER_RE.sub(lambda k: k.group(1)[:-1] + b"_" if k.group(1).decode() in names else k.group(1), data)
 
 
 _VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(\w*)", re.M)

@@ -525,7 +525,7 @@ def test_glsl_older_than_330_refused(header):
 
 def test_parse_gap_far_from_probe_does_not_stop_instrumenting():
     """A misparsed line elsewhere is recorded; the probe still plans and instruments."""
-    src = ("#version 330 core\nout vec4 o;\nvoid main() {\n    vec4 sample;\n    sample = vec4(0.0);\n"
+    src = ("#version 330 core\nout vec4 o;\nvoid main() {\n    vec4 pervertexEXT;\n    pervertexEXT = vec4(0.0);\n"
            "    float y = 1.0;\n    o = vec4(y);\n}\n")
     info = parse(src)
     assert info.errors

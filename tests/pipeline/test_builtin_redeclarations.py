@@ -139,3 +139,45 @@ def test_unknown_set_on_a_dialect_shader_is_a_usage_error(gl, shader_file):
     path = shader_file(VULKAN_BLOCKS)
     out = run_cli("inspect", "s", "--shader", path, "--set", "nosuch=1", code=2)
     assert "unknown input or uniform for --set 'nosuch'" in out.stderr and "ubo.scale" in out.stderr
+
+
+@pytest.mark.parametrize("word", ["sample", "buffer", "precise"])
+def test_later_keywords_as_names(gl, shader_file, word):
+    """GLSL 3.30 lets a shader name a variable `sample` or `buffer` (keywords from 4.00 and 4.30);
+    assigned in a braceless if and for, every assignment is seen (a storage-buffer trace cannot
+    compile `buffer` as a name: such a trace uses the colour targets)."""
+    path = shader_file(f"""#version 330
+out vec4 frag_color;
+uniform float k;
+void main() {{
+    float {word}[3];
+    if (k > 0.5) {word}[0] = 1.0; else {word}[0] = 2.0;
+    for (int i = 1; i < 3; i++) {word}[i] = float(i);
+    float t = {word}[0] + {word}[2];
+    frag_color = vec4(t);
+}}
+""")
+    assert _inspect(path, f"{word}[0]", "0,0", "--set", "k=1") == [1.0]
+    assert _inspect(path, f"{word}[2]", "0,0", "--set", "k=1") == [2.0]
+    assert _traced(path, "t", "0,0", "--set", "k=0") == [4.0]
+    assert _traced(path, f"{word}[2]", "0,0", "--set", "k=0") == [2.0]
+
+
+def test_shadertoy_cube_channels_inferred_from_their_lookups(gl, shader_file):
+    """A channel read with a direction (a vec3: a variable, a helper's parameter, reflect()'s result)
+    is a cube map, the others stay 2D images: the shader compiles as Shadertoy compiles it, each
+    channel reading its kind's default texture (opaque white)."""
+    path = shader_file("""vec3 sky(vec3 d) { return texture(iChannel1, d).rgb; }
+void mainImage(out vec4 fragColor, in vec2 fragCoord) {
+    vec2 uv = fragCoord / iResolution.xy;
+    vec3 dir = normalize(vec3(uv - 0.5, 1.0));
+    vec3 env = sky(dir) + textureLod(iChannel2, reflect(dir, vec3(0.0, 1.0, 0.0)) * 2.0, 0.0).rgb;
+    vec3 base = texture(iChannel0, uv).rgb;
+    fragColor = vec4(env * 0.5 + base * 0.25, 1.0);
+}
+""", "cubes.glsl")
+    assert _inspect(path, "env", "3,3") == [2.0, 2.0, 2.0]
+    assert _inspect(path, "base", "3,3") == [1.0, 1.0, 1.0]
+    out = json.loads(run_cli("vars", "--shader", path, "--json").stdout)
+    types = {r["name"]: r["type"] for r in out["variables"]}
+    assert (types["iChannel0"], types["iChannel1"], types["iChannel2"]) == ("sampler2D", "samplerCube", "samplerCube")

@@ -11,14 +11,14 @@ from shaderdbg import resources
 GAP = """#version 330 core
 in vec3 n;
 out vec4 c;
-vec4 sample;            // a legal name in 3.30 that the grammar takes for a qualifier
+vec4 pervertexEXT;      // a legal name in GLSL that the grammar takes for a qualifier
 void helper() {
-    sample = vec4(0.5);
+    pervertexEXT = vec4(0.5);
 }
 void main() {
     helper();
     float k = n.x * 2.0;
-    c = sample * k;
+    c = pervertexEXT * k;
 }
 """
 

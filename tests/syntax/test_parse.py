@@ -367,8 +367,8 @@ GAP = """\
 #version 330 core
 out vec4 o;
 void main() {
-    vec4 sample;
-    sample = vec4(0.0);
+    vec4 pervertexEXT;
+    pervertexEXT = vec4(0.0);
     float y = 1.0;
     y *= 2.0;
     o = vec4(y);
@@ -377,10 +377,11 @@ void main() {
 
 
 def test_parse_gap_is_recorded_not_raised():
-    """The grammar misreads `sample = ...` at statement start: an error entry on that line."""
+    """The grammar misreads `pervertexEXT = ...` (a mesh-shader qualifier to it) at statement start: an
+    error entry on that line."""
     info = parse(GAP)
     assert info.errors
-    assert {line for line, _ in info.errors} == {line_of(GAP, "sample = vec4")}
+    assert {line for line, _ in info.errors} == {line_of(GAP, "pervertexEXT = vec4")}
 
 
 def test_rest_parses_after_a_gap():
