@@ -9,6 +9,7 @@ import numpy as np
 
 from ..decode.encodings import Flag
 from ..pipeline.results import Inspection, PixelValue
+from ..scene.mesh import NOT_GIVEN
 from ..syntax.model import ShaderInfo
 from ..types import GlslType, State
 from .axes import axis_labels
@@ -203,8 +204,11 @@ def stage_inputs(stage) -> dict[str, dict]:
     mesh = stage.mesh
     for name, data in mesh.attributes.items():
         how = mesh.sources[name]
-        value = _flat(data[0]) if how == "held" else f"{how} ({len(data)} vertices of the {mesh.mesh.name})"
+        value = _flat(data[0]) if how in ("held", NOT_GIVEN) else f"{how} ({len(data)} vertices of the {mesh.mesh.name})"
         out[name] = {"type": _attribute_type(stage, name), "how": how, "storage": "attribute", "value": value}
+        if how == NOT_GIVEN:
+            out[name]["note"] = ("the mesh has no such attribute: zero at every vertex; give it with --set, "
+                                 "--vertex or --vary")
     out.update(_binding_entries(stage.uniforms, None))
     for name, (value, role, how) in mesh.matrices.items():
         note = f"{role} matrix" + (", derived from model-view" if how == "derived" else "")

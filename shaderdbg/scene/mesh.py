@@ -24,6 +24,9 @@ SEMANTICS = {
     "color": re.compile(r"colou?r|^(a_?|in_?|v_?)?col\d?$", re.I),
     "position": re.compile(r"pos|vertex|^(a_|in_|v_)?p$", re.I),
 }
+#: how an attribute the mesh cannot supply (not a position, normal, uv, tangent or colour) and that
+#: nothing gave is fed: zero at every vertex
+NOT_GIVEN = "not given"
 #: matrix uniforms by role; the normal matrix is derived from model-view unless given
 MATRIX_ROLES = {
     "mvp": re.compile(r"mvp|model_?view_?proj", re.I),
@@ -91,7 +94,7 @@ def resolve_vertex(vinfo: ShaderInfo, spec: SceneSpec, mesh_name: str = "quad", 
         The VertexScene.
 
     Raises:
-        UsageError: an attribute that the mesh cannot supply and nobody gave.
+        UsageError: an attribute that is an array (only scalars, vectors and matrices are fed).
         BadValue: a malformed or wrong-length vertex list.
     """
     vertices = dict(vertices or {})
@@ -137,9 +140,8 @@ def _attribute(name, var, gtype: GlslType, spec: SceneSpec, vertices, m: Mesh, v
             values = a.astype(np.float64) + (b.astype(np.float64) - a) * t[:, None]
             return values.astype(dtype), f"vary-{'xy'[axis]}"
     semantic = semantic_of(name)
-    if semantic is None:
-        raise UsageError(f"attribute '{name}' ({vert_name} line {var.line}) is not one the mesh can "
-                         f"supply (position, normal, uv, tangent, color); give it with --vertex, --set or --vary.")
+    if semantic is None:    # held at zero, as a fragment input no one gives is: the report says so
+        return np.zeros((n, gtype.components), dtype), NOT_GIVEN
     data = m.semantic(semantic)
     derived = m.given and semantic in ("normal", "tangent")
     return _fit(data, gtype), f"{semantic} of the given vertices" if derived else f"mesh {semantic}"

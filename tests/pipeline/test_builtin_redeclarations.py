@@ -181,3 +181,22 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     out = json.loads(run_cli("vars", "--shader", path, "--json").stdout)
     types = {r["name"]: r["type"] for r in out["variables"]}
     assert (types["iChannel0"], types["iChannel1"], types["iChannel2"]) == ("sampler2D", "samplerCube", "samplerCube")
+
+
+def test_an_attribute_no_mesh_supplies_is_zero_and_said(gl, tmp_path):
+    """A per-instance or custom attribute (inAlpha) is fed zero at every vertex, as an input nothing
+    gives is, and the report says how to give it; --set still gives it."""
+    vert = tmp_path / "a.vert"
+    vert.write_text("""#version 330
+in vec3 aPos;
+in float inAlpha;
+out float vAlpha;
+void main() { vAlpha = inAlpha + 0.5; gl_Position = vec4(aPos, 1.0); }
+""")
+    def run(*extra):
+        return json.loads(run_cli("inspect", "vAlpha", "--vert", str(vert), "--stage", "vertex", "--json",
+                                  *extra).stdout)
+    out = run()
+    assert [v["value"] for v in out["vertices"]] == [[0.5]] * 4
+    assert out["held"]["inAlpha"]["how"] == "not given" and "--set" in out["held"]["inAlpha"]["note"]
+    assert [v["value"] for v in run("--set", "inAlpha=0.25")["vertices"]] == [[0.75]] * 4

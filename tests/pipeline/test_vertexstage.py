@@ -173,9 +173,12 @@ def test_interface_mismatch_names_the_fragment_line(gl, shader_file):
 
 
 def test_attribute_the_mesh_cannot_supply(gl):
-    """An attribute with no meaning to the mesh and no value given: named with its line."""
-    with pytest.raises(UsageError, match=r"attribute 'a_w' \(.*interp\.vert line 4\)"):
-        gl.inspect(None, "v_smooth", vert=vert("interp.vert"), vertices={"a_color": "1,0,0;0,1,0;0,0,1"})
+    """An attribute with no meaning to the mesh and no value given is zero at every vertex, as an
+    input nothing gives is, and the scene says it was not given."""
+    r = gl.inspect(None, "v_smooth", vert=vert("interp.vert"), vertices={"a_color": "1,0,0;0,1,0;0,0,1"})
+    assert r.stage.mesh.sources["a_w"] == "not given"
+    assert np.all(r.stage.mesh.attributes["a_w"] == 0.0)
+    assert r.values.tolist() == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
 
 
 @pytest.mark.parametrize("vertices, needle", [
