@@ -228,7 +228,7 @@ def test_swept_input_reads_texel_fetch(path, type_, sampler, swizzle):
     assert out.swept == {path: "_sdbg_tex0"}
     assert path not in out.held and len(out.held) == 3
     assert f"uniform {sampler} _sdbg_tex0;" in part(out.source, 1)
-    assert (f"{path} = {type_}(texelFetch(_sdbg_tex0, ivec2(gl_FragCoord.xy), 0).{swizzle});"
+    assert (f"{path} = {type_}(texelFetch(_sdbg_tex0, SDBG_PIXEL, 0).{swizzle});"
             in part(out.source, 2))
 
 
@@ -267,7 +267,7 @@ def test_swept_struct_field_path():
     assert out.swept == {"u_lights[1].color": "_sdbg_tex0"}
     wrapper = part(out.source, 2)
     copy = wrapper.index("u_lights = _sdbg_u_u_lights;")
-    field = wrapper.index("u_lights[1].color = vec3(texelFetch(_sdbg_tex0, ivec2(gl_FragCoord.xy), 0).xyz);")
+    field = wrapper.index("u_lights[1].color = vec3(texelFetch(_sdbg_tex0, SDBG_PIXEL, 0).xyz);")
     assert copy < field
     assert "u_light =" not in wrapper            # the other Light uniform is untouched
     assert out.held.keys() == {"v_n", "v_id", "v_uv", "v_mask"}
@@ -525,7 +525,7 @@ def test_glsl_older_than_330_refused(header):
 
 def test_parse_gap_far_from_probe_does_not_stop_instrumenting():
     """A misparsed line elsewhere is recorded; the probe still plans and instruments."""
-    src = ("#version 330 core\nout vec4 o;\nvoid main() {\n    vec4 sample;\n    sample = vec4(0.0);\n"
+    src = ("#version 330 core\nout vec4 o;\nvoid main() {\n    vec4 pervertexEXT;\n    pervertexEXT = vec4(0.0);\n"
            "    float y = 1.0;\n    o = vec4(y);\n}\n")
     info = parse(src)
     assert info.errors
