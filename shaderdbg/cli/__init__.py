@@ -20,7 +20,7 @@ COMMANDS = {
     "new": ("inspect", "new"), "hazards": ("measure", "hazards"), "bench": ("measure", "bench"),
     "stability": ("measure", "stability"), "check": ("paper", "check"), "tangent": ("paper", "tangent"),
     "grade": ("grade", "grade"), "trace": ("trace", "trace"), "coverage": ("trace", "coverage"),
-    "where": ("trace", "where"), "serve": ("serve", "serve"),
+    "where": ("trace", "where"), "serve": ("serve", "serve"), "dap": ("dap", "dap"),
 }
 
 
