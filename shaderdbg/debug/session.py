@@ -324,10 +324,10 @@ class Session:
             raise UsageError(f"frame {frame} is not on the stack (frames 0 to {len(acts) - 1}).")
         act: Activation = acts[-1 - frame]
         out: dict[str, Recorded] = {}
-        for i in range(act.entry, q + 1):
+        for i in range(q + 1):
             s = self.steps[i]
-            if s.kind == "assign" and (self.stack_of.top(i) == act or s.name.split(".")[0].split("[")[0]
-                                       in self._globals):
+            if s.kind == "assign" and ((i >= act.entry and self.stack_of.top(i) == act) or
+                                       segments(s.name)[0] in self._globals):
                 rec = recorded(s.gtype, s.value)
                 if rec is not None:
                     out.pop(s.name, None)
