@@ -11,7 +11,8 @@ The Debug Adapter Protocol server (``debug.adapter``) and any other face drive t
 knows no protocol.
 """
 
-from .session import Breakpoint, Session, Stop
+from .breakpoints import Breakpoint
+from .session import Session, Stop
 from .target import Target
 
 __all__ = ["Breakpoint", "Session", "Stop", "Target"]

@@ -12,7 +12,8 @@ import threading
 from pathlib import Path
 
 from ..errors import ShaderDbgError, UsageError
-from .session import EXCEPTIONS, Breakpoint, Session, Stop
+from .breakpoints import EXCEPTIONS, Breakpoint
+from .session import Session, Stop
 from .target import Target
 from .values import Node, trees
 

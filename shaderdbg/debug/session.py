@@ -9,8 +9,7 @@ them, and as ``inspect --line L`` captures right after line L): a line's records
 from __future__ import annotations
 
 import dataclasses
-import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -20,40 +19,10 @@ from ..pipeline.trace import Step, Trace
 from ..syntax.tree import parse as parse_source
 from ..types import State
 from . import condition as expr
+from .breakpoints import EXCEPTIONS, Breakpoint, non_finite, place, placeholders, said
 from .stack import Activation, Frame, Stack
 from .target import Target
 from .values import Node, Recorded, as_recorded, leaf, recorded, scope, segments, trees
-
-#: the exception breakpoints: filter id -> what a person reads
-EXCEPTIONS = {"nan": "NaN or Inf produced", "discard": "discard"}
-_HIT = re.compile(r"^\s*(==|>=|<=|>|<|%)?\s*(\d+)\s*$")
-
-
-@dataclass
-class Breakpoint:
-    """A line breakpoint, as a person sets it, and what the session found for it.
-
-    Attributes:
-        line: the line asked for.
-        condition: stop only where this GLSL-like expression over the step's values holds.
-        hit_condition: stop only on these hits (``3``: the third; ``>= 3``, ``% 2``…), counted over the
-            hits whose condition held, from the start of the run.
-        log_message: do not stop; say this (``{expr}`` replaced by its value) each time it is passed.
-        id: its number in this session; verified: whether a statement of the run stands on its line;
-        placed: the line it stops on (the first line at or after `line` that records a step);
-        message: why it is unverified, or never stops at this pixel.
-        hits: the steps (0-based) it stops at.
-    """
-
-    line: int
-    condition: str | None = None
-    hit_condition: str | None = None
-    log_message: str | None = None
-    id: int = 0
-    verified: bool = False
-    placed: int | None = None
-    message: str = ""
-    hits: list[int] = field(default_factory=list)
 
 
 @dataclass(frozen=True)
@@ -167,45 +136,7 @@ class Session:
         return sorted(self.watched)
 
     def _place(self, bp: Breakpoint) -> None:
-        lines = sorted({s.line for s in self.trace.plan.sites if s.kind != "loop"})
-        placed = next((n for n in lines if n >= bp.line), None)
-        bp.hits, bp.message = [], ""
-        if placed is None:
-            bp.verified, bp.placed = False, None
-            bp.message = f"no statement at or after line {bp.line} records a step."
-            return
-        bp.verified, bp.placed = True, placed
-        try:
-            test = expr.parse(bp.condition) if bp.condition else None
-            if bp.log_message:
-                for part in _placeholders(bp.log_message):
-                    expr.parse(part)
-            wanted = _hit_test(bp.hit_condition)
-        except BadValue as e:
-            bp.verified, bp.message = False, e.message
-            return
-        visits = [i for i, s in enumerate(self.steps) if s.line == placed and self.stack_of.visit_end(i)]
-        if not visits:
-            bp.message = f"line {placed} does not run at this {self.what}."
-            return
-        held, unresolved, errors = [], set(), []
-        for i in visits:
-            if test is None:
-                held.append(i)
-                continue
-            try:
-                if expr.truth(expr.evaluate(test, self.scope(i)), bp.condition):
-                    held.append(i)
-            except expr.Unresolved as e:
-                unresolved.add(str(e))
-            except BadValue as e:
-                errors.append(e.message)
-        bp.hits = [i for n, i in enumerate(held, 1) if wanted(n)]
-        if not bp.hits:
-            bp.message = (errors[0] if errors else
-                          f"'{', '.join(sorted(unresolved))}' has no value at line {placed}." if unresolved and not held
-                          else f"the condition never holds at line {placed} in this run." if not held
-                          else f"the hit condition '{bp.hit_condition}' matches none of its {len(held)} hits.")
+        place(bp, self)
 
     # moves
     def step_in(self) -> Stop:
@@ -279,16 +210,16 @@ class Session:
             return Stop(q, "breakpoint", f"breakpoint at line {self.steps[q].line}", hit)
         visit = self.steps[self.stack_of.visit_start(q):q + 1]
         if "nan" in self.exceptions:
-            bad = next((s for s in visit if _non_finite(s)), None)
+            bad = next((s for s in visit if non_finite(s)), None)
             if bad is not None:
-                return Stop(q, "exception", f"{EXCEPTIONS['nan']}: {_said(bad)} at line {bad.line}")
+                return Stop(q, "exception", f"{EXCEPTIONS['nan']}: {said(bad)} at line {bad.line}")
         if "discard" in self.exceptions and any(s.kind == "discard" for s in visit):
             return Stop(q, "exception", f"discard at line {self.steps[q].line}")
         for s in visit:
             changed = next((p for p in self.watched if s.kind == "assign" and _under(s.name, p)
                             and self._changed(s)), None)
             if changed:
-                return Stop(q, "data breakpoint", f"{changed} changed: {_said(s)} at line {s.line}")
+                return Stop(q, "data breakpoint", f"{changed} changed: {said(s)} at line {s.line}")
         return None
 
     def _changed(self, s: Step) -> bool:
@@ -300,7 +231,7 @@ class Session:
         out = []
         for bp in self.breakpoints:
             if bp.log_message and q in bp.hits:
-                out.append(_placeholders(bp.log_message, lambda e: self._said(e, q)))
+                out.append(placeholders(bp.log_message, lambda e: self._said(e, q)))
         return out
 
     def _said(self, text: str, q: int) -> str:
@@ -477,17 +408,6 @@ def _global_names(source: str) -> set[str]:
     return {v.name for v in info.variables if v.function is None and v.storage in ("global", "out")}
 
 
-def _non_finite(s: Step) -> bool:
-    return s.gtype is not None and s.gtype.kind == "float" and s.value is not None and \
-        not bool(np.all(np.isfinite(s.value)))
-
-
-def _said(s: Step) -> str:
-    rec = recorded(s.gtype, s.value)
-    what = s.name if s.kind in ("assign", "input", "expression") else s.kind
-    return f"{what} = {leaf('', '', rec).text}" if rec else str(what)
-
-
 def _under(name: str | None, path: str) -> bool:
     return name is not None and (name == path or name.startswith((path + ".", path + "[")))
 
@@ -500,25 +420,3 @@ def _find(nodes: list[Node], path: str) -> Node | None:
         if found is not None:
             return found
     return None
-
-
-def _hit_test(text: str | None):
-    """A hit condition as a test of the hit's number: ``3`` (the third), ``>= 3``, ``% 2`` (every second)."""
-    if not text or not text.strip():
-        return lambda n: True
-    m = _HIT.match(text)
-    if not m:
-        raise BadValue(f"cannot read the hit condition '{text}' (write 3, >= 3, > 2, < 5, == 4 or % 2).")
-    op, k = m.group(1) or "==", int(m.group(2))
-    if op == "%" and k == 0:
-        raise BadValue("a hit condition '% 0' divides by zero.")
-    return {"==": lambda n: n == k, ">=": lambda n: n >= k, "<=": lambda n: n <= k, ">": lambda n: n > k,
-            "<": lambda n: n < k, "%": lambda n: n % k == 0}[op]
-
-
-def _placeholders(message: str, fill=None):
-    """A log message's ``{expr}`` parts (fill None), or the message with each replaced by ``fill(expr)``."""
-    parts = re.findall(r"\{([^{}]+)\}", message)
-    if fill is None:
-        return parts
-    return re.sub(r"\{([^{}]+)\}", lambda m: fill(m.group(1)), message)
