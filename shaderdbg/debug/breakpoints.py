@@ -11,7 +11,7 @@ import numpy as np
 from ..errors import BadValue
 from ..pipeline.trace import Step
 from . import condition as expr
-from .values import leaf, recorded
+from .values import as_recorded, leaf, recorded
 
 #: the exception breakpoints: filter id -> what a person reads
 EXCEPTIONS = {"nan": "NaN or Inf produced", "discard": "discard"}
@@ -31,7 +31,8 @@ class Breakpoint:
         id: its number in this session; verified: whether a statement of the run stands on its line;
         placed: the line it stops on (the first line at or after `line` that records a step);
         message: why it is unverified, or never stops at this pixel.
-        hits: the steps (0-based) it stops at.
+        hits: the steps (0-based) it stops at (a log point: says its message at).
+        said: a log point's message at each of its hits.
     """
 
     line: int
@@ -43,6 +44,7 @@ class Breakpoint:
     placed: int | None = None
     message: str = ""
     hits: list[int] = field(default_factory=list)
+    said: dict[int, str] = field(default_factory=dict, repr=False)
 
 
 def place(bp: Breakpoint, session) -> None:
@@ -51,7 +53,7 @@ def place(bp: Breakpoint, session) -> None:
     condition), or why it never stops (``bp.message``)."""
     lines = sorted({s.line for s in session.trace.plan.sites if s.kind != "loop"})
     placed = next((n for n in lines if n >= bp.line), None)
-    bp.hits, bp.message = [], ""
+    bp.hits, bp.said, bp.message = [], {}, ""
     if placed is None:
         bp.verified, bp.placed = False, None
         bp.message = f"no statement at or after line {bp.line} records a step."
@@ -70,24 +72,36 @@ def place(bp: Breakpoint, session) -> None:
     if not visits:
         bp.message = f"line {placed} does not run at this {session.what}."
         return
-    held, unresolved, errors = [], set(), []
-    for i in visits:
+    held, unresolved, errors, said_at = [], set(), [], {}
+    for i, names in session.scopes(visits) if test is not None or bp.log_message else ((i, {}) for i in visits):
+        if bp.log_message:
+            said_at[i] = placeholders(bp.log_message, lambda e: _said(e, names))
         if test is None:
             held.append(i)
             continue
         try:
-            if expr.truth(expr.evaluate(test, session.scope(i)), bp.condition):
+            if expr.truth(expr.evaluate(test, names), bp.condition):
                 held.append(i)
         except expr.Unresolved as e:
             unresolved.add(str(e))
         except BadValue as e:
             errors.append(e.message)
     bp.hits = [i for n, i in enumerate(held, 1) if wanted(n)]
+    bp.said = {i: said_at[i] for i in bp.hits if i in said_at}
     if not bp.hits:
         bp.message = (errors[0] if errors else
                       f"'{', '.join(sorted(unresolved))}' has no value at line {placed}." if unresolved and not held
                       else f"the condition never holds at line {placed} in this run." if not held
                       else f"the hit condition '{bp.hit_condition}' matches none of its {len(held)} hits.")
+
+
+def _said(text: str, names: dict) -> str:
+    """An expression's value in a log message (``<x: no value>`` where it has none there)."""
+    try:
+        rec = as_recorded(expr.evaluate(expr.parse(text), names))
+        return leaf("", text, rec).text if rec else "{…}"
+    except (expr.Unresolved, BadValue):
+        return f"<{text}: no value>"
 
 
 def hit_test(text: str | None):

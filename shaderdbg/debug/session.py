@@ -8,6 +8,7 @@ them, and as ``inspect --line L`` captures right after line L): a line's records
 
 from __future__ import annotations
 
+import bisect
 import dataclasses
 from dataclasses import dataclass
 
@@ -19,7 +20,7 @@ from ..pipeline.trace import Step, Trace
 from ..syntax.tree import parse as parse_source
 from ..types import State
 from . import condition as expr
-from .breakpoints import EXCEPTIONS, Breakpoint, non_finite, place, placeholders, said
+from .breakpoints import EXCEPTIONS, Breakpoint, non_finite, place, said
 from .stack import Activation, Frame, Stack
 from .target import Target
 from .values import Node, Recorded, as_recorded, leaf, recorded, scope, segments, trees
@@ -79,9 +80,12 @@ class Session:
         self.stack_of = Stack(steps, trace.source)
         self._globals = _global_names(trace.source)
         self._fixed = {**self._uniform_values(), **self._input_values()}
+        self._before = _previous_assignments(steps)
+        self._assigned, self._shared = self._assignments()
         self.position = self.entry()
         for bp in self.breakpoints:
             self._place(bp)
+        self._index()
 
     @property
     def what(self) -> str:
@@ -116,6 +120,7 @@ class Session:
             bp.id, self._next_id = self._next_id, self._next_id + 1
             self._place(bp)
             self.breakpoints.append(bp)
+        self._index()
         return self.breakpoints
 
     def set_exceptions(self, filters) -> None:
@@ -138,6 +143,14 @@ class Session:
     def _place(self, bp: Breakpoint) -> None:
         place(bp, self)
 
+    def _index(self) -> None:
+        """The breakpoints that stop at each step (log points say, and do not stop)."""
+        self._hits: dict[int, tuple[int, ...]] = {}
+        for bp in self.breakpoints:
+            if not bp.log_message:
+                for q in bp.hits:
+                    self._hits[q] = self._hits.get(q, ()) + (bp.id,)
+
     # moves
     def step_in(self) -> Stop:
         """To the next line, into a helper's call."""
@@ -157,8 +170,8 @@ class Session:
 
     def step_back(self) -> Stop:
         """To the previous line, whatever its frame (the run backwards, one line at a time)."""
-        back = [q for q in range(self.position - 1, -1, -1) if self.stack_of.visit_end(q)]
-        return self._to(back[0] if back else self.entry(), "step")
+        back = next((q for q in range(self.position - 1, -1, -1) if self.stack_of.visit_end(q)), None)
+        return self._to(self.entry() if back is None else back, "step")
 
     def resume(self) -> Stop:
         """Run forward to the next breakpoint, exception or data change; else to the run's last step."""
@@ -205,7 +218,7 @@ class Session:
         return Stop(q, reason)
 
     def _stop_at(self, q: int) -> Stop | None:
-        hit = tuple(bp.id for bp in self.breakpoints if q in bp.hits and not bp.log_message)
+        hit = self._hits.get(q)
         if hit:
             return Stop(q, "breakpoint", f"breakpoint at line {self.steps[q].line}", hit)
         visit = self.steps[self.stack_of.visit_start(q):q + 1]
@@ -223,23 +236,11 @@ class Session:
         return None
 
     def _changed(self, s: Step) -> bool:
-        before = next((p for p in reversed(self.steps[:s.index - 1]) if p.kind == "assign" and p.name == s.name),
-                      None)
+        before = self._before.get(s.index - 1)
         return before is None or before.bits is None or s.bits is None or not np.array_equal(before.bits, s.bits)
 
     def _logs(self, q: int) -> list[str]:
-        out = []
-        for bp in self.breakpoints:
-            if bp.log_message and q in bp.hits:
-                out.append(placeholders(bp.log_message, lambda e: self._said(e, q)))
-        return out
-
-    def _said(self, text: str, q: int) -> str:
-        try:
-            rec = as_recorded(expr.evaluate(expr.parse(text), self.scope(q)))
-            return leaf("", text, rec).text if rec else "{…}"
-        except (expr.Unresolved, BadValue):
-            return f"<{text}: no value>"
+        return [bp.said[q] for bp in self.breakpoints if bp.log_message and q in bp.said]
 
     # what a stop shows
     def stack(self) -> list[Frame]:
@@ -254,15 +255,17 @@ class Session:
         if not 0 <= frame < len(acts):
             raise UsageError(f"frame {frame} is not on the stack (frames 0 to {len(acts) - 1}).")
         act: Activation = acts[-1 - frame]
+        found = []
+        for table in (self._assigned.get(act, {}), self._shared):
+            for name, indices in table.items():
+                k = bisect.bisect_right(indices, q)
+                if k:
+                    found.append((indices[0], name, self.steps[indices[k - 1]]))
         out: dict[str, Recorded] = {}
-        for i in range(q + 1):
-            s = self.steps[i]
-            if s.kind == "assign" and ((i >= act.entry and self.stack_of.top(i) == act) or
-                                       segments(s.name)[0] in self._globals):
-                rec = recorded(s.gtype, s.value)
-                if rec is not None:
-                    out.pop(s.name, None)
-                    out[s.name] = rec
+        for _, name, s in sorted(found, key=lambda f: f[0]):        # in the order first assigned
+            rec = recorded(s.gtype, s.value)
+            if rec is not None:
+                out[name] = rec
         return out
 
     def inputs(self) -> dict[str, Recorded]:
@@ -272,6 +275,37 @@ class Session:
     def uniforms(self) -> dict[str, Recorded]:
         """The uniforms as they were held (at this pixel, for a swept one)."""
         return {k: v for k, v in self._fixed.items() if k not in self._input_names}
+
+    def _assignments(self) -> tuple[dict, dict]:
+        """Each activation's assignments, path -> step indices, and the globals' (seen from every frame)."""
+        own: dict[Activation, dict[str, list[int]]] = {}
+        shared: dict[str, list[int]] = {}
+        for i, s in enumerate(self.steps):
+            if s.kind == "assign":
+                table = shared if segments(s.name)[0] in self._globals else own.setdefault(self.stack_of.top(i), {})
+                table.setdefault(s.name, []).append(i)
+        return own, shared
+
+    def scopes(self, positions):
+        """The scope of frame 0 at each of `positions` (ascending), in one pass over the run.
+
+        Yields:
+            (position, what an expression reads there), as ``scope`` gives it.
+        """
+        wanted = iter(positions)
+        at = next(wanted, None)
+        own: dict[Activation, dict] = {}
+        shared: dict[str, Recorded] = {}
+        for i, s in enumerate(self.steps):
+            if at is None:
+                return
+            if s.kind == "assign" and (rec := recorded(s.gtype, s.value)) is not None:
+                values = shared if segments(s.name)[0] in self._globals else own.setdefault(self.stack_of.top(i), {})
+                values.pop(s.name, None)
+                values[s.name] = rec
+            while at == i:
+                yield i, scope({**self._fixed, **shared, **own.get(self.stack_of.top(i), {})})
+                at = next(wanted, None)
 
     def scope(self, position: int | None = None, frame: int = 0) -> dict:
         """What an expression reads at a stop: the frame's variables over the inputs and uniforms."""
@@ -397,6 +431,18 @@ class Session:
 
 def _dtype(gtype):
     return {"float": np.float32, "int": np.int32, "uint": np.uint32, "bool": bool}[gtype.kind]
+
+
+def _previous_assignments(steps: list[Step]) -> dict[int, Step]:
+    """Each assignment's (by 0-based index) previous assignment of the same path, where there is one."""
+    last: dict[str, Step] = {}
+    out = {}
+    for i, s in enumerate(steps):
+        if s.kind == "assign":
+            if s.name in last:
+                out[i] = last[s.name]
+            last[s.name] = s
+    return out
 
 
 def _global_names(source: str) -> set[str]:
