@@ -8,6 +8,7 @@ message; nothing a client sends ends the server but ``disconnect`` or the stream
 from __future__ import annotations
 
 import json
+import queue
 import threading
 from pathlib import Path
 
@@ -74,26 +75,35 @@ class Adapter:
         self.refs: dict[int, tuple[str, list[Node]]] = {}
         self._seq = 0
         self._write = threading.Lock()
-        self._work = threading.Lock()
+        self._inbox: queue.Queue = queue.Queue()     # requests read, and sessions whose files were saved
         self._done = threading.Event()
         self._watch_interval = watch_interval
 
     # the stream
     def serve(self) -> None:
-        """Answer requests until ``disconnect`` or the stream's end."""
+        """Answer requests until ``disconnect`` or the stream's end. The stream is read on a thread of
+        its own; requests and saves are handled here, on the thread that holds the GL context."""
+        threading.Thread(target=self._read, daemon=True).start()
         while not self._done.is_set():
+            item = self._inbox.get()
+            if item is None:
+                break
+            if isinstance(item, Session):
+                self._reload(item)
+            elif item.get("type") == "request":
+                self.handle(item)
+        self._done.set()
+
+    def _read(self) -> None:
+        while True:
             try:
                 message = read_message(self.reader)
             except (ValueError, json.JSONDecodeError) as e:
-                self.send({"type": "event", "event": "output",
-                           "body": {"category": "stderr", "output": f"error: unreadable message ({e}).\n"}})
+                self.output(f"error: unreadable message ({e}).", "stderr")
                 continue
+            self._inbox.put(message)
             if message is None:
-                break
-            if message.get("type") == "request":
-                with self._work:
-                    self.handle(message)
-        self._done.set()
+                return
 
     def send(self, message: dict) -> None:
         with self._write:
@@ -344,7 +354,17 @@ class Adapter:
 
     def on_restart(self, args, after):
         s = self._session()
-        s.load()
+        given = args.get("arguments")          # the launch configuration as edited since, if any
+        if isinstance(given, dict) and given:
+            before = s.target
+            s.target = target_of(given)
+            try:
+                s.load()
+            except ShaderDbgError:
+                s.target = before
+                raise
+        else:
+            s.load()
         after.append(lambda: self._restarted(s))
 
     def on_disconnect(self, args, after):
@@ -384,19 +404,25 @@ class Adapter:
         s = self.session
         stamps = _stamps(s.target.watched_files())
         while not self._done.wait(self._watch_interval):
+            if self.session is not s:         # a new launch has its own watch
+                return
             now = _stamps(s.target.watched_files())
-            if now == stamps or self.session is not s:
+            if now == stamps:
                 continue
             stamps = now
-            with self._work:
-                try:
-                    s.load()
-                except ShaderDbgError as e:
-                    self.output(f"error: {e.message} (the last run is kept)", "stderr")
-                    continue
-                self.output(f"shaderdbg: saved — {len(s.steps)} steps recorded again at the {s.what}")
-                self.refs.clear()
-                self._restarted(s)
+            self._inbox.put(s)
+
+    def _reload(self, s: Session) -> None:
+        """The saved shader traced again (on the GL thread); a shader that no longer builds keeps the last run."""
+        if self.session is not s:
+            return
+        try:
+            s.load()
+        except ShaderDbgError as e:
+            self.output(f"error: {e.message} (the last run is kept)", "stderr")
+            return
+        self.output(f"shaderdbg: saved — {len(s.steps)} steps recorded again at the {s.what}")
+        self._restarted(s)
 
 
 def target_of(args: dict) -> Target:

@@ -81,6 +81,7 @@ class Session:
         self._globals = _global_names(trace.source)
         self._fixed = {**self._uniform_values(), **self._input_values()}
         self._before = _previous_assignments(steps)
+        self._captured: dict[tuple, Recorded] = {}
         self._assigned, self._shared = self._assignments()
         self.position = self.entry()
         for bp in self.breakpoints:
@@ -353,14 +354,17 @@ class Session:
             raise UsageError(f"'{text}' is not recorded in this vertex's run (a vertex run evaluates "
                              f"recorded names only).")
         s = self.step
-        t = self.target
-        insp = self.inspector.inspect(t.shader, text, line=s.line, hit=s.hit, at=[self.pixel],
-                                      **t.trace_options())
-        p = insp.at(*self.pixel)
-        if p.value is None or insp.gtype is None:
-            raise UsageError(f"'{text}' has no value after line {s.line} (run {s.hit}) at this "
-                             f"{self.what} ({State(p.state).label}).")
-        return leaf(text, text, Recorded(insp.gtype, p.value))
+        key = (text, s.line, s.hit)
+        if key not in self._captured:         # a watch asks again at every stop: one draw per place
+            t = self.target
+            insp = self.inspector.inspect(t.shader, text, line=s.line, hit=s.hit, at=[self.pixel],
+                                          **t.trace_options())
+            p = insp.at(*self.pixel)
+            if p.value is None or insp.gtype is None:
+                raise UsageError(f"'{text}' has no value after line {s.line} (run {s.hit}) at this "
+                                 f"{self.what} ({State(p.state).label}).")
+            self._captured[key] = Recorded(insp.gtype, p.value)
+        return leaf(text, text, self._captured[key])
 
     def set_value(self, path: str, value) -> Recorded:
         """Hold an input or uniform (or one of its components) at `value` and run the trace again; the

@@ -127,8 +127,10 @@ def test_a_session_through_breakpoints_steps_stack_variables_and_evaluate(client
     assert "NaN or Inf" in stop["description"]
 
 
-def test_bad_requests_are_error_responses_and_the_server_goes_on(shaderdbg):
-    c = DapClient("--no-watch")
+def test_bad_requests_are_error_responses_and_a_saved_shader_restarts(shaderdbg, tmp_path):
+    shader = tmp_path / "s.frag"
+    shader.write_text(Path(SHADER).read_text())
+    c = DapClient()
     try:
         c.request("initialize", {"adapterID": "shaderdbg"})
         missing = c.request("launch", {"shader": "no_such_shader.frag"}, ok=False)
@@ -136,18 +138,28 @@ def test_bad_requests_are_error_responses_and_the_server_goes_on(shaderdbg):
         assert "pixel" in c.request("launch", {"shader": SHADER, "pixel": "middle"}, ok=False)["message"]
         assert "unknown launch argument 'pixle'" in c.request("launch", {"shader": SHADER, "pixle": [0, 0]},
                                                               ok=False)["message"]
+        assert "outside the 64x64 frame" in c.request("launch", {"shader": SHADER, "pixel": [99, 0]},
+                                                      ok=False)["message"]
         assert "send 'launch' first" in c.request("stackTrace", {"threadId": 1}, ok=False)["message"]
-        c.request("launch", {**LAUNCH, "stopOnEntry": True})
+        c.request("launch", {**LAUNCH, "shader": str(shader), "stopOnEntry": True})
         c.event("initialized")
-        bps = c.request("setBreakpoints", {"source": {"path": SHADER}, "breakpoints": [
+        bps = c.request("setBreakpoints", {"source": {"path": str(shader)}, "breakpoints": [
             {"line": SQ_LINE, "condition": "sq >"}, {"line": SQ_LINE, "hitCondition": "every other"},
             {"line": 999}]})["body"]["breakpoints"]
         assert [b["verified"] for b in bps] == [False, False, False]
         assert "cannot read" in bps[0]["message"] and "hit condition" in bps[1]["message"]
+        other = c.request("setBreakpoints", {"source": {"path": SHADER}, "breakpoints": [{"line": SQ_LINE}]})
+        assert "not the shader being debugged" in other["body"]["breakpoints"][0]["message"]
         c.request("configurationDone")
         assert c.event("stopped")["body"]["reason"] == "entry"
         assert "unsupported request 'frobnicate'" in c.request("frobnicate", ok=False)["message"]
         assert c.top()[0]["line"] == _line_of("Light light =")
+        # saved: traced again at the same pixel, from the start
+        shader.write_text(Path(SHADER).read_text().replace("float acc = 0.0;", "float acc = 100.0;"))
+        assert c.event("stopped")["body"]["reason"] == "entry"
+        for _ in range(2):
+            c.stopped("next")
+        assert c.top()[0]["line"] == _line_of("float acc =") and c.variables(1)["acc"]["value"] == "100.0"
     finally:
         c.close()
     assert c.proc.returncode == 0

@@ -38,9 +38,11 @@ async function main() {
     // setVariable of a uniform changes the next values as inspect --set does
     const scopes = (await dc.scopesRequest({ frameId: 1 })).body.scopes;
     const uniforms = scopes.find(s => s.name === 'Uniforms').variablesReference;
-    const set = await dc.setVariableRequest({ variablesReference: uniforms, name: 'u_gain', value: want.gain });
+    // (the stopped event that follows comes in the response's wake: wait for it from before the request)
+    const [set] = await Promise.all([
+      dc.setVariableRequest({ variablesReference: uniforms, name: 'u_gain', value: want.gain }),
+      dc.waitForEvent('stopped')]);
     assert.strictEqual(set.body.value, want.gain_shown);
-    await dc.waitForEvent('stopped');
     await Promise.all([dc.nextRequest({ threadId: 1 }), dc.assertStoppedLocation('step', { line: L.r })]);
     const top = (await dc.scopesRequest({ frameId: 1 })).body.scopes[0].variablesReference;
     const r = (await dc.variablesRequest({ variablesReference: top })).body.variables.find(v => v.name === 'r');
