@@ -11,10 +11,11 @@ import numpy as np
 from ..errors import BadValue
 from ..pipeline.trace import Step
 from . import condition as expr
-from .values import as_recorded, leaf, recorded
+from .values import as_recorded, leaf, recorded, segments
 
 #: the exception breakpoints: filter id -> what a person reads
 EXCEPTIONS = {"nan": "NaN or Inf produced", "discard": "discard"}
+_IDENTIFIER = re.compile(r"[A-Za-z_]\w*")
 _HIT = re.compile(r"^\s*(==|>=|<=|>|<|%)?\s*(\d+)\s*$")
 
 
@@ -124,6 +125,34 @@ def placeholders(message: str, fill=None):
     if fill is None:
         return parts
     return re.sub(r"\{([^{}]+)\}", lambda m: fill(m.group(1)), message)
+
+
+def made_here(session, s: Step) -> bool:
+    """Whether a step's NaN or Inf was made there, not carried in: no value its statement reads held one
+    already (for a parameter: what the call reads; for a call's result: the helper's return).
+
+    Args:
+        session: the ``Session`` whose run `s` is a step of.
+    """
+    i = s.index - 1
+    if i == 0:
+        return True
+    stack = session.stack_of
+    before = session.steps[i - 1]
+    if before.kind == "return" and non_finite(before) and stack.top(i - 1) != stack.top(i):
+        return False
+    frames = stack.frames(i)
+    text, act = s.site.text, frames[0].activation
+    if s.kind == "assign" and act.entry and s.line == session.steps[act.entry].line and len(frames) > 1:
+        lines = session.trace.source.splitlines()             # a parameter: what the call passes
+        text, act = (lines[frames[1].line - 1] if frames[1].line <= len(lines) else ""), frames[1].activation
+    read = set(_IDENTIFIER.findall(text))
+    name = re.escape(s.name or "")
+    if s.kind == "assign" and not re.search(rf"\b{name}\s*([-+*/]=|\+\+|--)|(\+\+|--)\s*{name}\b", text):
+        read.discard(segments(s.name)[0])        # a plain assignment does not read its target
+    values = {**session.fixed, **session.values_at(act, i - 1)}
+    return not any(segments(path)[0] in read and not np.all(np.isfinite(rec.value))
+                   for path, rec in values.items() if rec.gtype.kind == "float")
 
 
 def non_finite(s: Step) -> bool:

@@ -20,7 +20,7 @@ from ..pipeline.trace import Step, Trace
 from ..syntax.tree import parse as parse_source
 from ..types import State
 from . import condition as expr
-from .breakpoints import EXCEPTIONS, Breakpoint, non_finite, place, said
+from .breakpoints import EXCEPTIONS, Breakpoint, made_here, non_finite, place, said
 from .stack import Activation, Frame, Stack
 from .target import Target
 from .values import Node, Recorded, as_recorded, leaf, recorded, scope, segments, trees
@@ -224,7 +224,7 @@ class Session:
             return Stop(q, "breakpoint", f"breakpoint at line {self.steps[q].line}", hit)
         visit = self.steps[self.stack_of.visit_start(q):q + 1]
         if "nan" in self.exceptions:
-            bad = next((s for s in visit if non_finite(s)), None)
+            bad = next((s for s in visit if non_finite(s) and made_here(self, s)), None)
             if bad is not None:
                 return Stop(q, "exception", f"{EXCEPTIONS['nan']}: {said(bad)} at line {bad.line}")
         if "discard" in self.exceptions and any(s.kind == "discard" for s in visit):
@@ -255,7 +255,10 @@ class Session:
         acts = self.stack_of.active[q]
         if not 0 <= frame < len(acts):
             raise UsageError(f"frame {frame} is not on the stack (frames 0 to {len(acts) - 1}).")
-        act: Activation = acts[-1 - frame]
+        return self.values_at(acts[-1 - frame], q)
+
+    def values_at(self, act: Activation, q: int) -> dict[str, Recorded]:
+        """The variables of one run of a function (and the globals) as they stand after step `q`."""
         found = []
         for table in (self._assigned.get(act, {}), self._shared):
             for name, indices in table.items():
@@ -268,6 +271,11 @@ class Session:
             if rec is not None:
                 out[name] = rec
         return out
+
+    @property
+    def fixed(self) -> dict[str, Recorded]:
+        """The uniforms and inputs by path (what every frame reads)."""
+        return self._fixed
 
     def inputs(self) -> dict[str, Recorded]:
         """The inputs as the run received them (recorded on entry)."""

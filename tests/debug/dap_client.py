@@ -21,6 +21,7 @@ class DapClient:
         self.seq = 0
         self.responses: dict[int, dict] = {}
         self.events: queue.Queue = queue.Queue()
+        self.outputs: list[str] = []           # every output event's text, in order
         self._arrived = threading.Condition()
         threading.Thread(target=self._read, daemon=True).start()
 
@@ -38,6 +39,8 @@ class DapClient:
                     self.responses[message["request_seq"]] = message
                     self._arrived.notify_all()
             else:
+                if message.get("event") == "output":
+                    self.outputs.append(message["body"]["output"])
                 self.events.put(message)
 
     def request(self, command: str, arguments: dict | None = None, ok: bool = True) -> dict:

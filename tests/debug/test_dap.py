@@ -126,6 +126,28 @@ def test_a_session_through_breakpoints_steps_stack_variables_and_evaluate(client
     assert stop["reason"] == "exception" and client.top()[0]["line"] == NORMALIZE_LINE
     assert "NaN or Inf" in stop["description"]
 
+    # a log point says and does not stop; stepOut returns to the calling line; a data breakpoint on acc
+    client.request("setExceptionBreakpoints", {"filters": []})
+    client.request("setBreakpoints", {"source": {"path": SHADER}, "breakpoints": [
+        {"line": SQ_LINE}, {"line": R_LINE, "logMessage": "r={r} at x={x}"}]})
+    client.stopped("reverseContinue")            # the third hit of the sq line, back from the normalize
+    client.stopped("reverseContinue")
+    assert client.stopped("reverseContinue")["reason"] == "breakpoint"      # the first hit
+    client.outputs.clear()
+    assert client.stopped("continue")["reason"] == "breakpoint"
+    assert client.outputs == [f"r={np.float32(0.0625 * 3)} at x=0.25\n"]      # u_gain is 3 now
+    out = client.stopped("stepOut")
+    assert [(f["name"], f["line"]) for f in client.top()] == [("main (iteration 2)", CALL_LINE)], out
+    ref = client.request("scopes", {"frameId": 1})["body"]["scopes"][0]["variablesReference"]
+    info = client.request("dataBreakpointInfo", {"variablesReference": ref, "name": "acc"})["body"]
+    assert info["dataId"] == "acc"
+    client.request("setBreakpoints", {"source": {"path": SHADER}, "breakpoints": []})
+    client.request("setDataBreakpoints", {"breakpoints": [{"dataId": "acc"}]})
+    stop = client.stopped("continue")
+    assert stop["reason"] == "data breakpoint" and client.top()[0]["line"] == _line_of("acc += s")
+    # u_gain is 3 over the whole run now: acc = 3 · (0.25² + 1.25²)
+    assert client.variables(1)["acc"]["value"] == str(np.float32(3 * (0.0625 + 1.5625)))
+
 
 def test_bad_requests_are_error_responses_and_a_saved_shader_restarts(shaderdbg, tmp_path):
     shader = tmp_path / "s.frag"

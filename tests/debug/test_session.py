@@ -124,3 +124,17 @@ def test_a_saved_shader_is_traced_again(shaderdbg, tmp_path):
     s.load()
     s.resume()
     assert s.locals()["total"].value.tolist() == [60.0]
+
+
+def test_nan_stops_where_a_nan_is_made_not_where_it_is_carried(shaderdbg):
+    """u_dir is 0 (unset): normalize makes NaN inside the helper; log(-0.5) makes another. The helper's
+    return, the caller's d, k, the second helper's parameter and result, c and the output only carry them."""
+    path = str(HERE / "nan_origins.frag")
+    s = Session(Target(path, pixel=(0, 0), set=SET), shaderdbg)
+    s.set_exceptions(["nan"])
+    stops = []
+    while (stop := s.resume()).reason != "end":
+        stops.append((stop.reason, s.step.line, s.stack()[0].function))
+    assert stops == [("exception", _line(path, "normalize(v)"), "unit"), ("exception", _line(path, "log("), "main")]
+    carried = [st for st in s.steps if st.kind == "assign" and st.value is not None and np.isnan(st.value).any()]
+    assert len(carried) > 5          # NaN reached d, k, a, b, z, c, frag_color: none of them stopped
