@@ -31,6 +31,11 @@ CAPABILITIES = {
 _LAUNCH = {"shader": "shader", "vertex": "vertex", "set": "set", "vary": "vary", "varyY": "vary_y",
            "textures": "textures", "size": "size", "scene": "scene", "vert": "vert", "renderer": "renderer"}
 
+#: what a client puts in every launch configuration, whatever the debugger (VS Code's own attributes)
+_CLIENTS_OWN = {"type", "request", "name", "cwd", "noDebug", "preLaunchTask", "postDebugTask", "presentation",
+                "internalConsoleOptions", "debugServer", "serverReadyAction", "windows", "osx", "linux",
+                "suppressMultipleSessionWarning"}
+
 
 class Failure(Exception):
     """A request that cannot be answered: its message goes back in the error response."""
@@ -431,11 +436,10 @@ def target_of(args: dict) -> Target:
     Raises:
         UsageError: an unknown argument or a value of the wrong shape.
     """
-    known = set(_LAUNCH) | {"pixel", "stopOnEntry", "type", "request", "name", "noDebug", "__sessionId",
-                            "__configurationTarget", "cwd"}
-    unknown = sorted(k for k in args if k not in known and not k.startswith("__"))
+    own = set(_LAUNCH) | {"pixel", "stopOnEntry"}
+    unknown = sorted(k for k in args if k not in own and k not in _CLIENTS_OWN and not k.startswith("__"))
     if unknown:
-        raise UsageError(f"unknown launch argument '{unknown[0]}' (known: {', '.join(sorted(set(_LAUNCH) | {'pixel', 'stopOnEntry'}))}).")
+        raise UsageError(f"unknown launch argument '{unknown[0]}' (known: {', '.join(sorted(own))}).")
     fields = {field: args[key] for key, field in _LAUNCH.items() if args.get(key) is not None}
     for key in ("set", "vary", "varyY", "textures"):
         if key in args and args[key] is not None and not isinstance(args[key], dict):
