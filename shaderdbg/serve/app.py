@@ -34,7 +34,8 @@ from .worker import DEFAULT_TIMEOUT, Worker, WorkerLost
 #: the most bytes an uploaded texture may have, and a JSON request body
 UPLOAD_LIMIT, BODY_LIMIT = 8 << 20, 1 << 20
 TOKEN_HEADER = "x-shaderdbg-token"
-_STATIC = {"app.js": "text/javascript", "paper.js": "text/javascript", "style.css": "text/css"}
+_STATIC = {"app.js": "text/javascript", "paper.js": "text/javascript", "debugger.js": "text/javascript",
+           "style.css": "text/css"}
 _UPLOAD_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,80}\.(png|jpg|jpeg)$", re.IGNORECASE)
 
 
@@ -301,14 +302,21 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
                                     "component": int(doc.get("component") or 0),
                                     "colour": colour if isinstance(colour, str) and colour else None})
 
+    def pixel_of(doc: dict, what: str) -> dict:
+        try:
+            return {"x": int(doc["x"]), "y": int(doc["y"])}
+        except (KeyError, TypeError, ValueError):
+            raise UsageError(f"{what} needs the pixel's integer x and y.") from None
+
     async def trace(request: Request) -> Response:
         doc = await body(request)
-        try:
-            x, y = int(doc["x"]), int(doc["y"])
-        except (KeyError, TypeError, ValueError):
-            raise UsageError("a trace needs the pixel's integer x and y.") from None
         line = doc.get("line")
-        return await call("trace", {**scene_args(doc), "x": x, "y": y, "line": int(line) if line else None})
+        return await call("trace", {**scene_args(doc), **pixel_of(doc, "a trace"), "line": int(line) if line else None})
+
+    async def debug(request: Request) -> Response:
+        from .debugger import request_of  # the debugger's checks load when a page first debugs
+        doc = await body(request)
+        return await call("debug", {**scene_args(doc), **pixel_of(doc, "the debugger"), **request_of(doc)})
 
     async def file(request: Request) -> Response:
         p = session.allowed(request.query_params.get("path", ""))
@@ -363,7 +371,8 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
               Route("/api/trace", guarded(trace), methods=["POST"]), Route("/api/file", guarded(file)),
               Route("/api/upload", guarded(upload), methods=["POST"]), WebSocketRoute("/ws", pushes),
               Route("/api/against", guarded(against), methods=["POST"]),
-              Route("/api/hazards", guarded(hazards), methods=["POST"])]
+              Route("/api/hazards", guarded(hazards), methods=["POST"]),
+              Route("/api/debug", guarded(debug), methods=["POST"])]
     inner = Starlette(routes=routes, lifespan=lifespan)
     inner.state.worker, inner.state.hub, inner.state.session = worker, hub, session
     gated = TokenGate(inner, session.token)

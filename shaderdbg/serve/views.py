@@ -293,5 +293,11 @@ def hazards(inspector: Inspector, *, shader: str, vert: str | None = None, scene
             "categories": base64.b64encode(category.tobytes()).decode(), "size": [w, h]}
 
 
+def debug(inspector: Inspector, **args) -> dict:
+    """One move of the page's debugger at a pixel (``debugger.debug``)."""
+    from .debugger import debug as move  # the stepping engine loads when a page first debugs
+    return move(inspector, **args)
+
+
 OPERATIONS = {"session": session, "frame": frame, "trace": trace, "ping": ping, "grade": grade, "against": against,
-              "hazards": hazards}
+              "hazards": hazards, "debug": debug}

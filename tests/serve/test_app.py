@@ -11,7 +11,7 @@ import pytest
 
 from shaderdbg.report.trace import trace_json
 
-from .conftest import SCENE
+from .conftest import LOOP, SCENE
 
 
 def _get(client, session, url, **params):
@@ -158,7 +158,7 @@ def test_the_page_fetches_nothing_from_elsewhere():
     from importlib import resources
     static = resources.files("shaderdbg.serve").joinpath("static")
     names = sorted(f.name for f in static.iterdir() if f.name.endswith((".html", ".js", ".css")))
-    assert names == ["app.js", "index.html", "paper.js", "style.css"]
+    assert names == ["app.js", "debugger.js", "index.html", "paper.js", "style.css"]
     for name in names:
         text = static.joinpath(name).read_text()
         assert "http://" not in text and "https://" not in text and "//cdn" not in text, name
@@ -174,3 +174,14 @@ def test_the_uploads_go_when_the_session_ends(tmp_path):
         assert _post_bytes(client, session, "t.png", b"\x89PNG").status_code == 200
         assert (session.uploads / "t.png").is_file()
     assert not session.uploads.exists()
+
+
+def test_the_debugger_answers_a_bad_move_in_one_line(served):
+    """The debugger's requests are checked before the worker sees them; a good one stops at main's entry."""
+    client, session, path = served
+    bad = _post(client, session, "/api/debug", {"x": 0, "y": 0, "move": "sideways"})
+    assert bad.status_code == 400 and "unknown move 'sideways'" in bad.json()["error"]
+    assert "integer x and y" in _post(client, session, "/api/debug", {"move": "next"}).json()["error"]
+    stop = _post(client, session, "/api/debug", {"x": 0, "y": 0, "move": "next", **SCENE}).json()
+    first = LOOP.splitlines().index("    float acc = 0.0;") + 1
+    assert stop["reason"] == "entry" and stop["stack"] == [{"function": "main", "line": first, "iteration": None}]

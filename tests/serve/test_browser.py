@@ -12,11 +12,13 @@ import sys
 import threading
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from shaderdbg.report.trace import produced
 
 from ..conftest import run_cli
+from ..debug.test_dap import CALL_LINE, NORMALIZE_LINE, R_LINE, SHADER, SQ_LINE, _line_of
 from .conftest import LOOP
 
 STUDENT = Path(__file__).parent.parent / "shaders" / "students" / "diffuse_no_normalize.frag"
@@ -170,7 +172,8 @@ def test_a_lab_session_in_the_browser(server, browser, gl, tmp_path):
     # save the scene file: its values fill the inputs again, and the trace follows them
     (path.parent / "loop.toml").write_text(SCENE_TOML.replace("u_gain = 0.5", "u_gain = 3"))
     want = _expected(gl, path, "3", 5, 3)
-    gain_now = "return document.querySelector('tr[data-name=\"u_gain\"] input.value').value"
+    # (null-safe: the inputs are rebuilt when the scene is saved, and a look may fall between)
+    gain_now = "const i = document.querySelector('tr[data-name=\"u_gain\"] input.value'); return i && i.value"
     wait.until(lambda d: d.execute_script(gain_now) == "3" and _produced_column(d) == want)
 
 
@@ -178,6 +181,92 @@ def test_the_page_without_its_token_is_refused(server, browser):
     url, _, _ = server
     browser.get(url.split("?")[0])
     assert "forbidden" in browser.find_element(By.TAG_NAME, "body").text
+
+
+# ---- the debugger panels, on tests/debug's shader (a loop calling a helper with an out parameter) ----
+
+
+def _stack(driver) -> list[str]:
+    # read in one script: the panels are rebuilt at every stop
+    return driver.execute_script("return [...document.querySelectorAll('#dbg-stack li')].map((li) => li.textContent)")
+
+
+def _current_line(driver) -> int | None:
+    line = driver.execute_script("const r = document.querySelector('.src-line.current'); return r && r.dataset.line")
+    return int(line) if line else None
+
+
+def _texts(driver, selector: str) -> list[str]:
+    return driver.execute_script(f"return [...document.querySelectorAll('{selector}')].map((e) => e.textContent)")
+
+
+def test_the_debugger_panels(server, browser, gl, tmp_path):
+    """The page's debugger (the stepping engine in the worker): a breakpoint in the gutter stops once per
+    iteration with the call stack, F5 and Shift+F10 move, a watch is captured as `inspect --line --hit`
+    gives it, a conditional breakpoint (Shift+click), a stop where a NaN is made."""
+    url, path, _ = server
+    wait = WebDriverWait(browser, WAIT, poll_frequency=0.05)
+    browser.get(url)
+    wait.until(lambda d: (d.find_element(By.ID, "heatmap").get_attribute("src") or "").startswith("data:image/png"))
+    # saved while the page is open: it shows the new shader and scene (u_dir left unset: 0, a NaN to find)
+    path.write_text(Path(SHADER).read_text())
+    (path.parent / "loop.toml").write_text('size = "16x16"\n[set]\nu_gain = 2\nv_uv = "0.25, 0.5"\n')
+    gain = "const i = document.querySelector('tr[data-name=\"u_gain\"] input.value'); return i && i.value"
+    wait.until(lambda d: "changed" in d.find_element(By.ID, "banner").text and d.execute_script(gain) == "2"
+               and "shade" in "".join(_texts(d, f'.src-line[data-line="{SQ_LINE - 1}"]'))
+               and not d.find_element(By.ID, "error").is_displayed())
+    _click_pixel(browser, 1, 2)
+    wait.until(lambda d: d.find_element(By.ID, "dbg-status").text.startswith("F5: run to a breakpoint"))
+    browser.find_element(By.ID, "dbg-next").click()             # F10 from the start: main's first line
+    wait.until(lambda d: d.find_element(By.ID, "dbg-status").text.startswith("entry"))
+    assert _current_line(browser) == _line_of("Light light =")
+
+    # a breakpoint in the gutter; F5 stops in the helper once per iteration, the stack shows the caller
+    number = browser.find_element(By.CSS_SELECTOR, f'.src-line[data-line="{SQ_LINE}"] .no')
+    number.click()
+    wait.until(lambda d: "bp" in d.find_element(By.CSS_SELECTOR, f'.src-line[data-line="{SQ_LINE}"]')
+               .get_attribute("class"))
+    browser.find_element(By.TAG_NAME, "header").click()          # the keys go to the page, not an input
+    for iteration in (1, 2):
+        ActionChains(browser).send_keys(Keys.F5).perform()
+        want = [f"shade — line {SQ_LINE}", f"main (iteration {iteration}) — line {CALL_LINE}"]
+        wait.until(lambda d: _stack(d) == want)
+    assert browser.find_element(By.ID, "dbg-status").text.startswith("breakpoint")
+    assert _current_line(browser) == SQ_LINE
+    cells = _texts(browser, "#locals tbody td")
+    assert dict(zip(cells[0::4], cells[3::4])) == {"x": "1.25", "sq": "1.5625"}      # the helper's own frame
+
+    # a watch: not recorded, so captured at this line and run, as inspect --line --hit does
+    box = browser.find_element(By.ID, "dbg-watch-add")
+    box.send_keys("sq * 3.0 + x\n")
+    captured = gl.inspect(str(path), "sq * 3.0 + x", line=SQ_LINE, hit=2, at=[(1, 2)], size="16x16",
+                          set={"u_gain": "2", "v_uv": "0.25, 0.5"}).at(1, 2)
+    want = f"sq * 3.0 + x = {np.float32(captured.value[0])}×"
+    wait.until(lambda d: _texts(d, "#dbg-watches li") == [want])
+
+    # Shift+F10 steps back to the helper's entry
+    browser.find_element(By.TAG_NAME, "header").click()
+    ActionChains(browser).key_down(Keys.SHIFT).send_keys(Keys.F10).key_up(Keys.SHIFT).perform()
+    wait.until(lambda d: _current_line(d) == _line_of("float shade("))
+    _screenshot(browser, tmp_path, "debugger-stepped-back.png")
+
+    # a conditional breakpoint (Shift+click asks for the condition), from the start of the run
+    number.click()                                              # the plain one off
+    browser.execute_script("window.prompt = () => 'r > 10.0'")
+    ActionChains(browser).key_down(Keys.SHIFT).click(
+        browser.find_element(By.CSS_SELECTOR, f'.src-line[data-line="{R_LINE}"] .no')).key_up(Keys.SHIFT).perform()
+    wait.until(lambda d: "r > 10.0" in d.find_element(By.ID, "dbg-breakpoints").text)
+    browser.find_element(By.ID, "dbg-entry").click()
+    wait.until(lambda d: d.find_element(By.ID, "dbg-status").text.startswith("entry"))
+    browser.find_element(By.ID, "dbg-continue").click()
+    wait.until(lambda d: _stack(d) == [f"shade — line {R_LINE}", f"main (iteration 3) — line {CALL_LINE}"])
+
+    # where the NaN is made: the normalize of the zero u_dir
+    browser.find_element(By.ID, "dbg-nan").click()
+    browser.find_element(By.ID, "dbg-continue").click()
+    wait.until(lambda d: d.find_element(By.ID, "dbg-status").text.startswith("exception"))
+    assert _current_line(browser) == NORMALIZE_LINE and "NaN or Inf" in browser.find_element(By.ID, "dbg-status").text
+    _screenshot(browser, tmp_path, "debugger-nan.png")
 
 
 @pytest.fixture(scope="module")
