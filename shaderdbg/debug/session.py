@@ -79,6 +79,7 @@ class Session:
         self.trace, self.pixel, self.steps = trace, (x, y), steps
         self.stack_of = Stack(steps, trace.source)
         self._globals = _global_names(trace.source)
+        self._input_names = {s.name for s in steps if s.kind == "input"}
         self._fixed = {**self._uniform_values(), **self._input_values()}
         self._before = _previous_assignments(steps)
         self._captured: dict[tuple, Recorded] = {}
@@ -411,10 +412,6 @@ class Session:
         return self._fixed[root]
 
     # the fixed values
-    @property
-    def _input_names(self) -> set[str]:
-        return {s.name for s in self.steps if s.kind == "input"}
-
     def _input_values(self) -> dict[str, Recorded]:
         out = {}
         for s in self.steps:
