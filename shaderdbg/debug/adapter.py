@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import queue
 import threading
+import traceback
 from pathlib import Path
 
 from ..errors import ShaderDbgError, UsageError
@@ -106,6 +107,9 @@ class Adapter:
             except (ValueError, json.JSONDecodeError) as e:
                 self.output(f"error: unreadable message ({e}).", "stderr")
                 continue
+            if message is not None and not isinstance(message, dict):
+                self.output(f"error: a message is a JSON object (got {type(message).__name__}).", "stderr")
+                continue
             self._inbox.put(message)
             if message is None:
                 return
@@ -127,11 +131,14 @@ class Adapter:
         """Answer one request (errors of the user's making as error responses)."""
         command = request.get("command", "")
         method = getattr(self, f"on_{command}", None)
+        args = request.get("arguments") or {}
         after = []
         try:
             if method is None:
                 raise Failure(f"unsupported request '{command}'.")
-            body = method(request.get("arguments") or {}, after)
+            if not isinstance(args, dict):
+                raise Failure(f"the arguments of '{command}' must be an object (got {type(args).__name__}).")
+            body = method(args, after)
         except Failure as e:
             self._respond(request, False, message=str(e))
             return
@@ -140,9 +147,16 @@ class Adapter:
             if e.detail:
                 self.output(e.detail, "stderr")
             return
+        except Exception as e:       # a bug of ours, or input not foreseen: the client is told, the server goes on
+            self._respond(request, False, message=f"internal error in '{command}': {type(e).__name__}: {e}")
+            self.output(traceback.format_exc(), "stderr")
+            return
         self._respond(request, True, body)
-        for then in after:
-            then()
+        try:
+            for then in after:
+                then()
+        except ShaderDbgError as e:
+            self.output(f"error: {e.message}", "stderr")
 
     def _respond(self, request, success: bool, body=None, message: str | None = None) -> None:
         out = {"type": "response", "request_seq": request.get("seq", 0), "success": success,

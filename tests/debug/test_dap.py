@@ -163,6 +163,10 @@ def test_bad_requests_are_error_responses_and_a_saved_shader_restarts(shaderdbg,
         assert "outside the 64x64 frame" in c.request("launch", {"shader": SHADER, "pixel": [99, 0]},
                                                       ok=False)["message"]
         assert "send 'launch' first" in c.request("stackTrace", {"threadId": 1}, ok=False)["message"]
+        assert "must be an object" in c.request("launch", [SHADER], ok=False)["message"]
+        c.proc.stdin.write(b"Content-Length: 2\r\n\r\n[]")             # not a message: said, then skipped
+        c.proc.stdin.flush()
+        assert "a message is a JSON object" in c.event("output")["body"]["output"]
         c.request("launch", {**LAUNCH, "shader": str(shader), "stopOnEntry": True})
         c.event("initialized")
         bps = c.request("setBreakpoints", {"source": {"path": str(shader)}, "breakpoints": [
