@@ -36,7 +36,8 @@ from .worker import DEFAULT_TIMEOUT, Worker, WorkerLost
 #: the most bytes an uploaded texture may have
 UPLOAD_LIMIT = 8 << 20
 TOKEN_HEADER = "x-shaderdbg-token"
-_STATIC = {"app.js": "text/javascript", "paper.js": "text/javascript", "style.css": "text/css"}
+_STATIC = {"app.js": "text/javascript", "paper.js": "text/javascript", "debugger.js": "text/javascript",
+           "style.css": "text/css"}
 _UPLOAD_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,80}\.(png|jpg|jpeg)$", re.IGNORECASE)
 
 
@@ -297,13 +298,20 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
                                     "component": validate.integer(doc, "component", high=15, default=0),
                                     "colour": validate.text(doc, "colour") or None})
 
+    def pixel_of(doc: dict, what: str) -> dict:
+        if "x" not in doc or "y" not in doc:
+            raise UsageError(f"{what} needs the pixel's integer x and y.")
+        return {"x": validate.integer(doc, "x", required=True), "y": validate.integer(doc, "y", required=True)}
+
     async def trace(request: Request) -> Response:
         doc = await body(request)
-        if "x" not in doc or "y" not in doc:
-            raise UsageError("a trace needs the pixel's integer x and y.")
-        x, y = validate.integer(doc, "x", required=True), validate.integer(doc, "y", required=True)
-        return await call("trace", {**scene_args(doc), "x": x, "y": y,
+        return await call("trace", {**scene_args(doc), **pixel_of(doc, "a trace"),
                                     "line": validate.integer(doc, "line") or None})
+
+    async def debug(request: Request) -> Response:
+        from .debugger import request_of  # the debugger's checks load when a page first debugs
+        doc = await body(request)
+        return await call("debug", {**scene_args(doc), **pixel_of(doc, "the debugger"), **request_of(doc)})
 
     async def file(request: Request) -> Response:
         p = session.allowed(request.query_params.get("path", ""))
@@ -358,7 +366,8 @@ def create_app(session: Session, worker: Worker | None = None, *, renderer: str 
               Route("/api/trace", guarded(trace), methods=["POST"]), Route("/api/file", guarded(file)),
               Route("/api/upload", guarded(upload), methods=["POST"]), WebSocketRoute("/ws", pushes),
               Route("/api/against", guarded(against), methods=["POST"]),
-              Route("/api/hazards", guarded(hazards), methods=["POST"])]
+              Route("/api/hazards", guarded(hazards), methods=["POST"]),
+              Route("/api/debug", guarded(debug), methods=["POST"])]
     inner = Starlette(routes=routes, lifespan=lifespan)
     inner.state.worker, inner.state.hub, inner.state.session = worker, hub, session
     gated = TokenGate(inner, session.token)
