@@ -103,6 +103,11 @@ class NoContext(ShaderDbgError):
         )
 
 
+class Note(UserWarning):
+    """Something shaderdbg did to the user's shader that the user should know (a #version lowered):
+    a warning, so that it is said once; the CLI writes it on stderr as ``note: …``."""
+
+
 def close_matches(name: str, known: list[str], n: int = 3) -> list[str]:
     """Names in `known` that look like `name` (for "did you mean" hints)."""
     return difflib.get_close_matches(name, sorted(set(known)), n=n, cutoff=0.5)

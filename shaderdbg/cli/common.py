@@ -10,7 +10,7 @@ from pathlib import Path
 import click
 
 from .. import guard, resources
-from ..errors import CompileError, ShaderDbgError, UsageError
+from ..errors import CompileError, Note, ShaderDbgError, UsageError
 from ..scene.geometry import MESHES
 from ..scene.spec import parse_assignment
 
@@ -120,9 +120,25 @@ class ErrorsToExitCodes(click.Group):
             with warnings.catch_warnings():
                 # floating-point warnings (a user's Inf or NaN in numpy) are no message of ours
                 warnings.simplefilter("ignore", RuntimeWarning)
-                return super().invoke(ctx)
+                warnings.simplefilter("once", Note)
+                shown = warnings.showwarning
+                warnings.showwarning = _note(shown)
+                try:
+                    return super().invoke(ctx)
+                finally:
+                    warnings.showwarning = shown
         except ShaderDbgError as e:
             fail(e)
+
+
+def _note(shown):
+    """warnings.showwarning writing a shaderdbg Note as one 'note: …' line on stderr."""
+    def show(message, category, *args, **kwargs):
+        if issubclass(category, Note):
+            click.echo(f"note: {message}", err=True)
+        else:
+            shown(message, category, *args, **kwargs)
+    return show
 
 
 def pairs(items: tuple[str, ...], option: str) -> dict[str, str]:

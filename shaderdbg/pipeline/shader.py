@@ -5,15 +5,13 @@ from __future__ import annotations
 import dataclasses
 import functools
 import re
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from .. import dialects, legacy, resources
-from ..errors import UsageError
-
-if TYPE_CHECKING:
-    pass
+from ..errors import Note, UsageError
+from ..preprocess import Preprocessed, preprocess
 from ..scene.file import parse_scene
 from ..scene.spec import SceneSpec
 from ..syntax.model import ShaderInfo
@@ -21,7 +19,11 @@ from ..syntax.model import ShaderInfo
 
 @dataclass
 class Shader:
-    """A shader as loaded: its name, text and parse."""
+    """A shader as loaded: its name, text and parse.
+
+    ``source`` is the user's text (shown); ``compiled`` what the compiler sees, line for line the
+    user's (macros expanded, the branches of #if compiled: ``preprocess``); ``info`` is its parse.
+    """
 
     name: str
     source: str
@@ -29,6 +31,12 @@ class Shader:
     bundled: bool
     legacy: "legacy.Translation | None" = None    # a GLSL 1.x shader's translation (info is its parse)
     dialect: "dialects.Dialect | None" = None     # a GLSL ES, Shadertoy or Vulkan shader's translation
+    preprocessed: Preprocessed | None = None      # None: compiled as the source is
+
+    @property
+    def compiled(self) -> str:
+        """The user's shader as the compiler sees it, before any translation."""
+        return self.preprocessed.text if self.preprocessed else self.source
 
     @property
     def preamble(self) -> str:
@@ -39,7 +47,7 @@ class Shader:
     def program_source(self) -> str:
         """The shader as compiled, not instrumented: the preamble and the translated source."""
         return self.preamble + (self.legacy.source if self.legacy else self.dialect.source if self.dialect
-                                else self.source)
+                                else self.compiled)
 
     @property
     def default_scene(self) -> SceneSpec:
@@ -74,8 +82,16 @@ def load(shader: str | Path | Shader, stage: str | None = None) -> Shader:
     name, source, bundled = resources.load_shader(shader, stage)
     stage = stage or ("vertex" if name.endswith(".vert") else "fragment")
     _no_includes(name, source)
-    info, translation, dialect = dialects.parsed(source, name, stage)
-    return Shader(name, source, info, bundled, translation, dialect)
+    pre = preprocess(source, name, stage)
+    for note in pre.notes:
+        warnings.warn(note, Note, stacklevel=2)
+    info, translation, dialect = dialects.parsed(pre.text, name, stage)
+    return Shader(name, pre.user, _shown(info, pre), bundled, translation, dialect, pre)
+
+
+def _shown(info: ShaderInfo, pre: Preprocessed | None) -> ShaderInfo:
+    """A parse of the compiled text that shows the user's lines as written."""
+    return dataclasses.replace(info, shown=pre.user) if pre is not None and pre.changed else info
 
 
 def specialized(sh: Shader, spec: SceneSpec) -> tuple[Shader, SceneSpec, "dialects.DialectState | None"]:
@@ -84,7 +100,7 @@ def specialized(sh: Shader, spec: SceneSpec) -> tuple[Shader, SceneSpec, "dialec
         return sh, spec, None
     d, spec, chosen = dialects.prepare(sh.dialect, spec)
     if d is not sh.dialect:
-        sh = dataclasses.replace(sh, info=dialects.reparse(d), dialect=d)
+        sh = dataclasses.replace(sh, info=_shown(dialects.reparse(d), sh.preprocessed), dialect=d)
     return sh, spec, chosen
 
 
@@ -112,6 +128,6 @@ def _linked(sh: Shader | None, vsh: Shader) -> tuple[Shader | None, Shader]:
         return sh, vsh
 
     def again(s: Shader) -> Shader:
-        info, translation = legacy.parsed(s.dialect.source if s.dialect else s.source, s.name, s.legacy.stage, sizes)
-        return dataclasses.replace(s, info=info, legacy=translation)
+        info, translation = legacy.parsed(s.dialect.source if s.dialect else s.compiled, s.name, s.legacy.stage, sizes)
+        return dataclasses.replace(s, info=_shown(info, s.preprocessed), legacy=translation)
     return again(sh), again(vsh)

@@ -215,7 +215,8 @@ def _instrumented(sh: Shader, sweep: tuple[str, ...], storage: bool, stage: str 
             _INSTRUMENTED.pop(next(iter(_INSTRUMENTED)))
         inst, plan = instrument_trace(sh.info, sweep, fed_inputs=fed, storage=storage, stage=stage,
                                       expressions=expressions)
-        if sh.legacy is not None or sh.dialect is not None:     # the user's names and lines, not the translation's
+        if sh.legacy is not None or sh.dialect is not None or sh.compiled != sh.source:
+            # the user's names and lines, not the translation's nor the preprocessor's
             lines = sh.source.splitlines()
             plan.sites = [dataclasses.replace(s, name=_shown_name(sh, s),
                                               text=lines[s.line - 1].strip() if s.line <= len(lines) else s.text)

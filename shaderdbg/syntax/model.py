@@ -122,6 +122,7 @@ class ShaderInfo:
     errors: list[tuple[int, str]]                 # (line, text) of each parse gap
     first_declaration: int                        # byte offset where user declarations begin
     blocks: list[Block] = field(default_factory=list)
+    shown: str = ""        # the user's text where the parsed one differs (a preprocessed shader's): its lines are shown
 
     @property
     def variables(self) -> list[Variable]:
@@ -162,5 +163,6 @@ class ShaderInfo:
         return sorted(chosen, key=lambda s: (s.start, -s.end))
 
     def line_text(self, line: int) -> str:
-        lines = self.source.splitlines()
+        """The user's line `line` as written ("" past the end)."""
+        lines = (self.shown or self.source).splitlines()
         return lines[line - 1] if 1 <= line <= len(lines) else ""

@@ -1,0 +1,81 @@
+"""The GLSL preprocessor run before the parse: what the compiler sees (macros expanded, the branches of
+#if that are compiled), on the user's own lines, with a map back to the user's columns.
+
+Line N of the compiled text is always the user's line N: a macro's replacement stands on the line of
+the macro's name, a directive's line and the lines of a branch left out are empty, a line no macro
+touched is the user's line as written. So every line a later stage reports is the user's own, and
+``LineMap.position`` gives the user's column of any place on a line a macro changed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..errors import CompileError
+from . import cpp, version
+from .linemap import LineMap, Segment, lay_out, lexed_lines
+
+__all__ = ["preprocess", "Preprocessed", "LineMap", "Segment", "BOM"]
+
+#: a UTF-8 byte-order mark as Python reads it: before #version it would hide it from the driver
+BOM = "\ufeff"
+
+
+@dataclass
+class Preprocessed:
+    """A shader preprocessed.
+
+    Attributes:
+        text: what is compiled and instrumented (line N is the user's line N).
+        user: the user's text, without a byte-order mark.
+        map: the user's columns on the lines a macro changed.
+        notes: what was done that the user should know (a #version lowered), one line each.
+        undecided: lines of #if/#ifdef on an extension's macro, left for the driver to decide.
+    """
+
+    text: str
+    user: str
+    map: LineMap = field(default_factory=LineMap)
+    notes: list[str] = field(default_factory=list)
+    undecided: list[int] = field(default_factory=list)
+
+    @property
+    def changed(self) -> bool:
+        """Whether the compiled text differs from the user's."""
+        return self.text != self.user
+
+
+def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> Preprocessed:
+    """Run the GLSL preprocessor over a shader, keeping the user's lines.
+
+    Object- and function-like macros are expanded, ``#if/#ifdef/#ifndef/#elif/#else/#endif`` (with
+    ``defined``) decided, ``#define/#undef/#line`` applied and removed; ``__LINE__``, ``__FILE__``,
+    ``__VERSION__``, ``GL_ES`` and the profile's macro have GLSL's values; ``#version``,
+    ``#extension``, ``#pragma`` and ``#error`` reach the driver as written. A leading byte-order mark
+    is removed, and ``#version 460`` becomes 450 where the shader uses nothing 4.60 added.
+
+    Args:
+        source: the shader's text.
+        name: its path or name, for messages.
+        stage: "fragment" or "vertex".
+
+    Returns:
+        The Preprocessed shader.
+
+    Raises:
+        CompileError: a malformed directive or macro use, at the user's line.
+        Unsupported: a #version 460 shader that uses GLSL 4.60.
+    """
+    user = source[len(BOM):] if source.startswith(BOM) else source
+    lines, lexed = lexed_lines(user)
+    run = cpp.run("\n".join(lexed), cpp.predefined(user, stage))
+    if run.errors:
+        line, message = run.errors[0]
+        shown = lines[line - 1] if 1 <= line <= len(lines) else None
+        log = "\n".join(f"{name}:{n}: error: {m}" for n, m in run.errors)
+        raise CompileError(stage, log, name, line or None, shown, first=f"preprocessor error: {message}")
+    text, linemap, identifiers = lay_out(run, lines, lexed)
+    if not user.endswith("\n") and text.endswith("\n"):
+        text = text[:-1]
+    text, note = version.lowered(text, identifiers, name, lines)
+    return Preprocessed(text, user, linemap, [note] if note else [], sorted(set(run.undecided)))

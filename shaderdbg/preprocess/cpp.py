@@ -1,0 +1,146 @@
+"""The GLSL preprocessor: pcpp's C99 preprocessor with GLSL's rules (its predefined macros, #version,
+#extension, #pragma and #error passed to the driver, #line and __LINE__ / __FILE__ as GLSL counts them)."""
+
+from __future__ import annotations
+
+import copy
+import re
+from dataclasses import dataclass, field
+
+import pcpp
+
+#: a #version line (it must come first; read before preprocessing, as the driver does)
+VERSION_RE = re.compile(r"\A(?:[ \t]*(?://[^\n]*)?\n|[ \t]*/\*.*?\*/)*[ \t]*#[ \t]*version[ \t]+(\d+)(?:[ \t]+(\w+))?",
+                        re.S)
+
+#: directives handed on to the driver as written (GLSL's own, or #error for the driver to report)
+PASSED = {"version", "extension", "pragma", "error"}
+
+
+@dataclass
+class Run:
+    """What one preprocessing run saw.
+
+    Attributes:
+        tokens: the output tokens (pcpp's), in order.
+        errors: (the user's line, message) for each malformed directive or macro use.
+        lines: (the physical line of a ``#line``, the number it gives the next line, its source number).
+        undecided: the lines of conditionals left for the driver (an extension macro only it knows).
+    """
+
+    tokens: list = field(default_factory=list)
+    errors: list[tuple[int, str]] = field(default_factory=list)
+    lines: list[tuple[int, int, int]] = field(default_factory=list)
+    undecided: list[int] = field(default_factory=list)
+
+
+def predefined(source: str, stage: str) -> dict[str, str]:
+    """The macros a GLSL compiler defines for this shader: ``__VERSION__``, ``GL_ES`` and the profile's.
+
+    Args:
+        source: the shader's text (its ``#version`` line read as the driver reads it).
+        stage: "fragment" or "vertex".
+
+    Returns:
+        Macro name -> its replacement text.
+    """
+    m = VERSION_RE.match(source)
+    version, profile = (int(m.group(1)), m.group(2) or "") if m else (None, "")
+    shadertoy = m is None and re.search(r"\bmainImage\s*\(", source) is not None
+    es = profile == "es" or version == 100 or shadertoy
+    out = {"__VERSION__": str(300 if shadertoy else version or 110)}
+    if es:
+        out["GL_ES"] = "1"
+        if stage == "fragment":
+            out["GL_FRAGMENT_PRECISION_HIGH"] = "1"
+    elif version is not None and version >= 150:
+        out["GL_compatibility_profile" if profile == "compatibility" else "GL_core_profile"] = "1"
+    return out
+
+
+class _GLSL(pcpp.Preprocessor):
+    """pcpp told GLSL's rules through its hooks."""
+
+    def __init__(self, run: Run, macros: dict[str, str]):
+        super().__init__()
+        self.run = run
+        self.line_directive = None
+        self.expand_linemacro = False      # __LINE__ and __FILE__ follow #line: counted afterwards
+        self.expand_filemacro = False
+        self.expand_countermacro = False
+        for name in ("__DATE__", "__TIME__", "__PCPP__"):
+            self.undef(name)
+        for name, value in macros.items():
+            self.define(f"{name} {value}")
+
+    def on_error(self, file, line, msg):
+        self.run.errors.append((line, msg))
+
+    def on_comment(self, tok):
+        return True      # kept: a block comment holds its lines
+
+    def on_unknown_macro_in_defined_expr(self, tok):
+        if tok.value in ("__LINE__", "__FILE__"):
+            return True
+        if tok.value.startswith("GL_"):      # an extension's macro: the driver knows which it has
+            self.run.undecided.append(tok.lineno)
+            return None
+        return False
+
+    def on_unknown_macro_in_expr(self, ident):
+        if ident == "__LINE__" and self.lastdirective is not None:
+            return logical_line(self.run.lines, self.lastdirective.lineno)[0]
+        if ident == "__FILE__" and self.lastdirective is not None:
+            return logical_line(self.run.lines, self.lastdirective.lineno)[1]
+        if ident.startswith("GL_"):
+            self.run.undecided.append(self.lastdirective.lineno if self.lastdirective else 0)
+            return None
+        return 0
+
+    def on_directive_unknown(self, directive, toks, ifpassthru, precedingtoks):
+        if directive.value == "line":
+            words = [t.value for t in self.expand_macros([copy.copy(t) for t in toks]) if t.type not in self.t_WS]
+            try:
+                number = int(words[0].rstrip("uU"), 0)
+                string = int(words[1].rstrip("uU"), 0) if len(words) > 1 else logical_line(
+                    self.run.lines, directive.lineno)[1]
+            except (IndexError, ValueError):
+                self.on_error(directive.source, directive.lineno, f"#line takes a line number (and a source "
+                              f"string number), not '{' '.join(words)}'")
+                return True
+            self.run.lines.append((directive.lineno, number, string))
+            return True
+        return None     # #version, #extension, #pragma, #error and the unknown: as written, for the driver
+
+
+def run(text: str, macros: dict[str, str]) -> Run:
+    """Preprocess `text` (lines already without trailing blanks, joined by newlines).
+
+    Args:
+        text: the shader's text, as pcpp is to lex it.
+        macros: the predefined macros (``predefined``).
+
+    Returns:
+        The Run: output tokens, errors, #line directives.
+    """
+    out = Run()
+    pp = _GLSL(out, macros)
+    out.tokens = list(pp.parsegen(text, "<shader>", "<shader>"))
+    return out
+
+
+def logical_line(lines: list[tuple[int, int, int]], physical: int) -> tuple[int, int]:
+    """A physical line's number and source string number as ``#line`` directives before it set them.
+
+    Args:
+        lines: the Run's #line directives, in order.
+        physical: the user's line (1-based).
+
+    Returns:
+        (__LINE__, __FILE__) there.
+    """
+    number, string = physical, 0
+    for at, n, s in lines:
+        if at < physical:
+            number, string = n + (physical - at - 1), s
+    return number, string
