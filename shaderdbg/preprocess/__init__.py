@@ -9,6 +9,7 @@ touched is the user's line as written. So every line a later stage reports is th
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from ..errors import CompileError
@@ -16,6 +17,11 @@ from . import cpp, version
 from .linemap import LineMap, Segment, lay_out, lexed_lines
 
 __all__ = ["preprocess", "Preprocessed", "LineMap", "Segment", "BOM"]
+
+#: what only the preprocessor can change: a directive other than those handed to the driver, or a
+#: predefined macro's name (a shader with neither is compiled as written, without a preprocessing run)
+_NEEDS_RUN = re.compile(r"^[ \t]*#[ \t]*(?!(?:version|extension|pragma)\b)|\b(?:__LINE__|__FILE__|__VERSION__|GL_ES"
+                        r"|GL_core_profile|GL_compatibility_profile|GL_FRAGMENT_PRECISION_HIGH)\b", re.M)
 
 #: a UTF-8 byte-order mark as Python reads it: before #version it would hide it from the driver
 BOM = "\ufeff"
@@ -68,6 +74,10 @@ def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> 
     """
     user = source[len(BOM):] if source.startswith(BOM) else source
     lines, lexed = lexed_lines(user)
+    if _NEEDS_RUN.search(user) is None:
+        identifiers = re.findall(r"\b(?:gl_\w+|\w+Invocations?\w*|atomicCounter\w+)\b", user)
+        text, note = version.lowered(user, identifiers, name, lines)
+        return Preprocessed(text, user, LineMap(), [note] if note else [])
     run = cpp.run("\n".join(lexed), cpp.predefined(user, stage))
     if run.errors:
         line, message = run.errors[0]

@@ -6,6 +6,7 @@ from __future__ import annotations
 import bisect
 import re
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from .cpp import Run, logical_line
 
@@ -15,8 +16,7 @@ _ODD_BREAKS = re.compile(r"[\r\x0b\x0c\x1c-\x1e\x85\u2028\u2029]")
 _TRIGRAPH = re.compile(r"\?\?(?=[=/'()!<>\-])")
 
 
-@dataclass(frozen=True)
-class Segment:
+class Segment(NamedTuple):
     """One token of a changed line: its columns there and where it came from (0-based columns).
 
     Attributes:
@@ -129,6 +129,7 @@ def lay_out(run: Run, lines: list[str], lexed: list[str]) -> tuple[str, LineMap,
     text, changed = [], {}
     for n, (written, bare) in enumerate(zip(lines, lexed), start=1):
         made = "".join(out.get(n, []))
+        made = made if made.strip() else ""        # a directive's line, a line of a branch left out
         if made == bare:
             text.append(written)
         else:

@@ -1,0 +1,172 @@
+"""The preprocessor before the parse: what is inspected is what the driver compiles, at the user's lines.
+
+Each value is checked against tests/oracle.py: plain moderngl compiling the shader as written (the
+driver's own preprocessor) with the variable written to the output. The values are small integers
+in float32, exact whatever the rounding.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from shaderdbg.errors import CompileError, Unsupported
+from shaderdbg.preprocess import preprocess
+from tests.conftest import run_cli
+from tests.oracle import truth
+
+OBJECT_MACRO = """#version 330 core
+#define v w
+out vec4 frag;
+void main() {
+    float w = 2.0;
+    v = v + 10.0;
+    frag = vec4(w);
+}
+"""
+
+FUNCTION_MACRO = """#version 330 core
+#define INC(a) a += 1.0
+out vec4 frag;
+void main() {
+    float q = 9.0;
+    INC(q);
+    frag = vec4(q);
+}
+"""
+
+MAIN_MACRO = """#version 330 core
+#define MAIN main
+out vec4 frag;
+void MAIN() {
+    float x = 7.0;
+    frag = vec4(x);
+}
+"""
+
+MAIN_UNDER_IF = """#version 330 core
+out vec4 frag;
+#if 0
+void main() { float x = 1.0; frag = vec4(x); }
+#elif defined(NOT_DEFINED)
+void main() { float x = 2.0; frag = vec4(x); }
+#else
+void main() {
+    float x = 3.0;
+    frag = vec4(x);
+}
+#endif
+"""
+
+PREDEFINED = """#version 300 es
+precision highp float;
+out highp vec4 frag;
+void main() {
+#ifdef GL_ES
+    float es = 1.0;
+#else
+    float es = 2.0;
+#endif
+    float version = float(__VERSION__);
+#line 100
+    float line = float(__LINE__);
+    frag = vec4(es, version, line, 1.0);
+}
+"""
+
+#: (shader, variable, the line its last assignment is on)
+CASES = {
+    "object-like macro": (OBJECT_MACRO, "w", 6),
+    "function-like macro": (FUNCTION_MACRO, "q", 6),
+    "main through a macro": (MAIN_MACRO, "x", 5),
+    "main under #if/#elif/#else": (MAIN_UNDER_IF, "x", 9),
+    "GL_ES": (PREDEFINED, "es", 6),
+    "__VERSION__": (PREDEFINED, "version", 10),
+    "#line and __LINE__": (PREDEFINED, "line", 12),
+}
+
+
+def _json(*args):
+    return json.loads(run_cli(*args, "--json").stdout)
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_inspect_trace_and_vars_give_the_driver_s_value(gl, shader_file, case):
+    source, name, line = CASES[case]
+    expected = truth(source, name)[0]
+    path = shader_file(source)
+    inspected = _json("inspect", name, "--shader", path, "--at", "0,0")["pixels"][0]["value"][0]
+    steps = _json("trace", "--shader", path, "--at", "0,0")["steps"]
+    last = [s for s in steps if s["variable"] == name][-1]
+    listed = {v["name"]: v for v in _json("vars", "--shader", path, "--at", "0,0")["variables"]}[name]
+    assert (inspected, last["value"][0], listed["value"][0]) == (expected,) * 3
+    assert (last["line"], listed["line"]) == (line, line)       # the user's line, not the expansion's
+    assert last["text"] == source.splitlines()[line - 1].strip()    # shown as the user wrote it
+
+
+def test_line_option_names_the_user_s_line_of_a_macro(gl, shader_file):
+    source = OBJECT_MACRO.replace("    frag = vec4(w);", "    w = w * 2.0;\n    frag = vec4(w);")
+    after = _json("inspect", "w", "--shader", shader_file(source), "--at", "0,0", "--line", "6")
+    assert after["pixels"][0]["value"][0] == truth(OBJECT_MACRO, "w")[0] == 12.0
+
+
+def test_a_byte_order_mark_is_not_the_shader_s(gl, shader_file):
+    source = "#version 330 core\nin vec2 uv;\nout vec4 frag;\nvoid main() {\n    float x = 5.0;\n    frag = vec4(x);\n}\n"
+    got = _json("inspect", "x", "--shader", shader_file("\ufeff" + source), "--at", "0,0")
+    # the driver refuses the mark itself (it hides #version): the truth is the shader without it
+    assert got["pixels"][0]["value"][0] == truth(source, "x")[0] == 5.0
+
+
+def test_version_460_runs_as_450_and_says_so_once(gl, shader_file):
+    source = "#version 460\nout vec4 frag;\nvoid main() {\n    float x = 4.0;\n    frag = vec4(x);\n}\n"
+    result = run_cli("inspect", "x", "--shader", shader_file(source), "--at", "0,0", "--json")
+    assert json.loads(result.stdout)["pixels"][0]["value"][0] == truth(source, "x", version="450")[0]
+    assert result.stderr.count("#version 460 compiled as #version 450") == 1
+
+
+def test_version_460_that_uses_460_is_refused_at_its_line(shader_file):
+    source = "#version 460\nout vec4 frag;\nvoid main() {\n    bool all = allInvocations(true);\n    frag = vec4(1.0);\n}\n"
+    result = run_cli("inspect", "all", "--shader", shader_file(source), code=2)
+    assert "s.frag:4: 'allInvocations' is GLSL 4.60" in result.stderr
+
+
+def test_a_compile_error_through_a_macro_is_at_the_user_s_line(gl, shader_file):
+    source = FUNCTION_MACRO.replace("#define INC(a) a += 1.0", "#define INC(a) a += missing")
+    result = run_cli("inspect", "q", "--shader", shader_file(source), "--at", "0,0", code=4)
+    assert "s.frag:6: fragment shader does not compile: `missing' undeclared" in result.stderr
+    assert "INC(q);" in result.stderr       # the line as the user wrote it
+
+
+def test_the_compiled_text_keeps_the_user_s_lines_and_columns():
+    source = "#version 330 core\n#define SCALE(x) ((x) * 2.0)\nfloat f(float a) {\n  return SCALE(\n    a);\n}\n"
+    pre = preprocess(source)
+    assert pre.text.splitlines() == ["#version 330 core", "", "float f(float a) {", "  return ((a) * 2.0)",
+                                     ";", "}"]
+    line = pre.text.splitlines()[3]
+    # the replacement stands at the macro's name; the argument at its own text, a line below
+    assert pre.map.position(4, line.index("*") + 1) == (4, 10)
+    assert pre.map.position(4, line.index("a") + 1) == (5, 5)
+    assert pre.map.position(3, 7) == (3, 7)          # an untouched line is the user's, column for column
+
+
+def test_a_shader_without_directives_is_compiled_as_written():
+    source = "#version 330 core\n#extension GL_ARB_separate_shader_objects : enable\nout vec4 o;  \r\nvoid main() { o = vec4(1); }\n"
+    assert preprocess(source).text == source
+
+
+def test_an_extension_s_macro_is_left_to_the_driver():
+    source = "#version 330 core\n#ifdef GL_ARB_gpu_shader5\nint a;\n#else\nint b;\n#endif\n"
+    pre = preprocess(source)
+    assert pre.text == source and pre.undecided == [2]
+
+
+def test_a_malformed_directive_is_a_compile_error_at_its_line():
+    with pytest.raises(CompileError) as e:
+        preprocess("#version 330 core\nout vec4 o;\n#if 1\nvoid main() {}\n", "s.frag")
+    assert e.value.line == 3 and "Unterminated" in e.value.message
+
+
+def test_version_460_refusal_names_the_feature():
+    with pytest.raises(Unsupported, match="gl_DrawID"):
+        preprocess("#version 460\nflat out int d;\nvoid main() { d = gl_DrawID; }\n", "s.vert", "vertex")
