@@ -28,7 +28,7 @@ from . import precision as precision_run
 from .blame import compile_error, vertex_error
 from .request import frame_size, pixel_regions, with_scene_file
 from .results import Inspection
-from .shader import Shader, _bundled_scene_file, _linked, load, specialized
+from .shader import Shader, _bundled_scene_file, _linked, load, specialized, user_columns
 from .written import check_as_written, check_names, nothing_rendered, stage_names
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
@@ -135,7 +135,7 @@ class Inspector:
             probe = Probe(variable, line, hit, function)
             scene = resolve(sh.info, spec)
             plan = plan_capture(sh.info, probe)
-            watch = hazard_map.plan(sh.info) if hazards else None
+            watch = user_columns(hazard_map.plan(sh.info), sh) if hazards else None
             inst = instrument(sh.info, plan, enc, scene.swept_paths, extension=watch.extension if watch else None)
             regions = pixel_regions(at, scene.size)
             insp = legacy.attach(self._run(sh, inst, enc, scene, regions, watch=watch), held)

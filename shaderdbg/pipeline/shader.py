@@ -94,6 +94,17 @@ def _shown(info: ShaderInfo, pre: Preprocessed | None) -> ShaderInfo:
     return dataclasses.replace(info, shown=pre.user) if pre is not None and pre.changed else info
 
 
+def user_columns(watch, sh: Shader):
+    """A hazard plan whose sites stand at the user's line and column (a site in a macro's
+    replacement at the macro's name, in its argument at the argument's text)."""
+    if sh.preprocessed is None or not sh.preprocessed.map.changed:
+        return watch
+    where = sh.preprocessed.map.position
+    watch.sites = [dataclasses.replace(s, **dict(zip(("line", "column"), where(s.line, s.column))))
+                   for s in watch.sites]
+    return watch
+
+
 def specialized(sh: Shader, spec: SceneSpec) -> tuple[Shader, SceneSpec, "dialects.DialectState | None"]:
     """A dialect shader with its specialization constants as given and its dialect's inputs held."""
     if sh.dialect is None:
