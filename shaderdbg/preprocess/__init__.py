@@ -57,7 +57,8 @@ def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> 
     Object- and function-like macros are expanded, ``#if/#ifdef/#ifndef/#elif/#else/#endif`` (with
     ``defined``) decided, ``#define/#undef/#line`` applied and removed; ``__LINE__``, ``__FILE__``,
     ``__VERSION__``, ``GL_ES`` and the profile's macro have GLSL's values; ``#version``,
-    ``#extension``, ``#pragma`` and ``#error`` reach the driver as written. A leading byte-order mark
+    ``#extension`` and ``#pragma`` reach the driver as written; an ``#error`` compiled is a
+    CompileError at its line. A leading byte-order mark
     is removed, and ``#version 460`` becomes 450 where the shader uses nothing 4.60 added.
 
     Args:
@@ -69,7 +70,8 @@ def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> 
         The Preprocessed shader.
 
     Raises:
-        CompileError: a malformed directive or macro use, at the user's line.
+        CompileError: a malformed directive or macro use, or an ``#error`` in a branch compiled, at
+            the user's line.
         Unsupported: a #version 460 shader that uses GLSL 4.60.
     """
     user = source[len(BOM):] if source.startswith(BOM) else source
@@ -83,7 +85,8 @@ def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> 
         line, message = run.errors[0]
         shown = lines[line - 1] if 1 <= line <= len(lines) else None
         log = "\n".join(f"{name}:{n}: error: {m}" for n, m in run.errors)
-        raise CompileError(stage, log, name, line or None, shown, first=f"preprocessor error: {message}")
+        first = message if message.startswith("#error") else f"preprocessor error: {message}"
+        raise CompileError(stage, log, name, line or None, shown, first=first)
     text, linemap, identifiers = lay_out(run, lines, lexed)
     if not user.endswith("\n") and text.endswith("\n"):
         text = text[:-1]

@@ -1,5 +1,6 @@
 """The GLSL preprocessor: pcpp's C99 preprocessor with GLSL's rules (its predefined macros, #version,
-#extension, #pragma and #error passed to the driver, #line and __LINE__ / __FILE__ as GLSL counts them)."""
+#extension and #pragma passed to the driver, #error at its line, #line and __LINE__ / __FILE__ as GLSL
+counts them)."""
 
 from __future__ import annotations
 
@@ -12,9 +13,6 @@ import pcpp
 #: a #version line (it must come first; read before preprocessing, as the driver does)
 VERSION_RE = re.compile(r"\A(?:[ \t]*(?://[^\n]*)?\n|[ \t]*/\*.*?\*/)*[ \t]*#[ \t]*version[ \t]+(\d+)(?:[ \t]+(\w+))?",
                         re.S)
-
-#: directives handed on to the driver as written (GLSL's own, or #error for the driver to report)
-PASSED = {"version", "extension", "pragma", "error"}
 
 
 @dataclass
@@ -110,7 +108,10 @@ class _GLSL(pcpp.Preprocessor):
                 return True
             self.run.lines.append((directive.lineno, number, string))
             return True
-        return None     # #version, #extension, #pragma, #error and the unknown: as written, for the driver
+        if directive.value == "error":      # in a branch compiled: the shader's own message, at its line
+            self.run.errors.append((directive.lineno, "#error " + "".join(str(t.value) for t in toks).strip()))
+            return True
+        return None     # #version, #extension, #pragma and the unknown: as written, for the driver
 
 
 def run(text: str, macros: dict[str, str]) -> Run:

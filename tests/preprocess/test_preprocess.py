@@ -170,3 +170,17 @@ def test_a_malformed_directive_is_a_compile_error_at_its_line():
 def test_version_460_refusal_names_the_feature():
     with pytest.raises(Unsupported, match="gl_DrawID"):
         preprocess("#version 460\nflat out int d;\nvoid main() { d = gl_DrawID; }\n", "s.vert", "vertex")
+
+
+def test_undef_ifndef_defined_and_line_as_glsl_counts_them():
+    source = ("#version 330 core\n#define A 1\n#undef A\n#ifndef A\nint notA;\n#endif\n"
+              "#if defined A || !defined B\nint x;\n#endif\n#line 10 3\nint f = __FILE__; int l = __LINE__;\n")
+    assert preprocess(source).text.splitlines() == ["#version 330 core", "", "", "", "int notA;", "", "",
+                                                    "int x;", "", "", "int f = 3; int l = 10;"]
+
+
+def test_an_error_directive_compiled_is_its_line_s_compile_error():
+    source = "#version 330 core\n#ifndef FAST\n#error define FAST first\n#endif\n#if 0\n#error never\n#endif\n"
+    with pytest.raises(CompileError) as e:
+        preprocess(source, "s.frag")
+    assert (e.value.line, e.value.message) == (3, "s.frag:3: fragment shader does not compile: #error define FAST first")
