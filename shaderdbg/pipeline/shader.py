@@ -81,8 +81,8 @@ def load(shader: str | Path | Shader, stage: str | None = None) -> Shader:
         return shader
     name, source, bundled = resources.load_shader(shader, stage)
     stage = stage or ("vertex" if name.endswith(".vert") else "fragment")
-    _no_includes(name, source)
     pre = preprocess(source, name, stage)
+    _no_includes(name, pre.text)      # one in a branch left out is not the driver's
     for note in pre.notes:
         warnings.warn(note, Note, stacklevel=2)
     info, translation, dialect = dialects.parsed(pre.text, name, stage)

@@ -95,6 +95,11 @@ class _GLSL(pcpp.Preprocessor):
             return None
         return 0
 
+    def include(self, tokens, original_line):
+        """An #include in a branch compiled is handed on as written (shaderdbg reads no other file)."""
+        raise pcpp.OutputDirective(pcpp.Action.IgnoreAndPassThrough)
+        yield      # a generator, as pcpp's own
+
     def on_directive_unknown(self, directive, toks, ifpassthru, precedingtoks):
         if directive.value == "line":
             words = [t.value for t in self.expand_macros([copy.copy(t) for t in toks]) if t.type not in self.t_WS]

@@ -184,3 +184,10 @@ def test_an_error_directive_compiled_is_its_line_s_compile_error():
     with pytest.raises(CompileError) as e:
         preprocess(source, "s.frag")
     assert (e.value.line, e.value.message) == (3, "s.frag:3: fragment shader does not compile: #error define FAST first")
+
+
+def test_an_include_is_handed_on_unread_and_one_left_out_is_gone(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "common.glsl").write_text("float leaked;\n")
+    source = "#version 330 core\n#include \"common.glsl\"\n#ifdef GRIMOIRE\n#include <common.glsl>\n#endif\n"
+    assert preprocess(source).text.splitlines() == ["#version 330 core", "#include \"common.glsl\"", "", "", ""]
