@@ -95,6 +95,20 @@ class _GLSL(pcpp.Preprocessor):
             return None
         return 0
 
+    def define(self, tokens):
+        """A #define, with GLSL's checks: no GL_ names, no redefinition with another replacement."""
+        if isinstance(tokens, str):        # a predefined macro
+            return super().define(tokens)
+        name = tokens[0].value if tokens else ""
+        before = self.macros.get(name)
+        if name.startswith("GL_"):
+            return self.on_error("", tokens[0].lineno, f"macro names beginning with GL_ are reserved: '{name}'")
+        super().define(tokens)
+        after = self.macros.get(name)
+        if before is not None and after is not None and _shape(before) != _shape(after):
+            self.on_error("", tokens[0].lineno, f"macro {name} redefined with another replacement "
+                          f"(first defined at line {before.lineno})")
+
     def include(self, tokens, original_line):
         """An #include in a branch compiled is handed on as written (shaderdbg reads no other file)."""
         raise pcpp.OutputDirective(pcpp.Action.IgnoreAndPassThrough)
@@ -117,6 +131,12 @@ class _GLSL(pcpp.Preprocessor):
             self.run.errors.append((directive.lineno, "#error " + "".join(str(t.value) for t in toks).strip()))
             return True
         return None     # #version, #extension, #pragma and the unknown: as written, for the driver
+
+
+def _shape(macro) -> tuple:
+    """What makes two definitions of a macro the same: its parameters and its replacement's tokens."""
+    return (tuple(macro.arglist or ()) if macro.arglist is not None else None,
+            tuple(str(t.value) for t in macro.value if t.type not in ("CPP_WS", "CPP_LINECONT")))
 
 
 def run(text: str, macros: dict[str, str]) -> Run:

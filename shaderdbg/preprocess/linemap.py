@@ -104,7 +104,7 @@ def lay_out(run: Run, lines: list[str], lexed: list[str]) -> tuple[str, LineMap,
     identifiers: list[str] = []
     cur = 1
     for i, t in enumerate(tokens):
-        if plain[i] and t.type in ("CPP_WS", "CPP_LINECONT") and "\n" in t.value or t.type == "CPP_LINECONT":
+        if t.type == "CPP_LINECONT" or plain[i] and t.type == "CPP_WS" and "\n" in t.value:
             continue       # a line's end is where the next token's line begins
         line = max(t.lineno, cur)
         value = t.value if plain[i] else re.sub(r"\s+", " ", str(t.value))

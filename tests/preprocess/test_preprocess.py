@@ -191,3 +191,17 @@ def test_an_include_is_handed_on_unread_and_one_left_out_is_gone(tmp_path, monke
     (tmp_path / "common.glsl").write_text("float leaked;\n")
     source = "#version 330 core\n#include \"common.glsl\"\n#ifdef GRIMOIRE\n#include <common.glsl>\n#endif\n"
     assert preprocess(source).text.splitlines() == ["#version 330 core", "#include \"common.glsl\"", "", "", ""]
+
+
+@pytest.mark.parametrize("defines, line", [("#define A 1\n#define A 2\n", 3), ("#define GL_MINE 1\n", 2)])
+def test_a_define_the_driver_refuses_is_refused_at_its_line(gl, defines, line):
+    from shaderdbg import rawgl
+    source = "#version 330 core\n" + defines + "out vec4 o;\nvoid main() { o = vec4(1.0); }\n"
+    assert not rawgl.compile_alone("fragment", source)[0]       # the driver, on the shader as written
+    with pytest.raises(CompileError) as e:
+        preprocess(source, "s.frag")
+    assert e.value.line == line
+
+
+def test_a_macro_defined_twice_alike_is_no_error():
+    assert preprocess("#version 330 core\n#define A 1\n#define A  1\nint x = A;\n").text.endswith("int x = 1;\n")
