@@ -9,6 +9,7 @@ touched is the user's line as written. So every line a later stage reports is th
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass, field
 
@@ -51,6 +52,7 @@ class Preprocessed:
         return self.text != self.user
 
 
+@functools.lru_cache(maxsize=64)
 def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> Preprocessed:
     """Run the GLSL preprocessor over a shader, keeping the user's lines.
 
@@ -67,7 +69,8 @@ def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> 
         stage: "fragment" or "vertex".
 
     Returns:
-        The Preprocessed shader.
+        The Preprocessed shader (the same object for the same arguments: a class's shaders are loaded
+        several times in one run; treat it as read-only).
 
     Raises:
         CompileError: a malformed directive or macro use, or an ``#error`` in a branch compiled, at
