@@ -29,7 +29,7 @@ from .blame import compile_error, vertex_error
 from .request import frame_size, pixel_regions, with_scene_file
 from .results import Inspection
 from .shader import Shader, _bundled_scene_file, _linked, load, specialized, user_columns
-from .written import check_as_written, check_names, nothing_rendered, stage_names
+from .written import check_as_written, check_names, extension_defined, nothing_rendered, stage_names
 
 VALUE_TARGETS = 4        # 16 components: enough for a mat4
 META_DTYPE = "u4"
@@ -54,6 +54,11 @@ class Inspector:
             guard.phase("making the GL context")
             self._renderer = render.Renderer(render.context(self._renderer_name))
         return self._renderer
+
+    def defines(self, stage: str, version: str, macro: str) -> bool:
+        """Whether this inspector's driver defines an extension's macro (``load``'s `driver`)."""
+        self.renderer        # the context of this inspector's renderer, made first
+        return extension_defined(stage, version, macro)
 
     def inspect(self, shader, variable: str, *, line: int | None = None, hit: int | None = None,
                 function: str | None = None, set: dict | None = None, vary: dict | None = None,
@@ -105,11 +110,11 @@ class Inspector:
         if shader is None and vert is None:
             raise UsageError("no shader given (name one, or give a scene file that does).")
         if shader is None:     # a vertex shader alone: its variables, per vertex
-            vsh = load(vert, "vertex")
+            vsh = load(vert, "vertex", self.defines)
             spec = dataclasses.replace(given, size=frame_size(size, vsh))
             return self._inspect_staged(None, vsh, Probe(variable, line, hit, function), spec,
                                         ENCODINGS["bits"], mesh or "quad", _detail(detail), vertices, "vertex")
-        sh = load(shader, "fragment")
+        sh = load(shader, "fragment", self.defines)
         with legacy.own_names(sh.legacy, sh.dialect):
             check_as_written(self.renderer, sh, "fragment")
             enc = _encoding(encoding, range)
@@ -121,7 +126,7 @@ class Inspector:
             if paired is not None and paired.vert and hazards:   # the map runs on the fragment stage alone
                 from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
                 spec = given.merged_over(vertexstage.split_scene(sh.default_scene, sh.info,
-                                                                 load(paired.vert, "vertex").info)[0])
+                                                                 load(paired.vert, "vertex", self.defines).info)[0])
             elif paired is not None and paired.vert:               # a bundled pair: its vertex stage and mesh
                 vert, mesh = paired.vert, mesh or paired.mesh
                 detail = detail if detail is not None else paired.detail
@@ -129,7 +134,7 @@ class Inspector:
             if vert is not None:
                 if hazards:
                     raise UsageError("the hazard map runs without --vert (a full-screen scene).")
-                return self._inspect_staged(sh, load(vert, "vertex"), Probe(variable, line, hit, function), spec,
+                return self._inspect_staged(sh, load(vert, "vertex", self.defines), Probe(variable, line, hit, function), spec,
                                             enc, mesh or "quad", _detail(detail), vertices, stage)
             spec, variable, held = legacy.prepare(sh.legacy, spec, variable)
             probe = Probe(variable, line, hit, function)

@@ -8,6 +8,7 @@ import re
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable
 
 from .. import dialects, legacy, resources
 from ..errors import Note, UsageError
@@ -67,7 +68,8 @@ def _bundled_scene(name: str) -> SceneSpec:
     return _bundled_scene_file(name).spec
 
 
-def load(shader: str | Path | Shader, stage: str | None = None) -> Shader:
+def load(shader: str | Path | Shader, stage: str | None = None,
+         driver: Callable[[str, str, str], bool] | None = None) -> Shader:
     """A shader by path or bundled name (see ``resources.load_shader``).
 
     A file is read again at every call (it may have been edited); a bundled shader once.
@@ -76,12 +78,18 @@ def load(shader: str | Path | Shader, stage: str | None = None) -> Shader:
         shader: a path, a bundled shader's name, or a loaded Shader (returned as it is).
         stage: "vertex" or "fragment" (a legacy shader is translated for it); None: a
             ``.vert`` file is a vertex shader, anything else a fragment shader.
+        driver: (stage, #version line, macro) -> whether the driver defines that extension's
+            macro; asked only about those a conditional of the shader tests. None: such a
+            conditional is left for the driver (both branches parsed).
     """
     if isinstance(shader, Shader):
         return shader
     name, source, bundled = resources.load_shader(shader, stage)
     stage = stage or ("vertex" if name.endswith(".vert") else "fragment")
     pre = preprocess(source, name, stage)
+    if pre.undecided and driver is not None:
+        version = next((line for line in pre.text.splitlines() if _VERSION_LINE.match(line)), "")
+        pre = preprocess(source, name, stage, tuple((m, driver(stage, version, m)) for m in pre.undecided))
     _no_includes(name, pre.text)      # one in a branch left out is not the driver's
     for note in pre.notes:
         warnings.warn(note, Note, stacklevel=2)
@@ -114,6 +122,8 @@ def specialized(sh: Shader, spec: SceneSpec) -> tuple[Shader, SceneSpec, "dialec
         sh = dataclasses.replace(sh, info=_shown(dialects.reparse(d), sh.preprocessed), dialect=d)
     return sh, spec, chosen
 
+
+_VERSION_LINE = re.compile(r"[ \t]*#[ \t]*version\b")
 
 #: anywhere on a line, as moderngl looks for includes (even in a comment it would fail on one)
 _INCLUDE_RE = re.compile(r"#[ \t]*include\b[^\n]*")

@@ -45,11 +45,11 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
     if mechanism not in (None, *MECHANISMS):
         raise UsageError(f"unknown mechanism '{mechanism}' (known: {', '.join(MECHANISMS)}).")
     if shader is None:                  # a vertex shader alone: its run per vertex
-        vsh = load(vert, "vertex")
+        vsh = load(vert, "vertex", inspector.defines)
         spec = dataclasses.replace(given, size=frame_size(size, vsh))
         return _trace_staged(inspector, None, vsh, spec, mesh or "quad", 16 if detail is None else detail,
                              vertices, "vertex", at, vertex, capacity)
-    sh = load(shader, "fragment")
+    sh = load(shader, "fragment", inspector.defines)
     with legacy.own_names(sh.legacy, sh.dialect):
         check_as_written(inspector.renderer, sh, "fragment")
         given.size = frame_size(size, sh)
@@ -60,7 +60,7 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
             vert, mesh, detail = paired.vert, mesh or paired.mesh, detail or paired.detail
             vertices = {**paired.vertices, **(vertices or {})}
         if vert is not None:
-            return _trace_staged(inspector, sh, load(vert, "vertex"), spec, mesh or "quad",
+            return _trace_staged(inspector, sh, load(vert, "vertex", inspector.defines), spec, mesh or "quad",
                                  16 if detail is None else detail, vertices, stage, at, vertex, capacity, mechanism)
         spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
         resolved = resolve(sh.info, spec)

@@ -25,6 +25,14 @@ def compile_check(stage: str, source: str) -> render.DriverLog | None:
     return None if ok else render.DriverLog(stage, log.strip())
 
 
+@functools.lru_cache(maxsize=256)
+def extension_defined(stage: str, version: str, macro: str) -> bool:
+    """Whether the current context's driver defines an extension's macro (``GL_ARB_gpu_shader5``) in a
+    shader of this stage and ``#version`` line: a probe compiled that fails unless it is defined."""
+    probe = f"{version}\n#ifndef {macro}\n#error undefined\n#endif\nvoid main() {{}}\n"
+    return rawgl.compile_alone(stage, probe)[0]
+
+
 def check_as_written(renderer: render.Renderer, sh: Shader, stage: str) -> None:
     """The user's shader as written (a legacy one as translated) must compile: what is inspected is
     what the driver accepts, whatever the rewrite would remove (a stray token, a block without its

@@ -37,14 +37,15 @@ class Preprocessed:
         user: the user's text, without a byte-order mark.
         map: the user's columns on the lines a macro changed.
         notes: what was done that the user should know (a #version lowered), one line each.
-        undecided: lines of #if/#ifdef on an extension's macro, left for the driver to decide.
+        undecided: the extension macros a conditional asks about that ``extensions`` did not
+            decide (its #if is left for the driver: both branches are in ``text``).
     """
 
     text: str
     user: str
     map: LineMap = field(default_factory=LineMap)
     notes: list[str] = field(default_factory=list)
-    undecided: list[int] = field(default_factory=list)
+    undecided: list[str] = field(default_factory=list)
 
     @property
     def changed(self) -> bool:
@@ -53,7 +54,8 @@ class Preprocessed:
 
 
 @functools.lru_cache(maxsize=64)
-def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> Preprocessed:
+def preprocess(source: str, name: str = "<shader>", stage: str = "fragment",
+               extensions: tuple[tuple[str, bool], ...] = ()) -> Preprocessed:
     """Run the GLSL preprocessor over a shader, keeping the user's lines.
 
     Object- and function-like macros are expanded, ``#if/#ifdef/#ifndef/#elif/#else/#endif`` (with
@@ -67,6 +69,9 @@ def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> 
         source: the shader's text.
         name: its path or name, for messages.
         stage: "fragment" or "vertex".
+        extensions: (extension macro, whether the driver defines it) for those the shader's
+            conditionals ask about (``Preprocessed.undecided`` of a first run); one not given is
+            left for the driver.
 
     Returns:
         The Preprocessed shader (the same object for the same arguments: a class's shaders are loaded
@@ -83,7 +88,8 @@ def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> 
         identifiers = re.findall(r"\b(?:gl_\w+|\w+Invocations?\w*|atomicCounter\w+)\b", user)
         text, note = version.lowered(user, identifiers, name, lines)
         return Preprocessed(text, user, LineMap(), [note] if note else [])
-    run = cpp.run("\n".join(lexed), cpp.predefined(user, stage))
+    macros = {**cpp.predefined(user, stage), **{n: "1" for n, has in extensions if has}}
+    run = cpp.run("\n".join(lexed), macros, frozenset(n for n, has in extensions if not has))
     if run.errors:
         line, message = run.errors[0]
         shown = lines[line - 1] if 1 <= line <= len(lines) else None
@@ -94,4 +100,4 @@ def preprocess(source: str, name: str = "<shader>", stage: str = "fragment") -> 
     if not user.endswith("\n") and text.endswith("\n"):
         text = text[:-1]
     text, note = version.lowered(text, identifiers, name, lines)
-    return Preprocessed(text, user, linemap, [note] if note else [], sorted(set(run.undecided)))
+    return Preprocessed(text, user, linemap, [note] if note else [], sorted({n for _, n in run.undecided}))

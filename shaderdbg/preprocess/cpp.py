@@ -23,13 +23,14 @@ class Run:
         tokens: the output tokens (pcpp's), in order.
         errors: (the user's line, message) for each malformed directive or macro use.
         lines: (the physical line of a ``#line``, the number it gives the next line, its source number).
-        undecided: the lines of conditionals left for the driver (an extension macro only it knows).
+        undecided: (line, name) of each extension macro a conditional asks about that nobody has
+            said the driver has or lacks: the conditional is left for the driver.
     """
 
     tokens: list = field(default_factory=list)
     errors: list[tuple[int, str]] = field(default_factory=list)
     lines: list[tuple[int, int, int]] = field(default_factory=list)
-    undecided: list[int] = field(default_factory=list)
+    undecided: list[tuple[int, str]] = field(default_factory=list)
 
 
 def predefined(source: str, stage: str) -> dict[str, str]:
@@ -59,9 +60,9 @@ def predefined(source: str, stage: str) -> dict[str, str]:
 class _GLSL(pcpp.Preprocessor):
     """pcpp told GLSL's rules through its hooks."""
 
-    def __init__(self, run: Run, macros: dict[str, str]):
+    def __init__(self, run: Run, macros: dict[str, str], absent: frozenset[str]):
         super().__init__()
-        self.run = run
+        self.run, self.absent = run, absent
         self.line_directive = None
         self.expand_linemacro = False      # __LINE__ and __FILE__ follow #line: counted afterwards
         self.expand_filemacro = False
@@ -80,8 +81,8 @@ class _GLSL(pcpp.Preprocessor):
     def on_unknown_macro_in_defined_expr(self, tok):
         if tok.value in ("__LINE__", "__FILE__"):
             return True
-        if tok.value.startswith("GL_"):      # an extension's macro: the driver knows which it has
-            self.run.undecided.append(tok.lineno)
+        if tok.value.startswith("GL_") and tok.value not in self.absent:   # an extension's: the driver knows
+            self.run.undecided.append((tok.lineno, tok.value))
             return None
         return False
 
@@ -90,8 +91,8 @@ class _GLSL(pcpp.Preprocessor):
             return logical_line(self.run.lines, self.lastdirective.lineno)[0]
         if ident == "__FILE__" and self.lastdirective is not None:
             return logical_line(self.run.lines, self.lastdirective.lineno)[1]
-        if ident.startswith("GL_"):
-            self.run.undecided.append(self.lastdirective.lineno if self.lastdirective else 0)
+        if ident.startswith("GL_") and ident not in self.absent:
+            self.run.undecided.append((self.lastdirective.lineno if self.lastdirective else 0, ident))
             return None
         return 0
 
@@ -139,18 +140,19 @@ def _shape(macro) -> tuple:
             tuple(str(t.value) for t in macro.value if t.type not in ("CPP_WS", "CPP_LINECONT")))
 
 
-def run(text: str, macros: dict[str, str]) -> Run:
+def run(text: str, macros: dict[str, str], absent: frozenset[str] = frozenset()) -> Run:
     """Preprocess `text` (lines already without trailing blanks, joined by newlines).
 
     Args:
         text: the shader's text, as pcpp is to lex it.
-        macros: the predefined macros (``predefined``).
+        macros: the predefined macros (``predefined``, and the extensions the driver has).
+        absent: extension macros the driver does not define.
 
     Returns:
         The Run: output tokens, errors, #line directives.
     """
     out = Run()
-    pp = _GLSL(out, macros)
+    pp = _GLSL(out, macros, absent)
     out.tokens = list(pp.parsegen(text, "<shader>", "<shader>"))
     return out
 

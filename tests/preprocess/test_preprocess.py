@@ -155,10 +155,18 @@ def test_a_shader_without_directives_is_compiled_as_written():
     assert preprocess(source).text == source
 
 
+@pytest.mark.parametrize("extension", ["GL_ARB_gpu_shader5", "GL_ARB_no_such_extension"])
+def test_an_extension_s_macro_is_the_driver_s(gl, shader_file, extension):
+    source = (f"#version 330 core\nout vec4 frag;\n#ifdef {extension}\nvoid main() {{ float x = 5.0; frag = vec4(x); }}\n"
+              "#else\nvoid main() { float x = 6.0; frag = vec4(x); }\n#endif\n")
+    got = _json("inspect", "x", "--shader", shader_file(source), "--at", "0,0")["pixels"][0]
+    assert got["value"][0] == truth(source, "x")[0]
+
+
 def test_an_extension_s_macro_is_left_to_the_driver():
     source = "#version 330 core\n#ifdef GL_ARB_gpu_shader5\nint a;\n#else\nint b;\n#endif\n"
     pre = preprocess(source)
-    assert pre.text == source and pre.undecided == [2]
+    assert pre.text == source and pre.undecided == ["GL_ARB_gpu_shader5"]
 
 
 def test_a_malformed_directive_is_a_compile_error_at_its_line():
