@@ -105,6 +105,11 @@ def test_inspect_trace_and_vars_give_the_driver_s_value(gl, shader_file, case):
     assert last["text"] == source.splitlines()[line - 1].strip()    # shown as the user wrote it
 
 
+def test_coverage_rows_are_the_compiled_branch_s_user_lines(gl, shader_file):
+    rows = _json("coverage", "--shader", shader_file(MAIN_UNDER_IF), "--size", "2x2")["lines"]
+    assert [(r["line"], r["text"], r["runs"]) for r in rows] == [(9, "float x = 3.0;", 4), (10, "frag = vec4(x);", 4)]
+
+
 def test_line_option_names_the_user_s_line_of_a_macro(gl, shader_file):
     source = OBJECT_MACRO.replace("    frag = vec4(w);", "    w = w * 2.0;\n    frag = vec4(w);")
     after = _json("inspect", "w", "--shader", shader_file(source), "--at", "0,0", "--line", "6")
