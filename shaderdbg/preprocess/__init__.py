@@ -78,12 +78,17 @@ def preprocess(source: str, name: str = "<shader>", stage: str = "fragment",
         several times in one run; treat it as read-only).
 
     Raises:
-        CompileError: a malformed directive or macro use, or an ``#error`` in a branch compiled, at
-            the user's line.
+        CompileError: a malformed directive or macro use, an ``#error`` in a branch compiled, or a
+            ``#version`` after code or another directive, at the user's line.
         Unsupported: a #version 460 shader that uses GLSL 4.60.
     """
     user = source[len(BOM):] if source.startswith(BOM) else source
     lines, lexed = lexed_lines(user)
+    late = cpp.ANY_VERSION_RE.search(user)
+    if late is not None and cpp.VERSION_RE.match(user) is None:      # as the driver refuses it
+        line = user.count("\n", 0, late.start()) + 1
+        message = "#version must come first: only comments and blank lines may stand before it"
+        raise CompileError(stage, f"{name}:{line}: error: {message}", name, line, lines[line - 1], first=message)
     if _NEEDS_RUN.search(user) is None:
         identifiers = re.findall(r"\b(?:gl_\w+|\w+Invocations?\w*|atomicCounter\w+)\b", user)
         text, note = version.lowered(user, identifiers, name, lines)

@@ -11,8 +11,10 @@ from dataclasses import dataclass, field
 import pcpp
 
 #: a #version line (it must come first; read before preprocessing, as the driver does)
-VERSION_RE = re.compile(r"\A(?:[ \t]*(?://[^\n]*)?\n|[ \t]*/\*.*?\*/)*[ \t]*#[ \t]*version[ \t]+(\d+)(?:[ \t]+(\w+))?",
+VERSION_RE = re.compile(r"\A(?:[ \t\r]*(?://[^\n]*)?\n|[ \t]*/\*.*?\*/)*[ \t]*#[ \t]*version[ \t]+(\d+)(?:[ \t]+(\w+))?",
                         re.S)
+#: a #version line anywhere
+ANY_VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version\b", re.M)
 
 
 @dataclass

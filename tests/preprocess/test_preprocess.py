@@ -218,3 +218,13 @@ def test_a_define_the_driver_refuses_is_refused_at_its_line(gl, defines, line):
 
 def test_a_macro_defined_twice_alike_is_no_error():
     assert preprocess("#version 330 core\n#define A 1\n#define A  1\nint x = A;\n").text.endswith("int x = 1;\n")
+
+
+def test_a_version_after_a_directive_is_refused_as_the_driver_refuses_it(gl):
+    from shaderdbg import rawgl
+    source = "#define X 1\n#version 330 core\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n"
+    assert not rawgl.compile_alone("fragment", source)[0]
+    with pytest.raises(CompileError) as e:
+        preprocess(source, "s.frag")
+    assert e.value.line == 2 and "#version must come first" in e.value.message
+    assert preprocess("// a comment\r\n/* and a block */\n" + source.split("\n", 1)[1]).text.count("#version") == 1
