@@ -13,6 +13,9 @@ import pcpp
 #: a #version line (it must come first; read before preprocessing, as the driver does)
 VERSION_RE = re.compile(r"\A(?:[ \t\r]*(?://[^\n]*)?\n|[ \t]*/\*.*?\*/)*[ \t]*#[ \t]*version[ \t]+(\d+)(?:[ \t]+(\w+))?",
                         re.S)
+#: what the compiler defines by the shader's version and profile (``predefined``), never the driver's extensions
+PROFILE_MACROS = frozenset({"GL_ES", "GL_core_profile", "GL_compatibility_profile", "GL_FRAGMENT_PRECISION_HIGH"})
+
 #: a #version line anywhere
 ANY_VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version\b", re.M)
 
@@ -64,7 +67,9 @@ class _GLSL(pcpp.Preprocessor):
 
     def __init__(self, run: Run, macros: dict[str, str], absent: frozenset[str]):
         super().__init__()
-        self.run, self.absent = run, absent
+        self.run, self.absent, self.es = run, absent | PROFILE_MACROS, "GL_ES" in macros
+        self.builtin = {*macros, "__LINE__", "__FILE__"}
+        self.elses: list[bool] = []      # per open #if: whether its #else was seen
         self.line_directive = None
         self.expand_linemacro = False      # __LINE__ and __FILE__ follow #line: counted afterwards
         self.expand_filemacro = False
@@ -93,9 +98,12 @@ class _GLSL(pcpp.Preprocessor):
             return logical_line(self.run.lines, self.lastdirective.lineno)[0]
         if ident == "__FILE__" and self.lastdirective is not None:
             return logical_line(self.run.lines, self.lastdirective.lineno)[1]
+        line = self.lastdirective.lineno if self.lastdirective else 0
         if ident.startswith("GL_") and ident not in self.absent:
-            self.run.undecided.append((self.lastdirective.lineno if self.lastdirective else 0, ident))
+            self.run.undecided.append((line, ident))
             return None
+        if self.es and not ident.startswith("GL_"):
+            self.on_error("", line, f"undefined macro {ident} in an expression (illegal for GLSL ES)")
         return 0
 
     def define(self, tokens):
@@ -106,11 +114,34 @@ class _GLSL(pcpp.Preprocessor):
         before = self.macros.get(name)
         if name.startswith("GL_"):
             return self.on_error("", tokens[0].lineno, f"macro names beginning with GL_ are reserved: '{name}'")
+        if name in self.builtin:
+            return self.on_error("", tokens[0].lineno, f"built-in macro names cannot be redefined: '{name}'")
+        if any(t.type == "CPP_POUND" for t in tokens[1:]):
+            return self.on_error("", tokens[0].lineno, f"'#' in the replacement of {name}: GLSL has no "
+                                 f"stringizing operator")
         super().define(tokens)
         after = self.macros.get(name)
         if before is not None and after is not None and _shape(before) != _shape(after):
             self.on_error("", tokens[0].lineno, f"macro {name} redefined with another replacement "
                           f"(first defined at line {before.lineno})")
+
+    def on_directive_handle(self, directive, toks, ifpassthru, precedingtoks):
+        """The #if structure GLSL requires and pcpp does not check: no #elif or #else after #else."""
+        name = directive.value
+        if name in ("if", "ifdef", "ifndef"):
+            self.elses.append(False)
+        elif name in ("elif", "else") and self.elses:
+            if self.elses[-1]:
+                self.on_error("", directive.lineno, f"#{name} after #else")
+            self.elses[-1] = self.elses[-1] or name == "else"
+        elif name == "endif" and self.elses:
+            self.elses.pop()
+        return super().on_directive_handle(directive, toks, ifpassthru, precedingtoks)
+
+    def undef(self, tokens):
+        if not isinstance(tokens, str) and tokens and str(tokens[0].value).startswith("GL_"):
+            return self.on_error("", tokens[0].lineno, f"built-in macro names cannot be undefined: '{tokens[0].value}'")
+        return super().undef(tokens)
 
     def include(self, tokens, original_line):
         """An #include in a branch compiled is handed on as written (shaderdbg reads no other file)."""
@@ -130,7 +161,7 @@ class _GLSL(pcpp.Preprocessor):
                 return True
             self.run.lines.append((directive.lineno, number, string))
             return True
-        if directive.value == "error":      # in a branch compiled: the shader's own message, at its line
+        if directive.value == "error" and not ifpassthru:   # in a branch compiled: its message, at its line
             self.run.errors.append((directive.lineno, "#error " + "".join(str(t.value) for t in toks).strip()))
             return True
         return None     # #version, #extension, #pragma and the unknown: as written, for the driver

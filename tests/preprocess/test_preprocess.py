@@ -228,3 +228,38 @@ def test_a_version_after_a_directive_is_refused_as_the_driver_refuses_it(gl):
         preprocess(source, "s.frag")
     assert e.value.line == 2 and "#version must come first" in e.value.message
     assert preprocess("// a comment\r\n/* and a block */\n" + source.split("\n", 1)[1]).text.count("#version") == 1
+
+
+_TAIL = "out highp vec4 o;\nvoid main() { o = vec4(1.0); }\n"
+_ES = "#version 300 es\nprecision highp float;\n"
+#: directives, well and badly used: each is accepted exactly where the driver accepts it
+DIRECTIVES = [
+    _ES + "#if FOO\n#endif\n", _ES + "#if defined(FOO)\n#endif\n", "#version 330 core\n#if FOO\n#endif\n",
+    "#version 330 core\n#undef GL_core_profile\n", "#version 330 core\n#define __VERSION__ 1\n",
+    "#version 330 core\n#define U 1\n#undef U\n#undef NEVER\n", "#version 330 core\n#define A__B 1\n",
+    "#version 330 core\n#ifndef GL_core_profile\n#error x\n#endif\n",
+    _ES + "#ifndef GL_FRAGMENT_PRECISION_HIGH\n#error x\n#endif\n", _ES + "#if __VERSION__ != 300\n#error x\n#endif\n",
+    _ES + "#ifndef GL_ES\n#error x\n#endif\n", "#version 330 core\n#ifdef GL_ES\n#error x\n#endif\n",
+    "#version 140\n#ifdef GL_core_profile\n#error x\n#endif\n", "#version 150\n#ifndef GL_core_profile\n#error x\n#endif\n",
+    "#version 330 core\n#define CAT(a,b) a##b\nfloat CAT(x,y) = 1.0;\n", "#version 330 core\n#define S(a) #a\n",
+    "#version 330 core\n#\n", "#version 330 core\n#foo bar\n", "#version 330 core\n#define F(a, b) a\nfloat x = F(1.0);\n",
+    "#version 330 core\n#ifdef X\n", "#version 330 core\n#else\n", "#version 330 core\n#if 1\n#else\n#elif 1\n#endif\n",
+    "#version 330 core\n#line x\n", "#version 330 core\n#ifdef GL_ARB_nonexistent\n#error x\n#endif\n",
+    "#version 330 core\n#if 1/0\n#endif\n", "#version 330 core\n#define x x\nfloat x = 1.0;\n",
+    "#version 330 core\n#define a b\n#define b a\nfloat a = 1.0;\n",
+]
+
+
+def test_directives_are_accepted_where_the_driver_accepts_them(gl):
+    from shaderdbg import rawgl
+    from shaderdbg.errors import ShaderDbgError
+    wrong = []
+    for head in DIRECTIVES:
+        source = head + _TAIL
+        try:
+            ours = rawgl.compile_alone("fragment", preprocess(source).text)[0]
+        except ShaderDbgError:
+            ours = False
+        if ours != rawgl.compile_alone("fragment", source)[0]:
+            wrong.append(head)
+    assert wrong == []
