@@ -22,7 +22,7 @@ __all__ = ["preprocess", "Preprocessed", "LineMap", "Segment", "BOM"]
 #: what only the preprocessor can change: a directive other than those handed to the driver, or a
 #: predefined macro's name (a shader with neither is compiled as written, without a preprocessing run)
 _NEEDS_RUN = re.compile(r"^[ \t]*#[ \t]*(?!(?:version|extension|pragma)\b)|\b(?:__LINE__|__FILE__|__VERSION__|GL_ES"
-                        r"|GL_core_profile|GL_compatibility_profile|GL_FRAGMENT_PRECISION_HIGH)\b", re.M)
+                        r"|GL_core_profile|GL_compatibility_profile|GL_FRAGMENT_PRECISION_HIGH|HW_PERFORMANCE)\b", re.M)
 
 #: a UTF-8 byte-order mark as Python reads it: before #version it would hide it from the driver
 BOM = "\ufeff"

@@ -53,6 +53,8 @@ def predefined(source: str, stage: str) -> dict[str, str]:
     shadertoy = m is None and re.search(r"\bmainImage\s*\(", source) is not None
     es = profile == "es" or version == 100 or shadertoy
     out = {"__VERSION__": str(300 if shadertoy else version or 110)}
+    if shadertoy:
+        out["HW_PERFORMANCE"] = "1"      # Shadertoy's own (1: a fast device), as its dialect's preamble says
     if es:
         out["GL_ES"] = "1"
         if stage == "fragment":

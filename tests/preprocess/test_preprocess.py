@@ -263,3 +263,9 @@ def test_directives_are_accepted_where_the_driver_accepts_them(gl):
         if ours != rawgl.compile_alone("fragment", source)[0]:
             wrong.append(head)
     assert wrong == []
+
+
+def test_a_shadertoy_shader_has_shadertoy_s_macros():
+    source = ("void mainImage(out vec4 c, in vec2 p) {\n#if defined(GL_ES) && HW_PERFORMANCE == 1 && __VERSION__ == 300\n"
+              "    c = vec4(1.0);\n#else\n    c = vec4(0.0);\n#endif\n}\n")
+    assert preprocess(source).text.splitlines()[2] == "    c = vec4(1.0);"
