@@ -96,3 +96,7 @@ void _sdbg_end() {
     _sdbg_meta = uvec4(state, _sdbg_type, _sdbg_hits, _sdbg_captured ? 1u : 0u);
     _sdbg_emit();
 }
+
+// The capture as an expression, for an assignment inside an expression (keep.glsl).
+#define SDBG_CAP(T) int _sdbg_cap(T v) { if (_sdbg_take()) _sdbg_capture(v); return 0; }
+SDBG_EACH_TYPE(SDBG_CAP)

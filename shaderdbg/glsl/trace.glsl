@@ -123,6 +123,10 @@ mat4x2 _sdbg_pass(uint site, mat4x2 v) { _sdbg_rec(site, v); return v; }
 mat4x3 _sdbg_pass(uint site, mat4x3 v) { _sdbg_rec(site, v); return v; }
 mat4 _sdbg_pass(uint site, mat4 v) { _sdbg_rec(site, v); return v; }
 
+// A record as an expression, for an assignment inside an expression (keep.glsl).
+#define SDBG_RECD(T) int _sdbg_recd(uint site, T v) { _sdbg_rec(site, v); return 0; }
+SDBG_EACH_TYPE(SDBG_RECD)
+
 void _sdbg_trace_begin() {
 #if defined(SDBG_TRACE_STORAGE) && defined(SDBG_VERTEX)
     int v = gl_VertexID - _sdbg_rect.x;               // the traced vertices: first, count in z

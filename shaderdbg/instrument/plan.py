@@ -5,13 +5,23 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from ..errors import BadValue, NoStatement, NotCapturable, NotInScope, UnknownVariable, UsageError
+from ..errors import (
+    BadValue,
+    NoStatement,
+    NotCapturable,
+    NotInScope,
+    ShaderDbgError,
+    UnknownVariable,
+    UsageError,
+)
 from ..syntax.model import JUMP_TYPES, ShaderInfo, Site, Variable
 from ..types import GlslType, glsl_type
 
 USER_MAIN = "_sdbg_user_main"
 SOURCE_USER, SOURCE_RUNTIME, SOURCE_WRAPPER = 0, 1, 2   # GLSL source-string numbers
 
+#: a declaration picked by its line: ``x@6`` is the ``x`` declared on line 6
+_LABEL_RE = re.compile(r"^\s*([A-Za-z_]\w*)@(\d+)")
 _PATH_RE = re.compile(r"^\s*([A-Za-z_]\w*)((?:\s*(?:\.\s*[A-Za-z_]\w*|\[\s*\w+\s*\]))*)\s*$")
 _PART_RE = re.compile(r"\.\s*([A-Za-z_]\w*)|\[\s*(\w+)\s*\]")
 _SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
@@ -26,7 +36,8 @@ class Probe:
     """What to capture, and when.
 
     Attributes:
-        expression: a variable, a GLSL path (``u_lights[1].color``, ``n.xy``) or any expression.
+        expression: a variable, a GLSL path (``u_lights[1].color``, ``n.xy``) or any expression;
+            ``x@6`` (``x@6.yz``) names the ``x`` declared on line 6 where several are.
         line: capture right after the statement on this line has run; None: after
             every assignment of the variable (the last one the fragment ran wins).
         hit: keep the hit-th time the site runs (1-based); None keeps the last.
@@ -48,6 +59,11 @@ class CapturePlan:
     declared_type: GlslType | None   # the path's type as declared (the GL compiler's word comes back)
     sites: list[Site]
     when: str                        # in words, for the report
+    expression: str = ""             # the GLSL captured: the probe's expression without its ``@line``
+
+    def __post_init__(self):
+        if not self.expression:
+            self.expression = _LABEL_RE.sub(r"\1", self.probe.expression)
 
 
 def plan_capture(info: ShaderInfo, probe: Probe) -> CapturePlan:
@@ -66,28 +82,29 @@ def plan_capture(info: ShaderInfo, probe: Probe) -> CapturePlan:
     """
     if probe.hit is not None and not 1 <= probe.hit <= MAX_HIT:
         raise BadValue(f"--hit must be 1 to {MAX_HIT} (got {probe.hit}): the hit count is a uint.")
-    path = _PATH_RE.match(probe.expression)
+    label = _LABEL_RE.match(probe.expression)
+    declared = int(label.group(2)) if label else None
+    path = _PATH_RE.match(_LABEL_RE.sub(r"\1", probe.expression))
     if probe.line is not None:
-        return _plan_at_line(info, probe, path)
+        return _plan_at_line(info, probe, path, declared)
     if path is None:
         return _plan_expression(info, probe)
-    var = _choose_variable(info, path.group(1), probe.function)
+    var = _choose_variable(info, path.group(1), probe.function, declared)
     gtype = path_type(info, var, path.group(1), path.group(2)) if var else None
     if var is None:  # a built-in: inputs (gl_FragCoord) on entry, outputs (gl_Position) on exit
         if path.group(1) in BUILTIN_OUTPUTS:
             return CapturePlan(probe, None, None, [Site("exit", 0, 0, 0, "main")], "when main returns")
         return CapturePlan(probe, None, None, [_entry_site()], "on entry to main")
     if var.storage in _HELD or var.storage in ("const", "global"):
-        sites = [_entry_site()] + var.assignments
+        sites = [_entry_site()] + [settle(info, s) for s in var.assignments]
         when = "on entry to main" if len(sites) == 1 else "on entry, then after each assignment"
     else:
-        sites = list(var.assignments)
+        sites = [settle(info, s) for s in var.assignments]
         when = "after each assignment (the last one run wins)"
     if not sites:
         raise UsageError(f"'{var.name}' ({var.where}, line {var.line}) is never assigned; "
                          f"choose a --line to capture it at.")
-    if probe.function is None:
-        when += _elsewhere(info, var)
+    when += _elsewhere(info, var, probe.function)
     return CapturePlan(probe, var, gtype, sites, when)
 
 
@@ -95,7 +112,53 @@ def _entry_site() -> Site:
     return Site("entry", 0, 0, 0, "main")
 
 
-def _plan_at_line(info: ShaderInfo, probe: Probe, path) -> CapturePlan:
+def settle(info: ShaderInfo, site: Site) -> Site:
+    """An assignment inside an expression is captured there when its value can pass through
+    ``_sdbg_keep`` (a scalar, vector or matrix); else after its statement (a struct assigned
+    inside an expression, a path the parse cannot type).
+
+    Args:
+        info: the parse.
+        site: one of a variable's assignment sites.
+
+    Returns:
+        The site itself, or its statement-level fallback.
+    """
+    if site.kind != "expr" or site.target is None:
+        return site
+    text = info.source.encode()[site.target[0]:site.target[1]].decode()
+    path = _PATH_RE.match(text)
+    var = info.visible(path.group(1), site.target[0]) if path else None
+    try:
+        keepable = var is not None and path_type(info, var, var.name, path.group(2)) is not None
+    except ShaderDbgError:
+        keepable = False
+    return site if keepable or site.fallback is None else site.fallback
+
+
+def label(info: ShaderInfo, var: Variable) -> str:
+    """How reports name a variable: its name, or ``name@line`` where the name is declared more than
+    once (a block's `x` shadowing main's, a helper's parameter and a local of main)."""
+    return var.name if len(info.named(var.name)) == 1 else f"{var.name}@{var.line}"
+
+
+def default_variable(info: ShaderInfo, name: str, function: str | None = None) -> Variable | None:
+    """The declaration a plain name means without a line: the only one; else the one of main (or of
+    `function`) that is in scope as the function returns (its outermost block's); None: ambiguous."""
+    found = [v for v in info.named(name) if function is None or v.function == function]
+    if len(found) == 1:
+        return found[0]
+    func = info.function(function or "main")
+    if func is None:
+        return None
+    inside = [v for v in found if v.function == func.name]
+    if len(inside) == 1:
+        return inside[0]
+    outer = [v for v in inside if v.scope[1] >= func.body[1] - 1]
+    return outer[0] if len(outer) == 1 else None
+
+
+def _plan_at_line(info: ShaderInfo, probe: Probe, path, declared: int | None = None) -> CapturePlan:
     statements = info.statements_on(probe.line)
     if not statements:
         lines = sorted({s.line for s in info.statements})
@@ -126,8 +189,13 @@ def _plan_at_line(info: ShaderInfo, probe: Probe, path) -> CapturePlan:
                 raise NotInScope(f"'{name}' is not in scope at line {probe.line} "
                                  f"(in {stmt.function}()); it is declared in {where}.")
             raise UnknownVariable(name, [v.name for v in info.variables])
+        if var is not None and declared is not None and var.line != declared:
+            raise NotInScope(f"'{name}@{declared}' is not the '{name}' in scope at line {probe.line}: that one "
+                             f"is declared at line {var.line} ({name}@{var.line}).")
         if var is not None:
             gtype = path_type(info, var, name, path.group(2))
+            if len(info.named(name)) > 1:
+                when += f" ({name} declared at line {var.line}, in {var.where})"
     return CapturePlan(probe, var, gtype, [site], when)
 
 
@@ -147,8 +215,17 @@ def _plan_expression(info: ShaderInfo, probe: Probe) -> CapturePlan:
     return CapturePlan(probe, None, None, [_entry_site()], "on entry to main")
 
 
-def _choose_variable(info: ShaderInfo, name: str, function: str | None) -> Variable | None:
+def _choose_variable(info: ShaderInfo, name: str, function: str | None,
+                     declared: int | None = None) -> Variable | None:
     found = info.named(name)
+    if declared is not None:
+        picked = [v for v in found if v.line == declared]
+        if not picked and found:
+            raise UsageError(f"no '{name}' is declared at line {declared} ('{name}@{declared}'); it is declared "
+                             f"at {', '.join(f'{name}@{v.line}' for v in found)}.")
+        if not picked:
+            raise UnknownVariable(name, [v.name for v in info.variables])
+        found = picked
     if function is not None:
         if info.function(function) is None:
             raise UnknownVariable(function, [f.name for f in info.functions], what="function for --function")
@@ -159,23 +236,25 @@ def _choose_variable(info: ShaderInfo, name: str, function: str | None) -> Varia
         raise UnknownVariable(name, [v.name for v in info.variables]
                               + [f"{v.name}.{f[0]}" for v in info.globals for f in info.structs.get(v.type, [])])
     if len(found) > 1:
-        in_main = [v for v in found if v.function == "main"]
-        if function is None and len(in_main) == 1:
-            return in_main[0]       # main's, by default; the plan says where else it is declared
-        where = "; ".join(f"{v.where} line {v.line}" for v in found)
+        chosen = default_variable(info, name, function)
+        if chosen is not None:
+            return chosen           # main's outermost, by default; the plan says where else it is declared
+        where = "; ".join(f"{v.where} line {v.line} ({name}@{v.line})" for v in found)
         raise UsageError(f"'{name}' is declared {len(found)} times ({where}); "
-                         f"pick one with --line or --function.")
+                         f"pick one by its line (e.g. {name}@{found[0].line}), with --line or --function.")
     return found[0]
 
 
-def _elsewhere(info: ShaderInfo, var: Variable) -> str:
-    """Where else the chosen variable's name is declared, for the plan's words ('' if nowhere)."""
-    others = [v for v in info.named(var.name) if v is not var]
+def _elsewhere(info: ShaderInfo, var: Variable, function: str | None = None) -> str:
+    """Where else the chosen variable's name is declared (in `function` only, when one was named),
+    for the plan's words ('' if nowhere)."""
+    others = [v for v in info.named(var.name) if v is not var and function in (None, v.function)]
     if not others:
         return ""
-    where = "; ".join(f"{v.where} line {v.line}" + (f" (--function {v.function})" if v.function else "")
+    where = "; ".join(f"{v.where} line {v.line} ({v.name}@{v.line}"
+                      + (f", --function {v.function})" if v.function and v.function != var.function else ")")
                       for v in others)
-    return f"; main()'s {var.name}, also declared in {where}"
+    return f"; {var.where}'s {var.name} declared at line {var.line}, also declared in {where}"
 
 
 def path_type(info: ShaderInfo, var: Variable, name: str, rest: str) -> GlslType | None:

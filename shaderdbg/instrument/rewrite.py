@@ -75,7 +75,8 @@ def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[s
         The instrumented source, with the names of the uniforms and textures that feed it.
     """
     base = rewrite_base(info, sweep, stage, fed_inputs)
-    capture = f"if (_sdbg_take()) _sdbg_capture({' '.join(plan.probe.expression.split())});"
+    expression = ' '.join(plan.expression.split())
+    capture = f"if (_sdbg_take()) _sdbg_capture({expression});"
     out = base.out
     out.plan, out.capture = plan, capture
     edits = base.edits + base.discard_edits()
@@ -85,12 +86,16 @@ def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[s
             entry.append("    " + capture)
         elif site.kind == "exit":
             exit_.append("    " + capture)
+        elif site.kind == "expr":
+            opening, closing = site_edits(site, capture, base.data, [f"_sdbg_cap({expression})"])
+            edits.insert(0, closing)        # innermost at its offsets (see ``site_edits``)
+            edits.append(opening)
         else:
             edits.extend(site_edits(site, capture, base.data))
     if extension is not None:
         edits.extend(extension.edits)
     stage_define = ["#define SDBG_VERTEX"] if stage == "vertex" else []
-    runtime = "\n".join([*stage_define, resources.glsl("capture"), enc.source(),
+    runtime = "\n".join([*stage_define, resources.glsl("keep"), resources.glsl("capture"), enc.source(),
                          *([extension.runtime] if extension else []), *base.declarations])
     wrapper = string.Template(resources.glsl("main_wrapper")).substitute(
         inputs="\n".join(base.statements), entry="\n".join(entry), exit="\n".join(exit_),
@@ -159,18 +164,27 @@ def rewrite_base(info: ShaderInfo, sweep: list[str] = (), stage: str = "fragment
     return Base(info, info.source.encode(), edits, inputs["declarations"], inputs["statements"], out)
 
 
-def site_edits(site: Site, statement: str, data: bytes) -> list[tuple[int, int, str]]:
+def site_edits(site: Site, statement: str, data: bytes,
+               values: list[str] | None = None) -> list[tuple[int, int, str]]:
     """The edits that run `statement` at a site ("after", "before", "wrap", "wrap-before",
-    "body"), each on the site's own line.
+    "body"), each on the site's own line; at an "expr" site, the int-valued `values` run inside
+    the expression, right after the assignment (without them: `statement` at its fallback).
 
     Args:
         site: where (from the parse or a capture plan); "entry" sites are the wrapper's.
         statement: GLSL statement(s) without newlines.
         data: the user's source as bytes (a "body" site looks at its first byte).
+        values: for an "expr" site, the captures as expressions (``_sdbg_cap(y)``), run in order.
 
     Returns:
-        (start, end, text) edits.
+        (start, end, text) edits; an "expr" site's are (opening, closing), which must stay the
+        innermost insertions at their offsets: put the closing before, the opening after the others.
     """
+    if site.kind == "expr":
+        if values:
+            return [(site.start, site.start, "_sdbg_keep(" * len(values)),
+                    (site.end, site.end, "".join(f", {v})" for v in values))]
+        return site_edits(site.fallback, statement, data) if site.fallback is not None else []
     if site.kind == "after":
         return [(site.end, site.end, " " + statement)]
     if site.kind == "before":

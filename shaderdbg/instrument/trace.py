@@ -11,7 +11,7 @@ from ..errors import ShaderDbgError
 from ..syntax.model import ShaderInfo, Site, Variable
 from ..syntax.tree import descendants, syntax_tree, walk
 from ..types import glsl_type
-from .plan import leaf_paths
+from .plan import default_variable, label, leaf_paths, settle
 from .rewrite import Instrumented, rewrite_base, site_edits
 
 #: the kinds of record, as reports name them ("statement": one that produces no value, a void call or a
@@ -40,6 +40,9 @@ class TraceSite:
         text: the statement's source text (its first line).
         loop: the id of the innermost loop's entry mark around it, if any.
         span: the byte range of the statement or expression it records.
+        label: an assignment's or input's variable as reports name it: ``x``, or ``x@6`` (``s@6.a``) where
+            the name is declared more than once (``plan.label``); None for other kinds.
+        scope: the byte range in which that variable is visible.
     """
 
     id: int
@@ -51,17 +54,31 @@ class TraceSite:
     text: str
     loop: int | None = None
     span: tuple[int, int] = (0, 0)
+    label: str | None = None
+    scope: tuple[int, int] | None = None
+
+    @property
+    def key(self) -> str | None:
+        """The variable (path) it records, told from any other of the same name."""
+        return self.label or self.name
 
 
 @dataclass
 class TracePlan:
-    """Every site of a traced shader, by id; the loop entries; the instrumented source."""
+    """Every site of a traced shader, by id; the loop entries; the instrumented source.
+
+    ``defaults``: a name declared more than once -> the label of the declaration it means without a
+    line (``plan.default_variable``: main's outermost), when there is one.
+    """
 
     sites: list[TraceSite] = field(default_factory=list)
     loops: dict[int, int] = field(default_factory=dict)     # a loop's entry mark -> its condition's site
+    defaults: dict[str, str] = field(default_factory=dict)
 
-    def add(self, kind: str, line: int, function, name, type_name, text: str, span, loop) -> int:
-        self.sites.append(TraceSite(len(self.sites) + 1, kind, line, function, name, type_name, text, loop, span))
+    def add(self, kind: str, line: int, function, name, type_name, text: str, span, loop, label=None,
+            scope=None) -> int:
+        self.sites.append(TraceSite(len(self.sites) + 1, kind, line, function, name, type_name, text, loop, span,
+                                    label, scope))
         return len(self.sites)
 
 
@@ -119,20 +136,34 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
             edits.extend(site_edits(Site("body", *func.body, func.line, func.name), f"_sdbg_mark({site}u);",
                                     base.data))
     entry = []
+    inline_open, inline_close = [], []      # assignments inside expressions: the innermost insertions
     for var in info.variables:
+        name = label(info, var)
+        labelled = (lambda path: name + path[len(var.name):]) if name != var.name else (lambda path: None)
         if var.storage == "in" and var.function is None:
             for path, gtype in leaf_paths(info, var, MAX_LEAVES):   # held, swept, interpolated, attributes
-                site = plan.add("input", var.line, None, path, gtype.name, text_of(*var.decl), var.decl, None)
+                site = plan.add("input", var.line, None, path, gtype.name, text_of(*var.decl), var.decl, None,
+                                labelled(path), var.scope)
                 entry.append(f"    _sdbg_rec({site}u, {path});")
             continue
+        if name != var.name and var.name not in plan.defaults:
+            chosen = default_variable(info, var.name)
+            if chosen is not None:
+                plan.defaults[var.name] = label(info, chosen)
         records = [(path, gtype.name) for path, gtype in _leaves(info, var)] if var.assignments else []
-        for assigned in var.assignments:
-            for path, type_name in records:
-                site = plan.add("assign", assigned.line, assigned.function, path, type_name,
-                                text_of(assigned.start, assigned.end), (assigned.start, assigned.end),
-                                loop_of(assigned.start))
+        for assigned in (settle(info, a) for a in var.assignments):
+            ids = [plan.add("assign", assigned.line, assigned.function, path, type_name,
+                            text_of(assigned.start, assigned.end), (assigned.start, assigned.end),
+                            loop_of(assigned.start), labelled(path), var.scope) for path, type_name in records]
+            if assigned.kind == "expr" and ids:
+                opening, closing = site_edits(assigned, "", base.data, [f"_sdbg_recd({site}u, {path})" for site, (
+                    path, _) in zip(ids, records)])
+                inline_open.append(opening)
+                inline_close.insert(0, closing)
+                continue
+            for site, (path, _) in zip(ids, records):
                 edits.extend(site_edits(assigned, f"_sdbg_rec({site}u, {path});", base.data))
-    recorded = {(a.start, a.end) for v in info.variables for a in v.assignments}
+    recorded = {(a.start, a.end) for v in info.variables for a in v.assignments if a.kind != "expr"}
     for stmt in info.statements:
         if (stmt.type == "expression_statement" and (stmt.start, stmt.end) not in recorded) or \
                 stmt.type in ("break_statement", "continue_statement"):
@@ -156,11 +187,12 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
         site = plan.add("expression", _line(base.data, start), _function_at(info, start), text, None,
                         text_of(start, end), (start, end), loop_of(start))
         edits += [(start, start, f"_sdbg_pass({site}u, "), (end, end, ")")]
+    edits = inline_close + edits + inline_open
     plan.loops = {mark: cond for _, _, mark in loops if (cond := _condition_of(plan, mark))}
     defines = ["#extension GL_ARB_shader_storage_buffer_object : require", "#define SDBG_TRACE_STORAGE"] \
         if storage or vertex else []
     defines += ["#define SDBG_VERTEX"] if vertex else ["#define SDBG_EARLY_TESTS"] if not fed_inputs else []
-    runtime = "\n".join([*defines,
+    runtime = "\n".join([*defines, resources.glsl("keep"),
                          resources.glsl("trace"), *base.declarations])
     wrapper = string.Template(resources.glsl("trace_wrapper")).substitute(
         inputs="\n".join(base.statements), entry="\n".join(entry))

@@ -121,9 +121,24 @@ class Trace:
         return bool(self.log.discarded[self.row(x, y)])
 
     def history(self, name: str, x: int, y: int, line: int | None = None) -> list[Step]:
-        """The steps that assigned `name` at (x, y), in order (only those on `line`, when given)."""
-        return [s for s in self.steps(x, y) if s.kind in ("assign", "input") and s.name == name
+        """The steps that assigned `name` at (x, y), in order (only those on `line`, when given).
+
+        A name declared more than once (a block's `x` shadowing main's) is one variable per
+        declaration: ``x@6`` picks the one declared on line 6; a plain ``x`` on a `line` is the one
+        assigned there, else main's outermost (``TracePlan.defaults``)."""
+        wanted = self._wanted(name, line)
+        return [s for s in self.steps(x, y) if s.kind in ("assign", "input") and wanted(s.site)
                 and (line is None or s.line == line)]
+
+    def _wanted(self, name: str, line: int | None = None):
+        """Which sites record `name` (see ``history``): a test on a site."""
+        root, at, rest = re.fullmatch(r"([A-Za-z_]\w*)(@\d+)?(.*)", name, re.S).groups() if re.match(
+            r"[A-Za-z_]", name) else (name, None, "")
+        if at is None and line is None and root in self.plan.defaults:
+            name = self.plan.defaults[root] + rest
+        elif at is None:
+            return lambda site: site.name == name
+        return lambda site: site.key == name
 
     def value(self, name: str, x: int, y: int, line: int | None = None, hit: int | None = None) -> Step | None:
         """The step that gave `name` its value at (x, y): the last one, or the `hit`-th on `line`."""
@@ -144,10 +159,13 @@ class Trace:
         out: dict[str, Step] = {}
         for s in steps:
             if s.kind in ("assign", "input"):
-                out[s.name] = s
+                out[s.site.key] = s
         if line is not None:
-            function = next((s.site.function for s in reversed(steps) if s.line == line), None)
-            out = {n: s for n, s in out.items() if s.site.function in (None, function) or _global(self.plan, n)}
+            here = next(s.site for s in reversed(steps) if s.line == line)
+            at = max(here.span[0], here.span[1] - 1)        # after a declaration on the line, its name is in scope
+            out = {n: s for n, s in out.items()
+                   if (s.site.function in (None, here.function) or _global(self.plan, s.name))
+                   and (s.site.scope is None or s.site.function is None or s.site.scope[0] <= at < s.site.scope[1])}
         return out
 
     def frame(self, name: str, hit: int | None = None) -> tuple[np.ndarray, np.ndarray, GlslType | None]:
@@ -181,7 +199,8 @@ class Trace:
         shape = (len(self.pixels),) if self.shader_stage == "vertex" else (h, w)
         if self.shader_stage != "vertex" and len(self.pixels) != w * h:
             raise UsageError("frame values need a trace of the whole frame (at=None).")
-        ids = [s.id for s in self.plan.sites if s.kind in ("assign", "input", "expression") and s.name == name]
+        wanted = self._wanted(name)
+        ids = [s.id for s in self.plan.sites if s.kind in ("assign", "input", "expression") and wanted(s)]
         mask = np.isin(self.log.sites, ids)
         total = mask.sum(axis=1)
         if not mask.shape[1]:

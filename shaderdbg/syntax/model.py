@@ -31,14 +31,18 @@ class Site:
     kind: "after" (insert after the statement), "before" (insert before it),
     "wrap" (the statement is a lone body of an if/loop: wrap it in braces),
     "body" (at the start of a function or loop body), "entry" (before the
-    user's main, for globals).
+    user's main, for globals), "expr" (an assignment inside an expression: a
+    loop header's update, an argument, a ternary arm, an initializer; the
+    capture runs in the expression itself, right after it, every time it runs).
     """
 
     kind: str
-    start: int          # byte offsets of the statement (or body) the site belongs to
+    start: int          # byte offsets of the statement (or body, or expression) the site belongs to
     end: int
     line: int           # the user's line the site stands for
     function: str | None
+    target: tuple[int, int] | None = None   # "expr": the byte range of what is assigned (`v.x` in `v.x += 1.0`)
+    fallback: "Site | None" = None          # "expr": the statement-level site that sees it less exactly
 
 
 @dataclass

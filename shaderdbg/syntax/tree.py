@@ -289,8 +289,13 @@ class _Walker:
         for child in node.children:
             if t == "local_declaration" and child.type == "declarator_list":
                 # initialisers may hold calls and assignments; declarators are done
-                for sub in descendants(child, "function_call"):
-                    self.calls.append((sub, function))
+                for sub in walk(child):
+                    if sub.type == "function_call":
+                        self.calls.append((sub, function))
+                    elif sub.type in ("assignment_expression", "update_expression"):
+                        target = sub.child_by_field_name("left") or sub.child_by_field_name("argument")
+                        if target is not None:
+                            self.assigns.append((target, sub, function))
                 continue
             children.append((child, scope, node))
         return children
@@ -345,7 +350,21 @@ class _Walker:
             var.assignments.append(site)
 
     def site_of(self, node, function) -> Site | None:
-        """Where a capture goes to see the effect of the expression `node`."""
+        """Where a capture goes to see the effect of the expression `node`: in the expression itself
+        when it is an assignment inside another expression (it runs there, as often as it runs: a loop
+        header's update on its last run too, one arm of a ternary, before a `return` that uses it),
+        else after (or around) its statement."""
+        statement = self.statement_site(node, function)
+        parent = node.parent
+        if node.type in ("assignment_expression", "update_expression") and parent is not None \
+                and parent.type != "expression_statement":
+            target = node.child_by_field_name("left") or node.child_by_field_name("argument")
+            return Site("expr", node.start_byte, node.end_byte, node.start_point[0] + 1, function,
+                        target=(target.start_byte, target.end_byte), fallback=statement)
+        return statement
+
+    def statement_site(self, node, function) -> Site | None:
+        """The statement-level site of the expression `node` (see ``site_of``)."""
         child, parent = node, node.parent
         while parent is not None:
             if parent.type == "for_statement" and child != parent.child_by_field_name("body"):

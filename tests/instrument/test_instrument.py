@@ -493,7 +493,7 @@ def test_ambiguous_name_across_functions():
            "void main() {\n    float a = f();\n    o = vec4(a);\n}\n")
     plan = plan_capture(parse(src), Probe("a"))
     assert plan.variable.function == "main" and [s.line for s in plan.sites] == [5]
-    assert "also declared in f() line 3 (--function f)" in plan.when
+    assert "also declared in f() line 3 (a@3, --function f)" in plan.when
     plan = plan_capture(parse(src), Probe("a", function="main"))
     assert plan.variable.function == "main" and "also declared" not in plan.when
     with pytest.raises(UsageError, match="unknown function for --function 'nosuch'"):

@@ -256,7 +256,8 @@ def test_globals_visible_after_declaration():
     ("fr", [("after", "float fr = modf(a, ip);")]),
     ("v", [("after", "v.x = 1.0;")]),                                       # swizzle target
     ("arr", [("after", "arr[1] = 3.0;")]),                                  # element target
-    ("i", [("body", "for (int i = 0; i < 3; i++) {")]),                     # for header -> body
+    ("i", [("body", "for (int i = 0; i < 3; i++) {"),                      # initializer -> body;
+           ("expr", "for (int i = 0; i < 3; i++) {")]),                     # update: where it runs
 ])
 def test_assignment_sites(name, expected):
     """=, op=, ++/--, initializers, out/inout arguments and element writes are all assignments."""
@@ -270,12 +271,16 @@ def test_uninitialised_declaration_is_not_an_assignment():
     assert ("after", line_of(ASSIGN, "float b;")) not in sites(one(parse(ASSIGN), "b", "main"))
 
 
-def test_for_header_site_is_the_loop_body():
-    """The for-header's `int i = 0` and `i++` capture at the start of the body block."""
+def test_for_header_sites_are_the_body_and_the_update_itself():
+    """The for-header's `int i = 0` captures at the start of the body block; `i++` where it runs (its
+    last run, which ends the loop, too), with the body as the fallback of a statement-level capture."""
     info = parse(ASSIGN)
-    (site,) = one(info, "i", "main").assignments
-    body = info.source.encode()[site.start:site.end].decode()
-    assert body.startswith("{") and "acc += 1.0;" in body and body.rstrip().endswith("}")
+    data = info.source.encode()
+    body, update = sorted(one(info, "i", "main").assignments, key=lambda s: s.kind)
+    text = data[body.start:body.end].decode()
+    assert body.kind == "body" and text.startswith("{") and "acc += 1.0;" in text and text.rstrip().endswith("}")
+    assert update.kind == "expr" and data[update.start:update.end] == b"i++"
+    assert data[update.target[0]:update.target[1]] == b"i" and update.fallback.kind == "body"
 
 
 def test_site_spans_its_statement():
