@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 
 import click
 
@@ -19,6 +20,22 @@ _CAPACITY = click.option("--capacity", type=click.IntRange(min=16), metavar="WOR
                               "longest run needs, within 64 MiB). A run that does not fit is reported as overflow.")
 
 
+def parse_focus(functions, lines: str | None, everything: bool):
+    """``--function``, ``--lines`` and ``--all`` as one ``Focus`` (None: none given)."""
+    from ..instrument.focus import Focus  # loaded when the command runs: cold start-up
+    if everything and (functions or lines):
+        raise UsageError("--all records everything: give it alone, or --function/--lines alone.")
+    span = None
+    if lines is not None:
+        m = re.fullmatch(r"\s*(\d+)\s*[:-]\s*(\d+)\s*", lines)
+        if m is None or int(m.group(1)) > int(m.group(2)):
+            raise UsageError(f"bad --lines '{lines}': expected FIRST:LAST, e.g. --lines 10:40.")
+        span = (int(m.group(1)), int(m.group(2)))
+    if not (functions or span or everything):
+        return None
+    return Focus(frozenset(functions) if functions else None, span, everything)
+
+
 @click.command()
 @click.option("--shader", "-s", default=None,
               help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
@@ -30,6 +47,11 @@ _CAPACITY = click.option("--capacity", type=click.IntRange(min=16), metavar="WOR
 @click.option("--only", metavar="VAR", help="Only the steps that assign VAR.")
 @click.option("--from", "first", type=int, metavar="LINE", help="Only steps on this line or after.")
 @click.option("--to", "last", type=int, metavar="LINE", help="Only steps on this line or before.")
+@click.option("--function", "functions", multiple=True, metavar="NAME",
+              help="Record only this function's statements (repeatable); a large shader's trace leaves out "
+                   "the helpers whose records would make its compile slow, and says which.")
+@click.option("--lines", metavar="FIRST:LAST", help="Record only the statements on these lines.")
+@click.option("--all", "everything", is_flag=True, help="Record every statement, whatever the compile costs.")
 @_CAPACITY
 @_RENDERER
 @vertex_options("Your vertex shader: the fragments are drawn on its mesh (each pixel's log is the fragment "
@@ -39,8 +61,8 @@ _CAPACITY = click.option("--capacity", type=click.IntRange(min=16), metavar="WOR
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a table.")
 @timeout_option
-def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first, last, capacity, renderer,
-          vert, mesh, detail, vertex_lists, vertex_index, scene_file, as_json,
+def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first, last, functions, lines, everything,
+          capacity, renderer, vert, mesh, detail, vertex_lists, vertex_index, scene_file, as_json,
           timeout):
     """Show every step a pixel's fragment ran: each statement, loop iteration, branch taken, call,
     return and discard, with the value it produced — recorded on the GL driver in one draw.
@@ -54,6 +76,8 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
         shaderdbg trace --shader my.frag --set v_uv=0.25,0.5 --at 0,0 --only acc --json
 
         shaderdbg trace --vert gouraud.vert --vertex-index 2
+
+        shaderdbg trace --shader clouds.frag --function map --at 0,0
     """
     from ..report import trace as report  # loaded when the command runs: cold start-up
     if shader is None and scene_file is None and (vert is None or vertex_index is None):
@@ -66,16 +90,23 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
         from ..pipeline.vertex import parse_vertex_option  # loaded when the command runs: cold start-up
         staged["vertices"] = parse_vertex_option(vertex_lists)
     points = [parse_point(p) for p in at]
+    focus = parse_focus(functions, lines, everything)
     guard.run_guarded(timeout)
     traced = Inspector(renderer).trace(shader, at=points or "centre", **scene_kwargs(sets, vary, vary_y, texture, size),
-                                       scene=scene_file, capacity=capacity, **staged)
+                                       scene=scene_file, capacity=capacity, focus=focus, **staged)
     points = traced.pixels
-    if only is not None and not any(s.name == only for x, y in points for s in traced.steps(x, y)):
+    left_out = traced.plan.choice.left_out if traced.plan.choice else {}
+    if left_out and focus is None:
+        shown = ", ".join(f"{f}() ({n} cop{'ies' if n != 1 else 'y'})" for f, n in left_out.items())
+        console(stderr=True).print(f"note: not recorded, to keep the traced program's compile near the shader's "
+                                   f"own: {shown}; --function NAME records one, --all everything.", highlight=False)
+    if only is not None and not any(only in (s.name, s.site.key) for x, y in points for s in traced.steps(x, y)):
         names = sorted({s.name for x, y in points for s in traced.steps(x, y) if s.kind in ("assign", "input")})
         raise UsageError(f"no step assigns '{only}' at {_pixels(points)} (assigned: {', '.join(names)}).")
     chosen = {p: report.select(traced.steps(*p), only, first, last) for p in points}
     if as_json:
-        docs = [report.trace_json(traced, x, y, chosen[(x, y)]) for x, y in points]
+        docs = [{**report.trace_json(traced, x, y, chosen[(x, y)]), "not_recorded": sorted(left_out)}
+                for x, y in points]
         click.echo(json.dumps(docs[0] if len(docs) == 1 else {"traces": docs}))
         return
     out = console()

@@ -7,10 +7,11 @@ import string
 from dataclasses import dataclass, field
 
 from .. import resources
-from ..errors import ShaderDbgError
+from ..errors import ShaderDbgError, UnknownVariable
 from ..syntax.model import ShaderInfo, Site, Variable
 from ..syntax.tree import descendants, syntax_tree, walk
 from ..types import glsl_type
+from .focus import Choice, Focus, choose
 from .plan import default_variable, label, leaf_paths, settle
 from .rewrite import Instrumented, rewrite_base, site_edits
 
@@ -67,16 +68,21 @@ class TraceSite:
 class TracePlan:
     """Every site of a traced shader, by id; the loop entries; the instrumented source.
 
-    ``defaults``: a name declared more than once -> the label of the declaration it means without a
+    ``focus``: what is recorded; ``defaults``: a name declared more than once -> the label of the declaration it means without a
     line (``plan.default_variable``: main's outermost), when there is one.
     """
 
     sites: list[TraceSite] = field(default_factory=list)
     loops: dict[int, int] = field(default_factory=dict)     # a loop's entry mark -> its condition's site
     defaults: dict[str, str] = field(default_factory=dict)
+    focus: Focus = field(default_factory=Focus)
+    choice: Choice | None = None            # what was recorded and what left out (``focus.choose``)
 
     def add(self, kind: str, line: int, function, name, type_name, text: str, span, loop, label=None,
             scope=None) -> int:
+        """A new site's id; 0 (nothing to instrument) where the focus does not record it."""
+        if not self.focus.records(function, line):
+            return 0
         self.sites.append(TraceSite(len(self.sites) + 1, kind, line, function, name, type_name, text, loop, span,
                                     label, scope))
         return len(self.sites)
@@ -84,7 +90,8 @@ class TracePlan:
 
 def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool = True,
                      storage: bool = True, stage: str = "fragment",
-                     expressions: tuple[tuple[int, int], ...] = ()) -> tuple[Instrumented, TracePlan]:
+                     expressions: tuple[tuple[int, int], ...] = (),
+                     focus: Focus | None = None) -> tuple[Instrumented, TracePlan]:
     """Build the traced shader.
 
     Args:
@@ -97,13 +104,32 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
         stage: "fragment", or "vertex" (a region per vertex; storage buffers only).
         expressions: byte ranges of sub-expressions to record as they pass (``expressions.subexpressions``),
             each a site of kind "expression" named by its text.
+        focus: what to record (``focus.Focus``); None: everything, unless the records would make the
+            compiled program many times the shader's own (``focus.choose``: the costliest helpers are left
+            out then, and ``plan.choice`` says which).
 
     Returns:
         The instrumented shader and its trace plan.
     """
+    unknown = sorted(set(focus.functions or ()) - {f.name for f in info.functions}) if focus else []
+    if unknown:
+        raise UnknownVariable(unknown[0], [f.name for f in info.functions], what="function to record")
+    args = (info, sweep, fed_inputs, storage, stage, expressions)
+    out, plan = _build(*args, focus if focus is not None and focus.everything else Focus(everything=True))
+    if focus is None or not focus.everything:
+        choice = choose(info, [(s.kind, s.function, s.line, s.type) for s in plan.sites], focus)
+        if choice.left_out or focus is not None:
+            out, plan = _build(*args, choice.focus)
+        plan.choice = choice
+    return out, plan
+
+
+def _build(info: ShaderInfo, sweep, fed_inputs: bool, storage: bool, stage: str, expressions,
+           focus: Focus) -> tuple[Instrumented, TracePlan]:
+    """``instrument_trace`` with the focus decided."""
     base = rewrite_base(info, sweep, stage, fed_inputs)
     vertex = stage == "vertex"
-    plan = TracePlan()
+    plan = TracePlan(focus=focus)
     tree = syntax_tree(info.source)
     loops: list[tuple[int, int, int]] = []      # (start, end, entry mark) of each loop marked so far
 
@@ -125,6 +151,8 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
         stmt = _statement_at(info, start)
         site = plan.add("loop", _line(base.data, start), stmt.function if stmt else None,
                         LOOPS[node.type], None, text_of(start, end), (start, end), loop_of(start))
+        if not site:
+            continue
         loops.append((start, end, site))
         edits.extend(site_edits(Site("before" if stmt is None or stmt.in_list else "wrap-before", start, end,
                                      0, None), f"_sdbg_mark({site}u);", base.data))
@@ -133,7 +161,8 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
         if func.name != "main":
             site = plan.add("call", func.line, func.name, func.name, func.return_type,
                             text_of(func.name_span[0], func.body[0]), func.body, None)
-            edits.extend(site_edits(Site("body", *func.body, func.line, func.name), f"_sdbg_mark({site}u);",
+            if site:
+                edits.extend(site_edits(Site("body", *func.body, func.line, func.name), f"_sdbg_mark({site}u);",
                                     base.data))
     entry = []
     inline_open, inline_close = [], []      # assignments inside expressions: the innermost insertions
@@ -152,16 +181,17 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
                 plan.defaults[var.name] = label(info, chosen)
         records = [(path, gtype.name) for path, gtype in _leaves(info, var)] if var.assignments else []
         for assigned in (settle(info, a) for a in var.assignments):
-            ids = [plan.add("assign", assigned.line, assigned.function, path, type_name,
-                            text_of(assigned.start, assigned.end), (assigned.start, assigned.end),
-                            loop_of(assigned.start), labelled(path), var.scope) for path, type_name in records]
+            ids = [(plan.add("assign", assigned.line, assigned.function, path, type_name,
+                             text_of(assigned.start, assigned.end), (assigned.start, assigned.end),
+                             loop_of(assigned.start), labelled(path), var.scope), path) for path, type_name in records]
+            ids = [(site, path) for site, path in ids if site]
             if assigned.kind == "expr" and ids:
-                opening, closing = site_edits(assigned, "", base.data, [f"_sdbg_recd({site}u, {path})" for site, (
-                    path, _) in zip(ids, records)])
+                opening, closing = site_edits(assigned, "", base.data, [f"_sdbg_recd({site}u, {path})"
+                                                                        for site, path in ids])
                 inline_open.append(opening)
                 inline_close.insert(0, closing)
                 continue
-            for site, (path, _) in zip(ids, records):
+            for site, path in ids:
                 edits.extend(site_edits(assigned, f"_sdbg_rec({site}u, {path});", base.data))
     recorded = {(a.start, a.end) for v in info.variables for a in v.assignments if a.kind != "expr"}
     for stmt in info.statements:
@@ -171,22 +201,24 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
             kind = ("before" if stmt.in_list else "wrap-before") if jump else ("after" if stmt.in_list else "wrap")
             site = plan.add("statement", stmt.line, stmt.function, stmt.type.split("_")[0] if jump else None,
                             None, text_of(stmt.start, stmt.end), (stmt.start, stmt.end), loop_of(stmt.start))
-            edits.extend(site_edits(Site(kind, stmt.start, stmt.end, stmt.line, stmt.function),
-                                    f"_sdbg_mark({site}u);", base.data))
+            if site:
+                edits.extend(site_edits(Site(kind, stmt.start, stmt.end, stmt.line, stmt.function),
+                                        f"_sdbg_mark({site}u);", base.data))
     edits.extend(_branch_edits(info, tree, plan, {s: mark for s, _, mark in loops}, loop_of, text_of))
     edits.extend(_return_edits(info, tree, base.data, plan, loop_of, text_of))
 
     def discard_mark(start: int, function: str) -> str:
         site = plan.add("discard", _line(base.data, start), function, None, None, "discard", (start, start),
                         loop_of(start))
-        return f"_sdbg_mark({site}u); "
+        return f"_sdbg_mark({site}u); " if site else ""
 
     edits.extend(base.discard_edits(discard_mark))
     for start, end in sorted(set(expressions), key=lambda span: (span[0], -span[1])):     # outermost first
         text = " ".join(base.data[start:end].decode().split())
         site = plan.add("expression", _line(base.data, start), _function_at(info, start), text, None,
                         text_of(start, end), (start, end), loop_of(start))
-        edits += [(start, start, f"_sdbg_pass({site}u, "), (end, end, ")")]
+        if site:
+            edits += [(start, start, f"_sdbg_pass({site}u, "), (end, end, ")")]
     edits = inline_close + edits + inline_open
     plan.loops = {mark: cond for _, _, mark in loops if (cond := _condition_of(plan, mark))}
     defines = ["#extension GL_ARB_shader_storage_buffer_object : require", "#define SDBG_TRACE_STORAGE"] \
@@ -228,6 +260,8 @@ def _branch_edits(info, tree, plan: TracePlan, marks: dict[int, int], loop_of, t
         site = plan.add("branch", cond.start_point[0] + 1, function, kind, None,
                         text_of(node.start_byte, node.end_byte), (cond.start_byte, cond.end_byte),
                         loop if loop is not None else loop_of(node.start_byte))
+        if not site:
+            continue
         edits.append((cond.start_byte, cond.start_byte, f"_sdbg_pass({site}u, "))
         edits.append((cond.end_byte, cond.end_byte, ")"))
     return edits
@@ -236,13 +270,16 @@ def _branch_edits(info, tree, plan: TracePlan, marks: dict[int, int], loop_of, t
 def _return_edits(info, tree, data: bytes, plan: TracePlan, loop_of, text_of) -> list:
     """A returned value passes through ``_sdbg_pass``; a bare `return` (or one of a struct) is marked."""
     edits = []
+    nodes = {n.start_byte: n for n in descendants(tree.root_node, "return_statement")}      # one walk, not one each
     for stmt in (s for s in info.statements if s.type == "return_statement"):
         func = info.function(stmt.function)
-        node = _node_at(tree, stmt.start, "return_statement")
+        node = nodes.get(stmt.start)
         value = next((c for c in node.named_children if c.type != "comment"), None) if node else None
         gtype = glsl_type(func.return_type) if func else None
         site = plan.add("return", stmt.line, stmt.function, stmt.function, func.return_type if func else None,
                         text_of(stmt.start, stmt.end), (stmt.start, stmt.end), loop_of(stmt.start))
+        if not site:
+            continue
         if value is not None and gtype is not None:
             edits.append((value.start_byte, value.start_byte, f"_sdbg_pass({site}u, "))
             edits.append((value.end_byte, value.end_byte, ")"))
@@ -257,10 +294,6 @@ def _condition_of(plan: TracePlan, mark: int) -> int | None:
     """The condition site of the loop whose entry is `mark`."""
     return next((s.id for s in plan.sites if s.kind == "branch" and s.name in LOOPS.values() and s.loop == mark),
                 None)
-
-
-def _node_at(tree, start: int, type_name: str):
-    return next((n for n in descendants(tree.root_node, type_name) if n.start_byte == start), None)
 
 
 def _in_constant(node) -> bool:

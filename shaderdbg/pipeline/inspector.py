@@ -146,7 +146,7 @@ class Inspector:
               vary_y: dict | None = None, textures: dict | None = None, size=None, scene=None,
               capacity: int | None = None, mechanism: str | None = None, vert=None, mesh: str | None = None,
               detail: int | None = None, vertices: dict | None = None, stage: str | None = None,
-              vertex=None, expressions: tuple = ()) -> "Trace":
+              vertex=None, expressions: tuple = (), focus=None) -> "Trace":
         """Record the whole run of the fragments at some pixels (or of some vertices), in one draw: every
         statement that produced a value, every branch taken, every call, return and discard.
 
@@ -164,6 +164,9 @@ class Inspector:
             vertex: with stage "vertex", the vertex index (or indices) to trace; None: every vertex.
             expressions: byte ranges, in the parsed source, of sub-expressions to record as they pass
                 (``instrument.expressions.subexpressions``); a fragment shader alone.
+            focus: what to record (``instrument.focus.Focus``: functions, lines, or everything); None: all,
+                unless its compile would cost many times the shader's own (then the costliest helpers
+                are left out, and ``trace.plan.choice`` says which).
 
         Returns:
             The Trace: steps per pixel (per vertex: at (index, 0)), values by name, line and hit,
@@ -173,7 +176,7 @@ class Inspector:
         return trace_shader(self, shader, at=at, set=set, vary=vary, vary_y=vary_y, textures=textures, size=size,
                             scene=scene, capacity=capacity, mechanism=mechanism, vert=vert, mesh=mesh,
                             detail=detail, vertices=vertices, stage=stage, vertex=vertex,
-                            expressions=expressions)
+                            expressions=expressions, focus=focus)
 
     def coverage(self, shader, **scene) -> "Coverage":
         """Which lines ran at which pixels and how often, the sides branches took, loop trip counts and

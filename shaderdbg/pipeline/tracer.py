@@ -32,7 +32,7 @@ FRAME_FIRST_CAPACITY = 64
 
 def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None, textures=None, size=None,
                  scene=None, capacity=None, mechanism=None, vert=None, mesh=None, detail=None, vertices=None,
-                 stage=None, vertex=None, expressions=()) -> Trace:
+                 stage=None, vertex=None, expressions=(), focus=None) -> Trace:
     """``Inspector.trace``: the request checked and its scene resolved, then drawn and read back."""
     given = SceneSpec(dict(set or {}), dict(vary or {}), dict(vary_y or {}), dict(textures or {}))
     if scene is not None:
@@ -61,11 +61,12 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
             vertices = {**paired.vertices, **(vertices or {})}
         if vert is not None:
             return _trace_staged(inspector, sh, load(vert, "vertex"), spec, mesh or "quad",
-                                 16 if detail is None else detail, vertices, stage, at, vertex, capacity, mechanism)
+                                 16 if detail is None else detail, vertices, stage, at, vertex, capacity, mechanism,
+                                 focus)
         spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
         resolved = resolve(sh.info, spec)
         return run_trace(inspector, sh, resolved, _pixels(at, resolved.size), capacity, mechanism,
-                         expressions=tuple(expressions))
+                         expressions=tuple(expressions), focus=focus)
 
 
 def _pixels(at, size) -> list[tuple[int, int]] | None:
@@ -76,7 +77,7 @@ def _pixels(at, size) -> list[tuple[int, int]] | None:
 
 
 def _trace_staged(inspector, sh, vsh: Shader, spec: SceneSpec, mesh: str, detail: int, vertices, stage,
-                  at, vertex, capacity, mechanism=None) -> Trace:
+                  at, vertex, capacity, mechanism=None, focus=None) -> Trace:
     """A trace with the user's vertex stage: one vertex's run (``stage="vertex"``), or the fragments on
     the mesh, each pixel's log the fragment the framebuffer keeps, its interpolated inputs first."""
     from . import vertex as vertexstage  # only a run with a vertex stage loads the mesh modules
@@ -103,7 +104,7 @@ def _trace_staged(inspector, sh, vsh: Shader, spec: SceneSpec, mesh: str, detail
                                              sh.name if sh else "", fl)
         uniforms = vstage.gl_uniforms()
         if which == "vertex":
-            inst, plan = _instrumented(vsh, (), True, "vertex")
+            inst, plan = _instrumented(vsh, (), True, "vertex", focus=focus)
             source = vsh.preamble + inst.source
             try:
                 prog = r.program(source, None)
@@ -125,12 +126,12 @@ def _trace_staged(inspector, sh, vsh: Shader, spec: SceneSpec, mesh: str, detail
         for path in [p for p, b in scene.bindings.items() if b.variable.storage == "in"]:
             del scene.bindings[path]    # interpolated from the vertex stage, not held
         return run_trace(inspector, sh, scene, _pixels(at, scene.size), capacity, MECHANISMS[0],
-                         vstage=vstage, uniforms=uniforms)
+                         vstage=vstage, uniforms=uniforms, focus=focus)
 
 
 def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = None,
               mechanism: str | None = None, vstage=None, uniforms: dict | None = None,
-              expressions: tuple[tuple[int, int], ...] = ()) -> Trace:
+              expressions: tuple[tuple[int, int], ...] = (), focus=None) -> Trace:
     """Trace a fragment shader's run at some pixels: of a full-screen scene, or of the user's mesh.
 
     Args:
@@ -143,6 +144,7 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
         vstage: the user's vertex stage (a ``pipeline.vertex.VertexStage``), whose mesh is drawn.
         uniforms: the vertex stage's uniforms, set too.
         expressions: byte ranges of sub-expressions recorded too (``instrument.expressions``).
+        focus: what to record (``instrument.focus.Focus``); None: everything a compile can afford.
 
     Returns:
         The Trace.
@@ -152,7 +154,8 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
     if storage and not tracing.has_storage(r):
         raise UsageError(f"this GL context ({render.describe(r.ctx)}) has no storage buffers; "
                          f"trace through the colour targets instead.")
-    inst, plan = _instrumented(sh, tuple(scene.swept_paths), storage, fed=vstage is None, expressions=expressions)
+    inst, plan = _instrumented(sh, tuple(scene.swept_paths), storage, fed=vstage is None, expressions=expressions,
+                               focus=focus)
     prog = inspector._program(sh, inst, vstage)
     held, textures = inspector.feed(prog, sh, inst, scene, vstage)
     held.update(uniforms or {})
@@ -206,15 +209,15 @@ def _shown_name(sh: Shader, site) -> str | None:
 
 
 def _instrumented(sh: Shader, sweep: tuple[str, ...], storage: bool, stage: str = "fragment", fed: bool = True,
-                  expressions: tuple[tuple[int, int], ...] = ()):
+                  expressions: tuple[tuple[int, int], ...] = (), focus=None):
     """``instrument_trace``, kept for the shader (its parse object) as long as it lives here: a
     warm trace of the same shader and sweep rewrites nothing."""
-    key = (id(sh.info), sh.info.source, sweep, storage, stage, fed, expressions)
+    key = (id(sh.info), sh.info.source, sweep, storage, stage, fed, expressions, focus)
     if key not in _INSTRUMENTED:
         if len(_INSTRUMENTED) >= 64:
             _INSTRUMENTED.pop(next(iter(_INSTRUMENTED)))
         inst, plan = instrument_trace(sh.info, sweep, fed_inputs=fed, storage=storage, stage=stage,
-                                      expressions=expressions)
+                                      expressions=expressions, focus=focus)
         if sh.legacy is not None or sh.dialect is not None:     # the user's names and lines, not the translation's
             lines = sh.source.splitlines()
             plan.sites = [dataclasses.replace(s, name=_shown_name(sh, s),

@@ -16,14 +16,14 @@ _KIND_STYLE = {"branch": "cyan", "call": "magenta", "return": "magenta", "discar
 def select(steps: list[Step], only: str | None = None, first: int | None = None,
            last: int | None = None) -> list[Step]:
     """The steps of one variable (``only``), or between two lines (``first`` .. ``last``, inclusive)."""
-    return [s for s in steps if (only is None or s.name == only)
+    return [s for s in steps if (only is None or only in (s.name, s.site.key))
             and (first is None or s.line >= first) and (last is None or s.line <= last)]
 
 
 def produced(step: Step) -> str:
     """What a step did, in a line: ``n_dot_l = 0.7071068``, ``if → true``, ``discard``, ``return 0.5``."""
     value = format_value(step.value, step.gtype) if step.gtype is not None else None
-    name = step.name
+    name = step.site.key             # ``x@6`` where a block's x shadows another
     kind = step.kind
     if kind in ("assign", "input"):
         return f"{name} = {value}"
