@@ -4,8 +4,7 @@ would cost many times the shader's own — the parts asked for, with what was le
 The GL compiler inlines every function at every call, so a record in a helper called from twelve
 places is twelve stores in the compiled program; llvmpipe's compile time grows with those stores
 (each one a per-lane scatter). ``choose`` weighs the records the trace would add against the size of
-the program after inlining and, over ``RATIO`` of it, leaves out the helpers that cost most, heaviest
-first; ``Focus(functions=…, lines=…)`` records exactly what is named, ``Focus(everything=True)`` all.
+the program after inlining and, over budget, leaves out the helpers that cost most, heaviest first; ``Focus(functions=…, lines=…)`` records exactly what is named, ``Focus(everything=True)`` all.
 """
 
 from __future__ import annotations
@@ -17,11 +16,13 @@ from ..syntax.model import ShaderInfo
 from ..syntax.tree import syntax_tree, walk
 from ..types import glsl_type
 
-#: records (in log words) any shader may have whatever its size: every bundled shader is far below
-FLOOR_WORDS = 400
-#: above the floor, the words of records allowed per token of the program after inlining
-RATIO = 0.25
-
+#: How the budget is set, measured on llvmpipe (bench/trace_cost.py): a program's compile takes about
+#: a·T for T tokens after inlining, and each stored word of a record adds about k·T (a per-lane scatter,
+#: optimised with the whole function around it), k/a about 1/100. So the records may hold about
+#: FLOOR_WORDS words (each inlined copy counted) for an extra 2a·T, twice the plain compile, at any T;
+#: and any number whose extra k·words·T stays under about a second (SPARE, in words × tokens).
+FLOOR_WORDS = 200
+SPARE = 1_000_000
 
 @dataclass(frozen=True)
 class Focus:
@@ -140,7 +141,7 @@ def choose(info: ShaderInfo, sites, asked: Focus | None) -> Choice:
     for kind, function, _, type_name in sites:
         if function is not None:
             cost[function] = cost.get(function, 0) + words(kind, type_name) * counts.get(function, 1)
-    budget = max(FLOOR_WORDS, int(RATIO * program_tokens(info, counts)))
+    budget = max(FLOOR_WORDS, SPARE // max(1, program_tokens(info, counts)))
     if asked is not None:
         kept = sum(words(k, t) * counts.get(f, 1) for k, f, line, t in sites if f is not None and asked.records(f, line))
         left = {f: counts.get(f, 1) for f in cost if not any(asked.records(f, line) for _, g, line, _ in sites if g == f)}

@@ -186,8 +186,10 @@ class Inspector:
             shader: a path, a bundled shader's name, or a loaded Shader.
             **scene: ``set``, ``vary``, ``vary_y``, ``textures``, ``size``, ``scene``, ``capacity`` as for ``trace``.
         """
+        from ..instrument.focus import Focus
         from .coverage import coverage  # as for trace
-        return coverage(self.trace(shader, at=None, **scene))
+        # every line, whatever the compile costs: a map with helpers left out would show them as never run
+        return coverage(self.trace(shader, at=None, focus=scene.pop("focus", None) or Focus(everything=True), **scene))
 
     def hazard_map(self, shader, **scene) -> Inspection:
         """Map where the calls GLSL leaves undefined fire, and where NaN or Inf enter a variable.

@@ -39,7 +39,21 @@ def truth(ctx, source: str, expression: str, kind: str = "float", after_line: in
     Returns:
         The bits, as an int.
     """
-    write = f" _oracle_out = uvec4({_BITS[kind].format(expression)}, 0u, 0u, 1u); "
+    return truths(ctx, source, [(expression, kind)], after_line, before)[0]
+
+
+def truths(ctx, source: str, expressions: list[tuple[str, str]], after_line: int | None = None,
+           before: str | None = None) -> list[int]:
+    """``truth`` of several (expression, kind) at one place, three to a draw."""
+    out = []
+    for i in range(0, len(expressions), 3):
+        out += _draw(ctx, source, expressions[i:i + 3], after_line, before)
+    return out
+
+
+def _draw(ctx, source: str, expressions, after_line, before) -> list[int]:
+    words = [_BITS[kind].format(e) for e, kind in expressions] + ["0u"] * (3 - len(expressions))
+    write = f" _oracle_out = uvec4({', '.join(words)}, 1u); "
     out = re.search(r"(?:layout\s*\([^)]*\)\s*)?\bout\s+vec4\s+(\w+)\s*;", source)
     assert out is not None, "the oracle needs one `out vec4 NAME;`"
     text = (source[:out.start()] + f"vec4 {out.group(1)}; layout(location = 0) out uvec4 _oracle_out;"
@@ -67,4 +81,4 @@ def truth(ctx, source: str, expression: str, kind: str = "float", after_line: in
     finally:
         prog.release()
     assert word[3] == 1, "the oracle's write did not run"
-    return int(word[0])
+    return [int(w) for w in word[:len(expressions)]]

@@ -13,7 +13,7 @@ import json
 import pytest
 
 from tests.conftest import run_cli
-from tests.instrument.oracle_assign import truth
+from tests.instrument.oracle_assign import truths
 
 CONSTRUCTS = """\
 #version 330 core
@@ -91,14 +91,25 @@ def constructs(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
+def expected(shaderdbg_context):
+    """Each case's truth, the cases written at one place drawn together."""
+    out = {}
+    for where in ({}, {"after_line": 24}, {"before": "return;"}):
+        chosen = [c for c in CASES if c[3] == where]
+        bits = truths(shaderdbg_context, CONSTRUCTS, [(c[1], c[2]) for c in chosen], **where)
+        out.update({c[0]: b for c, b in zip(chosen, bits)})
+    return out
+
+
+@pytest.fixture(scope="module")
 def traced(constructs, shaderdbg_inspector):
     return shaderdbg_inspector.trace(constructs, at=[(0, 0)], size=(1, 1))
 
 
 @pytest.mark.parametrize("name, expression, kind, where", CASES, ids=[c[0] for c in CASES])
-def test_inspect_vars_and_trace_equal_the_shader_as_written(gl, shaderdbg_context, constructs, traced,
+def test_inspect_vars_and_trace_equal_the_shader_as_written(gl, expected, constructs, traced,
                                                             name, expression, kind, where):
-    expected = truth(shaderdbg_context, CONSTRUCTS, expression, kind, **where)
+    expected = expected[name]
     inspected = gl.inspect(constructs, name, encoding="bits", at=[(0, 0)], size=(1, 1)).at(0, 0)
     assert inspected.bits is not None, (name, inspected.state)
     assert int(inspected.bits[0]) == expected, (name, "inspect", hex(int(inspected.bits[0])), hex(expected))
@@ -117,13 +128,12 @@ def test_the_for_update_is_seen_on_every_run(traced):
     assert [s.value[0] for s in history] == [0.0, 2.0, 4.0, 6.0]
 
 
-def test_a_shadowing_declaration_is_its_own_variable(constructs, shaderdbg_context):
+def test_a_shadowing_declaration_is_its_own_variable(constructs, expected):
     """vars --at lists both x's, each by its line; a plain `x` means main's outer one; inside the block,
     `--line` resolves it to the block's own."""
     out = json.loads(run_cli("vars", "--shader", constructs, "--at", "0,0", "--size", "1x1", "--json").stdout)
     shown = {v["name"]: v for v in out["variables"]}
-    outer = truth(shaderdbg_context, CONSTRUCTS, "x")
-    inner = truth(shaderdbg_context, CONSTRUCTS, "x", after_line=24)
+    outer, inner = expected["x@21"], expected["x@23"]
     assert {"x@21", "x@23"} <= set(shown) and "x" not in shown
     assert shown["x@21"]["bits"] == [f"0x{outer:08x}"] and shown["x@23"]["bits"] == [f"0x{inner:08x}"]
     plain = json.loads(run_cli("inspect", "x", "--shader", constructs, "--size", "1x1", "--json",
