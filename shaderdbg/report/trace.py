@@ -55,7 +55,7 @@ def trace_json(trace: Trace, x: int, y: int, steps: list[Step] | None = None) ->
 
 def step_json(s: Step) -> dict:
     return {"step": s.index, "line": s.line, "function": s.site.function, "iteration": s.iteration,
-            "kind": s.kind, "variable": s.name if s.kind in ("assign", "input") else None,
+            "kind": s.kind, "variable": s.site.key if s.kind in ("assign", "input") else None,
             "construct": s.name if s.kind == "branch" else None,
             "type": s.gtype.name if s.gtype else None, "text": s.site.text, "hit": s.hit,
             **value_json(s.value, s.bits)}

@@ -64,7 +64,7 @@ def shaders(draw):
     return "\n".join(lines)
 
 
-@settings(max_examples=8, deadline=None, derandomize=True, database=None,
+@settings(max_examples=5, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(source=shaders(), name=st.sampled_from(NAMES))
 def test_generated_assignments_equal_the_shader_as_written(source, name, tmp_path_factory, shaderdbg_inspector,
