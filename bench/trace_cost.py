@@ -12,11 +12,13 @@ cache off (``MESA_SHADER_CACHE_DISABLE=true``), so every number is a cold compil
 
 - ``plain``: the program as written, linked and drawn once on a 1×1 frame with moderngl alone (llvmpipe
   compiles a program at its first draw, so the draw is part of the compile);
-- ``traced``: the same for the program ``shaderdbg trace`` draws (every statement recorded);
+- ``traced``: the same for the program ``shaderdbg trace`` draws (by default: see ``instrument.focus``);
+- ``all``: the same for the program ``shaderdbg trace --all`` draws (every statement recorded);
 - ``inspect``: ``Inspector.inspect`` of the shader's output, end to end, 1×1 frame;
 - ``trace``: ``Inspector.trace`` of one pixel, end to end (its compile, draws and decoding).
 
-Printed per shader: the seconds of each and the ratios traced / plain and trace / inspect.
+Printed per shader: the seconds of each and the ratios traced / plain, all / plain and trace / inspect,
+and the functions the default trace left out.
 """
 
 from __future__ import annotations
@@ -31,7 +33,7 @@ import tempfile
 import time
 from pathlib import Path
 
-MODES = ("plain", "traced", "inspect", "trace")
+MODES = ("plain", "traced", "all", "inspect", "trace")
 
 
 def one(mode: str, path: str) -> float:
@@ -39,6 +41,7 @@ def one(mode: str, path: str) -> float:
     import numpy as np
 
     from shaderdbg import resources
+    from shaderdbg.instrument.focus import Focus
     from shaderdbg.instrument.trace import instrument_trace
     from shaderdbg.pipeline.inspector import default_inspector
     from shaderdbg.pipeline.shader import load, specialized
@@ -60,8 +63,10 @@ def one(mode: str, path: str) -> float:
     if mode == "plain":
         source = sh.program_source
     else:
-        inst, _ = instrument_trace(sh.info, storage=True)
+        inst, plan = instrument_trace(sh.info, storage=True, focus=Focus(everything=True) if mode == "all" else None)
         source = sh.preamble + inst.source
+        if plan.choice is not None and plan.choice.left_out:
+            print(f"LEFT {','.join(plan.choice.left_out)}")
     t = time.perf_counter()
     prog = ctx.program(vertex_shader=resources.glsl("fullscreen_vert"), fragment_shader=source)
     fbo = ctx.framebuffer(color_attachments=[ctx.texture((1, 1), 4, dtype="f4")])
@@ -83,19 +88,26 @@ def measured(mode: str, path: str, timeout: float) -> float | None:
     except subprocess.TimeoutExpired:
         return None
     found = re.search(r"^SECONDS (\S+)$", done.stdout, re.M)
+    left = re.search(r"^LEFT (\S+)$", done.stdout, re.M)
     if found is None:
         sys.stderr.write(f"  {mode} failed on {path}: {(done.stderr.strip().splitlines() or ['?'])[-1]}\n")
+    if left is not None:
+        LEFT_OUT[path] = left.group(1).split(",")
     return float(found.group(1)) if found else None
+
+
+LEFT_OUT: dict[str, list[str]] = {}
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--one", nargs=2, metavar=("MODE", "PATH"), help=argparse.SUPPRESS)   # a worker's step
     ap.add_argument("sources", nargs="*")
-    ap.add_argument("--candidates", type=int, default=40, help="the longest shaders compiled as written")
-    ap.add_argument("--slowest", type=int, default=10, help="how many of them, slowest first, are measured")
+    for flag, default, what in (("--candidates", 40, "the longest shaders compiled as written"),
+                                ("--slowest", 10, "how many of them, slowest first, are measured")):
+        ap.add_argument(flag, type=int, default=default, help=what)
     ap.add_argument("--timeout", type=float, default=120.0, help="seconds per step")
     ap.add_argument("--json", help="write the numbers here")
-    ap.add_argument("--one", nargs=2, metavar=("MODE", "PATH"), help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.one:
         print(f"SECONDS {one(*args.one):.4f}")
@@ -117,9 +129,11 @@ def main() -> None:
         print(f"{len(found)} fragment shaders; the {len(paths)} longest compiled as written "
               f"({sum(s is None for s, _, _ in plain)} failed)", file=sys.stderr)
         slowest = sorted((r for r in plain if r[0] is not None), key=lambda r: -r[0])[:args.slowest]
-        print(f"{'shader':<28} {'plain':>7} {'traced':>7} {'ratio':>6} {'inspect':>8} {'trace':>7} {'ratio':>6}")
+        print(f"{'shader':<28} {'plain':>7} {'traced':>7} {'ratio':>6} {'all':>7} {'ratio':>6} "
+              f"{'inspect':>8} {'trace':>7} {'ratio':>6}  left out")
         for seconds, name, path in slowest:
             row = {"shader": name, "plain": seconds, **{m: measured(m, path, args.timeout) for m in MODES[1:]}}
+            row["left_out"] = LEFT_OUT.get(path, [])
             rows.append(row)
 
             def ratio(a, b):
@@ -128,7 +142,8 @@ def main() -> None:
             def secs(m, w):
                 return f"{row[m]:{w}.2f}" if row[m] is not None else f"{'-':>{w}}"
             print(f"{name[-28:]:<28} {secs('plain', 7)} {secs('traced', 7)} {ratio('traced', 'plain')} "
-                  f"{secs('inspect', 8)} {secs('trace', 7)} {ratio('trace', 'inspect')}", flush=True)
+                  f"{secs('all', 7)} {ratio('all', 'plain')} {secs('inspect', 8)} {secs('trace', 7)} "
+                  f"{ratio('trace', 'inspect')}  {len(row['left_out'])} functions", flush=True)
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=1))
 

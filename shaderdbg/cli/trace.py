@@ -77,7 +77,7 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
 
         shaderdbg trace --vert gouraud.vert --vertex-index 2
 
-        shaderdbg trace --shader clouds.frag --function map --at 0,0
+        shaderdbg trace --shader examples/scopes.frag --lines 9:10 --at 0,0
     """
     from ..report import trace as report  # loaded when the command runs: cold start-up
     if shader is None and scene_file is None and (vert is None or vertex_index is None):

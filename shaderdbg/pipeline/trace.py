@@ -132,8 +132,10 @@ class Trace:
 
     def _wanted(self, name: str, line: int | None = None):
         """Which sites record `name` (see ``history``): a test on a site."""
-        root, at, rest = re.fullmatch(r"([A-Za-z_]\w*)(@\d+)?(.*)", name, re.S).groups() if re.match(
-            r"[A-Za-z_]", name) else (name, None, "")
+        path = _LABELLED.fullmatch(name)
+        if path is None:                        # an expression's text, or a name of no variable
+            return lambda site: site.name == name
+        root, at, rest = path.groups()
         if at is None and line is None and root in self.plan.defaults:
             name = self.plan.defaults[root] + rest
         elif at is None:
@@ -241,6 +243,10 @@ class Trace:
             iteration = iterations.get(site.loop) if site.loop is not None else None
             out.append(Step(len(out) + 1, site, hits[site.id], iteration or None, gtype, value, bits))
         return out
+
+
+#: a variable's path, its declaration's line perhaps given: ``x``, ``x@6``, ``s@6.a[1]``
+_LABELLED = re.compile(r"([A-Za-z_]\w*)(@\d+)?((?:\.\w+|\[\d+\])*)")
 
 
 def _is_do(site: TraceSite | None) -> bool:
