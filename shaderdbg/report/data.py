@@ -340,7 +340,10 @@ def vars_rows(info: ShaderInfo, legacy=None) -> list[dict]:
         for p in f.params:
             rows.append(_row(p.name, f"{p.param_mode} parameter", p.full_type, f.name, p.line, p.assignments))
     for v in info.locals:
-        rows.append(_row(v.name, "local", v.full_type, v.function, v.line, v.assignments))
+        # a block's own x beside its function's other x: named by its line, as inspect and trace name it
+        twin = sum(1 for w in info.named(v.name) if w.function == v.function) > 1
+        rows.append(_row(f"{v.name}@{v.line}" if twin else v.name, "local", v.full_type, v.function, v.line,
+                         v.assignments))
     return rows
 
 
