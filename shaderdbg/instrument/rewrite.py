@@ -87,9 +87,7 @@ def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[s
         elif site.kind == "exit":
             exit_.append("    " + capture)
         elif site.kind == "expr":
-            opening, closing = site_edits(site, capture, base.data, [f"_sdbg_cap({expression})"])
-            edits.insert(0, closing)        # innermost at its offsets (see ``site_edits``)
-            edits.append(opening)
+            edits.extend(site_edits(site, capture, base.data, [f"_sdbg_cap({expression})"]))
         else:
             edits.extend(site_edits(site, capture, base.data))
     if extension is not None:
@@ -177,13 +175,12 @@ def site_edits(site: Site, statement: str, data: bytes,
         values: for an "expr" site, the captures as expressions (``_sdbg_cap(y)``), run in order.
 
     Returns:
-        (start, end, text) edits; an "expr" site's are (opening, closing), which must stay the
-        innermost insertions at their offsets: put the closing before, the opening after the others.
+        (start, end, text) edits; an "expr" site's are a ``wrap``.
     """
     if site.kind == "expr":
         if values:
-            return [(site.start, site.start, "_sdbg_keep(" * len(values)),
-                    (site.end, site.end, "".join(f", {v})" for v in values))]
+            return wrap(site.start, site.end, "_sdbg_keep(" * len(values), "".join(f", {v})" for v in values),
+                        inner=True)
         return site_edits(site.fallback, statement, data) if site.fallback is not None else []
     if site.kind == "after":
         return [(site.end, site.end, " " + statement)]
@@ -332,12 +329,29 @@ def _strip_qualifier(var: Variable, edits, info: ShaderInfo) -> None:
     edits.append((*var.qualifier_span, " ".join(keep) + "\n" * var.qualifier.count("\n")))
 
 
-def _apply(data: bytes, edits: list[tuple[int, int, str]]) -> bytes:
-    """Apply non-overlapping edits; inserts at one offset keep the order they were made in."""
-    order = sorted(range(len(edits)), key=lambda i: (edits[i][0], edits[i][1], i))
+def wrap(start: int, end: int, before: str, after: str, inner: bool = False) -> list[tuple[int, int, str, float]]:
+    """Insertions around the bytes start..end that nest with any other wrap: at one offset, a wider
+    wrap opens before and closes after a narrower one (of two as wide, the first made is outside, or
+    the `inner` one inside: an assignment is recorded before the condition it stands in).
+
+    Returns:
+        Two edits, each carrying its rank (``_apply``).
+    """
+    bias = 0.5 if inner else 0.0
+    return [(start, start, before, start - end + bias), (end, end, after, end - start - bias)]
+
+
+def _apply(data: bytes, edits: list[tuple]) -> bytes:
+    """Apply non-overlapping edits; inserts at one offset keep the order they were made in, but for
+    wraps (``wrap``): ranked by their width, before (opening) or after (closing) the unranked ones."""
+    def key(i: int):
+        rank = edits[i][3] if len(edits[i]) > 3 else 0
+        return edits[i][0], edits[i][1], rank, -i if rank > 0 else i
+
+    order = sorted(range(len(edits)), key=key)
     out, pos = [], 0
     for i in order:
-        start, end, text = edits[i]
+        start, end, text = edits[i][:3]
         if start < pos:
             raise AssertionError(f"overlapping edits at byte {start}")
         out.append(data[pos:start])

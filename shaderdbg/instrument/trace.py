@@ -13,7 +13,7 @@ from ..syntax.tree import descendants, syntax_tree, walk
 from ..types import glsl_type
 from .focus import Choice, Focus, choose
 from .plan import default_variable, label, leaf_paths, settle
-from .rewrite import Instrumented, rewrite_base, site_edits
+from .rewrite import Instrumented, rewrite_base, site_edits, wrap
 
 #: the kinds of record, as reports name them ("statement": one that produces no value, a void call or a
 #: break/continue, marked so that coverage sees it ran; "expression": a sub-expression asked for)
@@ -165,7 +165,6 @@ def _build(info: ShaderInfo, sweep, fed_inputs: bool, storage: bool, stage: str,
                 edits.extend(site_edits(Site("body", *func.body, func.line, func.name), f"_sdbg_mark({site}u);",
                                     base.data))
     entry = []
-    inline_open, inline_close = [], []      # assignments inside expressions: the innermost insertions
     for var in info.variables:
         name = label(info, var)
         labelled = (lambda path: name + path[len(var.name):]) if name != var.name else (lambda path: None)
@@ -186,10 +185,7 @@ def _build(info: ShaderInfo, sweep, fed_inputs: bool, storage: bool, stage: str,
                              loop_of(assigned.start), labelled(path), var.scope), path) for path, type_name in records]
             ids = [(site, path) for site, path in ids if site]
             if assigned.kind == "expr" and ids:
-                opening, closing = site_edits(assigned, "", base.data, [f"_sdbg_recd({site}u, {path})"
-                                                                        for site, path in ids])
-                inline_open.append(opening)
-                inline_close.insert(0, closing)
+                edits.extend(site_edits(assigned, "", base.data, [f"_sdbg_recd({site}u, {path})" for site, path in ids]))
                 continue
             for site, path in ids:
                 edits.extend(site_edits(assigned, f"_sdbg_rec({site}u, {path});", base.data))
@@ -218,8 +214,7 @@ def _build(info: ShaderInfo, sweep, fed_inputs: bool, storage: bool, stage: str,
         site = plan.add("expression", _line(base.data, start), _function_at(info, start), text, None,
                         text_of(start, end), (start, end), loop_of(start))
         if site:
-            edits += [(start, start, f"_sdbg_pass({site}u, "), (end, end, ")")]
-    edits = inline_close + edits + inline_open
+            edits.extend(wrap(start, end, f"_sdbg_pass({site}u, ", ")"))
     plan.loops = {mark: cond for _, _, mark in loops if (cond := _condition_of(plan, mark))}
     defines = ["#extension GL_ARB_shader_storage_buffer_object : require", "#define SDBG_TRACE_STORAGE"] \
         if storage or vertex else []
@@ -262,8 +257,7 @@ def _branch_edits(info, tree, plan: TracePlan, marks: dict[int, int], loop_of, t
                         loop if loop is not None else loop_of(node.start_byte))
         if not site:
             continue
-        edits.append((cond.start_byte, cond.start_byte, f"_sdbg_pass({site}u, "))
-        edits.append((cond.end_byte, cond.end_byte, ")"))
+        edits.extend(wrap(cond.start_byte, cond.end_byte, f"_sdbg_pass({site}u, ", ")"))
     return edits
 
 
@@ -281,8 +275,7 @@ def _return_edits(info, tree, data: bytes, plan: TracePlan, loop_of, text_of) ->
         if not site:
             continue
         if value is not None and gtype is not None:
-            edits.append((value.start_byte, value.start_byte, f"_sdbg_pass({site}u, "))
-            edits.append((value.end_byte, value.end_byte, ")"))
+            edits.extend(wrap(value.start_byte, value.end_byte, f"_sdbg_pass({site}u, ", ")"))
         else:
             kind = "before" if stmt.in_list else "wrap-before"
             edits.extend(site_edits(Site(kind, stmt.start, stmt.end, stmt.line, stmt.function),

@@ -148,3 +148,39 @@ def test_a_shadowing_declaration_is_its_own_variable(constructs, expected):
 def test_a_declaration_named_by_a_line_that_declares_none_is_one_error_line(constructs):
     result = run_cli("inspect", "x@22", "--shader", constructs, "--size", "1x1", code=2)
     assert "no 'x' is declared at line 22" in result.stderr and "x@21, x@23" in result.stderr
+
+
+NESTED = """\
+#version 330 core
+out vec4 frag;
+float half_of(inout float y, float x) { return y = x / 2.0; }
+void main() {
+    float s = gl_FragCoord.x;
+    float y = 0.0;
+    float w = (y = s / 4.0) + 1.0;
+    bool b = false;
+    if (b = s > 0.25) { w += half_of(y, s); }
+    float z = 0.0;
+    float u = (z = sqrt(s)) * 2.0;
+    frag = vec4(y, w, z, u);
+}
+"""
+
+
+def test_captures_nest_with_the_hazard_map_and_the_recorded_subexpressions(gl, shaderdbg_context, tmp_path):
+    """An assignment's capture inside a division's or a condition's own wrapping (the hazard map's
+    `_sdbg_hz_den`, the trace's `_sdbg_pass`) still compiles and sees the value; in the trace, `b` is
+    recorded before the branch its assignment decides."""
+    from shaderdbg.instrument.expressions import subexpressions
+    from shaderdbg.pipeline.shader import load
+    path = tmp_path / "nested.frag"
+    path.write_text(NESTED)
+    expected = dict(zip("yzb", truths(shaderdbg_context, NESTED, [("y", "float"), ("z", "float"), ("b", "bool")])))
+    watched = gl.inspect(str(path), "y", encoding="bits", at=[(0, 0)], size=(1, 1), hazards=True).at(0, 0)
+    assert int(watched.bits[0]) == expected["y"]
+    spans = tuple(e.span for e in subexpressions(load(str(path)).info))
+    trace = gl.trace(str(path), at=[(0, 0)], size=(1, 1), expressions=spans)
+    for name in "yzb":
+        assert int(trace.value(name, 0, 0).bits[0]) == expected[name], name
+    order = [s.name for s in trace.steps(0, 0) if s.line == 9][:2]
+    assert order == ["b", "if"]
