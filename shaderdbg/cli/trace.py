@@ -97,7 +97,8 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
     points = traced.pixels
     left_out = traced.plan.choice.left_out if traced.plan.choice else {}
     if left_out and focus is None:
-        shown = ", ".join(f"{f}() ({n} cop{'ies' if n != 1 else 'y'})" for f, n in left_out.items())
+        shown = ", ".join(f"{f}() ({n} cop{'ies' if n != 1 else 'y'})" for f, n in list(left_out.items())[:6])
+        shown += f" and {len(left_out) - 6} more" if len(left_out) > 6 else ""
         console(stderr=True).print(f"note: not recorded, to keep the traced program's compile near the shader's "
                                    f"own: {shown}; --function NAME records one, --all everything.", highlight=False)
     if only is not None and not any(only in (s.name, s.site.key) for x, y in points for s in traced.steps(x, y)):
