@@ -76,7 +76,8 @@ def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[s
         The instrumented source, with the names of the uniforms and textures that feed it.
     """
     base = rewrite_base(info, sweep, stage, fed_inputs)
-    capture = f"if (_sdbg_take()) _sdbg_capture({' '.join(plan.probe.expression.split())});"
+    expression = ' '.join(plan.expression.split())
+    capture = f"if (_sdbg_take()) _sdbg_capture({expression});"
     out = base.out
     out.plan, out.capture = plan, capture
     edits = base.edits + base.discard_edits()
@@ -86,12 +87,14 @@ def instrument(info: ShaderInfo, plan: CapturePlan, enc: Encoding, sweep: list[s
             entry.append("    " + capture)
         elif site.kind == "exit":
             exit_.append("    " + capture)
+        elif site.kind == "expr":
+            edits.extend(site_edits(site, capture, base.data, [f"_sdbg_cap({expression})"]))
         else:
             edits.extend(site_edits(site, capture, base.data))
     if extension is not None:
         edits.extend(extension.edits)
     stage_define = ["#define SDBG_VERTEX"] if stage == "vertex" else []
-    runtime = "\n".join([*stage_define, resources.glsl("capture"), enc.source(),
+    runtime = "\n".join([*stage_define, resources.glsl("keep"), resources.glsl("capture"), enc.source(),
                          *([extension.runtime] if extension else []), *base.declarations])
     wrapper = string.Template(resources.glsl("main_wrapper")).substitute(
         inputs="\n".join(base.statements), entry="\n".join(entry), exit="\n".join(exit_),
@@ -189,18 +192,26 @@ def rewrite_base(info: ShaderInfo, sweep: list[str] = (), stage: str = "fragment
     return Base(info, info.source.encode(), edits, inputs["declarations"], inputs["statements"], out, stage)
 
 
-def site_edits(site: Site, statement: str, data: bytes) -> list[tuple[int, int, str]]:
+def site_edits(site: Site, statement: str, data: bytes,
+               values: list[str] | None = None) -> list[tuple[int, int, str]]:
     """The edits that run `statement` at a site ("after", "before", "wrap", "wrap-before",
-    "body"), each on the site's own line.
+    "body"), each on the site's own line; at an "expr" site, the int-valued `values` run inside
+    the expression, right after the assignment (without them: `statement` at its fallback).
 
     Args:
         site: where (from the parse or a capture plan); "entry" sites are the wrapper's.
         statement: GLSL statement(s) without newlines.
         data: the user's source as bytes (a "body" site looks at its first byte).
+        values: for an "expr" site, the captures as expressions (``_sdbg_cap(y)``), run in order.
 
     Returns:
-        (start, end, text) edits.
+        (start, end, text) edits; an "expr" site's are a ``wrap``.
     """
+    if site.kind == "expr":
+        if values:
+            return wrap(site.start, site.end, "_sdbg_keep(" * len(values), "".join(f", {v})" for v in values),
+                        inner=True)
+        return site_edits(site.fallback, statement, data) if site.fallback is not None else []
     if site.kind == "after":
         return [(site.end, site.end, " " + statement)]
     if site.kind == "before":
@@ -380,12 +391,29 @@ def _strip_qualifier(var: Variable, edits, info: ShaderInfo) -> None:
     edits.append((*var.qualifier_span, " ".join(keep) + "\n" * var.qualifier.count("\n")))
 
 
-def _apply(data: bytes, edits: list[tuple[int, int, str]]) -> bytes:
-    """Apply non-overlapping edits; inserts at one offset keep the order they were made in."""
-    order = sorted(range(len(edits)), key=lambda i: (edits[i][0], edits[i][1], i))
+def wrap(start: int, end: int, before: str, after: str, inner: bool = False) -> list[tuple[int, int, str, float]]:
+    """Insertions around the bytes start..end that nest with any other wrap: at one offset, a wider
+    wrap opens before and closes after a narrower one (of two as wide, the first made is outside, or
+    the `inner` one inside: an assignment is recorded before the condition it stands in).
+
+    Returns:
+        Two edits, each carrying its rank (``_apply``).
+    """
+    bias = 0.5 if inner else 0.0
+    return [(start, start, before, start - end + bias), (end, end, after, end - start - bias)]
+
+
+def _apply(data: bytes, edits: list[tuple]) -> bytes:
+    """Apply non-overlapping edits; inserts at one offset keep the order they were made in, but for
+    wraps (``wrap``): ranked by their width, before (opening) or after (closing) the unranked ones."""
+    def key(i: int):
+        rank = edits[i][3] if len(edits[i]) > 3 else 0
+        return edits[i][0], edits[i][1], rank, -i if rank > 0 else i
+
+    order = sorted(range(len(edits)), key=key)
     out, pos = [], 0
     for i in order:
-        start, end, text = edits[i]
+        start, end, text = edits[i][:3]
         if start < pos:
             raise AssertionError(f"overlapping edits at byte {start}")
         out.append(data[pos:start])

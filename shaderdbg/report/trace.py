@@ -16,14 +16,14 @@ _KIND_STYLE = {"branch": "cyan", "call": "magenta", "return": "magenta", "discar
 def select(steps: list[Step], only: str | None = None, first: int | None = None,
            last: int | None = None) -> list[Step]:
     """The steps of one variable (``only``), or between two lines (``first`` .. ``last``, inclusive)."""
-    return [s for s in steps if (only is None or s.name == only)
+    return [s for s in steps if (only is None or only in (s.name, s.site.key))
             and (first is None or s.line >= first) and (last is None or s.line <= last)]
 
 
 def produced(step: Step) -> str:
     """What a step did, in a line: ``n_dot_l = 0.7071068``, ``if → true``, ``discard``, ``return 0.5``."""
     value = format_value(step.value, step.gtype) if step.gtype is not None else None
-    name = step.name
+    name = step.site.key             # ``x@6`` where a block's x shadows another
     kind = step.kind
     if kind in ("assign", "input"):
         return f"{name} = {value}"
@@ -55,7 +55,7 @@ def trace_json(trace: Trace, x: int, y: int, steps: list[Step] | None = None) ->
 
 def step_json(s: Step) -> dict:
     return {"step": s.index, "line": s.line, "function": s.site.function, "iteration": s.iteration,
-            "kind": s.kind, "variable": s.name if s.kind in ("assign", "input") else None,
+            "kind": s.kind, "variable": s.site.key if s.kind in ("assign", "input") else None,
             "construct": s.name if s.kind == "branch" else None,
             "type": s.gtype.name if s.gtype else None, "text": s.site.text, "hit": s.hit,
             **value_json(s.value, s.bits)}
