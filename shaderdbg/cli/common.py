@@ -125,6 +125,50 @@ class ErrorsToExitCodes(click.Group):
             fail(e)
 
 
+def shader_argument(command):
+    """Give a command an optional SHADER argument after its others, the same as its --shader (kept).
+
+    Put it above the command's other decorators (``watchable`` included): the callback then receives
+    one ``shader`` whichever way it was named.
+    """
+    callback = command.callback
+
+    @functools.wraps(callback)
+    def run(*args, shader_arg=None, **params):
+        if shader_arg is not None:
+            if params.get("shader") not in (None, shader_arg):
+                raise UsageError(f"the shader is named twice ({shader_arg} and --shader {params['shader']}); "
+                                 f"give one.")
+            params["shader"] = shader_arg
+        return callback(*args, **params)
+
+    command.callback = run
+    after = max((i + 1 for i, p in enumerate(command.params) if isinstance(p, click.Argument)), default=0)
+    command.params.insert(after, click.Argument(["shader_arg"], required=False, metavar="[SHADER]"))
+    return command
+
+
+def scene_beside(shader: str | None, scene_file: str | None) -> str | None:
+    """The scene to run with: the one given, else NAME.toml beside a shader file NAME.frag (said on stderr).
+
+    Args:
+        shader: the shader as named (a path or a bundled name; None: none named).
+        scene_file: the --scene given, if any (it always wins).
+
+    Returns:
+        The scene file to pass on, or None.
+    """
+    if scene_file is not None or shader is None:
+        return scene_file
+    from ..scene.file import beside
+    found = beside(shader)
+    if found is not None:
+        console(stderr=True).print(f"scene: {found} (beside the shader; --scene FILE for another)",
+                                   highlight=False, style="dim")
+        return str(found)
+    return None
+
+
 def pairs(items: tuple[str, ...], option: str) -> dict[str, str]:
     out = {}
     for item in items:

@@ -14,11 +14,14 @@ from ..pipeline.shader import load
 from ..report import data as report
 from ..report.files import check_writable
 from ..scene.spec import parse_point
+from ..scene.file import beside
 from ..scene.starter import copy_bundled
-from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options, timeout_option, vertex_options, watchable
+from .common import (DEFAULT_SHADER, HIT, console, scene_beside, scene_kwargs, scene_options, shader_argument,
+                     timeout_option, vertex_options, watchable)
 
 
-@watchable(lambda p: [p["shader"] or DEFAULT_SHADER, p["vert"], p["scene_file"],
+@shader_argument
+@watchable(lambda p: [p["shader"] or DEFAULT_SHADER, p["vert"], p["scene_file"] or beside(p["shader"] or ""),
                       *(t.split("=", 1)[-1] for t in p["texture"])])
 @click.command()
 @click.argument("variable")
@@ -86,6 +89,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
             raise UsageError("--hit all reads a trace of the fragment stage; it does not take --vert yet.")
     if image:
         check_writable(image, force)
+    scene_file = scene_beside(shader, scene_file)
     guard.run_guarded(timeout)
     if shader is None and scene_file is None and vert is None:
         shader = DEFAULT_SHADER
@@ -140,17 +144,20 @@ def _report_vertices(insp, as_json: bool) -> None:
         tables.print_vertices(console(), insp, indices)
 
 
+@shader_argument
 @click.command(name="vars")
-@click.option("--shader", "-s", default=DEFAULT_SHADER, show_default=True,
-              help="Fragment shader: a file, or a bundled shader's name.")
+@click.option("--shader", "-s", default=None,
+              help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
 @click.option("--at", "at", metavar="X,Y", help="A debugger's locals view: every variable's value at this pixel.")
 @click.option("--line", "-l", type=int, help="With --at: the values right after the last run of this line "
               "(the variables in scope there); default as main returns.")
 @scene_options
+@click.option("--scene", "scene_file", metavar="FILE.toml", help="With --at: a scene file; options given here "
+              "win over it (default: NAME.toml beside a shader file NAME.frag).")
 @click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
               help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a table.")
-def vars_command(shader, at, line, sets, vary, vary_y, texture, size, renderer, as_json):
+def vars_command(shader, at, line, sets, vary, vary_y, texture, size, scene_file, renderer, as_json):
     """List every inspectable name: inputs, uniforms (with struct fields), locals.
 
     Shows each name's kind, declared type, the function it lives in and the
@@ -167,7 +174,9 @@ def vars_command(shader, at, line, sets, vary, vary_y, texture, size, renderer, 
         raise UsageError("--line goes with --at (the pixel whose values to show).")
     if at is not None:
         point = parse_point(at)
-        traced = Inspector(renderer).trace(shader, at=[point], **scene_kwargs(sets, vary, vary_y, texture, size))
+        scene_file = scene_beside(shader, scene_file)
+        traced = Inspector(renderer).trace(shader or (None if scene_file else DEFAULT_SHADER), at=[point],
+                                           scene=scene_file, **scene_kwargs(sets, vary, vary_y, texture, size))
         found = traced.locals(*point, line)
         if line is not None and not found:
             raise UsageError(f"line {line} never ran at pixel {point} (nothing to show there).")
@@ -181,7 +190,7 @@ def vars_command(shader, at, line, sets, vary, vary_y, texture, size, renderer, 
             from ..report import tables  # loaded when the command runs: cold start-up
             tables.locals_table(console(), traced.shader, point, line, found)
         return
-    sh = load(shader)
+    sh = load(shader or DEFAULT_SHADER)
     if as_json:
         click.echo(json.dumps({"shader": sh.name, "variables": report.vars_rows(sh.info, sh.legacy or sh.dialect),
                                "legacy": sh.legacy.rows() if sh.legacy else [],
@@ -230,18 +239,23 @@ def new(name, dest):
     """Copy bundled shader NAME, with its scene, vertex stage and textures, to start from.
 
     The files go into DEST (default: a new folder NAME), laid out as they are
-    bundled; the scene names its shader, so `--scene DEST/NAME.toml` drives
-    the copy as the original is driven. No file is ever replaced.
+    bundled; the scene beside the copy (DEST/NAME.toml) names its shader and
+    is read by every command given the copy without --scene, so the copy is
+    driven as the original is. No file is ever replaced.
 
     Example:
 
         shaderdbg new blinn_phong my_blinn
 
-        shaderdbg inspect diffuse --scene my_blinn/blinn_phong.toml
+        shaderdbg inspect diffuse my_blinn/blinn_phong.frag
     """
     written = copy_bundled(name, dest or name)
     for path in written:
         click.echo(str(path))
-    scene = next((p for p in written if p.suffix == ".toml"), None)
-    if scene is not None:
-        console(stderr=True).print(f"start with: shaderdbg inspect VARIABLE --scene {scene}", highlight=False)
+    fragment = written[0]
+    from ..compare.paper import PAPERS  # loaded when the command runs: cold start-up
+    out = console(stderr=True)
+    out.print("start with (each reads the scene beside the copy):", highlight=False)
+    for command in (f"inspect VARIABLE {fragment}", f"trace {fragment} --source", f"vars {fragment}",
+                    *([f"check {fragment} --against {name}"] if name in PAPERS else []), f"serve {fragment}"):
+        out.print(f"  shaderdbg {command}", highlight=False)

@@ -12,15 +12,16 @@ from ..pipeline.inspector import Inspector
 from ..report import data as report
 from ..report.files import check_writable
 from ..scene.spec import parse_point, parse_size
-from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options, timeout_option
+from .common import DEFAULT_SHADER, console, scene_beside, scene_kwargs, scene_options, shader_argument, timeout_option
 
 RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                         help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
 
 
+@shader_argument
 @click.command()
-@click.option("--shader", "-s", default=DEFAULT_SHADER, show_default=True,
-              help="Fragment shader: a file, or a bundled shader's name.")
+@click.option("--shader", "-s", default=None,
+              help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
 @scene_options
 @click.option("--at", "at", multiple=True, metavar="X,Y", help="Only these pixels (GL window coordinates).")
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
@@ -52,8 +53,9 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
     if image:
         check_writable(image, force)
     points = [parse_point(p) for p in at]
+    scene_file = scene_beside(shader, scene_file)
     guard.run_guarded(timeout)
-    insp = Inspector(renderer).hazard_map(shader, **scene_kwargs(sets, vary, vary_y, texture, size),
+    insp = Inspector(renderer).hazard_map(shader or (None if scene_file else DEFAULT_SHADER), **scene_kwargs(sets, vary, vary_y, texture, size),
                                           at=points or None, scene=scene_file)
     if image:
         written = hazard_report.write_map(insp, image)

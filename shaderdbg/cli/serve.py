@@ -10,7 +10,7 @@ import webbrowser
 import click
 
 from ..errors import UsageError
-from .common import DEFAULT_SHADER
+from .common import DEFAULT_SHADER, scene_beside
 from .grade import map_options
 
 
@@ -64,6 +64,7 @@ def serve(shader, vert, scene_file, against, port, host, no_open, timeout, rende
     if maps or map_file:
         from ..check.names import parse_maps
         given = parse_maps(maps, map_file)
+    scene_file = scene_beside(shader, scene_file)
     session = served.new_session(shader or (None if scene_file else DEFAULT_SHADER), vert, scene_file,
                                  against=against, maps=given)
     try:

@@ -10,7 +10,8 @@ from .. import guard
 from ..errors import UsageError
 from ..pipeline.inspector import Inspector
 from ..scene.spec import parse_point
-from .common import DEFAULT_SHADER, console, scene_kwargs, scene_options, timeout_option, vertex_options
+from .common import (DEFAULT_SHADER, console, scene_beside, scene_kwargs, scene_options, shader_argument,
+                     timeout_option, vertex_options)
 
 _RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                          help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
@@ -19,6 +20,7 @@ _CAPACITY = click.option("--capacity", type=click.IntRange(min=16), metavar="WOR
                               "longest run needs, within 64 MiB). A run that does not fit is reported as overflow.")
 
 
+@shader_argument
 @click.command()
 @click.option("--shader", "-s", default=None,
               help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
@@ -56,6 +58,7 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
         shaderdbg trace --vert gouraud.vert --vertex-index 2
     """
     from ..report import trace as report  # loaded when the command runs: cold start-up
+    scene_file = scene_beside(shader, scene_file)
     if shader is None and scene_file is None and (vert is None or vertex_index is None):
         shader = DEFAULT_SHADER
     if vertex_index is not None and at:
@@ -83,6 +86,7 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
         (report.print_source if as_source else report.print_trace)(out, traced, x, y, chosen[(x, y)])
 
 
+@shader_argument
 @click.command()
 @click.option("--shader", "-s", default=None,
               help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
@@ -109,6 +113,7 @@ def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, 
     from ..report.files import check_writable
     if image:
         check_writable(image, force)
+    scene_file = scene_beside(shader, scene_file)
     guard.run_guarded(timeout)
     cov = Inspector(renderer).coverage(shader or (None if scene_file else DEFAULT_SHADER), scene=scene_file,
                                        capacity=capacity, **scene_kwargs(sets, vary, vary_y, texture, size))
@@ -121,6 +126,7 @@ def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, 
         report.print_coverage(console(), cov)
 
 
+@shader_argument
 @click.command()
 @click.argument("expression")
 @click.option("--shader", "-s", default=None,
@@ -148,6 +154,7 @@ def where(expression, shader, line, sets, vary, vary_y, texture, size, image, fo
     from ..report.files import check_writable
     if image:
         check_writable(image, force)
+    scene_file = scene_beside(shader, scene_file)
     guard.run_guarded(timeout)
     insp = Inspector(renderer).inspect(shader or (None if scene_file else DEFAULT_SHADER), expression, line=line,
                                        scene=scene_file, **scene_kwargs(sets, vary, vary_y, texture, size))

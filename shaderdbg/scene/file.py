@@ -110,6 +110,23 @@ def load_scene(file) -> SceneFile:
     return parse_scene(text, str(file), p.parent)
 
 
+def beside(shader) -> Path | None:
+    """The scene file beside a shader file: ``NAME.toml`` next to ``NAME.frag`` (as ``shaderdbg new`` lays
+    a copy out), used where no scene is given.
+
+    Args:
+        shader: the shader as named: a path (a bundled shader's name has its own scene already).
+
+    Returns:
+        The scene file's path, or None where the shader is no file or has no scene beside it.
+    """
+    p = Path(str(shader))
+    if p.suffix == ".toml" or not p.is_file():
+        return None
+    scene = p.with_suffix(".toml")
+    return scene if scene.is_file() else None
+
+
 def _bundled_scene(name: str) -> SceneFile | None:
     shaders = resources.bundled_shaders()
     text = resources.bundled_text(f"{name}.toml") if name in shaders else None

@@ -147,7 +147,7 @@ def test_shaders_says_what_each_computes_and_its_lab_topic():
     (["inspect", "diffuse", "--nope"], 2, "No such option '--nope'"),
     (["inspect"], 2, "Missing argument 'VARIABLE'"),
     (["inspect", "diffuse", "--line", "x"], 2, "'x' is not a valid integer"),
-    (["vars", "--json", "extra"], 2, "unexpected extra argument"),
+    (["vars", "--json", "blinn_phong", "extra"], 2, "unexpected extra argument"),
     # a vector swept both ways: sweep a component each way
     (["inspect", "texel", "--shader", "texture", "--vary", "v_uv=0:1", "--vary-y", "v_uv=0:1"], 2,
      "To sweep its components one along each axis: --vary v_uv.x=A:B --vary-y v_uv.y=A:B."),
