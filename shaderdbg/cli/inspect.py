@@ -188,7 +188,11 @@ def vars_command(shader, at, line, sets, vary, vary_y, texture, size, scene_file
                                                  for n, s in found.items()]}))
         else:
             from ..report import tables  # loaded when the command runs: cold start-up
+            from ..report.hints import trace_hint
             tables.locals_table(console(), traced.shader, point, line, found)
+            hint = trace_hint(traced, *point)
+            if hint is not None:
+                console().print(hint.text(), style="yellow", highlight=False)
         return
     sh = load(shader or DEFAULT_SHADER)
     if as_json:

@@ -10,7 +10,7 @@ import numpy as np
 from ..decode.encodings import Flag
 from ..pipeline.results import Inspection, PixelValue
 from ..syntax.model import ShaderInfo
-from ..types import GlslType, State
+from ..types import KIND_DTYPES, GlslType, State
 from .axes import axis_labels
 from .files import format_number, save_png
 from .hazards import sites_json
@@ -109,6 +109,8 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
         pixels = [(x, y) for y in range(h) for x in range(w) if insp.states[y, x] != State.NOT_RENDERED]
     plan = insp.plan
     held = inputs(insp)
+    from .hints import inspection_hint     # hints read the held table this module makes
+    hint = inspection_hint(insp)
     return {
         "shader": insp.shader,
         "variable": insp.variable,
@@ -125,6 +127,7 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
         "held": held,
         "pixels": [_with_received(pixel_json(insp.at(x, y)), insp) for x, y in pixels],
         "stats": stats(insp),
+        "hints": [hint.to_json()] if hint is not None else [],
         **({"hazards": _hazard_json(insp)} if insp.hazards is not None else {}),
         **({"legacy": insp.legacy.to_json()} if insp.legacy is not None else {}),
         **({"dialect": insp.dialect.to_json()} if insp.dialect is not None else {}),
@@ -154,7 +157,7 @@ def inputs(insp: Inspection) -> dict[str, dict]:
         name -> {"type", "how", "value"}; a sweep's value is {"from", "to", "along"}.
         With a vertex stage, its attributes, uniforms and matrices too.
     """
-    out = _binding_entries(insp.scene, insp.uniforms)
+    out = binding_entries(insp.scene, insp.uniforms)
     if insp.legacy is not None:      # a GLSL 1.x shader: its built-ins by their own names
         out = insp.legacy.entries(out)
     if getattr(insp, "dialect", None) is not None:     # Shadertoy's defaults, specialization constants
@@ -165,14 +168,21 @@ def inputs(insp: Inspection) -> dict[str, dict]:
                               f"{', 16-bit' if pixels.dtype == np.uint16 else ''})"}
     for name, kind in insp.scene.samplers.items():
         shadow, integer = "Shadow" in kind, kind.startswith(("isampler", "usampler"))
-        value = "1x1 depth 1.0 (default)" if shadow else "1x1 zero (default)" if integer else "1x1 white (default)"
+        value = "1x1 depth 1.0 (not given)" if shadow else "1x1 zero (not given)" if integer else "1x1 white (not given)"
         out[name] = {"type": kind, "how": "texture", "storage": "uniform", "value": value}
     if insp.stage is not None:
         out.update(stage_inputs(insp.stage))
     return out
 
 
-def _binding_entries(scene, reported: dict | None) -> dict[str, dict]:
+def binding_entries(scene, reported: dict | None) -> dict[str, dict]:
+    """A scene's inputs and uniforms as the held table's entries (``inputs``), by their GLSL paths.
+
+    Args:
+        scene: the scene a program ran with.
+        reported: the uniform values GL reports for it (a uniform missing there is one the program does
+            not read); None: not known.
+    """
     out = {}
     ordered = sorted(scene.bindings.items(), key=lambda kv: (kv[1].variable.line, kv[0]))
     for path, b in ordered:
@@ -187,8 +197,11 @@ def _binding_entries(scene, reported: dict | None) -> dict[str, dict]:
                               "along": b.how[-1]}
         elif b.value is not None:
             entry["value"] = _flat(b.value)
-        else:
-            entry["value"] = _flat(np.atleast_1d(np.array(gl, dtype=np.float64))) if gl is not None else 0
+        else:       # left to the shader: its initializer, else GL's 0 (shown as the type's zero when unread)
+            entry["value"] = _flat(np.atleast_1d(np.array(gl, dtype=np.float64)) if gl is not None else
+                                   np.zeros(b.gtype.components, KIND_DTYPES[b.gtype.kind]))
+            if b.variable.init_span is not None:
+                entry["initializer"] = True
         if reported is not None and b.variable.storage == "uniform" and not b.swept and gl is None:
             # the GL compiler dropped it from the probe's program: nothing the probe sees reads it
             entry["note"] = "does not affect this value"
@@ -205,7 +218,7 @@ def stage_inputs(stage) -> dict[str, dict]:
         how = mesh.sources[name]
         value = _flat(data[0]) if how == "held" else f"{how} ({len(data)} vertices of the {mesh.mesh.name})"
         out[name] = {"type": _attribute_type(stage, name), "how": how, "storage": "attribute", "value": value}
-    out.update(_binding_entries(stage.uniforms, None))
+    out.update(binding_entries(stage.uniforms, None))
     for name, (value, role, how) in mesh.matrices.items():
         note = f"{role} matrix" + (", derived from model-view" if how == "derived" else "")
         out[name] = {"type": _attribute_type(stage, name), "how": how, "storage": "uniform",
@@ -282,10 +295,8 @@ def describe_input(entry: dict) -> str:
     if entry["how"].startswith("vary") and isinstance(value, dict):     # a swept attribute is a sentence
         return (f"{_list(value['from'])} → {_list(value['to'])} across {value['along']}")
     text = _list(value) if isinstance(value, (list, bool, int, float)) else str(value)
-    if entry["how"] == "default":
-        text += " (default)"
-    elif entry["how"] == "shader":
-        text += " (not set)"
+    if entry["how"] in ("default", "shader"):      # one style for every value nothing gave
+        text += " (not given: the shader's initializer)" if entry.get("initializer") else " (not given)"
     elif entry["how"] == "derived" and "from" in entry:    # a derived matrix says so in its note
         text += f" (derived from {', '.join(entry['from'])})"
     return text + (f"  ({entry['note']})" if "note" in entry else "")

@@ -78,6 +78,10 @@ def print_inspection(console: Console, insp: Inspection, pixels: list[tuple[int,
         held.add_column(col)
     for name, entry in report.inputs(insp).items():
         held.add_row(Text(name), entry["type"], Text(report.describe_input(entry)))
+    from .hints import inspection_hint
+    hint = inspection_hint(insp)
+    if hint is not None:
+        counts = Text.assemble(counts, "\n", (hint.text(), "yellow"))
     console.print(Group(
         Text("pixels (GL window coordinates, origin bottom-left)", style="bold"), keep_whole(table, "state"),
         Text("held constant / swept", style="bold"), keep_whole(held, "name"),

@@ -9,6 +9,7 @@ from rich.text import Text
 
 from ..pipeline.trace import Step, Trace
 from .data import format_value, value_json
+from .hints import trace_hint
 
 _KIND_STYLE = {"branch": "cyan", "call": "magenta", "return": "magenta", "discard": "yellow", "input": "dim"}
 
@@ -50,7 +51,8 @@ def trace_json(trace: Trace, x: int, y: int, steps: list[Step] | None = None) ->
     where = {"vertex": x} if trace.shader_stage == "vertex" else {"pixel": [x, y]}
     return {**where, "stage": trace.shader_stage, "shader": trace.shader, "mechanism": trace.mechanism,
             "renderer": trace.renderer, "capacity_words": trace.capacity, "discarded": trace.discarded(x, y),
-            "overflow": trace.overflow(x, y), "steps": [step_json(s) for s in steps]}
+            "overflow": trace.overflow(x, y), "steps": [step_json(s) for s in steps],
+            "hints": [h.to_json() for h in [trace_hint(trace, x, y)] if h is not None]}
 
 
 def step_json(s: Step) -> dict:
@@ -113,3 +115,6 @@ def _footer(console: Console, trace: Trace, x: int, y: int) -> None:
     if lost:
         notes.append(f"overflow: {lost} later records did not fit (raise --capacity)")
     console.print(Text("; ".join(notes), style="yellow" if lost else "dim"))
+    hint = trace_hint(trace, x, y)
+    if hint is not None:
+        console.print(Text(hint.text(), style="yellow"))

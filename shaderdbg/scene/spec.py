@@ -426,7 +426,7 @@ def _textures(info: ShaderInfo, spec: SceneSpec) -> dict[str, tuple[str, np.ndar
         out[name] = (str(file), load_image(file))
     for name, var in samplers.items():
         if name not in out and var.type == "sampler2D":
-            out[name] = ("1x1 white (default)", np.array(DEFAULT_TEXEL, np.uint8).reshape(1, 1, 4))
+            out[name] = ("1x1 white (not given)", np.array(DEFAULT_TEXEL, np.uint8).reshape(1, 1, 4))
     return out
 
 

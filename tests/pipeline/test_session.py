@@ -114,7 +114,7 @@ def test_unbound_sampler_reads_opaque_white(gl, shader_file):
     path = shader_file(TEXTURED)
     r = gl.inspect(path, "white", set={"uv": "0.3, 0.6"}, size=(1, 1))
     assert r.values[0, 0].tolist() == [1.0, 1.0, 1.0, 1.0]
-    assert "white (default)" in r.scene.textures["u_unbound"][0]
+    assert "white (not given)" in r.scene.textures["u_unbound"][0]
 
 
 UV = """#version 330 core
