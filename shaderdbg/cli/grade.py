@@ -64,7 +64,7 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
 
     Example:
 
-        shaderdbg grade examples/lab --against diffuse
+        shaderdbg grade examples/lab3 --against diffuse
 
         shaderdbg grade submissions/ --rubric examples/rubric.toml --jobs 2 --csv grades.csv
 

@@ -90,17 +90,14 @@ def test_serve_reads_the_scene_beside_the_shader(gl, copy):
     fragment, _ = copy
     proc = subprocess.Popen([sys.executable, "-m", "shaderdbg", "serve", str(fragment), "--no-open"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    stop = threading.Timer(60, proc.kill)       # a server that never prints its URL fails the test, not the run
+    stop.start()
     try:
-        first: list[str] = []
-        reader = threading.Thread(target=lambda: first.append(proc.stdout.readline()), daemon=True)
-        reader.start()
-        reader.join(60)
-        url = first[0].strip()
-        base, token = url.split("/?token=")
+        base, token = proc.stdout.readline().strip().split("/?token=")
         with urllib.request.urlopen(f"{base}/api/session?token={token}", timeout=30) as answer:
-            session = json.load(answer)
-        assert session["scene"] == str(fragment.with_suffix(".toml"))
+            assert json.load(answer)["scene"] == str(fragment.with_suffix(".toml"))
     finally:
+        stop.cancel()
         proc.terminate()
         proc.wait(15)
     assert f"scene: {fragment.with_suffix('.toml')} (beside the shader" in proc.stderr.read()
