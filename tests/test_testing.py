@@ -232,8 +232,8 @@ def test_renderer_option_picks_softpipe(pytester):
 
 
 def test_readme_example_runs(pytester):
-    """The README's copy-and-paste test file passes as it is."""
-    readme = (os.path.dirname(__file__) + "/../README.md")
+    """The pytest page's copy-and-paste test file passes as it is."""
+    readme = (os.path.dirname(__file__) + "/../docs/how-to/pytest.md")
     text = open(readme).read()
     block = text.split("<!-- user-test -->", 1)[1].split("```python", 1)[1].split("```", 1)[0]
     pytester.makepyfile(test_readme=textwrap.dedent(block))

@@ -39,7 +39,7 @@ class Hint:
         shown = {"nan": "NaN", "inf": "Inf", "zero": "0"}[self.kind]
         where = "at every pixel" if self.pixels == self.of else f"at {self.pixels} of {self.of} pixels"
         if self.of == 1:
-            where = "here"
+            where = "at this pixel"
         named = list(self.inputs.items())
         held = ", ".join(f"{n} ({t}: held at {v})" for n, (t, v) in named[:3])
         if len(named) > 3:

@@ -126,8 +126,8 @@ def test_the_documented_json_keys_and_the_worst_samples_are_the_gpus_and_the_pap
         assert not np.allclose(sample["gpu"], sample["paper"], atol=1e-3)      # the step does fail there
 
 
-def test_the_readmes_json_block_names_every_key_and_no_other(doc):
-    readme = (Path(__file__).parent.parent.parent / "README.md").read_text()
+def test_the_docs_json_block_names_every_key_and_no_other(doc):
+    readme = (Path(__file__).parent.parent.parent / "docs" / "how-to" / "check.md").read_text()
     block = readme.split("one entry per\nchecked shader:\n\n```\n", 1)[1].split("```", 1)[0]
     documented = set(re.findall(r'"(\w+)"', block)) - {"pass", "fail", "absolute"}
 

@@ -1,4 +1,5 @@
-"""The docs keep up with the code: every command has help with an example and appears in the README."""
+"""The docs keep up with the code: every command has help with an example and appears on the site
+(the README and docs/), and the site builds as MkDocs checks it."""
 
 from __future__ import annotations
 
@@ -10,7 +11,10 @@ from click.testing import CliRunner
 from shaderdbg.cli import cli
 from shaderdbg.cli.common import EXIT_CODES
 
-README = (Path(__file__).parents[2] / "README.md").read_text()
+ROOT = Path(__file__).parents[2]
+README = (ROOT / "README.md").read_text()
+#: the site: the README (its front page) and every page under docs/
+SITE = README + "".join(p.read_text() for p in sorted((ROOT / "docs").rglob("*.md")))
 
 
 @pytest.mark.parametrize("name", cli.list_commands(None))
@@ -22,12 +26,12 @@ def test_every_command_has_help_and_an_example(name):
 
 
 @pytest.mark.parametrize("name", cli.list_commands(None))
-def test_every_command_is_in_the_readme(name):
-    """The README shows every command in use."""
-    assert f"shaderdbg {name}" in README
+def test_every_command_is_on_the_site(name):
+    """The site shows every command in use."""
+    assert f"shaderdbg {name}" in SITE
 
 
 @pytest.mark.parametrize("code", sorted(EXIT_CODES))
-def test_every_exit_code_is_in_the_readme(code):
-    """The README's exit-code table lists every code the CLI uses."""
-    assert f"| {code} |" in README
+def test_every_exit_code_is_in_the_reference(code):
+    """The reference's exit-code table lists every code the CLI uses."""
+    assert f"| {code} |" in (ROOT / "docs" / "reference" / "limits.md").read_text()

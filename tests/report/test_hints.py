@@ -77,5 +77,5 @@ def test_a_trace_and_the_locals_say_where_nan_first_appears_and_why(gl, shader_f
     (hint,) = doc["hints"]
     assert hint["variable"] == "n (line 8)" and hint["kind"] == "nan"
     assert [i["name"] for i in hint["inputs"]] == ["v_normal"]
-    assert "hint: n (line 8) is NaN here" in run_cli("trace", path, "--at", "1,1", "--size", "4x4").stdout
-    assert "hint: n (line 8) is NaN here" in run_cli("vars", path, "--at", "1,1", "--size", "4x4").stdout
+    assert "hint: n (line 8) is NaN at this pixel" in run_cli("trace", path, "--at", "1,1", "--size", "4x4").stdout
+    assert "hint: n (line 8) is NaN at this pixel" in run_cli("vars", path, "--at", "1,1", "--size", "4x4").stdout
