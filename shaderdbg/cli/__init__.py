@@ -39,6 +39,7 @@ def cli(color):
 
     Example:
 
+    \b
         shaderdbg --color never inspect diffuse
     """
     COLOR["mode"] = color

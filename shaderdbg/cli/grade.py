@@ -64,12 +64,10 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
 
     Example:
 
+    \b
         shaderdbg grade examples/lab3 --against diffuse
-
         shaderdbg grade submissions/ --rubric examples/rubric.toml --jobs 2 --csv grades.csv
-
         shaderdbg grade a.frag b.frag --against diffuse --map u_light_direction=lightDir
-
         shaderdbg grade submission/ --rubric rubric.toml --gradescope results/results.json --junit-xml grade.xml
     """
     from ..check import rubric as rubrics  # loaded when the command runs: cold start-up

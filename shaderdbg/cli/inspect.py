@@ -37,7 +37,7 @@ from .common import (DEFAULT_SHADER, HIT, console, scene_beside, scene_kwargs, s
 @click.option("--image", type=click.Path(dir_okay=False), help="Write a heatmap PNG of the whole frame.")
 @click.option("--force", is_flag=True, help="Let --image replace a file that shaderdbg did not write.")
 @click.option("--encoding", "-e", default="float32", show_default=True, type=click.Choice(list(ENCODINGS)),
-              help="How values leave the shader (README: Encodings); flagged where the promise breaks.")
+              help="How values leave the shader (docs: reference/output.md); flagged where the promise breaks.")
 @click.option("--range", "range_text", metavar="LO:HI", help="With --encoding rgba8: the values mapped onto "
               "0..255 (default 0:1).")
 @click.option("--hazards", is_flag=True, help="Also map where calls GLSL leaves undefined fired "
@@ -64,21 +64,15 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
 
     Example:
 
+    \b
         shaderdbg inspect diffuse
-
         shaderdbg inspect n_dot_l --set v_normal=0,0,1 --at 0,0 --json
-
         shaderdbg inspect half_vector --vary v_normal=-1,0,1:1,0,1 --image half.png
-
         shaderdbg inspect diffuse --encoding rgba8 --range -1:1 --hazards --json
-
-        shaderdbg inspect lambert --shader g.frag --vert g.vert --mesh sphere --json
-
-        shaderdbg inspect n_dot_h --shader blinn_phong --paper --size 8x8
-
-        shaderdbg inspect diffuse --shader my.frag --watch
-
-        shaderdbg inspect attenuation --shader point_light --precision mediump=fp16
+        shaderdbg inspect lambert g.frag --vert g.vert --mesh sphere --json
+        shaderdbg inspect n_dot_h blinn_phong --paper --size 8x8
+        shaderdbg inspect diffuse my.frag --watch
+        shaderdbg inspect attenuation point_light --precision mediump=fp16
     """
     points = [parse_point(p) for p in at]
     default_note = None
@@ -166,9 +160,9 @@ def vars_command(shader, at, line, sets, vary, vary_y, texture, size, scene_file
 
     Example:
 
-        shaderdbg vars --shader blinn_phong
-
-        shaderdbg vars --shader blinn_phong --at 32,32 --line 25 --json
+    \b
+        shaderdbg vars blinn_phong
+        shaderdbg vars blinn_phong --at 32,32 --line 25 --json
     """
     if line is not None and at is None:
         raise UsageError("--line goes with --at (the pixel whose values to show).")
@@ -219,6 +213,7 @@ def shaders(as_json):
 
     Example:
 
+    \b
         shaderdbg shaders
     """
     from ..compare.paper import PAPERS  # loaded when the command runs: cold start-up
@@ -249,8 +244,8 @@ def new(name, dest):
 
     Example:
 
+    \b
         shaderdbg new blinn_phong my_blinn
-
         shaderdbg inspect diffuse my_blinn/blinn_phong.frag
     """
     written = copy_bundled(name, dest or name)

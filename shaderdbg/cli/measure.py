@@ -45,9 +45,9 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
 
     Example:
 
+    \b
         shaderdbg hazards --set v_normal=0,0,0
-
-        shaderdbg hazards --shader my.frag --vary t=-1:1 --image hazards.png --json
+        shaderdbg hazards my.frag --vary t=-1:1 --image hazards.png --json
     """
     from ..report import hazards as hazard_report  # loaded when the command runs: cold start-up
     if image:
@@ -91,8 +91,8 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
 
     Example:
 
+    \b
         shaderdbg bench --quick
-
         shaderdbg bench --csv out/bench.csv --chart out/bench.png
     """
     # loaded when the command runs: cold start-up
@@ -139,8 +139,8 @@ def stability(renderer, as_json):
 
     Example:
 
+    \b
         shaderdbg stability
-
         shaderdbg stability --json
     """
     from ..measure import stability as stab  # loaded when the command runs: cold start-up

@@ -65,24 +65,16 @@ def check(shaders, against, vert, renderer, timings, fail_fast, jobs, precision,
 
     Example:
 
+    \b
         shaderdbg check
-
         shaderdbg check phong spot_light --timings
-
         shaderdbg check my_phong.frag --against phong --json
-
         shaderdbg check my_phong.frag --against phong --fail-fast
-
         shaderdbg check lab.frag --against diffuse --map u_light_direction=lightDir
-
         shaderdbg check my_phong.frag --against phong --watch
-
         shaderdbg check my_bump.vert --against bump_point
-
         shaderdbg check my_gouraud.vert my_gouraud.frag --against gouraud
-
         shaderdbg check my_gouraud.frag --vert my_gouraud.vert --against gouraud
-
         shaderdbg check point_light --precision mediump=fp16
     """
     from ..check.run import Checker, Timings, bundled_with_papers  # loaded when the command runs: cold start-up
@@ -135,8 +127,8 @@ def tangent(vertices, as_json):
 
     Example:
 
+    \b
         shaderdbg tangent 0,20,0:0,0 20,20,0:1,0 0,0,0:0,1
-
         shaderdbg tangent --json -- -1,0,0:0,0 1,0,0:1,0 0,1,0:0,1
     """
     # loaded when the command runs: cold start-up

@@ -43,14 +43,11 @@ def serve(shader, vert, scene_file, against, port, host, no_open, timeout, rende
 
     Example:
 
+    \b
         shaderdbg serve
-
         shaderdbg serve my.frag --scene my.toml --no-open
-
         shaderdbg serve spot_light --port 8765
-
         shaderdbg serve my_diffuse.frag --against diffuse
-
         shaderdbg serve lab.frag --against diffuse --map u_light_direction=lightDir
     """
     try:

@@ -49,12 +49,10 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
 
     Example:
 
+    \b
         shaderdbg trace --at 32,32
-
-        shaderdbg trace --shader spot_light --at 10,20 --source
-
-        shaderdbg trace --shader my.frag --set v_uv=0.25,0.5 --at 0,0 --only acc --json
-
+        shaderdbg trace spot_light --at 10,20 --source
+        shaderdbg trace my.frag --set v_uv=0.25,0.5 --at 0,0 --only acc --json
         shaderdbg trace --vert gouraud.vert --vertex-index 2
     """
     from ..report import trace as report  # loaded when the command runs: cold start-up
@@ -105,9 +103,9 @@ def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, 
 
     Example:
 
-        shaderdbg coverage --shader texture_discard
-
-        shaderdbg coverage --shader my.frag --vary v_uv.x=0:1 --vary-y v_uv.y=0:1 --image cost.png --json
+    \b
+        shaderdbg coverage texture_discard
+        shaderdbg coverage my.frag --vary v_uv.x=0:1 --vary-y v_uv.y=0:1 --image cost.png --json
     """
     from ..report import coverage as report  # loaded when the command runs: cold start-up
     from ..report.files import check_writable
@@ -146,9 +144,9 @@ def where(expression, shader, line, sets, vary, vary_y, texture, size, image, fo
 
     Example:
 
+    \b
         shaderdbg where "n_dot_l > 0.5" --line 24
-
-        shaderdbg where "length(n) < 0.99" --shader my.frag --line 20 --image where.png --json
+        shaderdbg where "length(n) < 0.99" my.frag --line 20 --image where.png --json
     """
     from ..report import coverage as report  # loaded when the command runs: cold start-up
     from ..report.files import check_writable

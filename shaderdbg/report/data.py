@@ -98,7 +98,7 @@ def pixel_json(p: PixelValue) -> dict:
 
 
 def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> dict:
-    """The inspection as a JSON-ready dict (see the README for the keys).
+    """The inspection as a JSON-ready dict (docs/reference/output.md lists the keys).
 
     Args:
         insp: the inspection.

@@ -69,7 +69,7 @@ def _failure_json(c: ShaderCheck) -> dict | None:
 
 
 def check_json(checks: list[ShaderCheck], timings: Timings | None = None) -> dict:
-    """Every checked shader as JSON (the README lists the keys).
+    """Every checked shader as JSON (docs/how-to/check.md lists the keys).
 
     Args:
         checks: from ``Checker.run``.

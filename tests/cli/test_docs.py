@@ -35,3 +35,15 @@ def test_every_command_is_on_the_site(name):
 def test_every_exit_code_is_in_the_reference(code):
     """The reference's exit-code table lists every code the CLI uses."""
     assert f"| {code} |" in (ROOT / "docs" / "reference" / "limits.md").read_text()
+
+
+@pytest.mark.parametrize("name", cli.list_commands(None))
+def test_help_examples_are_whole_command_lines_at_a_narrow_terminal(name):
+    """Each example in `shaderdbg NAME -h` is one line to copy, however narrow the terminal: never
+    wrapped in the middle of a command (a \\b paragraph)."""
+    command = cli.get_command(None, name)
+    examples = [line.strip() for line in command.help.split("Example:", 1)[1].splitlines()
+                if line.strip().startswith("shaderdbg ")]
+    shown = [line.strip() for line in
+             CliRunner().invoke(cli, [name, "-h"], terminal_width=40, catch_exceptions=False).stdout.splitlines()]
+    assert examples and all(example in shown for example in examples), (examples, shown)
