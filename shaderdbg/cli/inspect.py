@@ -174,16 +174,19 @@ def vars_command(shader, at, line, sets, vary, vary_y, texture, size, scene_file
         found = traced.locals(*point, line)
         if line is not None and not found:
             raise UsageError(f"line {line} never ran at pixel {point} (nothing to show there).")
+        uniforms = report.held_uniforms(traced.scene, traced.uniforms)
         if as_json:
             click.echo(json.dumps({"shader": traced.shader, "pixel": list(point), "line": line,
                                    "variables": [{"name": n, "type": s.gtype.name if s.gtype else None,
                                                   "function": s.site.function, "line": s.line, "step": s.index,
                                                   **report.value_json(s.value, s.bits)}
-                                                 for n, s in found.items()]}))
+                                                 for n, s in found.items()],
+                                   "uniforms": [{"name": n, "type": e["type"], "how": e["how"], "value": e["value"]}
+                                                for n, e in uniforms.items()]}))
         else:
             from ..report import tables  # loaded when the command runs: cold start-up
             from ..report.hints import trace_hint
-            tables.locals_table(console(), traced.shader, point, line, found)
+            tables.locals_table(console(), traced.shader, point, line, found, uniforms)
             hint = trace_hint(traced, *point)
             if hint is not None:
                 console().print(hint.text(), style="yellow", highlight=False)

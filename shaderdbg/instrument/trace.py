@@ -127,10 +127,13 @@ def instrument_trace(info: ShaderInfo, sweep: list[str] = (), fed_inputs: bool =
             continue
         records = [(path, gtype.name) for path, gtype in _leaves(info, var)] if var.assignments else []
         for assigned in var.assignments:
+            # a parameter is recorded at the top of its function's body: its row shows its declaration
+            # ("float x"), not the body's first line (a lone "{")
+            text = " ".join(base.data[var.decl[0]:var.decl[1]].decode(errors="replace").split()) \
+                if var.storage == "param" and assigned.kind == "body" else text_of(assigned.start, assigned.end)
             for path, type_name in records:
                 site = plan.add("assign", assigned.line, assigned.function, path, type_name,
-                                text_of(assigned.start, assigned.end), (assigned.start, assigned.end),
-                                loop_of(assigned.start))
+                                text, (assigned.start, assigned.end), loop_of(assigned.start))
                 edits.extend(site_edits(assigned, f"_sdbg_rec({site}u, {path});", base.data))
     recorded = {(a.start, a.end) for v in info.variables for a in v.assignments}
     for stmt in info.statements:

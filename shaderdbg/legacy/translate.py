@@ -247,7 +247,7 @@ class Translation:
             if u.kind in ("output", "global", "function", "constant"):
                 rows.append({"name": name, "kind": f"legacy {u.kind}", "type": BUILTINS[self.stage][name].type
                              if name in BUILTINS[self.stage] else "", "line": min(u.lines),
-                             "lines": sorted(u.lines), "value": u.became})
+                             "lines": sorted(u.lines), "value": self.public(u.became)})
         settable = ("legacy uniform", "legacy input", "legacy attribute")
         return sorted(rows, key=lambda r: (r["kind"] not in settable, r["line"], r["name"]))
 
@@ -261,8 +261,18 @@ class Translation:
 
     def summary(self) -> list[dict]:
         """What was translated: name, what it became, kind and lines (for reports)."""
-        return [{"name": n, "became": u.became, "kind": u.kind, "lines": sorted(u.lines)}
+        return [{"name": n, "became": self.public(u.became), "kind": u.kind, "lines": sorted(u.lines)}
                 for n, u in self.uses.items()]
+
+    def public(self, text: str) -> str:
+        """Translated text for a report: the translation's own names as GLSL 1.x and 3.30 name the
+        same things (``out vec4 gl_FragColor``, ``uniform gl_LightSourceParameters gl_LightSource[1]``,
+        ``texture2D``), never ``sdbg_…``."""
+        return _PREFIX_RE.sub("", self.shown(text))
+
+
+#: the prefix of the translation's own names (``sdbg_gl_Color``, a vertex input's ``sdbg_attr_gl_Color``)
+_PREFIX_RE = re.compile(r"\bsdbg_(?:attr_)?")
 
 
 def parsed(source: str, name: str, stage: str = "fragment",

@@ -209,6 +209,13 @@ def binding_entries(scene, reported: dict | None) -> dict[str, dict]:
     return out
 
 
+def held_uniforms(scene, reported: dict | None) -> dict[str, dict]:
+    """The uniforms a program ran with, as the held table's entries, by their GLSL paths; those the
+    program does not read, and a translation's own names, left out."""
+    return {n: e for n, e in binding_entries(scene, reported).items()
+            if e["storage"] == "uniform" and "note" not in e and "sdbg" not in n}
+
+
 def stage_inputs(stage) -> dict[str, dict]:
     """A vertex stage's feed for the report: each attribute's source, its uniforms, its matrices
     (a legacy shader's built-ins by their legacy names, with their state's origins)."""

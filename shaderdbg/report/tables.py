@@ -213,8 +213,10 @@ def vars_table(console: Console, info: ShaderInfo, name: str, legacy=None, diale
                            + ", ".join(f"line {l}" for l, _ in info.errors), style="yellow"))
 
 
-def locals_table(console: Console, shader: str, pixel: tuple[int, int], line: int | None, found: dict) -> None:
-    """A debugger's locals view: every variable's value at a pixel, where it was last assigned."""
+def locals_table(console: Console, shader: str, pixel: tuple[int, int], line: int | None, found: dict,
+                 uniforms: dict | None = None) -> None:
+    """A debugger's locals view: every variable's value at a pixel, where it was last assigned, then the
+    uniforms the run read (``report.data.held_uniforms``)."""
     where = f"after line {line} last ran" if line is not None else "as main returns"
     console.print(Text.assemble(("locals", "bold"), f" of {shader} at pixel ({pixel[0]}, {pixel[1]}), {where}"))
     table = Table(box=box.SIMPLE_HEAD)
@@ -223,4 +225,6 @@ def locals_table(console: Console, shader: str, pixel: tuple[int, int], line: in
     for name, s in found.items():
         table.add_row(name, s.gtype.name if s.gtype else "—", report.format_value(s.value, s.gtype),
                       s.site.function or "(input)", str(s.line))
+    for name, entry in (uniforms or {}).items():
+        table.add_row(name, entry["type"], report.describe_input(entry), "(uniform)", "—")
     console.print(table)

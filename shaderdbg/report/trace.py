@@ -16,9 +16,14 @@ _KIND_STYLE = {"branch": "cyan", "call": "magenta", "return": "magenta", "discar
 
 def select(steps: list[Step], only: str | None = None, first: int | None = None,
            last: int | None = None) -> list[Step]:
-    """The steps of one variable (``only``), or between two lines (``first`` .. ``last``, inclusive)."""
-    return [s for s in steps if (only is None or s.name == only)
+    """The steps of one variable (``only``), or between two lines (``first`` .. ``last``, inclusive); never
+    those inside a GLSL 1.x translation's own helpers (``texture2D``'s, on the user's line that calls it)."""
+    return [s for s in steps if not _translation_helper(s) and (only is None or s.name == only)
             and (first is None or s.line >= first) and (last is None or s.line <= last)]
+
+
+def _translation_helper(step: Step) -> bool:
+    return (step.site.function or "").startswith("sdbg_")
 
 
 def produced(step: Step) -> str:

@@ -528,8 +528,8 @@ def test_cli_inspect_table_shows_defaults_derivations_and_translation(gl):
               "--set", "gl_LightSource[0].position=0,3,4,0", "--at", "0,0", "--size", "1x1").stdout
     assert "translated from GLSL 120 to 3.30 core" in out
     assert "derived from" in out and "gl_LightSource[0].halfVector" in out and "gl_FrontMaterial.shininess" in out
-    assert "sdbg_gl_LightSource" in out        # what it became, in the translation table
-    assert "sdbg" not in out.split("translated from")[0]      # the state itself by the legacy names
+    assert "gl_LightSourceParameters" in out   # what it became, in the translation table
+    assert "sdbg" not in out                   # the state, and the translation, by the names GLSL gives them
 
 
 def test_cli_vars_lists_legacy_builtins_by_the_names_to_set():

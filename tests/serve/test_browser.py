@@ -161,11 +161,22 @@ def test_a_lab_session_in_the_browser(server, browser, gl, tmp_path):
     assert "u_gian" in browser.find_element(By.ID, "error").text
     assert "u_gian" in browser.find_element(By.CSS_SELECTOR, '.src-line[data-line="8"]').text   # the new source
     assert not _produced_column(browser)         # no values left over from the shader before
+    # a failure, said once: the banner does not call it rendered, the error's text is on the page once,
+    # and the frames left from before are marked stale
+    wait.until(lambda d: "does not render" in d.find_element(By.ID, "banner").text)
+    error = browser.find_element(By.ID, "error").text.splitlines()[0]
+    assert browser.find_element(By.TAG_NAME, "body").text.count(error) == 1
+    assert browser.find_element(By.ID, "stale").is_displayed()
+    assert "stale" in browser.find_element(By.ID, "heatmap").get_attribute("class").split()
     _screenshot(browser, tmp_path, "serve-error.png")
     path.write_text(LOOP.replace("acc += v_uv.x * u_gain;", "acc += 2.0 * v_uv.x * u_gain;"))
     wait.until(lambda d: not d.find_element(By.ID, "error").is_displayed())
     wait.until(lambda d: _produced_column(d) == _expected(gl, path, "2", 5, 3))
-    assert "changed" in browser.find_element(By.ID, "banner").text
+    wait.until(lambda d: "changed: rendered again" in d.find_element(By.ID, "banner").text)
+    assert not browser.find_element(By.ID, "stale").is_displayed()
+    assert "stale" not in browser.find_element(By.ID, "heatmap").get_attribute("class").split()
+    # the page names its own icon: the browser asks for no /favicon.ico (a 403 without the token)
+    assert browser.find_element(By.CSS_SELECTOR, 'link[rel="icon"]').get_attribute("href").startswith("data:")
 
     # save the scene file: its values fill the inputs again, and the trace follows them
     (path.parent / "loop.toml").write_text(SCENE_TOML.replace("u_gain = 0.5", "u_gain = 3"))

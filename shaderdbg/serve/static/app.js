@@ -189,11 +189,12 @@ async function render() {
   try {
     frame = await api("api/frame", doc);
   } catch (e) {
-    if (seq === state.renderSeq) { showError(e); state.trace = null; showTrace(null); }   // no stale values
-    return;
+    if (seq === state.renderSeq) { showError(e); state.trace = null; showTrace(null); markStale(true); }   // no stale values
+    return false;
   }
-  if (seq !== state.renderSeq) return;     // a newer render is on its way
+  if (seq !== state.renderSeq) return true;     // a newer render is on its way
   showError(null);
+  markStale(false);
   state.frame = frame;
   const bytes = Uint8Array.from(atob(frame.values), (c) => c.charCodeAt(0));
   state.values = new Float32Array(bytes.buffer);
@@ -217,6 +218,13 @@ async function render() {
       .then((c) => { if (seq === state.renderSeq) showColour(c); }, () => {});
   }
   await Promise.all([state.pixel ? traceAt(...state.pixel) : null, renderAgainst(), renderHazards()]);
+  return true;
+}
+
+// the frames of the last render that worked, marked as such while the shader does not render
+function markStale(stale) {
+  for (const id of ["heatmap", "colour"]) $(id).classList.toggle("stale", stale);
+  $("stale").hidden = !stale;
 }
 
 function showColour(frame) {
@@ -396,7 +404,7 @@ function showError(e) {
     const row = document.querySelector(`.src-line[data-line="${doc.line}"]`);
     if (row) {
       row.classList.add("error");
-      row.append(el("span", { className: "error-text", textContent: "◀ " + doc.error }));
+      row.append(el("span", { className: "error-text", textContent: "◀ the error" }));   // its text once, above
     }
   }
 }
@@ -409,12 +417,15 @@ function listen() {
   ws.onmessage = async (message) => {
     const event = JSON.parse(message.data);
     if (event.event === "changed") {
-      banner(`${event.files.join(", ")} changed: rendered again`);
+      const files = event.files.join(", ");
+      banner(`${files} changed: rendering again`);
       const scene = state.session.scene && state.session.scene.split("/").pop();
       if (scene && event.files.includes(scene)) $("inputs").tBodies[0].replaceChildren();  // its values anew
       state.againstKey = null;      // the check runs again on the saved files
       await loadSession();
-      await render();
+      const rendered = await render();
+      banner(rendered ? `${files} changed: rendered again`
+                      : `${files} changed: it does not render (the error below); the frames are the last that did`);
     } else if (event.event === "worker") {
       if (!$("banner").textContent.startsWith(event.message)) banner(event.message);   // not over "sent again"
     }
