@@ -113,7 +113,8 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     if image:
         written = report.write_heatmap(insp, image)
         console(stderr=True).print(f"heatmap written to {written}", highlight=False)
-    from .paper import print_paper  # loaded when the command runs: cold start-up
+    if paper:
+        from .paper import print_paper  # only with --paper: check's options and the paper stay unloaded
     if as_json:
         doc = report.to_json(insp, pixels)
         if history is not None:
