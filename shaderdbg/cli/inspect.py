@@ -256,9 +256,16 @@ def new(name, dest):
     for path in written:
         click.echo(str(path))
     fragment = written[0]
+    scene = next((p for p in written if p.suffix == ".toml"), None)
+    vert = next((p for p in written if p.suffix == ".vert"), None)
+    beside = scene is not None and scene == fragment.with_suffix(".toml")
+    # a scene named otherwise (bump_point.toml beside bump_map.frag) is named on each command line
+    with_scene = f" --scene {scene}" if scene is not None and not beside else ""
     from ..compare.paper import PAPERS  # loaded when the command runs: cold start-up
     out = console(stderr=True)
-    out.print("start with (each reads the scene beside the copy):", highlight=False)
-    for command in (f"inspect VARIABLE {fragment}", f"trace {fragment} --source", f"vars {fragment}",
-                    *([f"check {fragment} --against {name}"] if name in PAPERS else []), f"serve {fragment}"):
+    out.print("start with" + (" (each reads the scene beside the copy)" if beside else "") + ":", highlight=False)
+    stages = f"{vert} {fragment}" if vert is not None else f"{fragment}"
+    for command in (f"inspect VARIABLE {fragment}{with_scene}", f"trace {fragment}{with_scene} --source",
+                    f"vars {fragment}", *([f"check {stages} --against {name}"] if name in PAPERS else []),
+                    f"serve {fragment}{with_scene}"):
         out.print(f"  shaderdbg {command}", highlight=False)

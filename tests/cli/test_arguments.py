@@ -101,3 +101,16 @@ def test_serve_reads_the_scene_beside_the_shader(gl, copy):
         proc.terminate()
         proc.wait(15)
     assert f"scene: {fragment.with_suffix('.toml')} (beside the shader" in proc.stderr.read()
+
+
+def test_new_names_a_scene_not_beside_the_fragment_stage_on_each_line(gl, tmp_path, monkeypatch):
+    """bump_point's fragment stage is bump_map.frag and its scene bump_point.toml: no scene beside it, so
+    each command printed names the scene; the check names both stages; the inspect line runs as printed."""
+    monkeypatch.chdir(tmp_path)
+    said = [line.strip() for line in run_cli("new", "bump_point", "b").stderr.splitlines()]
+    assert said[0] == "start with:"
+    assert "shaderdbg inspect VARIABLE b/bump_map.frag --scene b/bump_point.toml" in said
+    assert "shaderdbg check b/bump_point.vert b/bump_map.frag --against bump_point" in said
+    inspect = next(line for line in said if line.startswith("shaderdbg inspect"))
+    out = run_cli(*inspect.replace("VARIABLE", "light_vec").split()[1:], "--at", "3,3", "--json")
+    assert "scene:" not in out.stderr and json.loads(out.stdout)["hints"] == []
