@@ -11,8 +11,6 @@ import click
 
 from .. import guard, resources
 from ..errors import CompileError, ShaderDbgError, UsageError
-from ..scene.geometry import MESHES
-from ..scene.spec import parse_assignment
 
 DEFAULT_SHADER = "blinn_phong"
 EXIT_CODES = {0: "ok", 1: "a check did not hold", 2: "usage: a bad option, name, value or file",
@@ -170,6 +168,7 @@ def scene_beside(shader: str | None, scene_file: str | None) -> str | None:
 
 
 def pairs(items: tuple[str, ...], option: str) -> dict[str, str]:
+    from ..scene.spec import parse_assignment     # numpy: loaded by the command that runs, not at start-up
     out = {}
     for item in items:
         name, value = parse_assignment(item, option)
@@ -195,6 +194,8 @@ def scene_options(command):
 
 def vertex_options(vert_help: str):
     """The options of a run with the user's vertex stage: --vert (with its help), --mesh, --detail, --vertex."""
+    from ..scene.geometry import MESHES     # numpy: when a command that takes a mesh is loaded
+
     def decorate(command):
         for option in reversed([
             click.option("--vert", help=vert_help),

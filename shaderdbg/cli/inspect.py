@@ -116,7 +116,8 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     if paper:
         from .paper import print_paper  # only with --paper: check's options and the paper stay unloaded
     if as_json:
-        doc = report.to_json(insp, pixels)
+        from ..report.hints import inspection_json
+        doc = inspection_json(insp, report.to_json(insp, pixels))
         if history is not None:
             for entry in doc["pixels"]:
                 entry["history"] = [report.value_json(s.value, s.bits)["value"]

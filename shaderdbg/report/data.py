@@ -109,8 +109,6 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
         pixels = [(x, y) for y in range(h) for x in range(w) if insp.states[y, x] != State.NOT_RENDERED]
     plan = insp.plan
     held = inputs(insp)
-    from .hints import inspection_hint     # hints read the held table this module makes
-    hint = inspection_hint(insp)
     return {
         "shader": insp.shader,
         "variable": insp.variable,
@@ -127,7 +125,6 @@ def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> di
         "held": held,
         "pixels": [_with_received(pixel_json(insp.at(x, y)), insp) for x, y in pixels],
         "stats": stats(insp),
-        "hints": [hint.to_json()] if hint is not None else [],
         **({"hazards": _hazard_json(insp)} if insp.hazards is not None else {}),
         **({"legacy": insp.legacy.to_json()} if insp.legacy is not None else {}),
         **({"dialect": insp.dialect.to_json()} if insp.dialect is not None else {}),

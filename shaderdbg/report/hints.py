@@ -177,3 +177,9 @@ def trace_hint(trace, x: int, y: int) -> Hint | None:
     from .data import binding_entries
     entries = {n: e for n, e in binding_entries(trace.scene, trace.uniforms).items() if "sdbg" not in n}
     return step_hint(trace.steps(x, y), entries, trace.shader)
+
+
+def inspection_json(insp, doc: dict) -> dict:
+    """An inspection's JSON (``report.data.to_json``) with its ``hints``: [] or the one hint."""
+    hint = inspection_hint(insp)
+    return {**doc, "hints": [hint.to_json()] if hint is not None else []}
