@@ -45,11 +45,16 @@ if TYPE_CHECKING:       # what the names are, for readers and tools that do not 
 
 
 def __getattr__(name: str):
+    import importlib
     if name in _LAZY:
-        import importlib
         value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
         globals()[name] = value
         return value
+    try:        # a subpackage by attribute (shaderdbg.render after `import shaderdbg`), as before
+        return importlib.import_module(f".{name}", __name__)
+    except ModuleNotFoundError as e:
+        if e.name != f"{__name__}.{name}":
+            raise
     raise AttributeError(f"module 'shaderdbg' has no attribute {name!r}")
 
 
