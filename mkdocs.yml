@@ -63,4 +63,9 @@ nav:
       - explanation/how-it-works.md
       - explanation/tolerances.md
   - Topics:
+      - debugging.md
+      - preprocessor.md
+      - outputs.md
+      - serve-requests.md
+      - determinism.md
       - development.md

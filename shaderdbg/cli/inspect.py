@@ -16,8 +16,8 @@ from ..report.files import check_writable
 from ..scene.spec import parse_point
 from ..scene.file import beside
 from ..scene.starter import copy_bundled
-from .common import (DEFAULT_SHADER, HIT, console, scene_beside, scene_kwargs, scene_options, shader_argument,
-                     timeout_option, vertex_options, watchable)
+from .common import (DEFAULT_SHADER, HIT, console, run_inputs, scene_beside, scene_kwargs, scene_options,
+                     shader_argument, timeout_option, vertex_options, watchable)
 
 
 @shader_argument
@@ -81,9 +81,9 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         hit = None
         if vert is not None:
             raise UsageError("--hit all reads a trace of the fragment stage; it does not take --vert yet.")
-    if image:
-        check_writable(image, force)
     scene_file = scene_beside(shader, scene_file)
+    if image:
+        check_writable(image, force, inputs=run_inputs(shader, vert, scene_file, texture))
     guard.run_guarded(timeout)
     if shader is None and scene_file is None and vert is None:
         shader = DEFAULT_SHADER

@@ -10,7 +10,7 @@ from .. import guard
 from ..errors import UsageError
 from ..pipeline.inspector import Inspector
 from ..scene.spec import parse_point
-from .common import (DEFAULT_SHADER, console, scene_beside, scene_kwargs, scene_options, shader_argument,
+from .common import (DEFAULT_SHADER, console, run_inputs, scene_beside, scene_kwargs, scene_options, shader_argument,
                      timeout_option, vertex_options)
 
 _RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
@@ -109,9 +109,9 @@ def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, 
     """
     from ..report import coverage as report  # loaded when the command runs: cold start-up
     from ..report.files import check_writable
-    if image:
-        check_writable(image, force)
     scene_file = scene_beside(shader, scene_file)
+    if image:
+        check_writable(image, force, inputs=run_inputs(shader, None, scene_file, texture))
     guard.run_guarded(timeout)
     cov = Inspector(renderer).coverage(shader or (None if scene_file else DEFAULT_SHADER), scene=scene_file,
                                        capacity=capacity, **scene_kwargs(sets, vary, vary_y, texture, size))
@@ -150,9 +150,9 @@ def where(expression, shader, line, sets, vary, vary_y, texture, size, image, fo
     """
     from ..report import coverage as report  # loaded when the command runs: cold start-up
     from ..report.files import check_writable
-    if image:
-        check_writable(image, force)
     scene_file = scene_beside(shader, scene_file)
+    if image:
+        check_writable(image, force, inputs=run_inputs(shader, None, scene_file, texture))
     guard.run_guarded(timeout)
     insp = Inspector(renderer).inspect(shader or (None if scene_file else DEFAULT_SHADER), expression, line=line,
                                        scene=scene_file, **scene_kwargs(sets, vary, vary_y, texture, size))

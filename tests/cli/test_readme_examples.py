@@ -34,22 +34,45 @@ def site_pages() -> list[Path]:
     return [ROOT / "README.md", *listed, *rest]
 
 
-def sh_commands(text: str) -> list[str]:
+def sh_commands(text: str, sessions: bool = False) -> list[str]:
     """The shaderdbg command lines of a page's ```sh blocks, continuation lines joined, in order (a line's
-    `a && b` counted as its commands: the Quick start's main job ends its install line)."""
-    commands, block = [], None
-    for line in text.splitlines():
+    `a && b` counted as its commands: the Quick start's main job ends its install line).
+
+    Args:
+        sessions: the commands of shell sessions instead: blocks with pipes, redirections, `&`, `$(…)`
+            or `cd` (a page's walk-through at a prompt, run as a whole or not at all), and servers
+            (`serve`, `dap`), which run until stopped.
+    """
+    out, block = [], None
+    for line in text.splitlines() + ["```"]:
         if line.startswith("```"):
+            if block is not None:
+                session = any(_is_shell(c) for c in block)
+                for c in (part.strip() for c in block for part in (c.split(" && ") if "#" not in c else [c])):
+                    server = c.split()[1:2] in (["serve"], ["dap"]) if c.startswith("shaderdbg ") else False
+                    if c.startswith("shaderdbg ") and (session or server) == sessions:
+                        out.append(c)
             block = [] if line.strip() == "```sh" and block is None else None
             continue
         if block is None:
             continue
-        if commands and commands[-1].endswith("\\"):
-            commands[-1] = commands[-1][:-1] + " " + line.strip()
+        if block and block[-1].endswith("\\"):
+            block[-1] = block[-1][:-1] + " " + line.strip()
         else:
-            commands.append(line.strip())
-    parts = [part.strip() for c in commands for part in (c.split(" && ") if "#" not in c else [c])]
-    return [c for c in parts if c.startswith("shaderdbg ")]
+            block.append(line.strip())
+    return out
+
+
+def _is_shell(line: str) -> bool:
+    """Whether a line needs a shell (a pipe, a redirection, `;`, a background `&`, a `cd`), quotes and
+    comments aside: `&&` between commands does not."""
+    lexer = shlex.shlex(line, posix=True, punctuation_chars=True)
+    lexer.commenters = "#"
+    try:
+        tokens = list(lexer)
+    except ValueError:
+        return True
+    return tokens[:1] == ["cd"] or any(t != "&&" and set(t) <= set("();<>|&") for t in tokens)
 
 
 def site_commands() -> list[tuple[str, str]]:
@@ -69,6 +92,12 @@ def root_copy(tmp_path_factory):
         if not entry.name.startswith("."):
             (folder / entry.name).symlink_to(entry)
     return folder
+
+
+def test_sessions_and_servers_are_few_and_run_by_hand():
+    """A shell session or a server on the site is shown, not run here: the site says what it prints."""
+    shown = [c for p in site_pages() for c in sh_commands(p.read_text(), sessions=True)]
+    assert len(shown) < len(COMMANDS) / 4, shown
 
 
 def test_the_site_shows_many_commands_the_readme_its_main_job():
