@@ -14,12 +14,14 @@ from ..pipeline.shader import load
 from ..report import data as report
 from ..report.files import check_writable
 from ..scene.spec import parse_point
+from ..scene.file import beside
 from ..scene.starter import copy_bundled
-from .common import (DEFAULT_SHADER, HIT, console, run_inputs, scene_kwargs, scene_options, timeout_option,
-                     vertex_options, watchable)
+from .common import (DEFAULT_SHADER, HIT, console, run_inputs, scene_beside, scene_kwargs, scene_options,
+                     shader_argument, timeout_option, vertex_options, watchable)
 
 
-@watchable(lambda p: [p["shader"] or DEFAULT_SHADER, p["vert"], p["scene_file"],
+@shader_argument
+@watchable(lambda p: [p["shader"] or DEFAULT_SHADER, p["vert"], p["scene_file"] or beside(p["shader"] or ""),
                       *(t.split("=", 1)[-1] for t in p["texture"])])
 @click.command()
 @click.argument("variable")
@@ -35,7 +37,7 @@ from .common import (DEFAULT_SHADER, HIT, console, run_inputs, scene_kwargs, sce
 @click.option("--image", type=click.Path(dir_okay=False), help="Write a heatmap PNG of the whole frame.")
 @click.option("--force", is_flag=True, help="Let --image replace a file that shaderdbg did not write.")
 @click.option("--encoding", "-e", default="float32", show_default=True, type=click.Choice(list(ENCODINGS)),
-              help="How values leave the shader (README: Encodings); flagged where the promise breaks.")
+              help="How values leave the shader (docs: reference/output.md); flagged where the promise breaks.")
 @click.option("--range", "range_text", metavar="LO:HI", help="With --encoding rgba8: the values mapped onto "
               "0..255 (default 0:1).")
 @click.option("--hazards", is_flag=True, help="Also map where calls GLSL leaves undefined fired "
@@ -62,21 +64,15 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
 
     Example:
 
+    \b
         shaderdbg inspect diffuse
-
         shaderdbg inspect n_dot_l --set v_normal=0,0,1 --at 0,0 --json
-
         shaderdbg inspect half_vector --vary v_normal=-1,0,1:1,0,1 --image half.png
-
         shaderdbg inspect diffuse --encoding rgba8 --range -1:1 --hazards --json
-
-        shaderdbg inspect lambert --shader g.frag --vert g.vert --mesh sphere --json
-
-        shaderdbg inspect n_dot_h --shader blinn_phong --paper --size 8x8
-
-        shaderdbg inspect diffuse --shader my.frag --watch
-
-        shaderdbg inspect attenuation --shader point_light --precision mediump=fp16
+        shaderdbg inspect lambert g.frag --vert g.vert --mesh sphere --json
+        shaderdbg inspect n_dot_h blinn_phong --paper --size 8x8
+        shaderdbg inspect diffuse my.frag --watch
+        shaderdbg inspect attenuation point_light --precision mediump=fp16
     """
     points = [parse_point(p) for p in at]
     default_note = None
@@ -85,6 +81,7 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         hit = None
         if vert is not None:
             raise UsageError("--hit all reads a trace of the fragment stage; it does not take --vert yet.")
+    scene_file = scene_beside(shader, scene_file)
     if image:
         check_writable(image, force, inputs=run_inputs(shader, vert, scene_file, texture))
     guard.run_guarded(timeout)
@@ -116,9 +113,11 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
     if image:
         written = report.write_heatmap(insp, image)
         console(stderr=True).print(f"heatmap written to {written}", highlight=False)
-    from .paper import print_paper  # loaded when the command runs: cold start-up
+    if paper:
+        from .paper import print_paper  # only with --paper: check's options and the paper stay unloaded
     if as_json:
-        doc = report.to_json(insp, pixels)
+        from ..report.hints import inspection_json
+        doc = inspection_json(insp, report.to_json(insp, pixels))
         if history is not None:
             for entry in doc["pixels"]:
                 entry["history"] = [report.value_json(s.value, s.bits)["value"]
@@ -141,17 +140,20 @@ def _report_vertices(insp, as_json: bool) -> None:
         tables.print_vertices(console(), insp, indices)
 
 
+@shader_argument
 @click.command(name="vars")
-@click.option("--shader", "-s", default=DEFAULT_SHADER, show_default=True,
-              help="Fragment shader: a file, or a bundled shader's name.")
+@click.option("--shader", "-s", default=None,
+              help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
 @click.option("--at", "at", metavar="X,Y", help="A debugger's locals view: every variable's value at this pixel.")
 @click.option("--line", "-l", type=int, help="With --at: the values right after the last run of this line "
               "(the variables in scope there); default as main returns.")
 @scene_options
+@click.option("--scene", "scene_file", metavar="FILE.toml", help="With --at: a scene file; options given here "
+              "win over it (default: NAME.toml beside a shader file NAME.frag).")
 @click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
               help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of a table.")
-def vars_command(shader, at, line, sets, vary, vary_y, texture, size, renderer, as_json):
+def vars_command(shader, at, line, sets, vary, vary_y, texture, size, scene_file, renderer, as_json):
     """List every inspectable name: inputs, uniforms (with struct fields), locals.
 
     Shows each name's kind, declared type, the function it lives in and the
@@ -160,29 +162,38 @@ def vars_command(shader, at, line, sets, vary, vary_y, texture, size, renderer, 
 
     Example:
 
-        shaderdbg vars --shader blinn_phong
-
-        shaderdbg vars --shader blinn_phong --at 32,32 --line 25 --json
+    \b
+        shaderdbg vars blinn_phong
+        shaderdbg vars blinn_phong --at 32,32 --line 25 --json
     """
     if line is not None and at is None:
         raise UsageError("--line goes with --at (the pixel whose values to show).")
     if at is not None:
         point = parse_point(at)
-        traced = Inspector(renderer).trace(shader, at=[point], **scene_kwargs(sets, vary, vary_y, texture, size))
+        scene_file = scene_beside(shader, scene_file)
+        traced = Inspector(renderer).trace(shader or (None if scene_file else DEFAULT_SHADER), at=[point],
+                                           scene=scene_file, **scene_kwargs(sets, vary, vary_y, texture, size))
         found = traced.locals(*point, line)
         if line is not None and not found:
             raise UsageError(f"line {line} never ran at pixel {point} (nothing to show there).")
+        uniforms = report.held_uniforms(traced.scene, traced.uniforms)
         if as_json:
             click.echo(json.dumps({"shader": traced.shader, "pixel": list(point), "line": line,
                                    "variables": [{"name": n, "type": s.gtype.name if s.gtype else None,
                                                   "function": s.site.function, "line": s.line, "step": s.index,
                                                   **report.value_json(s.value, s.bits)}
-                                                 for n, s in found.items()]}))
+                                                 for n, s in found.items()],
+                                   "uniforms": [{"name": n, "type": e["type"], "how": e["how"], "value": e["value"]}
+                                                for n, e in uniforms.items()]}))
         else:
             from ..report import tables  # loaded when the command runs: cold start-up
-            tables.locals_table(console(), traced.shader, point, line, found)
+            from ..report.hints import trace_hint
+            tables.locals_table(console(), traced.shader, point, line, found, uniforms)
+            hint = trace_hint(traced, *point)
+            if hint is not None:
+                console().print(hint.text(), style="yellow", highlight=False)
         return
-    sh = load(shader)
+    sh = load(shader or DEFAULT_SHADER)
     if as_json:
         click.echo(json.dumps({"shader": sh.name, "variables": report.vars_rows(sh.info, sh.legacy or sh.dialect),
                                "legacy": sh.legacy.rows() if sh.legacy else [],
@@ -207,6 +218,7 @@ def shaders(as_json):
 
     Example:
 
+    \b
         shaderdbg shaders
     """
     from ..compare.paper import PAPERS  # loaded when the command runs: cold start-up
@@ -231,18 +243,30 @@ def new(name, dest):
     """Copy bundled shader NAME, with its scene, vertex stage and textures, to start from.
 
     The files go into DEST (default: a new folder NAME), laid out as they are
-    bundled; the scene names its shader, so `--scene DEST/NAME.toml` drives
-    the copy as the original is driven. No file is ever replaced.
+    bundled; the scene beside the copy (DEST/NAME.toml) names its shader and
+    is read by every command given the copy without --scene, so the copy is
+    driven as the original is. No file is ever replaced.
 
     Example:
 
+    \b
         shaderdbg new blinn_phong my_blinn
-
-        shaderdbg inspect diffuse --scene my_blinn/blinn_phong.toml
+        shaderdbg inspect diffuse my_blinn/blinn_phong.frag
     """
     written = copy_bundled(name, dest or name)
     for path in written:
         click.echo(str(path))
+    fragment = written[0]
     scene = next((p for p in written if p.suffix == ".toml"), None)
-    if scene is not None:
-        console(stderr=True).print(f"start with: shaderdbg inspect VARIABLE --scene {scene}", highlight=False)
+    vert = next((p for p in written if p.suffix == ".vert"), None)
+    beside = scene is not None and scene == fragment.with_suffix(".toml")
+    # a scene named otherwise (bump_point.toml beside bump_map.frag) is named on each command line
+    with_scene = f" --scene {scene}" if scene is not None and not beside else ""
+    from ..compare.paper import PAPERS  # loaded when the command runs: cold start-up
+    out = console(stderr=True)
+    out.print("start with" + (" (each reads the scene beside the copy)" if beside else "") + ":", highlight=False)
+    stages = f"{vert} {fragment}" if vert is not None else f"{fragment}"
+    for command in (f"inspect VARIABLE {fragment}{with_scene}", f"trace {fragment}{with_scene} --source",
+                    f"vars {fragment}", *([f"check {stages} --against {name}"] if name in PAPERS else []),
+                    f"serve {fragment}{with_scene}"):
+        out.print(f"  shaderdbg {command}", highlight=False)

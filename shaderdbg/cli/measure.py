@@ -12,15 +12,17 @@ from ..pipeline.inspector import Inspector
 from ..report import data as report
 from ..report.files import check_outputs, check_writable
 from ..scene.spec import parse_point, parse_size
-from .common import DEFAULT_SHADER, console, run_inputs, scene_kwargs, scene_options, timeout_option
+from .common import (DEFAULT_SHADER, console, run_inputs, scene_beside, scene_kwargs, scene_options, shader_argument,
+                     timeout_option)
 
 RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                         help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
 
 
+@shader_argument
 @click.command()
-@click.option("--shader", "-s", default=DEFAULT_SHADER, show_default=True,
-              help="Fragment shader: a file, or a bundled shader's name.")
+@click.option("--shader", "-s", default=None,
+              help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
 @scene_options
 @click.option("--at", "at", multiple=True, metavar="X,Y", help="Only these pixels (GL window coordinates).")
 @click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
@@ -44,16 +46,17 @@ def hazards(shader, sets, vary, vary_y, texture, size, at, scene_file, image, fo
 
     Example:
 
+    \b
         shaderdbg hazards --set v_normal=0,0,0
-
-        shaderdbg hazards --shader my.frag --vary t=-1:1 --image hazards.png --json
+        shaderdbg hazards my.frag --vary t=-1:1 --image hazards.png --json
     """
     from ..report import hazards as hazard_report  # loaded when the command runs: cold start-up
+    scene_file = scene_beside(shader, scene_file)
     if image:
         check_writable(image, force, inputs=run_inputs(shader, None, scene_file, texture))
     points = [parse_point(p) for p in at]
     guard.run_guarded(timeout)
-    insp = Inspector(renderer).hazard_map(shader, **scene_kwargs(sets, vary, vary_y, texture, size),
+    insp = Inspector(renderer).hazard_map(shader or (None if scene_file else DEFAULT_SHADER), **scene_kwargs(sets, vary, vary_y, texture, size),
                                           at=points or None, scene=scene_file)
     if image:
         written = hazard_report.write_map(insp, image)
@@ -89,8 +92,8 @@ def bench(quick, encodings, sizes, csv_path, chart_path, no_chart, force, render
 
     Example:
 
+    \b
         shaderdbg bench --quick
-
         shaderdbg bench --csv out/bench.csv --chart out/bench.png
     """
     # loaded when the command runs: cold start-up
@@ -136,8 +139,8 @@ def stability(renderer, as_json):
 
     Example:
 
+    \b
         shaderdbg stability
-
         shaderdbg stability --json
     """
     from ..measure import stability as stab  # loaded when the command runs: cold start-up

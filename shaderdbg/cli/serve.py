@@ -10,7 +10,7 @@ import webbrowser
 import click
 
 from ..errors import UsageError
-from .common import DEFAULT_SHADER
+from .common import DEFAULT_SHADER, scene_beside
 from .grade import map_options
 
 
@@ -43,14 +43,11 @@ def serve(shader, vert, scene_file, against, port, host, no_open, timeout, rende
 
     Example:
 
+    \b
         shaderdbg serve
-
         shaderdbg serve my.frag --scene my.toml --no-open
-
         shaderdbg serve spot_light --port 8765
-
         shaderdbg serve my_diffuse.frag --against diffuse
-
         shaderdbg serve lab.frag --against diffuse --map u_light_direction=lightDir
     """
     try:
@@ -64,6 +61,7 @@ def serve(shader, vert, scene_file, against, port, host, no_open, timeout, rende
     if maps or map_file:
         from ..check.names import parse_maps
         given = parse_maps(maps, map_file)
+    scene_file = scene_beside(shader, scene_file)
     session = served.new_session(shader or (None if scene_file else DEFAULT_SHADER), vert, scene_file,
                                  against=against, maps=given)
     try:

@@ -11,7 +11,8 @@ from .. import guard
 from ..errors import UsageError
 from ..pipeline.inspector import Inspector
 from ..scene.spec import parse_point
-from .common import DEFAULT_SHADER, console, run_inputs, scene_kwargs, scene_options, timeout_option, vertex_options
+from .common import (DEFAULT_SHADER, console, run_inputs, scene_beside, scene_kwargs, scene_options, shader_argument,
+                     timeout_option, vertex_options)
 
 _RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                          help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
@@ -36,6 +37,7 @@ def parse_focus(functions, lines: str | None, everything: bool):
     return Focus(frozenset(functions) if functions else None, span, everything)
 
 
+@shader_argument
 @click.command()
 @click.option("--shader", "-s", default=None,
               help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
@@ -69,17 +71,15 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
 
     Example:
 
+    \b
         shaderdbg trace --at 32,32
-
-        shaderdbg trace --shader spot_light --at 10,20 --source
-
-        shaderdbg trace --shader my.frag --set v_uv=0.25,0.5 --at 0,0 --only acc --json
-
+        shaderdbg trace spot_light --at 10,20 --source
+        shaderdbg trace my.frag --set v_uv=0.25,0.5 --at 0,0 --only acc --json
         shaderdbg trace --vert gouraud.vert --vertex-index 2
-
-        shaderdbg trace --shader examples/scopes.frag --lines 9:10 --at 0,0
+        shaderdbg trace examples/scopes.frag --lines 9:10 --at 0,0
     """
     from ..report import trace as report  # loaded when the command runs: cold start-up
+    scene_file = scene_beside(shader, scene_file)
     if shader is None and scene_file is None and (vert is None or vertex_index is None):
         shader = DEFAULT_SHADER
     if vertex_index is not None and at:
@@ -115,6 +115,7 @@ def trace(shader, sets, vary, vary_y, texture, size, at, as_source, only, first,
         (report.print_source if as_source else report.print_trace)(out, traced, x, y, chosen[(x, y)])
 
 
+@shader_argument
 @click.command()
 @click.option("--shader", "-s", default=None,
               help=f"Fragment shader: a file, or a bundled shader's name (default {DEFAULT_SHADER}).")
@@ -133,12 +134,13 @@ def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, 
 
     Example:
 
-        shaderdbg coverage --shader texture_discard
-
-        shaderdbg coverage --shader my.frag --vary v_uv.x=0:1 --vary-y v_uv.y=0:1 --image cost.png --json
+    \b
+        shaderdbg coverage texture_discard
+        shaderdbg coverage my.frag --vary v_uv.x=0:1 --vary-y v_uv.y=0:1 --image cost.png --json
     """
     from ..report import coverage as report  # loaded when the command runs: cold start-up
     from ..report.files import check_writable
+    scene_file = scene_beside(shader, scene_file)
     if image:
         check_writable(image, force, inputs=run_inputs(shader, None, scene_file, texture))
     guard.run_guarded(timeout)
@@ -153,6 +155,7 @@ def coverage(shader, sets, vary, vary_y, texture, size, image, force, capacity, 
         report.print_coverage(console(), cov)
 
 
+@shader_argument
 @click.command()
 @click.argument("expression")
 @click.option("--shader", "-s", default=None,
@@ -172,12 +175,13 @@ def where(expression, shader, line, sets, vary, vary_y, texture, size, image, fo
 
     Example:
 
+    \b
         shaderdbg where "n_dot_l > 0.5" --line 24
-
-        shaderdbg where "length(n) < 0.99" --shader my.frag --line 20 --image where.png --json
+        shaderdbg where "length(n) < 0.99" my.frag --line 20 --image where.png --json
     """
     from ..report import coverage as report  # loaded when the command runs: cold start-up
     from ..report.files import check_writable
+    scene_file = scene_beside(shader, scene_file)
     if image:
         check_writable(image, force, inputs=run_inputs(shader, None, scene_file, texture))
     guard.run_guarded(timeout)

@@ -180,8 +180,12 @@ def _build(info: ShaderInfo, sweep, fed_inputs: bool, storage: bool, stage: str,
                 plan.defaults[var.name] = label(info, chosen)
         records = [(path, gtype.name) for path, gtype in _leaves(info, var)] if var.assignments else []
         for assigned in (settle(info, a) for a in var.assignments):
+            # a parameter is recorded at the top of its function's body: its row shows its declaration
+            # ("float x"), not the body's first line (a lone "{")
+            text = " ".join(base.data[var.decl[0]:var.decl[1]].decode(errors="replace").split()) \
+                if var.storage == "param" and assigned.kind == "body" else text_of(assigned.start, assigned.end)
             ids = [(plan.add("assign", assigned.line, assigned.function, path, type_name,
-                             text_of(assigned.start, assigned.end), (assigned.start, assigned.end),
+                             text, (assigned.start, assigned.end),
                              loop_of(assigned.start), labelled(path), var.scope), path) for path, type_name in records]
             ids = [(site, path) for site, path in ids if site]
             if assigned.kind == "expr" and ids:

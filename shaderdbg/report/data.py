@@ -11,7 +11,7 @@ from ..decode.encodings import Flag
 from ..pipeline.results import Inspection, PixelValue
 from ..scene.mesh import NOT_GIVEN
 from ..syntax.model import ShaderInfo
-from ..types import GlslType, State
+from ..types import KIND_DTYPES, GlslType, State
 from .axes import axis_labels
 from .files import format_number, save_png
 from .hazards import sites_json
@@ -99,7 +99,7 @@ def pixel_json(p: PixelValue) -> dict:
 
 
 def to_json(insp: Inspection, pixels: list[tuple[int, int]] | None = None) -> dict:
-    """The inspection as a JSON-ready dict (see the README for the keys).
+    """The inspection as a JSON-ready dict (docs/reference/output.md lists the keys).
 
     Args:
         insp: the inspection.
@@ -155,7 +155,7 @@ def inputs(insp: Inspection) -> dict[str, dict]:
         name -> {"type", "how", "value"}; a sweep's value is {"from", "to", "along"}.
         With a vertex stage, its attributes, uniforms and matrices too.
     """
-    out = _binding_entries(insp.scene, insp.uniforms)
+    out = binding_entries(insp.scene, insp.uniforms)
     if insp.legacy is not None:      # a GLSL 1.x shader: its built-ins by their own names
         out = insp.legacy.entries(out)
     if getattr(insp, "dialect", None) is not None:     # Shadertoy's defaults, specialization constants
@@ -166,14 +166,21 @@ def inputs(insp: Inspection) -> dict[str, dict]:
                               f"{', 16-bit' if pixels.dtype == np.uint16 else ''})"}
     for name, kind in insp.scene.samplers.items():
         shadow, integer = "Shadow" in kind, kind.startswith(("isampler", "usampler"))
-        value = "1x1 depth 1.0 (default)" if shadow else "1x1 zero (default)" if integer else "1x1 white (default)"
+        value = "1x1 depth 1.0 (not given)" if shadow else "1x1 zero (not given)" if integer else "1x1 white (not given)"
         out[name] = {"type": kind, "how": "texture", "storage": "uniform", "value": value}
     if insp.stage is not None:
         out.update(stage_inputs(insp.stage))
     return out
 
 
-def _binding_entries(scene, reported: dict | None) -> dict[str, dict]:
+def binding_entries(scene, reported: dict | None) -> dict[str, dict]:
+    """A scene's inputs and uniforms as the held table's entries (``inputs``), by their GLSL paths.
+
+    Args:
+        scene: the scene a program ran with.
+        reported: the uniform values GL reports for it (a uniform missing there is one the program does
+            not read); None: not known.
+    """
     out = {}
     ordered = sorted(scene.bindings.items(), key=lambda kv: (kv[1].variable.line, kv[0]))
     for path, b in ordered:
@@ -188,13 +195,23 @@ def _binding_entries(scene, reported: dict | None) -> dict[str, dict]:
                               "along": b.how[-1]}
         elif b.value is not None:
             entry["value"] = _flat(b.value)
-        else:
-            entry["value"] = _flat(np.atleast_1d(np.array(gl, dtype=np.float64))) if gl is not None else 0
+        else:       # left to the shader: its initializer, else GL's 0 (shown as the type's zero when unread)
+            entry["value"] = _flat(np.atleast_1d(np.array(gl, dtype=np.float64)) if gl is not None else
+                                   np.zeros(b.gtype.components, KIND_DTYPES[b.gtype.kind]))
+            if b.variable.init_span is not None:
+                entry["initializer"] = True
         if reported is not None and b.variable.storage == "uniform" and not b.swept and gl is None:
             # the GL compiler dropped it from the probe's program: nothing the probe sees reads it
             entry["note"] = "does not affect this value"
         out[path] = entry
     return out
+
+
+def held_uniforms(scene, reported: dict | None) -> dict[str, dict]:
+    """The uniforms a program ran with, as the held table's entries, by their GLSL paths; those the
+    program does not read, and a translation's own names, left out."""
+    return {n: e for n, e in binding_entries(scene, reported).items()
+            if e["storage"] == "uniform" and "note" not in e and "sdbg" not in n}
 
 
 def stage_inputs(stage) -> dict[str, dict]:
@@ -209,7 +226,7 @@ def stage_inputs(stage) -> dict[str, dict]:
         if how == NOT_GIVEN:
             out[name]["note"] = ("the mesh has no such attribute: zero at every vertex; give it with --set, "
                                  "--vertex or --vary")
-    out.update(_binding_entries(stage.uniforms, None))
+    out.update(binding_entries(stage.uniforms, None))
     for name, (value, role, how) in mesh.matrices.items():
         note = f"{role} matrix" + (", derived from model-view" if how == "derived" else "")
         out[name] = {"type": _attribute_type(stage, name), "how": how, "storage": "uniform",
@@ -286,10 +303,8 @@ def describe_input(entry: dict) -> str:
     if entry["how"].startswith("vary") and isinstance(value, dict):     # a swept attribute is a sentence
         return (f"{_list(value['from'])} → {_list(value['to'])} across {value['along']}")
     text = _list(value) if isinstance(value, (list, bool, int, float)) else str(value)
-    if entry["how"] == "default":
-        text += " (default)"
-    elif entry["how"] == "shader":
-        text += " (not set)"
+    if entry["how"] in ("default", "shader"):      # one style for every value nothing gave
+        text += " (not given: the shader's initializer)" if entry.get("initializer") else " (not given)"
     elif entry["how"] == "derived" and "from" in entry:    # a derived matrix says so in its note
         text += f" (derived from {', '.join(entry['from'])})"
     return text + (f"  ({entry['note']})" if "note" in entry else "")

@@ -9,15 +9,21 @@ from rich.text import Text
 
 from ..pipeline.trace import Step, Trace
 from .data import format_value, value_json
+from .hints import trace_hint
 
 _KIND_STYLE = {"branch": "cyan", "call": "magenta", "return": "magenta", "discard": "yellow", "input": "dim"}
 
 
 def select(steps: list[Step], only: str | None = None, first: int | None = None,
            last: int | None = None) -> list[Step]:
-    """The steps of one variable (``only``), or between two lines (``first`` .. ``last``, inclusive)."""
-    return [s for s in steps if (only is None or only in (s.name, s.site.key))
+    """The steps of one variable (``only``), or between two lines (``first`` .. ``last``, inclusive); never
+    those inside a GLSL 1.x translation's own helpers (``texture2D``'s, on the user's line that calls it)."""
+    return [s for s in steps if not _translation_helper(s) and (only is None or only in (s.name, s.site.key))
             and (first is None or s.line >= first) and (last is None or s.line <= last)]
+
+
+def _translation_helper(step: Step) -> bool:
+    return (step.site.function or "").startswith("sdbg_")
 
 
 def produced(step: Step) -> str:
@@ -50,7 +56,8 @@ def trace_json(trace: Trace, x: int, y: int, steps: list[Step] | None = None) ->
     where = {"vertex": x} if trace.shader_stage == "vertex" else {"pixel": [x, y]}
     return {**where, "stage": trace.shader_stage, "shader": trace.shader, "mechanism": trace.mechanism,
             "renderer": trace.renderer, "capacity_words": trace.capacity, "discarded": trace.discarded(x, y),
-            "overflow": trace.overflow(x, y), "steps": [step_json(s) for s in steps]}
+            "overflow": trace.overflow(x, y), "steps": [step_json(s) for s in steps],
+            "hints": [h.to_json() for h in [trace_hint(trace, x, y)] if h is not None]}
 
 
 def step_json(s: Step) -> dict:
@@ -113,3 +120,6 @@ def _footer(console: Console, trace: Trace, x: int, y: int) -> None:
     if lost:
         notes.append(f"overflow: {lost} later records did not fit (raise --capacity)")
     console.print(Text("; ".join(notes), style="yellow" if lost else "dim"))
+    hint = trace_hint(trace, x, y)
+    if hint is not None:
+        console.print(Text(hint.text(), style="yellow"))
