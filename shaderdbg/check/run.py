@@ -3,12 +3,16 @@
 For every named step of the paper, in the order of the checked sources (a pair's vertex
 stage first, per vertex; then the fragment stage, per pixel), the step is captured on the
 GPU in every probe scene (``checkscene``; once per run for a step in a loop) and judged
-against the paper's value and budget (``compare.judge``).
+against the paper's value and budget (``compare.judge``). A copy's steps are judged twice (``carried``): against
+the paper's own chain ("is the value right?") and as the paper's operation on the copy's own values of the
+step's operands ("is the step right, given what came before?"); the marking (``Target.marking``) says which
+verdict counts: "carried" (the default) the second, so one slip costs its own step, "strict" the first.
 """
 
 from __future__ import annotations
 
 import contextlib
+import copy
 import difflib
 import functools
 import re
@@ -28,6 +32,7 @@ from ..pipeline.shader import Shader, load
 from ..render import tracing
 from ..scene.spec import resolve
 from .attribute import attribute
+from .carried import Carried, causes, readers
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
 from .inline import expressions_of
@@ -57,8 +62,9 @@ class ProbeResult:
 
     probe: str
     hit: int | None
-    verdict: Verdict
+    verdict: Verdict                                 # the verdict that marks
     samples: list = field(default_factory=list)     # [(x, y, GPU value, paper value)] at the worst pixels
+    value: Verdict | None = None    # against the paper's own chain, where `verdict` judged the step given its operands
 
 
 @dataclass
@@ -73,6 +79,9 @@ class StepCheck:
         runs: how many times it runs per fragment (more than 1 in a loop).
         results: per probe scene and run.
         problem: why it could not be checked (missing from the source…), else None.
+        inside: no variable holds it (marks carried forward): it is judged through the steps that read it.
+        given: where it is right given its operands but its value is not the paper's: the copy's names for the
+            earlier steps whose values are off ("right, given your `L`").
     """
 
     variable: str
@@ -84,6 +93,8 @@ class StepCheck:
     problem: str | None = None
     stage: str = "fragment"    # "vertex": judged per vertex (a verdict's pixels are (vertex, 0))
     student: str | None = None  # the checked shader's name for it, where that is another (``correspond``)
+    inside: bool = False
+    given: tuple[str, ...] = ()
 
     @property
     def name(self) -> str:
@@ -92,7 +103,13 @@ class StepCheck:
 
     @property
     def passed(self) -> bool:
+        """Right by the marking: given its operands (carried forward), or its value (strict)."""
         return self.problem is None and all(r.verdict.passed for r in self.results)
+
+    @property
+    def right(self) -> bool:
+        """Its value is the paper's own (whatever the marking)."""
+        return self.problem is None and all((r.value or r.verdict).passed for r in self.results)
 
     @property
     def first_failure(self) -> ProbeResult | None:
@@ -127,6 +144,7 @@ class ShaderCheck:
     sources: dict = field(default_factory=dict)
     correspondence: object = None   # a copy's names for the paper's (``correspond.Correspondence``)
     diagnosis: object = None        # what the first failure looks like (``diagnose.Diagnosis``)
+    marking: str = "strict"         # "carried": steps judged given the copy's own operands (``Target.marking``)
 
     @property
     def passed(self) -> bool:
@@ -134,8 +152,11 @@ class ShaderCheck:
 
     @property
     def first_failure(self) -> StepCheck | None:
-        """The first step in source order that diverges from the paper."""
-        return next((s for s in self.steps if not s.passed), None)
+        """The first step in the order the shader runs them that diverges from the paper (marks carried forward:
+        the first wrong given its own operands, the mistake's line; a step no variable holds only where no
+        variable's step fails)."""
+        failing = [s for s in self.steps if not s.passed]
+        return next((s for s in failing if not s.inside), failing[0] if failing else None)
 
 
 @dataclass
@@ -217,6 +238,8 @@ class Checker:
         self._renderer = ""
         self._traces: dict = {}      # the target's whole-frame trace per probe scene
         self._corr = None            # a copy's names for the paper's (``correspond``)
+        self._carried = None         # the paper worked from the copy's own operands (``carried``)
+        self._ticking = True
         self._last = None            # the last checked shader's stages, paper and probes (``beside``)
 
     def run(self, targets: list) -> list[ShaderCheck]:
@@ -245,6 +268,8 @@ class Checker:
         return target, stages, name, paper, probes, steps, sum(s.runs for s in steps) * len(probes)
 
     def _tick(self, what: str, n: int = 1) -> None:
+        if not self._ticking:       # a step checked again (its operands' variables found since)
+            return
         self._done += n
         if self.progress is not None:
             self.progress(self._done, self._total, what)
@@ -252,15 +277,43 @@ class Checker:
     def _check(self, target: Target, stages: Stages, name: str, paper, probes, steps) -> ShaderCheck:
         label = target.label
         evaluated: dict[str, papers.Steps] = {}     # the paper, once per probe scene
-        self._traces, self._corr = {}, None
+        self._traces, self._corr, self._carried = {}, None, None
         if target.shader != name and stages.vertex is None:
             self._correspond(target, stages, name, probes, evaluated)
         elif student_pair(target, stages, self.inspector.renderer):
             self._correspond_pair(target, stages, name, probes, evaluated)
+        self._renderer = ""
+        if self._corr is not None and target.marking == "carried":
+            inputs = ({p.name: paper_inputs(name, p) for p in probes} if stages.vertex is not None else
+                      {p: w.inputs for p, w in self._corr.worked.items()})
+            self._carried = Carried(self._corr, paper, inputs)
+            self._carried.follow()      # steps right given the student's operands, found by those values
+        kept = self._check_steps(stages, name, paper, probes, evaluated, steps, label)
+        sources = {"fragment": _shown(stages.fragment)}
+        if stages.vertex is not None:
+            sources["vertex"] = _shown(stages.vertex)
+        marking = "carried" if self._carried is not None else "strict"
+        out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr, marking=marking)
+        if self._carried is not None:
+            self._carry(out, stages, name, paper, probes, evaluated, steps, label)
+        if self._corr is not None and not out.passed:
+            judged = self._corr if self._carried is None else _given_view(self._corr, self._carried)
+            out.diagnosis = shading_rate(out, self._corr) or diagnose(out, judged)
+            if self._carried is None:
+                self._attribute(out, stages, name, paper, probes, evaluated, label)
+        if self._corr is not None:
+            self._corr.forget()     # checked: a report (or a worker's reply) is light
+        self._carried = None
+        self._last = (stages, name, paper, {p.name: p for p in probes}, evaluated)
+        return out
+
+    def _check_steps(self, stages: Stages, name: str, paper, probes, evaluated, steps: list[NamedStep],
+                     label: str) -> list[StepCheck]:
+        """The steps checked in the order the copy runs them (up to the first failure, with fail_fast)."""
         if self._corr is not None:
             steps = sorted(steps, key=student_order(self._corr))
-        results = [_step_check(stages, s, self._corr) for s in steps]
-        self._renderer, stopped, kept = "", False, []
+        results = [_step_check(stages, s, self._corr, self._carried is not None) for s in steps]
+        stopped, kept = False, []
         for step in results:
             if stopped:
                 self._tick(f"{label}: stopped at the first failure", step.runs * len(probes))
@@ -268,17 +321,40 @@ class Checker:
             self._check_step(stages, name, paper, probes, evaluated, step, label)
             kept.append(step)
             stopped = self.fail_fast and not step.passed
-        sources = {"fragment": _shown(stages.fragment)}
-        if stages.vertex is not None:
-            sources["vertex"] = _shown(stages.vertex)
-        out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr)
-        if self._corr is not None and not out.passed:
-            out.diagnosis = shading_rate(out, self._corr) or diagnose(out, self._corr)
-            self._attribute(out, stages, name, paper, probes, evaluated, label)
-        if self._corr is not None:
-            self._corr.forget()     # checked: a report (or a worker's reply) is light
-        self._last = (stages, name, paper, {p.name: p for p in probes}, evaluated)
-        return out
+        return kept
+
+    def _carry(self, out: ShaderCheck, stages: Stages, name: str, paper, probes, evaluated, steps, label) -> None:
+        """Marks carried forward: a step no variable holds is settled by the steps that read it; where one of
+        those fails, the step is given the student's variable that computes it (``attribute``: its operands,
+        its position), the paper is worked again from it and every step judged again."""
+        own = bundled_stages(name)
+        for _ in range(len(steps)):
+            _settle(out, own)
+            if not self._attribute_hidden(out, stages, own):
+                break
+            self._carried.follow()
+            self._carried.work()
+            self._ticking = False
+            try:
+                out.steps = self._check_steps(stages, name, paper, probes, evaluated, steps, label)
+            finally:
+                self._ticking = True
+        _because(out, own)
+
+    def _attribute_hidden(self, out: ShaderCheck, stages: Stages, own: Stages) -> bool:
+        """Give the failing steps that no variable holds the student's variable that computes them
+        (``attribute``, without a diagnosis); the others stay without. Returns whether one was given."""
+        failed = {(s.variable, s.stage) for s in out.steps if s.inside and s.problem}
+        if not failed:
+            return False
+        given = False
+        for stage in dict.fromkeys(st for _, st in failed):
+            for m in attribute(self._corr, _stage_shader(stages, stage), _stage_shader(own, stage), None, stage):
+                if (m.paper, m.stage) in failed:
+                    given = True
+                else:
+                    m.student, m.line, m.how, m.score = None, None, "none", 0.0
+        return given
 
     def _attribute(self, out: ShaderCheck, stages: Stages, name: str, paper, probes, evaluated, label: str) -> None:
         """The steps no variable agrees with, given the student's variable that computes them (``attribute``)
@@ -389,9 +465,16 @@ class Checker:
                 step.ops = tuple(sorted(want[k].ops))
                 values = captured.values[None] if step.stage == "vertex" else captured.values
                 gpu = captured.captured[None] if step.stage == "vertex" else captured.captured
-                verdict = judge(values, gpu, want[k].value, None if step.stage == "vertex" else want[k].reached)
-                step.results.append(ProbeResult(probe.name, hit, verdict, worst_samples(values, want[k].value,
-                                                                                        verdict)))
+                reached = None if step.stage == "vertex" else want[k].reached
+                verdict = judge(values, gpu, want[k].value, reached)
+                if self._carried is None:
+                    step.results.append(ProbeResult(probe.name, hit, verdict, worst_samples(values, want[k].value,
+                                                                                            verdict)))
+                    continue
+                theirs = self._carried.worked[probe.name].of_stage(step.stage).runs(step.variable)[k]
+                given = judge(values, gpu, theirs.value, reached)
+                step.results.append(ProbeResult(probe.name, hit, given, worst_samples(values, theirs.value, given),
+                                                verdict))
         if step.line is None and step.problem is None and self._corr is None:
             step.problem = f"not assigned in {_stage_shader(stages, step.stage).name}"
 
@@ -410,19 +493,63 @@ def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, sh: Shader) ->
     return f"cannot be captured in {shown}: {e.message}"
 
 
-def _step_check(stages: Stages, s: NamedStep, corr) -> StepCheck:
-    """A step to check, under the checked shader's name for it (``correspond``: found by value or name)."""
+def _step_check(stages: Stages, s: NamedStep, corr, carried: bool = False) -> StepCheck:
+    """A step to check, under the checked shader's name for it (``correspond``: found by value or name); with
+    marks `carried` forward, one no variable holds is judged through the steps that read it (``_settle``)."""
     sh = _stage_shader(stages, s.stage)
     match = corr.step(s.variable, s.stage) if corr is not None else None
     if match is None:
         return StepCheck(s.variable, _line_of(sh, s.variable), runs=s.runs, stage=s.stage)
     if match.student is None:
-        if corr.inlined(s.variable, s.stage):    # the output is right: the step is in an expression
-            return StepCheck(s.variable, None, runs=s.runs, stage=s.stage)
+        if carried or corr.inlined(s.variable, s.stage):    # the output is right: the step is in an expression
+            return StepCheck(s.variable, None, runs=s.runs, stage=s.stage, inside=carried)
         return StepCheck(s.variable, None, runs=s.runs, stage=s.stage, student=None,
                          problem=f"no variable of {sh.name} agrees with it, and none has its name")
     return StepCheck(s.variable, match.line, runs=s.runs, stage=s.stage,
                      student=None if match.student == s.variable else match.student)
+
+
+def _settle(out: ShaderCheck, own: Stages) -> None:
+    """Each step no variable holds (marks carried forward): right where every step that reads it in the bundled
+    shader is right given its operands (it is computed inside them), else it fails with them; last first, so a
+    step read by another such step follows it."""
+    for s in reversed(out.steps):
+        if not s.inside:
+            continue
+        names = [t.variable for t in out.steps if t.stage == s.stage]
+        read = set(readers(_stage_shader(own, s.stage), names, s.variable))
+        judged = [t for t in out.steps if t.stage == s.stage and t.variable in read]
+        wrong = [t for t in judged if not t.passed]
+        sh = out.sources.get(s.stage, "the shader")
+        if not read:
+            s.problem = f"no variable of {sh} agrees with it, given its operands, and none has its name"
+        elif wrong:
+            s.problem = (f"no variable of {sh} agrees with it, given its operands, and `{wrong[0].name}`, which "
+                         f"reads it, is wrong")
+        else:
+            s.problem = None
+
+
+def _because(out: ShaderCheck, own: Stages) -> None:
+    """Each step right given its operands whose value is not the paper's: the copy's names for the steps among
+    its operands whose values are off (else for the first failure: the error came through an expression)."""
+    first = out.first_failure
+    for s in out.steps:
+        s.given = ()
+        if not s.passed or s.right or not s.results:
+            continue
+        names = [t.variable for t in out.steps if t.stage == s.stage]
+        wrong = {t.variable for t in out.steps if t.stage == s.stage and (not t.right or (t.inside and t.problem))}
+        found = causes(_stage_shader(own, s.stage), names, s.variable, wrong)
+        shown = {t.variable: t.name for t in out.steps}
+        s.given = tuple(shown[v] for v in found) or ((first.name,) if first is not None else ())
+
+
+def _given_view(corr, carried: Carried):
+    """The correspondence with the paper worked from the student's operands: what a diagnosis sets beside."""
+    view = copy.copy(corr)
+    view.worked = carried.worked
+    return view
 
 
 class Captured(NamedTuple):

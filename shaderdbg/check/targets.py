@@ -41,12 +41,15 @@ class Target:
         against: whose paper (None: `shader`'s own, a bundled name).
         vert: a path to an edited copy of the pair's vertex stage (None: the bundled one).
         map: (paper name, the copy's name) pairs that override the correspondence.
+        marking: "carried" (a step is right when it is right given the copy's own values of its operands) or
+            "strict" (right only when its value is the paper's: an early slip fails every step after it).
     """
 
     shader: str
     against: str | None = None
     vert: str | None = None
     map: tuple = ()     # (paper, student) names given by --map (``correspond``)
+    marking: str = "carried"
 
     @property
     def name(self) -> str:

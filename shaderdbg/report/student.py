@@ -8,7 +8,7 @@ from .data import number
 STAGE = {"vertex": "vert", "fragment": "frag"}
 HOW = {"given": "given (--map)", "name": "by name", "role": "by role", "value": "by value", "legacy": "GL state",
        "expression": "in an expression", "diagnosis": "by diagnosis", "operands": "by its operands",
-       "position": "by position", "none": "not found"}
+       "position": "by position", "carried": "by value, given its operands", "none": "not found"}
 
 
 def vector_text(v) -> str:

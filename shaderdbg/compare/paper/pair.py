@@ -21,7 +21,7 @@ import numpy as np
 from ...errors import UsageError
 from ..approx import Approx
 from .raster import Raster
-from .registry import PAPERS, Inputs, Paper, StageInputs, Steps
+from .registry import PAPERS, Given, Inputs, Paper, StageInputs, Steps
 
 
 @dataclass(frozen=True)
@@ -32,8 +32,11 @@ class PairPaper(Paper):
     vertex: Callable[[Steps], Approx] | None = None
     modes: tuple[tuple[str, str], ...] = ()
 
-    def evaluate(self, inputs) -> Steps:
+    def evaluate(self, inputs, given: Given | None = None) -> Steps:
         """The fragment steps (per pixel), with the vertex steps (per vertex) as ``.vertex``.
+
+        With `given` (``Steps``), each stage hands on its values; the fragment stage receives the vertex
+        outputs handed on, interpolated.
 
         Raises:
             UsageError: inputs without a vertex stage.
@@ -41,7 +44,7 @@ class PairPaper(Paper):
         if not isinstance(inputs, StageInputs):
             raise UsageError(f"the paper of {self.shader} has a vertex stage: work it from an inspection "
                              f"on its mesh (the default scene names it).")
-        vs = Steps(inputs.vertex)
+        vs = Steps(inputs.vertex, given, "vertex")
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             clip = self.vertex(vs)
         if inputs.fragment is None:
@@ -49,9 +52,9 @@ class PairPaper(Paper):
             out.vertex = vs
             return out
         raster = Raster(clip, inputs.indices, inputs.fragment.size)
-        received = {name: raster.interpolate(vs.runs(name)[-1].value, mode) for name, mode in self.modes}
+        received = {name: raster.interpolate(vs.handed[name][-1], mode) for name, mode in self.modes}
         fin = inputs.fragment
-        fs = Steps(Inputs(fin.arrays, fin.textures, fin.size, {**fin.approx, **received}))
+        fs = Steps(Inputs(fin.arrays, fin.textures, fin.size, {**fin.approx, **received}), given)
         fs.reached = raster.reached.copy()
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             self.work(fs)

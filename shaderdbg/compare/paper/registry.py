@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, Optional
 
 import numpy as np
 
@@ -108,6 +108,11 @@ class StageInputs:
         return cls(vertex_inputs(insp.stage), insp.stage.mesh.mesh.indices, fragment)
 
 
+#: a step's value handed on in the student's place: (stage, name, run index from 0, the paper's value) -> the value
+#: later steps are worked from, or None to hand on the paper's own (``Steps(given=…)``)
+Given = Callable[[str, str, int, Approx], Optional[Approx]]
+
+
 @dataclass
 class Step:
     """One named step's value on paper at one run (a step in a loop has one per run).
@@ -131,11 +136,22 @@ class Steps:
     Calling it names a step: the value is recorded (with the operations applied since
     the operands were named) and handed back for the next steps. ``discard_if`` stands
     for a ``discard``: later steps do not run where it certainly happened.
+
+    With `given`, what is handed back is what `given` returns for the step (a student's own
+    value of it, say) where it returns one: each later step is then the paper's operation on
+    those operands, so a step is judged on what came before it in the student's shader.
+
+    Args:
+        inputs: the scene.
+        given: (stage, name, run, paper value) -> the value handed on instead, or None.
+        stage: "fragment", or a pair's "vertex": what `given` is told.
     """
 
-    def __init__(self, inputs: Inputs):
+    def __init__(self, inputs: Inputs, given: Given | None = None, stage: str = "fragment"):
         self.inputs = inputs
+        self.given, self.stage = given, stage
         self.steps: dict[str, list[Step]] = {}
+        self.handed: dict[str, list[Approx]] = {}      # what later steps were worked from, per run
         w, h = inputs.size
         self.reached: np.ndarray | None = None
         self.discarded = np.zeros((h, w), np.int8)
@@ -162,8 +178,14 @@ class Steps:
 
     def __call__(self, name: str, value: Approx) -> Approx:
         reached = None if self.reached is None else self.reached.copy()
-        self.steps.setdefault(name, []).append(Step(name, value, value.ops, reached))
-        return value.with_ops(frozenset())
+        runs = self.steps.setdefault(name, [])
+        runs.append(Step(name, value, value.ops, reached))
+        handed = value.with_ops(frozenset())
+        if self.given is not None:
+            theirs = self.given(self.stage, name, len(runs) - 1, handed)
+            handed = handed if theirs is None else theirs
+        self.handed.setdefault(name, []).append(handed)
+        return handed
 
     def discard_if(self, cond: Cond) -> None:
         """A ``discard`` under `cond`: later steps are SKIPPED where it is certainly true, EITHER where unsure."""
@@ -189,8 +211,13 @@ class Paper:
     family: str
     summary: str
 
-    def evaluate(self, inputs: Inputs) -> Steps:
+    def evaluate(self, inputs: Inputs, given: Given | None = None) -> Steps:
         """Every named step for these inputs.
+
+        Args:
+            inputs: the scene.
+            given: hands later steps another value of a step where it returns one (``Steps``): each step is
+                then worked from those operands.
 
         Raises:
             UsageError: inputs from a vertex stage (this paper holds its inputs: no --vert).
@@ -198,7 +225,7 @@ class Paper:
         if not isinstance(inputs, Inputs):
             raise UsageError(f"the paper of {self.shader} holds its inputs: it has no vertex stage "
                              f"(inspect without --vert).")
-        steps = Steps(inputs)
+        steps = Steps(inputs, given)
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             self.work(steps)
         return steps

@@ -1,0 +1,134 @@
+"""Marks carried forward: each paper step worked from the student's own values of the steps before it.
+
+A step whose value is off only because an earlier step is off is right *given its operands*: the
+paper's operation applied to the student's own operand values gives the student's value. The paper
+is worked once more per probe scene with ``Steps(given=…)`` handing each later step the student's
+value of every step the correspondence found a variable for, so a missing normalize costs the
+normalize step, not every step after it.
+
+    carried = Carried(corr, paper, inputs)       # inputs: probe name -> what the paper was worked from
+    carried.follow()                             # steps no variable agreed with, found by value given operands
+    carried.worked["default"].runs("n_dot_l")    # n_dot_l worked from the student's normal and light_dir
+
+The steps still without a variable are settled after the check (``hidden``): a step computed inside a
+later step's expression is right where every step that reads it is right given its operands.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..compare.approx import Approx
+from ..errors import ShaderDbgError
+from ..pipeline.shader import Shader
+from .attribute import operands
+from .correspond import Correspondence, Match, _width, agrees, candidates
+from .inline import expressions_of, tier
+from .names import similarity
+
+#: Match.how of a step found by its value given the student's operands
+CARRIED = "carried"
+
+
+class Carried:
+    """The paper worked from a student's own operand values, per probe scene.
+
+    Args:
+        corr: the correspondence: its step Matches (filled in by ``follow``), traces and paper.
+        paper: the paper (``compare.paper.Paper``) the correspondence was worked with.
+        inputs: probe name -> the inputs the paper is worked from there (a pair's ``StageInputs``).
+    """
+
+    def __init__(self, corr: Correspondence, paper, inputs: dict):
+        self.corr, self.paper, self.inputs = corr, paper, inputs
+        stages = dict.fromkeys(m.stage for m in corr.steps)
+        self.views = {stage: corr.of_stage(stage) for stage in stages}    # each stage's traces, read once
+        self.worked: dict = {}
+        self.work()
+
+    def work(self) -> None:
+        """Work the paper again in every probe scene, each step from the student's values of the steps before it."""
+        self.worked = {p: self.paper.evaluate(inputs, self._given(p)) for p, inputs in self.inputs.items()}
+
+    def of_stage(self, stage: str) -> dict:
+        """probe name -> that stage's steps worked from the student's operands."""
+        return {p: w.of_stage(stage) for p, w in self.worked.items()}
+
+    def _given(self, probe: str):
+        students = {(m.stage, m.paper): m.student for m in self.corr.steps if m.student}
+        runs = {}
+
+        def given(stage: str, name: str, run: int, value: Approx) -> Approx | None:
+            student = students.get((stage, name))
+            if student is None:
+                return None
+            if (stage, name) not in runs:
+                runs[(stage, name)] = len(self.corr.worked[probe].of_stage(stage).runs(name))
+            hit = run + 1 if runs[(stage, name)] > 1 else None
+            try:
+                values, assigned, gtype = self.views[stage].frames.get(student, probe, hit)
+            except (ShaderDbgError, KeyError):
+                return None
+            if gtype is None or values.shape[-1] != value.components:
+                return None
+            return theirs(value, values, assigned)
+        return given
+
+    def follow(self) -> list[Match]:
+        """Give each step no variable holds the student's variable whose values agree with the paper's step
+        worked from the student's operands (how: "carried"), in the paper's order, working the paper again
+        after each; a variable another step holds is not taken again.
+
+        Returns:
+            The Matches found.
+        """
+        found = []
+        while True:
+            m = self._next()
+            if m is None:
+                return found
+            found.append(m)
+            self.work()
+
+    def _next(self) -> Match | None:
+        taken = {m.student for m in self.corr.rows if m.student}
+        for m in self.corr.steps:
+            if m.student is not None:
+                continue
+            view = self.views[m.stage]
+            if not view.traces:
+                continue
+            trace = next(iter(view.traces.values()))
+            lines, inside = candidates(trace), expressions_of(trace)
+            worked = self.of_stage(m.stage)
+            width = next(iter(worked.values())).runs(m.paper)[-1].value.components
+            order = {n: i for i, n in enumerate(lines)}
+            ranked = sorted((n for n in lines if n not in taken), key=lambda n: (
+                tier(n, inside), 0 if n in inside else -similarity(m.paper, n), order[n]))
+            for name in ranked:
+                if _width(view.frames, name, view.worked) == width and agrees(view.frames, name, m.paper, worked):
+                    m.student, m.line, m.how, m.score = name, lines[name], CARRIED, similarity(m.paper, name)
+                    return m
+        return None
+
+
+def theirs(value: Approx, values: np.ndarray, assigned: np.ndarray) -> Approx:
+    """The student's values (exact: they are what the student's next steps read) where they were assigned, the
+    paper's `value` (with its budget) elsewhere."""
+    shape = values.shape
+    mine = values.astype(np.float64)
+    paper = np.broadcast_to(value.value, shape)
+    mixed = np.where(assigned[..., None], mine, paper)
+    err = np.where(assigned, 0.0, np.broadcast_to(value.err, shape[:-1]))
+    mag = np.where(assigned, np.sqrt(np.sum(mine * mine, axis=-1)), np.broadcast_to(value.mag, shape[:-1]))
+    return Approx(mixed, err, mag)
+
+
+def readers(own: Shader, steps: list[str], step: str) -> list[str]:
+    """The paper steps whose statements in the bundled shader read `step`, in `steps`' order."""
+    return [s for s in steps if s != step and step in operands(own, s, {step})]
+
+
+def causes(own: Shader, steps: list[str], step: str, wrong: set[str]) -> list[str]:
+    """The paper steps among `step`'s operands (its statement in the bundled shader) whose values are wrong."""
+    return [s for s in steps if s in wrong and s in operands(own, step, set(steps))]
