@@ -17,6 +17,13 @@ from .common import console
 STARTUP_S = 60.0
 
 
+#: --marking: which verdict scores a step of a student's shader
+MARKING = click.option("--marking", type=click.Choice(["carried", "strict"]), default="carried", show_default=True,
+                       help="carried: a step is right when it is right given the student's own values of its "
+                            "operands (one slip costs its own step); strict: only when its value is the paper's "
+                            "(an early slip fails every step after it).")
+
+
 def map_options(command):
     """--map PAPER=STUDENT (repeatable) and --map-file F.toml: names the correspondence is told."""
     command = click.option("--map-file", metavar="F.toml", type=click.Path(dir_okay=False),
@@ -32,6 +39,7 @@ def map_options(command):
 @click.option("--rubric", type=click.Path(dir_okay=False), metavar="rubric.toml",
               help="The papers, each submission's files and the points per step (instead of --against).")
 @map_options
+@MARKING
 @click.option("--jobs", "-j", type=click.IntRange(min=1), metavar="N",
               help="Worker processes, one GL context each [default: one per CPU, at most one per submission].")
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON list of rows on stdout instead of the table.")
@@ -44,7 +52,7 @@ def map_options(command):
 @click.option("--timeout", type=click.FloatRange(min=0, min_open=True), metavar="SECONDS",
               help="The most one submission may take [default: the rubric's time_limit, else 60]; one that "
               "crashes or hangs the GL driver fails its own row and the grading goes on.")
-def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit_xml, gradescope, timeout):
+def grade(paths, against, rubric, maps, map_file, marking, jobs, as_json, csv_file, junit_xml, gradescope, timeout):
     """Check every student's shaders against the paper, whatever they name things, and score them.
 
     A submission is a .frag given, each .frag in a folder given, or a
@@ -55,7 +63,10 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
     name or by value, each step judged in every probe scene. One row per
     submission: did it compile, how many of the paper's steps were found
     and how many pass, the first step that diverges with its line and
-    diagnosis, the score. A submission that does not compile, is empty,
+    diagnosis, the score. Marks are carried forward: a step right given
+    the student's own values of its operands scores, so one slip costs its
+    own step (--marking strict: a step scores only where its value is the
+    paper's). A submission that does not compile, is empty,
     binary, not UTF-8 or over 1 MiB costs its row, not the batch, and so does one
     that crashes or hangs the GL driver: submissions are checked in
     worker processes (--jobs), each replaced when lost. --csv,
@@ -69,6 +80,8 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
         shaderdbg grade submissions/ --rubric examples/rubric.toml --jobs 2 --csv grades.csv
 
         shaderdbg grade a.frag b.frag --against diffuse --map u_light_direction=lightDir
+
+        shaderdbg grade examples/lab --against diffuse --marking strict
 
         shaderdbg grade submission/ --rubric rubric.toml --gradescope results/results.json --junit-xml grade.xml
     """
@@ -89,7 +102,7 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
     rows: list = [None] * len(subs)
     with WorkerPool(min(jobs or os.cpu_count() or 1, len(subs)), timeout=limit) as pool, \
             click.progressbar(length=len(subs), label="grading", file=sys.stderr) as bar:
-        for i, row in pool.run(lambda worker, sub: _grade_one(worker, sub, plan, limit), subs):
+        for i, row in pool.run(lambda worker, sub: _grade_one(worker, sub, plan, limit, marking), subs):
             rows[i] = row
             bar.update(1)
     _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, gradescope)
@@ -97,7 +110,7 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
         sys.exit(1)     # the documented code: a check did not hold
 
 
-def _grade_one(worker, sub, plan, limit: float) -> dict:
+def _grade_one(worker, sub, plan, limit: float, marking: str = "carried") -> dict:
     """One submission's row: each rubric part's file picked, looked at, and checked on the worker, within the
     submission's time limit."""
     from ..check.submissions import unfit
@@ -122,7 +135,8 @@ def _grade_one(worker, sub, plan, limit: float) -> dict:
         if why is not None:
             parts.append((str(file) if file else None, grade_row(sub.name, None, why)))
             continue
-        args = {"submission": str(file), "against": part.against, "maps": part.map, "vert": vert and str(vert)}
+        args = {"submission": str(file), "against": part.against, "maps": part.map, "vert": vert and str(vert),
+                "marking": marking}
         try:
             status, row = worker.call("grade", args, timeout=left)
         except WorkerLost as e:

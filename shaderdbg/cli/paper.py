@@ -11,7 +11,7 @@ import click
 
 from ..errors import UsageError
 from .common import console, watchable
-from .grade import map_options
+from .grade import MARKING, map_options
 
 RENDERER = click.option("--renderer", type=click.Choice(["llvmpipe", "softpipe"]),
                         help="Mesa rasterizer (default: what EGL gives; or $SHADERDBG_RENDERER).")
@@ -48,8 +48,9 @@ def _progress_bar():
 @click.option("--precision", metavar="mediump=fp16", help="Capture every step as a phone's 16-bit GPU computes "
               "mediump: the table says which steps move off the paper, and by how much.")
 @map_options
+@MARKING
 @click.option("--json", "as_json", is_flag=True, help="Print JSON on stdout instead of tables.")
-def check(shaders, against, vert, renderer, timings, fail_fast, jobs, precision, maps, map_file, as_json):
+def check(shaders, against, vert, renderer, timings, fail_fast, jobs, precision, maps, map_file, marking, as_json):
     """Check every named step of bundled shaders against its values on paper.
 
     Each step is captured on the GPU in the shader's default scene and its
@@ -60,7 +61,12 @@ def check(shaders, against, vert, renderer, timings, fail_fast, jobs, precision,
     the first step, in source order, that diverges: its line, the probe and
     the pixels (the vertices, in a vertex stage: a pair's vertex steps are
     checked per vertex first, then its fragment steps per pixel, interpolated
-    on paper too). Without NAME, every bundled shader, split over one worker
+    on paper too). A copy's step is also judged as the paper's operation on
+    the copy's own values of its operands: the first failure is the first
+    step wrong given what came before it (the mistake's line), and a later
+    step right given it says so ("right, given your `L`"); --marking strict
+    judges each value against the paper's own chain only. Without NAME, every
+    bundled shader, split over one worker
     process per CPU. Exit 1 when a step fails.
 
     Example:
@@ -72,6 +78,8 @@ def check(shaders, against, vert, renderer, timings, fail_fast, jobs, precision,
         shaderdbg check my_phong.frag --against phong --json
 
         shaderdbg check my_phong.frag --against phong --fail-fast
+
+        shaderdbg check my_phong.frag --against phong --marking strict
 
         shaderdbg check lab.frag --against diffuse --map u_light_direction=lightDir
 
@@ -100,6 +108,7 @@ def check(shaders, against, vert, renderer, timings, fail_fast, jobs, precision,
         from ..check.names import parse_maps
         given = parse_maps(maps, map_file)
         targets = [dataclasses.replace(t, map=given) for t in targets]
+    targets = [dataclasses.replace(t, marking=marking) for t in targets]
     measured = Timings() if timings else None
     jobs = min(jobs or os.cpu_count() or 1, len(targets))
     bar, advance = _progress_bar()

@@ -22,7 +22,8 @@ def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, di
         (scaled to the rubric's total), ``max_score``, ``verdict``, ``first_failure`` (with its ``part``),
         ``error`` (the first part's that could not be checked), ``parts`` (each with its ``first_failure``) and
         ``tests``: per step of every part
-        ``name``, ``part``, ``step``, ``student``, ``line``, ``passed``, ``error`` (the part did not run),
+        ``name``, ``part``, ``step``, ``student``, ``line``, ``passed``, ``given`` (the student's names for the
+        earlier steps whose error a passing step is right given), ``error`` (the part did not run),
         ``points``, ``max_points`` and ``output``.
     """
     several = len(rubric.parts) > 1
@@ -37,7 +38,8 @@ def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, di
             earned += worth if passed else 0
             tests.append({"name": f"{part.name}: {step}" if several else step, "part": part.name, "step": step,
                           "student": t["student"] if t else None, "line": t["line"] if t else None,
-                          "passed": passed, "error": not row["compiled"],
+                          "passed": passed, "given": t.get("given", []) if t and passed else [],
+                          "error": not row["compiled"],
                           "points": _number(worth * scale) if passed else 0, "max_points": _number(worth * scale),
                           "output": (t["output"] if t else None) or f"{step}: {row['error'] or 'not checked'}"})
         if row["error"] and error is None:

@@ -51,7 +51,7 @@ def _step_json(s: StepCheck) -> dict:
     out["worst"] = student.worst_json(s)
     out["verdict"] = "pass" if s.passed else "fail"
     out["probes"] = [{"probe": r.probe, "hit": r.hit, **_verdict_json(r.verdict)} for r in s.results]
-    return out
+    return out | student.carried_json(s)
 
 
 def _failure_json(c: ShaderCheck) -> dict | None:
@@ -194,6 +194,8 @@ def print_check(console, c: ShaderCheck) -> None:
     console.print(keep_whole(table, "variable", "verdict"))
     console.print(Text("error/tolerance: absolute, at the pixel that used most of its budget; verdict: the "
                        "share of the GLSL 4.60 budget used (ULPs in --json)", style="dim"))
+    for line in student.carried_lines(c):
+        console.print(Text(line, style="yellow"))
     if c.correspondence is not None or not c.passed:
         student.print_values(console, c)
     console.print(Text(failure_text(c), style="green" if c.passed else "bold red"))

@@ -43,9 +43,28 @@ def diagnosis_json(c: ShaderCheck) -> dict | None:
             "probe": d.probe, "pixel": list(d.pixel) if d.pixel else None}
 
 
+def given_text(s: StepCheck) -> str | None:
+    """"right, given your `L`": a step right given its operands whose value is off through an earlier error."""
+    if not s.given:
+        return None
+    return "right, given your " + " and ".join(f"`{n}`" for n in s.given)
+
+
+def carried_json(s: StepCheck) -> dict:
+    """A step's marks carried forward: `right` (its value is the paper's own), `given` (the student's names for
+    the earlier steps whose error it is right given; empty where its value is right, or it is wrong)."""
+    return {"right": s.right, "given": list(s.given)}
+
+
+def carried_lines(c: ShaderCheck) -> list[str]:
+    """The steps right only given an earlier error, one sentence each (none under --marking strict)."""
+    return [f"{s.variable}" + (f" (`{s.student}`)" if s.student else "") + f": {given_text(s)} — its value "
+            f"follows from that error; it costs nothing" for s in c.steps if s.given]
+
+
 def student_json(c: ShaderCheck) -> dict:
     """The keys a check of a student's shader adds to its shader entry in ``check --json``."""
-    return {"verdict": "pass" if c.passed else "fail", "mapping": mapping_json(c),
+    return {"verdict": "pass" if c.passed else "fail", "marking": c.marking, "mapping": mapping_json(c),
             "ambiguities": list(c.correspondence.ambiguities) if c.correspondence else [],
             "held": list(c.correspondence.held) if c.correspondence else [],
             "diagnosis": diagnosis_json(c)}
@@ -109,11 +128,13 @@ def diagnosis_text(c: ShaderCheck) -> str | None:
 
 
 def grade_row(submission: str, c: ShaderCheck | None, error: str | None = None) -> dict:
-    """One submission's row: compiled?, steps matched and passed, the first failure and its diagnosis."""
+    """One submission's row: compiled?, steps matched and passed (by the check's marking: given their operands,
+    or strictly), the first failure and its diagnosis; each test says whom a step is right given (`given`)."""
     if c is None:
         return {"submission": submission, "compiled": False, "matched": 0, "passed": 0, "steps": 0,
                 "score": 0, "max_score": 0, "verdict": "fail", "first_failure": None, "error": error,
-                "tests": [{"name": "compiles", "student": None, "line": None, "passed": False, "output": error}]}
+                "tests": [{"name": "compiles", "student": None, "line": None, "passed": False, "given": [],
+                           "output": error}]}
     corr = c.correspondence
     matched = sum(1 for m in corr.steps if m.how != "none") if corr else len(c.steps)    # found in the submission
     passed = sum(s.passed for s in c.steps)
@@ -124,7 +145,7 @@ def grade_row(submission: str, c: ShaderCheck | None, error: str | None = None) 
                  "line": failed.line, "diagnosis": c.diagnosis.text if c.diagnosis else failed.problem,
                  "kind": c.diagnosis.kind if c.diagnosis else None}
     tests = [{"name": s.variable, "student": s.name if s.line else None, "line": s.line, "passed": s.passed,
-              "output": _step_output(c, s)} for s in c.steps]
+              "given": list(s.given), "output": _step_output(c, s)} for s in c.steps]
     return {"submission": submission, "compiled": True, "matched": matched, "passed": passed,
             "steps": len(c.steps), "score": passed, "max_score": len(c.steps),
             "verdict": "pass" if c.passed else "fail", "first_failure": first, "error": error, "tests": tests}
@@ -133,6 +154,8 @@ def grade_row(submission: str, c: ShaderCheck | None, error: str | None = None) 
 def _step_output(c: ShaderCheck, s: StepCheck) -> str:
     """What a grader's test output says of one step: where it was found, and why it fails."""
     where = f"`{s.name}` (line {s.line})" if s.line else "in an expression"
+    if s.passed and s.given:
+        return f"{s.variable}: {where}: {given_text(s)} (its value follows from that error; no points lost)"
     if s.passed:
         return f"{s.variable}: {where}, within its budget in every probe scene"
     if c.diagnosis is not None and c.diagnosis.step == s.variable:

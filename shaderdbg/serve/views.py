@@ -237,14 +237,15 @@ def ping(inspector: Inspector) -> dict:
     return {"pid": os.getpid()}
 
 
-def grade(inspector: Inspector, submission: str, against: str, maps: dict, vert: str | None = None) -> dict:
+def grade(inspector: Inspector, submission: str, against: str, maps: dict, vert: str | None = None,
+          marking: str = "carried") -> dict:
     """One submission's row of ``shaderdbg grade`` (its fragment stage, and its vertex stage where given),
     checked here in the worker: a shader that crashes or hangs the driver costs its own row, never the batch."""
     from ..check.run import Checker  # the check modules load only in a grading worker
     from ..check.targets import Target
     from ..report.student import grade_row
     try:
-        (checked,) = Checker(inspector).run([Target(submission, against, vert, map=maps)])
+        (checked,) = Checker(inspector).run([Target(submission, against, vert, map=maps, marking=marking)])
         return grade_row(submission, checked)
     except CompileError as e:
         return grade_row(submission, None, f"does not compile: {e.message}")
