@@ -113,15 +113,12 @@ class Carried:
 
 
 def theirs(value: Approx, values: np.ndarray, assigned: np.ndarray) -> Approx:
-    """The student's values (exact: they are what the student's next steps read) where they were assigned, the
-    paper's `value` (with its budget) elsewhere."""
+    """The student's values where they were assigned (the paper's `value` elsewhere), with the paper's budget for
+    the step: a compiler may fuse the step into the next (``a*b + c*d`` as one fma), so what the next step reads
+    may differ from the value captured by as much as the step's own rounding."""
     shape = values.shape
-    mine = values.astype(np.float64)
-    paper = np.broadcast_to(value.value, shape)
-    mixed = np.where(assigned[..., None], mine, paper)
-    err = np.where(assigned, 0.0, np.broadcast_to(value.err, shape[:-1]))
-    mag = np.where(assigned, np.sqrt(np.sum(mine * mine, axis=-1)), np.broadcast_to(value.mag, shape[:-1]))
-    return Approx(mixed, err, mag)
+    mixed = np.where(assigned[..., None], values.astype(np.float64), np.broadcast_to(value.value, shape))
+    return Approx(mixed, np.broadcast_to(value.err, shape[:-1]), np.broadcast_to(value.mag, shape[:-1]))
 
 
 def readers(own: Shader, steps: list[str], step: str) -> list[str]:

@@ -342,14 +342,19 @@ class Checker:
         _because(out, own)
 
     def _attribute_hidden(self, out: ShaderCheck, stages: Stages, own: Stages) -> bool:
-        """Give the failing steps that no variable holds the student's variable that computes them
-        (``attribute``, without a diagnosis); the others stay without. Returns whether one was given."""
-        failed = {(s.variable, s.stage) for s in out.steps if s.inside and s.problem}
-        if not failed:
+        """Give the failing steps that no variable holds the student's variable that computes them: the first the
+        diagnosis' variable, the others by ``attribute`` (their operands, their position); the steps that pass
+        stay without. Returns whether one was given."""
+        hidden = [s for s in out.steps if s.inside and s.problem]
+        if not hidden:
             return False
+        failed = {(s.variable, s.stage) for s in hidden}
+        first = hidden[0]
+        diagnosis = diagnose(_Failing(first, out.probes), _given_view(self._corr, self._carried))
         given = False
         for stage in dict.fromkeys(st for _, st in failed):
-            for m in attribute(self._corr, _stage_shader(stages, stage), _stage_shader(own, stage), None, stage):
+            for m in attribute(self._corr, _stage_shader(stages, stage), _stage_shader(own, stage),
+                               diagnosis if first.stage == stage else None, stage):
                 if (m.paper, m.stage) in failed:
                     given = True
                 else:
@@ -501,8 +506,10 @@ def _step_check(stages: Stages, s: NamedStep, corr, carried: bool = False) -> St
     if match is None:
         return StepCheck(s.variable, _line_of(sh, s.variable), runs=s.runs, stage=s.stage)
     if match.student is None:
-        if carried or corr.inlined(s.variable, s.stage):    # the output is right: the step is in an expression
-            return StepCheck(s.variable, None, runs=s.runs, stage=s.stage, inside=carried)
+        if corr.inlined(s.variable, s.stage):    # the output is right: the step is in an expression
+            return StepCheck(s.variable, None, runs=s.runs, stage=s.stage)
+        if carried:         # judged by the steps that read it
+            return StepCheck(s.variable, None, runs=s.runs, stage=s.stage, inside=True)
         return StepCheck(s.variable, None, runs=s.runs, stage=s.stage, student=None,
                          problem=f"no variable of {sh.name} agrees with it, and none has its name")
     return StepCheck(s.variable, match.line, runs=s.runs, stage=s.stage,
@@ -543,6 +550,13 @@ def _because(out: ShaderCheck, own: Stages) -> None:
         found = causes(_stage_shader(own, s.stage), names, s.variable, wrong)
         shown = {t.variable: t.name for t in out.steps}
         s.given = tuple(shown[v] for v in found) or ((first.name,) if first is not None else ())
+
+
+class _Failing(NamedTuple):
+    """What a diagnosis reads of a check: the step to explain and the probe scenes."""
+
+    first_failure: StepCheck
+    probes: list
 
 
 def _given_view(corr, carried: Carried):

@@ -1,4 +1,8 @@
-"""One attribution per paper step, the same in the mapping, the steps, the failure, --json and grade; the JSON's keys."""
+"""One attribution per paper step, the same in the mapping, the steps, the failure, --json and grade; the JSON's keys.
+
+Marked strictly (``--marking strict``): every step after the slip is judged against the paper's own chain and
+fails, each as the student's variable that computes it.
+"""
 
 from __future__ import annotations
 
@@ -29,7 +33,7 @@ EXPECTED = {"normal": ("N", 13, "diagnosis"), "light_dir": ("L", 14, "value"), "
 
 @pytest.fixture(scope="module")
 def doc():
-    (out,) = json.loads(run("check", NO_NORMALIZE, "--against", "diffuse", "--json", code=1).stdout)["shaders"]
+    (out,) = json.loads(run("check", NO_NORMALIZE, "--against", "diffuse", "--marking", "strict", "--json", code=1).stdout)["shaders"]
     return out
 
 
@@ -62,13 +66,13 @@ def test_each_step_is_attributed_once_alike_in_mapping_steps_and_failure(gl, doc
 
 
 def test_the_text_report_and_grade_say_the_same(gl):
-    text = " ".join(run("check", NO_NORMALIZE, "--against", "diffuse", code=1).stdout.split())
+    text = " ".join(run("check", NO_NORMALIZE, "--against", "diffuse", "--marking", "strict", code=1).stdout.split())
     for row in ("normal step N 13 by diagnosis", "n_dot_l step NdotL 15 by name",
                 "diffuse step result 16 by its operands", "n_dot_l (NdotL) 15", "diffuse (result) 16"):
         assert row in text, row
     assert "the first step that diverges is `normal` (`N`) (line 13)" in text
     assert "— missing" not in text and "not found" not in text      # no step left to nobody
-    (row,) = json.loads(run("grade", NO_NORMALIZE, "--against", "diffuse", "--json", code=1).stdout)
+    (row,) = json.loads(run("grade", NO_NORMALIZE, "--against", "diffuse", "--marking", "strict", "--json", code=1).stdout)
     f = row["first_failure"]
     assert (f["step"], f["student"], f["line"]) == ("normal", "N", 13)
     tests = {t["name"]: (t["student"], t["line"]) for t in row["tests"]}
@@ -78,8 +82,8 @@ def test_the_text_report_and_grade_say_the_same(gl):
 def test_of_two_floats_the_one_that_reads_the_operands_is_n_dot_l(gl):
     """`facing = dot(N, N)` runs right after L, where the paper's n_dot_l stands, so position alone cannot
     tell; `shade = max(dot(N, L), 0.0)` reads N and L, the student's normal and light_dir: it is n_dot_l."""
-    (out,) = json.loads(run("check", str(STUDENTS / "diffuse_two_floats.frag"), "--against", "diffuse", "--json",
-                            code=1).stdout)["shaders"]
+    (out,) = json.loads(run("check", str(STUDENTS / "diffuse_two_floats.frag"), "--against", "diffuse",
+                            "--marking", "strict", "--json", code=1).stdout)["shaders"]
     rows = {m["paper"]: (m["student"], m["line"], m["how"]) for m in out["mapping"] if m["kind"] == "step"}
     assert rows["n_dot_l"] == ("shade", 16, "operands")
     assert rows["diffuse"] == ("result", 17, "operands")

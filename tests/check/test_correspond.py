@@ -256,7 +256,9 @@ def test_grade_a_folder_one_row_per_submission(gl, tmp_path):
     assert (good["verdict"], good["matched"], good["passed"], good["steps"], good["first_failure"]) == (
         "pass", 5, 5, 5, None)
     bad = by["diffuse_no_normalize.frag"]
-    assert bad["verdict"] == "fail" and bad["passed"] == 1 and bad["matched"] == 5      # every step found; light_dir right
+    # every step found; marks carried forward: only normal loses its point, the steps after it are right given `N`
+    assert bad["verdict"] == "fail" and bad["passed"] == 4 and bad["matched"] == 5
+    assert [t["given"] for t in bad["tests"]] == [[], [], ["N"], ["NdotL"], ["result"]]
     assert (bad["first_failure"]["step"], bad["first_failure"]["line"]) == ("normal", 13)
     assert "missing normalize()" in bad["first_failure"]["diagnosis"]
     assert bad["first_failure"]["kind"] == "normalize"
@@ -267,14 +269,14 @@ def test_grade_a_folder_one_row_per_submission(gl, tmp_path):
 
 def test_grade_writes_junit_xml_and_gradescope_results(gl, tmp_path):
     """The JUnit XML parses, with a suite per submission and a failure where a step fails; results.json has
-    Gradescope's fields, and its score is the steps passed."""
+    Gradescope's fields, and its score is the steps passed (the steps after the unclamped N·L are right given it)."""
     import xml.etree.ElementTree as ET
     files = [student("diffuse_own_names.frag"), student("diffuse_unclamped.frag")]
     xml, results = tmp_path / "grade.xml", tmp_path / "results.json"
     rows = json.loads(run("grade", *files, "--against", "diffuse", "--json", "--junit-xml", str(xml),
                           "--gradescope", str(results), code=1).stdout)
     root = ET.parse(xml).getroot()
-    assert root.tag == "testsuites" and (root.get("tests"), root.get("failures")) == ("10", "3")
+    assert root.tag == "testsuites" and (root.get("tests"), root.get("failures")) == ("10", "1")
     suites = {Path(s.get("name")).name: s for s in root.findall("testsuite")}
     assert [c.get("name") for c in suites["diffuse_own_names.frag"]] == ["normal", "light_dir", "n_dot_l", "diffuse",
                                                                          "frag_color"]
@@ -282,9 +284,11 @@ def test_grade_writes_junit_xml_and_gradescope_results(gl, tmp_path):
     failures = {c.get("name"): c.find("failure") for c in suites["diffuse_unclamped.frag"]}
     assert failures["normal"] is None and "missing max(…, 0.0)" in failures["n_dot_l"].get("message")
     out = json.loads(results.read_text())
-    assert out["score"] == sum(r["passed"] for r in rows) == 7
+    assert out["score"] == sum(r["passed"] for r in rows) == 9
     assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in out["tests"])
-    assert [t["status"] for t in out["tests"]].count("failed") == 3
+    assert [t["status"] for t in out["tests"]].count("failed") == 1
+    diffuse = next(t for t in out["tests"] if t["name"] == "diffuse_unclamped.frag: diffuse")
+    assert diffuse["score"] == 1 and "right, given your `NdotL`" in diffuse["output"]
     assert next(t for t in out["tests"] if t["name"] == "diffuse_unclamped.frag: n_dot_l")["score"] == 0
 
 

@@ -64,15 +64,16 @@ def test_a_rubric_scores_students_folders_into_csv_junit_and_gradescope(gl, tmp_
     assert not next(t for t in ben["tests"] if t["name"] == "blinn_phong: half_vector")["passed"]
     cat = by["cat"]
     assert not cat["compiled"] and cat["error"] == "blinn_phong: not submitted: no file matching 'blinn*.frag' in cat/"
-    assert cat["score"] == 20    # normal and light_dir of diffuse, 10 each; n_dot_l unclamped
+    # normal and light_dir of diffuse, 10 each; n_dot_l unclamped; diffuse (20) right given the student's n_dot_l
+    assert cat["score"] == 40
     assert cat["parts"][0]["compiled"] and cat["first_failure"]["step"] == "n_dot_l"
 
     with open(out / "grades.csv", newline="") as f:
         table = list(csv.DictReader(f))
     assert [t["submission"] for t in table] == ["ann", "ben", "cat"]
-    assert table[2]["score"] == "20" and table[2]["max_score"] == "100" and table[2]["compiled"] == "no"
-    assert (table[2]["diffuse: normal"], table[2]["diffuse: n_dot_l"], table[2]["blinn_phong: specular"]) == (
-        "10", "0", "0")
+    assert table[2]["score"] == "40" and table[2]["max_score"] == "100" and table[2]["compiled"] == "no"
+    assert (table[2]["diffuse: normal"], table[2]["diffuse: n_dot_l"], table[2]["diffuse: diffuse"],
+            table[2]["blinn_phong: specular"]) == ("10", "0", "20", "0")
     assert "not clamped" in table[1]["first_failure"] or "negation" in table[1]["first_failure"]
 
     root = ET.parse(out / "grade.xml").getroot()
@@ -91,7 +92,8 @@ def test_a_rubric_scores_students_folders_into_csv_junit_and_gradescope(gl, tmp_
     assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in results["tests"])
     assert {t["status"] for t in results["tests"]} == {"passed", "failed"}
     step = next(t for t in results["tests"] if t["name"] == "cat: diffuse: diffuse")
-    assert (step["score"], step["max_score"], step["status"]) == (0, 20, "failed") and step["output"]
+    assert (step["score"], step["max_score"], step["status"]) == (20, 20, "passed")
+    assert "right, given your `NdotL`" in step["output"]
 
     # last, as the parser CI's reporters use reads it (the dev extra installs it; without, the rest has run)
     junitparser = pytest.importorskip("junitparser")
@@ -128,7 +130,8 @@ def test_jobs_give_the_same_rows_in_submission_order(gl, tmp_path):
     rows = json.loads(run_cli("grade", str(folder), "--against", "diffuse", "--jobs", "2", "--json", code=1).stdout)
     assert [Path(r["submission"]).name for r in rows] == ["a_loose.frag", "b_student", "c_loose.frag", "d_student",
                                                           "e_student", "f_crash.frag"]
-    assert [r["score"] for r in rows] == [1, 3, 5, 5, 0, 0] and {r["max_score"] for r in rows} == {5}
+    # marks carried forward: a missing normalize costs normal, a doubled diffuse costs diffuse
+    assert [r["score"] for r in rows] == [4, 4, 5, 5, 0, 0] and {r["max_score"] for r in rows} == {5}
     assert rows[4]["error"].startswith("2 files match '*.frag' (a.frag, b.frag)")    # which is the one? not guessed
     assert "crashed or hung" in rows[5]["error"] or "compile" in rows[5]["error"]   # a driver may reject it instead
     table = list(csv.reader(run_cli("grade", str(folder), "--against", "diffuse", "--jobs", "1", "--csv", "-",

@@ -199,7 +199,10 @@ def test_the_handouts_bump_pair_against_bump_directional_diverges_where_it_light
     assert mapping[("vertex", "u_model")][:2] == ("gl_ModelViewMatrix", "role")
     verdicts = {(s["stage"], s["step"]): s["verdict"] for s in out["steps"]}
     assert verdicts[("vertex", "tangent")] == verdicts[("vertex", "bitangent")] == "pass"
-    assert verdicts[("vertex", "to_light")] == verdicts[("vertex", "v_light_dir")] == "fail"
+    assert verdicts[("vertex", "to_light")] == "fail"
+    # normalized, the point light's vector is right given the student's to_light: it costs nothing more
+    v_light_dir = next(s for s in out["steps"] if (s["stage"], s["step"]) == ("vertex", "v_light_dir"))
+    assert v_light_dir["verdict"] == "pass" and not v_light_dir["right"] and v_light_dir["given"]
     assert "sdbg_" not in json.dumps(out)
     run("inspect", "gl_Position", "--vert", path("legacy/bump_map.vert"), "--mesh", "triangle",
         "--set", "gl_ModelViewMatrix=1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1")     # the field shown is one --set takes
