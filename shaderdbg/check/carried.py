@@ -44,7 +44,6 @@ class Carried:
         stages = dict.fromkeys(m.stage for m in corr.steps)
         self.views = {stage: corr.of_stage(stage) for stage in stages}    # each stage's traces, read once
         self.worked: dict = {}
-        self.work()
 
     def work(self) -> None:
         """Work the paper again in every probe scene, each step from the student's values of the steps before it."""
@@ -83,6 +82,7 @@ class Carried:
             The Matches found.
         """
         found = []
+        self.work()
         while True:
             m = self._next()
             if m is None:

@@ -333,7 +333,6 @@ class Checker:
             if not self._attribute_hidden(out, stages, own):
                 break
             self._carried.follow()
-            self._carried.work()
             self._ticking = False
             try:
                 out.steps = self._check_steps(stages, name, paper, probes, evaluated, steps, label)
