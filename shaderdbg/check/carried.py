@@ -75,41 +75,62 @@ class Carried:
 
     def follow(self) -> list[Match]:
         """Give each step no variable holds the student's variable whose values agree with the paper's step
-        worked from the student's operands (how: "carried"), in the paper's order, working the paper again
-        after each; a variable another step holds is not taken again.
+        worked from the student's operands (how: "carried"), in the paper's order; a variable another step holds
+        is not taken. A variable found agrees with the step within its budget, so the paper is worked again once,
+        after the pass, not after each.
 
         Returns:
             The Matches found.
         """
-        found = []
         self.work()
-        while True:
-            m = self._next()
-            if m is None:
-                return found
-            found.append(m)
-            self.work()
-
-    def _next(self) -> Match | None:
+        found = []
         taken = {m.student for m in self.corr.rows if m.student}
+        seen = {}
         for m in self.corr.steps:
-            if m.student is not None:
-                continue
             view = self.views[m.stage]
-            if not view.traces:
+            if m.student is not None or not view.traces:
                 continue
-            trace = next(iter(view.traces.values()))
-            lines, inside = candidates(trace), expressions_of(trace)
+            if m.stage not in seen:
+                trace = next(iter(view.traces.values()))
+                lines, inside = candidates(trace), expressions_of(trace)
+                widths = {n: _width(view.frames, n, view.worked) for n in lines}
+                seen[m.stage] = lines, inside, widths
+            lines, inside, widths = seen[m.stage]
             worked = self.of_stage(m.stage)
             width = next(iter(worked.values())).runs(m.paper)[-1].value.components
             order = {n: i for i, n in enumerate(lines)}
-            ranked = sorted((n for n in lines if n not in taken), key=lambda n: (
+            ranked = sorted((n for n in lines if n not in taken and widths[n] == width), key=lambda n: (
                 tier(n, inside), 0 if n in inside else -similarity(m.paper, n), order[n]))
-            for name in ranked:
-                if _width(view.frames, name, view.worked) == width and agrees(view.frames, name, m.paper, worked):
-                    m.student, m.line, m.how, m.score = name, lines[name], CARRIED, similarity(m.paper, name)
-                    return m
-        return None
+            name = next((n for n in ranked if agrees(view.frames, n, m.paper, worked)), None)
+            if name is not None:
+                m.student, m.line, m.how, m.score = name, lines[name], CARRIED, similarity(m.paper, name)
+                taken.add(name)
+                found.append(m)
+        if found:
+            self.work()
+        return found
+
+    def failing(self, own: dict[str, Shader]) -> list[Match]:
+        """The steps no variable holds that a step reading them (in the bundled shader `own` of their stage)
+        disagrees with, given the student's operands, or that another such failing step reads, or that no step
+        reads (the output); in the paper's order. A step read only by steps that are right is inside them.
+        """
+        bad: set[tuple[str, str]] = set()
+        for m in reversed(self.corr.steps):
+            if m.student is not None or self.corr.inlined(m.paper, m.stage):
+                continue
+            view, worked = self.views[m.stage], self.of_stage(m.stage)
+            names = [s.paper for s in self.corr.steps if s.stage == m.stage]
+            read = readers(own[m.stage], names, m.paper)
+            if not read:        # the output: nothing vouches for it
+                bad.add((m.paper, m.stage))
+            for r in read:
+                reader = self.corr.step(r, m.stage)
+                if (r, m.stage) in bad or reader.student is not None and not agrees(view.frames, reader.student, r,
+                                                                                     worked):
+                    bad.add((m.paper, m.stage))
+                    break
+        return [m for m in self.corr.steps if (m.paper, m.stage) in bad]
 
 
 def theirs(value: Approx, values: np.ndarray, assigned: np.ndarray) -> Approx:

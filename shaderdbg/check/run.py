@@ -239,7 +239,6 @@ class Checker:
         self._traces: dict = {}      # the target's whole-frame trace per probe scene
         self._corr = None            # a copy's names for the paper's (``correspond``)
         self._carried = None         # the paper worked from the copy's own operands (``carried``)
-        self._ticking = True
         self._last = None            # the last checked shader's stages, paper and probes (``beside``)
 
     def run(self, targets: list) -> list[ShaderCheck]:
@@ -268,8 +267,6 @@ class Checker:
         return target, stages, name, paper, probes, steps, sum(s.runs for s in steps) * len(probes)
 
     def _tick(self, what: str, n: int = 1) -> None:
-        if not self._ticking:       # a step checked again (its operands' variables found since)
-            return
         self._done += n
         if self.progress is not None:
             self.progress(self._done, self._total, what)
@@ -287,7 +284,7 @@ class Checker:
             inputs = ({p.name: paper_inputs(name, p) for p in probes} if stages.vertex is not None else
                       {p: w.inputs for p, w in self._corr.worked.items()})
             self._carried = Carried(self._corr, paper, inputs)
-            self._carried.follow()      # steps right given the student's operands, found by those values
+            self._carry(stages, name, probes)
         kept = self._check_steps(stages, name, paper, probes, evaluated, steps, label)
         sources = {"fragment": _shown(stages.fragment)}
         if stages.vertex is not None:
@@ -295,7 +292,9 @@ class Checker:
         marking = "carried" if self._carried is not None else "strict"
         out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr, marking=marking)
         if self._carried is not None:
-            self._carry(out, stages, name, paper, probes, evaluated, steps, label)
+            own = bundled_stages(name)
+            _settle(out, own)
+            _because(out, own)
         if self._corr is not None and not out.passed:
             judged = self._corr if self._carried is None else _given_view(self._corr, self._carried)
             out.diagnosis = shading_rate(out, self._corr) or diagnose(out, judged)
@@ -323,38 +322,32 @@ class Checker:
             stopped = self.fail_fast and not step.passed
         return kept
 
-    def _carry(self, out: ShaderCheck, stages: Stages, name: str, paper, probes, evaluated, steps, label) -> None:
-        """Marks carried forward: a step no variable holds is settled by the steps that read it; where one of
-        those fails, the step is given the student's variable that computes it (``attribute``: its operands,
-        its position), the paper is worked again from it and every step judged again."""
+    def _carry(self, stages: Stages, name: str, probes) -> None:
+        """Marks carried forward, before the check: the steps right given the student's operands found by those
+        values; a step no variable holds that a step reading it fails given the student's operands is given the
+        student's variable that computes it (the first the diagnosis' variable, the others by ``attribute``: their
+        operands, their position), and the steps after it are looked for again."""
         own = bundled_stages(name)
-        for _ in range(len(steps)):
-            _settle(out, own)
-            if not self._attribute_hidden(out, stages, own):
-                break
+        shaders = {stage: _stage_shader(own, stage) for stage in dict.fromkeys(m.stage for m in self._corr.steps)}
+        for _ in range(3):
             self._carried.follow()
-            self._ticking = False
-            try:
-                out.steps = self._check_steps(stages, name, paper, probes, evaluated, steps, label)
-            finally:
-                self._ticking = True
-        _because(out, own)
+            failing = self._carried.failing(shaders)
+            if not failing or not self._attribute_failing(failing, stages, own, probes):
+                break
+        self._carried.work()
 
-    def _attribute_hidden(self, out: ShaderCheck, stages: Stages, own: Stages) -> bool:
-        """Give the failing steps that no variable holds the student's variable that computes them: the first the
-        diagnosis' variable, the others by ``attribute`` (their operands, their position); the steps that pass
-        stay without. Returns whether one was given."""
-        hidden = [s for s in out.steps if s.inside and s.problem]
-        if not hidden:
-            return False
-        failed = {(s.variable, s.stage) for s in hidden}
-        first = hidden[0]
-        diagnosis = diagnose(_Failing(first, out.probes), _given_view(self._corr, self._carried))
+    def _attribute_failing(self, failing: list, stages: Stages, own: Stages, probes) -> bool:
+        """Give the failing steps without a variable the student's variable that computes them; the others stay
+        without. Returns whether one was given."""
+        first = failing[0]
+        step = StepCheck(first.paper, None, stage=first.stage)
+        diagnosis = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
+        wanted = {(m.paper, m.stage) for m in failing}
         given = False
-        for stage in dict.fromkeys(st for _, st in failed):
+        for stage in dict.fromkeys(m.stage for m in failing):
             for m in attribute(self._corr, _stage_shader(stages, stage), _stage_shader(own, stage),
                                diagnosis if first.stage == stage else None, stage):
-                if (m.paper, m.stage) in failed:
+                if (m.paper, m.stage) in wanted:
                     given = True
                 else:
                     m.student, m.line, m.how, m.score = None, None, "none", 0.0
@@ -516,24 +509,15 @@ def _step_check(stages: Stages, s: NamedStep, corr, carried: bool = False) -> St
 
 
 def _settle(out: ShaderCheck, own: Stages) -> None:
-    """Each step no variable holds (marks carried forward): right where every step that reads it in the bundled
-    shader is right given its operands (it is computed inside them), else it fails with them; last first, so a
-    step read by another such step follows it."""
-    for s in reversed(out.steps):
-        if not s.inside:
-            continue
-        names = [t.variable for t in out.steps if t.stage == s.stage]
-        read = set(readers(_stage_shader(own, s.stage), names, s.variable))
-        judged = [t for t in out.steps if t.stage == s.stage and t.variable in read]
-        wrong = [t for t in judged if not t.passed]
-        sh = out.sources.get(s.stage, "the shader")
-        if not read:
-            s.problem = f"no variable of {sh} agrees with it, given its operands, and none has its name"
-        elif wrong:
-            s.problem = (f"no variable of {sh} agrees with it, given its operands, and `{wrong[0].name}`, which "
-                         f"reads it, is wrong")
-        else:
-            s.problem = None
+    """Each step no variable holds (marks carried forward) is inside the steps that read it in the bundled shader:
+    they are judged, given its paper value, and a slip there costs them (the line of the slip is theirs); one that
+    no step reads fails."""
+    for s in out.steps:
+        if s.inside:
+            names = [t.variable for t in out.steps if t.stage == s.stage]
+            if not readers(_stage_shader(own, s.stage), names, s.variable):
+                s.problem = (f"no variable of {out.sources.get(s.stage, 'the shader')} agrees with it, given its "
+                             f"operands, and none has its name")
 
 
 def _because(out: ShaderCheck, own: Stages) -> None:
