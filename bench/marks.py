@@ -39,6 +39,7 @@ def main() -> int:
                if (args.all or not e["correct"]) and (args.only is None or args.only in e["id"])]
     checker = Checker(Inspector())
     at_line = only_changed = passed = errors = 0
+    matched = {"line": 0, "lost": 0, "count": 0}    # among those whose inputs the correspondence got right
     t0 = time.perf_counter()
     for e in entries:
         target = Target(str(folder / e["file"]), e["against"], e.get("vert") and str(folder / e["vert"]))
@@ -52,6 +53,8 @@ def main() -> int:
             continue
         lost = sorted(s.variable for s in c.steps if not s.passed)
         first = c.first_failure
+        corr = c.correspondence
+        inputs_ok = corr is not None and all(corr.student_of(p) == s for p, s in e.get("inputs", {}).items())
         if e["correct"]:
             passed += c.passed
             ok_line = ok_lost = c.passed
@@ -60,10 +63,15 @@ def main() -> int:
             ok_lost = lost == sorted(e["steps_changed"])
             at_line += ok_line
             only_changed += ok_lost
+            if inputs_ok:
+                matched["count"] += 1
+                matched["line"] += ok_line
+                matched["lost"] += ok_lost
         if args.verbose:
             mark = "ok " if ok_line and ok_lost else "BAD"
             where = f"{first.variable}@{first.line}" if first is not None else "—"
-            print(f"{mark} {e['id']:44} first {where:22} bug {e['bug_lines']} lost {lost} "
+            print(f"{mark} {e['id']:44} {'inputs ok ' if inputs_ok else 'inputs BAD'} first {where:22} "
+                  f"bug {e['bug_lines']} lost {lost} "
                   f"changed {e['steps_changed']}")
     spent = time.perf_counter() - t0
     bugs = sum(not e["correct"] for e in entries)
@@ -71,6 +79,8 @@ def main() -> int:
     print(f"marking {args.marking}: {bugs} one-bug submissions: {at_line} fail first at the bug's line, "
           f"{only_changed} lose only the bug's steps" + (f"; {correct} correct: {passed} pass" if correct else "")
           + f"; {errors} could not be checked; {spent:.1f} s ({spent / max(len(entries), 1):.2f} s each)")
+    print(f"  of the {matched['count']} one-bug submissions whose inputs were all matched right: {matched['line']} "
+          f"fail first at the bug's line, {matched['lost']} lose only the bug's steps")
     return 0
 
 

@@ -324,34 +324,28 @@ class Checker:
 
     def _carry(self, stages: Stages, name: str, probes) -> None:
         """Marks carried forward, before the check: the steps right given the student's operands found by those
-        values; a step no variable holds that a step reading it fails given the student's operands is given the
-        student's variable that computes it (the first the diagnosis' variable, the others by ``attribute``: their
-        operands, their position), and the steps after it are looked for again."""
+        values; then, the first step no variable holds that a step reading it fails (given the student's operands)
+        is given the student's variable that computes it (the diagnosis' variable, else ``attribute``'s: its
+        operands, its position), and the steps after it are looked for again, until none is left to give."""
         own = bundled_stages(name)
         shaders = {stage: _stage_shader(own, stage) for stage in dict.fromkeys(m.stage for m in self._corr.steps)}
-        for _ in range(3):
+        for _ in range(len(self._corr.steps)):
             self._carried.follow()
             failing = self._carried.failing(shaders)
-            if not failing or not self._attribute_failing(failing, stages, own, probes):
+            if not any(self._attribute_one(m, stages, own, probes) for m in failing):
                 break
         self._carried.work()
 
-    def _attribute_failing(self, failing: list, stages: Stages, own: Stages, probes) -> bool:
-        """Give the failing steps without a variable the student's variable that computes them; the others stay
-        without. Returns whether one was given."""
-        first = failing[0]
-        step = StepCheck(first.paper, None, stage=first.stage)
+    def _attribute_one(self, match, stages: Stages, own: Stages, probes) -> bool:
+        """Give one step without a variable the student's variable that computes it; the others stay without.
+        Returns whether it was given one."""
+        step = StepCheck(match.paper, None, stage=match.stage)
         diagnosis = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
-        wanted = {(m.paper, m.stage) for m in failing}
-        given = False
-        for stage in dict.fromkeys(m.stage for m in failing):
-            for m in attribute(self._corr, _stage_shader(stages, stage), _stage_shader(own, stage),
-                               diagnosis if first.stage == stage else None, stage):
-                if (m.paper, m.stage) in wanted:
-                    given = True
-                else:
-                    m.student, m.line, m.how, m.score = None, None, "none", 0.0
-        return given
+        for m in attribute(self._corr, _stage_shader(stages, match.stage), _stage_shader(own, match.stage),
+                           diagnosis, match.stage):
+            if m is not match:
+                m.student, m.line, m.how, m.score = None, None, "none", 0.0
+        return match.student is not None
 
     def _attribute(self, out: ShaderCheck, stages: Stages, name: str, paper, probes, evaluated, label: str) -> None:
         """The steps no variable agrees with, given the student's variable that computes them (``attribute``)

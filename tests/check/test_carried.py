@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -12,6 +13,7 @@ from shaderdbg.compare import paper as papers
 from shaderdbg.compare.approx import exact
 from shaderdbg.scene.spec import resolve
 from tests.conftest import checked_against
+from tests.conftest import run_cli as run
 
 STUDENTS = Path(__file__).parent.parent / "shaders" / "students"
 
@@ -33,44 +35,58 @@ def test_a_paper_step_is_worked_from_the_operands_it_is_handed():
     assert not np.allclose(given.runs("n_dot_l")[-1].value.value, chain.runs("n_dot_l")[-1].value.value)
 
 
-def _blinn(tmp_path, old: str, new: str) -> tuple[str, int]:
-    """blinn_own_names.frag with one slip: the copy's path and the slip's line."""
-    source = (STUDENTS / "blinn_own_names.frag").read_text()
-    assert source.count(old) == 1
-    edited = source.replace(old, new)
-    path = tmp_path / "student.frag"
-    path.write_text(edited)
-    return str(path), next(i + 1 for i, line in enumerate(edited.splitlines()) if new in line)
+# (a hand-written student, the text of its one slip and what it wrote instead — None: the file holds the slip — the
+# paper steps the slip changes)
+SLIPS = {
+    "no_normalize": ("diffuse_no_normalize.frag", "vec3 N = vNormal;", None, ["normal"]),
+    "flipped_light": ("diffuse_flipped.frag", "vec3 L = normalize(lightDir);", None, ["light_dir"]),
+    "flipped_view": ("blinn_own_names.frag", "normalize(eyePos - vPos)", "normalize(vPos - eyePos)", ["view_dir"]),
+    "no_ambient": ("blinn_own_names.frag", "vec3 total = amb + diff + spec;", "vec3 total = diff + spec;",
+                   ["color"]),
+    "kd_in_specular": ("blinn_own_names.frag", "sp * lightColor * Ks", "sp * lightColor * Kd", ["specular"]),
+}
+AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
+           "blinn_own_names.frag": "blinn_phong"}
 
 
-# (the student's slip in blinn_own_names.frag: what it wrote, what it wrote instead; the paper steps it changes)
-SLIPS = [
-    ("vec3 N = normalize(vNormal);", "vec3 N = vNormal;", ["normal"]),                      # missing normalize
-    ("normalize(lightPos - vPos)", "normalize(vPos - lightPos)", ["light_dir"]),           # flipped light
-    ("normalize(eyePos - vPos)", "normalize(vPos - eyePos)", ["view_dir"]),                # flipped view
-    ("vec3 total = amb + diff + spec;", "vec3 total = diff + spec;", ["color"]),            # ambient left out
-    ("sp * lightColor * Ks", "sp * lightColor * Kd", ["specular"]),                        # diffuse colour in specular
-]
+@pytest.fixture(scope="module")
+def slips(tmp_path_factory) -> dict[str, tuple[dict, int, list[str]]]:
+    """Each slip checked (one check per paper, every copy in it): its entry, the slip's line, the steps changed."""
+    folder = tmp_path_factory.mktemp("slips")
+    paths, lines = {}, {}
+    for name, (file, old, new, _) in SLIPS.items():
+        source = (STUDENTS / file).read_text()
+        assert source.count(old) == 1, name
+        edited = source if new is None else source.replace(old, new)
+        path = folder / f"{name}.frag"
+        path.write_text(edited)
+        paths.setdefault(AGAINST[file], []).append(str(path))
+        lines[str(path)] = next(i + 1 for i, text in enumerate(edited.splitlines()) if (new or old) in text)
+    found = {}
+    for against, files in paths.items():
+        out = json.loads(run("check", *files, "--against", against, "--jobs", "1", "--json", code=1).stdout)
+        found.update({c["shader"]: c for c in out["shaders"]})
+    return {name: (found[str(folder / f"{name}.frag")], lines[str(folder / f"{name}.frag")], SLIPS[name][3])
+            for name in SLIPS}
 
 
-@pytest.mark.parametrize("old, new, changed", SLIPS, ids=["no_normalize", "flipped_light", "flipped_view",
-                                                          "no_ambient", "kd_in_specular"])
-def test_one_slip_fails_first_at_its_line_and_costs_only_its_steps(gl, tmp_path, old, new, changed):
-    path, line = _blinn(tmp_path, old, new)
-    out = checked_against([path], "blinn_phong", code=1)
+@pytest.mark.parametrize("name", list(SLIPS))
+def test_one_slip_fails_first_at_its_line_and_costs_only_its_steps(gl, slips, name):
+    out, line, changed = slips[name]
     assert out["marking"] == "carried"
     assert (out["first_failure"]["step"], out["first_failure"]["line"]) == (changed[0], line)
     assert [s["step"] for s in out["steps"] if s["verdict"] == "fail"] == changed
     after = [s for s in out["steps"] if s["verdict"] == "pass" and not s["right"]]
     assert after, "no step after the slip inherits its error"
-    for s in after:     # right only given the slip: said, and naming the student's variables
+    for s in after:     # right only given the slip: said, naming the student's variables
         assert s["given"] and all(isinstance(n, str) for n in s["given"])
 
 
-def test_strict_marking_fails_every_step_after_the_slip(gl, tmp_path):
-    path, line = _blinn(tmp_path, *SLIPS[1][:2])
-    out = checked_against([path], "blinn_phong", "--marking", "strict", code=1)
-    assert out["marking"] == "strict" and out["first_failure"]["line"] == line
-    failed = [s["step"] for s in out["steps"] if s["verdict"] == "fail"]
-    assert {"light_dir", "n_dot_l", "half_vector", "diffuse", "color", "frag_color"} <= set(failed)
+def test_strict_marking_fails_every_step_after_the_slip(gl):
+    """--marking strict judges each value against the paper's own chain: the flipped light fails every step after it."""
+    out = checked_against([str(STUDENTS / "diffuse_flipped.frag")], "diffuse", "--marking", "strict", code=1)
+    assert out["marking"] == "strict" and (out["first_failure"]["step"], out["first_failure"]["line"]) == (
+        "light_dir", 14)
+    assert [s["step"] for s in out["steps"] if s["verdict"] == "fail"] == ["light_dir", "n_dot_l", "diffuse",
+                                                                         "frag_color"]
     assert all(not s["given"] for s in out["steps"])
