@@ -144,7 +144,7 @@ class ShaderCheck:
     sources: dict = field(default_factory=dict)
     correspondence: object = None   # a copy's names for the paper's (``correspond.Correspondence``)
     diagnosis: object = None        # what the first failure looks like (``diagnose.Diagnosis``)
-    marking: str = "strict"         # "carried": steps judged given the copy's own operands (``Target.marking``)
+    marking: str = "carried"        # "carried": a copy's steps judged given its own operands; "strict" (``Target``)
 
     @property
     def passed(self) -> bool:
@@ -289,8 +289,7 @@ class Checker:
         sources = {"fragment": _shown(stages.fragment)}
         if stages.vertex is not None:
             sources["vertex"] = _shown(stages.vertex)
-        marking = "carried" if self._carried is not None else "strict"
-        out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr, marking=marking)
+        out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr, marking=target.marking)
         if self._carried is not None:
             own = bundled_stages(name)
             _settle(out, own)
@@ -302,8 +301,9 @@ class Checker:
                 self._attribute(out, stages, name, paper, probes, evaluated, label)
         if self._corr is not None:
             self._corr.forget()     # checked: a report (or a worker's reply) is light
+        given = None if self._carried is None else self._carried.worked
         self._carried = None
-        self._last = (stages, name, paper, {p.name: p for p in probes}, evaluated)
+        self._last = (stages, name, paper, {p.name: p for p in probes}, evaluated, given)
         return out
 
     def _check_steps(self, stages: Stages, name: str, paper, probes, evaluated, steps: list[NamedStep],
@@ -362,10 +362,12 @@ class Checker:
 
     def beside(self, step: StepCheck, probe: str, hit: int | None = None) -> tuple[Captured, papers.Step]:
         """The last checked shader's values of `step` in probe scene `probe` (run `hit` of a loop) and the
-        paper's step there: the arrays its verdict judged (``serve``'s GPU beside the paper)."""
-        stages, name, paper, probes, evaluated = self._last
+        paper's step there: the arrays its verdict judged, worked from the copy's operands where marks were
+        carried forward (``serve``'s GPU beside the paper)."""
+        stages, name, paper, probes, evaluated, given = self._last
         captured = self._capture(stages, step, probes[probe], hit)
-        worked = self._paper(name, paper, probes[probe], stages, captured.source, evaluated)
+        worked = given[probe] if given is not None else self._paper(name, paper, probes[probe], stages,
+                                                                     captured.source, evaluated)
         return captured, worked.of_stage(step.stage).runs(step.variable)[(hit or 1) - 1]
 
     def _correspond(self, target: Target, stages: Stages, name: str, probes, evaluated) -> None:
