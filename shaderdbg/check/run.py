@@ -337,15 +337,23 @@ class Checker:
         self._carried.work()
 
     def _attribute_one(self, match, stages: Stages, own: Stages, probes) -> bool:
-        """Give one step without a variable the student's variable that computes it; the others stay without.
-        Returns whether it was given one."""
+        """Give one step without a variable the student's variable that computes it — the one that reads its
+        operands, else the diagnosis' variable, else the one where it stands (``attribute``); the other steps stay
+        without. Returns whether it was given one."""
+        self._attribute_as(match, stages, own, None)
+        if match.how == "operands":
+            return True
+        match.student, match.line, match.how, match.score = None, None, "none", 0.0
         step = StepCheck(match.paper, None, stage=match.stage)
         diagnosis = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
+        self._attribute_as(match, stages, own, diagnosis)
+        return match.student is not None
+
+    def _attribute_as(self, match, stages: Stages, own: Stages, diagnosis) -> None:
         for m in attribute(self._corr, _stage_shader(stages, match.stage), _stage_shader(own, match.stage),
                            diagnosis, match.stage):
             if m is not match:
                 m.student, m.line, m.how, m.score = None, None, "none", 0.0
-        return match.student is not None
 
     def _attribute(self, out: ShaderCheck, stages: Stages, name: str, paper, probes, evaluated, label: str) -> None:
         """The steps no variable agrees with, given the student's variable that computes them (``attribute``)
