@@ -44,6 +44,8 @@ from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs, p
 __all__ = ["Checker", "ShaderCheck", "StepCheck", "ProbeResult", "Timings", "Target", "ProbeScene", "NamedStep",
            "named_steps", "probe_scenes", "paper_name", "bundled_with_papers"]
 
+#: diagnoses that name no slip of the step itself: its variable is taken after the one that reads its operands
+WEAK = ("other_step", "nearest")
 #: progress callback: (done, total, what is being checked)
 Progress = Callable[[int, int, str], None]
 
@@ -337,15 +339,20 @@ class Checker:
         self._carried.work()
 
     def _attribute_one(self, match, stages: Stages, own: Stages, probes) -> bool:
-        """Give one step without a variable the student's variable that computes it — the one that reads its
-        operands, else the diagnosis' variable, else the one where it stands (``attribute``); the other steps stay
-        without. Returns whether it was given one."""
+        """Give one step without a variable the student's variable that computes it — the diagnosis' variable where
+        it names a slip of this step (a missing normalize, a flipped sign…), else the one that reads its operands,
+        else the diagnosis' (another step's value, the nearest), else the one where it stands (``attribute``); the
+        other steps stay without. Returns whether it was given one."""
+        step = StepCheck(match.paper, None, stage=match.stage)
+        diagnosis = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
+        if diagnosis is not None and diagnosis.kind not in WEAK:
+            self._attribute_as(match, stages, own, diagnosis)
+            if match.student is not None:
+                return True
         self._attribute_as(match, stages, own, None)
         if match.how == "operands":
             return True
         match.student, match.line, match.how, match.score = None, None, "none", 0.0
-        step = StepCheck(match.paper, None, stage=match.stage)
-        diagnosis = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
         self._attribute_as(match, stages, own, diagnosis)
         return match.student is not None
 
