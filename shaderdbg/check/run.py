@@ -521,14 +521,20 @@ def _step_check(stages: Stages, s: NamedStep, corr, carried: bool = False) -> St
 
 def _settle(out: ShaderCheck, own: Stages) -> None:
     """Each step no variable holds (marks carried forward) is inside the steps that read it in the bundled shader:
-    they are judged, given its paper value, and a slip there costs them (the line of the slip is theirs); one that
-    no step reads fails."""
-    for s in out.steps:
-        if s.inside:
-            names = [t.variable for t in out.steps if t.stage == s.stage]
-            if not readers(_stage_shader(own, s.stage), names, s.variable):
-                s.problem = (f"no variable of {out.sources.get(s.stage, 'the shader')} agrees with it, given its "
-                             f"operands, and none has its name")
+    they are judged, given its paper value, and a slip there costs them (the line of the slip is theirs). One that
+    no step reads fails, and so does one that such a failing step reads (last first: nothing computes them)."""
+    failed: set[tuple[str, str]] = set()
+    for s in reversed(out.steps):
+        if not s.inside:
+            continue
+        names = [t.variable for t in out.steps if t.stage == s.stage]
+        read = readers(_stage_shader(own, s.stage), names, s.variable)
+        orphan = next((r for r in read if (r, s.stage) in failed), None)
+        if not read or orphan:
+            failed.add((s.variable, s.stage))
+            s.problem = (f"no variable of {out.sources.get(s.stage, 'the shader')} agrees with it, given its "
+                         f"operands, and " + (f"`{orphan}`, which reads it, has none either" if orphan else
+                                              "none has its name"))
 
 
 def _because(out: ShaderCheck, own: Stages) -> None:
