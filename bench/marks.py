@@ -4,6 +4,7 @@ and are points lost only at the steps the bug changes?
     python bench/marks.py /work/class                      # carried forward (the default marking)
     python bench/marks.py /work/class --marking strict     # today's chain: every step after the slip fails
     python bench/marks.py /work/class --all -v             # the correct submissions too, one line each
+    python bench/marks.py /work/class --correct            # the correct ones only: how many pass
 
 The class folder holds ``manifest.json``: a list of submissions, each with ``file`` (and ``vert``), ``against``,
 ``correct``, ``bug_lines`` (the lines the bug is on) and ``steps_changed`` (the paper steps it changes).
@@ -25,6 +26,7 @@ def main() -> int:
     ap.add_argument("folder", help="the class folder (with manifest.json)")
     ap.add_argument("--marking", default="carried", choices=["carried", "strict"])
     ap.add_argument("--all", action="store_true", help="the correct submissions too")
+    ap.add_argument("--correct", action="store_true", help="the correct submissions only")
     ap.add_argument("--only", help="the submissions whose id contains this")
     ap.add_argument("-v", "--verbose", action="store_true", help="one line per submission")
     args = ap.parse_args()
@@ -36,7 +38,7 @@ def main() -> int:
 
     folder = Path(args.folder)
     entries = [e for e in json.loads((folder / "manifest.json").read_text())
-               if (args.all or not e["correct"]) and (args.only is None or args.only in e["id"])]
+               if (args.all or e["correct"] == args.correct) and (args.only is None or args.only in e["id"])]
     checker = Checker(Inspector())
     at_line = only_changed = passed = errors = 0
     matched = {"line": 0, "lost": 0, "count": 0}    # among those whose inputs the correspondence got right
