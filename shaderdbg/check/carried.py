@@ -10,8 +10,9 @@ normalize step, not every step after it.
     carried.follow()                             # steps no variable agreed with, found by value given operands
     carried.worked["default"].runs("n_dot_l")    # n_dot_l worked from the student's normal and light_dir
 
-The steps still without a variable are settled after the check (``hidden``): a step computed inside a
-later step's expression is right where every step that reads it is right given its operands.
+A step still without a variable whose reader fails given its operands is given the variable that computes it
+(``failing``, then ``check.run``'s attribution) and the steps after it are looked for again; one that stays
+without is inside the steps that read it, and a slip there costs them.
 """
 
 from __future__ import annotations
