@@ -69,4 +69,5 @@ nav:
       - serve-requests.md
       - determinism.md
       - assignments-and-scopes.md
+      - marking.md
       - development.md

@@ -3,12 +3,16 @@
 For every named step of the paper, in the order of the checked sources (a pair's vertex
 stage first, per vertex; then the fragment stage, per pixel), the step is captured on the
 GPU in every probe scene (``checkscene``; once per run for a step in a loop) and judged
-against the paper's value and budget (``compare.judge``).
+against the paper's value and budget (``compare.judge``). A copy's steps are judged twice (``carried``): against
+the paper's own chain ("is the value right?") and as the paper's operation on the copy's own values of the
+step's operands ("is the step right, given what came before?"); the marking (``Target.marking``) says which
+verdict counts: "carried" (the default) the second, so one slip costs its own step, "strict" the first.
 """
 
 from __future__ import annotations
 
 import contextlib
+import copy
 import difflib
 import functools
 import re
@@ -28,6 +32,7 @@ from ..pipeline.shader import Shader, load
 from ..render import tracing
 from ..scene.spec import resolve
 from .attribute import attribute
+from .carried import Carried, causes, readers
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
 from .inline import expressions_of
@@ -39,6 +44,8 @@ from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs, p
 __all__ = ["Checker", "ShaderCheck", "StepCheck", "ProbeResult", "Timings", "Target", "ProbeScene", "NamedStep",
            "named_steps", "probe_scenes", "paper_name", "bundled_with_papers"]
 
+#: diagnoses that name no slip of the step itself: its variable is taken after the one that reads its operands
+WEAK = ("other_step", "nearest")
 #: progress callback: (done, total, what is being checked)
 Progress = Callable[[int, int, str], None]
 
@@ -57,8 +64,9 @@ class ProbeResult:
 
     probe: str
     hit: int | None
-    verdict: Verdict
+    verdict: Verdict                                 # the verdict that marks
     samples: list = field(default_factory=list)     # [(x, y, GPU value, paper value)] at the worst pixels
+    value: Verdict | None = None    # against the paper's own chain, where `verdict` judged the step given its operands
 
 
 @dataclass
@@ -73,6 +81,9 @@ class StepCheck:
         runs: how many times it runs per fragment (more than 1 in a loop).
         results: per probe scene and run.
         problem: why it could not be checked (missing from the source…), else None.
+        inside: no variable holds it (marks carried forward): it is judged through the steps that read it.
+        given: where it is right given its operands but its value is not the paper's: the copy's names for the
+            earlier steps whose values are off ("right, given your `L`").
     """
 
     variable: str
@@ -84,6 +95,8 @@ class StepCheck:
     problem: str | None = None
     stage: str = "fragment"    # "vertex": judged per vertex (a verdict's pixels are (vertex, 0))
     student: str | None = None  # the checked shader's name for it, where that is another (``correspond``)
+    inside: bool = False
+    given: tuple[str, ...] = ()
 
     @property
     def name(self) -> str:
@@ -92,7 +105,13 @@ class StepCheck:
 
     @property
     def passed(self) -> bool:
+        """Right by the marking: given its operands (carried forward), or its value (strict)."""
         return self.problem is None and all(r.verdict.passed for r in self.results)
+
+    @property
+    def right(self) -> bool:
+        """Its value is the paper's own (whatever the marking)."""
+        return self.problem is None and all((r.value or r.verdict).passed for r in self.results)
 
     @property
     def first_failure(self) -> ProbeResult | None:
@@ -127,6 +146,7 @@ class ShaderCheck:
     sources: dict = field(default_factory=dict)
     correspondence: object = None   # a copy's names for the paper's (``correspond.Correspondence``)
     diagnosis: object = None        # what the first failure looks like (``diagnose.Diagnosis``)
+    marking: str = "carried"        # "carried": a copy's steps judged given its own operands; "strict" (``Target``)
 
     @property
     def passed(self) -> bool:
@@ -134,8 +154,11 @@ class ShaderCheck:
 
     @property
     def first_failure(self) -> StepCheck | None:
-        """The first step in source order that diverges from the paper."""
-        return next((s for s in self.steps if not s.passed), None)
+        """The first step in the order the shader runs them that diverges from the paper (marks carried forward:
+        the first wrong given its own operands, the mistake's line; a step no variable holds only where no
+        variable's step fails)."""
+        failing = [s for s in self.steps if not s.passed]
+        return next((s for s in failing if not s.inside), failing[0] if failing else None)
 
 
 @dataclass
@@ -217,6 +240,7 @@ class Checker:
         self._renderer = ""
         self._traces: dict = {}      # the target's whole-frame trace per probe scene
         self._corr = None            # a copy's names for the paper's (``correspond``)
+        self._carried = None         # the paper worked from the copy's own operands (``carried``)
         self._last = None            # the last checked shader's stages, paper and probes (``beside``)
 
     def run(self, targets: list) -> list[ShaderCheck]:
@@ -252,15 +276,45 @@ class Checker:
     def _check(self, target: Target, stages: Stages, name: str, paper, probes, steps) -> ShaderCheck:
         label = target.label
         evaluated: dict[str, papers.Steps] = {}     # the paper, once per probe scene
-        self._traces, self._corr = {}, None
+        self._traces, self._corr, self._carried = {}, None, None
         if target.shader != name and stages.vertex is None:
             self._correspond(target, stages, name, probes, evaluated)
         elif student_pair(target, stages, self.inspector.renderer):
             self._correspond_pair(target, stages, name, probes, evaluated)
+        self._renderer = ""
+        if self._corr is not None and target.marking == "carried":
+            inputs = ({p.name: paper_inputs(name, p) for p in probes} if stages.vertex is not None else
+                      {p: w.inputs for p, w in self._corr.worked.items()})
+            self._carried = Carried(self._corr, paper, inputs)
+            self._carry(stages, name, probes)
+        kept = self._check_steps(stages, name, paper, probes, evaluated, steps, label)
+        sources = {"fragment": _shown(stages.fragment)}
+        if stages.vertex is not None:
+            sources["vertex"] = _shown(stages.vertex)
+        out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr, marking=target.marking)
+        if self._carried is not None:
+            own = bundled_stages(name)
+            _settle(out, own)
+            _because(out, own)
+        if self._corr is not None and not out.passed:
+            judged = self._corr if self._carried is None else _given_view(self._corr, self._carried)
+            out.diagnosis = shading_rate(out, self._corr) or diagnose(out, judged)
+            if self._carried is None:
+                self._attribute(out, stages, name, paper, probes, evaluated, label)
+        if self._corr is not None:
+            self._corr.forget()     # checked: a report (or a worker's reply) is light
+        given = None if self._carried is None else self._carried.worked
+        self._carried = None
+        self._last = (stages, name, paper, {p.name: p for p in probes}, evaluated, given)
+        return out
+
+    def _check_steps(self, stages: Stages, name: str, paper, probes, evaluated, steps: list[NamedStep],
+                     label: str) -> list[StepCheck]:
+        """The steps checked in the order the copy runs them (up to the first failure, with fail_fast)."""
         if self._corr is not None:
             steps = sorted(steps, key=student_order(self._corr))
-        results = [_step_check(stages, s, self._corr) for s in steps]
-        self._renderer, stopped, kept = "", False, []
+        results = [_step_check(stages, s, self._corr, self._carried is not None) for s in steps]
+        stopped, kept = False, []
         for step in results:
             if stopped:
                 self._tick(f"{label}: stopped at the first failure", step.runs * len(probes))
@@ -268,17 +322,45 @@ class Checker:
             self._check_step(stages, name, paper, probes, evaluated, step, label)
             kept.append(step)
             stopped = self.fail_fast and not step.passed
-        sources = {"fragment": _shown(stages.fragment)}
-        if stages.vertex is not None:
-            sources["vertex"] = _shown(stages.vertex)
-        out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr)
-        if self._corr is not None and not out.passed:
-            out.diagnosis = shading_rate(out, self._corr) or diagnose(out, self._corr)
-            self._attribute(out, stages, name, paper, probes, evaluated, label)
-        if self._corr is not None:
-            self._corr.forget()     # checked: a report (or a worker's reply) is light
-        self._last = (stages, name, paper, {p.name: p for p in probes}, evaluated)
-        return out
+        return kept
+
+    def _carry(self, stages: Stages, name: str, probes) -> None:
+        """Marks carried forward, before the check: the steps right given the student's operands found by those
+        values; then, the first step no variable holds that a step reading it fails (given the student's operands)
+        is given the student's variable that computes it (the diagnosis' variable, else ``attribute``'s: its
+        operands, its position), and the steps after it are looked for again, until none is left to give."""
+        own = bundled_stages(name)
+        shaders = {stage: _stage_shader(own, stage) for stage in dict.fromkeys(m.stage for m in self._corr.steps)}
+        for _ in range(len(self._corr.steps)):
+            self._carried.follow()
+            failing = self._carried.failing(shaders)
+            if not any(self._attribute_one(m, stages, own, probes) for m in failing):
+                break
+        self._carried.work()
+
+    def _attribute_one(self, match, stages: Stages, own: Stages, probes) -> bool:
+        """Give one step without a variable the student's variable that computes it — the diagnosis' variable where
+        it names a slip of this step (a missing normalize, a flipped sign…), else the one that reads its operands,
+        else the diagnosis' (another step's value, the nearest), else the one where it stands (``attribute``); the
+        other steps stay without. Returns whether it was given one."""
+        step = StepCheck(match.paper, None, stage=match.stage)
+        diagnosis = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
+        if diagnosis is not None and diagnosis.kind not in WEAK:
+            self._attribute_as(match, stages, own, diagnosis)
+            if match.student is not None:
+                return True
+        self._attribute_as(match, stages, own, None)
+        if match.how == "operands":
+            return True
+        match.student, match.line, match.how, match.score = None, None, "none", 0.0
+        self._attribute_as(match, stages, own, diagnosis)
+        return match.student is not None
+
+    def _attribute_as(self, match, stages: Stages, own: Stages, diagnosis) -> None:
+        for m in attribute(self._corr, _stage_shader(stages, match.stage), _stage_shader(own, match.stage),
+                           diagnosis, match.stage):
+            if m is not match:
+                m.student, m.line, m.how, m.score = None, None, "none", 0.0
 
     def _attribute(self, out: ShaderCheck, stages: Stages, name: str, paper, probes, evaluated, label: str) -> None:
         """The steps no variable agrees with, given the student's variable that computes them (``attribute``)
@@ -295,10 +377,12 @@ class Checker:
 
     def beside(self, step: StepCheck, probe: str, hit: int | None = None) -> tuple[Captured, papers.Step]:
         """The last checked shader's values of `step` in probe scene `probe` (run `hit` of a loop) and the
-        paper's step there: the arrays its verdict judged (``serve``'s GPU beside the paper)."""
-        stages, name, paper, probes, evaluated = self._last
+        paper's step there: the arrays its verdict judged, worked from the copy's operands where marks were
+        carried forward (``serve``'s GPU beside the paper)."""
+        stages, name, paper, probes, evaluated, given = self._last
         captured = self._capture(stages, step, probes[probe], hit)
-        worked = self._paper(name, paper, probes[probe], stages, captured.source, evaluated)
+        worked = given[probe] if given is not None else self._paper(name, paper, probes[probe], stages,
+                                                                     captured.source, evaluated)
         return captured, worked.of_stage(step.stage).runs(step.variable)[(hit or 1) - 1]
 
     def _correspond(self, target: Target, stages: Stages, name: str, probes, evaluated) -> None:
@@ -389,9 +473,16 @@ class Checker:
                 step.ops = tuple(sorted(want[k].ops))
                 values = captured.values[None] if step.stage == "vertex" else captured.values
                 gpu = captured.captured[None] if step.stage == "vertex" else captured.captured
-                verdict = judge(values, gpu, want[k].value, None if step.stage == "vertex" else want[k].reached)
-                step.results.append(ProbeResult(probe.name, hit, verdict, worst_samples(values, want[k].value,
-                                                                                        verdict)))
+                reached = None if step.stage == "vertex" else want[k].reached
+                verdict = judge(values, gpu, want[k].value, reached)
+                if self._carried is None:
+                    step.results.append(ProbeResult(probe.name, hit, verdict, worst_samples(values, want[k].value,
+                                                                                            verdict)))
+                    continue
+                theirs = self._carried.worked[probe.name].of_stage(step.stage).runs(step.variable)[k]
+                given = judge(values, gpu, theirs.value, reached)
+                step.results.append(ProbeResult(probe.name, hit, given, worst_samples(values, theirs.value, given),
+                                                verdict))
         if step.line is None and step.problem is None and self._corr is None:
             step.problem = f"not assigned in {_stage_shader(stages, step.stage).name}"
 
@@ -410,8 +501,9 @@ def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, sh: Shader) ->
     return f"cannot be captured in {shown}: {e.message}"
 
 
-def _step_check(stages: Stages, s: NamedStep, corr) -> StepCheck:
-    """A step to check, under the checked shader's name for it (``correspond``: found by value or name)."""
+def _step_check(stages: Stages, s: NamedStep, corr, carried: bool = False) -> StepCheck:
+    """A step to check, under the checked shader's name for it (``correspond``: found by value or name); with
+    marks `carried` forward, one no variable holds is judged through the steps that read it (``_settle``)."""
     sh = _stage_shader(stages, s.stage)
     match = corr.step(s.variable, s.stage) if corr is not None else None
     if match is None:
@@ -419,10 +511,59 @@ def _step_check(stages: Stages, s: NamedStep, corr) -> StepCheck:
     if match.student is None:
         if corr.inlined(s.variable, s.stage):    # the output is right: the step is in an expression
             return StepCheck(s.variable, None, runs=s.runs, stage=s.stage)
+        if carried:         # judged by the steps that read it
+            return StepCheck(s.variable, None, runs=s.runs, stage=s.stage, inside=True)
         return StepCheck(s.variable, None, runs=s.runs, stage=s.stage, student=None,
                          problem=f"no variable of {sh.name} agrees with it, and none has its name")
     return StepCheck(s.variable, match.line, runs=s.runs, stage=s.stage,
                      student=None if match.student == s.variable else match.student)
+
+
+def _settle(out: ShaderCheck, own: Stages) -> None:
+    """Each step no variable holds (marks carried forward) is inside the steps that read it in the bundled shader:
+    they are judged, given its paper value, and a slip there costs them (the line of the slip is theirs). One that
+    no step reads fails, and so does one that such a failing step reads (last first: nothing computes them)."""
+    failed: set[tuple[str, str]] = set()
+    for s in reversed(out.steps):
+        if not s.inside:
+            continue
+        names = [t.variable for t in out.steps if t.stage == s.stage]
+        read = readers(_stage_shader(own, s.stage), names, s.variable)
+        orphan = next((r for r in read if (r, s.stage) in failed), None)
+        if not read or orphan:
+            failed.add((s.variable, s.stage))
+            s.problem = (f"no variable of {out.sources.get(s.stage, 'the shader')} agrees with it, given its "
+                         f"operands, and " + (f"`{orphan}`, which reads it, has none either" if orphan else
+                                              "none has its name"))
+
+
+def _because(out: ShaderCheck, own: Stages) -> None:
+    """Each step right given its operands whose value is not the paper's: the copy's names for the steps among
+    its operands whose values are off (else for the first failure: the error came through an expression)."""
+    first = out.first_failure
+    for s in out.steps:
+        s.given = ()
+        if not s.passed or s.right or not s.results:
+            continue
+        names = [t.variable for t in out.steps if t.stage == s.stage]
+        wrong = {t.variable for t in out.steps if t.stage == s.stage and (not t.right or (t.inside and t.problem))}
+        found = causes(_stage_shader(own, s.stage), names, s.variable, wrong)
+        shown = {t.variable: t.name for t in out.steps}
+        s.given = tuple(shown[v] for v in found) or ((first.name,) if first is not None else ())
+
+
+class _Failing(NamedTuple):
+    """What a diagnosis reads of a check: the step to explain and the probe scenes."""
+
+    first_failure: StepCheck
+    probes: list
+
+
+def _given_view(corr, carried: Carried):
+    """The correspondence with the paper worked from the student's operands: what a diagnosis sets beside."""
+    view = copy.copy(corr)
+    view.worked = carried.worked
+    return view
 
 
 class Captured(NamedTuple):

@@ -1,0 +1,92 @@
+"""Marks carried forward: one slip fails first at its own line and costs only the steps it changes; strict cascades."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from shaderdbg.check.targets import bundled_stages
+from shaderdbg.compare import paper as papers
+from shaderdbg.compare.approx import exact
+from shaderdbg.scene.spec import resolve
+from tests.conftest import checked_against
+from tests.conftest import run_cli as run
+
+STUDENTS = Path(__file__).parent.parent / "shaders" / "students"
+
+
+def test_a_paper_step_is_worked_from_the_operands_it_is_handed():
+    """``given`` hands later steps another value of a step: each later step is the paper's operation on it, the
+    step itself keeps the paper's value."""
+    own = bundled_stages("diffuse").fragment
+    inputs = papers.Inputs.of_scene(resolve(own.info, own.default_scene))
+    chain = papers.evaluate("diffuse", inputs)
+    normal = chain.runs("normal")[-1].value
+    flipped = exact(-normal.value)
+
+    given = papers.evaluate("diffuse", inputs, lambda stage, name, run, value: flipped if name == "normal" else None)
+    np.testing.assert_array_equal(given.runs("normal")[-1].value.value, normal.value)     # its own value stays
+    light = chain.runs("light_dir")[-1].value.value
+    want = np.maximum(np.sum(-normal.value * light, axis=-1, keepdims=True), 0.0)
+    np.testing.assert_allclose(given.runs("n_dot_l")[-1].value.value, want, rtol=1e-12)
+    assert not np.allclose(given.runs("n_dot_l")[-1].value.value, chain.runs("n_dot_l")[-1].value.value)
+
+
+# (a hand-written student, the text of its one slip and what it wrote instead — None: the file holds the slip — the
+# paper steps the slip changes)
+SLIPS = {
+    "no_normalize": ("diffuse_no_normalize.frag", "vec3 N = vNormal;", None, ["normal"]),
+    "flipped_light": ("diffuse_flipped.frag", "vec3 L = normalize(lightDir);", None, ["light_dir"]),
+    "flipped_view": ("blinn_own_names.frag", "normalize(eyePos - vPos)", "normalize(vPos - eyePos)", ["view_dir"]),
+    "no_ambient": ("blinn_own_names.frag", "vec3 total = amb + diff + spec;", "vec3 total = diff + spec;",
+                   ["color"]),
+    "kd_in_specular": ("blinn_own_names.frag", "sp * lightColor * Ks", "sp * lightColor * Kd", ["specular"]),
+}
+AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
+           "blinn_own_names.frag": "blinn_phong"}
+
+
+@pytest.fixture(scope="module")
+def slips(tmp_path_factory) -> dict[str, tuple[dict, int, list[str]]]:
+    """Each slip checked (one check per paper, every copy in it): its entry, the slip's line, the steps changed."""
+    folder = tmp_path_factory.mktemp("slips")
+    paths, lines = {}, {}
+    for name, (file, old, new, _) in SLIPS.items():
+        source = (STUDENTS / file).read_text()
+        assert source.count(old) == 1, name
+        edited = source if new is None else source.replace(old, new)
+        path = folder / f"{name}.frag"
+        path.write_text(edited)
+        paths.setdefault(AGAINST[file], []).append(str(path))
+        lines[str(path)] = next(i + 1 for i, text in enumerate(edited.splitlines()) if (new or old) in text)
+    found = {}
+    for against, files in paths.items():
+        out = json.loads(run("check", *files, "--against", against, "--jobs", "1", "--json", code=1).stdout)
+        found.update({c["shader"]: c for c in out["shaders"]})
+    return {name: (found[str(folder / f"{name}.frag")], lines[str(folder / f"{name}.frag")], SLIPS[name][3])
+            for name in SLIPS}
+
+
+@pytest.mark.parametrize("name", list(SLIPS))
+def test_one_slip_fails_first_at_its_line_and_costs_only_its_steps(gl, slips, name):
+    out, line, changed = slips[name]
+    assert out["marking"] == "carried"
+    assert (out["first_failure"]["step"], out["first_failure"]["line"]) == (changed[0], line)
+    assert [s["step"] for s in out["steps"] if s["verdict"] == "fail"] == changed
+    after = [s for s in out["steps"] if s["verdict"] == "pass" and not s["right"]]
+    assert after, "no step after the slip inherits its error"
+    for s in after:     # right only given the slip: said, naming the student's variables
+        assert s["given"] and all(isinstance(n, str) for n in s["given"])
+
+
+def test_strict_marking_fails_every_step_after_the_slip(gl):
+    """--marking strict judges each value against the paper's own chain: the flipped light fails every step after it."""
+    out = checked_against([str(STUDENTS / "diffuse_flipped.frag")], "diffuse", "--marking", "strict", code=1)
+    assert out["marking"] == "strict" and (out["first_failure"]["step"], out["first_failure"]["line"]) == (
+        "light_dir", 14)
+    assert [s["step"] for s in out["steps"] if s["verdict"] == "fail"] == ["light_dir", "n_dot_l", "diffuse",
+                                                                         "frag_color"]
+    assert all(not s["given"] for s in out["steps"])
