@@ -1,0 +1,1014 @@
+"""A class of student submissions made from the bundled shaders by program transformations, each validated by rendering.
+
+    .venv/bin/python bench/class_gen.py                      # into /work/class (refuses a non-empty folder)
+    .venv/bin/python bench/class_gen.py --out /tmp/class --correct 60 --bugs 40 --force
+
+Independent of shaderdbg's checker: the bundled shaders (shaders/<family>.frag) are read with a few regular
+expressions into their inputs, uniforms and steps (`T name = expr;` in main), then rewritten the ways students
+write the same thing — renames in several conventions (Hungarian `g_v3LightPos`, single letters in one
+declaration list, long descriptive, the textbook `N`, `L`, `NdotL`), helpers extracted (one step or a chain)
+and steps inlined, structs of uniforms and of locals (fields written one by one), vec4 arithmetic, statements
+reordered, ternaries for max and clamp, an early return where the light is behind, GLSL 1.20 with varyings and
+gl_FragColor, macros, the diffuse colour factored out. A one-bug submission plants one mistake from a catalogue
+(a missing normalize, a flipped light or view, ambient left out, the diffuse colour in the specular term, the
+exponent hard-coded to the default shininess, no N·L guard, alpha 0, L − V for the half vector, …) before the
+same transformations.
+
+Each submission is rendered beside the bundled shader with plain moderngl (a float32 target, the same vertex
+data, uniforms set under each one's own names) in the shader's default scene, its probe scenes
+(<family>.probes.toml) and a few scenes of perturbed values: a correct one must equal the bundled shader
+within a few ULP in all of them, a one-bug one must differ in at least one (and the manifest says in which:
+`shows_in`, probe scenes by name, the perturbed ones as `extra:*`). Whatever fails its validation is dropped
+and counted.
+
+Written: <out>/<family>/<id>.frag and <out>/manifest.json, a list of
+{id, family, against, file, correct, bug, bug_line, bug_lines, steps_changed, transforms, naming, inputs,
+ shows_in, max_ulp}; `bug_line` is the 1-based line of the submission that holds the mistake (where a step is
+inlined, the line it was inlined into; in a helper, the helper's line), `steps_changed` the paper's steps whose
+operation the bug alters (named as in the bundled shader, which its paper follows), `inputs` each paper input's
+name in the submission (a struct member as `light.position`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import re
+import sys
+import tomllib
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+SHADERS = ROOT / "shaders"
+FAMILIES = ["blinn_phong", "phong", "diffuse", "spot_light", "bump_map"]
+TYPES = ("float", "vec2", "vec3", "vec4", "bool", "int", "sampler2D")
+DEBUG = False
+WORD = re.compile(r"\b[A-Za-z_]\w*\b")
+
+
+# --------------------------------------------------------------------------------------------- the bundled shader
+
+@dataclass
+class Step:
+    name: str
+    type: str
+    expr: str
+    output: bool = False            # the statement that writes the fragment's output
+
+
+@dataclass
+class Shader:
+    family: str
+    inputs: list[tuple[str, str]]   # (type, name) of `in` variables
+    uniforms: list[tuple[str, str]]
+    out: str
+    steps: list[Step]
+
+    def type_of(self, name: str) -> str:
+        for t, n in self.inputs + self.uniforms:
+            if n == name:
+                return t
+        for s in self.steps:
+            if s.name == name:
+                return s.type
+        raise KeyError(name)
+
+
+def parse(family: str) -> Shader:
+    """The bundled shader's inputs, uniforms and steps, read with regular expressions (not shaderdbg's parser)."""
+    text = re.sub(r"//.*", "", (SHADERS / f"{family}.frag").read_text())
+    inputs = re.findall(r"^\s*in\s+(\w+)\s+(\w+)\s*;", text, re.M)
+    uniforms = re.findall(r"^\s*uniform\s+(\w+)\s+(\w+)\s*;", text, re.M)
+    out = re.search(r"^\s*out\s+vec4\s+(\w+)\s*;", text, re.M).group(1)
+    body = text[text.index("void main()"):]
+    steps = []
+    for m in re.finditer(r"^\s*(?:(\w+)\s+)?(\w+)\s*=\s*(.*?);\s*$", body, re.M):
+        t, name, expr = m.groups()
+        if t is None:
+            assert name == out, m.group(0)
+            steps.append(Step(name, "vec4", expr, output=True))
+        else:
+            steps.append(Step(name, t, expr))
+    return Shader(family, inputs, uniforms, out, steps)
+
+
+def idents(expr: str) -> list[str]:
+    return WORD.findall(expr)
+
+
+def subst(expr: str, names: dict[str, str]) -> str:
+    """Every identifier of `expr` that `names` holds replaced (a swizzle or field after a dot is left alone)."""
+    return re.sub(r"(?<![.\w])([A-Za-z_]\w*)\b", lambda m: names.get(m.group(1), m.group(1)), expr)
+
+
+def call_args(expr: str, start: int) -> tuple[list[str], int]:
+    """The comma-separated arguments of the call whose '(' is at `start`, and the index after its ')'."""
+    depth, args, cur = 0, [], start + 1
+    for i in range(start, len(expr)):
+        c = expr[i]
+        if c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+            if depth == 0:
+                args.append(expr[cur:i].strip())
+                return args, i + 1
+        elif c == "," and depth == 1:
+            args.append(expr[cur:i].strip())
+            cur = i + 1
+    raise ValueError(expr)
+
+
+def rewrite_calls(expr: str, fn: str, make) -> str:
+    """Each call `fn(...)` whose arguments `make` accepts replaced by what it returns (innermost first)."""
+    out, i = "", 0
+    pattern = re.compile(rf"(?<![\w.]){fn}\s*\(")
+    while True:
+        m = pattern.search(expr, i)
+        if not m:
+            return out + expr[i:]
+        args, end = call_args(expr, m.end() - 1)
+        args = [rewrite_calls(a, fn, make) for a in args]
+        new = make(args)
+        out += expr[i:m.start()] + (new if new is not None else f"{fn}({', '.join(args)})")
+        i = end
+
+
+# ------------------------------------------------------------------------------------------------ the bug catalogue
+
+@dataclass(frozen=True)
+class Bug:
+    kind: str
+    step: str
+    old: str
+    new: str
+    steps: tuple[str, ...] = ()     # the steps it changes, when more than `step`
+    note: str = ""
+
+
+def catalogue(sh: Shader, defaults: dict) -> list[Bug]:
+    """The one-bug mutations that apply to `sh`: each replaces text in one step's expression."""
+    f = sh.family
+    shin = defaults.get("u_shininess")
+    cands = [
+        Bug("missing_normalize", "normal", "normalize(v_normal)", "v_normal"),
+        Bug("light_not_normalized", "light_dir", "normalize(u_light_position - v_position)",
+            "u_light_position - v_position"),
+        Bug("flipped_light", "light_dir", "normalize(u_light_position - v_position)",
+            "normalize(v_position - u_light_position)"),
+        Bug("flipped_light", "light_dir", "normalize(-u_light_direction)", "normalize(u_light_direction)"),
+        Bug("light_not_normalized", "light_dir", "normalize(-u_light_direction)", "-u_light_direction"),
+        Bug("flipped_view", "view_dir", "normalize(u_eye_position - v_position)",
+            "normalize(v_position - u_eye_position)"),
+        Bug("half_l_minus_v", "half_vector", "normalize(light_dir + view_dir)", "normalize(light_dir - view_dir)"),
+        Bug("half_l_minus_v", "half_vec", "normalize(light_vec + eye_vec)", "normalize(light_vec - eye_vec)"),
+        Bug("half_not_normalized", "half_vector", "normalize(light_dir + view_dir)", "light_dir + view_dir"),
+        Bug("missing_nl_clamp", "n_dot_l", "max(dot(normal, light_dir), 0.0)", "dot(normal, light_dir)"),
+        Bug("missing_nl_clamp", "diffuse", "max(dot(light_vec, normal), 0.0)", "dot(light_vec, normal)"),
+        Bug("ambient_left_out", "color", "ambient + diffuse + specular", "diffuse + specular"),
+        Bug("ambient_left_out", "color", "ambient + diffuse", "diffuse"),
+        Bug("ambient_no_material", "ambient", "u_ambient * u_diffuse_color", "u_ambient"),
+        Bug("diffuse_in_specular", "specular", "u_light_color * u_specular_color", "u_light_color * u_diffuse_color"),
+        Bug("light_colour_missing", "diffuse", "n_dot_l * u_light_color * u_diffuse_color", "n_dot_l * u_diffuse_color"),
+        Bug("light_colour_missing", "diffuse", "n_dot_l * u_light_diffuse * u_material_diffuse",
+            "n_dot_l * u_material_diffuse"),
+        Bug("missing_nl_guard", "spec_power", "n_dot_l > 0.0 ? pow(n_dot_h, u_shininess) : 0.0",
+            "pow(n_dot_h, u_shininess)"),
+        Bug("missing_nl_guard", "spec_power", "n_dot_l > 0.0 ? pow(r_dot_v, u_shininess) : 0.0",
+            "pow(r_dot_v, u_shininess)"),
+        Bug("missing_nl_guard", "spec_power", "diffuse > 0.0 ? pow(n_dot_h, u_shininess) : 0.0",
+            "pow(n_dot_h, u_shininess)"),
+        Bug("alpha_zero", "frag_color", "vec4(color, 1.0)", "vec4(color, 0.0)"),
+        Bug("alpha_zero", "frag_color", "vec4(diffuse, 1.0)", "vec4(diffuse, 0.0)"),
+        Bug("alpha_one", "frag_color", "vec4(color, v_color.a)", "vec4(color, 1.0)"),
+        Bug("reflect_sign", "reflect_dir", "reflect(-light_dir, normal)", "reflect(light_dir, normal)"),
+        Bug("cutoff_flipped", "spot_cutoff", "spot_dot < u_spot_arc ? 0.0 : 1.0", "spot_dot > u_spot_arc ? 0.0 : 1.0"),
+        Bug("rolloff_unclamped", "spot_rolloff", "clamp(spot_ramp, 0.0, 1.0)", "spot_ramp"),
+        Bug("ramp_denominator", "spot_ramp", "(1.0 - u_spot_arc)", "u_spot_arc"),
+        Bug("smooth_swapped", "spot_factor", "u_smooth ? spot_rolloff : spot_cutoff", "u_smooth ? spot_cutoff : spot_rolloff"),
+        Bug("spot_dir_flipped", "spot_dir", "normalize(u_spot_target - u_light_position)",
+            "normalize(u_light_position - u_spot_target)"),
+        Bug("spot_not_applied", "diffuse", "spot_factor * n_dot_l * u_light_color", "n_dot_l * u_light_color"),
+        Bug("no_expansion", "bump_normal", "(bump_texel - 0.5) * 2.0", "bump_texel"),
+        Bug("wrong_expansion", "bump_normal", "(bump_texel - 0.5) * 2.0", "bump_texel * 2.0 - 0.5"),
+        Bug("light_not_normalized", "light_vec", "normalize(v_light_dir)", "v_light_dir"),
+        Bug("missing_normalize", "normal", "normalize(bump_normal)", "bump_normal"),
+        Bug("diffuse_colour_missing", "color", "diffuse * v_color.rgb", "diffuse * vec3(1.0)"),
+    ]
+    if shin is not None:
+        for s in sh.steps:
+            if "pow(" in s.expr and "u_shininess" in s.expr:
+                cands.append(Bug("hardcoded_exponent", s.name, "u_shininess", f"{float(shin):.1f}",
+                                 note=f"the default shininess {shin:g}"))
+    by_name = {s.name: s for s in sh.steps}
+    bugs = [b for b in cands if b.step in by_name and b.old in by_name[b.step].expr]
+    seen, unique = set(), []
+    for b in bugs:
+        if (b.kind, b.step) not in seen:
+            seen.add((b.kind, b.step))
+            unique.append(b)
+    assert f, unique
+    return unique
+
+
+def plant(sh: Shader, bug: Bug) -> Shader:
+    steps = [replace(s, expr=s.expr.replace(bug.old, bug.new, 1)) if s.name == bug.step else s for s in sh.steps]
+    return replace(sh, steps=steps)
+
+
+# ------------------------------------------------------------------------------------------------- the renamings
+
+ABBREV = {"position": "Pos", "direction": "Dir", "color": "Col", "diffuse": "Diff", "specular": "Spec",
+          "shininess": "Shine", "ambient": "Amb", "normal": "Normal", "light": "Light", "eye": "Eye",
+          "material": "Mat", "vector": "Vec", "power": "Pow", "target": "Target", "smooth": "Smooth",
+          "map": "Map", "texel": "Texel"}
+LONG = {"normal": "unitSurfaceNormal", "light_dir": "directionToLight", "view_dir": "directionToViewer",
+        "half_vector": "halfwayDirection", "n_dot_l": "lambertCosine", "n_dot_h": "halfwayCosine",
+        "ambient": "ambientContribution", "diffuse": "diffuseContribution", "spec_power": "specularIntensity",
+        "specular": "specularContribution", "color": "finalLinearColour", "reflect_dir": "reflectedLightDirection",
+        "r_dot_v": "reflectionViewCosine", "spot_dir": "spotlightAxisDirection",
+        "dir_to_surface": "directionLightToSurface", "spot_dot": "spotlightAngleCosine",
+        "spot_cutoff": "hardCutoffFactor", "spot_ramp": "smoothRampValue", "spot_rolloff": "smoothRolloffFactor",
+        "spot_factor": "spotlightFactor", "bump_texel": "normalMapSample", "bump_normal": "expandedBumpNormal",
+        "light_vec": "tangentSpaceLightDirection", "eye_vec": "tangentSpaceEyeDirection",
+        "half_vec": "tangentSpaceHalfway", "frag_color": "outputFragmentColour"}
+CLASSIC = {"normal": "N", "light_dir": "L", "view_dir": "V", "half_vector": "H", "n_dot_l": "NdotL",
+           "n_dot_h": "NdotH", "reflect_dir": "R", "r_dot_v": "RdotV", "light_vec": "L", "eye_vec": "E",
+           "half_vec": "H", "spec_power": "specFactor", "frag_color": "FragColor", "bump_normal": "bumpN",
+           "bump_texel": "texel", "spot_dot": "theta", "spot_factor": "intensity"}
+TYPE_PREFIX = {"float": "f", "vec2": "v2", "vec3": "v3", "vec4": "v4", "bool": "b", "int": "i", "sampler2D": "s"}
+RESERVED = {"in", "out", "do", "if", "for", "int", "uniform", "struct", "return", "main", "vec2", "vec3", "vec4",
+            "float", "bool", "dot", "max", "min", "pow", "mix", "step", "light", "material", "spot", "s", "g",
+            "smooth", "flat", "centroid", "sample", "patch", "texture", "half", "fixed", "input", "output",
+            "filter", "long", "short", "double", "common", "active", "inline", "static", "this", "union", "enum",
+            "class", "asm", "goto", "cast", "using", "public", "extern", "packed", "sizeof", "interface",
+            "superp", "partition", "resource", "invariant", "precise", "lowp", "mediump", "highp", "precision"}
+
+
+def words(name: str) -> list[str]:
+    parts = name.split("_")
+    if parts[0] in ("u", "v") and len(parts) > 1:
+        parts = parts[1:]
+    return [p for p in parts if p]
+
+
+def camel(ws: list[str], upper_first: bool = False) -> str:
+    s = "".join(w[:1].upper() + w[1:] for w in ws)
+    return s if upper_first else s[:1].lower() + s[1:]
+
+
+def naming(sh: Shader, style: str, rng: random.Random) -> dict[str, str]:
+    """A new name for every input, uniform, local and the output, in one of the conventions students use."""
+    kinds = {n: "in" for _, n in sh.inputs} | {n: "uniform" for _, n in sh.uniforms}
+    kinds |= {s.name: "local" for s in sh.steps if not s.output} | {sh.out: "out"}
+    taken, names = set(RESERVED), {}
+
+    def unique(want: str, fallbacks=()) -> str:
+        for cand in (want, *fallbacks):
+            if cand not in taken:
+                break
+        else:
+            k = 2
+            while f"{want}{k}" in taken:
+                k += 1
+            cand = f"{want}{k}"
+        taken.add(cand)
+        return cand
+
+    for name, kind in kinds.items():
+        ws = words(name)
+        t = sh.type_of(name)
+        if style == "hungarian":
+            abbr = [ABBREV.get(w, w.capitalize()) for w in ws]
+            if kind == "uniform":
+                new = "g_" + TYPE_PREFIX[t] + camel(abbr, True)
+            elif kind == "in":
+                new = TYPE_PREFIX[t] + camel([ABBREV.get(w, w.capitalize()) if w != "normal" else "Normal"
+                                              for w in ws], True)
+            elif kind == "out":
+                new = "v4FragColour"
+            else:
+                new = "m_" + TYPE_PREFIX[t] + camel(abbr, True)
+        elif style == "letters":
+            first = [w[0] for w in ws] + [c for w in ws for c in w[1:]]
+            cands = [c for c in first] + [c.upper() for c in first]
+            if kind == "out":
+                cands = ["o", "c", "f"] + cands
+            new = unique(cands[0], cands[1:] + [f"{cands[0]}{k}" for k in range(10)])
+            names[name] = new
+            continue
+        elif style == "long":
+            if kind == "in":
+                new = "interpolated" + camel(ws, True)
+            elif kind == "uniform":
+                new = camel(ws) + rng.choice(["", "Uniform", "Value"])
+            else:
+                new = LONG.get(name, camel(ws + ["value"]))
+        elif style == "classic":
+            if kind == "in":
+                new = rng.choice(["v", "frag", "pass"]) + camel(ws, True)
+            elif kind == "uniform":
+                new = "u" + camel(ws, True) if rng.random() < 0.5 else camel(ws)
+            else:
+                new = CLASSIC.get(name, camel(ws))
+        else:
+            new = name
+        names[name] = unique(new)
+    return names
+
+
+# ----------------------------------------------------------------------------------------------- the transformations
+
+@dataclass
+class Plan:
+    """The transformations of one submission."""
+    style: str = "keep"
+    inline: list[str] = field(default_factory=list)
+    helpers: list[list[str]] = field(default_factory=list)   # each a chain of steps, its last one returned
+    helper_uniforms_as_params: bool = True
+    struct_uniforms: bool = False
+    struct_locals: list[str] = field(default_factory=list)
+    vec4: bool = False
+    reorder: bool = False
+    ternary: bool = False
+    early_return: bool = False
+    glsl120: bool = False
+    macros: bool = False
+    factored: bool = False
+    decl_list: bool = False
+
+    def names(self) -> list[str]:
+        out = [f"names:{self.style}"] if self.style != "keep" else []
+        out += [f"inline:{s}" for s in self.inline] + [f"helper:{'+'.join(h)}" for h in self.helpers]
+        out += ["struct_locals:" + "+".join(self.struct_locals)] if self.struct_locals else []
+        for flag in ("struct_uniforms", "vec4", "reorder", "ternary", "early_return", "glsl120", "macros",
+                     "factored", "decl_list"):
+            if getattr(self, flag):
+                out.append(flag)
+        return out
+
+
+FACTORED = {  # family: (the step it rewrites, its new expression, the steps it folds in)
+    "blinn_phong": ("color", "u_diffuse_color * (u_ambient + n_dot_l * u_light_color) + specular",
+                    ["ambient", "diffuse"]),
+    "phong": ("color", "u_diffuse_color * (u_ambient + n_dot_l * u_light_color) + specular", ["ambient", "diffuse"]),
+    "spot_light": ("color", "u_diffuse_color * (u_ambient + spot_factor * n_dot_l * u_light_color)",
+                   ["ambient", "diffuse"]),
+    "diffuse": ("diffuse", "u_material_diffuse * u_light_diffuse * n_dot_l", []),
+}
+EARLY = {  # family: (the guard's condition, the output it writes, the steps it needs, guarded step, its guard)
+    "blinn_phong": ("n_dot_l <= 0.0", "vec4(ambient, 1.0)", ["n_dot_l", "ambient"], "spec_power"),
+    "phong": ("n_dot_l <= 0.0", "vec4(ambient, 1.0)", ["n_dot_l", "ambient"], "spec_power"),
+    "spot_light": ("n_dot_l <= 0.0", "vec4(ambient, 1.0)", ["n_dot_l", "ambient"], None),
+    "diffuse": ("n_dot_l <= 0.0", "vec4(0.0, 0.0, 0.0, 1.0)", ["n_dot_l"], None),
+    "bump_map": ("diffuse <= 0.0", "vec4(0.0, 0.0, 0.0, v_color.a)", ["diffuse"], "spec_power"),
+}
+VEC4 = {  # family: {step: new expression}, the colour terms in vec4 (the first with w = 1, the others w = 0)
+    "blinn_phong": {"ambient": "vec4(u_ambient * u_diffuse_color, 1.0)",
+                    "diffuse": "vec4(n_dot_l * u_light_color * u_diffuse_color, 0.0)",
+                    "specular": "vec4(spec_power * u_light_color * u_specular_color, 0.0)",
+                    "color": "ambient + diffuse + specular", "frag_color": "color"},
+    "spot_light": {"ambient": "vec4(u_ambient * u_diffuse_color, 1.0)",
+                   "diffuse": "spot_factor * n_dot_l * vec4(u_light_color * u_diffuse_color, 0.0)",
+                   "color": "ambient + diffuse", "frag_color": "color"},
+    "diffuse": {"diffuse": "n_dot_l * vec4(u_light_diffuse * u_material_diffuse, 0.0) + vec4(0.0, 0.0, 0.0, 1.0)",
+                "frag_color": "diffuse"},
+    "bump_map": {"color": "diffuse * vec4(v_color.rgb, 0.0) + spec_power * vec4(u_specular_color, 0.0)"
+                          " + vec4(0.0, 0.0, 0.0, v_color.a)",
+                 "frag_color": "color"},
+}
+VEC4["phong"] = VEC4["blinn_phong"]
+UNIFORM_STRUCTS = {"light": "Light", "spot": "Spot", "material": "Material", "diffuse": "Material",
+                   "specular": "Material", "shininess": "Material", "eye": "Camera"}
+FIELD = {"diffuse": "diffuse", "specular": "specular", "shininess": "shininess"}
+LOCAL_FIELDS = {"normal": "n", "light_dir": "l", "view_dir": "v", "half_vector": "h", "reflect_dir": "r",
+                "light_vec": "l", "eye_vec": "e", "half_vec": "h", "spot_dir": "axis", "dir_to_surface": "ray",
+                "n_dot_l": "lambert", "n_dot_h": "nh", "r_dot_v": "rv", "bump_normal": "bumped",
+                "spot_dot": "cosAngle", "spec_power": "highlight"}
+
+
+def uses(steps: list[Step]) -> dict[str, set[str]]:
+    names = {s.name for s in steps}
+    return {s.name: {w for w in idents(s.expr) if w in names and w != s.name} for s in steps}
+
+
+def users(steps: list[Step], name: str) -> list[str]:
+    return [s.name for s in steps if name in idents(s.expr) and s.name != name]
+
+
+def ternary_max(args: list[str]):
+    if len(args) == 2 and args[1] == "0.0":
+        x = args[0]
+        return f"({x} > 0.0 ? {x} : 0.0)"
+    return None
+
+
+def ternary_clamp(args: list[str]):
+    if len(args) == 3 and args[1:] == ["0.0", "1.0"]:
+        return f"min(max({args[0]}, 0.0), 1.0)"
+    return None
+
+
+@dataclass
+class Built:
+    text: str
+    bug_lines: list[int]
+    inputs: dict[str, str]          # paper input -> the name GL knows it by in the submission
+    version: str
+
+
+def build(sh: Shader, plan: Plan, rng: random.Random, bug: Bug | None) -> Built:
+    """The submission's GLSL for `plan` (the bug, if any, already planted in `sh`)."""
+    steps = [replace(s) for s in sh.steps]
+    where: dict[str, str] = {}      # a step folded into another: step -> the step whose line holds it
+    by = {s.name: s for s in steps}
+    if plan.factored:
+        target, expr, folded = FACTORED[sh.family]
+        by[target].expr = expr
+        for f in folded:
+            where[f] = target
+        steps = [s for s in steps if s.name not in folded]
+    early = None
+    if plan.early_return:
+        cond, value, needs, guarded = EARLY[sh.family]
+        if guarded:
+            m = re.match(r".*\?\s*(.*?)\s*:\s*0\.0$", by[guarded].expr)
+            by[guarded].expr = m.group(1)
+        early = (cond, value, needs)
+    if plan.vec4:
+        for name, expr in VEC4[sh.family].items():
+            if name in by:
+                by[name].expr = expr if not (name == "frag_color" and bug and bug.step == "frag_color") else \
+                    by[name].expr.replace("(color,", "(color.rgb,").replace("(diffuse,", "(diffuse.rgb,")
+                if by[name].type == "vec3":
+                    by[name].type = "vec4"
+        if early:
+            early = (early[0], early[1].replace("vec4(ambient, 1.0)", "ambient"), early[2])
+    if plan.ternary:
+        for s in steps:
+            s.expr = rewrite_calls(rewrite_calls(s.expr, "max", ternary_max), "clamp", ternary_clamp)
+    defines = []
+    if plan.macros:
+        defines.append("#define SATURATE(x) max((x), 0.0)")
+        for s in steps:
+            s.expr = rewrite_calls(s.expr, "max", lambda a: f"SATURATE({a[0]})" if len(a) == 2 and a[1] == "0.0"
+                                   else None)
+        alias = next((n for _, n in sh.uniforms if n in ("u_shininess", "u_light_color", "u_spot_arc",
+                                                         "u_material_diffuse")), None)
+        if alias:
+            macro = words(alias)[-1].upper() if plan.style != "letters" else "K_" + words(alias)[-1].upper()
+            defines.append((macro, alias))
+            for s in steps:
+                s.expr = subst(s.expr, {alias: macro})
+    for name in plan.inline:
+        if name not in [s.name for s in steps]:
+            continue
+        s = by[name]
+        e = s.expr if re.fullmatch(r"[\w.]+(\(.*\))?", s.expr) and s.expr.count("(") <= 1 else f"({s.expr})"
+        readers = [u.name for u in steps if u.name != name and name in idents(u.expr)]
+        if not readers:
+            raise ValueError(f"nothing reads {name}")
+        for u in steps:
+            if u.name in readers:
+                u.expr = subst(u.expr, {name: e})
+        where[name] = readers[0]
+        steps = [u for u in steps if u.name != name]
+    if plan.reorder:
+        steps = reordered(steps, rng)
+
+    # the names each identifier is written with
+    names = naming(sh, plan.style, rng)
+    gl_inputs = {n: names[n] for _, n in sh.inputs + sh.uniforms}
+    structs: list[tuple[str, list[tuple[str, str]]]] = []
+    uniform_decls = [(t, names[n], n) for t, n in sh.uniforms]
+    if plan.struct_uniforms:
+        grouped: dict[str, list] = {}
+        rest = []
+        for t, n in sh.uniforms:
+            ws = words(n)
+            group = UNIFORM_STRUCTS.get(ws[0]) if t != "sampler2D" else None
+            if group is None or len(ws) < (2 if ws[0] in ("light", "spot", "eye") else 1):
+                rest.append((t, names[n], n))
+                continue
+            fname = camel(ws[1:]) if ws[0] in ("light", "spot", "eye", "material") else FIELD.get(ws[0], ws[0])
+            if group == "Material" and ws[0] != "material":
+                fname = camel(ws[:1])
+            grouped.setdefault(group, []).append((t, fname, n))
+        for group, members in grouped.items():
+            inst = {"hungarian": "g_" + group, "letters": group[0].lower() + "u"}.get(plan.style, group.lower())
+            structs.append((group, [(t, f) for t, f, _ in members]))
+            rest.append((group, inst, None))
+            for t, f, n in members:
+                names[n] = f"{inst}.{f}"
+                gl_inputs[n] = f"{inst}.{f}"
+        uniform_decls = rest
+    local_struct = None
+    fields = [n for n in plan.struct_locals if n in [s.name for s in steps]]
+    if fields:
+        inst = {"hungarian": "m_sVectors", "letters": "q"}.get(plan.style, "geo")
+        local_struct = ("Vectors" if plan.style != "long" else "ShadingVectors",
+                        [(by[n].type, LOCAL_FIELDS.get(n, camel(words(n)))) for n in fields], inst)
+        for n in fields:
+            names[n] = f"{inst}.{LOCAL_FIELDS.get(n, camel(words(n)))}"
+    out_name = "gl_FragColor" if plan.glsl120 else names[sh.out]
+    names[sh.out] = out_name
+
+    # helper functions: a chain of steps whose inner steps nobody else reads
+    helper_of: dict[str, int] = {}
+    functions = []
+    live = [s.name for s in steps]
+    for k, chain in enumerate(plan.helpers):
+        chain = [c for c in chain if c in live and c not in fields]
+        if not chain:
+            continue
+        inner = set(chain)
+        free = []
+        for c in chain:
+            for w in idents(by[c].expr):
+                if w in inner or w in free or w == sh.out:
+                    continue
+                known = w in by or any(n == w for _, n in sh.inputs + sh.uniforms)
+                if not known:
+                    continue
+                is_uniform = any(n == w for _, n in sh.uniforms)
+                if is_uniform and (not plan.helper_uniforms_as_params or sh.type_of(w) == "sampler2D"):
+                    continue
+                if any(n == w for _, n in sh.inputs) and not plan.helper_uniforms_as_params:
+                    continue
+                free.append(w)
+        pnames, ptaken = {}, set()
+        for w in free:
+            base = (CLASSIC.get(w) or words(w)[-1][:1]).lower()
+            p = base if base not in ptaken and base not in RESERVED else f"{base}{len(ptaken)}"
+            while p in ptaken or p in RESERVED:
+                p += "_"
+            ptaken.add(p)
+            pnames[w] = p
+        fname = helper_name(chain[-1], plan.style, k)
+        inner_names = {c: (names[c] if "." not in names[c] else camel(words(c))) for c in chain[:-1]}
+        body = []
+        for c in chain[:-1]:
+            body.append((f"    {by[c].type} {inner_names[c]} = "
+                         f"{subst(by[c].expr, {**names, **inner_names, **pnames})};", c))
+        body.append((f"    return {subst(by[chain[-1]].expr, {**names, **inner_names, **pnames})};", chain[-1]))
+        params = ", ".join(f"{sh.type_of(w)} {pnames[w]}" for w in free)
+        functions.append((f"{by[chain[-1]].type} {fname}({params}) {{", body))
+        call = f"{fname}({', '.join(subst(w, names) for w in free)})"
+        for c in chain[:-1]:
+            helper_of[c] = k
+        helper_of[chain[-1]] = k
+        by[chain[-1]] = replace(by[chain[-1]], expr=call)
+        by[chain[-1]].helper_call = True  # type: ignore[attr-defined]
+        steps = [by[s.name] if s.name == chain[-1] else s for s in steps if s.name not in chain[:-1]]
+
+    # emit
+    lines: list[tuple[str, str | None]] = []   # (text, the step whose operation it holds)
+    lines.append(("#version 120" if plan.glsl120 else "#version 330 core", None))
+    lines += [(d if isinstance(d, str) else f"#define {d[0]} {names[d[1]]}", None) for d in defines]
+    lines.append(("", None))
+    for group, members in structs:
+        lines.append((f"struct {group} {{", None))
+        lines += [(f"    {t} {f};", None) for t, f in members]
+        lines.append(("};", None))
+    if local_struct:
+        lines.append((f"struct {local_struct[0]} {{", None))
+        lines += [(f"    {t} {f};", None) for t, f in local_struct[1]]
+        lines.append(("};", None))
+    if structs or local_struct:
+        lines.append(("", None))
+    qual = "varying" if plan.glsl120 else "in"
+    for t, n in sh.inputs:
+        lines.append((f"{qual} {t} {names[n]};", None))
+    if plan.decl_list:
+        by_type: dict[str, list[str]] = {}
+        for t, n, _ in uniform_decls:
+            by_type.setdefault(t, []).append(n)
+        for t, ns in by_type.items():
+            lines.append((f"uniform {t} {', '.join(ns)};", None))
+    else:
+        lines += [(f"uniform {t} {n};", None) for t, n, _ in uniform_decls]
+    if not plan.glsl120:
+        lines.append((f"out vec4 {out_name};", None))
+    lines.append(("", None))
+    for head, body in functions:
+        lines.append((head, None))
+        lines += body
+        lines.append(("}", None))
+        lines.append(("", None))
+    lines.append(("void main() {", None))
+    if local_struct:
+        lines.append((f"    {local_struct[0]} {local_struct[2]};", None))
+    done: set[str] = set()
+    pending = early
+    for s in steps:
+        expr = s.expr if getattr(s, "helper_call", False) else subst(s.expr, names)
+        if s.output:
+            lines.append((f"    {out_name} = {expr};", s.name))
+        elif s.name in fields:
+            lines.append((f"    {names[s.name]} = {expr};", s.name))
+        else:
+            lines.append((f"    {s.type} {names[s.name]} = {expr};", s.name))
+        done.add(s.name)
+        if pending and all(n in done or n not in by or n in where for n in pending[2]):
+            cond, value, _ = pending
+            lines.append((f"    if ({subst(cond, names)}) {{", None))
+            lines.append((f"        {out_name} = {subst(value, names)};", None))
+            lines.append(("        return;", None))
+            lines.append(("    }", None))
+            pending = None
+    lines.append(("}", None))
+    text = "\n".join(t for t, _ in lines) + "\n"
+    if plan.glsl120:
+        text = text.replace("texture(", "texture2D(")
+    bug_lines = []
+    if bug:
+        target = bug.step
+        while target in where:
+            target = where[target]
+        bug_lines = [i + 1 for i, (_, tag) in enumerate(lines) if tag == target]
+        if not bug_lines:  # folded into a helper's call: the helper's return line holds it
+            raise AssertionError(f"no line for {bug.step}")
+        if target in helper_of:
+            # in a helper: its own line in the function (the call's line comes after, in main)
+            bug_lines = sorted(bug_lines)
+    return Built(text, bug_lines, gl_inputs, "120" if plan.glsl120 else "330")
+
+
+def helper_name(step: str, style: str, k: int) -> str:
+    base = {"n_dot_l": "lambert", "spec_power": "specularFactor", "specular": "specularTerm",
+            "diffuse": "diffuseTerm", "half_vector": "halfway", "half_vec": "halfway", "normal": "unitNormal",
+            "light_dir": "toLight", "view_dir": "toEye", "ambient": "ambientTerm", "spot_factor": "spotFactor",
+            "color": "shade", "bump_normal": "unpackNormal", "r_dot_v": "phongCosine",
+            "reflect_dir": "mirrorLight", "spot_rolloff": "rolloff", "spot_cutoff": "cutoff",
+            "n_dot_h": "blinnCosine", "light_vec": "tangentLight"}.get(step, camel(words(step)))
+    if style == "hungarian":
+        return "fn" + base[:1].upper() + base[1:]
+    if style == "long":
+        return "compute" + base[:1].upper() + base[1:]
+    if style == "letters":
+        return base[:3] + str(k)
+    return base
+
+
+def reordered(steps: list[Step], rng: random.Random) -> list[Step]:
+    """A random order of the steps that keeps each after the steps it reads (the output last)."""
+    dep = uses(steps)
+    left = [s for s in steps if not s.output]
+    out = [s for s in steps if s.output]
+    order: list[Step] = []
+    while left:
+        ready = [s for s in left if dep[s.name] <= {o.name for o in order}]
+        pick = rng.choice(ready)
+        order.append(pick)
+        left.remove(pick)
+    return order + out
+
+
+# ------------------------------------------------------------------------------------------------ the plans
+
+def random_plan(sh: Shader, rng: random.Random, bug: Bug | None) -> Plan:
+    """A mix of transformations that fits `sh` and leaves the planted bug's text in place."""
+    f = sh.family
+    names = [s.name for s in sh.steps if not s.output]
+    bugged = {bug.step} if bug else set()
+    p = Plan(style=rng.choice(["hungarian", "letters", "long", "classic", "keep", "classic"]))
+    p.decl_list = p.style == "letters" or rng.random() < 0.15
+    p.glsl120 = rng.random() < 0.25
+    p.struct_uniforms = rng.random() < 0.3
+    p.reorder = rng.random() < 0.4
+    p.ternary = rng.random() < 0.25
+    p.macros = rng.random() < 0.2
+    p.helper_uniforms_as_params = rng.random() < 0.6
+    if f in FACTORED and rng.random() < 0.25 and not bugged & {FACTORED[f][0], *FACTORED[f][2]}:
+        p.factored = True
+    early_ok = f in EARLY and not (bug and bug.kind in ("missing_nl_guard", "ambient_left_out", "missing_nl_clamp",
+                                                        "alpha_zero", "alpha_one", "ambient_no_material",
+                                                        "diffuse_colour_missing"))
+    if f in ("spot_light",) and bug and bug.step in ("diffuse", "spot_factor", "spot_cutoff", "spot_rolloff",
+                                                     "spot_ramp", "spot_dot", "spot_dir", "dir_to_surface"):
+        early_ok = False   # the early-out writes ambient: right only while diffuse is 0 where N·L is 0
+    if bug and bug.kind in ("flipped_light", "light_not_normalized", "missing_normalize", "no_expansion",
+                            "wrong_expansion") and f != "diffuse":
+        early_ok = early_ok and False
+    if early_ok and not p.factored and rng.random() < 0.25:
+        p.early_return = True
+    vec4_bad = bugged & set(VEC4.get(f, {})) - {"frag_color"}
+    if f in VEC4 and not p.factored and not vec4_bad and rng.random() < 0.25:
+        p.vec4 = True
+    # inline a step or two that are read once and are not the output
+    dep_users = {n: users(sh.steps, n) for n in names}
+    once = [n for n in names if len(dep_users[n]) == 1 and n not in bugged]
+    protected = set()
+    if p.early_return:
+        protected |= set(EARLY[f][2])
+    if p.factored:
+        protected |= {FACTORED[f][0], *FACTORED[f][2]}
+    if p.vec4:
+        protected |= set(VEC4[f])
+    once = [n for n in once if n not in protected]
+    rng.shuffle(once)
+    p.inline = once[: rng.choice([0, 0, 1, 2])]
+    # helpers: a single step, or a chain whose inner steps are read only inside it
+    left = [n for n in names if n not in p.inline and n not in protected]
+    if left and rng.random() < 0.45:
+        last = rng.choice(left)
+        chain = [last]
+        for d in sorted(uses(sh.steps)[last]):
+            if d in left and set(dep_users[d]) == {last} and rng.random() < 0.7 and d not in bugged:
+                chain.insert(0, d)
+        p.helpers = [chain]
+    in_helpers = {c for h in p.helpers for c in h}
+    vecs = [n for n in names if n in LOCAL_FIELDS and n not in p.inline and n not in in_helpers
+            and n not in protected]
+    if vecs and rng.random() < 0.25:
+        p.struct_locals = vecs[: rng.randint(2, max(2, len(vecs)))]
+    if p.struct_uniforms and p.style == "letters":
+        p.decl_list = True
+    return p
+
+
+# ---------------------------------------------------------------------------------------------------- rendering
+
+def value_of(v):
+    if isinstance(v, bool):
+        return v
+    if isinstance(v, (int, float)):
+        return float(v)
+    return [float(x) for x in str(v).split(",")]
+
+
+def ranged(v):
+    if isinstance(v, str) and ":" in v:
+        a, b = v.split(":")
+        return value_of(a), value_of(b)
+    return None
+
+
+def scenes(family: str, rng: random.Random) -> dict[str, dict]:
+    """The default scene, each probe scene and a few perturbed ones: {name: {set, vary, vary_y, textures}}."""
+    base = tomllib.loads((SHADERS / f"{family}.toml").read_text())
+    default = {"set": dict(base.get("set", {})), "vary": dict(base.get("vary", {})),
+               "vary_y": dict(base.get("vary_y", {})), "textures": dict(base.get("textures", {}))}
+    out = {"default": default}
+    probes = SHADERS / f"{family}.probes.toml"
+    if probes.exists():
+        for name, p in tomllib.loads(probes.read_text()).items():
+            if not isinstance(p, dict):
+                continue
+            sc = {k: dict(v) for k, v in default.items()}
+            for key in ("set", "vary", "vary_y"):
+                for n, v in p.get(key, {}).items():
+                    for other in ("set", "vary", "vary_y"):
+                        sc[other].pop(n, None)
+                    sc[key][n] = v
+            out[name] = sc
+    for name in [n for n in out if n != "default"]:
+        if "u_shininess" in default["set"]:       # a broad highlight where N·L is 0 shows a missing guard
+            sc = {key: dict(v) for key, v in out[name].items()}
+            sc["set"]["u_shininess"] = 1.0
+            out[f"extra:{name}+shininess_1"] = sc
+    for k in range(3):
+        sc = {key: dict(v) for key, v in default.items()}
+        for n, v in list(sc["set"].items()):
+            if isinstance(v, bool):
+                sc["set"][n] = rng.random() < 0.5
+            elif "arc" in n:
+                sc["set"][n] = float(v) ** rng.uniform(0.6, 1.4)
+            elif isinstance(v, (int, float)):
+                sc["set"][n] = float(v) * rng.uniform(0.3, 2.5)
+            else:
+                vals = value_of(v)
+                new = [x * rng.uniform(0.5, 1.5) + rng.uniform(-0.2, 0.2) for x in vals]
+                if len(vals) == 4:       # an RGBA colour: a visible alpha
+                    new[3] = rng.uniform(0.3, 0.9)
+                if "color" in n or "ambient" in n or "diffuse" in n or "specular" in n:
+                    new = [min(max(x, 0.05), 1.0) for x in new]
+                sc["set"][n] = ", ".join(f"{x:.4f}" for x in new)
+        out[f"extra:{k}"] = sc
+    return out
+
+
+class Renderer:
+    """Renders a fragment shader over the quad of a scene into a float32 target, with plain moderngl."""
+
+    def __init__(self, size: int = 24):
+        import moderngl
+        self.ctx = moderngl.create_context(standalone=True, backend="egl")
+        self.size = size
+        self.fbo = self.ctx.framebuffer([self.ctx.renderbuffer((size, size), 4, dtype="f4")])
+        self.textures: dict[str, object] = {}
+
+    def texture(self, path: str):
+        if path not in self.textures:
+            from PIL import Image
+            img = Image.open(SHADERS / path).convert("RGBA")
+            self.textures[path] = self.ctx.texture(img.size, 4, img.tobytes())
+        return self.textures[path]
+
+    def render(self, frag: str, version: str, inputs: list[tuple[str, str]], gl: dict[str, str],
+               uniform_types: dict[str, str], scene: dict) -> np.ndarray:
+        """`frag` in `scene` (named by paper inputs; `gl` maps each to its name in `frag`); RGBA float32 HxWx4."""
+        attrs, vs_decl, vs_body, cols = [], [], [], []
+        corner_x = np.array([0.0, 1.0, 0.0, 1.0])
+        corner_y = np.array([0.0, 0.0, 1.0, 1.0])
+        pos = np.array([[-1, -1], [1, -1], [-1, 1], [1, 1]], dtype="f4")
+        cols.append(pos)
+        a_in, v_out = ("attribute", "varying") if version == "120" else ("in", "out")
+        for k, (t, n) in enumerate(inputs):
+            width = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4}[t]
+            data = np.zeros((4, width), dtype="f8")
+            for key, corner in (("vary", corner_x), ("vary_y", corner_y)):
+                if n in scene[key]:
+                    a, b = (np.array(v, dtype="f8") for v in ranged(scene[key][n]))
+                    data = a[None, :] + (b - a)[None, :] * corner[:, None]
+            if n in scene["set"]:
+                data = np.tile(np.array(value_of(scene["set"][n]), dtype="f8"), (4, 1))
+            cols.append(data.astype("f4"))
+            attrs.append(f"a{k}")
+            vs_decl.append(f"{a_in} {t} a{k};\n{v_out} {t} {gl[n]};")
+            vs_body.append(f"    {gl[n]} = a{k};")
+        head = "#version 120\n" if version == "120" else "#version 330 core\n"
+        vs = (head + f"{a_in} vec2 a_pos;\n" + "\n".join(vs_decl) + "\nvoid main() {\n" + "\n".join(vs_body)
+              + "\n    gl_Position = vec4(a_pos, 0.0, 1.0);\n}\n")
+        prog = self.ctx.program(vertex_shader=vs, fragment_shader=frag)
+        buf = self.ctx.buffer(np.hstack(cols).astype("f4").tobytes())
+        widths = [2] + [c.shape[1] for c in cols[1:]]
+        fmt = " ".join(f"{w}f" if a in prog else f"{4 * w}x" for w, a in zip(widths, ["a_pos"] + attrs))
+        present = [a for a in ["a_pos"] + attrs if a in prog]
+        vao = self.ctx.vertex_array(prog, [(buf, fmt, *present)])
+        unit = 0
+        for n, t in uniform_types.items():
+            name = gl[n]
+            if t == "sampler2D":
+                if name in prog:
+                    self.texture(scene["textures"][n]).use(unit)
+                    prog[name].value = unit
+                    unit += 1
+        fixed = {n: v for n, v in scene["set"].items() if n in uniform_types}
+        along_x = {n: ranged(v) for n, v in scene["vary"].items() if n in uniform_types}
+        along_y = {n: ranged(v) for n, v in scene["vary_y"].items() if n in uniform_types}
+
+        def put(n, v):
+            if gl[n] not in prog:
+                return
+            u = prog[gl[n]]
+            if isinstance(v, bool):
+                u.value = v
+            elif isinstance(v, float):
+                u.value = v
+            else:
+                u.value = tuple(v)
+
+        for n, v in fixed.items():
+            put(n, value_of(v))
+        self.fbo.use()
+        self.fbo.clear(0.0, 0.0, 0.0, 0.0)
+        s = self.size
+        xs = range(s) if along_x else [None]
+        ys = range(s) if along_y else [None]
+        for i in xs:
+            for j in ys:
+                for axis, k, table in (("x", i, along_x), ("y", j, along_y)):
+                    for n, (a, b) in table.items():
+                        t = (k + 0.5) / s
+                        v = [x + (y - x) * t for x, y in zip(a, b)] if isinstance(a, list) else a + (b - a) * t
+                        put(n, v)
+                self.ctx.scissor = (i if i is not None else 0, j if j is not None else 0,
+                                    1 if i is not None else s, 1 if j is not None else s)
+                vao.render(mode=self.ctx.TRIANGLE_STRIP)
+        self.ctx.scissor = None
+        data = np.frombuffer(self.fbo.read(components=4, dtype="f4"), dtype="f4").reshape(s, s, 4).copy()
+        vao.release()
+        buf.release()
+        prog.release()
+        return data
+
+
+def ulps(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The distance of each pair of float32 values in units in the last place (NaN = NaN, else NaN is far)."""
+    ia = a.view(np.int32).astype(np.int64)
+    ib = b.view(np.int32).astype(np.int64)
+    ia = np.where(ia < 0, -(ia & 0x7FFFFFFF), ia)
+    ib = np.where(ib < 0, -(ib & 0x7FFFFFFF), ib)
+    d = np.abs(ia - ib)
+    both_nan = np.isnan(a) & np.isnan(b)
+    one_nan = np.isnan(a) ^ np.isnan(b)
+    return np.where(both_nan, 0, np.where(one_nan, 1 << 40, d))
+
+
+# ------------------------------------------------------------------------------------------------------- the class
+
+def generate(out: Path, n_correct: int, n_bugs: int, seed: int, ulp_limit: int, log=print) -> list[dict]:
+    """Write the class under `out` and return the manifest's entries."""
+    rng = random.Random(seed)
+    rend = Renderer()
+    fams = {f: parse(f) for f in FAMILIES}
+    defaults = {f: tomllib.loads((SHADERS / f"{f}.toml").read_text()).get("set", {}) for f in FAMILIES}
+    fam_scenes = {f: scenes(f, random.Random(f"{seed}:{f}")) for f in FAMILIES}
+    originals: dict[str, dict[str, np.ndarray]] = {}
+    for f, sh in fams.items():
+        text = (SHADERS / f"{f}.frag").read_text()
+        gl = {n: n for _, n in sh.inputs + sh.uniforms}
+        originals[f] = {name: rend.render(text, "330", sh.inputs, gl, dict((n, t) for t, n in sh.uniforms), sc)
+                        for name, sc in fam_scenes[f].items()}
+    entries, dropped = [], {"correct": 0, "bug": 0, "bug_invisible": 0}
+    counts = {f: 0 for f in FAMILIES}
+    plan_of_bugs = [(f, b) for f in FAMILIES for b in catalogue(fams[f], defaults[f])]
+    want = [("correct", None)] * n_correct + [("bug", None)] * n_bugs
+    bug_cycle = list(plan_of_bugs)
+    rng.shuffle(bug_cycle)
+    fam_cycle = 0
+    attempts = 0
+    for kind, _ in want:
+        for _try in range(20):
+            attempts += 1
+            if kind == "correct":
+                f = FAMILIES[fam_cycle % len(FAMILIES)]
+                fam_cycle += 1
+                bug = None
+            else:
+                f, bug = bug_cycle[len([e for e in entries if not e["correct"]]) % len(bug_cycle)] \
+                    if _try == 0 else rng.choice(plan_of_bugs)
+            sh = fams[f] if bug is None else plant(fams[f], bug)
+            plan = random_plan(fams[f], rng, bug)
+            try:
+                built = build(sh, plan, rng, bug)
+            except Exception as exc:  # a plan that does not fit: another one
+                log(f"  plan skipped ({f}, {plan.names()}): {exc!r}")
+                continue
+            utypes = {n: t for t, n in sh.uniforms}
+            try:
+                got = {name: rend.render(built.text, built.version, sh.inputs, built.inputs, utypes, sc)
+                       for name, sc in fam_scenes[f].items()}
+            except Exception as exc:
+                log(f"  does not render ({f}, {plan.names()}): {' '.join(str(exc).split())[:300]}")
+                if DEBUG:
+                    log(built.text)
+                dropped[kind] += 1
+                continue
+            dist = {name: int(ulps(got[name], originals[f][name]).max()) for name in got}
+            absd = {name: float(np.nanmax(np.abs(got[name] - originals[f][name]))) if not
+                    np.isnan(got[name]).any() else float("inf") for name in got}
+            if kind == "correct":
+                if max(dist.values()) > ulp_limit:
+                    log(f"  correct variant differs ({f}, {plan.names()}): {dist}")
+                    dropped["correct"] += 1
+                    continue
+                shows = []
+            else:
+                shows = [name for name in got if dist[name] > 64 and absd[name] > 1e-3]
+                if not shows:
+                    dropped["bug_invisible"] += 1
+                    continue
+            counts[f] += 1
+            ident = f"{f}-{counts[f]:03d}" + ("" if bug is None else f"-{bug.kind}")
+            path = out / f / f"{ident}.frag"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(built.text)
+            entries.append({
+                "id": ident, "family": f, "against": f, "file": str(path.relative_to(out)), "vert": None,
+                "correct": bug is None, "bug": bug.kind if bug else None,
+                "bug_note": bug.note if bug else None,
+                "bug_line": built.bug_lines[0] if bug else None, "bug_lines": built.bug_lines,
+                "steps_changed": list(bug.steps or (bug.step,)) if bug else [],
+                "transforms": plan.names(), "naming": plan.style, "inputs": built.inputs,
+                "shows_in": shows, "max_ulp": max(dist.values()),
+            })
+            break
+    log(f"written {sum(e['correct'] for e in entries)} correct, {sum(not e['correct'] for e in entries)} one-bug "
+        f"in {attempts} attempts; dropped {dropped}")
+    return entries
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, default=Path("/work/class"))
+    ap.add_argument("--correct", type=int, default=70)
+    ap.add_argument("--bugs", type=int, default=60)
+    ap.add_argument("--seed", type=int, default=20)
+    ap.add_argument("--ulp", type=int, default=4, help="the most a correct submission may differ (default 4 ULP)")
+    ap.add_argument("--force", action="store_true", help="replace the .frag files and manifest already there")
+    args = ap.parse_args()
+    if args.out.exists() and any(args.out.iterdir()) and not args.force:
+        sys.exit(f"{args.out} is not empty: --force replaces the class there")
+    args.out.mkdir(parents=True, exist_ok=True)
+    if args.force:
+        for old in args.out.glob("*/*.frag"):
+            old.unlink()
+    entries = generate(args.out, args.correct, args.bugs, args.seed, args.ulp)
+    (args.out / "manifest.json").write_text(json.dumps(entries, indent=1) + "\n")
+    by = {}
+    for e in entries:
+        by.setdefault((e["family"], e["correct"]), 0)
+        by[(e["family"], e["correct"])] += 1
+    for (f, ok), n in sorted(by.items()):
+        print(f"  {f:12s} {'correct' if ok else 'one-bug':8s} {n}")
+    print(f"manifest: {args.out / 'manifest.json'}")
+
+
+if __name__ == "__main__":
+    main()
