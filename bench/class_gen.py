@@ -15,11 +15,13 @@ exponent hard-coded to the default shininess, no N·L guard, alpha 0, L − V fo
 same transformations.
 
 Each submission is rendered beside the bundled shader with plain moderngl (a float32 target, the same vertex
-data, uniforms set under each one's own names) in the shader's default scene, its probe scenes
-(<family>.probes.toml) and a few scenes of perturbed values: a correct one must equal the bundled shader
-within a few ULP in all of them, a one-bug one must differ in at least one (and the manifest says in which:
-`shows_in`, probe scenes by name, the perturbed ones as `extra:*`). Whatever fails its validation is dropped
-and counted.
+data, uniforms set under each one's own names) in the shader's default scene, the generator's own
+scenes (OWN_SCENES: grazing light with the eye opposite, broad and tight highlights, a warm light, a translucent
+colour, …) and three scenes of perturbed values: a correct one must equal the bundled shader within a few ULP
+in all of them, a one-bug one must differ in at least one. Whatever fails its validation is dropped and
+counted. The checker's probe scenes (<family>.probes.toml) play no part in that, so the class does not move
+when they do; the manifest's `shows_in` lists the scenes where a bug shows, the generator's by name and the
+checker's probe scenes as `probe:NAME`.
 
 Written: <out>/<family>/<id>.frag and <out>/manifest.json, a list of
 {id, family, against, file, correct, bug, bug_line, bug_lines, steps_changed, transforms, naming, inputs,
@@ -748,29 +750,67 @@ def ranged(v):
     return None
 
 
+#: the generator's own scenes beside each shader's default one (overrides of its entries, as a probe file has
+#: them): where each bug of the catalogue shows. Kept here, not read from <family>.probes.toml, so that the class
+#: and its validation do not move when the checker's probe scenes do.
+OWN_SCENES = {
+    "blinn_phong": {
+        "terminator": {"set": {"u_light_position": "10, 0, 0.3", "u_eye_position": "-10, 0, 0.3"}},
+        "terminator_broad": {"set": {"u_light_position": "10, 0, 0.3", "u_eye_position": "-10, 0, 0.3",
+                                     "u_shininess": 1.0}},
+        "behind": {"set": {"u_light_position": "0, 0, -4"}},
+        "broad": {"set": {"u_shininess": 4.0}},
+        "tight": {"set": {"u_shininess": 100.0}},
+        "warm": {"set": {"u_light_position": "0, 0, 4", "u_eye_position": "0, 0, 4", "u_light_color": "1, 0.8, 0.6"}},
+    },
+    "diffuse": {
+        "grazing": {"vary_y": {"u_light_direction": "-1, 0, -0.05 : -1, 0, 0.05"}},
+        "behind": {"vary_y": {"u_light_direction": "0, 0, 1 : 0.3, 0.3, 1"}},
+        "long_normals": {"vary": {"v_normal": "-8, 0, 8 : 8, 0, 8"}},
+        "warm": {"set": {"u_light_diffuse": "1, 0.8, 0.6"}},
+    },
+    "spot_light": {
+        "smooth": {"set": {"u_smooth": True}},
+        "edge": {"vary": {"v_position": "0.66, 0, 0 : 0.74, 0, 0"}},
+        "smooth_edge": {"set": {"u_smooth": True}, "vary": {"v_position": "0.5, 0, 0 : 0.74, 0, 0"}},
+        "aside": {"set": {"u_spot_target": "0.5, 0.2, 0", "u_smooth": True}},
+        "facing_away": {"vary_y": {"v_normal": "-0.5, 0, -1 : 0.5, 0, -1"}},
+        "warm": {"set": {"u_smooth": True, "u_light_color": "1, 0.8, 0.6"}},
+    },
+    "bump_map": {
+        "centre": {"vary": {"v_uv": "0, 0.21875 : 1, 0.21875"}},
+        "flat": {"vary": {"v_uv": "0, 0.03125 : 1, 0.03125"}},
+        "grazing": {"set": {"v_eye_dir": "-1, 0, 0.05"}, "vary_y": {"v_light_dir": "1, -0.2, 0.05 : 1, 0.2, 0.05"}},
+        "grazing_broad": {"set": {"v_eye_dir": "-1, 0, 0.05", "u_shininess": 1.0},
+                          "vary_y": {"v_light_dir": "1, -0.2, 0.05 : 1, 0.2, 0.05"}},
+        "tight": {"set": {"u_shininess": 64.0}},
+        "translucent": {"set": {"v_color": "0.9, 0.7, 0.5, 0.5"}},
+        "behind": {"vary_y": {"v_light_dir": "-0.3, 0, -1 : 0.3, 0, -1"}},
+    },
+}
+OWN_SCENES["phong"] = OWN_SCENES["blinn_phong"]
+
+
+def overridden(default: dict, changes: dict) -> dict:
+    """`default` with a probe-style table's entries put in (an input given anew leaves its other key)."""
+    sc = {k: dict(v) for k, v in default.items()}
+    for key in ("set", "vary", "vary_y"):
+        for n, v in changes.get(key, {}).items():
+            for other in ("set", "vary", "vary_y"):
+                sc[other].pop(n, None)
+            sc[key][n] = v
+    return sc
+
+
 def scenes(family: str, rng: random.Random) -> dict[str, dict]:
-    """The default scene, each probe scene and a few perturbed ones: {name: {set, vary, vary_y, textures}}."""
+    """The scenes a submission is validated in: the default scene (<family>.toml), the generator's own
+    (OWN_SCENES) and three of perturbed values ("random:k"): {name: {set, vary, vary_y, textures}}."""
     base = tomllib.loads((SHADERS / f"{family}.toml").read_text())
     default = {"set": dict(base.get("set", {})), "vary": dict(base.get("vary", {})),
                "vary_y": dict(base.get("vary_y", {})), "textures": dict(base.get("textures", {}))}
     out = {"default": default}
-    probes = SHADERS / f"{family}.probes.toml"
-    if probes.exists():
-        for name, p in tomllib.loads(probes.read_text()).items():
-            if not isinstance(p, dict):
-                continue
-            sc = {k: dict(v) for k, v in default.items()}
-            for key in ("set", "vary", "vary_y"):
-                for n, v in p.get(key, {}).items():
-                    for other in ("set", "vary", "vary_y"):
-                        sc[other].pop(n, None)
-                    sc[key][n] = v
-            out[name] = sc
-    for name in [n for n in out if n != "default"]:
-        if "u_shininess" in default["set"]:       # a broad highlight where N·L is 0 shows a missing guard
-            sc = {key: dict(v) for key, v in out[name].items()}
-            sc["set"]["u_shininess"] = 1.0
-            out[f"extra:{name}+shininess_1"] = sc
+    for name, changes in OWN_SCENES[family].items():
+        out[name] = overridden(default, changes)
     for k in range(3):
         sc = {key: dict(v) for key, v in default.items()}
         for n, v in list(sc["set"].items()):
@@ -788,8 +828,18 @@ def scenes(family: str, rng: random.Random) -> dict[str, dict]:
                 if "color" in n or "ambient" in n or "diffuse" in n or "specular" in n:
                     new = [min(max(x, 0.05), 1.0) for x in new]
                 sc["set"][n] = ", ".join(f"{x:.4f}" for x in new)
-        out[f"extra:{k}"] = sc
+        out[f"random:{k}"] = sc
     return out
+
+
+def probe_scenes(family: str) -> dict[str, dict]:
+    """The checker's probe scenes (<family>.probes.toml), only to say in which of them a bug shows."""
+    base = tomllib.loads((SHADERS / f"{family}.toml").read_text())
+    default = {"set": dict(base.get("set", {})), "vary": dict(base.get("vary", {})),
+               "vary_y": dict(base.get("vary_y", {})), "textures": dict(base.get("textures", {}))}
+    path = SHADERS / f"{family}.probes.toml"
+    probes = tomllib.loads(path.read_text()) if path.exists() else {}
+    return {f"probe:{name}": overridden(default, p) for name, p in probes.items() if isinstance(p, dict)}
 
 
 class Renderer:
@@ -888,6 +938,14 @@ class Renderer:
         return data
 
 
+def differs(a: np.ndarray, b: np.ndarray) -> bool:
+    """Clearly apart somewhere: more than 64 ULP and 1e-3 (a NaN where the other has a number counts)."""
+    d = ulps(a, b)
+    with np.errstate(invalid="ignore"):
+        far = np.abs(a.astype(np.float64) - b.astype(np.float64))
+    return bool(((d > 64) & ((far > 1e-3) | np.isnan(far))).any())
+
+
 def ulps(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """The distance of each pair of float32 values in units in the last place (NaN = NaN, else NaN is far)."""
     ia = a.view(np.int32).astype(np.int64)
@@ -909,12 +967,13 @@ def generate(out: Path, n_correct: int, n_bugs: int, seed: int, ulp_limit: int, 
     fams = {f: parse(f) for f in FAMILIES}
     defaults = {f: tomllib.loads((SHADERS / f"{f}.toml").read_text()).get("set", {}) for f in FAMILIES}
     fam_scenes = {f: scenes(f, random.Random(f"{seed}:{f}")) for f in FAMILIES}
+    fam_probes = {f: probe_scenes(f) for f in FAMILIES}
     originals: dict[str, dict[str, np.ndarray]] = {}
     for f, sh in fams.items():
         text = (SHADERS / f"{f}.frag").read_text()
         gl = {n: n for _, n in sh.inputs + sh.uniforms}
         originals[f] = {name: rend.render(text, "330", sh.inputs, gl, dict((n, t) for t, n in sh.uniforms), sc)
-                        for name, sc in fam_scenes[f].items()}
+                        for name, sc in {**fam_scenes[f], **fam_probes[f]}.items()}
     entries, dropped = [], {"correct": 0, "bug": 0, "bug_invisible": 0}
     counts = {f: 0 for f in FAMILIES}
     plan_of_bugs = [(f, b) for f in FAMILIES for b in catalogue(fams[f], defaults[f])]
@@ -951,8 +1010,6 @@ def generate(out: Path, n_correct: int, n_bugs: int, seed: int, ulp_limit: int, 
                 dropped[kind] += 1
                 continue
             dist = {name: int(ulps(got[name], originals[f][name]).max()) for name in got}
-            absd = {name: float(np.nanmax(np.abs(got[name] - originals[f][name]))) if not
-                    np.isnan(got[name]).any() else float("inf") for name in got}
             if kind == "correct":
                 if max(dist.values()) > ulp_limit:
                     log(f"  correct variant differs ({f}, {plan.names()}): {dist}")
@@ -960,10 +1017,14 @@ def generate(out: Path, n_correct: int, n_bugs: int, seed: int, ulp_limit: int, 
                     continue
                 shows = []
             else:
-                shows = [name for name in got if dist[name] > 64 and absd[name] > 1e-3]
+                shows = [name for name in got if differs(got[name], originals[f][name])]
                 if not shows:
                     dropped["bug_invisible"] += 1
                     continue
+                for name, sc in fam_probes[f].items():   # where the checker's probe scenes show it
+                    mine = rend.render(built.text, built.version, sh.inputs, built.inputs, utypes, sc)
+                    if differs(mine, originals[f][name]):
+                        shows.append(name)
             counts[f] += 1
             ident = f"{f}-{counts[f]:03d}" + ("" if bug is None else f"-{bug.kind}")
             path = out / f / f"{ident}.frag"
