@@ -191,7 +191,7 @@ def print_check(console, c: ShaderCheck) -> None:
         verdict = Text(f"ok {used}", style="green") if s.passed else Text(f"FAIL {used}", style="bold red")
         table.add_row(*first, _named(s), str(s.line or "—"), f"{v.error_abs:.2g}/{v.tolerance_abs:.2g}",
                       w.probe + (f" #{w.hit}" if w.hit else ""), verdict)
-    console.print(keep_whole(table, "variable", "verdict"))
+    console.print(keep_whole(table, "line", "error/tolerance", "worst in", "verdict"))    # numbers never split
     console.print(Text("error/tolerance: absolute, at the pixel that used most of its budget; verdict: the "
                        "share of the GLSL 4.60 budget used (ULPs in --json)", style="dim"))
     if c.correspondence is not None or not c.passed:
@@ -257,11 +257,19 @@ def print_side_by_side(console, insp: Inspection, step: Step, pixels: list[tuple
     console.print(keep_whole(table, "verdict"))
     console.print(Text("error, tolerance: absolute, and in float32 steps at the paper's value (its ULP)",
                        style="dim"))
-    whole = (f"whole frame: {verdict.compared} pixels compared, worst error {verdict.error_abs:.3g} against a "
-             f"tolerance of {verdict.tolerance_abs:.3g} (absolute; {_ulps(verdict.error_ulp)} and "
+    console.print(Text(whole_frame_text(verdict), style="green" if verdict.passed else "bold red"))
+
+
+def whole_frame_text(verdict: Verdict) -> str:
+    """The verdict over a frame in words: the tolerance is a budget per pixel, so the largest error anywhere may
+    exceed the budget of the pixel nearest to failing and still pass."""
+    whole = (f"whole frame: {verdict.compared} pixels compared, each against its own budget (the tolerance is "
+             f"per pixel: it grows with the operands' magnitude); the pixel that used most of its budget has error "
+             f"{verdict.error_abs:.3g} of its {verdict.tolerance_abs:.3g} (absolute; {_ulps(verdict.error_ulp)} of "
              f"{_ulps(verdict.tolerance_ulp)} ULP of the operands' magnitude, the budget's unit)")
-    console.print(Text(whole + (": ok" if verdict.passed else f": {len(verdict.failing)} pixels FAIL"),
-                       style="green" if verdict.passed else "bold red"))
+    if verdict.max_error_abs > verdict.tolerance_abs:
+        whole += f"; the largest error, {verdict.max_error_abs:.3g}, is at a pixel with a larger budget"
+    return whole + (": ok" if verdict.passed else f": {len(verdict.failing)} pixels FAIL")
 
 
 def paper_json(insp: Inspection, step: Step, pixels: list[tuple[int, int]]) -> dict:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..check.run import ShaderCheck, StepCheck
 from .data import number
+from .richfit import keep_whole
 
 STAGE = {"vertex": "vert", "fragment": "frag"}
 HOW = {"given": "given (--map)", "name": "by name", "role": "by role", "value": "by value", "legacy": "GL state",
@@ -70,7 +71,7 @@ def print_mapping(console, c: ShaderCheck) -> None:
             found = Text("in an expression", style="yellow")
         shown = f"{m.student} as {m.note}" if m.student and m.note else m.student or "—"
         table.add_row(*(STAGE[m.stage],) * staged, m.paper, m.kind, shown, str(m.line or "—"), found)
-    console.print(table)
+    console.print(keep_whole(table, "paper", "line"))
     for sentence in corr.held:
         console.print(Text(f"held: {sentence}.", style="yellow"))
     for sentence in corr.ambiguities:
@@ -94,7 +95,7 @@ def print_values(console, c: ShaderCheck) -> None:
         x, y, gpu, paper = w.samples[0]
         where = f"vertex {x}" if s.stage == "vertex" else f"({x}, {y})"
         table.add_row(s.variable, f"{w.probe} {where}", vector_text(gpu), vector_text(paper))
-    console.print(table)
+    console.print(keep_whole(table, "step"))
 
 
 def diagnosis_text(c: ShaderCheck) -> str | None:
@@ -122,12 +123,30 @@ def grade_row(submission: str, c: ShaderCheck | None, error: str | None = None) 
     if failed is not None:
         first = {"step": failed.variable, "student": failed.student or (failed.variable if failed.line else None),
                  "line": failed.line, "diagnosis": c.diagnosis.text if c.diagnosis else failed.problem,
-                 "kind": c.diagnosis.kind if c.diagnosis else None}
+                 "kind": c.diagnosis.kind if c.diagnosis else None, **shows_in(failed)}
     tests = [{"name": s.variable, "student": s.name if s.line else None, "line": s.line, "passed": s.passed,
               "output": _step_output(c, s)} for s in c.steps]
     return {"submission": submission, "compiled": True, "matched": matched, "passed": passed,
             "steps": len(c.steps), "score": passed, "max_score": len(c.steps),
             "verdict": "pass" if c.passed else "fail", "first_failure": first, "error": error, "tests": tests}
+
+
+def failing_probes(s: StepCheck) -> list[str]:
+    """The probe scenes in which a step fails, in the paper's order (each once, whatever the runs)."""
+    return list(dict.fromkeys(r.probe for r in s.results if not r.verdict.passed))
+
+
+def shows_in(s: StepCheck) -> dict:
+    """``probe`` (the first probe scene where the step fails: where its mistake shows) and ``probes`` (all)."""
+    probes = failing_probes(s)
+    return {"probe": probes[0] if probes else None, "probes": probes}
+
+
+def probes_text(probes: list[str]) -> str:
+    """`shows in probe 'grazing'`, `shows in probes 'default', 'grazing'`: where a failure can be seen."""
+    if not probes:
+        return ""
+    return f"shows in probe{'s' if len(probes) > 1 else ''} " + ", ".join(f"'{p}'" for p in probes)
 
 
 def _step_output(c: ShaderCheck, s: StepCheck) -> str:
@@ -136,7 +155,8 @@ def _step_output(c: ShaderCheck, s: StepCheck) -> str:
     if s.passed:
         return f"{s.variable}: {where}, within its budget in every probe scene"
     if c.diagnosis is not None and c.diagnosis.step == s.variable:
-        return f"{s.variable}: {where}: {c.diagnosis.text}"
+        shown = probes_text(failing_probes(s))
+        return f"{s.variable}: {where}: {c.diagnosis.text}" + (f" ({shown})" if shown else "")
     w = s.first_failure
     if s.problem or w is None:
         return f"{s.variable}: {s.problem or 'no value'}"
@@ -165,7 +185,7 @@ def print_grades(console, rows: list[dict], title: str) -> None:
         compiled = Text("yes") if r["compiled"] else Text("no", style="bold red")
         table.add_row(r["submission"], compiled, f"{r['matched']}/{r['steps']}", passed, score,
                       failure_text(r) or "—")
-    console.print(table)
+    console.print(keep_whole(table, "compiled", "score"))
     good = sum(r["verdict"] == "pass" for r in rows)
     console.print(Text(f"{good} of {len(rows)} submissions pass every step.",
                        style="green" if good == len(rows) else "bold red"))
