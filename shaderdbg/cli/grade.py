@@ -39,8 +39,9 @@ def map_options(command):
               "step's points (- : on stdout, instead of the table).")
 @click.option("--junit-xml", type=click.Path(dir_okay=False), metavar="FILE",
               help="Also write JUnit XML: a test suite per submission, a test case per step.")
-@click.option("--gradescope", type=click.Path(dir_okay=False), metavar="FILE",
-              help="Also write Gradescope's results.json: the score and a test per step.")
+@click.option("--gradescope", metavar="FILE|FOLDER/",
+              help="Also write Gradescope's results.json (the score and a test per step): FILE for one "
+              "submission, FOLDER/<submission>/results.json for each of several.")
 @click.option("--timeout", type=click.FloatRange(min=0, min_open=True), metavar="SECONDS",
               help="The most one submission may take [default: the rubric's time_limit, else 60]; one that "
               "crashes or hangs the GL driver fails its own row and the grading goes on.")
@@ -84,7 +85,10 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
     given = parse_maps(maps, map_file)
     plan = rubrics.load_rubric(rubric, given) if rubric else rubrics.against(against, given)
     subs = submissions.find(paths, whole_folder=rubric is not None)
-    submissions.refuse_reports({"--csv": csv_file, "--junit-xml": junit_xml, "--gradescope": gradescope}, subs)
+    from ..report.grades import gradescope_paths
+    scopes = gradescope_paths(gradescope, [s.name for s in subs]) if gradescope else {}
+    for path in [gradescope, *map(str, scopes.values())]:
+        submissions.refuse_reports({"--csv": csv_file, "--junit-xml": junit_xml, "--gradescope": path}, subs)
     limit = timeout or plan.time_limit or 60.0
     rows: list = [None] * len(subs)
     with WorkerPool(min(jobs or os.cpu_count() or 1, len(subs)), timeout=limit) as pool, \
@@ -92,7 +96,7 @@ def grade(paths, against, rubric, maps, map_file, jobs, as_json, csv_file, junit
         for i, row in pool.run(lambda worker, sub: _grade_one(worker, sub, plan, limit), subs):
             rows[i] = row
             bar.update(1)
-    _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, gradescope)
+    _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, scopes)
     if any(r["verdict"] != "pass" for r in rows):
         sys.exit(1)     # the documented code: a check did not hold
 
@@ -131,13 +135,17 @@ def _grade_one(worker, sub, plan, limit: float) -> dict:
     return rubric_row(sub.name, plan, parts)
 
 
-def _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, gradescope) -> None:
-    """The rows on stdout (the table, JSON or CSV) and in the report files asked for."""
+def _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, scopes) -> None:
+    """The rows on stdout (the table, JSON or CSV) and in the report files asked for (`scopes`: each
+    submission's Gradescope results.json)."""
     from ..report import grades, student
     title = (f"against the paper of {against}" if rubric is None else
              f"graded by {Path(rubric).name} ({', '.join(p.against for p in plan.parts)})")
     _write(junit_xml, lambda: grades.junit_xml(rows, f"shaderdbg grade {title}"))
-    _write(gradescope, lambda: json.dumps(grades.gradescope(rows), indent=1))
+    for row in rows:
+        path = scopes.get(row["submission"])
+        if path is not None:
+            _write(str(path), lambda: json.dumps(grades.gradescope(row), indent=1), folders=True)
     if csv_file == "-":
         click.echo(grades.csv_text(rows), nl=False)
     else:
@@ -148,8 +156,8 @@ def _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, gradescop
         student.print_grades(console(), rows, title)
 
 
-def _write(path: str | None, text) -> None:
-    """Write a report file (the text made only when asked for).
+def _write(path: str | None, text, folders: bool = False) -> None:
+    """Write a report file (the text made only when asked for; `folders`: its folder made if need be).
 
     Raises:
         UsageError: the file cannot be written.
@@ -157,6 +165,8 @@ def _write(path: str | None, text) -> None:
     if path is None:
         return
     try:
+        if folders:
+            Path(path).parent.mkdir(parents=True, exist_ok=True)
         Path(path).write_text(text())
     except OSError as e:
         raise UsageError(f"cannot write {path}: {e.strerror or e}.") from None

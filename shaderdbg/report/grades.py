@@ -9,6 +9,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from ..check.rubric import Rubric
+from ..errors import UsageError
 
 
 def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, dict]]) -> dict:
@@ -88,15 +89,44 @@ def junit_xml(rows: list[dict], title: str) -> str:
     return ET.tostring(suites, encoding="unicode", xml_declaration=True)
 
 
-def gradescope(rows: list[dict]) -> dict:
-    """Gradescope's results.json: the total `score`, and per step a test with `name`, `score`, `max_score`,
-    `status` ("passed"/"failed") and `output` (a step's name is prefixed by its submission when several)."""
-    several = len(rows) > 1
-    tests = [{"name": f"{Path(r['submission']).name}: {t['name']}" if several else t["name"],
-              "score": t["points"], "max_score": t["max_points"],
-              "status": "passed" if t["passed"] else "failed", "output": t["output"] or ""}
-             for r in rows for t in r["tests"]]
-    return {"score": sum(r["score"] for r in rows), "tests": tests}
+def gradescope(row: dict) -> dict:
+    """One submission's Gradescope results.json: its `score`, and per step a test with `name`, `score`,
+    `max_score`, `status` ("passed"/"failed") and `output`."""
+    tests = [{"name": t["name"], "score": t["points"], "max_score": t["max_points"],
+              "status": "passed" if t["passed"] else "failed", "output": t["output"] or ""} for t in row["tests"]]
+    return {"score": row["score"], "tests": tests}
+
+
+def gradescope_paths(target: str, names: list[str]) -> dict[str, Path]:
+    """Where ``--gradescope TARGET`` writes each submission's results.json: Gradescope reads one per submission.
+
+    A file is one submission's results.json; a folder (one that exists, or a path ending in ``/``) gets
+    ``FOLDER/<submission>/results.json`` for each, named by the submission's file stem or folder (``-2``, ``-3``
+    after a name met before).
+
+    Args:
+        target: the option's value.
+        names: the submissions' row names, in order.
+
+    Returns:
+        {row name: the results.json to write}.
+
+    Raises:
+        UsageError: a file for several submissions.
+    """
+    folder = target.endswith(("/", "\\")) or Path(target).is_dir()
+    if not folder:
+        if len(names) > 1:
+            raise UsageError(f"--gradescope {target} is one results.json and {len(names)} submissions are graded: "
+                             f"give a folder (--gradescope {Path(target).parent / 'results'}/) to get one "
+                             "results.json per submission, as Gradescope reads them.")
+        return {name: Path(target) for name in names}
+    out, seen = {}, {}
+    for name in names:
+        stem = Path(name).stem if Path(name).suffix in (".frag", ".vert") else Path(name).name
+        seen[stem] = seen.get(stem, 0) + 1
+        out[name] = Path(target) / (stem if seen[stem] == 1 else f"{stem}-{seen[stem]}") / "results.json"
+    return out
 
 
 def csv_text(rows: list[dict]) -> str:
@@ -114,11 +144,12 @@ def csv_text(rows: list[dict]) -> str:
 
 def failure_text(row: dict) -> str:
     """What is wrong with a row, in one line: per part in order, why it was not checked, or its first failing
-    step and diagnosis (the part named when several)."""
+    step, its line, the probe scene where it shows and the diagnosis (the part named when several)."""
     said = []
     for p in row["parts"]:
         f = p["first_failure"]
-        text = p["error"] or (f and f"{f['step']} (line {f['line'] or '—'}): {f['diagnosis'] or 'differs'}")
+        where = f and ", ".join([f"line {f['line'] or '—'}", *([f"probe '{f['probe']}'"] if f.get("probe") else [])])
+        text = p["error"] or (f and f"{f['step']} ({where}): {f['diagnosis'] or 'differs'}")
         if text:
             said.append(f"{p['name']}: {text}" if len(row["parts"]) > 1 else text)
     return "; ".join(said)

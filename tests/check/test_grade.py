@@ -47,7 +47,7 @@ def test_a_rubric_scores_students_folders_into_csv_junit_and_gradescope(gl, tmp_
     out.mkdir()
     result = run_cli("grade", str(folder), "--rubric", str(RUBRIC), "--jobs", "2", "--json", "--csv",
                      str(out / "grades.csv"), "--junit-xml", str(out / "grade.xml"), "--gradescope",
-                     str(out / "results.json"), code=1)
+                     str(out / "gradescope") + "/", code=1)
     rows = json.loads(result.stdout)               # the progress bar is on stderr: stdout is the JSON alone
     assert "grading" in result.stderr
     assert [r["submission"] for r in rows] == ["ann", "ben", "cat"]
@@ -86,11 +86,15 @@ def test_a_rubric_scores_students_folders_into_csv_junit_and_gradescope(gl, tmp_
     assert len(root[2].findall("testcase/error")) == 12          # cat's blinn_phong part: every step an error
     assert int(root.get("tests")) == 51 and int(root.get("failures")) + int(root.get("errors")) == sum(
         17 - r["passed"] for r in rows)
-    results = json.loads((out / "results.json").read_text())
-    assert results["score"] == sum(r["score"] for r in rows)
-    assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in results["tests"])
+    # one results.json per submission, as Gradescope reads one per student
+    assert sorted(p.name for p in (out / "gradescope").iterdir()) == ["ann", "ben", "cat"]
+    for r in rows:
+        results = json.loads((out / "gradescope" / r["submission"] / "results.json").read_text())
+        assert results["score"] == r["score"] and len(results["tests"]) == 17
+        assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in results["tests"])
+    results = json.loads((out / "gradescope" / "cat" / "results.json").read_text())
     assert {t["status"] for t in results["tests"]} == {"passed", "failed"}
-    step = next(t for t in results["tests"] if t["name"] == "cat: diffuse: diffuse")
+    step = next(t for t in results["tests"] if t["name"] == "diffuse: diffuse")
     assert (step["score"], step["max_score"], step["status"]) == (0, 20, "failed") and step["output"]
 
     # last, as the parser CI's reporters use reads it (the dev extra installs it; without, the rest has run)
@@ -187,6 +191,17 @@ def test_a_report_over_a_submission_is_refused(tmp_path):
         result = run_cli("grade", str(folder), "--rubric", str(RUBRIC), option, str(path), code=2)
         assert result.stderr.startswith(f"error: {option} ") and "would write over ann's submission" in result.stderr
     assert (folder / "ann" / "diffuse.frag").read_bytes() == before and not (folder / "ann" / "r.json").exists()
+
+
+def test_one_gradescope_file_for_several_submissions_is_refused_before_grading(tmp_path):
+    """A results.json holds one student's score: several submissions need a folder, and nothing is graded."""
+    folder = students(tmp_path / "class", {"ann": {"diffuse.frag": "diffuse_own_names.frag"},
+                                           "ben": {"diffuse.frag": "diffuse_flipped.frag"}})
+    result = run_cli("grade", str(folder), "--against", "diffuse", "--gradescope", str(tmp_path / "results.json"),
+                     code=2)
+    assert "is one results.json and 2 submissions are graded: give a folder" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and "grading" not in result.stderr
+    assert not (tmp_path / "results.json").exists()
 
 
 def test_the_gradescope_autograder_script_grades_a_submission(gl, tmp_path):
