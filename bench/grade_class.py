@@ -70,6 +70,28 @@ def judge(entry: dict, row: dict) -> dict:
     return out
 
 
+def breakdown(judged: list[dict], manifest: list[dict]) -> list[str]:
+    """The figures per family, and the correct submissions' full marks per transformation."""
+    family = {e["id"]: e["family"] for e in manifest}
+    lines = ["family        correct: full marks   one-bug: at the line / only its steps / missed"]
+    for fam in sorted(set(family.values())):
+        ok = [j for j in judged if j["correct"] and family[j["id"]] == fam]
+        bad = [j for j in judged if not j["correct"] and family[j["id"]] == fam]
+        lines.append(f"{fam:12s}  {sum(j['full'] for j in ok):3d} of {len(ok):3d}           "
+                     f"{sum(j['at_line'] for j in bad):3d} / {sum(j['only_changed'] for j in bad):3d} / "
+                     f"{sum(j['full'] for j in bad):3d} of {len(bad)}")
+    per: dict[str, list[int]] = {}
+    for j in judged:
+        if j["correct"]:
+            for t in {t.split(":")[0] for t in j["transforms"]} or {"(none)"}:
+                per.setdefault(t, [0, 0])
+                per[t][0] += 1
+                per[t][1] += j["full"]
+    lines.append("correct submissions with full marks, by transformation:")
+    lines += [f"  {t:16s} {full:3d} of {n:3d}" for t, (n, full) in sorted(per.items(), key=lambda x: x[1][1] / x[1][0])]
+    return lines
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folder", type=Path, nargs="?", default=Path("/work/class"))
@@ -79,9 +101,14 @@ def main() -> None:
     ap.add_argument("--python", default=sys.executable, help="the interpreter whose shaderdbg grades")
     ap.add_argument("--details", action="store_true", help="a line per submission that was not graded as planted")
     ap.add_argument("--json", metavar="FILE", help="write every submission's judgement and the figures as JSON")
+    ap.add_argument("--again", metavar="FILE", help="print the figures of a --json FILE again, without grading")
     ap.add_argument("extra", nargs="*", help="after --: arguments passed on to shaderdbg grade")
     args = ap.parse_args()
     manifest = json.loads((args.folder / "manifest.json").read_text())
+    if args.again:
+        done = json.loads(Path(args.again).read_text())
+        print("\n".join(done["summary"] + breakdown(done["submissions"], manifest)))
+        return
     env = dict(os.environ)
     if not args.mesa_cache:
         env["MESA_SHADER_CACHE_DISABLE"] = "true"
@@ -111,7 +138,7 @@ def main() -> None:
         f"seconds: {wall:.1f} in all, {wall / max(n, 1):.2f} per submission (CPU {cpu:.1f} s, "
         f"{cpu / max(wall, 1e-9):.2f} cores busy; load average {os.getloadavg()[0]:.1f})",
     ]
-    print("\n".join(lines))
+    print("\n".join(lines + breakdown(judged, manifest)))
     if args.details:
         print("\ncorrect, not full marks:")
         for j in correct:
