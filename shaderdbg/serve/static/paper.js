@@ -147,8 +147,9 @@ function showAgainst(a) {
   $("against-caption").textContent = `${step.variable}` + (step.student !== step.variable ? ` (yours: ${step.student})` : "") +
     ` · ${step.components[step.component]} · ` + (step.probe === "page" ? "this page's scene" : `probe '${step.probe}'`) +
     (step.hit ? ` run ${step.hit}` : "") + ": " +
-    (v.passed ? "pass" : "FAIL") + ` — max error ${fmt(v.max_error_ulp)} ULP (${fmt(v.max_error_abs)} absolute) ` +
-    `against a tolerance of ${fmt(v.tolerance_ulp)} ULP (${fmt(v.tolerance_abs)}) at the worst pixel; ` +
+    (v.passed ? "pass" : "FAIL") + ` — each pixel against its own budget (the tolerance is per pixel); ` +
+    `the pixel nearest its budget: error ${fmt(v.error_ulp)} ULP (${fmt(v.error_abs)}) of ${fmt(v.tolerance_ulp)} ` +
+    `ULP (${fmt(v.tolerance_abs)}); the largest error anywhere ${fmt(v.max_error_ulp)} ULP; ` +
     `${v.failing} of ${v.compared} pixels off`;
   $("against-caption").className = v.passed ? "pass" : "fail";
   const probe = $("against-probe");
