@@ -72,7 +72,8 @@ def judge(entry: dict, row: dict) -> dict:
 
 def breakdown(judged: list[dict], manifest: list[dict]) -> list[str]:
     """The figures per family, and the correct submissions' full marks per transformation."""
-    family = {e["id"]: e["family"] for e in manifest}
+    graded = {j["id"] for j in judged}
+    family = {e["id"]: e["family"] for e in manifest if e["id"] in graded}
     lines = ["family        correct: full marks   one-bug: at the line / only its steps / missed"]
     for fam in sorted(set(family.values())):
         ok = [j for j in judged if j["correct"] and family[j["id"]] == fam]

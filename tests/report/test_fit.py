@@ -127,3 +127,16 @@ def test_a_check_of_a_helper_heavy_shader_keeps_every_column(gl, tmp_path, monke
     verdicts = re.findall(r"\b(ok|FAIL|missing|in an\s+expression)\b", table)
     assert len(verdicts) == 12, table     # one per step of blinn_phong's paper
 
+
+
+def test_a_pass_with_a_large_error_somewhere_says_the_tolerance_is_per_pixel():
+    """29.5 ULP at one pixel beside a 10.6 ULP budget at another reads as a failure unless the budget is per pixel."""
+    from shaderdbg.compare.verdict import Verdict
+    from shaderdbg.report.paper import whole_frame_text
+    v = Verdict(passed=True, compared=256, worst=(3, 4), error_abs=2e-7, error_ulp=3.4, tolerance_abs=6.2e-7,
+                tolerance_ulp=10.6, max_error_abs=1.7e-6, max_error_ulp=29.5)
+    text = whole_frame_text(v)
+    assert text.endswith(": ok") and "its own budget (the tolerance is per pixel" in text
+    assert "the largest error, 1.7e-06, is at a pixel with a larger budget" in text
+    assert "larger budget" not in whole_frame_text(Verdict(passed=True, compared=4, error_abs=1e-7,
+                                                           tolerance_abs=5e-7, max_error_abs=1e-7))
