@@ -47,7 +47,6 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 SHADERS = ROOT / "shaders"
 FAMILIES = ["blinn_phong", "phong", "diffuse", "spot_light", "bump_map"]
-TYPES = ("float", "vec2", "vec3", "vec4", "bool", "int", "sampler2D")
 DEBUG = False
 WORD = re.compile(r"\b[A-Za-z_]\w*\b")
 
@@ -154,7 +153,6 @@ class Bug:
 
 def catalogue(sh: Shader, defaults: dict) -> list[Bug]:
     """The one-bug mutations that apply to `sh`: each replaces text in one step's expression."""
-    f = sh.family
     shin = defaults.get("u_shininess")
     cands = [
         Bug("missing_normalize", "normal", "normalize(v_normal)", "v_normal"),
@@ -213,7 +211,6 @@ def catalogue(sh: Shader, defaults: dict) -> list[Bug]:
         if (b.kind, b.step) not in seen:
             seen.add((b.kind, b.step))
             unique.append(b)
-    assert f, unique
     return unique
 
 
@@ -632,11 +629,8 @@ def build(sh: Shader, plan: Plan, rng: random.Random, bug: Bug | None) -> Built:
         while target in where:
             target = where[target]
         bug_lines = [i + 1 for i, (_, tag) in enumerate(lines) if tag == target]
-        if not bug_lines:  # folded into a helper's call: the helper's return line holds it
+        if not bug_lines:  # every step is written on some line, in main or in a helper
             raise AssertionError(f"no line for {bug.step}")
-        if target in helper_of:
-            # in a helper: its own line in the function (the call's line comes after, in main)
-            bug_lines = sorted(bug_lines)
     return Built(text, bug_lines, gl_inputs, "120" if plan.glsl120 else "330")
 
 
