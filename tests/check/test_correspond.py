@@ -266,13 +266,13 @@ def test_grade_a_folder_one_row_per_submission(gl, tmp_path):
 
 
 def test_grade_writes_junit_xml_and_gradescope_results(gl, tmp_path):
-    """The JUnit XML parses, with a suite per submission and a failure where a step fails; results.json has
-    Gradescope's fields, and its score is the steps passed."""
+    """The JUnit XML parses, with a suite per submission and a failure where a step fails; each submission's
+    results.json has Gradescope's fields, and its score is its steps passed."""
     import xml.etree.ElementTree as ET
     files = [student("diffuse_own_names.frag"), student("diffuse_unclamped.frag")]
-    xml, results = tmp_path / "grade.xml", tmp_path / "results.json"
+    xml, results = tmp_path / "grade.xml", tmp_path / "gradescope"
     rows = json.loads(run("grade", *files, "--against", "diffuse", "--json", "--junit-xml", str(xml),
-                          "--gradescope", str(results), code=1).stdout)
+                          "--gradescope", f"{results}/", code=1).stdout)
     root = ET.parse(xml).getroot()
     assert root.tag == "testsuites" and (root.get("tests"), root.get("failures")) == ("10", "3")
     suites = {Path(s.get("name")).name: s for s in root.findall("testsuite")}
@@ -281,11 +281,12 @@ def test_grade_writes_junit_xml_and_gradescope_results(gl, tmp_path):
     assert not suites["diffuse_own_names.frag"].findall("testcase/failure")
     failures = {c.get("name"): c.find("failure") for c in suites["diffuse_unclamped.frag"]}
     assert failures["normal"] is None and "missing max(…, 0.0)" in failures["n_dot_l"].get("message")
-    out = json.loads(results.read_text())
-    assert out["score"] == sum(r["passed"] for r in rows) == 7
-    assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in out["tests"])
-    assert [t["status"] for t in out["tests"]].count("failed") == 3
-    assert next(t for t in out["tests"] if t["name"] == "diffuse_unclamped.frag: n_dot_l")["score"] == 0
+    own, unclamped = (json.loads((results / name / "results.json").read_text())
+                      for name in ("diffuse_own_names", "diffuse_unclamped"))
+    assert (own["score"], unclamped["score"]) == tuple(r["passed"] for r in rows) == (5, 2)
+    assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in own["tests"] + unclamped["tests"])
+    assert [t["status"] for t in unclamped["tests"]].count("failed") == 3
+    assert next(t for t in unclamped["tests"] if t["name"] == "n_dot_l")["score"] == 0
 
 
 def test_grade_passes_when_every_submission_does(gl, tmp_path):
