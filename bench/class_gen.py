@@ -151,54 +151,50 @@ class Bug:
     note: str = ""
 
 
+#: kind | the step it changes | the bundled text | the student's (each applies where the text is found)
+CATALOGUE = """
+missing_normalize      | normal       | normalize(v_normal)                             | v_normal
+light_not_normalized   | light_dir    | normalize(u_light_position - v_position)        | u_light_position - v_position
+flipped_light          | light_dir    | normalize(u_light_position - v_position)        | normalize(v_position - u_light_position)
+flipped_light          | light_dir    | normalize(-u_light_direction)                   | normalize(u_light_direction)
+light_not_normalized   | light_dir    | normalize(-u_light_direction)                   | -u_light_direction
+flipped_view           | view_dir     | normalize(u_eye_position - v_position)          | normalize(v_position - u_eye_position)
+half_l_minus_v         | half_vector  | normalize(light_dir + view_dir)                 | normalize(light_dir - view_dir)
+half_l_minus_v         | half_vec     | normalize(light_vec + eye_vec)                  | normalize(light_vec - eye_vec)
+half_not_normalized    | half_vector  | normalize(light_dir + view_dir)                 | light_dir + view_dir
+missing_nl_clamp       | n_dot_l      | max(dot(normal, light_dir), 0.0)                | dot(normal, light_dir)
+missing_nl_clamp       | diffuse      | max(dot(light_vec, normal), 0.0)                | dot(light_vec, normal)
+ambient_left_out       | color        | ambient + diffuse + specular                    | diffuse + specular
+ambient_left_out       | color        | ambient + diffuse                               | diffuse
+ambient_no_material    | ambient      | u_ambient * u_diffuse_color                     | u_ambient
+diffuse_in_specular    | specular     | u_light_color * u_specular_color                | u_light_color * u_diffuse_color
+light_colour_missing   | diffuse      | n_dot_l * u_light_color * u_diffuse_color       | n_dot_l * u_diffuse_color
+light_colour_missing   | diffuse      | n_dot_l * u_light_diffuse * u_material_diffuse  | n_dot_l * u_material_diffuse
+missing_nl_guard       | spec_power   | n_dot_l > 0.0 ? pow(n_dot_h, u_shininess) : 0.0 | pow(n_dot_h, u_shininess)
+missing_nl_guard       | spec_power   | n_dot_l > 0.0 ? pow(r_dot_v, u_shininess) : 0.0 | pow(r_dot_v, u_shininess)
+missing_nl_guard       | spec_power   | diffuse > 0.0 ? pow(n_dot_h, u_shininess) : 0.0 | pow(n_dot_h, u_shininess)
+alpha_zero             | frag_color   | vec4(color, 1.0)                                | vec4(color, 0.0)
+alpha_zero             | frag_color   | vec4(diffuse, 1.0)                              | vec4(diffuse, 0.0)
+alpha_one              | frag_color   | vec4(color, v_color.a)                          | vec4(color, 1.0)
+reflect_sign           | reflect_dir  | reflect(-light_dir, normal)                     | reflect(light_dir, normal)
+cutoff_flipped         | spot_cutoff  | spot_dot < u_spot_arc ? 0.0 : 1.0               | spot_dot > u_spot_arc ? 0.0 : 1.0
+rolloff_unclamped      | spot_rolloff | clamp(spot_ramp, 0.0, 1.0)                      | spot_ramp
+ramp_denominator       | spot_ramp    | (1.0 - u_spot_arc)                              | u_spot_arc
+smooth_swapped         | spot_factor  | u_smooth ? spot_rolloff : spot_cutoff           | u_smooth ? spot_cutoff : spot_rolloff
+spot_dir_flipped       | spot_dir     | normalize(u_spot_target - u_light_position)     | normalize(u_light_position - u_spot_target)
+spot_not_applied       | diffuse      | spot_factor * n_dot_l * u_light_color           | n_dot_l * u_light_color
+no_expansion           | bump_normal  | (bump_texel - 0.5) * 2.0                        | bump_texel
+wrong_expansion        | bump_normal  | (bump_texel - 0.5) * 2.0                        | bump_texel * 2.0 - 0.5
+light_not_normalized   | light_vec    | normalize(v_light_dir)                          | v_light_dir
+missing_normalize      | normal       | normalize(bump_normal)                          | bump_normal
+diffuse_colour_missing | color        | diffuse * v_color.rgb                           | diffuse * vec3(1.0)
+"""
+
+
 def catalogue(sh: Shader, defaults: dict) -> list[Bug]:
     """The one-bug mutations that apply to `sh`: each replaces text in one step's expression."""
     shin = defaults.get("u_shininess")
-    cands = [
-        Bug("missing_normalize", "normal", "normalize(v_normal)", "v_normal"),
-        Bug("light_not_normalized", "light_dir", "normalize(u_light_position - v_position)",
-            "u_light_position - v_position"),
-        Bug("flipped_light", "light_dir", "normalize(u_light_position - v_position)",
-            "normalize(v_position - u_light_position)"),
-        Bug("flipped_light", "light_dir", "normalize(-u_light_direction)", "normalize(u_light_direction)"),
-        Bug("light_not_normalized", "light_dir", "normalize(-u_light_direction)", "-u_light_direction"),
-        Bug("flipped_view", "view_dir", "normalize(u_eye_position - v_position)",
-            "normalize(v_position - u_eye_position)"),
-        Bug("half_l_minus_v", "half_vector", "normalize(light_dir + view_dir)", "normalize(light_dir - view_dir)"),
-        Bug("half_l_minus_v", "half_vec", "normalize(light_vec + eye_vec)", "normalize(light_vec - eye_vec)"),
-        Bug("half_not_normalized", "half_vector", "normalize(light_dir + view_dir)", "light_dir + view_dir"),
-        Bug("missing_nl_clamp", "n_dot_l", "max(dot(normal, light_dir), 0.0)", "dot(normal, light_dir)"),
-        Bug("missing_nl_clamp", "diffuse", "max(dot(light_vec, normal), 0.0)", "dot(light_vec, normal)"),
-        Bug("ambient_left_out", "color", "ambient + diffuse + specular", "diffuse + specular"),
-        Bug("ambient_left_out", "color", "ambient + diffuse", "diffuse"),
-        Bug("ambient_no_material", "ambient", "u_ambient * u_diffuse_color", "u_ambient"),
-        Bug("diffuse_in_specular", "specular", "u_light_color * u_specular_color", "u_light_color * u_diffuse_color"),
-        Bug("light_colour_missing", "diffuse", "n_dot_l * u_light_color * u_diffuse_color", "n_dot_l * u_diffuse_color"),
-        Bug("light_colour_missing", "diffuse", "n_dot_l * u_light_diffuse * u_material_diffuse",
-            "n_dot_l * u_material_diffuse"),
-        Bug("missing_nl_guard", "spec_power", "n_dot_l > 0.0 ? pow(n_dot_h, u_shininess) : 0.0",
-            "pow(n_dot_h, u_shininess)"),
-        Bug("missing_nl_guard", "spec_power", "n_dot_l > 0.0 ? pow(r_dot_v, u_shininess) : 0.0",
-            "pow(r_dot_v, u_shininess)"),
-        Bug("missing_nl_guard", "spec_power", "diffuse > 0.0 ? pow(n_dot_h, u_shininess) : 0.0",
-            "pow(n_dot_h, u_shininess)"),
-        Bug("alpha_zero", "frag_color", "vec4(color, 1.0)", "vec4(color, 0.0)"),
-        Bug("alpha_zero", "frag_color", "vec4(diffuse, 1.0)", "vec4(diffuse, 0.0)"),
-        Bug("alpha_one", "frag_color", "vec4(color, v_color.a)", "vec4(color, 1.0)"),
-        Bug("reflect_sign", "reflect_dir", "reflect(-light_dir, normal)", "reflect(light_dir, normal)"),
-        Bug("cutoff_flipped", "spot_cutoff", "spot_dot < u_spot_arc ? 0.0 : 1.0", "spot_dot > u_spot_arc ? 0.0 : 1.0"),
-        Bug("rolloff_unclamped", "spot_rolloff", "clamp(spot_ramp, 0.0, 1.0)", "spot_ramp"),
-        Bug("ramp_denominator", "spot_ramp", "(1.0 - u_spot_arc)", "u_spot_arc"),
-        Bug("smooth_swapped", "spot_factor", "u_smooth ? spot_rolloff : spot_cutoff", "u_smooth ? spot_cutoff : spot_rolloff"),
-        Bug("spot_dir_flipped", "spot_dir", "normalize(u_spot_target - u_light_position)",
-            "normalize(u_light_position - u_spot_target)"),
-        Bug("spot_not_applied", "diffuse", "spot_factor * n_dot_l * u_light_color", "n_dot_l * u_light_color"),
-        Bug("no_expansion", "bump_normal", "(bump_texel - 0.5) * 2.0", "bump_texel"),
-        Bug("wrong_expansion", "bump_normal", "(bump_texel - 0.5) * 2.0", "bump_texel * 2.0 - 0.5"),
-        Bug("light_not_normalized", "light_vec", "normalize(v_light_dir)", "v_light_dir"),
-        Bug("missing_normalize", "normal", "normalize(bump_normal)", "bump_normal"),
-        Bug("diffuse_colour_missing", "color", "diffuse * v_color.rgb", "diffuse * vec3(1.0)"),
-    ]
+    cands = [Bug(*(cell.strip() for cell in line.split("|"))) for line in CATALOGUE.strip().splitlines()]
     if shin is not None:
         for s in sh.steps:
             if "pow(" in s.expr and "u_shininess" in s.expr:
