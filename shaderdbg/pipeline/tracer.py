@@ -13,6 +13,7 @@ from ..errors import BadValue, UsageError
 from ..instrument.trace import instrument_trace
 from ..render import tracing
 from ..scene.spec import Scene, SceneSpec, resolve
+from ..syntax.tree import later_keywords_as_names
 from .blame import vertex_error
 from .request import frame_size, pixel_regions, with_scene_file
 from .shader import Shader, _bundled_scene_file, _linked, load, specialized
@@ -26,6 +27,8 @@ PIXEL_CAPACITY, PIXEL_MAX_CAPACITY = 1 << 12, 1 << 22
 FRAME_BUDGET_WORDS = 1 << 24       # 64 MiB
 #: how the log leaves the shader: GL 4.3's storage buffers, or the 8 colour targets over several draws
 MECHANISMS = ("storage buffer", "colour targets")
+#: names GL_ARB_shader_storage_buffer_object makes keywords
+STORAGE_WORDS = {"buffer", "coherent", "restrict", "readonly", "writeonly"}
 #: the first try's capacity per pixel of a frame; a second draw gives what the longest log needed
 FRAME_FIRST_CAPACITY = 64
 
@@ -45,11 +48,11 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
     if mechanism not in (None, *MECHANISMS):
         raise UsageError(f"unknown mechanism '{mechanism}' (known: {', '.join(MECHANISMS)}).")
     if shader is None:                  # a vertex shader alone: its run per vertex
-        vsh = load(vert, "vertex")
+        vsh = load(vert, "vertex", inspector.defines)
         spec = dataclasses.replace(given, size=frame_size(size, vsh))
         return _trace_staged(inspector, None, vsh, spec, mesh or "quad", 16 if detail is None else detail,
                              vertices, "vertex", at, vertex, capacity)
-    sh = load(shader, "fragment")
+    sh = load(shader, "fragment", inspector.defines)
     with legacy.own_names(sh.legacy, sh.dialect):
         check_as_written(inspector.renderer, sh, "fragment")
         given.size = frame_size(size, sh)
@@ -60,7 +63,7 @@ def trace_shader(inspector, shader, *, at=None, set=None, vary=None, vary_y=None
             vert, mesh, detail = paired.vert, mesh or paired.mesh, detail or paired.detail
             vertices = {**paired.vertices, **(vertices or {})}
         if vert is not None:
-            return _trace_staged(inspector, sh, load(vert, "vertex"), spec, mesh or "quad",
+            return _trace_staged(inspector, sh, load(vert, "vertex", inspector.defines), spec, mesh or "quad",
                                  16 if detail is None else detail, vertices, stage, at, vertex, capacity, mechanism)
         spec, _, _ = legacy.prepare(sh.legacy, spec, "gl_FragCoord")
         resolved = resolve(sh.info, spec)
@@ -148,7 +151,9 @@ def run_trace(inspector, sh: Shader, scene: Scene, at, capacity: int | None = No
         The Trace.
     """
     r = inspector.renderer
-    storage = tracing.has_storage(r) if mechanism is None else mechanism == MECHANISMS[0]
+    # a shader naming a variable `buffer` (GLSL < 4.30) cannot enable storage buffers: colour targets then
+    storage = (tracing.has_storage(r) and not STORAGE_WORDS & later_keywords_as_names(sh.info.source)
+               if mechanism is None else mechanism == MECHANISMS[0])
     if storage and not tracing.has_storage(r):
         raise UsageError(f"this GL context ({render.describe(r.ctx)}) has no storage buffers; "
                          f"trace through the colour targets instead.")
@@ -215,7 +220,8 @@ def _instrumented(sh: Shader, sweep: tuple[str, ...], storage: bool, stage: str 
             _INSTRUMENTED.pop(next(iter(_INSTRUMENTED)))
         inst, plan = instrument_trace(sh.info, sweep, fed_inputs=fed, storage=storage, stage=stage,
                                       expressions=expressions)
-        if sh.legacy is not None or sh.dialect is not None:     # the user's names and lines, not the translation's
+        if sh.legacy is not None or sh.dialect is not None or sh.compiled != sh.source:
+            # the user's names and lines, not the translation's nor the preprocessor's
             lines = sh.source.splitlines()
             plan.sites = [dataclasses.replace(s, name=_shown_name(sh, s),
                                               text=lines[s.line - 1].strip() if s.line <= len(lines) else s.text)

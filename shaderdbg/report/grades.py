@@ -10,6 +10,7 @@ from pathlib import Path
 
 from ..check.rubric import Rubric
 from ..errors import UsageError
+from .files import JSON_MARK, mark_xml
 
 
 def rubric_row(submission: str, rubric: Rubric, parts: list[tuple[str | None, dict]]) -> dict:
@@ -86,15 +87,16 @@ def junit_xml(rows: list[dict], title: str) -> str:
             if not t["passed"]:
                 kind = "error" if t["error"] else "failure"
                 ET.SubElement(case, kind, message=t["output"] or kind).text = t["output"]
-    return ET.tostring(suites, encoding="unicode", xml_declaration=True)
+    return mark_xml(ET.tostring(suites, encoding="unicode", xml_declaration=True))
 
 
 def gradescope(row: dict) -> dict:
     """One submission's Gradescope results.json: its `score`, and per step a test with `name`, `score`,
-    `max_score`, `status` ("passed"/"failed") and `output`."""
+    `max_score`, `status` ("passed"/"failed") and `output`; ``extra_data`` marks the file as shaderdbg's
+    (``files.JSON_MARK``: a later grade may replace it)."""
     tests = [{"name": t["name"], "score": t["points"], "max_score": t["max_points"],
               "status": "passed" if t["passed"] else "failed", "output": t["output"] or ""} for t in row["tests"]]
-    return {"score": row["score"], "tests": tests}
+    return {"score": row["score"], "tests": tests, JSON_MARK[0]: dict(JSON_MARK[1])}
 
 
 def gradescope_paths(target: str, names: list[str]) -> dict[str, Path]:

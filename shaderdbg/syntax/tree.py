@@ -47,9 +47,44 @@ def syntax_tree(source: str) -> tree_sitter.Tree:
         source: the shader's text.
 
     Returns:
-        The tree; byte offsets are into ``source.encode()``.
+        The tree; byte offsets are into ``source.encode()``. A word that is a keyword only in later
+        GLSL and that this shader uses as a name (``float sample[3];`` in GLSL 3.30) reads in the
+        tree's own text with its last letter as ``_`` (``sampl_``): the grammar knows the keyword.
     """
-    return _parser().parse(source.encode())
+    return _parser().parse(_masked(source))
+
+
+#: qualifiers the grammar always takes as keywords, by the desktop (and ES) version that made them
+#: keywords and the extension that brings them earlier; before it, GLSL lets a shader use them as names
+_LATER_KEYWORDS = {
+    "sample": (400, 320, "GL_ARB_gpu_shader5"), "patch": (400, 320, "GL_ARB_tessellation_shader"),
+    "precise": (400, 320, "GL_ARB_gpu_shader5"), "subroutine": (400, 10_000, "GL_ARB_shader_subroutine"),
+    "coherent": (420, 310, "GL_ARB_shader_image_load_store"), "restrict": (420, 310, "GL_ARB_shader_image_load_store"),
+    "readonly": (420, 310, "GL_ARB_shader_image_load_store"), "writeonly": (420, 310, "GL_ARB_shader_image_load_store"),
+    "buffer": (430, 310, "GL_ARB_shader_storage_buffer_object"), "shared": (430, 310, "GL_ARB_compute_shader"),
+}
+_LATER_RE = re.compile(rb"\b(" + "|".join(_LATER_KEYWORDS).encode() + rb")\b")
+
+
+def later_keywords_as_names(source: str) -> set[str]:
+    """The words of ``_LATER_KEYWORDS`` that this shader's version lets it use as names, and that it
+    does (``buffer`` in GLSL 3.30: a program that enables storage buffers cannot compile it)."""
+    found = {k.decode() for k in _LATER_RE.findall(source.encode())}
+    if not found:
+        return set()
+    m = _VERSION_RE.search(source)
+    version, es = (int(m.group(1)), m.group(2) == "es") if m else (110, False)
+    return {w for w in found if version < _LATER_KEYWORDS[w][1 if es else 0] and _LATER_KEYWORDS[w][2] not in source}
+
+
+def _masked(source: str) -> bytes:
+    """The source as bytes, each later keyword used as a name made a name the grammar takes (the
+    same length, so every byte offset holds)."""
+    names = later_keywords_as_names(source)
+    data = source.encode()
+    if not names:
+        return data
+    return _LATER_RE.sub(lambda k: k.group(1)[:-1] + b"_" if k.group(1).decode() in names else k.group(1), data)
 
 
 _VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(\w*)", re.M)
@@ -68,6 +103,7 @@ class _Walker:
         self.discards: list[tuple[int, int, str]] = []
         self.errors: list[tuple[int, str]] = []
         self.blocks: list[Block] = []
+        self.redeclared: list[Variable] = []
         self.calls: list[tuple[tree_sitter.Node, str]] = []
         self.assigns: list[tuple[tree_sitter.Node, tree_sitter.Node, str]] = []
         self.inits: list[tuple[Variable, tree_sitter.Node, str]] = []
@@ -90,7 +126,7 @@ class _Walker:
             version_profile=match.group(2) if match else "",
             structs=self.structs, globals=self.globals, functions=self.functions,
             locals=self.locals, statements=self.statements, discards=self.discards,
-            errors=self.errors, first_declaration=first_decl, blocks=self.blocks,
+            errors=self.errors, first_declaration=first_decl, blocks=self.blocks, redeclared=self.redeclared,
         )
 
     # -- declarations -----------------------------------------------------------------
@@ -98,7 +134,8 @@ class _Walker:
     def top_level(self, node) -> None:
         if node.type == "declaration":
             for var in self.declaration(node, function=None, scope=(node.end_byte, len(self.data))):
-                self.globals.append(var)
+                # a built-in redeclared (`layout(origin_upper_left) in vec4 gl_FragCoord;`) stays the built-in
+                (self.redeclared if var.name.startswith("gl_") else self.globals).append(var)
         elif node.type == "function_definition":
             self.function_definition(node)
         elif node.type.startswith("preproc_") and node.type not in ("preproc_version",):
@@ -199,6 +236,8 @@ class _Walker:
         instance = node.child_by_field_name("instance_name")
         fields = self.fields(fields_node)
         arrays = tuple(self.array_dims(c) for c in node.children if c.type == "array_specifier")
+        if self.text(name).startswith("gl_"):     # `out gl_PerVertex { … };`: the built-ins, redeclared
+            return
         block = Block(self.text(name), storage, self.text(instance) if instance else None, arrays,
                       fields, (node.start_byte, node.end_byte))
         self.blocks.append(block)
