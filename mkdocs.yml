@@ -70,4 +70,5 @@ nav:
       - determinism.md
       - assignments-and-scopes.md
       - marking.md
+      - grading-a-class.md
       - development.md

@@ -47,8 +47,9 @@ def map_options(command):
               "step's points (- : on stdout, instead of the table).")
 @click.option("--junit-xml", type=click.Path(dir_okay=False), metavar="FILE",
               help="Also write JUnit XML: a test suite per submission, a test case per step.")
-@click.option("--gradescope", type=click.Path(dir_okay=False), metavar="FILE",
-              help="Also write Gradescope's results.json: the score and a test per step.")
+@click.option("--gradescope", metavar="FILE|FOLDER/",
+              help="Also write Gradescope's results.json (the score and a test per step): FILE for one "
+              "submission, FOLDER/<submission>/results.json for each of several.")
 @click.option("--force", is_flag=True, help="Let --csv, --junit-xml and --gradescope replace a file that shaderdbg "
               "did not write (never an input: the rubric, the map file, a submission).")
 @click.option("--timeout", type=click.FloatRange(min=0, min_open=True), metavar="SECONDS",
@@ -101,9 +102,13 @@ def grade(paths, against, rubric, maps, map_file, marking, jobs, as_json, csv_fi
     subs = submissions.find(paths, whole_folder=rubric is not None)
     for entry, why in subs.skipped:      # every entry given is a row or said here
         click.echo(f"not graded: {entry}: {why}", err=True)
-    reports = {"--csv": csv_file, "--junit-xml": junit_xml, "--gradescope": gradescope}
-    submissions.refuse_reports(reports, subs)
-    check_outputs(reports, force=force, inputs={"the rubric (--rubric)": rubric, "the map file (--map-file)": map_file})
+    from ..report.grades import gradescope_paths
+    scopes = gradescope_paths(gradescope, [s.name for s in subs]) if gradescope else {}
+    inputs = {"the rubric (--rubric)": rubric, "the map file (--map-file)": map_file}
+    for path in list(map(str, scopes.values())) or [None]:     # each submission's results.json
+        reports = {"--csv": csv_file, "--junit-xml": junit_xml, "--gradescope": path}
+        submissions.refuse_reports(reports, subs)
+        check_outputs(reports, force=force, inputs=inputs)
     limit = timeout or plan.time_limit or 60.0
     rows: list = [None] * len(subs)
     with WorkerPool(min(jobs or os.cpu_count() or 1, len(subs)), timeout=limit) as pool, \
@@ -111,7 +116,7 @@ def grade(paths, against, rubric, maps, map_file, marking, jobs, as_json, csv_fi
         for i, row in pool.run(lambda worker, sub: _grade_one(worker, sub, plan, limit, marking), subs):
             rows[i] = row
             bar.update(1)
-    _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, gradescope)
+    _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, scopes)
     if any(r["verdict"] != "pass" for r in rows):
         sys.exit(1)     # the documented code: a check did not hold
 
@@ -151,13 +156,17 @@ def _grade_one(worker, sub, plan, limit: float, marking: str = "carried") -> dic
     return rubric_row(sub.name, plan, parts)
 
 
-def _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, gradescope) -> None:
-    """The rows on stdout (the table, JSON or CSV) and in the report files asked for."""
+def _report(rows, plan, rubric, against, as_json, csv_file, junit_xml, scopes) -> None:
+    """The rows on stdout (the table, JSON or CSV) and in the report files asked for (`scopes`: each
+    submission's Gradescope results.json)."""
     from ..report import grades, student
     title = (f"against the paper of {against}" if rubric is None else
              f"graded by {Path(rubric).name} ({', '.join(p.against for p in plan.parts)})")
     _write(junit_xml, lambda: grades.junit_xml(rows, f"shaderdbg grade {title}"))
-    _write(gradescope, lambda: json.dumps(grades.gradescope(rows), indent=1))
+    for row in rows:
+        path = scopes.get(row["submission"])
+        if path is not None:
+            _write(str(path), lambda: json.dumps(grades.gradescope(row), indent=1))
     if csv_file == "-":
         click.echo(grades.csv_text(rows), nl=False)
     else:

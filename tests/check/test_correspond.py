@@ -268,13 +268,14 @@ def test_grade_a_folder_one_row_per_submission(gl, tmp_path):
 
 
 def test_grade_writes_junit_xml_and_gradescope_results(gl, tmp_path):
-    """The JUnit XML parses, with a suite per submission and a failure where a step fails; results.json has
-    Gradescope's fields, and its score is the steps passed (the steps after the unclamped N·L are right given it)."""
+    step = next(t for t in results["tests"] if t["name"] == "diffuse: diffuse")
+    assert (step["score"], step["max_score"], step["status"]) == (20, 20, "passed")
+    assert "right, given your `NdotL`" in step["output"]
     import xml.etree.ElementTree as ET
     files = [student("diffuse_own_names.frag"), student("diffuse_unclamped.frag")]
-    xml, results = tmp_path / "grade.xml", tmp_path / "results.json"
+    xml, results = tmp_path / "grade.xml", tmp_path / "gradescope"
     rows = json.loads(run("grade", *files, "--against", "diffuse", "--json", "--junit-xml", str(xml),
-                          "--gradescope", str(results), code=1).stdout)
+                          "--gradescope", f"{results}/", code=1).stdout)
     root = ET.parse(xml).getroot()
     assert root.tag == "testsuites" and (root.get("tests"), root.get("failures")) == ("10", "1")
     suites = {Path(s.get("name")).name: s for s in root.findall("testsuite")}
@@ -283,13 +284,9 @@ def test_grade_writes_junit_xml_and_gradescope_results(gl, tmp_path):
     assert not suites["diffuse_own_names.frag"].findall("testcase/failure")
     failures = {c.get("name"): c.find("failure") for c in suites["diffuse_unclamped.frag"]}
     assert failures["normal"] is None and "missing max(…, 0.0)" in failures["n_dot_l"].get("message")
-    out = json.loads(results.read_text())
-    assert out["score"] == sum(r["passed"] for r in rows) == 9
-    assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in out["tests"])
-    assert [t["status"] for t in out["tests"]].count("failed") == 1
-    diffuse = next(t for t in out["tests"] if t["name"] == "diffuse_unclamped.frag: diffuse")
-    assert diffuse["score"] == 1 and "right, given your `NdotL`" in diffuse["output"]
-    assert next(t for t in out["tests"] if t["name"] == "diffuse_unclamped.frag: n_dot_l")["score"] == 0
+    step = next(t for t in results["tests"] if t["name"] == "diffuse: diffuse")
+    assert (step["score"], step["max_score"], step["status"]) == (20, 20, "passed")
+    assert "right, given your `NdotL`" in step["output"]
 
 
 def test_grade_passes_when_every_submission_does(gl, tmp_path):

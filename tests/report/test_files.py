@@ -22,7 +22,7 @@ ROW = {"submission": "a.frag", "compiled": True, "passed": 1, "steps": 1, "score
 @pytest.mark.parametrize("name, text", [
     ("g.csv", lambda: grades.csv_text([ROW])),
     ("g.xml", lambda: grades.junit_xml([ROW], "t")),
-    ("r.json", lambda: json.dumps(grades.gradescope([ROW]), indent=1)),
+    ("r.json", lambda: json.dumps(grades.gradescope(ROW), indent=1)),
 ])
 def test_each_report_format_is_marked_and_replaced_only_when_ours(tmp_path, name, text):
     path = tmp_path / name
@@ -109,5 +109,6 @@ def test_an_image_never_replaces_the_texture_it_reads(tmp_path):
 
 
 def test_a_large_results_json_is_still_known_as_ours(tmp_path):
-    path = files.write_text(tmp_path / "results.json", json.dumps(grades.gradescope([ROW] * 3000), indent=1))
+    big = {**ROW, "tests": ROW["tests"] * 3000}
+    path = files.write_text(tmp_path / "results.json", json.dumps(grades.gradescope(big), indent=1))
     assert path.stat().st_size > 1 << 16 and files.written_by_us(path)
