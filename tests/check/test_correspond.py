@@ -268,9 +268,9 @@ def test_grade_a_folder_one_row_per_submission(gl, tmp_path):
 
 
 def test_grade_writes_junit_xml_and_gradescope_results(gl, tmp_path):
-    step = next(t for t in results["tests"] if t["name"] == "diffuse: diffuse")
-    assert (step["score"], step["max_score"], step["status"]) == (20, 20, "passed")
-    assert "right, given your `NdotL`" in step["output"]
+    """The JUnit XML parses, with a suite per submission and a failure where a step fails; each submission's
+    results.json has Gradescope's fields, and its score is its steps passed (the steps after the unclamped
+    N·L are right given it)."""
     import xml.etree.ElementTree as ET
     files = [student("diffuse_own_names.frag"), student("diffuse_unclamped.frag")]
     xml, results = tmp_path / "grade.xml", tmp_path / "gradescope"
@@ -284,9 +284,14 @@ def test_grade_writes_junit_xml_and_gradescope_results(gl, tmp_path):
     assert not suites["diffuse_own_names.frag"].findall("testcase/failure")
     failures = {c.get("name"): c.find("failure") for c in suites["diffuse_unclamped.frag"]}
     assert failures["normal"] is None and "missing max(…, 0.0)" in failures["n_dot_l"].get("message")
-    step = next(t for t in results["tests"] if t["name"] == "diffuse: diffuse")
-    assert (step["score"], step["max_score"], step["status"]) == (20, 20, "passed")
-    assert "right, given your `NdotL`" in step["output"]
+    own, unclamped = (json.loads((results / name / "results.json").read_text())
+                      for name in ("diffuse_own_names", "diffuse_unclamped"))
+    assert (own["score"], unclamped["score"]) == tuple(r["passed"] for r in rows) == (5, 4)
+    assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in own["tests"] + unclamped["tests"])
+    assert [t["status"] for t in unclamped["tests"]].count("failed") == 1
+    diffuse = next(t for t in unclamped["tests"] if t["name"] == "diffuse")
+    assert diffuse["score"] == 1 and "right, given your `NdotL`" in diffuse["output"]
+    assert next(t for t in unclamped["tests"] if t["name"] == "n_dot_l")["score"] == 0
 
 
 def test_grade_passes_when_every_submission_does(gl, tmp_path):

@@ -95,14 +95,9 @@ def test_a_rubric_scores_students_folders_into_csv_junit_and_gradescope(gl, tmp_
         assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in results["tests"])
     results = json.loads((out / "gradescope" / "cat" / "results.json").read_text())
     assert {t["status"] for t in results["tests"]} == {"passed", "failed"}
-    own, unclamped = (json.loads((results / name / "results.json").read_text())
-                      for name in ("diffuse_own_names", "diffuse_unclamped"))
-    assert (own["score"], unclamped["score"]) == tuple(r["passed"] for r in rows) == (5, 4)
-    assert all(set(t) == {"name", "score", "max_score", "status", "output"} for t in own["tests"] + unclamped["tests"])
-    assert [t["status"] for t in unclamped["tests"]].count("failed") == 1
-    diffuse = next(t for t in unclamped["tests"] if t["name"] == "diffuse")
-    assert diffuse["score"] == 1 and "right, given your `NdotL`" in diffuse["output"]
-    assert next(t for t in unclamped["tests"] if t["name"] == "n_dot_l")["score"] == 0
+    step = next(t for t in results["tests"] if t["name"] == "diffuse: diffuse")
+    assert (step["score"], step["max_score"], step["status"]) == (20, 20, "passed")
+    assert "right, given your `NdotL`" in step["output"]
 
     # last, as the parser CI's reporters use reads it (the dev extra installs it; without, the rest has run)
     junitparser = pytest.importorskip("junitparser")
