@@ -19,16 +19,18 @@ from dataclasses import dataclass, field
 
 from ..compare import paper as papers
 from ..compare.paper.registry import Inputs
-from ..compare.verdict import judge
 from ..errors import CompileError, UnknownVariable, UsageError
 from ..instrument.expressions import Expression, subexpressions
+from ..instrument.plan import leaf_paths
 from ..pipeline.shader import Shader
 from ..scene.spec import SceneSpec, resolve
-from . import legacy_inputs
+from . import behaviour, legacy_inputs
 from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
 from .names import NAME_MATCH, similarity
 from .targets import ProbeScene, bundled_stages
+from .values import Frames, agrees, candidates
+from .values import width as _width
 
 #: the most assignments of inputs tried by behaviour (beyond it, the rest is left to --map)
 MAX_ASSIGNMENTS = 120
@@ -138,30 +140,41 @@ class Correspondence:
 
 
 def translate(spec: SceneSpec, names: dict[str, str]) -> SceneSpec:
-    """`spec` with each name's root (``u_lights[1].color``: ``u_lights``) renamed by `names`; others left out."""
+    """`spec` with each path renamed by the longest of `names` it starts with (a root, ``u_lights`` of
+    ``u_lights[1].color``, or a struct member, ``light.position``); others left out."""
     def moved(table: dict) -> dict:
         out = {}
         for key, value in table.items():
-            root = _root(key)
-            if root in names:
-                out[names[root] + key[len(root):]] = value
+            renamed = rename(key, names)
+            if renamed is not None:
+                out[renamed] = value
         return out
     return SceneSpec(moved(spec.set), moved(spec.vary), moved(spec.vary_y), moved(spec.textures), spec.size)
 
 
-def _root(path: str) -> str:
-    for i, ch in enumerate(path):
-        if ch in ".[":
-            return path[:i]
-    return path
+def rename(path: str, names: dict[str, str]) -> str | None:
+    """`path` under `names` (old -> new, each a root or a member path): the longest old name that is
+    `path` or a part of it (followed by ``.`` or ``[``) replaced; None where none is."""
+    for end in sorted({len(path)} | {i for i, ch in enumerate(path) if ch in ".["}, reverse=True):
+        if path[:end] in names:
+            return names[path[:end]] + path[end:]
+    return None
 
 
 def interface(sh: Shader) -> dict[str, tuple[str, int, str]]:
-    """A shader's inputs and uniforms (samplers too): name -> (type, line, storage), in declaration order;
-    a GLSL 1.x shader's translated built-ins are not its own (``legacy_inputs`` has them)."""
+    """A shader's inputs and uniforms (samplers too): path -> (type, line, storage), in declaration order; a
+    struct (not an array of them) is its members, each an input of its own (``light.position``: a ``vec3``
+    uniform); a GLSL 1.x shader's translated built-ins are not its own (``legacy_inputs`` has them)."""
     own = sh.legacy.names if sh.legacy is not None else {}
-    return {v.name: (v.full_type, v.line, v.storage) for v in sh.info.variables
-            if v.storage in ("in", "uniform") and v.name not in own}
+    out = {}
+    for v in sh.info.variables:
+        if v.storage not in ("in", "uniform") or v.name in own:
+            continue
+        if v.type in sh.info.structs and not v.array:
+            out.update({path: (t.name, v.line, v.storage) for path, t in leaf_paths(sh.info, v)})
+        else:
+            out[v.name] = (v.full_type, v.line, v.storage)
+    return out
 
 
 def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene],
@@ -206,12 +219,13 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
     if student.legacy is not None:
         tries, count = legacy_inputs.assignments(free_paper, own, {s: theirs[s] for s in free_student}, student,
                                                  {x for r in routes.values() for x in r.paths}, MAX_ASSIGNMENTS)
-        ambiguities = [] if count <= MAX_ASSIGNMENTS else [
-            f"{', '.join(free_paper)} could each be one of {', '.join(free_student) or 'no input'} or a "
-            f"fixed-function field ({count} ways or more, more than {MAX_ASSIGNMENTS} are tried): settle it "
-            f"with --map PAPER=STUDENT."]
+        ambiguities = []
+        if count > MAX_ASSIGNMENTS:     # too many to try with the fixed-function fields: own inputs by effect
+            tries, ambiguities = _by_effect(inspector, student, against, probes[0], inputs, routes, own, theirs,
+                                            free_paper, free_student)
     else:
-        tries, ambiguities = _assignments(free_paper, free_student, own, theirs)
+        tries, ambiguities = _by_effect(inspector, student, against, probes[0], inputs, routes, own, theirs,
+                                        free_paper, free_student)
     def tried(assignment: dict):
         routed = {**routes, **{p: r for p, r in assignment.items() if isinstance(r, Route)}}
         traces, worked = _run(inspector, student, against, probes, names_of(assignment, inputs, routes), routed)
@@ -242,6 +256,20 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
                                [{p: getattr(s, "label", s) for p, s in r.items()} for r in rivals])
     return Correspondence(against, list(inputs.values()), steps, ambiguities, traces, worked, routes=routes,
                           neutral=legacy_inputs.neutral(routes, student))
+
+
+def _by_effect(inspector, student: Shader, against: str, probe: ProbeScene, inputs: dict[str, Match], routes: dict,
+               own: dict, theirs: dict, free_paper: list[str], free_student: list[str]) -> tuple[list[dict], list[str]]:
+    """The assignments of the unmatched inputs to try: scalars, vectors and matrices by their effect
+    (``behaviour``), samplers and whole arrays by type; and the sentences on what stays open."""
+    rest_p = [p for p in free_paper if not behaviour.searchable(own[p])]
+    rest_s = [s for s in free_student if not behaviour.searchable(theirs[s])]
+    rest, ambiguities = _assignments(rest_p, rest_s, own, theirs)
+    held = legacy_inputs.neutral(routes, student)
+    found = behaviour.assignments(inspector, student, against, probe, own, theirs, names_of({}, inputs, routes),
+                                  free_paper, free_student,
+                                  lambda mine: legacy_inputs.apply(probe.spec, mine, routes, held))
+    return [{**a, **b} for a in found.assignments for b in rest], ambiguities + found.ambiguities
 
 
 def best_of(tries: list[dict], tried) -> tuple[dict, object, list[dict]]:
@@ -356,9 +384,9 @@ def _work(against: str, probe: ProbeScene, student_inputs: dict, names: dict | N
     if names:
         back = {s: p for p, s in names.items()}
         for path, arr in student_inputs.get("arrays", {}).items():
-            root = _root(path)
-            if root in back:
-                base.arrays[back[root] + path[len(root):]] = arr
+            renamed = rename(path, back)
+            if renamed is not None:
+                base.arrays[renamed] = arr
         for sampler, pixels in student_inputs.get("textures", {}).items():
             if sampler in back:
                 base.textures[back[sampler]] = pixels
@@ -379,63 +407,6 @@ def _run(inspector, student: Shader, against: str, probes: list[ProbeScene], nam
         traces[probe.name] = trace
         worked[probe.name] = _work(against, probe, {"arrays": given.arrays, "textures": given.textures}, names)
     return traces, worked
-
-
-def candidates(trace) -> dict[str, int]:
-    """The variables a trace assigns: name -> the line of its last assignment; `main`'s first (a helper's
-    parameters and locals after them), each in source order."""
-    lines: dict[str, int] = {}
-    helper: set[str] = set()
-    inside: dict[str, int] = {}
-    for s in trace.plan.sites:
-        if s.kind == "assign" and s.name:
-            lines[s.name] = max(lines.get(s.name, 0), s.line)
-            if s.function not in ("main", None):
-                helper.add(s.name)
-        elif s.kind == "expression":
-            inside.setdefault(s.name, s.line)
-    ordered = dict(sorted(lines.items(), key=lambda kv: (kv[0] in helper, kv[1])))
-    # with the sub-expressions, last: a vec4 variable's rgb (a GLSL 1.x shader's colours are vec4s)
-    colours = {f"{s.name}.rgb": ordered[s.name] for s in trace.plan.sites
-               if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
-    return ordered | {n: line for n, line in inside.items() if n not in ordered} | {
-        n: line for n, line in colours.items() if n not in inside}
-
-
-class Frames:
-    """Each candidate's values per probe scene and run, read from the traces once."""
-
-    def __init__(self, traces: dict):
-        self.traces = traces
-        self._cache: dict = {}
-
-    def get(self, name: str, probe: str, hit: int | None):
-        key = (name, probe, hit)
-        if key not in self._cache:
-            self._cache[key] = self.traces[probe].frame(name, hit)
-        return self._cache[key]
-
-
-def agrees(frames: Frames, name: str, step: str, worked: dict) -> bool:
-    """Whether `name`'s values agree with the paper's `step` within its budget in every probe and run."""
-    for probe, steps in worked.items():
-        runs = steps.runs(step)
-        for k, want in enumerate(runs):
-            values, assigned, gtype = frames.get(name, probe, k + 1 if len(runs) > 1 else None)
-            if gtype is None or values.shape[-1] != want.value.components:
-                return False
-            if not judge(values, assigned, want.value, want.reached).passed:
-                return False
-    return True
-
-
-def _width(frames: Frames, name: str, worked: dict) -> int | None:
-    """How many components a variable has where it is assigned (None: nowhere)."""
-    for probe in worked:
-        values, _, gtype = frames.get(name, probe, None)
-        if gtype is not None:
-            return values.shape[-1]
-    return None
 
 
 def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict) -> list[Match]:
