@@ -296,7 +296,9 @@ def _homeless(steps: list[Match], traces: dict, worked: dict, student: Shader) -
         return bool(missing)
     frames, placed = Frames(traces), {m.student for m in steps if m.student}
     first = next(iter(worked.values()))
-    spare = {_width(frames, n, worked) for n in candidates(next(iter(traces.values()))) if n not in placed}
+    trace = next(iter(traces.values()))
+    mains = {s.name for s in trace.plan.sites if s.kind == "assign" and s.function in (None, "main")}
+    spare = {_width(frames, n, worked) for n in candidates(trace) if n not in placed and n in mains}
     return any(first.runs(m.paper)[-1].value.components not in spare for m in missing)
 
 

@@ -45,8 +45,15 @@ def expression_at(student: Shader, given: str, paper: str) -> Expression:
 
 
 def tier(name: str, inside: set[str]) -> int:
-    """How late a candidate is tried: a variable, a sub-expression, a vec4's rgb."""
-    return 1 if name in inside else 2 if name.endswith(".rgb") else 0
+    """How late a candidate is tried: a variable, a value by where it is (``result@16``, ``lambert()#2``,
+    ``lambert:l#1``), a sub-expression, a vec4's rgb."""
+    if name in inside:
+        return 2
+    return 3 if name.endswith(".rgb") else 1 if QUALIFIED.search(name) else 0
+
+
+#: what marks a value named by where it is, not by a variable
+QUALIFIED = re.compile(r"[@#:]|\(\)")
 
 
 def expressions_of(trace) -> set[str]:

@@ -35,6 +35,7 @@ from .interpolation import shading_rate
 from .order import student_order
 from .pairs import correspond_pair, student_pair
 from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, probe_scenes, stages_of
+from .values import recorded
 
 __all__ = ["Checker", "ShaderCheck", "StepCheck", "ProbeResult", "Timings", "Target", "ProbeScene", "NamedStep",
            "named_steps", "probe_scenes", "paper_name", "bundled_with_papers"]
@@ -352,7 +353,7 @@ class Checker:
         inside = step.name in expressions_of(trace)
         name = re.sub(r"\.(rgb|xyz|st|xy)$|^vec4\((\w+), 1\.0\)$", r"\2", step.name)  # a vec4's rgb, a vec3 point
         name = re.sub(r"\[\d+\]$", "", sh.legacy.core_path(name) if sh.legacy else name)     # gl_TexCoord[0]
-        if not inside and not sh.info.named(name):
+        if not inside and not sh.info.named(name) and not recorded(trace, step.name):   # s.n, lambert()#2
             raise UnknownVariable(step.name, [v.name for v in sh.info.variables])
         values, captured, gtype = trace.frame(step.name, hit)
         if self.timings is not None:

@@ -13,25 +13,57 @@ from __future__ import annotations
 from ..compare.verdict import judge
 
 
+#: the calls of one helper whose values are candidates, each on its own
+CALLS = 4
+
+
 def candidates(trace) -> dict[str, int]:
-    """The variables a trace assigns: name -> the line of its last assignment; `main`'s first (a helper's
-    parameters and locals after them), each in source order."""
-    lines: dict[str, int] = {}
-    helper: set[str] = set()
+    """The values a trace records: name -> a line. `main`'s variables first by name (their last assignment),
+    then each earlier line's own assignment of a variable assigned on several (``result@16``), then a helper's
+    parameters, locals and return value per call (``lambert:l#2``, ``lambert()#2``: its line the caller's;
+    a name no `main` variable has is also a candidate as it is); then sub-expressions, then vec4s' rgb."""
+    main: dict[str, set[int]] = {}
+    helper: dict[tuple[str, str], int] = {}
     inside: dict[str, int] = {}
     for s in trace.plan.sites:
-        if s.kind == "assign" and s.name:
-            lines[s.name] = max(lines.get(s.name, 0), s.line)
-            if s.function not in ("main", None):
-                helper.add(s.name)
+        if s.kind == "assign" and s.name and s.function in ("main", None):
+            main.setdefault(s.name, set()).add(s.line)
+        elif s.kind == "assign" and s.name:
+            helper[(s.function, s.name)] = max(helper.get((s.function, s.name), 0), s.line)
         elif s.kind == "expression":
             inside.setdefault(s.name, s.line)
-    ordered = dict(sorted(lines.items(), key=lambda kv: (kv[0] in helper, kv[1])))
+    ordered = dict(sorted(((n, max(ls)) for n, ls in main.items()), key=lambda kv: kv[1]))
+    ordered |= {f"{n}@{line}": line for n, ls in main.items() for line in sorted(ls)[:-1]}
+    ordered |= {n: line for (f, n), line in sorted(helper.items(), key=lambda kv: kv[1]) if n not in main}
+    for f, callers in _calls(trace).items():
+        for k, caller in enumerate(callers[:CALLS], 1):
+            ordered |= {f"{f}:{n}#{k}": caller for (g, n) in helper if g == f}
+            ordered[f"{f}()#{k}"] = caller
     # with the sub-expressions, last: a vec4 variable's rgb (a GLSL 1.x shader's colours are vec4s)
     colours = {f"{s.name}.rgb": ordered[s.name] for s in trace.plan.sites
                if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
     return ordered | {n: line for n, line in inside.items() if n not in ordered} | {
         n: line for n, line in colours.items() if n not in inside}
+
+
+def _calls(trace) -> dict[str, list[int]]:
+    """helper -> the line of `main` each of its calls returns to, in order, at the trace's longest run."""
+    trace = getattr(trace, "trace", trace)      # a pair's per-vertex view holds its trace
+    if not any(s.kind == "return" for s in trace.plan.sites):
+        return {}
+    row = int(trace.log.counts.argmax())
+    steps = trace.steps(*trace.pixels[row])
+    out: dict[str, list[int]] = {}
+    for i, step in enumerate(steps):
+        if step.kind == "return" and step.site.function not in (None, "main"):
+            after = next((s.line for s in steps[i + 1:] if s.site.function in (None, "main")), step.line)
+            out.setdefault(step.site.function, []).append(after)
+    return out
+
+
+def recorded(trace, name: str) -> bool:
+    """Whether a trace records `name` (a variable, ``s.n``, ``lambert()#2``, ``result@16``…)."""
+    return bool(trace.site_ids(name)[0])
 
 
 class Frames:

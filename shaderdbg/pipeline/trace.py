@@ -155,7 +155,9 @@ class Trace:
         trace), as an inspection captures it.
 
         Args:
-            name: a variable (or input, or sub-expression) the trace records; ``v.rgb`` (``v.xyz``): the
+            name: a variable (or input, or sub-expression) the trace records (`main`'s where a helper has
+                one of that name too; ``f:x`` a helper's, ``f()`` its return value, ``x@LINE`` one line's
+                assignment, ``…#K`` the K-th at each pixel: a helper's K-th call); ``v.rgb`` (``v.xyz``): the
                 first three components of a recorded vec4 `v`; ``v.st`` (``v.xy``) its first two;
                 ``vec4(p, 1.0)``: a recorded vec3 `p` as a point.
             hit: its hit-th assignment at each pixel (1-based); None: the last.
@@ -181,7 +183,7 @@ class Trace:
         shape = (len(self.pixels),) if self.shader_stage == "vertex" else (h, w)
         if self.shader_stage != "vertex" and len(self.pixels) != w * h:
             raise UsageError("frame values need a trace of the whole frame (at=None).")
-        ids = [s.id for s in self.plan.sites if s.kind in ("assign", "input", "expression") and s.name == name]
+        ids, hit = self.site_ids(name, hit)
         mask = np.isin(self.log.sites, ids)
         total = mask.sum(axis=1)
         if not mask.shape[1]:
@@ -200,6 +202,28 @@ class Trace:
         if gtype.kind == "float":
             values = np.where(assigned[:, None], values, np.float32(np.nan))
         return values.reshape(*shape, gtype.components), assigned.reshape(shape), gtype
+
+    def site_ids(self, name: str, hit: int | None = None) -> tuple[list[int], int | None]:
+        """The sites `name` is recorded at, and the hit asked for: a variable's in `main` (or at global
+        scope) where it has any, else a helper's; ``f:x`` helper `f`'s `x`, ``f()`` what `f` returns;
+        ``@LINE`` the assignment on that line only; ``#K`` the K-th at each pixel (a helper's K-th call)."""
+        kinds = ("assign", "input", "expression")
+        exact = [s for s in self.plan.sites if s.kind in kinds and s.name == name]
+        if exact:
+            own = [s for s in exact if s.function in (None, "main")]
+            return [s.id for s in own or exact], hit
+        m = _QUALIFIED.fullmatch(name)
+        if m is None:
+            return [], hit
+        function, var, returned, line, call = m.group("function", "var", "returned", "line", "call")
+        if returned:
+            found = [s for s in self.plan.sites if s.kind == "return" and s.function == returned]
+        else:
+            found = [s for s in self.plan.sites if s.kind in kinds and s.name == var
+                     and (s.function == function if function else s.function in (None, "main"))]
+        if line is not None:
+            found = [s for s in found if s.line == int(line)]
+        return [s.id for s in found], int(call) if call else hit
 
     def _decode_steps(self, row: int) -> list[Step]:
         sites = {s.id: s for s in self.plan.sites}
@@ -222,6 +246,11 @@ class Trace:
             iteration = iterations.get(site.loop) if site.loop is not None else None
             out.append(Step(len(out) + 1, site, hits[site.id], iteration or None, gtype, value, bits))
         return out
+
+
+#: a recorded value by where it is: ``lambert:l``, ``lambert()``, ``result@16``, ``lambert()#2``
+_QUALIFIED = re.compile(r"(?:(?P<function>\w+):)?(?:(?P<returned>\w+)\(\)|(?P<var>[\w.\[\]]+?))"
+                        r"(?:@(?P<line>\d+))?(?:#(?P<call>\d+))?")
 
 
 def _is_do(site: TraceSite | None) -> bool:
