@@ -307,7 +307,9 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
         shader: a bundled shader's name, or a path to an edited copy of one (with `against`;
             a ``.vert`` path is a copy of a pair's vertex stage, run with its fragment stage).
         variable: a named step of the shader's paper.
-        against: the bundled shader whose paper and default scene apply (default: `shader`).
+        against: the bundled shader whose paper and default scene apply (default: `shader`); a copy of a
+            fragment shader is matched to it as ``check --against`` matches it (its own names, struct members,
+            helpers): `variable` is the paper's step, the scene is given in the paper's names.
         hit: which run of a step in a loop (default: the last).
         set, vary, vary_y, textures, size: replace entries of the bundled default scene.
         at: only these pixels (GL window coordinates; not with a vertex stage).
@@ -334,9 +336,17 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
         shader = name if vert == str(shader) else shader
         staged = {"vert": vert, "mesh": paired.mesh, "detail": paired.detail, "vertices": paired.vertices,
                   "stage": stage}
-    insp = _run(shader, variable, inspector, hit=hit, set=spec.set, vary=spec.vary, vary_y=spec.vary_y,
-                textures=spec.textures, size=spec.size, at=None if staged else at, **staged)
-    steps = paper.evaluate(name, paper.Inputs.of_inspection(insp))
+    corr = None
+    if against is not None and not staged and Path(str(shader)).is_file():
+        corr, there, line = _corresponding(shader, variable, against, inspector)
+        spec_there = corr.spec(spec)
+        insp = _run(shader, there, inspector, hit=hit, line=line, set=spec_there.set, vary=spec_there.vary,
+                    vary_y=spec_there.vary_y, textures=spec_there.textures, size=spec.size, at=at)
+        steps = corr.worked_in(spec, paper.Inputs.of_inspection(insp))
+    else:
+        insp = _run(shader, variable, inspector, hit=hit, set=spec.set, vary=spec.vary, vary_y=spec.vary_y,
+                    textures=spec.textures, size=spec.size, at=None if staged else at, **staged)
+        steps = paper.evaluate(name, paper.Inputs.of_inspection(insp))
     if isinstance(insp, VertexInspection):
         _compare_vertices(insp, steps.vertex.runs(variable), hit, name)
         return insp
@@ -358,6 +368,36 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
                           f"per pixel, the tightest {least_ulp:.3g} ULP or {least_abs:.2g} absolute")
     compare(insp, step.value.expected(insp.values.shape), tol, (ys, xs))
     return insp
+
+
+def _corresponding(shader, variable: str, against: str, inspector):
+    """The correspondence of a student's fragment shader with `against`'s paper (as ``check`` finds it), and
+    the student's variable for the paper step `variable` with the line to capture it at (None: its last).
+
+    Raises (through pytest, one line): the paper has no such step, or the student's value for it is one
+    an inspection cannot capture (a helper's return value, a sub-expression: ``shaderdbg check`` judges those).
+    """
+    __tracebackhide__ = True
+    from .check.correspond import correspond
+    from .check.targets import probe_scenes
+    import pytest
+    try:
+        corr = correspond(_inspector(inspector), load(shader), against, probe_scenes(against))
+    except NoContext as e:
+        pytest.skip(f"shaderdbg: {e.message}")
+    m = corr.step(variable)
+    if m is None:
+        pytest.fail(f"shaderdbg: {against}'s paper has no step '{variable}' (steps: "
+                    f"{', '.join(s.paper for s in corr.steps)}).", pytrace=False)
+    if m.student is None:
+        raise AssertionError(f"no value of {shader} is {against}'s `{variable}`"
+                             + (" (its output agrees with the paper: the step is inside an expression)"
+                                if corr.inlined(variable) else ""))
+    plain = re.fullmatch(r"([A-Za-z_][\w.\[\]]*?)(?:@(\d+))?", m.student)
+    if plain is None:
+        pytest.fail(f"shaderdbg: {against}'s `{variable}` is `{m.student}` in {shader}, which an inspection "
+                    f"cannot capture; judge it with `shaderdbg check {shader} --against {against}`.", pytrace=False)
+    return corr, plain.group(1), int(plain.group(2)) if plain.group(2) else None
 
 
 def _compare_vertices(insp, runs, hit: int | None, name: str) -> None:

@@ -15,6 +15,7 @@ per probe scene gives every variable's values), else a variable with the step's 
 from __future__ import annotations
 
 import itertools
+import re
 from dataclasses import dataclass, field
 
 from ..compare import paper as papers
@@ -131,6 +132,12 @@ class Correspondence:
         names = {m.paper: m.student for m in self.inputs if m.student and m.paper not in self.routes}
         return legacy_inputs.apply(spec, translate(spec, names), self.routes, self.neutral)
 
+    def worked_in(self, spec: SceneSpec, given: Inputs) -> papers.Steps:
+        """The paper in a scene written in its names (``spec``), from what the student's shader was given
+        there in its own (`given`: its samplers' texels, inputs the scene left to the shader)."""
+        names = {m.paper: m.student for m in self.inputs if m.student and m.paper not in self.routes}
+        return _work(self.against, ProbeScene("asked", "", spec), {"arrays": given.arrays,
+                                                                    "textures": given.textures}, names)
 
     def back(self, spec: SceneSpec) -> SceneSpec:
         """A scene in the student's names in the paper's (the inverse of ``spec``): a GLSL 1.x shader's
@@ -270,6 +277,32 @@ def _by_effect(inspector, student: Shader, against: str, probe: ProbeScene, inpu
                                   free_paper, free_student,
                                   lambda mine: legacy_inputs.apply(probe.spec, mine, routes, held))
     return [{**a, **b} for a in found.assignments for b in rest], ambiguities + found.ambiguities
+
+
+def paper_scene(inspector, student: Shader, against: str, variable: str, given: SceneSpec) -> tuple[str, SceneSpec]:
+    """A bundled shader's default scene for a student's fragment shader, through the correspondence
+    (``inspect VARIABLE --shader my.frag --scene blinn_phong``).
+
+    Args:
+        inspector: where to trace.
+        student: the student's fragment shader.
+        against: the bundled shader whose scene (and paper) applies.
+        variable: the student's variable, or a paper step (then the student's value for it).
+        given: what was given on top, in the student's names (it wins); its size None: the scene's.
+
+    Returns:
+        (the student's name for `variable`, the scene in the student's names).
+    """
+    from .targets import probe_scenes
+    corr = correspond(inspector, student, against, probe_scenes(against))
+    base = bundled_stages(against).fragment.default_scene
+    spec = given.merged_over(corr.spec(base))
+    spec.size = given.size or base.size
+    m = corr.step(variable)
+    named = student.info.named(re.split(r"[.\[]", variable)[0]) or student.legacy is not None and variable.startswith("gl_")
+    if not named and m is not None and m.student and tier(m.student, set()) == 0:
+        variable = m.student
+    return variable, spec
 
 
 def best_of(tries: list[dict], tried) -> tuple[dict, object, list[dict]]:

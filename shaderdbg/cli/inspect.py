@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import click
 
@@ -45,7 +46,9 @@ from .common import DEFAULT_SHADER, HIT, console, scene_kwargs, scene_options, t
                 "--set/--vary also take its attributes and uniforms.")
 @click.option("--stage", type=click.Choice(["vertex", "fragment"]),
               help="Which shader VARIABLE is in, when both declare it.")
-@click.option("--scene", "scene_file", metavar="FILE.toml", help="A scene file; options given here win over it.")
+@click.option("--scene", "scene_file", metavar="FILE.toml|NAME", help="A scene file; options given here win over it. "
+              "A bundled shader's NAME with --shader my.frag: NAME's scene in my.frag's names, matched as check "
+              "--against NAME matches them (VARIABLE may be a step of NAME's paper).")
 @click.option("--paper", is_flag=True, help="Set the paper's value (a bundled shader's) beside the GPU's.")
 @click.option("--precision", metavar="mediump=fp16", help="Round every mediump (and default-precision) float "
               "operation to half precision, as a phone's 16-bit GPU would; the report says how far it moved.")
@@ -76,6 +79,8 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         shaderdbg inspect diffuse --shader my.frag --watch
 
         shaderdbg inspect attenuation --shader point_light --precision mediump=fp16
+
+        shaderdbg inspect half_vector --shader my_blinn.frag --scene blinn_phong
     """
     points = [parse_point(p) for p in at]
     default_note = None
@@ -97,8 +102,12 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         paper_first(shader, variable)
     if vertex_lists:
         from ..pipeline.vertex import parse_vertex_option  # loaded when the command runs: cold start-up
+    given = scene_kwargs(sets, vary, vary_y, texture, size)
+    if scene_file is not None and shader is not None and _paper_named(scene_file):
+        variable, given = _through_paper(Inspector(renderer), shader, scene_file, variable, given)
+        scene_file = None
     insp = Inspector(renderer).inspect(
-        shader, variable, line=line, hit=hit, function=function, **scene_kwargs(sets, vary, vary_y, texture, size),
+        shader, variable, line=line, hit=hit, function=function, **given,
         at=None if (image or not points or with_mesh) else points, encoding=encoding,
         range=parse_range(range_text) if range_text else None, hazards=hazards, vert=vert,
         mesh=mesh, detail=detail, vertices=parse_vertex_option(vertex_lists) if vertex_lists else None, stage=stage,
@@ -128,6 +137,21 @@ def inspect(variable, shader, line, hit, function, sets, vary, vary_y, texture, 
         tables.print_inspection(console(), insp, pixels, history, default_note)
         if paper:
             print_paper(insp, pixels, False)
+
+
+def _paper_named(scene_file: str) -> bool:
+    """Whether --scene names a bundled shader (its default scene), not a file."""
+    return not Path(scene_file).exists() and scene_file in resources.bundled_shaders()
+
+
+def _through_paper(inspector, shader: str, against: str, variable: str, given: dict):
+    """--scene NAME on a student's shader: NAME's scene in the student's names, a paper step its value."""
+    from ..check.correspond import paper_scene  # loaded when the command runs: cold start-up
+    from ..scene.spec import SceneSpec
+    spec = SceneSpec(given["set"], given["vary"], given["vary_y"], given["textures"], given["size"])
+    variable, spec = paper_scene(inspector, load(shader, "fragment"), against, variable, spec)
+    return variable, {"set": spec.set, "vary": spec.vary, "vary_y": spec.vary_y, "textures": spec.textures,
+                      "size": spec.size}
 
 
 def _report_vertices(insp, as_json: bool) -> None:
