@@ -16,6 +16,7 @@ nine inputs of one type cost nine traces and a few dozen paper evaluations.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from collections import Counter
 from dataclasses import dataclass, field
@@ -29,6 +30,8 @@ from .names import similarity
 from .targets import ProbeScene, bundled_stages
 from .values import Frames, agrees, candidates
 
+#: the signatures' frame, at most SIZE × SIZE pixels (a probe's ramps kept, at fewer pixels)
+SIZE = 8
 #: the partial assignments followed at once (each differs in at least one input)
 BEAM = 12
 #: the most assignments of one step's new inputs tried by value when no signature proposes any
@@ -93,7 +96,8 @@ def _paper_scene(against: str, probe: ProbeScene):
 def _student_spec(against: str, probe: ProbeScene, sources: dict[str, str]) -> SceneSpec:
     """Each student input `s` given paper input ``sources[s]``'s value in `probe`, a variant per input."""
     pscene = _paper_scene(against, probe)
-    out = SceneSpec({}, {}, {}, {}, probe.spec.size)
+    out = SceneSpec({}, {}, {}, {s: probe.spec.textures[p] for s, p in sources.items() if p in probe.spec.textures},
+                    probe.spec.size)
     for i, (s, p) in enumerate(sources.items()):
         b = pscene.bindings.get(p)
         if b is None or b.value is None or b.how == "composed":
@@ -198,14 +202,16 @@ def assignments(inspector, student, against: str, probe: ProbeScene, own: dict, 
     Returns:
         The Found: candidate assignments of `free_paper` (best first) and what stays open.
     """
+    probe = dataclasses.replace(probe, spec=dataclasses.replace(probe.spec, size=tuple(
+        min(n, SIZE) for n in probe.spec.size)))
     fp = [p for p in free_paper if searchable(own[p])]
     fs = [s for s in free_student if searchable(theirs[s])]
     if not fp or not fs:
         return Found([{}])
     sources = {s: p for p, s in fixed.items() if s in theirs}
-    for g in dict.fromkeys(group(own[p]) for p in fp):
-        ps = [p for p in fp if group(own[p]) == g]
-        for i, s in enumerate(x for x in fs if group(theirs[x]) == g):
+    for g in dict.fromkeys(group(own[p]) for p in free_paper):      # samplers too: their textures
+        ps = [p for p in free_paper if group(own[p]) == g]
+        for i, s in enumerate(x for x in free_student if group(theirs[x]) == g):
             sources[s] = ps[i % len(ps)]
     spec = scene_of(_student_spec(against, probe, sources))
     watched_inputs = [s for s in theirs if searchable(theirs[s])]
@@ -230,9 +236,14 @@ def assignments(inspector, student, against: str, probe: ProbeScene, own: dict, 
         return cache[key]
 
     def matches(step: str, f: dict) -> bool:
+        """Whether a student value responding to the step's inputs (under `f`), and to no other input
+        `f` gives, equals the paper's step worked from the student's values."""
         steps = worked(f)
         width = steps.runs(step)[-1].value.components
-        return any(widths[n] == width and agrees(frames, n, step, {probe.name: steps}) for n in sdeps)
+        image = {f[p] for p in pdeps[step] if p in f}
+        given = set(f.values())
+        return any(widths[n] == width and image <= d and not (d & given) - image
+                   and agrees(frames, n, step, {probe.name: steps}) for n, d in sdeps.items())
 
     groups_of = {**{p: group(own[p]) for p in fp}, **{s: group(theirs[s]) for s in fs}}
     beam: list[tuple[int, dict]] = [(0, dict(fixed))]
