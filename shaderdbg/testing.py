@@ -370,6 +370,10 @@ def assert_paper(shader, variable: str, *, against: str | None = None, hit: int 
     return insp
 
 
+#: each copy's correspondence, while the file is unchanged (a test module asks for step after step)
+_CORRESPONDENCES: dict = {}
+
+
 def _corresponding(shader, variable: str, against: str, inspector):
     """The correspondence of a student's fragment shader with `against`'s paper (as ``check`` finds it), and
     the student's variable for the paper step `variable` with the line to capture it at (None: its last).
@@ -381,10 +385,15 @@ def _corresponding(shader, variable: str, against: str, inspector):
     from .check.correspond import correspond
     from .check.targets import probe_scenes
     import pytest
-    try:
-        corr = correspond(_inspector(inspector), load(shader), against, probe_scenes(against))
-    except NoContext as e:
-        pytest.skip(f"shaderdbg: {e.message}")
+    key = (str(shader), os.stat(shader).st_mtime_ns, against, id(_inspector(inspector)))
+    if key not in _CORRESPONDENCES:
+        try:
+            corr = correspond(_inspector(inspector), load(shader), against, probe_scenes(against))
+        except NoContext as e:
+            pytest.skip(f"shaderdbg: {e.message}")
+        corr.forget()
+        _CORRESPONDENCES[key] = corr
+    corr = _CORRESPONDENCES[key]
     m = corr.step(variable)
     if m is None:
         pytest.fail(f"shaderdbg: {against}'s paper has no step '{variable}' (steps: "

@@ -184,6 +184,19 @@ def paper_signatures(against: str, base: Inputs, inputs: list[str]) -> dict[str,
     return deps
 
 
+_PAPER_SIDE: dict = {}
+
+
+def _paper_side(against: str, probe: ProbeScene, own: dict) -> tuple[Inputs, dict[str, set[str]]]:
+    """The paper's inputs in the signatures' scene and its steps' signatures: the same for every student
+    (a class is graded against one paper), so worked once per paper and scene in a process."""
+    key = (against, probe.name, probe.spec.size)
+    if key not in _PAPER_SIDE:
+        pbase = Inputs.of_scene(_paper_scene(against, probe))
+        _PAPER_SIDE[key] = (pbase, paper_signatures(against, pbase, [p for p in own if searchable(own[p])]))
+    return _PAPER_SIDE[key]
+
+
 def assignments(inspector, student, against: str, probe: ProbeScene, own: dict, theirs: dict,
                 fixed: dict[str, str], free_paper: list[str], free_student: list[str], scene_of) -> Found:
     """The student's inputs for the paper's unmatched ones, by their effect.
@@ -218,9 +231,7 @@ def assignments(inspector, student, against: str, probe: ProbeScene, own: dict, 
     base, sdeps = student_signatures(inspector, student, spec, watched_inputs)
     frames = Frames({probe.name: base})
     student_arrays = Inputs.of_scene(base.scene, base.uniforms).arrays
-    pbase = Inputs.of_scene(_paper_scene(against, probe))
-    in_play = [p for p in own if searchable(own[p])]
-    pdeps = paper_signatures(against, pbase, in_play)
+    pbase, pdeps = _paper_side(against, probe, own)
     paper = papers.paper_of(against)
     widths = {n: frames.get(n, probe.name, None)[0].shape[-1] for n in sdeps}
     cache: dict = {}
