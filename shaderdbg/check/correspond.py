@@ -170,14 +170,15 @@ def rename(path: str, names: dict[str, str]) -> str | None:
 
 def interface(sh: Shader) -> dict[str, tuple[str, int, str]]:
     """A shader's inputs and uniforms (samplers too): path -> (type, line, storage), in declaration order; a
-    struct (not an array of them) is its members, each an input of its own (``light.position``: a ``vec3``
-    uniform); a GLSL 1.x shader's translated built-ins are not its own (``legacy_inputs`` has them)."""
+    struct, an interface block or an array of a size written as a number is its members and elements, each
+    an input of its own (``light.position``, ``fs_in.normal``, ``u[2]``); a GLSL 1.x shader's translated
+    built-ins are not its own (``legacy_inputs`` has them)."""
     own = sh.legacy.names if sh.legacy is not None else {}
     out = {}
     for v in sh.info.variables:
         if v.storage not in ("in", "uniform") or v.name in own:
             continue
-        if v.type in sh.info.structs and not v.array:
+        if (v.type in sh.info.structs or v.array) and all(d.isdigit() for d in v.array) and "sampler" not in v.type:
             out.update({path: (t.name, v.line, v.storage) for path, t in leaf_paths(sh.info, v)})
         else:
             out[v.name] = (v.full_type, v.line, v.storage)

@@ -78,12 +78,17 @@ def test_struct_fields_written_one_by_one_are_steps(gl):
     assert [m[p][0] for p in ("normal", "light_dir", "view_dir", "half_vector")] == ["s.n", "s.l", "s.v", "s.h"]
 
 
-def test_nine_vec3_uniforms_of_one_declaration_are_each_found(gl):
-    """Nine vec3 uniforms for six paper ones (60,480 ways): each found, the three decoys left over."""
-    c = correspond(Inspector(), load(student("blinn_nine_vec3.frag")), "blinn_phong", probe_scenes("blinn_phong"))
-    assert {m.paper: m.student for m in c.inputs} == dict(zip(BLINN_INPUTS, ("n0", "p", "l", "c", "e", "a", "d",
-                                                                             "s", "k")))
-    assert all(m.how == "value" for m in c.inputs) and not c.ambiguities
+@pytest.mark.parametrize("file, names", [
+    ("blinn_nine_vec3.frag", ("n0", "p", "l", "c", "e", "a", "d", "s", "k")),
+    ("blinn_block_array.frag", ("fs_in.normal", "fs_in.position", "u[0]", "u[1]", "u[2]", "u[3]", "u[4]", "u[5]",
+                                "shininess")),
+])
+def test_inputs_of_one_type_in_one_declaration_are_each_found(gl, file, names):
+    """Nine vec3 uniforms for six paper ones (60,480 ways), the three decoys left over; an interface block's
+    members and an array's elements, each an input of its own."""
+    c = correspond(Inspector(), load(student(file)), "blinn_phong", probe_scenes("blinn_phong"))
+    assert {m.paper: m.student for m in c.inputs} == dict(zip(BLINN_INPUTS, names))
+    assert all(m.how in ("value", "name") for m in c.inputs) and not c.ambiguities
 
 
 def test_a_symmetric_product_is_reported_and_either_choice_scores_the_same(gl):
