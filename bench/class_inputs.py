@@ -6,6 +6,7 @@ submissions are checked in one ``shaderdbg check … --against NAME --json`` pro
 the correct submissions passing every step, and the paper inputs mapped to the manifest's name.
 
     python bench/class_inputs.py /path/to/class            # this checkout
+    python bench/class_inputs.py /path/to/class --bugs     # the one-bug submissions: their inputs mapped
     PYTHONPATH=/path/to/other/checkout python bench/class_inputs.py /path/to/class
 """
 
@@ -19,12 +20,12 @@ from collections import defaultdict
 from pathlib import Path
 
 
-def main(folder: str, only_correct: bool = True) -> None:
+def main(folder: str, correct: bool = True) -> None:
     root = Path(folder)
     manifest = json.loads((root / "manifest.json").read_text())
     by_family = defaultdict(list)
     for entry in manifest:
-        if entry["correct"] or not only_correct:
+        if entry["correct"] == correct and entry.get("bug") != "broken":
             by_family[entry["against"]].append(entry)
     passed = total = right = inputs = 0
     started = time.perf_counter()
@@ -46,14 +47,14 @@ def main(folder: str, only_correct: bool = True) -> None:
             good = sum(mapped.get(p) == s for p, s in e["inputs"].items())
             right += good
             inputs += len(e["inputs"])
-            if not ok:
+            if correct and not ok or not correct and good < len(e["inputs"]):
                 first = (out or {}).get("first_failure")
                 print(f"  {e['id']}: {out.get('verdict') if out else 'no report'}, first failure {first}, "
                       f"inputs {good}/{len(e['inputs'])} ({', '.join(e['transforms'])})")
     seconds = time.perf_counter() - started
-    print(f"correct submissions passing whole: {passed} of {total}; inputs mapped as the manifest says: "
-          f"{right} of {inputs}; {seconds:.0f} s")
+    what = "correct submissions passing whole" if correct else "one-bug submissions passing (should be none)"
+    print(f"{what}: {passed} of {total}; inputs mapped as the manifest says: {right} of {inputs}; {seconds:.0f} s")
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main(sys.argv[1], "--bugs" not in sys.argv[2:])

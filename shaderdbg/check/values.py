@@ -10,6 +10,8 @@ sub-expressions, each sub-expression and a vec4's rgb.
 
 from __future__ import annotations
 
+import re
+
 from ..compare.verdict import judge
 
 
@@ -22,18 +24,21 @@ def candidates(trace) -> dict[str, int]:
     then each earlier line's own assignment of a variable assigned on several (``result@16``), then a helper's
     parameters, locals and return value per call (``lambert:l#2``, ``lambert()#2``: its line the caller's;
     a name no `main` variable has is also a candidate as it is); then sub-expressions, then vec4s' rgb."""
-    main: dict[str, set[int]] = {}
+    main: dict[str, int] = {}
+    whole: dict[str, set[int]] = {}
     helper: dict[tuple[str, str], int] = {}
     inside: dict[str, int] = {}
     for s in trace.plan.sites:
         if s.kind == "assign" and s.name and s.function in ("main", None):
-            main.setdefault(s.name, set()).add(s.line)
+            main[s.name] = max(main.get(s.name, 0), s.line)
+            if _whole(s):
+                whole.setdefault(s.name, set()).add(s.line)
         elif s.kind == "assign" and s.name:
             helper[(s.function, s.name)] = max(helper.get((s.function, s.name), 0), s.line)
         elif s.kind == "expression":
             inside.setdefault(s.name, s.line)
-    ordered = dict(sorted(((n, max(ls)) for n, ls in main.items()), key=lambda kv: kv[1]))
-    ordered |= {f"{n}@{line}": line for n, ls in main.items() for line in sorted(ls)[:-1]}
+    ordered = dict(sorted(main.items(), key=lambda kv: kv[1]))
+    ordered |= {f"{n}@{line}": line for n, ls in whole.items() for line in sorted(ls) if line != main[n]}
     ordered |= {n: line for (f, n), line in sorted(helper.items(), key=lambda kv: kv[1]) if n not in main}
     for f, callers in _calls(trace).items():
         for k, caller in enumerate(callers[:CALLS], 1):
@@ -44,6 +49,12 @@ def candidates(trace) -> dict[str, int]:
                if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
     return ordered | {n: line for n, line in inside.items() if n not in ordered} | {
         n: line for n, line in colours.items() if n not in inside}
+
+
+def _whole(site) -> bool:
+    """Whether an assignment gives its variable a whole value (``v = …``, ``v += …``), not one component or
+    member of it (``v.x = …``): only then is the value after its line a candidate of its own."""
+    return re.match(rf"\s*(?:[\w\[\]]+\s+)?{re.escape(site.name)}\s*[-+*/]?=(?!=)", site.text) is not None
 
 
 def _calls(trace) -> dict[str, list[int]]:
