@@ -47,7 +47,7 @@ class Found:
     Attributes:
         assignments: paper input -> student input, the best first, then those that explain as many steps.
         ambiguities: sentences, each with the --map that would settle it: inputs no probe tells apart.
-        signatures: student input -> the student's values that respond to it (for reports and tests).
+        signatures: each student value -> the student inputs it responds to (for reports and tests).
     """
 
     assignments: list[dict]
@@ -67,10 +67,12 @@ def searchable(entry: tuple) -> bool:
 
 def _variant(value: np.ndarray, i: int) -> np.ndarray:
     """The `i`-th student input's copy of a paper value: distinct for each, so that values tell them apart."""
-    v = np.asarray(value, np.float64)
-    if np.asarray(value).dtype.kind in "iub":
-        return (v + i).astype(np.asarray(value).dtype) if np.asarray(value).dtype.kind != "b" else value
-    return v * (1.0 + 0.05 * i) + 0.02 * i
+    v = np.asarray(value)
+    if v.dtype.kind == "b":
+        return v
+    if v.dtype.kind in "iu":
+        return v + i
+    return v.astype(np.float64) * (1.0 + 0.05 * i) + 0.02 * i
 
 
 def _nudged(value: np.ndarray | None, components: int, kind: str) -> np.ndarray:
@@ -100,7 +102,12 @@ def _student_spec(against: str, probe: ProbeScene, sources: dict[str, str]) -> S
                     probe.spec.size)
     for i, (s, p) in enumerate(sources.items()):
         b = pscene.bindings.get(p)
-        if b is None or b.value is None or b.how == "composed":
+        if b is not None and b.how == "composed":       # swept component by component: as the probe gives it
+            for given, table in ((probe.spec.vary, out.vary), (probe.spec.vary_y, out.vary_y),
+                                 (probe.spec.set, out.set)):
+                table.update({s + k[len(p):]: v for k, v in given.items() if k.startswith(p + ".")})
+            continue
+        if b is None or b.value is None:
             continue
         if b.how == "held":
             out.set[s] = _listed(_variant(b.value, i))
@@ -258,7 +265,7 @@ def assignments(inspector, student, against: str, probe: ProbeScene, own: dict, 
 
     groups_of = {**{p: group(own[p]) for p in fp}, **{s: group(theirs[s]) for s in fs}}
     beam: list[tuple[int, dict]] = [(0, dict(fixed))]
-    for step in paper.evaluate(pbase).steps:
+    for step in pdeps:                              # the paper's steps, in its order
         need = pdeps[step]
         grown: list[tuple[int, dict]] = []
         for score, f in beam:

@@ -21,7 +21,6 @@ from ..check.targets import Target, bundled_stages
 from ..compare import paper as papers
 from ..compare.verdict import judge, pixel_errors
 from ..errors import UsageError
-from ..pipeline.shader import load
 from ..report.paper import check_json
 from ..scene.file import load_scene
 from ..scene.spec import SceneSpec, resolve
@@ -126,7 +125,7 @@ def on_page(inspector, c: ShaderCheck, step: StepCheck, shader: str, against: st
             scene: str | None, page: dict):
     """A step's values in the page's own scene, and the paper's there: for a copy, the page's inputs in the
     paper's names (the check's mapping) over the bundled shader's own scene."""
-    name, line = inspected(shader, step)
+    name, line = inspected(step)
     insp = inspector.inspect(shader, name, line=line, hit=hit, scene=scene, **page)
     if c.correspondence is None:
         inputs = papers.Inputs.of_inspection(insp)
@@ -142,10 +141,9 @@ def on_page(inspector, c: ShaderCheck, step: StepCheck, shader: str, against: st
     return Captured(insp.values, insp.frame.captured, insp.gtype, insp.renderer, insp), runs[(hit or 1) - 1]
 
 
-def inspected(shader: str, step: StepCheck) -> tuple[str, int | None]:
-    """What the page inspects for a step, and after which line: the student's variable as it is, after its
-    own line where a helper has a parameter or local of that name (``l`` in `main`, not `lambert`'s ``l``)
-    or where it is one line's assignment (``result@16``); a sub-expression after its line.
+def inspected(step: StepCheck) -> tuple[str, int | None]:
+    """What the page inspects for a step, and after which line: the student's variable as it is, one line's
+    assignment of it (``result@16``) after that line, a sub-expression after its line.
 
     Raises:
         UsageError: a helper's value per call (``lambert()#2``), which only a probe scene's trace shows.
@@ -155,12 +153,7 @@ def inspected(shader: str, step: StepCheck) -> tuple[str, int | None]:
         raise UsageError(f"`{step.name}` is a helper's value in one call: choose a probe scene to see it.")
     if plain is None:
         return step.name, step.line                 # a step inside an expression: after its line
-    name, line = plain.group(1), plain.group(2)
-    if line is not None:
-        return name, int(line)
-    root = re.split(r"[.\[]", name)[0]
-    shadowed = any(v.name == root and v.function not in (None, "main") for v in load(shader, "fragment").info.variables)
-    return name, step.line if shadowed else None
+    return plain.group(1), int(plain.group(2)) if plain.group(2) else None
 
 
 def beside(step: StepCheck, shown, captured, want, component: int) -> dict:

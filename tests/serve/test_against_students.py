@@ -83,3 +83,16 @@ def test_a_legacy_students_page_offers_its_fixed_function_fields_and_its_gl_frag
     want = gl.inspect(path, "lambert", set=scene["set"], vary=scene["vary"], size="16x16").values
     np.testing.assert_array_equal(values, want)
     assert values.max() > 0.5       # the light moved to (0, 0, -1): the flipped shader now lights the surface
+
+
+def test_a_step_whose_name_a_helper_shadows_is_mains_variable_on_the_page(session_of):
+    """`light_dir` is main's `l`, which `lambert(vec3 n, vec3 l)` shadows: the page captures main's (after its
+    line), not the parameter's last value (the half vector, at the helper's second call)."""
+    page = {"set": {"LP": "2, 2, 4", "EP": "0, 0, 5", "LC": "1, 1, 1", "AMB": "0.1, 0.1, 0.1", "KD": "0.8, 0.3, 0.2",
+                    "KS": "1, 1, 1", "SH": "32"}, "vary": {"vN": "-1, 0, 1 : 1, 0, 1"},
+            "vary_y": {"vP": "0, -1, 0 : 0, 1, 0"}, "size": "8x8"}
+    doc = session_of("blinn_helpers_accumulated.frag", "blinn_phong", {"variable": "light_dir", "probe": "page",
+                                                                       **page})
+    step = doc["step"]
+    assert (step["variable"], step["student"], step["line"]) == ("light_dir", "l", 12)
+    assert step["verdict"]["passed"] and step["verdict"]["compared"] == 64
