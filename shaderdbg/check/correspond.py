@@ -30,7 +30,7 @@ from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
 from .names import NAME_MATCH, similarity
 from .targets import ProbeScene, bundled_stages
-from .values import Frames, agrees, candidates
+from .values import Frames, agrees, candidates, declared
 from .values import width as _width
 
 #: the most assignments of inputs tried by behaviour (beyond it, the rest is left to --map)
@@ -361,7 +361,7 @@ def _given(given, own, theirs, step_names, student: Shader, against: str):
             steps[paper] = expression_at(student, name, paper)
         elif paper in step_names:
             known = [v.name for v in student.info.variables if v.storage in ("local", "out", "global")]
-            if name not in known:
+            if name not in known and not declared(student.info, name):
                 raise UnknownVariable(name, known, f"variable of {student.name} (--map {paper}=…)")
             steps[paper] = name
         else:

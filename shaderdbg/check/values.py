@@ -72,6 +72,23 @@ def _calls(trace) -> dict[str, list[int]]:
     return out
 
 
+#: a value by where it is (``Trace.frame``): ``s.n``, ``result@16``, ``lambert()#2``, ``lambert:l#1``
+_WHERE = re.compile(r"(?:(?P<function>\w+):)?(?:(?P<returned>\w+)\(\)|(?P<var>\w+)[\w.\[\]]*?)"
+                    r"(?:@\d+)?(?:#\d+)?")
+
+
+def declared(info, name: str) -> bool:
+    """Whether a name in the spellings of ``candidates`` names something the shader declares (a --map's
+    step: ``s.n``, ``result@16``, ``lambert()#2``, ``lambert:l#1``)."""
+    m = _WHERE.fullmatch(name)
+    if m is None:
+        return False
+    function, returned, var = m.group("function", "returned", "var")
+    if returned:
+        return info.function(returned) is not None
+    return any(v.name == var and (function is None or v.function == function) for v in info.variables)
+
+
 def recorded(trace, name: str) -> bool:
     """Whether a trace records `name` (a variable, ``s.n``, ``lambert()#2``, ``result@16``…)."""
     return bool(trace.site_ids(name)[0])

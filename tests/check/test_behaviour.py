@@ -14,6 +14,7 @@ import pytest
 
 from shaderdbg.check.correspond import correspond, interface, translate
 from shaderdbg.check.targets import probe_scenes
+from shaderdbg.check.values import declared
 from shaderdbg.pipeline.inspector import Inspector
 from shaderdbg.pipeline.shader import load
 from shaderdbg.scene.spec import SceneSpec
@@ -47,6 +48,14 @@ def test_a_scene_renamed_onto_struct_members_and_roots():
     spec = SceneSpec({"u_light_position": "1,2,3", "u_lights[1].color": "1,1,1", "u_gone": 1}, {}, {}, {}, (4, 4))
     moved = translate(spec, {"u_light_position": "light.position", "u_lights": "lamps"})
     assert moved.set == {"light.position": "1,2,3", "lamps[1].color": "1,1,1"}
+
+
+def test_a_map_may_name_any_value_by_where_it_is():
+    """--map STEP=NAME takes the names a check shows: a member, one line's assignment, a helper's value per call."""
+    info = load(student("blinn_helpers_accumulated.frag")).info
+    assert all(declared(info, n) for n in ("result@17", "lambert()#2", "lambert:l#1", "l"))
+    assert not any(declared(info, n) for n in ("nope()#1", "lambert:zz#1", "zz@3"))
+    assert declared(load(student("blinn_struct_fields.frag")).info, "s.n")
 
 
 # -- correct students pass whole -----------------------------------------------------------------
