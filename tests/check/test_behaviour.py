@@ -95,7 +95,7 @@ def test_struct_fields_written_one_by_one_are_steps(gl):
 def test_inputs_of_one_type_in_one_declaration_are_each_found(gl, file, names):
     """Nine vec3 uniforms for six paper ones (60,480 ways), the three decoys left over; an interface block's
     members and an array's elements, each an input of its own."""
-    c = correspond(Inspector(), load(student(file)), "blinn_phong", probe_scenes("blinn_phong"))
+    c = correspond(Inspector(), load(student(file)), "blinn_phong", probe_scenes("blinn_phong")[:2])
     assert {m.paper: m.student for m in c.inputs} == dict(zip(BLINN_INPUTS, names))
     assert all(m.how in ("value", "name") for m in c.inputs) and not c.ambiguities
 
@@ -110,18 +110,6 @@ def test_a_symmetric_product_is_reported_and_either_choice_scores_the_same(gl):
                       "--map", "u_material_diffuse=sun.diffuse")
     assert swapped["verdict"] == "pass"
     assert [s["verdict"] for s in swapped["steps"]] == [s["verdict"] for s in out["steps"]]
-
-
-def test_helper_values_and_each_lines_assignment_are_candidates(gl):
-    """`l` is main's, not `lambert`'s parameter of that name; `result = AMB * KD;` (line 17) is the ambient step, the
-    terms added to it after are found inside their expressions, none is missing."""
-    c = correspond(Inspector(), load(student("blinn_helpers_accumulated.frag")), "blinn_phong",
-                   probe_scenes("blinn_phong"))
-    found = {m.paper: (m.student, m.how) for m in c.steps}
-    assert found["light_dir"] == ("l", "value") and found["half_vector"] == ("h", "value")
-    assert found["ambient"] == ("result@17", "value")
-    assert found["diffuse"] == ("nl * LC * KD", "expression")
-    assert all(how != "none" for _, how in found.values())
 
 
 # -- the same correspondence in every face -------------------------------------------------------

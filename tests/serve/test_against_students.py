@@ -86,8 +86,9 @@ def test_a_legacy_students_page_offers_its_fixed_function_fields_and_its_gl_frag
 
 
 def test_a_step_whose_name_a_helper_shadows_is_mains_variable_on_the_page(session_of):
-    """`light_dir` is main's `l`, which `lambert(vec3 n, vec3 l)` shadows: the page captures main's (after its
-    line), not the parameter's last value (the half vector, at the helper's second call)."""
+    """`light_dir` is main's `l`, which `lambert(vec3 n, vec3 l)` shadows: the check and the page take main's,
+    not the parameter's last value (the half vector, at the helper's second call). `result = AMB * KD;` (line
+    17) is the ambient step; the terms added to it after are found inside their expressions, none missing."""
     page = {"set": {"LP": "2, 2, 4", "EP": "0, 0, 5", "LC": "1, 1, 1", "AMB": "0.1, 0.1, 0.1", "KD": "0.8, 0.3, 0.2",
                     "KS": "1, 1, 1", "SH": "32"}, "vary": {"vN": "-1, 0, 1 : 1, 0, 1"},
             "vary_y": {"vP": "0, -1, 0 : 0, 1, 0"}, "size": "8x8"}
@@ -96,3 +97,7 @@ def test_a_step_whose_name_a_helper_shadows_is_mains_variable_on_the_page(sessio
     step = doc["step"]
     assert (step["variable"], step["student"], step["line"]) == ("light_dir", "l", 12)
     assert step["verdict"]["passed"] and step["verdict"]["compared"] == 64
+    found = {m["paper"]: (m["student"], m["how"]) for m in doc["check"]["mapping"] if m["kind"] == "step"}
+    assert found["half_vector"] == ("h", "value") and found["ambient"] == ("result@17", "value")
+    assert found["diffuse"] == ("nl * LC * KD", "expression") and "none" not in {h for _, h in found.values()}
+    assert doc["check"]["verdict"] == "pass"
