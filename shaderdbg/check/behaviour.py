@@ -1,4 +1,4 @@
-"""Which of a student's inputs is which paper input, by what each does: perturbed one at a time, then confirmed by values.
+"""Which of a student's inputs is which paper input, by what each does: moved one at a time, confirmed by values.
 
 Names and permutations cannot tell nine ``vec3`` uniforms apart; their effects can. The student's
 shader is traced once in a base scene (each input given a distinct value, taken from a paper input

@@ -1,12 +1,12 @@
-"""Which of a student's names is which paper input and step: by name, by behaviour over the probe scenes, or as given.
+"""Which of a student's names is which paper input and step: as given, by name, or by what each does.
 
 The paper of a bundled shader names its inputs and steps; a student's shader names its own.
-Inputs and uniforms are matched first: as given (``--map``), then by name (``names.similarity``,
-the same type), then by behaviour — each assignment of the paper's remaining inputs to the
-student's remaining ones of the same type is tried, and the one under which most paper steps
-find a student variable with their values wins. A step's variable is the one whose values
-agree with the paper's within the step's budget in every probe scene (one whole-frame trace
-per probe scene gives every variable's values), else a variable with the step's name.
+Inputs and uniforms (a struct's members, an array's elements each one of them) are matched first:
+as given (``--map``), then by name (``names.similarity``, the same type), then by their effect
+(``behaviour``: each moved alone in one traced frame, confirmed by the paper worked from the
+student's values). A step's value is the one the trace records (``values.candidates``: variables,
+struct members, one line's assignment, a helper's values per call, sub-expressions) that agrees with
+the paper's within the step's budget in every probe scene, else a variable with the step's name.
 
     corr = correspond(Inspector(), load("my_diffuse.frag"), "diffuse", probe_scenes("diffuse"))
     corr.student_of("u_light_direction")       # 'lightDir'
@@ -33,7 +33,8 @@ from .targets import ProbeScene, bundled_stages
 from .values import Frames, agrees, candidates, declared
 from .values import width as _width
 
-#: the most assignments of inputs tried by behaviour (beyond it, the rest is left to --map)
+#: the most assignments of samplers, whole arrays or a GLSL 1.x shader's fixed-function fields tried (beyond
+#: it, the rest is left to --map); other inputs are found by their effect, with no limit
 MAX_ASSIGNMENTS = 120
 
 
@@ -300,7 +301,8 @@ def paper_scene(inspector, student: Shader, against: str, variable: str, given: 
     spec = given.merged_over(corr.spec(base))
     spec.size = given.size or base.size
     m = corr.step(variable)
-    named = student.info.named(re.split(r"[.\[]", variable)[0]) or student.legacy is not None and variable.startswith("gl_")
+    root = re.split(r"[.\[]", variable)[0]
+    named = student.info.named(root) or student.legacy is not None and root.startswith("gl_")
     if not named and m is not None and m.student and tier(m.student, set()) == 0:
         variable = m.student
     return variable, spec

@@ -1,4 +1,4 @@
-"""The values a trace records, each a candidate for a paper step: which they are, read once, and whether one agrees with a step.
+"""The values a trace records, each a candidate for a paper step: which, read once, and whether one agrees.
 
 Every assignment the trace records is a candidate — a local, a struct member written on its own
 (``s.n = normalize(vNorm);``), a helper's parameters and locals — and, with a trace of
