@@ -65,18 +65,22 @@ def searchable(entry: tuple) -> bool:
     return "sampler" not in entry[0] and "[" not in entry[0]
 
 
-def _variant(value: np.ndarray, i: int) -> np.ndarray:
-    """The `i`-th student input's copy of a paper value: distinct for each, so that values tell them apart."""
+def _variant(value: np.ndarray, i: int, reuse: int) -> np.ndarray:
+    """The `i`-th student input's copy of a paper value (its `reuse`-th, where there are more student inputs
+    than paper ones): distinct for each by a little, unlike along each component, so that values tell them
+    apart and no direction is made parallel to another."""
     v = np.asarray(value)
     if v.dtype.kind == "b":
         return v
     if v.dtype.kind in "iu":
         return v + i
-    return v.astype(np.float64) * (1.0 + 0.05 * i) + 0.02 * i
+    spread = 1.0 + np.arange(v.size).reshape(v.shape)
+    return v.astype(np.float64) * (1.0 + 0.1 * reuse) + 0.003 * i * spread
 
 
 def _nudged(value: np.ndarray | None, components: int, kind: str) -> np.ndarray:
-    """A perturbed copy of a value (None: a value the shader gave it itself, unknown: a fixed one)."""
+    """A perturbed copy of a value, moved unlike along each component (so a direction turns, a point moves off
+    any line it was on); None: a value the shader gave it itself, unknown: a fixed one."""
     if value is None:
         return np.full(components, 0.61)
     v = np.asarray(value)
@@ -84,7 +88,8 @@ def _nudged(value: np.ndarray | None, components: int, kind: str) -> np.ndarray:
         return ~v.astype(bool)
     if kind in ("int", "uint"):
         return v + 1
-    return v.astype(np.float64) + 0.25 * np.abs(v) + 0.125
+    spread = 1.0 + 0.5 * np.arange(v.size).reshape(v.shape)
+    return v.astype(np.float64) + (0.25 * np.abs(v) + 0.125) * spread
 
 
 def _listed(v: np.ndarray) -> list:
@@ -95,12 +100,13 @@ def _paper_scene(against: str, probe: ProbeScene):
     return resolve(bundled_stages(against).fragment.info, probe.spec)
 
 
-def _student_spec(against: str, probe: ProbeScene, sources: dict[str, str]) -> SceneSpec:
-    """Each student input `s` given paper input ``sources[s]``'s value in `probe`, a variant per input."""
+def _student_spec(against: str, probe: ProbeScene, sources: dict[str, tuple[str, int]]) -> SceneSpec:
+    """Each student input `s` given paper input `p`'s value in `probe` (``sources[s]``: (p, its reuse)), a
+    variant per input."""
     pscene = _paper_scene(against, probe)
-    out = SceneSpec({}, {}, {}, {s: probe.spec.textures[p] for s, p in sources.items() if p in probe.spec.textures},
-                    probe.spec.size)
-    for i, (s, p) in enumerate(sources.items()):
+    out = SceneSpec({}, {}, {}, {s: probe.spec.textures[p] for s, (p, _) in sources.items()
+                                 if p in probe.spec.textures}, probe.spec.size)
+    for i, (s, (p, reuse)) in enumerate(sources.items()):
         b = pscene.bindings.get(p)
         if b is not None and b.how == "composed":       # swept component by component: as the probe gives it
             for given, table in ((probe.spec.vary, out.vary), (probe.spec.vary_y, out.vary_y),
@@ -110,12 +116,12 @@ def _student_spec(against: str, probe: ProbeScene, sources: dict[str, str]) -> S
         if b is None or b.value is None:
             continue
         if b.how == "held":
-            out.set[s] = _listed(_variant(b.value, i))
+            out.set[s] = _listed(_variant(b.value, i, reuse))
         elif b.ends is not None:
             table = out.vary if b.how == "vary-x" else out.vary_y
-            table[s] = (_listed(_variant(b.ends[0], i)), _listed(_variant(b.ends[1], i)))
+            table[s] = (_listed(_variant(b.ends[0], i, reuse)), _listed(_variant(b.ends[1], i, reuse)))
         elif b.how == "default":
-            out.set[s] = _listed(_variant(b.value, i))
+            out.set[s] = _listed(_variant(b.value, i, reuse))
     return out
 
 
@@ -149,7 +155,7 @@ def student_signatures(inspector, student, spec: SceneSpec, inputs: list[str], n
         student: the student's shader.
         spec: the base scene (its own names, fixed-function fields included).
         inputs: the inputs to perturb, one traced frame each.
-        names: the values to watch (None: every variable the base trace assigns).
+        names: the values to watch (None: every value ``candidates`` finds in the base trace, and a vec4's rgb).
 
     Returns:
         (the base trace, value -> the set of inputs it responds to).
@@ -159,6 +165,9 @@ def student_signatures(inspector, student, spec: SceneSpec, inputs: list[str], n
                                size=sp.size)
     base = traced(spec)
     watched = list(names if names is not None else candidates(base))
+    if names is None:       # a vec4's rgb too: a colour kept in a vec4 (GLSL 1.x style) is a vec3 step
+        vec4s = {s.name for s in base.plan.sites if s.kind == "assign" and s.type == "vec4"}
+        watched += [f"{n}.rgb" for n in watched if n in vec4s]
     before = {n: base.frame(n)[0] for n in watched}
     scene = base.scene
     deps: dict[str, set[str]] = {n: set() for n in watched}
@@ -228,11 +237,8 @@ def assignments(inspector, student, against: str, probe: ProbeScene, own: dict, 
     fs = [s for s in free_student if searchable(theirs[s])]
     if not fp or not fs:
         return Found([{}])
-    sources = {s: p for p, s in fixed.items() if s in theirs}
-    for g in dict.fromkeys(group(own[p]) for p in free_paper):      # samplers too: their textures
-        ps = [p for p in free_paper if group(own[p]) == g]
-        for i, s in enumerate(x for x in free_student if group(theirs[x]) == g):
-            sources[s] = ps[i % len(ps)]
+    sources = {s: (p, 0) for p, s in fixed.items() if s in theirs}
+    sources.update(_guesses(free_paper, free_student, own, theirs))
     spec = scene_of(_student_spec(against, probe, sources))
     watched_inputs = [s for s in theirs if searchable(theirs[s])]
     base, sdeps = student_signatures(inspector, student, spec, watched_inputs)
@@ -273,25 +279,42 @@ def assignments(inspector, student, against: str, probe: ProbeScene, own: dict, 
             if not new:
                 grown.append((score + matches(step, f), f))
                 continue
-            kept = False
             for option in _options(step, new, need, f, sdeps, widths, worked, fs, groups_of):
                 g = {**f, **option}
                 if matches(step, g):
                     grown.append((score + 1, g))
-                    kept = True
-            if not kept:
-                grown.append((score, f))
+            grown.append((score, f))     # or none: a wrong step may match another input's value (a bug)
         beam = _best(grown)
     top = beam[0][0]
-    tied = [f for score, f in beam if score == top]
+    tied = sorted((f for score, f in beam if score == top), key=lambda f: -len(f))    # the most settled first
     chosen = [_completed(f, fp, fs, own, theirs) for f in tied]
     handed = []
     for f in chosen:
         a = {p: s for p, s in f.items() if p in free_paper}
         if a not in handed:
             handed.append(a)
-    open_ = _untold(chosen[0], fp, fs, own, theirs, tied[0])
+    open_ = _untold(chosen[0], fp, fs, own, theirs, tied)
     return Found(handed[:HANDED_ON], open_, sdeps)
+
+
+def _guesses(free_paper: list[str], free_student: list[str], own: dict, theirs: dict) -> dict[str, tuple[str, int]]:
+    """Whose value each unmatched student input takes in the base scene: a paper input of its type and storage,
+    the likest name first (samplers too: their textures); with more student inputs than paper ones, the
+    paper's are used again (a second copy, a little apart)."""
+    out = {}
+    for g in dict.fromkeys(group(own[p]) for p in free_paper):
+        ps = [p for p in free_paper if group(own[p]) == g]
+        ss = [s for s in free_student if group(theirs[s]) == g]
+        for reuse in range(0, len(ss), len(ps)):
+            left = ss[reuse:reuse + len(ps)]
+            pairs = sorted(((-similarity(p, s), i, p, s) for i, s in enumerate(left) for p in ps))
+            used_p, used_s = set(), set()
+            for _, _, p, s in pairs:
+                if p not in used_p and s not in used_s:
+                    out[s] = (p, reuse // len(ps))
+                    used_p.add(p)
+                    used_s.add(s)
+    return out
 
 
 def _options(step, new, need, f, sdeps, widths, worked, fs, groups_of):
@@ -352,12 +375,13 @@ def _completed(f: dict, fp, fs, own, theirs) -> dict:
     return out
 
 
-def _untold(chosen: dict, fp, fs, own, theirs, settled: dict) -> list[str]:
-    """Sentences for the paper inputs no value settled that had more than one student input to be."""
+def _untold(chosen: dict, fp, fs, own, theirs, tied: list[dict]) -> list[str]:
+    """Sentences for the paper inputs that no value settled, in any of the best assignments, and that had more
+    than one student input to be."""
     out = []
-    used = set(settled.values())
+    used = set(tied[0].values())
     for p in fp:
-        if p in settled or p not in chosen:
+        if any(p in f for f in tied) or p not in chosen:
             continue
         spare = [s for s in fs if s not in used and group(theirs[s]) == group(own[p])]
         if len(spare) > 1:
