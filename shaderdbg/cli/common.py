@@ -10,7 +10,7 @@ from pathlib import Path
 import click
 
 from .. import guard, resources
-from ..errors import CompileError, ShaderDbgError, UsageError
+from ..errors import CompileError, Note, ShaderDbgError, UsageError
 from ..scene.geometry import MESHES
 from ..scene.spec import parse_assignment
 
@@ -120,9 +120,25 @@ class ErrorsToExitCodes(click.Group):
             with warnings.catch_warnings():
                 # floating-point warnings (a user's Inf or NaN in numpy) are no message of ours
                 warnings.simplefilter("ignore", RuntimeWarning)
-                return super().invoke(ctx)
+                warnings.simplefilter("once", Note)
+                shown = warnings.showwarning
+                warnings.showwarning = _note(shown)
+                try:
+                    return super().invoke(ctx)
+                finally:
+                    warnings.showwarning = shown
         except ShaderDbgError as e:
             fail(e)
+
+
+def _note(shown):
+    """warnings.showwarning writing a shaderdbg Note as one 'note: …' line on stderr."""
+    def show(message, category, *args, **kwargs):
+        if issubclass(category, Note):
+            click.echo(f"note: {message}", err=True)
+        else:
+            shown(message, category, *args, **kwargs)
+    return show
 
 
 def pairs(items: tuple[str, ...], option: str) -> dict[str, str]:
@@ -168,6 +184,25 @@ def scene_kwargs(sets, vary, vary_y, texture, size) -> dict:
     """The scene options as ``Inspector.inspect`` keywords."""
     return {"set": pairs(sets, "--set"), "vary": pairs(vary, "--vary"), "vary_y": pairs(vary_y, "--vary-y"),
             "textures": pairs(texture, "--texture"), "size": size}
+
+
+def run_inputs(shader: str | None, vert: str | None, scene_file: str | None, textures: tuple = ()) -> dict:
+    """The files a command reads (label -> path), which its report files may never be: the shader and
+    vertex stage (files, not bundled names), the scene file and what it names, each --texture's image."""
+    found = {"the shader": shader, "the vertex shader (--vert)": vert, "the scene file (--scene)": scene_file}
+    if scene_file:
+        from ..scene.file import load_scene  # loaded when the command runs: cold start-up
+        try:
+            sf = load_scene(scene_file)
+        except ShaderDbgError:          # the command says what is wrong with it when it reads it
+            sf = None
+        if sf is not None:
+            found.update({"the scene's shader": sf.shader, "the scene's vertex shader": sf.vert})
+            found.update({f"the scene's texture {k}": v for k, v in sf.spec.textures.items()})
+    for t in textures:
+        name, _, path = t.partition("=")
+        found[f"--texture {name}"] = path or None
+    return {k: v for k, v in found.items() if v and Path(v).exists()}
 
 
 class HitParam(click.ParamType):
