@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+import math
 from collections import Counter
 from dataclasses import dataclass, field
 
@@ -25,6 +26,8 @@ import numpy as np
 
 from ..compare import paper as papers
 from ..compare.paper.registry import Inputs
+from ..errors import CompileError
+from ..instrument.expressions import subexpressions
 from ..scene.spec import SceneSpec, resolve
 from .names import similarity
 from .targets import ProbeScene, bundled_stages
@@ -34,8 +37,10 @@ from .values import Frames, agrees, candidates
 SIZE = 8
 #: the partial assignments followed at once (each differs in at least one input)
 BEAM = 12
-#: the most assignments of one step's new inputs tried by value when no signature proposes any
-FALLBACK = 400
+#: the most student inputs tried by value for a step's one new input when no signature proposes any
+FALLBACK = 16
+#: the most ways one student value may propose for a step's new inputs (3 of one type: 6)
+BIJECTIONS = 6
 #: the assignments handed on for the full check in every probe scene (the best, and those tied with it)
 HANDED_ON = 6
 
@@ -160,10 +165,16 @@ def student_signatures(inspector, student, spec: SceneSpec, inputs: list[str], n
     Returns:
         (the base trace, value -> the set of inputs it responds to).
     """
+    spans = tuple(e.span for e in subexpressions(student.info))
+
     def traced(sp: SceneSpec):
         return inspector.trace(student, set=sp.set, vary=sp.vary, vary_y=sp.vary_y, textures=sp.textures,
-                               size=sp.size)
-    base = traced(spec)
+                               size=sp.size, expressions=spans)
+    try:            # sub-expressions too: a step computed inline (`a * d + x * c * d`) has a value of its own
+        base = traced(spec)
+    except CompileError:
+        spans = ()
+        base = traced(spec)
     watched = list(names if names is not None else candidates(base))
     if names is None:       # a vec4's rgb too: a colour kept in a vec4 (GLSL 1.x style) is a vec3 step
         vec4s = {s.name for s in base.plan.sites if s.kind == "assign" and s.type == "vec4"}
@@ -203,13 +214,14 @@ def paper_signatures(against: str, base: Inputs, inputs: list[str]) -> dict[str,
 _PAPER_SIDE: dict = {}
 
 
-def _paper_side(against: str, probe: ProbeScene, own: dict) -> tuple[Inputs, dict[str, set[str]]]:
-    """The paper's inputs in the signatures' scene and its steps' signatures: the same for every student
-    (a class is graded against one paper), so worked once per paper and scene in a process."""
+def _paper_side(against: str, probe: ProbeScene, own: dict) -> tuple[Inputs, dict[str, set[str]], dict[str, int]]:
+    """The paper's inputs in the signatures' scene, its steps' signatures and their widths: the same for every
+    student (a class is graded against one paper), so worked once per paper and scene in a process."""
     key = (against, probe.name, probe.spec.size)
     if key not in _PAPER_SIDE:
         pbase = Inputs.of_scene(_paper_scene(against, probe))
-        _PAPER_SIDE[key] = (pbase, paper_signatures(against, pbase, [p for p in own if searchable(own[p])]))
+        widths = {t: runs[-1].value.components for t, runs in papers.paper_of(against).evaluate(pbase).steps.items()}
+        _PAPER_SIDE[key] = (pbase, paper_signatures(against, pbase, [p for p in own if searchable(own[p])]), widths)
     return _PAPER_SIDE[key]
 
 
@@ -244,7 +256,7 @@ def assignments(inspector, student, against: str, probe: ProbeScene, own: dict, 
     base, sdeps = student_signatures(inspector, student, spec, watched_inputs)
     frames = Frames({probe.name: base})
     student_arrays = Inputs.of_scene(base.scene, base.uniforms).arrays
-    pbase, pdeps = _paper_side(against, probe, own)
+    pbase, pdeps, pwidths = _paper_side(against, probe, own)
     paper = papers.paper_of(against)
     widths = {n: frames.get(n, probe.name, None)[0].shape[-1] for n in sdeps}
     cache: dict = {}
@@ -262,12 +274,13 @@ def assignments(inspector, student, against: str, probe: ProbeScene, own: dict, 
     def matches(step: str, f: dict) -> bool:
         """Whether a student value responding to the step's inputs (under `f`), and to no other input
         `f` gives, equals the paper's step worked from the student's values."""
-        steps = worked(f)
-        width = steps.runs(step)[-1].value.components
         image = {f[p] for p in pdeps[step] if p in f}
         given = set(f.values())
-        return any(widths[n] == width and image <= d and not (d & given) - image
-                   and agrees(frames, n, step, {probe.name: steps}) for n, d in sdeps.items())
+        alike = [n for n, d in sdeps.items() if widths[n] == pwidths[step] and image <= d and not (d & given) - image]
+        if not alike:           # no value responds as the step would: no paper to work
+            return False
+        steps = worked(f)
+        return any(agrees(frames, n, step, {probe.name: steps}) for n in alike)
 
     groups_of = {**{p: group(own[p]) for p in fp}, **{s: group(theirs[s]) for s in fs}}
     beam: list[tuple[int, dict]] = [(0, dict(fixed))]
@@ -279,7 +292,7 @@ def assignments(inspector, student, against: str, probe: ProbeScene, own: dict, 
             if not new:
                 grown.append((score + matches(step, f), f))
                 continue
-            for option in _options(step, new, need, f, sdeps, widths, worked, fs, groups_of):
+            for option in _options(new, need, f, sdeps, widths, pwidths[step], fs, groups_of):
                 g = {**f, **option}
                 if matches(step, g):
                     grown.append((score + 1, g))
@@ -317,11 +330,11 @@ def _guesses(free_paper: list[str], free_student: list[str], own: dict, theirs: 
     return out
 
 
-def _options(step, new, need, f, sdeps, widths, worked, fs, groups_of):
+def _options(new, need, f, sdeps, widths, width, fs, groups_of):
     """Ways to give `step`'s new inputs a student input: from the student's values whose signature holds the
-    step's known inputs and, beyond them, inputs of the new ones' types (else every unused input of its type)."""
+    step's known inputs and, beyond them, inputs of the new ones' types (else, for one new input, each unused
+    input of its type)."""
     used = set(f.values())
-    width = worked(f).runs(step)[-1].value.components
     known = {f[p] for p in need if p in f}
     want = Counter(groups_of[p] for p in new)
     seen, out = [], []
@@ -333,19 +346,20 @@ def _options(step, new, need, f, sdeps, widths, worked, fs, groups_of):
             continue
         seen.append(extra)
         out += _bijections(new, sorted(extra), groups_of)
-    if out:
+    if out or len(new) > 1:
         return out
-    spare = [s for s in fs if s not in used]
-    count = 1
-    for p in new:
-        count *= max(1, sum(groups_of[s] == groups_of[p] for s in spare))
-    if count > FALLBACK:
-        return []
-    return [dict(zip(new, perm)) for perm in itertools.permutations(spare, len(new))
-            if all(groups_of[p] == groups_of[s] for p, s in zip(new, perm))]
+    (p,) = new          # one new input and no signature for it (a clamp held it still): each of its type
+    return [{p: s} for s in fs if s not in used and groups_of[s] == groups_of[p]][:FALLBACK]
 
 
 def _bijections(new: list[str], extra: list[str], groups_of: dict) -> list[dict]:
+    """The ways to give `new` the inputs `extra`, type for type; none where more than BIJECTIONS (a value that
+    responds to many inputs of one type does not tell them apart: other steps, or the names, do)."""
+    count = 1
+    for g, k in Counter(groups_of[p] for p in new).items():
+        count *= math.factorial(k)
+    if count > BIJECTIONS:
+        return []
     return [dict(zip(new, perm)) for perm in itertools.permutations(extra)
             if all(groups_of[p] == groups_of[s] for p, s in zip(new, perm))]
 
