@@ -39,6 +39,8 @@ SIZE = 8
 BEAM = 12
 #: the most student inputs tried by value for a step's one new input when no signature proposes any
 FALLBACK = 16
+#: the most sub-expressions watched (beyond them, variables only)
+SPANS = 256
 #: the most ways one student value may propose for a step's new inputs (3 of one type: 6)
 BIJECTIONS = 6
 #: the assignments handed on for the full check in every probe scene (the best, and those tied with it)
@@ -165,7 +167,11 @@ def student_signatures(inspector, student, spec: SceneSpec, inputs: list[str], n
     Returns:
         (the base trace, value -> the set of inputs it responds to).
     """
-    spans = tuple(e.span for e in subexpressions(student.info))
+    try:
+        spans = tuple(e.span for e in subexpressions(student.info))
+    except RecursionError:          # an expression too deep to walk (thousands of terms): its variables only
+        spans = ()
+    spans = spans if len(spans) <= SPANS else ()
 
     def traced(sp: SceneSpec):
         return inspector.trace(student, set=sp.set, vary=sp.vary, vary_y=sp.vary_y, textures=sp.textures,
