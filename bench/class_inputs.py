@@ -47,6 +47,8 @@ def main(folder: str, correct: bool = True) -> None:
             good = sum(mapped.get(p) == s for p, s in e["inputs"].items())
             right += good
             inputs += len(e["inputs"])
+            if not correct and ok:
+                print(f"  {e['id']}: passes: its bug ({e['bug']}) shows in no probe scene")
             if correct and not ok or not correct and good < len(e["inputs"]):
                 first = (out or {}).get("first_failure")
                 print(f"  {e['id']}: {out.get('verdict') if out else 'no report'}, first failure {first}, "
