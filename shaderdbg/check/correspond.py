@@ -206,6 +206,7 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
     own = interface(bundled_stages(against).fragment)
     theirs = interface(student)
     step_names = list(_work(against, probes[0], {}, None).steps)
+    outputs = _outputs(against, student)
     given_inputs, given_steps = _given(given, own, theirs, step_names, student, against)
     inputs = {p: Match(p, "input") for p in own}
     routes: dict[str, Route] = {}
@@ -238,7 +239,7 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
     def tried(assignment: dict):
         routed = {**routes, **{p: r for p, r in assignment.items() if isinstance(r, Route)}}
         traces, worked = _run(inspector, student, against, probes, names_of(assignment, inputs, routes), routed)
-        steps = _match_steps(step_names, traces, worked, given_steps)
+        steps = _match_steps(step_names, traces, worked, given_steps, outputs)
         likeness = sum(similarity(p, getattr(s, "label", s)) for p, s in assignment.items())
         return (sum(m.how in ("value", "given") for m in steps), likeness), (steps, traces, worked)
     chosen, (steps, traces, worked), rivals = best_of(tries, tried)
@@ -253,7 +254,7 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
             if inside:      # a sub-expression asked for by name that the trace cannot pass through
                 raise
         else:
-            steps = _match_steps(step_names, traces, worked, given_steps)
+            steps = _match_steps(step_names, traces, worked, given_steps, outputs)
     for p, s in chosen.items():
         if isinstance(s, Route):
             routes[p] = s
@@ -447,10 +448,22 @@ def _run(inspector, student: Shader, against: str, probes: list[ProbeScene], nam
     return traces, worked
 
 
-def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict) -> list[Match]:
-    """Each paper step's variable: given, else one with its name (judged as it is, right or wrong), else
-    the one that agrees (the most alike name first, then the first in source order), else one with a
-    name alike (to be judged and fail)."""
+def _outputs(against: str, student: Shader) -> dict[str, str]:
+    """The paper's output step -> the student's output, where each writes one: the output is the output,
+    whatever intermediate value equals the paper's (a vec4 kept before a wrong alpha is written)."""
+    mine = [v.name for v in bundled_stages(against).fragment.info.variables if v.storage == "out"]
+    if student.legacy is not None:          # GLSL 1.x: what it writes to gl_FragColor, as the trace names it
+        theirs = ["gl_FragColor"] if re.search(r"\bgl_FragColor\b", student.source) else []
+    else:
+        theirs = [v.name for v in student.info.variables if v.storage == "out"]
+    return {mine[0]: theirs[0]} if len(mine) == len(theirs) == 1 else {}
+
+
+def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
+                 outputs: dict | None = None) -> list[Match]:
+    """Each paper step's variable: given, else the student's output for the paper's (``_outputs``), else one
+    with its name (judged as it is, right or wrong), else the one that agrees (the most alike name first, then
+    the first in source order), else one with a name alike (to be judged and fail)."""
     first = next(iter(traces.values()))
     lines = candidates(first)
     inside = expressions_of(first)
@@ -463,6 +476,11 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict)
                              similarity(step, name)))
             continue
         width = next(iter(worked.values())).runs(step)[-1].value.components
+        written = (outputs or {}).get(step)
+        if written in lines and _width(frames, written, worked) == width:      # the output: judged as it is
+            how = "name" if written == step else "value" if agrees(frames, written, step, worked) else "name"
+            out.append(Match(step, "step", written, lines[written], how, similarity(step, written)))
+            continue
         if step in lines and _width(frames, step, worked) == width:     # its own name: judged as it is
             out.append(Match(step, "step", step, lines[step], "name", 1.0))
             continue
