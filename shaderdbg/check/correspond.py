@@ -461,9 +461,10 @@ def _outputs(against: str, student: Shader) -> dict[str, str]:
 
 def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
                  outputs: dict | None = None) -> list[Match]:
-    """Each paper step's variable: given, else the student's output for the paper's (``_outputs``), else one
-    with its name (judged as it is, right or wrong), else the one that agrees (the most alike name first, then
-    the first in source order), else one with a name alike (to be judged and fail)."""
+    """Each paper step's variable: given, else one with its name (judged as it is, right or wrong), else the
+    one that agrees (the most alike name first, then the first in source order) — but the student's output
+    for the paper's (``_outputs``) where a value before it agrees and it does not —, else one with a name
+    alike (to be judged and fail)."""
     first = next(iter(traces.values()))
     lines = candidates(first)
     inside = expressions_of(first)
@@ -477,10 +478,7 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
             continue
         width = next(iter(worked.values())).runs(step)[-1].value.components
         written = (outputs or {}).get(step)
-        if written in lines and _width(frames, written, worked) == width:      # the output: judged as it is
-            how = "name" if written == step else "value" if agrees(frames, written, step, worked) else "name"
-            out.append(Match(step, "step", written, lines[written], how, similarity(step, written)))
-            continue
+        output = written in lines and _width(frames, written, worked) == width
         if step in lines and _width(frames, step, worked) == width:     # its own name: judged as it is
             out.append(Match(step, "step", step, lines[step], "name", 1.0))
             continue
@@ -489,6 +487,10 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
         ranked = sorted(lines, key=lambda n: (n != step, tier(n, inside), 0 if n in inside else -similarity(step, n),
                                               order[n]))
         found = next((n for n in ranked if agrees(frames, n, step, worked)), None)
+        if found is not None and output and found != written and not agrees(frames, written, step, worked):
+            # a value before the output agrees, the output does not (a wrong alpha written last): the output
+            out.append(Match(step, "step", written, lines[written], "name", similarity(step, written)))
+            continue
         if found is not None:
             how = "expression" if found in inside else "name" if found == step else "value"
             out.append(Match(step, "step", found, lines[found], how, similarity(step, found)))
