@@ -71,4 +71,5 @@ nav:
       - assignments-and-scopes.md
       - marking.md
       - grading-a-class.md
+      - correspondence.md
       - development.md

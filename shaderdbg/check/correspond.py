@@ -1,12 +1,12 @@
-"""Which of a student's names is which paper input and step: by name, by behaviour over the probe scenes, or as given.
+"""Which of a student's names is which paper input and step: as given, by name, or by what each does.
 
 The paper of a bundled shader names its inputs and steps; a student's shader names its own.
-Inputs and uniforms are matched first: as given (``--map``), then by name (``names.similarity``,
-the same type), then by behaviour — each assignment of the paper's remaining inputs to the
-student's remaining ones of the same type is tried, and the one under which most paper steps
-find a student variable with their values wins. A step's variable is the one whose values
-agree with the paper's within the step's budget in every probe scene (one whole-frame trace
-per probe scene gives every variable's values), else a variable with the step's name.
+Inputs and uniforms (a struct's members, an array's elements each one of them) are matched first:
+as given (``--map``), then by name (``names.similarity``, the same type), then by their effect
+(``behaviour``: each moved alone in one traced frame, confirmed by the paper worked from the
+student's values). A step's value is the one the trace records (``values.candidates``: variables,
+struct members, one line's assignment, a helper's values per call, sub-expressions) that agrees with
+the paper's within the step's budget in every probe scene, else a variable with the step's name.
 
     corr = correspond(Inspector(), load("my_diffuse.frag"), "diffuse", probe_scenes("diffuse"))
     corr.student_of("u_light_direction")       # 'lightDir'
@@ -15,22 +15,26 @@ per probe scene gives every variable's values), else a variable with the step's 
 from __future__ import annotations
 
 import itertools
+import re
 from dataclasses import dataclass, field
 
 from ..compare import paper as papers
 from ..compare.paper.registry import Inputs
-from ..compare.verdict import judge
 from ..errors import CompileError, UnknownVariable, UsageError
 from ..instrument.expressions import Expression, subexpressions
+from ..instrument.plan import leaf_paths
 from ..pipeline.shader import Shader
 from ..scene.spec import SceneSpec, resolve
-from . import legacy_inputs
+from . import behaviour, legacy_inputs
 from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
 from .names import NAME_MATCH, similarity
 from .targets import ProbeScene, bundled_stages
+from .values import Frames, agrees, candidates, declared
+from .values import width as _width
 
-#: the most assignments of inputs tried by behaviour (beyond it, the rest is left to --map)
+#: the most assignments of samplers, whole arrays or a GLSL 1.x shader's fixed-function fields tried (beyond
+#: it, the rest is left to --map); other inputs are found by their effect, with no limit
 MAX_ASSIGNMENTS = 120
 
 
@@ -129,6 +133,12 @@ class Correspondence:
         names = {m.paper: m.student for m in self.inputs if m.student and m.paper not in self.routes}
         return legacy_inputs.apply(spec, translate(spec, names), self.routes, self.neutral)
 
+    def worked_in(self, spec: SceneSpec, given: Inputs) -> papers.Steps:
+        """The paper in a scene written in its names (``spec``), from what the student's shader was given
+        there in its own (`given`: its samplers' texels, inputs the scene left to the shader)."""
+        names = {m.paper: m.student for m in self.inputs if m.student and m.paper not in self.routes}
+        return _work(self.against, ProbeScene("asked", "", spec), {"arrays": given.arrays,
+                                                                    "textures": given.textures}, names)
 
     def back(self, spec: SceneSpec) -> SceneSpec:
         """A scene in the student's names in the paper's (the inverse of ``spec``): a GLSL 1.x shader's
@@ -138,30 +148,42 @@ class Correspondence:
 
 
 def translate(spec: SceneSpec, names: dict[str, str]) -> SceneSpec:
-    """`spec` with each name's root (``u_lights[1].color``: ``u_lights``) renamed by `names`; others left out."""
+    """`spec` with each path renamed by the longest of `names` it starts with (a root, ``u_lights`` of
+    ``u_lights[1].color``, or a struct member, ``light.position``); others left out."""
     def moved(table: dict) -> dict:
         out = {}
         for key, value in table.items():
-            root = _root(key)
-            if root in names:
-                out[names[root] + key[len(root):]] = value
+            renamed = rename(key, names)
+            if renamed is not None:
+                out[renamed] = value
         return out
     return SceneSpec(moved(spec.set), moved(spec.vary), moved(spec.vary_y), moved(spec.textures), spec.size)
 
 
-def _root(path: str) -> str:
-    for i, ch in enumerate(path):
-        if ch in ".[":
-            return path[:i]
-    return path
+def rename(path: str, names: dict[str, str]) -> str | None:
+    """`path` under `names` (old -> new, each a root or a member path): the longest old name that is
+    `path` or a part of it (followed by ``.`` or ``[``) replaced; None where none is."""
+    for end in sorted({len(path)} | {i for i, ch in enumerate(path) if ch in ".["}, reverse=True):
+        if path[:end] in names:
+            return names[path[:end]] + path[end:]
+    return None
 
 
 def interface(sh: Shader) -> dict[str, tuple[str, int, str]]:
-    """A shader's inputs and uniforms (samplers too): name -> (type, line, storage), in declaration order;
-    a GLSL 1.x shader's translated built-ins are not its own (``legacy_inputs`` has them)."""
+    """A shader's inputs and uniforms (samplers too): path -> (type, line, storage), in declaration order; a
+    struct, an interface block or an array of a size written as a number is its members and elements, each
+    an input of its own (``light.position``, ``fs_in.normal``, ``u[2]``); a GLSL 1.x shader's translated
+    built-ins are not its own (``legacy_inputs`` has them)."""
     own = sh.legacy.names if sh.legacy is not None else {}
-    return {v.name: (v.full_type, v.line, v.storage) for v in sh.info.variables
-            if v.storage in ("in", "uniform") and v.name not in own}
+    out = {}
+    for v in sh.info.variables:
+        if v.storage not in ("in", "uniform") or v.name in own:
+            continue
+        if (v.type in sh.info.structs or v.array) and all(d.isdigit() for d in v.array) and "sampler" not in v.type:
+            out.update({path: (t.name, v.line, v.storage) for path, t in leaf_paths(sh.info, v)})
+        else:
+            out[v.name] = (v.full_type, v.line, v.storage)
+    return out
 
 
 def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene],
@@ -184,6 +206,7 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
     own = interface(bundled_stages(against).fragment)
     theirs = interface(student)
     step_names = list(_work(against, probes[0], {}, None).steps)
+    outputs = _outputs(against, student)
     given_inputs, given_steps = _given(given, own, theirs, step_names, student, against)
     inputs = {p: Match(p, "input") for p in own}
     routes: dict[str, Route] = {}
@@ -206,16 +229,17 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
     if student.legacy is not None:
         tries, count = legacy_inputs.assignments(free_paper, own, {s: theirs[s] for s in free_student}, student,
                                                  {x for r in routes.values() for x in r.paths}, MAX_ASSIGNMENTS)
-        ambiguities = [] if count <= MAX_ASSIGNMENTS else [
-            f"{', '.join(free_paper)} could each be one of {', '.join(free_student) or 'no input'} or a "
-            f"fixed-function field ({count} ways or more, more than {MAX_ASSIGNMENTS} are tried): settle it "
-            f"with --map PAPER=STUDENT."]
+        ambiguities = []
+        if count > MAX_ASSIGNMENTS:     # too many to try with the fixed-function fields: own inputs by effect
+            tries, ambiguities = _by_effect(inspector, student, against, probes[0], inputs, routes, own, theirs,
+                                            free_paper, free_student)
     else:
-        tries, ambiguities = _assignments(free_paper, free_student, own, theirs)
+        tries, ambiguities = _by_effect(inspector, student, against, probes[0], inputs, routes, own, theirs,
+                                        free_paper, free_student)
     def tried(assignment: dict):
         routed = {**routes, **{p: r for p, r in assignment.items() if isinstance(r, Route)}}
         traces, worked = _run(inspector, student, against, probes, names_of(assignment, inputs, routes), routed)
-        steps = _match_steps(step_names, traces, worked, given_steps)
+        steps = _match_steps(step_names, traces, worked, given_steps, outputs)
         likeness = sum(similarity(p, getattr(s, "label", s)) for p, s in assignment.items())
         return (sum(m.how in ("value", "given") for m in steps), likeness), (steps, traces, worked)
     chosen, (steps, traces, worked), rivals = best_of(tries, tried)
@@ -230,7 +254,7 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
             if inside:      # a sub-expression asked for by name that the trace cannot pass through
                 raise
         else:
-            steps = _match_steps(step_names, traces, worked, given_steps)
+            steps = _match_steps(step_names, traces, worked, given_steps, outputs)
     for p, s in chosen.items():
         if isinstance(s, Route):
             routes[p] = s
@@ -242,6 +266,47 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
                                [{p: getattr(s, "label", s) for p, s in r.items()} for r in rivals])
     return Correspondence(against, list(inputs.values()), steps, ambiguities, traces, worked, routes=routes,
                           neutral=legacy_inputs.neutral(routes, student))
+
+
+def _by_effect(inspector, student: Shader, against: str, probe: ProbeScene, inputs: dict[str, Match], routes: dict,
+               own: dict, theirs: dict, free_paper: list[str], free_student: list[str]) -> tuple[list[dict], list[str]]:
+    """The assignments of the unmatched inputs to try: scalars, vectors and matrices by their effect
+    (``behaviour``), samplers and whole arrays by type; and the sentences on what stays open."""
+    rest_p = [p for p in free_paper if not behaviour.searchable(own[p])]
+    rest_s = [s for s in free_student if not behaviour.searchable(theirs[s])]
+    rest, ambiguities = _assignments(rest_p, rest_s, own, theirs)
+    held = legacy_inputs.neutral(routes, student)
+    found = behaviour.assignments(inspector, student, against, probe, own, theirs, names_of({}, inputs, routes),
+                                  free_paper, free_student,
+                                  lambda mine: legacy_inputs.apply(probe.spec, mine, routes, held))
+    return [{**a, **b} for a in found.assignments for b in rest], ambiguities + found.ambiguities
+
+
+def paper_scene(inspector, student: Shader, against: str, variable: str, given: SceneSpec) -> tuple[str, SceneSpec]:
+    """A bundled shader's default scene for a student's fragment shader, through the correspondence
+    (``inspect VARIABLE --shader my.frag --scene blinn_phong``).
+
+    Args:
+        inspector: where to trace.
+        student: the student's fragment shader.
+        against: the bundled shader whose scene (and paper) applies.
+        variable: the student's variable, or a paper step (then the student's value for it).
+        given: what was given on top, in the student's names (it wins); its size None: the scene's.
+
+    Returns:
+        (the student's name for `variable`, the scene in the student's names).
+    """
+    from .targets import probe_scenes
+    corr = correspond(inspector, student, against, probe_scenes(against))
+    base = bundled_stages(against).fragment.default_scene
+    spec = given.merged_over(corr.spec(base))
+    spec.size = given.size or base.size
+    m = corr.step(variable)
+    root = re.split(r"[.\[]", variable)[0]
+    named = student.info.named(root) or student.legacy is not None and root.startswith("gl_")
+    if not named and m is not None and m.student and tier(m.student, set()) == 0:
+        variable = m.student
+    return variable, spec
 
 
 def best_of(tries: list[dict], tried) -> tuple[dict, object, list[dict]]:
@@ -268,7 +333,9 @@ def _homeless(steps: list[Match], traces: dict, worked: dict, student: Shader) -
         return bool(missing)
     frames, placed = Frames(traces), {m.student for m in steps if m.student}
     first = next(iter(worked.values()))
-    spare = {_width(frames, n, worked) for n in candidates(next(iter(traces.values()))) if n not in placed}
+    trace = next(iter(traces.values()))
+    mains = {s.name for s in trace.plan.sites if s.kind == "assign" and s.function in (None, "main")}
+    spare = {_width(frames, n, worked) for n in candidates(trace) if n not in placed and n in mains}
     return any(first.runs(m.paper)[-1].value.components not in spare for m in missing)
 
 
@@ -297,7 +364,7 @@ def _given(given, own, theirs, step_names, student: Shader, against: str):
             steps[paper] = expression_at(student, name, paper)
         elif paper in step_names:
             known = [v.name for v in student.info.variables if v.storage in ("local", "out", "global")]
-            if name not in known:
+            if name not in known and not declared(student.info, name):
                 raise UnknownVariable(name, known, f"variable of {student.name} (--map {paper}=…)")
             steps[paper] = name
         else:
@@ -356,9 +423,9 @@ def _work(against: str, probe: ProbeScene, student_inputs: dict, names: dict | N
     if names:
         back = {s: p for p, s in names.items()}
         for path, arr in student_inputs.get("arrays", {}).items():
-            root = _root(path)
-            if root in back:
-                base.arrays[back[root] + path[len(root):]] = arr
+            renamed = rename(path, back)
+            if renamed is not None:
+                base.arrays[renamed] = arr
         for sampler, pixels in student_inputs.get("textures", {}).items():
             if sampler in back:
                 base.textures[back[sampler]] = pixels
@@ -381,67 +448,23 @@ def _run(inspector, student: Shader, against: str, probes: list[ProbeScene], nam
     return traces, worked
 
 
-def candidates(trace) -> dict[str, int]:
-    """The variables a trace assigns: name -> the line of its last assignment; `main`'s first (a helper's
-    parameters and locals after them), each in source order."""
-    lines: dict[str, int] = {}
-    helper: set[str] = set()
-    inside: dict[str, int] = {}
-    for s in trace.plan.sites:
-        if s.kind == "assign" and s.name:
-            lines[s.name] = max(lines.get(s.name, 0), s.line)
-            if s.function not in ("main", None):
-                helper.add(s.name)
-        elif s.kind == "expression":
-            inside.setdefault(s.name, s.line)
-    ordered = dict(sorted(lines.items(), key=lambda kv: (kv[0] in helper, kv[1])))
-    # with the sub-expressions, last: a vec4 variable's rgb (a GLSL 1.x shader's colours are vec4s)
-    colours = {f"{s.name}.rgb": ordered[s.name] for s in trace.plan.sites
-               if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
-    return ordered | {n: line for n, line in inside.items() if n not in ordered} | {
-        n: line for n, line in colours.items() if n not in inside}
+def _outputs(against: str, student: Shader) -> dict[str, str]:
+    """The paper's output step -> the student's output, where each writes one: the output is the output,
+    whatever intermediate value equals the paper's (a vec4 kept before a wrong alpha is written)."""
+    mine = [v.name for v in bundled_stages(against).fragment.info.variables if v.storage == "out"]
+    if student.legacy is not None:          # GLSL 1.x: what it writes to gl_FragColor, as the trace names it
+        theirs = ["gl_FragColor"] if re.search(r"\bgl_FragColor\b", student.source) else []
+    else:
+        theirs = [v.name for v in student.info.variables if v.storage == "out"]
+    return {mine[0]: theirs[0]} if len(mine) == len(theirs) == 1 else {}
 
 
-class Frames:
-    """Each candidate's values per probe scene and run, read from the traces once."""
-
-    def __init__(self, traces: dict):
-        self.traces = traces
-        self._cache: dict = {}
-
-    def get(self, name: str, probe: str, hit: int | None):
-        key = (name, probe, hit)
-        if key not in self._cache:
-            self._cache[key] = self.traces[probe].frame(name, hit)
-        return self._cache[key]
-
-
-def agrees(frames: Frames, name: str, step: str, worked: dict) -> bool:
-    """Whether `name`'s values agree with the paper's `step` within its budget in every probe and run."""
-    for probe, steps in worked.items():
-        runs = steps.runs(step)
-        for k, want in enumerate(runs):
-            values, assigned, gtype = frames.get(name, probe, k + 1 if len(runs) > 1 else None)
-            if gtype is None or values.shape[-1] != want.value.components:
-                return False
-            if not judge(values, assigned, want.value, want.reached).passed:
-                return False
-    return True
-
-
-def _width(frames: Frames, name: str, worked: dict) -> int | None:
-    """How many components a variable has where it is assigned (None: nowhere)."""
-    for probe in worked:
-        values, _, gtype = frames.get(name, probe, None)
-        if gtype is not None:
-            return values.shape[-1]
-    return None
-
-
-def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict) -> list[Match]:
-    """Each paper step's variable: given, else one with its name (judged as it is, right or wrong), else
-    the one that agrees (the most alike name first, then the first in source order), else one with a
-    name alike (to be judged and fail)."""
+def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
+                 outputs: dict | None = None) -> list[Match]:
+    """Each paper step's variable: given, else one with its name (judged as it is, right or wrong), else the
+    one that agrees (the most alike name first, then the first in source order) — but the student's output
+    for the paper's (``_outputs``) where a value before it agrees and it does not —, else one with a name
+    alike (to be judged and fail)."""
     first = next(iter(traces.values()))
     lines = candidates(first)
     inside = expressions_of(first)
@@ -454,6 +477,8 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict)
                              similarity(step, name)))
             continue
         width = next(iter(worked.values())).runs(step)[-1].value.components
+        written = (outputs or {}).get(step)
+        output = written in lines and _width(frames, written, worked) == width
         if step in lines and _width(frames, step, worked) == width:     # its own name: judged as it is
             out.append(Match(step, "step", step, lines[step], "name", 1.0))
             continue
@@ -462,6 +487,10 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict)
         ranked = sorted(lines, key=lambda n: (n != step, tier(n, inside), 0 if n in inside else -similarity(step, n),
                                               order[n]))
         found = next((n for n in ranked if agrees(frames, n, step, worked)), None)
+        if found is not None and output and found != written and not agrees(frames, written, step, worked):
+            # a value before the output agrees, the output does not (a wrong alpha written last): the output
+            out.append(Match(step, "step", written, lines[written], "name", similarity(step, written)))
+            continue
         if found is not None:
             how = "expression" if found in inside else "name" if found == step else "value"
             out.append(Match(step, "step", found, lines[found], how, similarity(step, found)))

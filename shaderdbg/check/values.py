@@ -1,0 +1,132 @@
+"""The values a trace records, each a candidate for a paper step: which, read once, and whether one agrees.
+
+Every assignment the trace records is a candidate — a local, a struct member written on its own
+(``s.n = normalize(vNorm);``), a helper's parameters and locals — and, with a trace of
+sub-expressions, each sub-expression and a vec4's rgb.
+
+    frames = Frames({"default": trace})
+    agrees(frames, "s.n", "normal", {"default": paper_steps})     # True
+"""
+
+from __future__ import annotations
+
+import re
+
+from ..compare.verdict import judge
+
+
+#: the calls of one helper whose values are candidates, each on its own
+CALLS = 4
+
+
+def candidates(trace) -> dict[str, int]:
+    """The values a trace records: name -> a line. `main`'s variables first by name (their last assignment),
+    then each earlier line's own assignment of a variable assigned on several (``result@16``), then a helper's
+    parameters, locals and return value per call (``lambert:l#2``, ``lambert()#2``: its line the caller's;
+    a name no `main` variable has is also a candidate as it is); then sub-expressions, then vec4s' rgb."""
+    main: dict[str, int] = {}
+    whole: dict[str, set[int]] = {}
+    helper: dict[tuple[str, str], int] = {}
+    inside: dict[str, int] = {}
+    for s in trace.plan.sites:
+        if s.kind == "assign" and s.name and s.function in ("main", None):
+            main[s.name] = max(main.get(s.name, 0), s.line)
+            if _whole(s):
+                whole.setdefault(s.name, set()).add(s.line)
+        elif s.kind == "assign" and s.name:
+            helper[(s.function, s.name)] = max(helper.get((s.function, s.name), 0), s.line)
+        elif s.kind == "expression":
+            inside.setdefault(s.name, s.line)
+    ordered = dict(sorted(main.items(), key=lambda kv: kv[1]))
+    ordered |= {f"{n}@{line}": line for n, ls in whole.items() for line in sorted(ls) if line != main[n]}
+    ordered |= {n: line for (f, n), line in sorted(helper.items(), key=lambda kv: kv[1]) if n not in main}
+    for f, callers in _calls(trace).items():
+        for k, caller in enumerate(callers[:CALLS], 1):
+            ordered |= {f"{f}:{n}#{k}": caller for (g, n) in helper if g == f}
+            ordered[f"{f}()#{k}"] = caller
+    # with the sub-expressions, last: a vec4 variable's rgb (a GLSL 1.x shader's colours are vec4s)
+    colours = {f"{s.name}.rgb": ordered[s.name] for s in trace.plan.sites
+               if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
+    return ordered | {n: line for n, line in inside.items() if n not in ordered} | {
+        n: line for n, line in colours.items() if n not in inside}
+
+
+def _whole(site) -> bool:
+    """Whether an assignment gives its variable a whole value (``v = …``, ``v += …``), not one component or
+    member of it (``v.x = …``): only then is the value after its line a candidate of its own."""
+    return re.match(rf"\s*(?:[\w\[\]]+\s+)?{re.escape(site.name)}\s*[-+*/]?=(?!=)", site.text) is not None
+
+
+def _calls(trace) -> dict[str, list[int]]:
+    """helper -> the line of `main` each of its calls returns to, in order, at the trace's longest run."""
+    trace = getattr(trace, "trace", trace)      # a pair's per-vertex view holds its trace
+    if not any(s.kind == "return" for s in trace.plan.sites):
+        return {}
+    row = int(trace.log.counts.argmax())
+    steps = trace.steps(*trace.pixels[row])
+    out: dict[str, list[int]] = {}
+    for i, step in enumerate(steps):
+        if step.kind == "return" and step.site.function not in (None, "main"):
+            after = next((s.line for s in steps[i + 1:] if s.site.function in (None, "main")), step.line)
+            out.setdefault(step.site.function, []).append(after)
+    return out
+
+
+#: a value by where it is (``Trace.frame``): ``s.n``, ``result@16``, ``lambert()#2``, ``lambert:l#1``
+_WHERE = re.compile(r"(?:(?P<function>\w+):)?(?:(?P<returned>\w+)\(\)|(?P<var>\w+)[\w.\[\]]*?)"
+                    r"(?:@\d+)?(?:#\d+)?")
+
+
+def declared(info, name: str) -> bool:
+    """Whether a name in the spellings of ``candidates`` names something the shader declares (a --map's
+    step: ``s.n``, ``result@16``, ``lambert()#2``, ``lambert:l#1``)."""
+    m = _WHERE.fullmatch(name)
+    if m is None:
+        return False
+    function, returned, var = m.group("function", "returned", "var")
+    if returned:
+        return info.function(returned) is not None
+    return any(v.name == var and (function is None or v.function == function) for v in info.variables)
+
+
+def recorded(trace, name: str) -> bool:
+    """Whether a trace records `name` (a variable, ``s.n``, ``lambert()#2``, ``result@16``…)."""
+    return bool(trace.site_ids(name)[0])
+
+
+class Frames:
+    """Each candidate's values per probe scene and run, read from the traces once."""
+
+    def __init__(self, traces: dict):
+        self.traces = traces
+        self._cache: dict = {}
+
+    def get(self, name: str, probe: str, hit: int | None):
+        key = (name, probe, hit)
+        if key not in self._cache:
+            self._cache[key] = self.traces[probe].frame(name, hit)
+        return self._cache[key]
+
+
+def agrees(frames: Frames, name: str, step: str, worked: dict) -> bool:
+    """Whether `name`'s values agree with the paper's `step` within its budget in every probe and run."""
+    for probe, steps in worked.items():
+        runs = steps.runs(step)
+        for k, want in enumerate(runs):
+            values, assigned, gtype = frames.get(name, probe, k + 1 if len(runs) > 1 else None)
+            if gtype is None or values.shape[-1] != want.value.components:
+                return False
+            if not judge(values, assigned, want.value, want.reached).passed:
+                return False
+    return True
+
+
+def width(frames: Frames, name: str, worked: dict) -> int | None:
+    """How many components a variable has where it is assigned (None: nowhere)."""
+    for probe in worked:
+        values, _, gtype = frames.get(name, probe, None)
+        if gtype is not None:
+            return values.shape[-1]
+    return None
+
+
