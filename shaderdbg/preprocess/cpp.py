@@ -112,6 +112,9 @@ class _GLSL(pcpp.Preprocessor):
         """A #define, with GLSL's checks: no GL_ names, no redefinition with another replacement."""
         if isinstance(tokens, str):        # a predefined macro
             return super().define(tokens)
+        # a comment is no part of a replacement (`#define k 1.0 // km` expands to `1.0`): it would
+        # comment out the rest of the line the macro is used on
+        tokens = [t for t in tokens if t.type not in ("CPP_COMMENT1", "CPP_COMMENT2")]
         name = tokens[0].value if tokens else ""
         before = self.macros.get(name)
         if name.startswith("GL_"):

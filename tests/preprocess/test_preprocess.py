@@ -75,8 +75,19 @@ void main() {
 }
 """
 
+#: a comment after a replacement is no part of it: expanded, it would comment out the rest of the line
+COMMENTED_MACRO = """#version 330 core
+#define SCALE 2.0 // kilometres
+#define FAR (1.5 * SCALE) /* and a block comment */
+out vec4 frag;
+void main() {
+    float d = FAR + 1.0; frag = vec4(d);
+}
+"""
+
 #: (shader, variable, the line its last assignment is on)
 CASES = {
+    "a macro with a comment after it": (COMMENTED_MACRO, "d", 6),
     "object-like macro": (OBJECT_MACRO, "w", 6),
     "function-like macro": (FUNCTION_MACRO, "q", 6),
     "main through a macro": (MAIN_MACRO, "x", 5),
