@@ -26,7 +26,7 @@ from .pipeline.inspector import Inspector, default_inspector
 from .pipeline.results import Inspection
 from .pipeline.shader import load
 from .pipeline.vertex import VertexInspection
-from .report.axes import axis_labels
+from .report.failure import failure_figure
 from .report.data import describe_input, format_value, inputs
 from .resources import SHADER_SUFFIXES
 from .scene.spec import SceneSpec, parse_points
@@ -481,43 +481,6 @@ def _write_failure_maps(insp: Inspection, expected: np.ndarray, tol: "Tolerance"
     path.parent.mkdir(parents=True, exist_ok=True)
     failure_figure(insp, expected, tol, failing).save(path, format="PNG")
     return str(path.resolve())
-
-
-def failure_figure(insp: Inspection, expected: np.ndarray, tol: "Tolerance", failing: np.ndarray):
-    """One figure of a failed comparison: a row of actual, one of expected (one colour scale per
-    component, shared by both), one of the error in the verdict's unit with the failing pixels framed.
-
-    Args:
-        insp: the inspection; expected: (H, W, C); tol: the tolerance it failed;
-        failing: bool (H, W), the pixels that failed.
-
-    Returns:
-        A Pillow image (``info["panels"]``: actual's panels, then expected's, then the error's).
-    """
-    from .report.heatmap import heatmap  # Pillow only when an assertion fails
-    names = [n or insp.gtype.name for n in insp.gtype.component_names()]
-    c = len(names)
-    actual = insp.values.astype(np.float64)
-    expected = np.broadcast_to(expected, actual.shape).astype(np.float64)
-    in_ulp = tol.ulps is not None and insp.gtype.kind == "float"
-    with np.errstate(invalid="ignore"):
-        error = _ulps(actual, expected, "float") if in_ulp else np.abs(actual - expected)
-    error = np.where(insp.frame.captured[..., None], error, np.nan)
-    unit = "ULP" if in_ulp else "absolute"
-    shared = []
-    for k in range(c):
-        both = np.concatenate([actual[..., k][insp.frame.captured], expected[..., k].ravel()])
-        both = both[np.isfinite(both)]
-        shared.append((float(both.min()), float(both.max())) if both.size else None)
-    marked = np.zeros(actual.shape[:2] + (3 * c,), bool)
-    marked[..., 2 * c:] = failing[..., None]
-    return heatmap(np.concatenate([actual, expected, error], -1), insp.states,
-                   title=f"{insp.variable} ({insp.gtype.name}) in {insp.shader}: not equal to tolerance ({tol})",
-                   component_names=[f"{row} {n}" for row in ("actual", "expected") for n in names]
-                   + [f"error {n} ({unit})" for n in names],
-                   limits=shared + shared + [None] * c, columns=c, marked=marked, captured=insp.frame.captured,
-                   axes=axis_labels(insp), notes=[f"rows: actual, expected (one colour scale per component, shared), error in {unit} "
-                          f"(failing pixels framed red)"])
 
 
 __all__ = ["assert_var", "assert_finite", "assert_state", "assert_paper", "compare", "inputs_per_pixel",

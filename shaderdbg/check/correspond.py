@@ -28,7 +28,7 @@ from ..scene.spec import SceneSpec, resolve
 from . import behaviour, legacy_inputs
 from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
-from .names import NAME_MATCH, similarity
+from .names import NAME_MATCH, rename, similarity, translate
 from .targets import ProbeScene, bundled_stages
 from .values import Frames, agrees, candidates, declared
 from .values import width as _width
@@ -145,28 +145,6 @@ class Correspondence:
         fixed-function fields read back as the paper's inputs."""
         names = {m.student: m.paper for m in self.inputs if m.student and m.paper not in self.routes}
         return legacy_inputs.unapply(spec, translate(spec, names), self.routes)
-
-
-def translate(spec: SceneSpec, names: dict[str, str]) -> SceneSpec:
-    """`spec` with each path renamed by the longest of `names` it starts with (a root, ``u_lights`` of
-    ``u_lights[1].color``, or a struct member, ``light.position``); others left out."""
-    def moved(table: dict) -> dict:
-        out = {}
-        for key, value in table.items():
-            renamed = rename(key, names)
-            if renamed is not None:
-                out[renamed] = value
-        return out
-    return SceneSpec(moved(spec.set), moved(spec.vary), moved(spec.vary_y), moved(spec.textures), spec.size)
-
-
-def rename(path: str, names: dict[str, str]) -> str | None:
-    """`path` under `names` (old -> new, each a root or a member path): the longest old name that is
-    `path` or a part of it (followed by ``.`` or ``[``) replaced; None where none is."""
-    for end in sorted({len(path)} | {i for i, ch in enumerate(path) if ch in ".["}, reverse=True):
-        if path[:end] in names:
-            return names[path[:end]] + path[end:]
-    return None
 
 
 def interface(sh: Shader) -> dict[str, tuple[str, int, str]]:

@@ -1,4 +1,5 @@
-"""Names as students write them: `u_light_position` ~ `lightPos` ~ `uLightPosition`, and the --map overrides.
+"""Names as students write them: `u_light_position` ~ `lightPos` ~ `uLightPosition`, the --map overrides, and
+a scene moved from the paper's names to the copy's.
 
 A name is split into lower-case words (underscores and camelCase), a storage prefix (`u`,
 `v`, `a`, `in`, `out`…) dropped; two names are alike when their words are, a word standing
@@ -12,6 +13,7 @@ import re
 from pathlib import Path
 
 from ..errors import BadValue, UsageError
+from ..scene.spec import SceneSpec
 
 try:
     import tomllib
@@ -90,3 +92,25 @@ def parse_maps(items: tuple[str, ...] | list[str], map_file: str | None = None) 
         given.add(paper)
         out[paper] = student
     return tuple(out.items())
+
+
+def translate(spec: SceneSpec, names: dict[str, str]) -> SceneSpec:
+    """`spec` with each path renamed by the longest of `names` it starts with (a root, ``u_lights`` of
+    ``u_lights[1].color``, or a struct member, ``light.position``); others left out."""
+    def moved(table: dict) -> dict:
+        out = {}
+        for key, value in table.items():
+            renamed = rename(key, names)
+            if renamed is not None:
+                out[renamed] = value
+        return out
+    return SceneSpec(moved(spec.set), moved(spec.vary), moved(spec.vary_y), moved(spec.textures), spec.size)
+
+
+def rename(path: str, names: dict[str, str]) -> str | None:
+    """`path` under `names` (old -> new, each a root or a member path): the longest old name that is
+    `path` or a part of it (followed by ``.`` or ``[``) replaced; None where none is."""
+    for end in sorted({len(path)} | {i for i, ch in enumerate(path) if ch in ".["}, reverse=True):
+        if path[:end] in names:
+            return names[path[:end]] + path[end:]
+    return None

@@ -37,9 +37,8 @@ from .correspond import (
     best_of,
     interface,
     names_of,
-    translate,
 )
-from .names import similarity
+from .names import similarity, translate
 from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs
 
 

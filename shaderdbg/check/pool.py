@@ -13,7 +13,8 @@ import time
 
 from ..errors import ShaderDbgError
 from ..pipeline.inspector import Inspector
-from .run import Checker, Progress, ShaderCheck, Timings, as_target, named_steps
+from .run import Checker, Progress, as_target, named_steps
+from .verdicts import ShaderCheck, Timings
 from .targets import Target, probe_scenes, stages_of
 
 _SUMMED = ("link", "jit", "draw", "readback", "paper", "programs", "inspections")

@@ -84,7 +84,8 @@ def check(shaders, against, vert, renderer, timings, fail_fast, jobs, precision,
         shaderdbg check my_gouraud.frag --vert my_gouraud.vert --against gouraud
         shaderdbg check point_light --precision mediump=fp16
     """
-    from ..check.run import Checker, Timings, bundled_with_papers  # loaded when the command runs: cold start-up
+    from ..check.run import Checker, bundled_with_papers  # loaded when the command runs: cold start-up
+    from ..check.verdicts import Timings
     from ..check.targets import targets as targets_of
     from ..pipeline.inspector import Inspector
     from ..report import paper as paperview

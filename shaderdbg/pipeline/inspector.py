@@ -454,9 +454,9 @@ def _detail(detail) -> int:
 
 
 def _encoding(name, range=None) -> Encoding:
-    if isinstance(name, Encoding):
-        return name if range is None else encoding(name.name, range)
-    return encoding(name, range)
+    if isinstance(name, Encoding) and range is None:
+        return name
+    return encoding(name.name if isinstance(name, Encoding) else name, range)
 
 
 def _layout(enc: Encoding, hazards: bool) -> tuple[str, ...]:
@@ -468,10 +468,9 @@ def _layout(enc: Encoding, hazards: bool) -> tuple[str, ...]:
 
 
 def _gl_name(inst: Instrumented, path: str) -> str:
-    if path in inst.held:
-        return inst.held[path]
+    """The uniform that holds `path` in the instrumented program (a held input's, or a renamed uniform's)."""
     root = re.split(r"[.\[]", path, maxsplit=1)[0]
-    return inst.renamed.get(root, root) + path[len(root):]
+    return inst.held.get(path) or inst.renamed.get(root, root) + path[len(root):]
 
 
 _default: Inspector | None = None

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..check.run import ShaderCheck, StepCheck, Timings
+from ..check.verdicts import ShaderCheck, StepCheck, Timings
 from ..compare.approx import Approx
 from ..compare.paper.registry import RAN, Step
 from ..compare.paper.tangent import FaceTangent, TriangleTangent

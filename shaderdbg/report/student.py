@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..check.run import ShaderCheck, StepCheck
+from ..check.verdicts import ShaderCheck, StepCheck
 from .data import number
 from .richfit import keep_whole
 

@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..check.run import Captured, Checker, ProbeResult, ShaderCheck, StepCheck
+from ..check.run import Checker
+from ..check.verdicts import Captured, ProbeResult, ShaderCheck, StepCheck
 from ..check.inline import QUALIFIED
 from ..check.targets import Target, bundled_stages
 from ..compare import paper as papers

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from shaderdbg.check.attribute import operands, reads
-from shaderdbg.check.correspond import translate
+from shaderdbg.check.names import translate
 from shaderdbg.check.names import similarity
 from shaderdbg.check.targets import bundled_stages, probe_scenes
 from shaderdbg.compare import paper as papers

@@ -12,7 +12,8 @@ import json
 
 import pytest
 
-from shaderdbg.check.correspond import correspond, interface, translate
+from shaderdbg.check.correspond import correspond, interface
+from shaderdbg.check.names import translate
 from shaderdbg.check.targets import probe_scenes
 from shaderdbg.check.values import declared
 from shaderdbg.pipeline.inspector import Inspector

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from shaderdbg import resources
-from shaderdbg.check.correspond import correspond, translate
+from shaderdbg.check.correspond import correspond
+from shaderdbg.check.names import translate
 from shaderdbg.check.names import parse_maps, similarity, words
 from shaderdbg.check.targets import probe_scenes
 from shaderdbg.errors import BadValue
