@@ -351,7 +351,7 @@ def test_a_name_in_several_functions_defaults_to_mains(shader_file):
     doc = json.loads(cli_run("inspect", "k", "--shader", path, "--at", "0,0", "--set", "v_n=1,0,0",
                              "--json").stdout)
     assert doc["pixels"][0]["value"] == [8.0]
-    assert "also declared in helper() line 5 (--function helper)" in doc["when"]
+    assert "also declared in helper() line 5 (k@5, --function helper)" in doc["when"]
     assert value_of(cli_run("inspect", "k", "--function", "helper", "--shader", path, "--at", "0,0",
                             "--set", "v_n=1,0,0", "--json")) == [16.0]
 

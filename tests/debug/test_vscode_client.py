@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -43,7 +44,8 @@ def _locals_per_iteration() -> list[dict]:
     for i, stop in enumerate(s for s in steps if s["line"] == SQ_LINE):
         helper = [s for s in steps[:stop["step"]] if s["function"] == "shade" and s["variable"]]
         entry = [s for s in helper if s["line"] == _line_of("float shade(")][i]
-        shown = {s["variable"]: s["value"] for s in helper if s["step"] >= entry["step"]}
+        # a frame's Locals name its variables plainly: `sq`, which the trace calls `sq@9` (main has one too)
+        shown = {re.sub(r"@\d+$", "", s["variable"]): s["value"] for s in helper if s["step"] >= entry["step"]}
         per.append({k: str(np.float32(v[0])) for k, v in shown.items()})
     return per
 
