@@ -142,7 +142,7 @@ def test_a_lab_session_in_the_browser(server, browser, gl, tmp_path):
     # the loop's later iterations are folded behind one row, and open on a click
     fold = browser.find_element(By.CSS_SELECTOR, "#trace tbody tr.fold")
     assert fold.text.startswith("▸ iterations 2–3 (9 steps)")
-    later = browser.find_elements(By.CSS_SELECTOR, '#trace tbody tr[data-index="5"]')[0]    # step 6: iteration 2
+    later = browser.find_elements(By.CSS_SELECTOR, '#trace tbody tr[data-index="6"]')[0]    # step 7: iteration 2
     assert not later.is_displayed()
     fold.click()
     assert later.is_displayed() and fold.text.startswith("▾")
