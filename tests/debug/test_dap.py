@@ -64,7 +64,8 @@ def test_a_session_through_breakpoints_steps_stack_variables_and_evaluate(client
         assert frames[0]["source"]["path"] == str(Path(SHADER).resolve())
         # the helper's locals are the trace's values at that step
         shown = client.variables(frames[0]["id"])
-        assigned = [s for s in steps if s["line"] == SQ_LINE and s["variable"] == "sq"][iteration - 1]
+        # the trace names it sq@9: main declares an `sq` too
+        assigned = [s for s in steps if s["line"] == SQ_LINE and s["variable"] == "sq@9"][iteration - 1]
         x = [s for s in steps if s["function"] == "shade" and s["variable"] == "x"][iteration - 1]
         assert shown["sq"]["value"] == str(np.float32(assigned["value"][0]))
         assert shown["x"]["value"] == str(np.float32(x["value"][0]))
