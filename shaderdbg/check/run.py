@@ -20,6 +20,8 @@ import time
 from pathlib import Path
 from typing import Callable, NamedTuple
 
+import numpy as np
+
 from .. import render, resources
 from ..compare import paper as papers
 from ..compare.verdict import judge
@@ -326,6 +328,11 @@ class Checker:
                     raise UsageError(f"the paper of {name} runs `{step.variable}` {len(want)} times in probe "
                                      f"'{probe.name}', {step.runs} in its default scene.")
                 step.type = captured.gtype.name if captured.gtype else step.type
+                if captured.gtype is None and self._corr is not None:
+                    # not computed anywhere in this probe (an early return at every pixel): nothing to judge
+                    # here but where the paper says it runs (``_where_judged``)
+                    captured = captured._replace(values=np.full(
+                        captured.captured.shape + (want[k].value.components,), np.nan, np.float32))
                 if captured.values.shape[-1] != want[k].value.components:
                     step.problem = (f"`{step.name}` is a {step.type}, the paper's `{step.variable}` has "
                                     f"{want[k].value.components} components")
@@ -333,7 +340,7 @@ class Checker:
                 step.ops = tuple(sorted(want[k].ops))
                 values = captured.values[None] if step.stage == "vertex" else captured.values
                 gpu = captured.captured[None] if step.stage == "vertex" else captured.captured
-                reached = None if step.stage == "vertex" else want[k].reached
+                reached = None if step.stage == "vertex" else self._where_judged(name, step, want[k].reached, gpu)
                 verdict = judge(values, gpu, want[k].value, reached)
                 if self._carried is None:
                     step.results.append(ProbeResult(probe.name, hit, verdict, worst_samples(values, want[k].value,
@@ -345,6 +352,21 @@ class Checker:
                                                 verdict))
         if step.line is None and step.problem is None and self._corr is None:
             step.problem = f"not assigned in {_stage_shader(stages, step.stage).name}"
+
+
+    def _where_judged(self, name: str, step: StepCheck, reached: np.ndarray, gpu: np.ndarray) -> np.ndarray:
+        """Where a step is judged: where the paper runs it; in a copy, only where the copy computed it too
+        (a correct copy skips what cannot matter: an early return, a guarded ternary). The copy's output is
+        judged wherever the paper's runs, so a wrong early return still fails, at the output."""
+        if self._corr is None or step.variable in _paper_outputs(name):
+            return reached
+        return np.where(gpu, 1 if reached is None else reached, 0).astype(np.int8)
+
+
+@functools.cache
+def _paper_outputs(name: str) -> frozenset[str]:
+    """The outputs of the bundled shader whose paper is `name` (its fragment stage's)."""
+    return frozenset(v.name for v in bundled_stages(name).fragment.info.variables if v.storage == "out")
 
 
 def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, sh: Shader) -> str:

@@ -90,3 +90,17 @@ def test_strict_marking_fails_every_step_after_the_slip(gl):
     assert [s["step"] for s in out["steps"] if s["verdict"] == "fail"] == ["light_dir", "n_dot_l", "diffuse",
                                                                          "frag_color"]
     assert all(not s["given"] for s in out["steps"])
+
+
+def test_a_step_skipped_where_it_cannot_matter_is_judged_where_it_runs(gl, tmp_path):
+    """A correct copy that returns early where the surface faces away never computes `diffuse` there: the
+    step is judged where the copy computed it, and the output everywhere — so an early return at the wrong
+    place still fails, at the output."""
+    right = STUDENTS / "diffuse_early_return.frag"
+    out = checked_against([str(right)], "diffuse")
+    assert out["verdict"] == "pass" and [s["verdict"] for s in out["steps"]] == ["pass"] * 5
+    wrong = tmp_path / "diffuse_early_return_wrong.frag"
+    wrong.write_text(right.read_text().replace("if (NdotL <= 0.0)", "if (NdotL <= 0.5)"))
+    out = checked_against([str(wrong)], "diffuse", code=1)
+    assert [s["step"] for s in out["steps"] if s["verdict"] == "fail"] == ["frag_color"]
+    assert out["first_failure"]["step"] == "frag_color"
