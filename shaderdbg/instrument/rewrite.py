@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import string
 from dataclasses import dataclass, field
@@ -352,6 +353,11 @@ def _no_type(path: str):
     raise BadValue(f"cannot tell the type of '{path}' from the shader's declarations.")
 
 
+#: the elements a held storage block's runtime-sized last member has (`Node nodes[];`): no buffer is bound,
+#: so the scene holds that many, at zero
+UNSIZED_STORAGE = 64
+
+
 def _plain_block(block, info: ShaderInfo, swept_roots) -> str:
     """An interface block as plain declarations, on as many lines as it had.
 
@@ -362,6 +368,10 @@ def _plain_block(block, info: ShaderInfo, swept_roots) -> str:
     data = info.source.encode()
     newlines = data[block.span[0]:block.span[1]].count(b"\n")
     uniform = block.storage == "uniform"
+    if block.storage == "buffer":   # a held storage block's runtime-sized array: UNSIZED_STORAGE elements, zero
+        block = dataclasses.replace(block, fields=[
+            (n, t, tuple(d or str(UNSIZED_STORAGE) for d in a), re.sub(r"\[\s*\]", f"[{UNSIZED_STORAGE}]", text))
+            for n, t, a, text in block.fields])
     if block.instance is not None:
         fields = " ".join(dict.fromkeys(f[3] for f in block.fields))   # `vec3 a, b;` declares two
         text = f"struct {block.name} {{ {fields} }};"

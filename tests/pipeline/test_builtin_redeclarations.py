@@ -200,3 +200,23 @@ void main() { vAlpha = inAlpha + 0.5; gl_Position = vec4(aPos, 1.0); }
     assert [v["value"] for v in out["vertices"]] == [[0.5]] * 4
     assert out["held"]["inAlpha"]["how"] == "not given" and "--set" in out["held"]["inAlpha"]["note"]
     assert [v["value"] for v in run("--set", "inAlpha=0.25")["vertices"]] == [[0.75]] * 4
+
+
+def test_a_storage_blocks_runtime_sized_array_is_held(gl, shader_file):
+    """A linked list's `Node nodes[];` (a storage block's runtime-sized member) indexed by an atomic
+    counter: no buffer is bound, so the block is held (the counter as given) and the array has a
+    fixed number of elements, at zero."""
+    path = shader_file("""#version 450
+struct Node { vec4 color; uint next; };
+layout(set = 0, binding = 1) buffer Counter { uint count; };
+layout(set = 0, binding = 3) buffer List { Node nodes[]; };
+layout(location = 0) out vec4 outColor;
+void main() {
+    uint i = atomicAdd(count, 1u);
+    nodes[i].next = i + 1u;
+    uint after = nodes[i].next + count;
+    outColor = vec4(float(after));
+}
+""")
+    assert _inspect(path, "i", "0,0", "--set", "count=5") == [5]
+    assert _inspect(path, "after", "0,0", "--set", "count=5") == [12]       # 6 + the counter, now 6
