@@ -13,9 +13,10 @@ import time
 
 from ..errors import ShaderDbgError
 from ..pipeline.inspector import Inspector
-from .run import Checker, Progress, as_target, named_steps
-from .verdicts import ShaderCheck, Timings
+from .run import Checker, Progress, as_target
+from .steps import named_steps
 from .targets import Target, probe_scenes, stages_of
+from .verdicts import ShaderCheck, Timings
 
 _SUMMED = ("link", "jit", "draw", "readback", "paper", "programs", "inspections")
 

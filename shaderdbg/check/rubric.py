@@ -25,7 +25,7 @@ from pathlib import Path
 
 from ..errors import UsageError
 from .correspond import interface
-from .run import named_steps
+from .steps import named_steps
 from .targets import bundled_scene_file, bundled_stages, paper_name
 
 _TOP = ("part", "time_limit", "total")

@@ -27,9 +27,8 @@ from ..compare import paper as papers
 from ..compare.verdict import judge
 from ..errors import NotCapturable, NotInScope, UnknownVariable, UsageError
 from ..pipeline.inspector import Inspector
-from ..pipeline.shader import Shader, load
+from ..pipeline.shader import Shader
 from ..render import tracing
-from ..scene.spec import resolve
 from .attribute import attribute
 from .carried import Carried, causes, readers
 from .correspond import correspond
@@ -38,6 +37,7 @@ from .inline import expressions_of
 from .interpolation import shading_rate
 from .order import student_order
 from .pairs import correspond_pair, student_pair
+from .steps import bundled_with_papers, line_of, named_steps, stage_shader
 from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, probe_scenes, stages_of
 from .values import recorded
 from .verdicts import Captured, NamedStep, ProbeResult, ShaderCheck, StepCheck, Timings
@@ -48,16 +48,6 @@ __all__ = ["Checker", "Target", "ProbeScene", "named_steps", "probe_scenes", "pa
 WEAK = ("other_step", "nearest")
 #: progress callback: (done, total, what is being checked)
 Progress = Callable[[int, int, str], None]
-
-
-def _line_of(sh: Shader, variable: str) -> int | None:
-    """The line of a variable's last assignment in `sh` (its declaration if it has none)."""
-    found = [v for v in sh.info.named(variable) if v.storage in ("local", "out")]
-    if not found:
-        return None
-    var = next((v for v in found if v.function == "main"), found[0])
-    lines = [s.line for s in var.assignments if s.kind != "entry"]
-    return max(lines) if lines else var.line
 
 
 @contextlib.contextmanager
@@ -192,7 +182,7 @@ class Checker:
         is given the student's variable that computes it (the diagnosis' variable, else ``attribute``'s: its
         operands, its position), and the steps after it are looked for again, until none is left to give."""
         own = bundled_stages(name)
-        shaders = {stage: _stage_shader(own, stage) for stage in dict.fromkeys(m.stage for m in self._corr.steps)}
+        shaders = {stage: stage_shader(own, stage) for stage in dict.fromkeys(m.stage for m in self._corr.steps)}
         for _ in range(len(self._corr.steps)):
             self._carried.follow()
             failing = self._carried.failing(shaders)
@@ -219,7 +209,7 @@ class Checker:
         return match.student is not None
 
     def _attribute_as(self, match, stages: Stages, own: Stages, diagnosis) -> None:
-        for m in attribute(self._corr, _stage_shader(stages, match.stage), _stage_shader(own, match.stage),
+        for m in attribute(self._corr, stage_shader(stages, match.stage), stage_shader(own, match.stage),
                            diagnosis, match.stage):
             if m is not match:
                 m.student, m.line, m.how, m.score = None, None, "none", 0.0
@@ -229,7 +219,7 @@ class Checker:
         and judged as it, where they stand (a step without a variable was placed after the paper's before it)."""
         own = bundled_stages(name)
         for stage in dict.fromkeys(s.stage for s in out.steps):
-            for m in attribute(self._corr, _stage_shader(stages, stage), _stage_shader(own, stage), out.diagnosis,
+            for m in attribute(self._corr, stage_shader(stages, stage), stage_shader(own, stage), out.diagnosis,
                                stage):
                 step = next((s for s in out.steps if (s.variable, s.stage) == (m.paper, m.stage)), None)
                 if step is not None:
@@ -294,7 +284,7 @@ class Checker:
         if key not in self._traces:
             self._traces[key] = self.inspector.trace(stages.fragment, **scene, **staged)
         trace = self._traces[key]
-        sh = _stage_shader(stages, step.stage)
+        sh = stage_shader(stages, step.stage)
         inside = step.name in expressions_of(trace)
         name = re.sub(r"\.(rgb|xyz|st|xy)$|^vec4\((\w+), 1\.0\)$", r"\2", step.name)  # a vec4's rgb, a vec3 point
         name = re.sub(r"\[\d+\]$", "", sh.legacy.core_path(name) if sh.legacy else name)     # gl_TexCoord[0]
@@ -319,7 +309,7 @@ class Checker:
                 try:
                     captured = self._capture(stages, step, probe, hit)
                 except (UnknownVariable, NotInScope, NotCapturable) as e:
-                    step.problem = _uncaptured(e, step, probe, name, _stage_shader(stages, step.stage))
+                    step.problem = _uncaptured(e, step, probe, name, stage_shader(stages, step.stage))
                     continue
                 self._renderer = captured.renderer
                 worked = self._paper(name, paper, probe, stages, captured.source, evaluated)
@@ -351,7 +341,7 @@ class Checker:
                 step.results.append(ProbeResult(probe.name, hit, given, worst_samples(values, theirs.value, given),
                                                 verdict))
         if step.line is None and step.problem is None and self._corr is None:
-            step.problem = f"not assigned in {_stage_shader(stages, step.stage).name}"
+            step.problem = f"not assigned in {stage_shader(stages, step.stage).name}"
 
 
     def _where_judged(self, name: str, step: StepCheck, reached: np.ndarray, gpu: np.ndarray) -> np.ndarray:
@@ -386,10 +376,10 @@ def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, sh: Shader) ->
 def _step_check(stages: Stages, s: NamedStep, corr, carried: bool = False) -> StepCheck:
     """A step to check, under the checked shader's name for it (``correspond``: found by value or name); with
     marks `carried` forward, one no variable holds is judged through the steps that read it (``_settle``)."""
-    sh = _stage_shader(stages, s.stage)
+    sh = stage_shader(stages, s.stage)
     match = corr.step(s.variable, s.stage) if corr is not None else None
     if match is None:
-        return StepCheck(s.variable, _line_of(sh, s.variable), runs=s.runs, stage=s.stage)
+        return StepCheck(s.variable, line_of(sh, s.variable), runs=s.runs, stage=s.stage)
     if match.student is None:
         if corr.inlined(s.variable, s.stage):    # the output is right: the step is in an expression
             return StepCheck(s.variable, None, runs=s.runs, stage=s.stage)
@@ -410,7 +400,7 @@ def _settle(out: ShaderCheck, own: Stages) -> None:
         if not s.inside:
             continue
         names = [t.variable for t in out.steps if t.stage == s.stage]
-        read = readers(_stage_shader(own, s.stage), names, s.variable)
+        read = readers(stage_shader(own, s.stage), names, s.variable)
         orphan = next((r for r in read if (r, s.stage) in failed), None)
         if not read or orphan:
             failed.add((s.variable, s.stage))
@@ -429,7 +419,7 @@ def _because(out: ShaderCheck, own: Stages) -> None:
             continue
         names = [t.variable for t in out.steps if t.stage == s.stage]
         wrong = {t.variable for t in out.steps if t.stage == s.stage and (not t.right or (t.inside and t.problem))}
-        found = causes(_stage_shader(own, s.stage), names, s.variable, wrong)
+        found = causes(stage_shader(own, s.stage), names, s.variable, wrong)
         shown = {t.variable: t.name for t in out.steps}
         s.given = tuple(shown[v] for v in found) or ((first.name,) if first is not None else ())
 
@@ -459,51 +449,3 @@ def _shown(sh: Shader) -> str:
         return resources.bundled_shaders().get(sh.name, sh.name)
     folder = resources.bundled_folder()
     return Path(sh.name).name if Path(sh.name).parent == folder else sh.name
-
-
-def _stage_shader(stages: Stages, stage: str) -> Shader:
-    return stages.vertex if stage == "vertex" else stages.fragment
-
-
-def named_steps(name: str, shader: "Stages | Shader | str | None" = None) -> list[NamedStep]:
-    """A bundled shader's paper steps in the checked sources' order (default: its own), with their runs.
-
-    Worked out on the default scene without GL (the paper needs only the inputs). A pair's
-    vertex steps come first, in its vertex shader's order, then its fragment steps.
-
-    Args:
-        name: the bundled shader whose paper applies.
-        shader: the checked stages (``Stages``), a fragment shader (path or loaded), or None: its own.
-
-    Returns:
-        [NamedStep(variable, runs, stage)]; within a stage, a step that the source lacks comes last.
-    """
-    own = bundled_stages(name)
-    if isinstance(shader, Stages):
-        stages = shader
-    else:
-        stages = own if shader is None else Stages(load(shader, "fragment"), own.vertex)
-    first = _default_paper(name)
-    out = []
-    for stage in (("vertex", "fragment") if own.vertex is not None else ("fragment",)):
-        steps = first.of_stage(stage).steps
-        sh = _stage_shader(stages, stage)
-        order = list(steps)
-        names = sorted(order, key=lambda n: (_line_of(sh, n) or 10 ** 9, order.index(n)))
-        out += [NamedStep(n, len(steps[n]), stage) for n in names]
-    return out
-
-
-@functools.cache
-def _default_paper(name: str) -> papers.Steps:
-    """A bundled shader's paper on its default scene, worked once (without GL)."""
-    own = bundled_stages(name)
-    if own.vertex is not None:
-        return papers.paper_of(name).evaluate(paper_inputs(name, probe_scenes(name)[0]))
-    return papers.paper_of(name).evaluate(papers.Inputs.of_scene(resolve(own.fragment.info,
-                                                                         own.fragment.default_scene)))
-
-
-def bundled_with_papers() -> list[str]:
-    """The bundled shaders that have a paper, by name."""
-    return sorted(n for n in resources.bundled_shaders() if n in papers.PAPERS)

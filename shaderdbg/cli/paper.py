@@ -84,7 +84,8 @@ def check(shaders, against, vert, renderer, timings, fail_fast, jobs, precision,
         shaderdbg check my_gouraud.frag --vert my_gouraud.vert --against gouraud
         shaderdbg check point_light --precision mediump=fp16
     """
-    from ..check.run import Checker, bundled_with_papers  # loaded when the command runs: cold start-up
+    from ..check.run import Checker  # loaded when the command runs: cold start-up
+    from ..check.steps import bundled_with_papers
     from ..check.verdicts import Timings
     from ..check.targets import targets as targets_of
     from ..pipeline.inspector import Inspector
@@ -161,7 +162,7 @@ def paper_first(shader: str | None, variable: str) -> None:
     """
     if shader is None:          # named by a scene file: print_paper checks once it is known
         return
-    from ..check.run import named_steps  # loaded when the command runs: cold start-up
+    from ..check.steps import named_steps  # loaded when the command runs: cold start-up
     from ..compare import paper
     paper.paper_of(shader)
     steps = [s.variable for s in named_steps(shader)]
