@@ -29,7 +29,7 @@ from . import behaviour, legacy_inputs
 from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
 from .names import NAME_MATCH, rename, similarity, translate
-from .targets import ProbeScene, bundled_stages
+from .targets import ProbeScene, bundled_stages, paper_outputs
 from .values import Frames, agrees, candidates, declared
 from .values import width as _width
 
@@ -429,7 +429,7 @@ def _run(inspector, student: Shader, against: str, probes: list[ProbeScene], nam
 def _outputs(against: str, student: Shader) -> dict[str, str]:
     """The paper's output step -> the student's output, where each writes one: the output is the output,
     whatever intermediate value equals the paper's (a vec4 kept before a wrong alpha is written)."""
-    mine = [v.name for v in bundled_stages(against).fragment.info.variables if v.storage == "out"]
+    mine = paper_outputs(against)
     if student.legacy is not None:          # GLSL 1.x: what it writes to gl_FragColor, as the trace names it
         theirs = ["gl_FragColor"] if re.search(r"\bgl_FragColor\b", student.source) else []
     else:

@@ -14,7 +14,6 @@ from __future__ import annotations
 import contextlib
 import copy
 import difflib
-import functools
 import re
 import time
 from pathlib import Path
@@ -38,7 +37,8 @@ from .interpolation import shading_rate
 from .order import student_order
 from .pairs import correspond_pair, student_pair
 from .steps import bundled_with_papers, line_of, named_steps, stage_shader
-from .targets import ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, probe_scenes, stages_of
+from .targets import (ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, paper_outputs,
+                      probe_scenes, stages_of)
 from .values import recorded
 from .verdicts import Captured, NamedStep, ProbeResult, ShaderCheck, StepCheck, Timings
 
@@ -348,15 +348,9 @@ class Checker:
         """Where a step is judged: where the paper runs it; in a copy, only where the copy computed it too
         (a correct copy skips what cannot matter: an early return, a guarded ternary). The copy's output is
         judged wherever the paper's runs, so a wrong early return still fails, at the output."""
-        if self._corr is None or step.variable in _paper_outputs(name):
+        if self._corr is None or step.variable in paper_outputs(name):
             return reached
         return np.where(gpu, 1 if reached is None else reached, 0).astype(np.int8)
-
-
-@functools.cache
-def _paper_outputs(name: str) -> frozenset[str]:
-    """The outputs of the bundled shader whose paper is `name` (its fragment stage's)."""
-    return frozenset(v.name for v in bundled_stages(name).fragment.info.variables if v.storage == "out")
 
 
 def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, sh: Shader) -> str:

@@ -138,6 +138,12 @@ def bundled_stages(name: str) -> Stages:
     return stages_of(Target(name))
 
 
+@functools.cache
+def paper_outputs(name: str) -> tuple[str, ...]:
+    """The fragment outputs of the bundled shader whose paper is `name`: its output steps."""
+    return tuple(v.name for v in bundled_stages(name).fragment.info.variables if v.storage == "out")
+
+
 @dataclass
 class ProbeScene:
     """One scene a shader is checked in: the default scene with some entries replaced.

@@ -150,7 +150,6 @@ class Base:
         return (f"{head}#line 1 {SOURCE_RUNTIME}\n{runtime}\n#line {first_line} {SOURCE_USER}\n{tail}"
                 f"\n#line 1 {SOURCE_WRAPPER}\n{wrapper}")
 
-
     def _hoisted(self, edits: list[tuple[int, int, str]]) -> tuple[tuple[str, int] | None, list]:
         """The user's redeclarations of built-ins, moved above the runtime (GLSL wants them before any
         use, and the runtime reads gl_FragCoord), with the user's line of the first (None: there are
