@@ -100,6 +100,7 @@ def main() -> None:
     ap.add_argument("--family", action="append", help="only these families (default: all in the manifest)")
     ap.add_argument("--mesa-cache", action="store_true", help="keep Mesa's on-disk shader cache (default: off)")
     ap.add_argument("--python", default=sys.executable, help="the interpreter whose shaderdbg grades")
+    ap.add_argument("--only", action="append", metavar="TEXT", help="only the submissions whose id holds TEXT")
     ap.add_argument("--details", action="store_true", help="a line per submission that was not graded as planted")
     ap.add_argument("--json", metavar="FILE", help="write every submission's judgement and the figures as JSON")
     ap.add_argument("--again", metavar="FILE", help="print the figures of a --json FILE again, without grading")
@@ -116,7 +117,9 @@ def main() -> None:
     families = args.family or sorted({e["family"] for e in manifest})
     judged, wall, cpu = [], 0.0, 0.0
     for fam in families:
-        entries = [e for e in manifest if e["family"] == fam]
+        entries = [e for e in manifest if e["family"] == fam and (not args.only or any(t in e["id"] for t in args.only))]
+        if not entries:
+            continue
         files = [args.folder / e["file"] for e in entries]
         rows, w, c = grade(args.python, files, entries[0]["against"], args.jobs, args.extra, env)
         wall += w

@@ -23,10 +23,13 @@ import re
 
 from ..pipeline.shader import Shader
 from .correspond import Correspondence, Match, _width, candidates
+from .values import writes
 from .names import similarity
 from .order import run_order
 
 _IDENTIFIER = re.compile(r"[A-Za-z_]\w*")
+#: a variable, a member or element of one, or one line's assignment of it: ``N``, ``geo.l``, ``result@16``
+_PATH = re.compile(r"(?P<root>[A-Za-z_]\w*)(?:\.\w+|\[\d+\])*(?:@(?P<line>\d+))?")
 
 
 def reads(sh: Shader, name: str) -> set[str]:
@@ -104,17 +107,23 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     fits = [n for n in free if all(_reads(texts[n], w) for w in want)]
     # the one that reads no other variable of the student's first, then a variable before a sub-expression, the
     # most alike name, the first
-    return min(fits, key=lambda n: (len(_identifiers(texts[n]) & names - want - {n}), not _IDENTIFIER.fullmatch(n),
+    return min(fits, key=lambda n: (len(_identifiers(texts[n]) & names - want - {n}), not _PATH.fullmatch(n),
                                     -similarity(step, n), fits.index(n)), default=None)
 
 
 def _texts(sh: Shader, name: str) -> list[str]:
-    """What computes `name`: its assignments' statements (a variable), or its own text (a sub-expression), and
-    the bodies of the shader's functions they call (a call reads what its function reads)."""
+    """What computes `name`: the statements that write a variable or member (``geo.l``; ``result@16``: only that
+    line's), or its own text (a sub-expression), and the bodies of the shader's functions they call (a call reads
+    what its function reads)."""
     data = sh.info.source.encode()
-    texts = [name] if not _IDENTIFIER.fullmatch(name) else [
-        data[site.start:site.end].decode(errors="replace") for var in sh.info.named(name)
-        if var.storage in ("local", "out", "global") for site in var.assignments if site.kind != "entry"]
+    m = _PATH.fullmatch(name)
+    if m is None:
+        texts = [name]
+    else:
+        path, line = name.split("@")[0], m.group("line")
+        texts = [text for var in sh.info.named(m.group("root")) if var.storage in ("local", "out", "global")
+                 for site in var.assignments if site.kind != "entry" and (line is None or site.line == int(line))
+                 for text in [data[site.start:site.end].decode(errors="replace")] if writes(text, path)]
     bodies = {f.name: f.body for f in sh.info.functions if f.name != "main"}
     called: set[str] = set()
     todo = list(texts)

@@ -29,7 +29,7 @@ def candidates(trace) -> dict[str, int]:
     helper: dict[tuple[str, str], int] = {}
     inside: dict[str, int] = {}
     for s in trace.plan.sites:
-        if s.kind == "assign" and s.name and s.function in ("main", None):
+        if s.kind == "assign" and s.name and s.function in ("main", None) and not _sibling(s):
             main[s.name] = max(main.get(s.name, 0), s.line)
             if _whole(s):
                 whole.setdefault(s.name, set()).add(s.line)
@@ -55,6 +55,28 @@ def _whole(site) -> bool:
     """Whether an assignment gives its variable a whole value (``v = …``, ``v += …``), not one component or
     member of it (``v.x = …``): only then is the value after its line a candidate of its own."""
     return re.match(rf"\s*(?:[\w\[\]]+\s+)?{re.escape(site.name)}\s*[-+*/]?=(?!=)", site.text) is not None
+
+
+#: an assignment statement's target: ``q.l = …``, ``vec3 v = …``, ``s.a[1] += …``
+_TARGET = re.compile(r"\s*(?:[\w\[\]]+\s+)?(?P<target>[A-Za-z_][\w.\[\]]*)\s*[-+*/]?=(?!=)")
+
+
+def writes(statement: str, path: str) -> bool:
+    """Whether a statement may change the variable or member `path`: an assignment to it, to a part of it
+    (``q.l.x = …``) or to all that holds it (``q = …``), not to a sibling member (``q.r = …`` leaves ``q.l``);
+    any other statement (a call with an ``out`` argument, ``i++``) may."""
+    m = _TARGET.match(statement)
+    if m is None:
+        return True
+    target = m.group("target")
+    return target == path or path.startswith((target + ".", target + "[")) or \
+        target.startswith((path + ".", path + "["))
+
+
+def _sibling(site) -> bool:
+    """Whether an assignment site records a struct's member that its statement does not write: the trace records
+    every member of ``q`` after ``q.r = …``, so ``q.l``'s line is the last that writes ``q.l`` (``writes``)."""
+    return ("." in site.name or "[" in site.name) and not writes(site.text, site.name)
 
 
 def _calls(trace) -> dict[str, list[int]]:

@@ -9,6 +9,8 @@ import json
 import pytest
 
 from shaderdbg import resources
+from shaderdbg.check.steps import bundled_with_papers
+from shaderdbg.check.targets import probe_scenes
 from tests.conftest import run_cli
 
 PLANTED = {  # paper: [(name, the bundled line, the student's), the step it changes, the probe that shows it]
@@ -52,3 +54,50 @@ def test_a_grade_row_says_in_which_probe_scene_its_first_failure_shows(gl, tmp_p
     assert row["first_failure"]["probes"] == [probe]
     # the table's and the CSV's "first divergence" are the same words
     assert f"spec_power (line 29, probe '{probe}'): " in (tmp_path / "grades.csv").read_text()
+
+
+#: held inputs that may be an identity in every probe scene, and why leaving them out is no mistake there
+IDENTITY_BY_DESIGN = {("phong_shading", "u_eye_position"): "the eye is the origin of eye space"}
+
+
+def _numbers(value) -> list[float] | None:
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, (int, float)):
+        return [float(value)]
+    if isinstance(value, (list, tuple)):
+        return [float(v) for v in value]
+    try:
+        return [float(v) for v in str(value).split(",")]
+    except ValueError:
+        return None
+
+
+@pytest.mark.parametrize("paper", bundled_with_papers())
+def test_every_held_input_is_no_identity_in_some_probe_scene(paper):
+    """A held input that is all 0 or all 1 in every scene (a white specular colour, a light at the origin) makes a
+    term that leaves it out, or takes another input for it, agree with the paper everywhere: some probe scene
+    gives it a value of its own."""
+    scenes = probe_scenes(paper)
+    for name in scenes[0].spec.set:
+        values = [_numbers(s.spec.set.get(name)) for s in scenes]
+        if (paper, name) in IDENTITY_BY_DESIGN or any(v is None for v in values):
+            continue
+        assert any(len(set(v)) > 1 or v[0] not in (0.0, 1.0) for v in values), f"{paper}: {name} is {values[0]}"
+
+
+def test_a_specular_term_with_the_diffuse_colour_fails_at_its_own_line(gl, tmp_path):
+    """The specular colour is white in the default scene, where the student's ``(…) * c``, inside a specular
+    term written with the diffuse colour, is the paper's specular to the bit: without the highlight probe's tint
+    that stood in for the specular, and the slip was charged to the sum's line."""
+    source = resources.bundled_text("phong.frag")
+    old = """    float spec_power = n_dot_l > 0.0 ? pow(r_dot_v, u_shininess) : 0.0;
+    vec3 specular = spec_power * u_light_color * u_specular_color;"""
+    assert old in source
+    path = tmp_path / "diffuse_in_specular.frag"
+    path.write_text(source.replace(old, """
+    vec3 s = (n_dot_l > 0.0 ? pow(r_dot_v, u_shininess) : 0.0) * u_light_color * u_diffuse_color;""").replace(
+        "+ specular", "+ s"))
+    shader = json.loads(run_cli("check", str(path), "--against", "phong", "--json", code=1).stdout)["shaders"][0]
+    line = source.splitlines().index(old.splitlines()[1]) + 1
+    assert (shader["first_failure"]["step"], shader["first_failure"]["line"]) == ("specular", line)
