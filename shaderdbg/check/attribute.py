@@ -84,7 +84,7 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
         width = worked.runs(m.paper)[-1].value.components
         free = [n for n in every if n not in taken and not n.endswith(".rgb")
                 and _width(frames, n, view.worked) == width]
-        found = _by_operands(m.paper, corr, student, own, free, names)
+        found = _by_operands(m.paper, corr, student, own, free, names, stage)
         if found is not None:
             give(m, found, "operands")
             continue
@@ -95,20 +95,42 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
 
 
 def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, free: list[str],
-                 names: set[str]) -> str | None:
-    """The free variable (or sub-expression) that reads the student's names for every operand of the paper's
-    step: a variable's name among the identifiers its assignments read, a sub-expression's text in theirs."""
+                 names: set[str], stage: str = "fragment") -> str | None:
+    """The free variable (or sub-expression) that computes the paper's step from the student's names for its
+    operands (a variable's name among the identifiers its assignments read, a sub-expression's text in theirs):
+    the one that reads every operand's; else, since a slip may drop or swap an operand (``u_ambient`` alone for
+    ``u_ambient * u_diffuse_color``), the one that reads most of them and no other step's value besides them — a
+    later step reads values that are not this step's operands."""
     mine = {m.paper: m.student for m in corr.rows if m.student}
     need = operands(own, step, {m.paper for m in corr.rows})
-    if not need or not need <= set(mine):
+    if not need & set(mine):
         return None
-    want = {mine[p] for p in need}
+    want = {mine[p] for p in need if p in mine}
     texts = {n: _texts(student, n) for n in free}
-    fits = [n for n in free if all(_reads(texts[n], w) for w in want)]
-    # the one that reads no other variable of the student's first, then a variable before a sub-expression, the
-    # most alike name, the first
-    return min(fits, key=lambda n: (len(_identifiers(texts[n]) & names - want - {n}), not _PATH.fullmatch(n),
+    count = {n: sum(_reads(texts[n], w) for w in want) for n in free}
+    full = [n for n in free if count[n] == len(want)] if need <= set(mine) else []
+    if full:
+        # the one that reads no other variable of the student's first, then a variable before a sub-expression,
+        # the most alike name, the first
+        return min(full, key=lambda n: (len(_identifiers(texts[n]) & names - want - {n}), not _PATH.fullmatch(n),
+                                        -similarity(step, n), full.index(n)))
+    others = {m.student for m in corr.steps if m.student and m.stage == stage and m.paper not in need}
+    rest = {n: _without(texts[n], want) for n in free}
+    fits = [n for n in free if count[n] and not any(_reads(rest[n], o) for o in others - {n})]
+    # the most operands read, then a variable before a sub-expression of its statement (the slip is in the
+    # statement: a sub-expression that leaves out the slipped operand agrees better, but the student's next step
+    # reads the variable), then the one that reads fewest other values, the most alike name, the first
+    return min(fits, key=lambda n: (-count[n], not _PATH.fullmatch(n), len(_identifiers(rest[n]) & names - {n}),
                                     -similarity(step, n), fits.index(n)), default=None)
+
+
+def _without(texts: list[str], operands: set[str]) -> list[str]:
+    """The statements with the operands that are sub-expressions cut out: what they read besides them."""
+    cut = [o for o in operands if not _IDENTIFIER.fullmatch(o)]
+    if not cut:
+        return texts
+    pattern = re.compile("|".join(r"\s*".join(map(re.escape, o.split())) for o in sorted(cut, key=len, reverse=True)))
+    return [pattern.sub(" ", t) for t in texts]
 
 
 def _texts(sh: Shader, name: str) -> list[str]:

@@ -19,11 +19,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..compare.approx import Approx
+from ..compare.approx import Approx, _norm, _spacing
 from ..errors import ShaderDbgError
 from ..pipeline.shader import Shader
 from .attribute import operands
 from .correspond import Correspondence, Match, _width, agrees, candidates
+from .targets import paper_outputs
+from .values import agreeing
 from .inline import expressions_of, tier
 from .names import similarity
 
@@ -87,6 +89,7 @@ class Carried:
         found = []
         taken = {m.student for m in self.corr.rows if m.student}
         seen = {}
+        outputs = paper_outputs(self.corr.against)
         for m in self.corr.steps:
             view = self.views[m.stage]
             if m.student is not None or not view.traces:
@@ -102,7 +105,7 @@ class Carried:
             order = {n: i for i, n in enumerate(lines)}
             ranked = sorted((n for n in lines if n not in taken and widths[n] == width), key=lambda n: (
                 tier(n, inside), 0 if n in inside else -similarity(m.paper, n), order[n]))
-            name = next((n for n in ranked if agrees(view.frames, n, m.paper, worked)), None)
+            name = agreeing(view.frames, ranked, m.paper, worked, output=m.paper in outputs)
             if name is not None:
                 m.student, m.line, m.how, m.score = name, lines[name], CARRIED, similarity(m.paper, name)
                 taken.add(name)
@@ -136,11 +139,14 @@ class Carried:
 
 def theirs(value: Approx, values: np.ndarray, assigned: np.ndarray) -> Approx:
     """The student's values where they were assigned (the paper's `value` elsewhere), with the paper's budget for
-    the step: a compiler may fuse the step into the next (``a*b + c*d`` as one fma), so what the next step reads
-    may differ from the value captured by as much as the step's own rounding."""
+    the step or one ULP of the student's value, whichever is more: a compiler may fuse the step into the next
+    (``a*b + c*d`` as one fma), so what the next step reads may differ from the value captured by as much as the
+    step's own rounding — of the student's value, which a slip may have made far larger than the paper's."""
     shape = values.shape
     mixed = np.where(assigned[..., None], values.astype(np.float64), np.broadcast_to(value.value, shape))
-    return Approx(mixed, np.broadcast_to(value.err, shape[:-1]), np.broadcast_to(value.mag, shape[:-1]))
+    err = np.broadcast_to(value.err, shape[:-1])
+    own = np.where(assigned & (mixed != 0).any(-1), _norm(_spacing(mixed)), 0.0)    # an exact 0 stays exact
+    return Approx(mixed, np.maximum(err, own), np.broadcast_to(value.mag, shape[:-1]))
 
 
 def readers(own: Shader, steps: list[str], step: str) -> list[str]:

@@ -15,6 +15,7 @@ the paper's within the step's budget in every probe scene, else a variable with 
 from __future__ import annotations
 
 import itertools
+from collections import Counter
 import re
 from dataclasses import dataclass, field
 
@@ -30,7 +31,7 @@ from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
 from .names import NAME_MATCH, rename, similarity, translate
 from .targets import ProbeScene, bundled_stages, paper_outputs
-from .values import Frames, agrees, candidates, declared
+from .values import Frames, agreeing, agrees, candidates, declared
 from .values import width as _width
 
 #: the most assignments of samplers, whole arrays or a GLSL 1.x shader's fixed-function fields tried (beyond
@@ -304,8 +305,9 @@ def best_of(tries: list[dict], tried) -> tuple[dict, object, list[dict]]:
 
 def _homeless(steps: list[Match], traces: dict, worked: dict, student: Shader) -> bool:
     """Whether a step found no variable and may live in an expression: a GLSL 1.x shader's (its colours are
-    vec4s), or one for which no variable of its width is left over (else that variable is its home, wrong:
-    the diagnosis says how, and no program is compiled to look further)."""
+    vec4s), or one of a width that more steps lack than variables are left over (a wrong step's variable is its
+    home: the diagnosis says how, and no program is compiled to look further; but one spare vec3 is no home for
+    three vec3 steps a copy writes as vec4s)."""
     missing = [m for m in steps if m.how == "none"]
     if not missing or student.legacy is not None:
         return bool(missing)
@@ -313,8 +315,9 @@ def _homeless(steps: list[Match], traces: dict, worked: dict, student: Shader) -
     first = next(iter(worked.values()))
     trace = next(iter(traces.values()))
     mains = {s.name for s in trace.plan.sites if s.kind == "assign" and s.function in (None, "main")}
-    spare = {_width(frames, n, worked) for n in candidates(trace) if n not in placed and n in mains}
-    return any(first.runs(m.paper)[-1].value.components not in spare for m in missing)
+    spare = Counter(_width(frames, n, worked) for n in candidates(trace) if n not in placed and n in mains)
+    lacking = Counter(first.runs(m.paper)[-1].value.components for m in missing)
+    return any(n > spare[width] for width, n in lacking.items())
 
 
 def names_of(assignment: dict, inputs: dict[str, Match], routes: dict) -> dict[str, str]:
@@ -441,8 +444,8 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
                  outputs: dict | None = None) -> list[Match]:
     """Each paper step's variable: given, else one with its name (judged as it is, right or wrong), else the
     one that agrees (the most alike name first, then the first in source order) — but the student's output
-    for the paper's (``_outputs``) where a value before it agrees and it does not —, else one with a name
-    alike (to be judged and fail)."""
+    for the paper's (``_outputs``) where a value before it agrees and it does not —, else the student's output
+    for the paper's, else one with a name alike (to be judged and fail)."""
     first = next(iter(traces.values()))
     lines = candidates(first)
     inside = expressions_of(first)
@@ -464,7 +467,7 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
         # variables first, the most alike name first; then sub-expressions, outermost first; then vec4s' rgb
         ranked = sorted(lines, key=lambda n: (n != step, tier(n, inside), 0 if n in inside else -similarity(step, n),
                                               order[n]))
-        found = next((n for n in ranked if agrees(frames, n, step, worked)), None)
+        found = agreeing(frames, ranked, step, worked, output=written is not None)
         if found is not None and output and found != written and not agrees(frames, written, step, worked):
             # a value before the output agrees, the output does not (a wrong alpha written last): the output
             out.append(Match(step, "step", written, lines[written], "name", similarity(step, written)))
@@ -474,6 +477,9 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
             out.append(Match(step, "step", found, lines[found], how, similarity(step, found)))
             continue
         taken = {m.student for m in out}        # another step's variable is not this one too
+        if output:      # the paper's output is the copy's, right or wrong
+            out.append(Match(step, "step", written, lines[written], "name", similarity(step, written)))
+            continue
         alike = next((n for n in ranked if tier(n, inside) == 0 and similarity(step, n) >= 0.9
                       and n not in taken and _width(frames, n, worked) == width), None)
         out.append(Match(step, "step", alike, lines.get(alike), "name" if alike else "none",

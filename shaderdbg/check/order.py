@@ -2,7 +2,7 @@
 
 A step's variable ranks where its line (the last that assigns it) first runs at the longest run of
 the stage's first probe trace: a helper's lines where it is called, not where they are written; a
-loop's in its first iteration. A step no variable holds comes right after the paper's step before it;
+loop's in its first iteration; a sub-expression just before its statement's assignment. A step no variable holds comes right after the paper's step before it;
 a pair's vertex steps come before its fragment steps.
 """
 
@@ -31,11 +31,21 @@ def ranks(corr) -> dict[tuple[str, str, int], int]:
 
 
 def student_order(corr):
-    """A sort key for a check's steps under a correspondence: its stage, then where the copy runs it (its line
-    where it did not run at the longest run), a step without a variable right after the paper's before it."""
+    """A sort key for a check's steps under a correspondence: its stage, then where the copy runs it, a step
+    without a variable right after the paper's before it."""
     place, last, rank = {}, {}, ranks(corr)
+    lines: dict[str, list[tuple[int, int]]] = {}
+    for (stage, _, line), i in sorted(rank.items(), key=lambda kv: kv[1]):
+        lines.setdefault(stage, []).append((line, i))
     for i, m in enumerate(corr.steps):
-        here = rank.get((m.stage, m.student, m.line), m.line) if m.line else None
+        here = rank.get((m.stage, m.student, m.line), _by_line(lines.get(m.stage, []), m.line)) if m.line else None
         last[m.stage] = here if here is not None else last.get(m.stage, -1)
         place[(m.paper, m.stage)] = (m.stage != "vertex", last[m.stage], m.line is None, i)
     return lambda s: place.get((s.variable, s.stage), (True, 1 << 30, True, 0))
+
+
+def _by_line(run: list[tuple[int, int]], line: int) -> float:
+    """Where a value no assignment records runs (a sub-expression; a line the longest run skips): just before the
+    first assignment on its line that runs, else before the first on a later line, else after the run."""
+    at = [i for ln, i in run if ln == line] or [i for ln, i in run if ln > line]
+    return (at[0] if at else len(run)) - 0.5

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import re
 
+import numpy as np
+
 from ..compare.verdict import judge
 
 
@@ -47,8 +49,47 @@ def candidates(trace) -> dict[str, int]:
     # with the sub-expressions, last: a vec4 variable's rgb (a GLSL 1.x shader's colours are vec4s)
     colours = {f"{s.name}.rgb": ordered[s.name] for s in trace.plan.sites
                if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
-    return ordered | {n: line for n, line in inside.items() if n not in ordered} | {
+    same = _read_as_is(trace, inside) | _right_hand_sides(trace)
+    return ordered | {n: line for n, line in inside.items() if n not in ordered and n not in same} | {
         n: line for n, line in colours.items() if n not in inside}
+
+
+def _right_hand_sides(trace) -> set[str]:
+    """The sub-expressions that are all of an assignment's right-hand side (``texture(n, uv).rgb`` in
+    ``vec3 b = texture(n, uv).rgb;``): the variable is that value, and the candidate."""
+    out = set()
+    for s in trace.plan.sites:
+        if s.kind == "assign" and s.name:
+            m = re.match(r"[^=]*?[\w\]]\s*=(?!=)(?P<rhs>.*?);?\s*$", s.text)
+            if m is not None:
+                out.add("".join(m.group("rhs").split()))
+    return {s.name for s in trace.plan.sites if s.kind == "expression" and "".join(s.name.split()) in out}
+
+
+#: a sub-expression that negates a variable or member: ``-L``, ``(-geo.l)``
+_NEGATION = re.compile(r"\(?\s*-\s*(?P<var>[A-Za-z_]\w*(?:\.\w+|\[\d+\])*)\s*\)?")
+_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+
+
+def _read_as_is(trace, inside: dict[str, int]) -> set[str]:
+    """The sub-expressions that negate a variable the shader also reads as it is (``reflect(-L, N)`` beside
+    ``dot(N, L)``): no candidates — the variable is the step, flipped or not, and its negation where the copy
+    flips it back would stand in for it. A variable read only negated (``dot(N, -d)`` wherever it is used) keeps
+    its negation as a candidate."""
+    source = _COMMENT.sub(" ", getattr(getattr(trace, "trace", trace), "source", "") or "")
+    out = set()
+    for text in inside:
+        m = _NEGATION.fullmatch(text)
+        if m is None or not source:
+            continue
+        var = re.escape(m.group("var"))
+        for use in re.finditer(rf"(?<![\w.]){var}(?!\w)(?!\s*[-+*/]?=(?!=))", source):
+            before = source[:use.start()].rstrip()
+            ahead = before[:-1].rstrip()
+            if not (before.endswith("-") and (ahead[-1:] in tuple("(,=?:+-*/<>!&|{;") or ahead.endswith("return"))):
+                out.add(text)
+                break
+    return out
 
 
 def _whole(site) -> bool:
@@ -130,17 +171,35 @@ class Frames:
         return self._cache[key]
 
 
-def agrees(frames: Frames, name: str, step: str, worked: dict) -> bool:
-    """Whether `name`'s values agree with the paper's `step` within its budget in every probe and run."""
+def agrees(frames: Frames, name: str, step: str, worked: dict, where_computed: bool = False) -> bool:
+    """Whether `name`'s values agree with the paper's `step` within its budget in every probe and run: wherever
+    the paper runs the step, or (`where_computed`) only where the copy computed the value, somewhere at least
+    (a sub-expression in a ternary's arm, a value an early return skips: a correct copy leaves out what cannot
+    matter)."""
+    computed = False
     for probe, steps in worked.items():
         runs = steps.runs(step)
         for k, want in enumerate(runs):
             values, assigned, gtype = frames.get(name, probe, k + 1 if len(runs) > 1 else None)
+            if gtype is None and where_computed:
+                continue
             if gtype is None or values.shape[-1] != want.value.components:
                 return False
-            if not judge(values, assigned, want.value, want.reached).passed:
+            computed = computed or bool(assigned.any())
+            reached = np.where(assigned, 1 if want.reached is None else want.reached, 0).astype(np.int8) \
+                if where_computed else want.reached
+            if not judge(values, assigned, want.value, reached).passed:
                 return False
-    return True
+    return computed or not where_computed
+
+
+def agreeing(frames: Frames, ranked: list[str], step: str, worked: dict, output: bool = False) -> str | None:
+    """The first of `ranked` that agrees with the paper's `step` wherever the paper runs it, else (not the
+    output, which is judged wherever the paper's runs) the first that agrees where it is computed."""
+    found = next((n for n in ranked if agrees(frames, n, step, worked)), None)
+    if found is None and not output:
+        found = next((n for n in ranked if agrees(frames, n, step, worked, where_computed=True)), None)
+    return found
 
 
 def width(frames: Frames, name: str, worked: dict) -> int | None:
