@@ -11,7 +11,7 @@ from shaderdbg.instrument.focus import FLOOR_WORDS, Focus, copies
 from shaderdbg.instrument.trace import instrument_trace
 from shaderdbg.syntax import parse
 from tests.conftest import run_cli
-from tests.instrument.oracle_assign import truth
+from tests.oracle import bits
 
 #: `step3` is inlined 36 times (6 calls in `row`, 6 calls of `row`): its records, counted at every copy, are
 #: far over the floor; `main`'s own are few
@@ -62,7 +62,7 @@ def test_a_focus_records_what_it_names():
         instrument_trace(parse(HEAVY), focus=Focus(functions=frozenset({"steps"})))
 
 
-def test_the_trace_says_what_it_left_out_and_records_it_on_demand(gl, shaderdbg_context, tmp_path):
+def test_the_trace_says_what_it_left_out_and_records_it_on_demand(gl, tmp_path):
     """main's values stay right without the helper's records; `--function row` records just that one (not
     step3: its 36 copies' records are what would make the compile slow)."""
     path = tmp_path / "heavy.frag"
@@ -71,7 +71,7 @@ def test_the_trace_says_what_it_left_out_and_records_it_on_demand(gl, shaderdbg_
     doc = json.loads(result.stdout)
     assert doc["not_recorded"] == ["step3"] and "step3() (36 copies)" in result.stderr
     trace = gl.trace(str(path), at=[(0, 0)], size=(1, 1))
-    assert int(trace.value("total", 0, 0).bits[0]) == truth(shaderdbg_context, HEAVY, "total")
+    assert int(trace.value("total", 0, 0).bits[0]) == bits(HEAVY, [("total", "float")])[0]
     asked = json.loads(run_cli("trace", "--shader", str(path), "--at", "0,0", "--size", "1x1", "--json",
                                "--function", "row").stdout)
     assert asked["not_recorded"] == ["main", "step3"]

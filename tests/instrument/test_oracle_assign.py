@@ -2,7 +2,7 @@
 
 Each variable's value — ``inspect`` (its last assignment), ``vars --at`` (the trace's locals) and the
 trace's last value — must equal, bit for bit, the shader as written with the variable written to its
-output (``oracle_assign.truth``). Values come from ``gl_FragCoord.x`` (0.5 at the one pixel (0, 0) of a
+output (``tests/oracle.py``). Values come from ``gl_FragCoord.x`` (0.5 at the one pixel (0, 0) of a
 1×1 frame) so the compiler cannot fold them away; each is exact in float32.
 """
 
@@ -13,7 +13,7 @@ import json
 import pytest
 
 from tests.conftest import run_cli
-from tests.instrument.oracle_assign import truths
+from tests.oracle import bits
 
 CONSTRUCTS = """\
 #version 330 core
@@ -96,8 +96,8 @@ def expected(shaderdbg_context):
     out = {}
     for where in ({}, {"after_line": 24}, {"before": "return;"}):
         chosen = [c for c in CASES if c[3] == where]
-        bits = truths(shaderdbg_context, CONSTRUCTS, [(c[1], c[2]) for c in chosen], **where)
-        out.update({c[0]: b for c, b in zip(chosen, bits)})
+        found = bits(CONSTRUCTS, [(c[1], c[2]) for c in chosen], **where)
+        out.update({c[0]: b for c, b in zip(chosen, found)})
     return out
 
 
@@ -167,7 +167,7 @@ void main() {
 """
 
 
-def test_captures_nest_with_the_hazard_map_and_the_recorded_subexpressions(gl, shaderdbg_context, tmp_path):
+def test_captures_nest_with_the_hazard_map_and_the_recorded_subexpressions(gl, tmp_path):
     """An assignment's capture inside a division's or a condition's own wrapping (the hazard map's
     `_sdbg_hz_den`, the trace's `_sdbg_pass`) still compiles and sees the value; in the trace, `b` is
     recorded before the branch its assignment decides."""
@@ -175,7 +175,7 @@ def test_captures_nest_with_the_hazard_map_and_the_recorded_subexpressions(gl, s
     from shaderdbg.pipeline.shader import load
     path = tmp_path / "nested.frag"
     path.write_text(NESTED)
-    expected = dict(zip("yzb", truths(shaderdbg_context, NESTED, [("y", "float"), ("z", "float"), ("b", "bool")])))
+    expected = dict(zip("yzb", bits(NESTED, [("y", "float"), ("z", "float"), ("b", "bool")])))
     watched = gl.inspect(str(path), "y", encoding="bits", at=[(0, 0)], size=(1, 1), hazards=True).at(0, 0)
     assert int(watched.bits[0]) == expected["y"]
     spans = tuple(e.span for e in subexpressions(load(str(path)).info))

@@ -1,6 +1,6 @@
 """A property over generated shaders: assignments inside expressions, ternary arms, comma expressions,
 for updates and shadowing blocks, in any order — ``inspect``, the trace's last value and ``vars --at``
-equal the shader as written (``oracle_assign.truth``), bit for bit.
+equal the shader as written (``tests/oracle.py``), bit for bit.
 
 Every value is a small multiple of ``s = gl_FragCoord.x`` (0.5 at the one pixel): sums and products of
 such values are exact in float32, so the driver's two compilations cannot round them apart.
@@ -14,7 +14,7 @@ hypothesis = pytest.importorskip("hypothesis")
 from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
-from tests.instrument.oracle_assign import truths  # noqa: E402
+from tests.oracle import bits  # noqa: E402
 
 NAMES = ("a", "b", "c")
 
@@ -67,13 +67,12 @@ def shaders(draw):
 @settings(max_examples=5, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(source=shaders(), name=st.sampled_from(NAMES))
-def test_generated_assignments_equal_the_shader_as_written(source, name, tmp_path_factory, shaderdbg_inspector,
-                                                           shaderdbg_context):
+def test_generated_assignments_equal_the_shader_as_written(source, name, tmp_path_factory, shaderdbg_inspector):
     path = tmp_path_factory.mktemp("fuzz", numbered=True) / "gen.frag"
     path.write_text(source)
     traced = shaderdbg_inspector.trace(str(path), at=[(0, 0)], size=(1, 1))
     local = traced.locals(0, 0)
-    expect = dict(zip(NAMES, truths(shaderdbg_context, source, [(n, "float") for n in NAMES])))
+    expect = dict(zip(NAMES, bits(source, [(n, "float") for n in NAMES])))
     for each in NAMES:
         expected = expect[each]
         key = next(k for k in local if k == each or k.startswith(f"{each}@5"))     # main's own, by its line

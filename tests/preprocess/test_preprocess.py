@@ -14,7 +14,7 @@ import pytest
 from shaderdbg.errors import CompileError, Unsupported
 from shaderdbg.preprocess import preprocess
 from tests.conftest import run_cli
-from tests.oracle import truth
+from tests.oracle import value
 
 OBJECT_MACRO = """#version 330 core
 #define v w
@@ -105,7 +105,7 @@ def _json(*args):
 @pytest.mark.parametrize("case", list(CASES))
 def test_inspect_trace_and_vars_give_the_driver_s_value(gl, shader_file, case):
     source, name, line = CASES[case]
-    expected = truth(source, name)[0]
+    expected = value(source, name)[0]
     path = shader_file(source)
     inspected = _json("inspect", name, "--shader", path, "--at", "0,0")["pixels"][0]["value"][0]
     steps = _json("trace", "--shader", path, "--at", "0,0")["steps"]
@@ -124,20 +124,20 @@ def test_coverage_rows_are_the_compiled_branch_s_user_lines(gl, shader_file):
 def test_line_option_names_the_user_s_line_of_a_macro(gl, shader_file):
     source = OBJECT_MACRO.replace("    frag = vec4(w);", "    w = w * 2.0;\n    frag = vec4(w);")
     after = _json("inspect", "w", "--shader", shader_file(source), "--at", "0,0", "--line", "6")
-    assert after["pixels"][0]["value"][0] == truth(OBJECT_MACRO, "w")[0] == 12.0
+    assert after["pixels"][0]["value"][0] == value(OBJECT_MACRO, "w")[0] == 12.0
 
 
 def test_a_byte_order_mark_is_not_the_shader_s(gl, shader_file):
     source = "#version 330 core\nin vec2 uv;\nout vec4 frag;\nvoid main() {\n    float x = 5.0;\n    frag = vec4(x);\n}\n"
     got = _json("inspect", "x", "--shader", shader_file("\ufeff" + source), "--at", "0,0")
     # the driver refuses the mark itself (it hides #version): the truth is the shader without it
-    assert got["pixels"][0]["value"][0] == truth(source, "x")[0] == 5.0
+    assert got["pixels"][0]["value"][0] == value(source, "x")[0] == 5.0
 
 
 def test_version_460_runs_as_450_and_says_so_once(gl, shader_file):
     source = "#version 460\nout vec4 frag;\nvoid main() {\n    float x = 4.0;\n    frag = vec4(x);\n}\n"
     result = run_cli("inspect", "x", "--shader", shader_file(source), "--at", "0,0", "--json")
-    assert json.loads(result.stdout)["pixels"][0]["value"][0] == truth(source, "x", version="450")[0]
+    assert json.loads(result.stdout)["pixels"][0]["value"][0] == value(source, "x", version="450")[0]
     assert result.stderr.count("#version 460 compiled as #version 450") == 1
 
 
@@ -176,7 +176,8 @@ def test_an_extension_s_macro_is_the_driver_s(gl, shader_file, extension):
     source = (f"#version 330 core\nout vec4 frag;\n#ifdef {extension}\nvoid main() {{ float x = 5.0; frag = vec4(x); }}\n"
               "#else\nvoid main() { float x = 6.0; frag = vec4(x); }\n#endif\n")
     got = _json("inspect", "x", "--shader", shader_file(source), "--at", "0,0")["pixels"][0]
-    assert got["value"][0] == truth(source, "x")[0]
+    # x where the main the driver compiled writes it (the last `}` may be the main left out)
+    assert got["value"][0] == value(source, "x", before="frag = vec4(x);")[0]
 
 
 def test_an_extension_s_macro_is_left_to_the_driver():
