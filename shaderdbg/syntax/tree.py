@@ -66,15 +66,32 @@ _LATER_KEYWORDS = {
 _LATER_RE = re.compile(rb"\b(" + "|".join(_LATER_KEYWORDS).encode() + rb")\b")
 
 
+_VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(\w*)", re.M)
+
+
+@functools.lru_cache(maxsize=64)
+def _version(source: str) -> tuple[int | None, str]:
+    """The shader's ``#version``, read once per source for the keyword mask and the walker.
+
+    Args:
+        source: the shader's text.
+
+    Returns:
+        (its number, or None where none is written; its profile: "core", "es", … or "").
+    """
+    m = _VERSION_RE.search(source)
+    return (int(m.group(1)), m.group(2)) if m else (None, "")
+
+
 def later_keywords_as_names(source: str) -> set[str]:
     """The words of ``_LATER_KEYWORDS`` that this shader's version lets it use as names, and that it
     does (``buffer`` in GLSL 3.30: a program that enables storage buffers cannot compile it)."""
     found = {k.decode() for k in _LATER_RE.findall(source.encode())}
     if not found:
         return set()
-    m = _VERSION_RE.search(source)
-    version, es = (int(m.group(1)), m.group(2) == "es") if m else (110, False)
-    return {w for w in found if version < _LATER_KEYWORDS[w][1 if es else 0] and _LATER_KEYWORDS[w][2] not in source}
+    number, profile = _version(source)
+    since = 1 if profile == "es" else 0
+    return {w for w in found if (number or 110) < _LATER_KEYWORDS[w][since] and _LATER_KEYWORDS[w][2] not in source}
 
 
 def _masked(source: str) -> bytes:
@@ -85,9 +102,6 @@ def _masked(source: str) -> bytes:
     if not names:
         return data
     return _LATER_RE.sub(lambda k: k.group(1)[:-1] + b"_" if k.group(1).decode() in names else k.group(1), data)
-
-
-_VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(\w*)", re.M)
 
 
 class _Walker:
@@ -119,11 +133,9 @@ class _Walker:
             self.top_level(child)
         self.find_errors(root)
         self.resolve_assignments()
-        match = _VERSION_RE.search(self.source)
+        number, profile = _version(self.source)
         return ShaderInfo(
-            source=self.source,
-            version=int(match.group(1)) if match else None,
-            version_profile=match.group(2) if match else "",
+            source=self.source, version=number, version_profile=profile,
             structs=self.structs, globals=self.globals, functions=self.functions,
             locals=self.locals, statements=self.statements, discards=self.discards,
             errors=self.errors, first_declaration=first_decl, blocks=self.blocks, redeclared=self.redeclared,
