@@ -43,6 +43,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
+from class_styles import (EARLY_SAFE, NEW_CATALOGUE, clamp_for_max, literal_names, name_literals, new_styles,
+                          rewrite_calls, rsq_for_normalize, terms)
 
 ROOT = Path(__file__).resolve().parent.parent
 SHADERS = ROOT / "shaders"
@@ -106,39 +108,6 @@ def subst(expr: str, names: dict[str, str]) -> str:
     return re.sub(r"(?<![.\w])([A-Za-z_]\w*)\b", lambda m: names.get(m.group(1), m.group(1)), expr)
 
 
-def call_args(expr: str, start: int) -> tuple[list[str], int]:
-    """The comma-separated arguments of the call whose '(' is at `start`, and the index after its ')'."""
-    depth, args, cur = 0, [], start + 1
-    for i in range(start, len(expr)):
-        c = expr[i]
-        if c == "(":
-            depth += 1
-        elif c == ")":
-            depth -= 1
-            if depth == 0:
-                args.append(expr[cur:i].strip())
-                return args, i + 1
-        elif c == "," and depth == 1:
-            args.append(expr[cur:i].strip())
-            cur = i + 1
-    raise ValueError(expr)
-
-
-def rewrite_calls(expr: str, fn: str, make) -> str:
-    """Each call `fn(...)` whose arguments `make` accepts replaced by what it returns (innermost first)."""
-    out, i = "", 0
-    pattern = re.compile(rf"(?<![\w.]){fn}\s*\(")
-    while True:
-        m = pattern.search(expr, i)
-        if not m:
-            return out + expr[i:]
-        args, end = call_args(expr, m.end() - 1)
-        args = [rewrite_calls(a, fn, make) for a in args]
-        new = make(args)
-        out += expr[i:m.start()] + (new if new is not None else f"{fn}({', '.join(args)})")
-        i = end
-
-
 # ------------------------------------------------------------------------------------------------ the bug catalogue
 
 @dataclass(frozen=True)
@@ -191,23 +160,32 @@ diffuse_colour_missing | color        | diffuse * v_color.rgb                   
 """
 
 
-def catalogue(sh: Shader, defaults: dict) -> list[Bug]:
-    """The one-bug mutations that apply to `sh`: each replaces text in one step's expression."""
+def catalogue(sh: Shader, defaults: dict, kinds: str = "classic") -> list[Bug]:
+    """The one-bug mutations that apply to `sh`: each replaces text in one step's expression; `kinds` is
+    "classic" (CATALOGUE and the hard-coded exponent), "new" (class_styles.NEW_CATALOGUE) or "all"."""
     shin = defaults.get("u_shininess")
-    cands = [Bug(*(cell.strip() for cell in line.split("|"))) for line in CATALOGUE.strip().splitlines()]
-    if shin is not None:
+    table = {"classic": CATALOGUE, "new": NEW_CATALOGUE, "all": CATALOGUE + NEW_CATALOGUE}[kinds]
+    cands = [Bug(*(cell.strip() for cell in line.split("|"))) for line in table.strip().splitlines() if line.strip()]
+    if shin is not None and kinds != "new":
         for s in sh.steps:
             if "pow(" in s.expr and "u_shininess" in s.expr:
                 cands.append(Bug("hardcoded_exponent", s.name, "u_shininess", f"{float(shin):.1f}",
                                  note=f"the default shininess {shin:g}"))
     by_name = {s.name: s for s in sh.steps}
-    bugs = [b for b in cands if b.step in by_name and b.old in by_name[b.step].expr]
+    known = set(by_name) | {n for _, n in sh.inputs + sh.uniforms} | BUILTINS
+    bugs = [b for b in cands if b.step in by_name and b.old in by_name[b.step].expr
+            and set(idents(b.new)) <= known | set(idents(b.old))]
     seen, unique = set(), []
     for b in bugs:
         if (b.kind, b.step) not in seen:
             seen.add((b.kind, b.step))
             unique.append(b)
     return unique
+
+
+BUILTINS = {"normalize", "max", "min", "abs", "clamp", "dot", "length", "reflect", "pow", "texture", "vec3", "vec4",
+            "rgb", "a"}
+NEW_KINDS = {line.split("|")[0].strip() for line in NEW_CATALOGUE.strip().splitlines()}
 
 
 def plant(sh: Shader, bug: Bug) -> Shader:
@@ -335,15 +313,26 @@ class Plan:
     macros: bool = False
     factored: bool = False
     decl_list: bool = False
+    # the newer ways of writing (class_styles.new_styles chooses them)
+    accumulate: str = ""            # "+=": color = ambient; color += diffuse; …  "inout": through a helper
+    helper_out: bool = False        # the helpers hand their step back through an `out` parameter
+    literals: str = ""              # 0.0, 0.5, 1.0, 2.0 named: "define", "const" (global), "const_local"
+    vec4_positions: list[str] = field(default_factory=list)   # positions held in a vec4, read as .xyz
+    clamp_max: bool = False         # clamp(dot(..), 0.0, 1.0) for max(dot(..), 0.0)
+    rsq: bool = False               # x * inversesqrt(dot(x, x)) for normalize(x)
+    struct_helper: bool = False     # the struct of locals filled in and returned by a helper
 
     def names(self) -> list[str]:
         out = [f"names:{self.style}"] if self.style != "keep" else []
         out += [f"inline:{s}" for s in self.inline] + [f"helper:{'+'.join(h)}" for h in self.helpers]
         out += ["struct_locals:" + "+".join(self.struct_locals)] if self.struct_locals else []
         for flag in ("struct_uniforms", "vec4", "reorder", "ternary", "early_return", "glsl120", "macros",
-                     "factored", "decl_list"):
+                     "factored", "decl_list", "helper_out", "clamp_max", "rsq", "struct_helper"):
             if getattr(self, flag):
                 out.append(flag)
+        out += [f"accumulate:{self.accumulate}"] if self.accumulate else []
+        out += [f"literals:{self.literals}"] if self.literals else []
+        out += ["vec4_positions:" + "+".join(self.vec4_positions)] if self.vec4_positions else []
         return out
 
 
@@ -459,6 +448,11 @@ def build(sh: Shader, plan: Plan, rng: random.Random, bug: Bug | None) -> Built:
             defines.append((macro, alias))
             for s in steps:
                 s.expr = subst(s.expr, {alias: macro})
+    for s in steps:
+        if plan.clamp_max:
+            s.expr = clamp_for_max(s.expr)
+        if plan.rsq:
+            s.expr = rsq_for_normalize(s.expr)
     for name in plan.inline:
         if name not in [s.name for s in steps]:
             continue
@@ -474,6 +468,20 @@ def build(sh: Shader, plan: Plan, rng: random.Random, bug: Bug | None) -> Built:
         steps = [u for u in steps if u.name != name]
     if plan.reorder:
         steps = reordered(steps, rng)
+    consts: list[str] = []          # the literals named, in the order of LITERALS
+    if plan.literals:
+        lit = literal_names(plan.style)
+        used: set[str] = set()
+        for s in steps:
+            s.expr, u = name_literals(s.expr, lit)
+            used |= u
+        if early:
+            cond, u1 = name_literals(early[0], lit)
+            value, u2 = name_literals(early[1], lit)
+            early, used = (cond, value, early[2]), used | u1 | u2
+        consts = [v for v in lit if v in used]
+        if plan.literals == "define":
+            defines += [f"#define {lit[v]} {v}" for v in consts]
 
     # the names each identifier is written with
     names = naming(sh, plan.style, rng)
@@ -503,6 +511,16 @@ def build(sh: Shader, plan: Plan, rng: random.Random, bug: Bug | None) -> Built:
         uniform_decls = rest
     local_struct = None
     fields = [n for n in plan.struct_locals if n in [s.name for s in steps]]
+    if plan.struct_helper:          # the helper runs first: only fields that read inputs and other fields
+        dep = uses(steps)
+        fields = [n for n in fields if n not in plan.inline]
+        kept: list[str] = []
+        for s in steps:
+            if s.name in fields and dep[s.name] <= set(kept):
+                kept.append(s.name)
+        fields = kept if len(kept) >= 2 else []
+        plan.struct_locals = fields  # the manifest's transforms: the fields the helper fills in
+        plan.struct_helper = bool(fields)
     if fields:
         inst = {"hungarian": "m_sVectors", "letters": "q"}.get(plan.style, "geo")
         local_struct = ("Vectors" if plan.style != "long" else "ShadingVectors",
@@ -551,8 +569,15 @@ def build(sh: Shader, plan: Plan, rng: random.Random, bug: Bug | None) -> Built:
                          f"{subst(by[c].expr, {**names, **inner_names, **pnames})};", c))
         body.append((f"    return {subst(by[chain[-1]].expr, {**names, **inner_names, **pnames})};", chain[-1]))
         params = ", ".join(f"{sh.type_of(w)} {pnames[w]}" for w in free)
-        functions.append((f"{by[chain[-1]].type} {fname}({params}) {{", body))
         call = f"{fname}({', '.join(subst(w, names) for w in free)})"
+        if plan.helper_out:         # void f(in T a, …, out T result) { …; result = …; }
+            ret = body[-1][0].replace("    return ", "    result = ", 1)
+            body[-1] = (ret, chain[-1])
+            params = ", ".join([f"in {sh.type_of(w)} {pnames[w]}" for w in free] + [f"out {by[chain[-1]].type} result"])
+            functions.append((f"void {fname}({params}) {{", body))
+            call = f"{fname}({', '.join([subst(w, names) for w in free] + ['@OUT@'])})"
+        else:
+            functions.append((f"{by[chain[-1]].type} {fname}({params}) {{", body))
         for c in chain[:-1]:
             helper_of[c] = k
         helper_of[chain[-1]] = k
@@ -588,23 +613,60 @@ def build(sh: Shader, plan: Plan, rng: random.Random, bug: Bug | None) -> Built:
         lines += [(f"uniform {t} {n};", None) for t, n, _ in uniform_decls]
     if not plan.glsl120:
         lines.append((f"out vec4 {out_name};", None))
+    if plan.literals == "const" or (plan.literals == "const_local" and (functions or plan.struct_helper)):
+        lines += [(f"const float {literal_names(plan.style)[c]} = {c};", None) for c in consts]
     lines.append(("", None))
     for head, body in functions:
         lines.append((head, None))
         lines += body
         lines.append(("}", None))
         lines.append(("", None))
+    if plan.accumulate == "inout":
+        acc = "addTerm" if plan.style != "hungarian" else "fnAddTerm"
+        ctype = next((s.type for s in steps if s.name == "color"), "vec3")
+        lines += [(f"void {acc}(inout {ctype} total, in {ctype} term) {{", None), ("    total += term;", None),
+                  ("}", None), ("", None)]
+    if local_struct and plan.struct_helper:   # Vectors shadingVectors() { Vectors s; s.n = …; return s; }
+        sname, fn = local_struct[0], helper_name("vectors", plan.style, 9)
+        local = {n: "s." + names[n].split(".", 1)[1] for n in fields}
+        lines.append((f"{sname} {fn}() {{", None))
+        lines.append((f"    {sname} s;", None))
+        lines += [(f"    {local[n]} = {subst(by[n].expr, {**names, **local})};", n) for n in fields]
+        lines += [("    return s;", None), ("}", None), ("", None)]
     lines.append(("void main() {", None))
-    if local_struct:
-        lines.append((f"    {local_struct[0]} {local_struct[2]};", None))
+    for c in consts if plan.literals == "const_local" and not functions and not plan.struct_helper else []:
+        lines.append((f"    const float {literal_names(plan.style)[c]} = {c};", None))
     done: set[str] = set()
+    if local_struct:
+        lines.append((f"    {local_struct[0]} {local_struct[2]}" + (f" = {fn}();" if plan.struct_helper else ";"),
+                      None))
+        done |= set(fields) if plan.struct_helper else set()
+    in_main = dict(names)           # positions held in a vec4 and read as .xyz
+    for n in plan.vec4_positions:
+        held = camel(words(n)) + "4"
+        lines.append((f"    vec4 {held} = vec4({names[n]}, 1.0);", None))
+        in_main[n] = f"{held}.xyz"
     pending = early
     for s in steps:
-        expr = s.expr if getattr(s, "helper_call", False) else subst(s.expr, names)
-        if s.output:
+        if s.name in fields and plan.struct_helper:
+            continue
+        call = getattr(s, "helper_call", False)
+        expr = s.expr if call else subst(s.expr, in_main)
+        parts = terms(expr) if plan.accumulate and s.name == "color" and not call else [expr]
+        if call and plan.helper_out:
+            target = out_name if s.output else names[s.name]
+            if not s.output and s.name not in fields:
+                lines.append((f"    {s.type} {target};", None))
+            lines.append((f"    {expr.replace('@OUT@', target)};", s.name))
+        elif s.output:
             lines.append((f"    {out_name} = {expr};", s.name))
         elif s.name in fields:
             lines.append((f"    {names[s.name]} = {expr};", s.name))
+        elif len(parts) > 1:        # vec3 color = ambient; color += diffuse; (or addTerm(color, diffuse);)
+            lines.append((f"    {s.type} {names[s.name]} = {parts[0]};", s.name))
+            for t in parts[1:]:
+                lines.append((f"    {names[s.name]} += {t};" if plan.accumulate == "+=" else
+                              f"    {acc}({names[s.name]}, {t});", s.name))
         else:
             lines.append((f"    {s.type} {names[s.name]} = {expr};", s.name))
         done.add(s.name)
@@ -662,8 +724,10 @@ def reordered(steps: list[Step], rng: random.Random) -> list[Step]:
 
 # ------------------------------------------------------------------------------------------------ the plans
 
-def random_plan(sh: Shader, rng: random.Random, bug: Bug | None) -> Plan:
-    """A mix of transformations that fits `sh` and leaves the planted bug's text in place."""
+def random_plan(sh: Shader, rng: random.Random, bug: Bug | None, styles: str = "classic",
+                planted: Shader | None = None) -> Plan:
+    """A mix of transformations that fits `sh` and leaves the planted bug's text in place (`styles` "new": the
+    newer ways of writing of class_styles too; `planted`: `sh` with the bug, whose new reads count as well)."""
     f = sh.family
     names = [s.name for s in sh.steps if not s.output]
     bugged = {bug.step} if bug else set()
@@ -675,7 +739,8 @@ def random_plan(sh: Shader, rng: random.Random, bug: Bug | None) -> Plan:
     p.ternary = rng.random() < 0.25
     p.macros = rng.random() < 0.2
     p.helper_uniforms_as_params = rng.random() < 0.6
-    if f in FACTORED and rng.random() < 0.25 and not bugged & {FACTORED[f][0], *FACTORED[f][2]}:
+    reads = set(idents(bug.new)) if bug else set()   # a bug that reads a step the factoring folds away
+    if f in FACTORED and rng.random() < 0.25 and not (bugged | reads) & {FACTORED[f][0], *FACTORED[f][2]}:
         p.factored = True
     early_ok = f in EARLY and not (bug and bug.kind in ("missing_nl_guard", "ambient_left_out", "missing_nl_clamp",
                                                         "alpha_zero", "alpha_one", "ambient_no_material",
@@ -686,13 +751,16 @@ def random_plan(sh: Shader, rng: random.Random, bug: Bug | None) -> Plan:
     if bug and bug.kind in ("flipped_light", "light_not_normalized", "missing_normalize", "no_expansion",
                             "wrong_expansion") and f != "diffuse":
         early_ok = early_ok and False
+    if bug and bug.kind in NEW_KINDS and bug.kind not in EARLY_SAFE:
+        early_ok = False
     if early_ok and not p.factored and rng.random() < 0.25:
         p.early_return = True
     vec4_bad = bugged & set(VEC4.get(f, {})) - {"frag_color"}
     if f in VEC4 and not p.factored and not vec4_bad and rng.random() < 0.25:
         p.vec4 = True
     # inline a step or two that are read once and are not the output
-    dep_users = {n: users(sh.steps, n) for n in names}
+    read = (planted or sh).steps    # a bug that reads another step (N·V for N·L) keeps that step a variable
+    dep_users = {n: list(dict.fromkeys(users(sh.steps, n) + users(read, n))) for n in names}
     once = [n for n in names if len(dep_users[n]) == 1 and n not in bugged]
     protected = set()
     if p.early_return:
@@ -709,7 +777,7 @@ def random_plan(sh: Shader, rng: random.Random, bug: Bug | None) -> Plan:
     if left and rng.random() < 0.45:
         last = rng.choice(left)
         chain = [last]
-        for d in sorted(uses(sh.steps)[last]):
+        for d in sorted(uses(sh.steps)[last] | uses(read)[last]):
             if d in left and set(dep_users[d]) == {last} and rng.random() < 0.7 and d not in bugged:
                 chain.insert(0, d)
         p.helpers = [chain]
@@ -720,6 +788,8 @@ def random_plan(sh: Shader, rng: random.Random, bug: Bug | None) -> Plan:
         p.struct_locals = vecs[: rng.randint(2, max(2, len(vecs)))]
     if p.struct_uniforms and p.style == "letters":
         p.decl_list = True
+    if styles == "new":
+        new_styles(p, sh, rng, bug, LOCAL_FIELDS)
     return p
 
 
@@ -950,8 +1020,10 @@ def ulps(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 # ------------------------------------------------------------------------------------------------------- the class
 
-def generate(out: Path, n_correct: int, n_bugs: int, seed: int, ulp_limit: int, log=print) -> list[dict]:
-    """Write the class under `out` and return the manifest's entries."""
+def generate(out: Path, n_correct: int, n_bugs: int, seed: int, ulp_limit: int, log=print,
+             kinds: str = "classic", styles: str = "classic") -> list[dict]:
+    """Write the class under `out` and return the manifest's entries (`kinds`: the bugs of catalogue();
+    "all" plants each new kind once before the classic ones; `styles` "new": class_styles' ways of writing too)."""
     rng = random.Random(seed)
     rend = Renderer()
     fams = {f: parse(f) for f in FAMILIES}
@@ -964,12 +1036,15 @@ def generate(out: Path, n_correct: int, n_bugs: int, seed: int, ulp_limit: int, 
         gl = {n: n for _, n in sh.inputs + sh.uniforms}
         originals[f] = {name: rend.render(text, "330", sh.inputs, gl, dict((n, t) for t, n in sh.uniforms), sc)
                         for name, sc in {**fam_scenes[f], **fam_probes[f]}.items()}
-    entries, dropped = [], {"correct": 0, "bug": 0, "bug_invisible": 0}
+    entries, dropped = [], {"correct": 0, "bug": 0, "bug_invisible": 0, "bug_not_as_planted": 0}
+    invisible: dict[str, int] = {}
     counts = {f: 0 for f in FAMILIES}
-    plan_of_bugs = [(f, b) for f in FAMILIES for b in catalogue(fams[f], defaults[f])]
+    plan_of_bugs = [(f, b) for f in FAMILIES for b in catalogue(fams[f], defaults[f], kinds)]
     want = [("correct", None)] * n_correct + [("bug", None)] * n_bugs
     bug_cycle = list(plan_of_bugs)
     rng.shuffle(bug_cycle)
+    if kinds == "all":
+        bug_cycle.sort(key=lambda fb: fb[1].kind not in NEW_KINDS)
     fam_cycle = 0
     attempts = 0
     for kind, _ in want:
@@ -983,7 +1058,7 @@ def generate(out: Path, n_correct: int, n_bugs: int, seed: int, ulp_limit: int, 
                 f, bug = bug_cycle[len([e for e in entries if not e["correct"]]) % len(bug_cycle)] \
                     if _try == 0 else rng.choice(plan_of_bugs)
             sh = fams[f] if bug is None else plant(fams[f], bug)
-            plan = random_plan(fams[f], rng, bug)
+            plan = random_plan(fams[f], rng, bug, styles, planted=sh)
             try:
                 built = build(sh, plan, rng, bug)
             except Exception as exc:  # a plan that does not fit: another one
@@ -1010,6 +1085,15 @@ def generate(out: Path, n_correct: int, n_bugs: int, seed: int, ulp_limit: int, 
                 shows = [name for name in got if differs(got[name], originals[f][name])]
                 if not shows:
                     dropped["bug_invisible"] += 1
+                    invisible[f"{f}:{bug.kind}"] = invisible.get(f"{f}:{bug.kind}", 0) + 1
+                    continue
+                planted = build(sh, Plan(), rng, bug)   # the bug in the bundled shader, nothing transformed
+                apart = {name: int(ulps(got[name], rend.render(planted.text, "330", sh.inputs, planted.inputs,
+                                                               utypes, sc)).max())
+                         for name, sc in fam_scenes[f].items()}
+                if max(apart.values()) > ulp_limit:    # the transformations changed what the bug does
+                    log(f"  one-bug variant is not its bug ({f}, {bug.kind}, {plan.names()}): {apart}")
+                    dropped["bug_not_as_planted"] += 1
                     continue
                 for name, sc in fam_probes[f].items():   # where the checker's probe scenes show it
                     mine = rend.render(built.text, built.version, sh.inputs, built.inputs, utypes, sc)
@@ -1031,7 +1115,7 @@ def generate(out: Path, n_correct: int, n_bugs: int, seed: int, ulp_limit: int, 
             })
             break
     log(f"written {sum(e['correct'] for e in entries)} correct, {sum(not e['correct'] for e in entries)} one-bug "
-        f"in {attempts} attempts; dropped {dropped}")
+        f"in {attempts} attempts; dropped {dropped}" + (f"; invisible bugs {invisible}" if invisible else ""))
     return entries
 
 
@@ -1042,6 +1126,10 @@ def main() -> None:
     ap.add_argument("--bugs", type=int, default=60)
     ap.add_argument("--seed", type=int, default=20)
     ap.add_argument("--ulp", type=int, default=4, help="the most a correct submission may differ (default 4 ULP)")
+    ap.add_argument("--kinds", choices=["classic", "new", "all"], default="classic",
+                    help="the bugs planted: CATALOGUE, class_styles.NEW_CATALOGUE, or the new kinds first then all")
+    ap.add_argument("--styles", choices=["classic", "new"], default="classic",
+                    help="new: class_styles' newer ways of writing beside the first transformations")
     ap.add_argument("--force", action="store_true", help="replace the .frag files and manifest already there")
     args = ap.parse_args()
     if args.out.exists() and any(args.out.iterdir()) and not args.force:
@@ -1050,7 +1138,7 @@ def main() -> None:
     if args.force:
         for old in args.out.glob("*/*.frag"):
             old.unlink()
-    entries = generate(args.out, args.correct, args.bugs, args.seed, args.ulp)
+    entries = generate(args.out, args.correct, args.bugs, args.seed, args.ulp, kinds=args.kinds, styles=args.styles)
     (args.out / "manifest.json").write_text(json.dumps(entries, indent=1) + "\n")
     by = {}
     for e in entries:
