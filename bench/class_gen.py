@@ -2,6 +2,7 @@
 
     .venv/bin/python bench/class_gen.py                      # into /work/class (refuses a non-empty folder)
     .venv/bin/python bench/class_gen.py --out /tmp/class --correct 60 --bugs 40 --force
+    .venv/bin/python bench/class_gen.py --out /work/class2 --seed 77 --kinds all --styles new   # the second class
 
 Independent of shaderdbg's checker: the bundled shaders (shaders/<family>.frag) are read with a few regular
 expressions into their inputs, uniforms and steps (`T name = expr;` in main), then rewritten the ways students
@@ -12,16 +13,18 @@ reordered, ternaries for max and clamp, an early return where the light is behin
 gl_FragColor, macros, the diffuse colour factored out. A one-bug submission plants one mistake from a catalogue
 (a missing normalize, a flipped light or view, ambient left out, the diffuse colour in the specular term, the
 exponent hard-coded to the default shininess, no N·L guard, alpha 0, L − V for the half vector, …) before the
-same transformations.
+same transformations. `--kinds new` / `--kinds all` (the new kinds first) and `--styles new` take the second
+catalogue and the newer ways of writing from bench/class_styles.py.
 
 Each submission is rendered beside the bundled shader with plain moderngl (a float32 target, the same vertex
 data, uniforms set under each one's own names) in the shader's default scene, the generator's own
 scenes (OWN_SCENES: grazing light with the eye opposite, broad and tight highlights, a warm light, a translucent
 colour, …) and three scenes of perturbed values: a correct one must equal the bundled shader within a few ULP
 in all of them, a one-bug one must differ in at least one. Whatever fails its validation is dropped and
-counted. The checker's probe scenes (<family>.probes.toml) play no part in that, so the class does not move
-when they do; the manifest's `shows_in` lists the scenes where a bug shows, the generator's by name and the
-checker's probe scenes as `probe:NAME`.
+counted; a one-bug one must also equal its bug planted in the bundled shader with nothing transformed
+(else the transformations changed what the bug does). The checker's probe scenes (<family>.probes.toml)
+play no part in that, so the class does not move when they do; the manifest's `shows_in` lists the scenes
+where a bug shows, the generator's by name and the checker's probe scenes as `probe:NAME`.
 
 Written: <out>/<family>/<id>.frag and <out>/manifest.json, a list of
 {id, family, against, file, correct, bug, bug_line, bug_lines, steps_changed, transforms, naming, inputs,
