@@ -44,9 +44,27 @@ SLIPS = {
     "no_ambient": ("blinn_own_names.frag", "vec3 total = amb + diff + spec;", "vec3 total = diff + spec;",
                    ["color"]),
     "kd_in_specular": ("blinn_own_names.frag", "sp * lightColor * Ks", "sp * lightColor * Kd", ["specular"]),
+    # a struct's member is written on its own line, and its negation is read back (reflect(-g.l, g.n))
+    "member_flipped": ("phong_struct_locals.frag", "g.l = normalize(lightPos - fragPos);",
+                       "g.l = normalize(fragPos - lightPos);", ["light_dir"]),
+    "member_not_normalized": ("phong_struct_locals.frag", "g.l = normalize(lightPos - fragPos);",
+                              "g.l = lightPos - fragPos;", ["light_dir"]),
+    # the wrong colour in a term whose sub-expression, without it, agrees better than the term
+    "kd_in_inlined_specular": ("phong_terse.frag", "* C * K;", "* C * D;", ["specular"]),
+    # vec4 terms, an early return: the wrong half vector leaves one vec3 variable for four vec3 steps
+    "half_l_minus_v": ("blinn_vec4_early.frag", "normalize(L + d.v)", "normalize(L - d.v)", ["half_vector"]),
+    # an operand dropped: the step's variable reads only some of its operands
+    "ambient_without_material": ("spot_copied.frag", "vec3 base = ambientLight * albedo;",
+                                 "vec3 base = ambientLight;", ["ambient"]),
+    "spot_not_applied": ("spot_copied.frag", "spot * lit * lampColor", "lit * lampColor", ["diffuse"]),
+    # a step computed only in a ternary's arm; an assignment's whole right-hand side is its variable
+    "fixed_exponent_in_an_arm": ("bump_inline.frag", "0.0), shine)", "0.0), 16.0)", ["spec_power"]),
+    "wrong_expansion": ("bump_inline.frag", "vec3 bumped = (texel - 0.5) * 2.0;",
+                        "vec3 bumped = texel * 2.0 - 0.5;", ["bump_normal"]),
 }
 AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
-           "blinn_own_names.frag": "blinn_phong"}
+           "blinn_own_names.frag": "blinn_phong", "phong_struct_locals.frag": "phong", "phong_terse.frag": "phong",
+           "blinn_vec4_early.frag": "blinn_phong", "spot_copied.frag": "spot_light", "bump_inline.frag": "bump_map"}
 
 
 @pytest.fixture(scope="module")
