@@ -23,13 +23,12 @@ import re
 
 from ..pipeline.shader import Shader
 from .correspond import Correspondence, Match, _width, candidates
+from .values import VARIABLE as _PATH
 from .values import writes
 from .names import similarity
 from .order import run_order
 
 _IDENTIFIER = re.compile(r"[A-Za-z_]\w*")
-#: a variable, a member or element of one, or one line's assignment of it: ``N``, ``geo.l``, ``result@16``
-_PATH = re.compile(r"(?P<root>[A-Za-z_]\w*)(?:\.\w+|\[\d+\])*(?:@(?P<line>\d+))?")
 
 
 def reads(sh: Shader, name: str) -> set[str]:
@@ -78,7 +77,7 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
         if m.student is not None or corr.inlined(m.paper, stage):
             continue
         if diagnosis is not None and diagnosis.step == m.paper and diagnosis.student in every \
-                and diagnosis.student not in taken:
+                and diagnosis.student not in taken and _reads_operands(m.paper, corr, student, own, diagnosis.student):
             give(m, diagnosis.student, "diagnosis")
             continue
         width = worked.runs(m.paper)[-1].value.components
@@ -122,6 +121,15 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     # reads the variable), then the one that reads fewest other values, the most alike name, the first
     return min(fits, key=lambda n: (-count[n], not _PATH.fullmatch(n), len(_identifiers(rest[n]) & names - {n}),
                                     -similarity(step, n), fits.index(n)), default=None)
+
+
+def _reads_operands(step: str, corr: Correspondence, student: Shader, own: Shader, name: str) -> bool:
+    """Whether `name` reads the student's value of one of the step's operands at least, where any is known: a
+    diagnosis that names a value computed from none of them (a zero that is "a weighted sum with weights 0")
+    names another step's value, not this one's slip."""
+    mine = {m.paper: m.student for m in corr.rows if m.student}
+    want = {mine[p] for p in operands(own, step, {m.paper for m in corr.rows}) if p in mine}
+    return not want or any(_reads(_texts(student, name), w) for w in want)
 
 
 def _without(texts: list[str], operands: set[str]) -> list[str]:

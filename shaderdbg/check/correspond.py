@@ -31,7 +31,7 @@ from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
 from .names import NAME_MATCH, rename, similarity, translate
 from .targets import ProbeScene, bundled_stages, paper_outputs
-from .values import Frames, agreeing, agrees, candidates, declared
+from .values import Frames, agreeing, agrees, candidates, copies, declared
 from .values import width as _width
 
 #: the most assignments of samplers, whole arrays or a GLSL 1.x shader's fixed-function fields tried (beyond
@@ -477,8 +477,11 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
             out.append(Match(step, "step", found, lines[found], how, similarity(step, found)))
             continue
         taken = {m.student for m in out}        # another step's variable is not this one too
-        if output:      # the paper's output is the copy's, right or wrong
-            out.append(Match(step, "step", written, lines[written], "name", similarity(step, written)))
+        if output:      # the paper's output is the copy's, right or wrong (what it copies, if a plain copy)
+            copied, home = copies(first), written
+            while copied.get(home) in lines and _width(frames, copied[home], worked) == width:
+                home = copied[home]
+            out.append(Match(step, "step", home, lines[home], "name", similarity(step, home)))
             continue
         alike = next((n for n in ranked if tier(n, inside) == 0 and similarity(step, n) >= 0.9
                       and n not in taken and _width(frames, n, worked) == width), None)

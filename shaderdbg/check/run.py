@@ -39,7 +39,7 @@ from .pairs import correspond_pair, student_pair
 from .steps import bundled_with_papers, line_of, named_steps, stage_shader
 from .targets import (ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, paper_outputs,
                       probe_scenes, stages_of)
-from .values import recorded
+from .values import VARIABLE, recorded
 from .verdicts import Captured, NamedStep, ProbeResult, ShaderCheck, StepCheck, Timings
 
 __all__ = ["Checker", "Target", "ProbeScene", "named_steps", "probe_scenes", "paper_name", "bundled_with_papers"]
@@ -192,12 +192,14 @@ class Checker:
 
     def _attribute_one(self, match, stages: Stages, own: Stages, probes) -> bool:
         """Give one step without a variable the student's variable that computes it — the diagnosis' variable where
-        it names a slip of this step (a missing normalize, a flipped sign…), else the one that reads its operands,
-        else the diagnosis' (another step's value, the nearest), else the one where it stands (``attribute``); the
-        other steps stay without. Returns whether it was given one."""
+        it names a slip of this step (a missing normalize, a flipped sign…) at a variable, else the one that reads
+        its operands, else the diagnosis' (a sub-expression; another step's value, the nearest), else the one where
+        it stands (``attribute``); the other steps stay without. Returns whether it was given one. (A sub-expression
+        the diagnosis names, ``dot(n, l)`` "not clamped", may be inside the variable that computes the step
+        otherwise, ``abs(dot(n, l))``.)"""
         step = StepCheck(match.paper, None, stage=match.stage)
         diagnosis = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
-        if diagnosis is not None and diagnosis.kind not in WEAK:
+        if diagnosis is not None and diagnosis.kind not in WEAK and VARIABLE.fullmatch(diagnosis.student or ""):
             self._attribute_as(match, stages, own, diagnosis)
             if match.student is not None:
                 return True

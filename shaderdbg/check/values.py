@@ -19,13 +19,17 @@ from ..compare.verdict import judge
 
 #: the calls of one helper whose values are candidates, each on its own
 CALLS = 4
+#: a variable, a member or element of one, or one line's assignment of it: ``N``, ``geo.l``, ``result@16`` (not a
+#: sub-expression, nor a helper's value: ``lambert()#2``)
+VARIABLE = re.compile(r"(?P<root>[A-Za-z_]\w*)(?:\.\w+|\[\d+\])*(?:@(?P<line>\d+))?")
 
 
 def candidates(trace) -> dict[str, int]:
-    """The values a trace records: name -> a line. `main`'s variables first by name (their last assignment),
-    then each earlier line's own assignment of a variable assigned on several (``result@16``), then a helper's
-    parameters, locals and return value per call (``lambert:l#2``, ``lambert()#2``: its line the caller's;
-    a name no `main` variable has is also a candidate as it is); then sub-expressions, then vec4s' rgb."""
+    """The values a trace records: name -> the line that writes it. `main`'s variables first by name (their last
+    assignment; a value copied from a helper's return, ``Vectors q = geometry();``, is written where the helper
+    writes it), then each earlier line's own assignment of a variable assigned on several (``result@16``), then a
+    helper's parameters, locals and return value per call (``lambert:l#2``, ``lambert()#2``: at the helper's
+    lines; a name no `main` variable has is also a candidate as it is); then sub-expressions, then vec4s' rgb."""
     main: dict[str, int] = {}
     whole: dict[str, set[int]] = {}
     helper: dict[tuple[str, str], int] = {}
@@ -35,23 +39,53 @@ def candidates(trace) -> dict[str, int]:
             main[s.name] = max(main.get(s.name, 0), s.line)
             if _whole(s):
                 whole.setdefault(s.name, set()).add(s.line)
-        elif s.kind == "assign" and s.name:
+        elif s.kind == "assign" and s.name and not _sibling(s):
             helper[(s.function, s.name)] = max(helper.get((s.function, s.name), 0), s.line)
         elif s.kind == "expression":
             inside.setdefault(s.name, s.line)
-    ordered = dict(sorted(main.items(), key=lambda kv: kv[1]))
+    returns = _returns(trace)
+    written = {n: _written(trace, n, line, helper, returns) for n, line in main.items()}
+    ordered = dict(sorted(written.items(), key=lambda kv: kv[1]))
     ordered |= {f"{n}@{line}": line for n, ls in whole.items() for line in sorted(ls) if line != main[n]}
     ordered |= {n: line for (f, n), line in sorted(helper.items(), key=lambda kv: kv[1]) if n not in main}
     for f, callers in _calls(trace).items():
         for k, caller in enumerate(callers[:CALLS], 1):
-            ordered |= {f"{f}:{n}#{k}": caller for (g, n) in helper if g == f}
-            ordered[f"{f}()#{k}"] = caller
+            ordered |= {f"{f}:{n}#{k}": line for (g, n), line in helper.items() if g == f}
+            ordered[f"{f}()#{k}"] = returns[f][0][0] if len(returns.get(f, ())) == 1 else caller
     # with the sub-expressions, last: a vec4 variable's rgb (a GLSL 1.x shader's colours are vec4s)
     colours = {f"{s.name}.rgb": ordered[s.name] for s in trace.plan.sites
                if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
     same = _read_as_is(trace, inside) | _right_hand_sides(trace)
     return ordered | {n: line for n, line in inside.items() if n not in ordered and n not in same} | {
         n: line for n, line in colours.items() if n not in inside}
+
+
+def _returns(trace) -> dict[str, list[tuple[int, str]]]:
+    """helper -> the (line, returned expression) of each of its return statements."""
+    out: dict[str, list[tuple[int, str]]] = {}
+    for s in trace.plan.sites:
+        m = re.match(r"\s*return\s+(?P<value>.*?)\s*;?\s*$", s.text) if s.kind == "return" else None
+        if m is not None and s.function not in (None, "main"):
+            out.setdefault(s.function, []).append((s.line, m.group("value")))
+    return out
+
+
+#: ``[T] target = helper(…)``: a statement whose value is one call's return
+_CALL = re.compile(r"\s*(?:[\w\[\]]+\s+)?(?P<target>[A-Za-z_][\w.\[\]]*)\s*=\s*(?P<helper>\w+)\s*\(.*\)\s*;?\s*$")
+
+
+def _written(trace, name: str, line: int, helper: dict, returns: dict) -> int:
+    """The line that writes `name`'s value after `line`: `line`, or where a helper it is copied from writes it —
+    the returned member's last assignment (``return s;`` for ``q.l``: ``s.l = …``), else the return's line."""
+    site = next((s for s in trace.plan.sites if s.kind == "assign" and s.name == name and s.line == line), None)
+    m = _CALL.match(site.text) if site is not None else None
+    if m is None or len(returns.get(m.group("helper"), ())) != 1 or not writes(site.text, name):
+        return line
+    f, (at, value) = m.group("helper"), returns[m.group("helper")][0]
+    rest = name[len(m.group("target")):] if name.startswith(m.group("target")) else None
+    if rest is not None and VARIABLE.fullmatch(value):
+        return helper.get((f, value + rest), at)
+    return at
 
 
 def _right_hand_sides(trace) -> set[str]:
@@ -195,11 +229,35 @@ def agrees(frames: Frames, name: str, step: str, worked: dict, where_computed: b
 
 def agreeing(frames: Frames, ranked: list[str], step: str, worked: dict, output: bool = False) -> str | None:
     """The first of `ranked` that agrees with the paper's `step` wherever the paper runs it, else (not the
-    output, which is judged wherever the paper's runs) the first that agrees where it is computed."""
-    found = next((n for n in ranked if agrees(frames, n, step, worked)), None)
-    if found is None and not output:
-        found = next((n for n in ranked if agrees(frames, n, step, worked, where_computed=True)), None)
-    return found
+    output, which is judged wherever the paper's runs) the first that agrees where it is computed; a plain copy
+    (``vec3 bumped = c;``) gives way to what it copies where that agrees too: the value is computed there, and the
+    copy may be where a slip left out the next step."""
+    def agree(n: str, where_computed: bool) -> bool:
+        return agrees(frames, n, step, worked, where_computed)
+
+    for where_computed in ((False,) if output else (False, True)):
+        found = next((n for n in ranked if agree(n, where_computed)), None)
+        if found is not None:
+            copied = copies(next(iter(frames.traces.values())))
+            while found in copied and copied[found] in ranked and agree(copied[found], where_computed):
+                found = copied[found]
+            return found
+    return None
+
+
+def copies(trace) -> dict[str, str]:
+    """main's plain copies: a variable assigned once, as another variable or member is (``vec3 bumped = c;``) ->
+    that one."""
+    out, assigned = {}, {}
+    for s in getattr(trace, "trace", trace).plan.sites:
+        if s.kind != "assign" or s.function not in (None, "main") or not s.name:
+            continue
+        assigned[s.name] = assigned.get(s.name, 0) + 1
+        m = re.fullmatch(r"\s*(?:[\w\[\]]+\s+)?(?P<target>[A-Za-z_][\w.\[\]]*)\s*=\s*(?P<value>[A-Za-z_][\w.\[\]]*)"
+                         r"\s*;?\s*", s.text)
+        if m is not None and m.group("target") == s.name and VARIABLE.fullmatch(m.group("value")):
+            out[s.name] = m.group("value")
+    return {n: v for n, v in out.items() if assigned[n] == 1}
 
 
 def width(frames: Frames, name: str, worked: dict) -> int | None:

@@ -199,10 +199,10 @@ def test_correspond_reuses_one_program_per_assignment(gl):
      r"`NdotL` is not clamped where the paper clamps: -0\.\d+ at \(\d+, \d+\) in probe '\w+' where the paper has 0"),
     ("diffuse_doubled.frag", "diffuse", "diffuse", "result", 16, "factor",
      r"`result` is off by a factor of 2 from the paper's `diffuse`"),
-    ("bump_no_expansion.frag", "bump_map", "bump_normal", "c", 15, "half_range",
-     r"`c` is the paper's `bump_normal` at \(c \+ 1\)/2: the expansion c·2 − 1 \(of a texel into "
+    ("bump_no_expansion.frag", "bump_map", "bump_normal", "bumped", 16, "half_range",    # bumped = c: the texel's
+     r"`bumped` is the paper's `bump_normal` at \(c \+ 1\)/2: the expansion c·2 − 1 \(of a texel into "
      r"\[-1, 1\]\) is missing"),
-    ("blinn_constant_shininess.frag", "blinn_phong", "spec_power", "sp", 31, "exponent",
+    ("blinn_constant_shininess.frag", "blinn_phong", "spec_power", "sp", 18, "exponent",     # in its helper
      r"`sp` is the paper's `n_dot_h` to a fixed power 32 in every probe scene, where the paper's exponent is 32 in "
      r"'default', .*; 8 in 'shininess_8'; 128 in 'shininess_128' \(a constant where the paper reads a uniform\)"),
     ("blinn_uses_phong.frag", "blinn_phong", "half_vector", "R", 27, "sibling",
@@ -210,7 +210,7 @@ def test_correspond_reuses_one_program_per_assignment(gl):
     ("spot_axis_not_normalized.frag", "spot_light", "spot_dir", "axis", 19, "normalize",
      r"`axis` is not unit length where the paper's `spot_dir` is: length 2\.07 at \(\d+, \d+\) in probe "
      r"'aimed_aside' — a missing normalize\(\)"),
-    ("grayscale_equal_weights.frag", "grayscale", "gray", "lum", 18, "weights",
+    ("grayscale_equal_weights.frag", "grayscale", "gray", "lum", 12, "weights",       # in its helper
      r"`lum` is a weighted sum of the paper's `texel` with weights \(0\.3333, 0\.3333, 0\.3333, 0\) where the "
      r"paper's are \(0\.299, 0\.587, 0\.114, 0\): a wrong constant"),
     ("blinn_fixed_shininess.frag", "blinn_phong", "spec_power", "highlight", 27, "exponent",
