@@ -100,7 +100,7 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     the one that reads every operand's; else, since a slip may drop or swap an operand (``u_ambient`` alone for
     ``u_ambient * u_diffuse_color``), the one that reads most of them and no other step's value besides them — a
     later step reads values that are not this step's operands."""
-    mine = {m.paper: m.student for m in corr.rows if m.student}
+    mine = _mine(corr, student)
     need = operands(own, step, {m.paper for m in corr.rows})
     if not need & set(mine):
         return None
@@ -123,11 +123,17 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
                                     -similarity(step, n), fits.index(n)), default=None)
 
 
+def _mine(corr: Correspondence, student: Shader) -> dict[str, str]:
+    """paper name -> the student's, as the student's checked source spells it (a GLSL 1.x built-in translated)."""
+    core = student.legacy.core_path if student.legacy is not None else str
+    return {m.paper: core(m.student) for m in corr.rows if m.student}
+
+
 def _reads_operands(step: str, corr: Correspondence, student: Shader, own: Shader, name: str) -> bool:
     """Whether `name` reads the student's value of one of the step's operands at least, where any is known: a
     diagnosis that names a value computed from none of them (a zero that is "a weighted sum with weights 0")
     names another step's value, not this one's slip."""
-    mine = {m.paper: m.student for m in corr.rows if m.student}
+    mine = _mine(corr, student)
     want = {mine[p] for p in operands(own, step, {m.paper for m in corr.rows}) if p in mine}
     return not want or any(_reads(_texts(student, name), w) for w in want)
 
@@ -143,17 +149,19 @@ def _without(texts: list[str], operands: set[str]) -> list[str]:
 
 def _texts(sh: Shader, name: str) -> list[str]:
     """What computes `name`: the statements that write a variable or member (``geo.l``; ``result@16``: only that
-    line's), or its own text (a sub-expression), and the bodies of the shader's functions they call (a call reads
-    what its function reads)."""
+    line's; a member of a struct a helper returns, ``q.r`` of ``Vectors q = vec9();``, the helper's statements
+    that write it, in the caller's names: ``q.r = reflect(q.n, -q.l);``), or its own text (a sub-expression), and
+    the bodies of the shader's functions they call (a call reads what its function reads)."""
     data = sh.info.source.encode()
     m = _PATH.fullmatch(name)
     if m is None:
         texts = [name]
     else:
-        path, line = name.split("@")[0], m.group("line")
-        texts = [text for var in sh.info.named(m.group("root")) if var.storage in ("local", "out", "global")
+        path, line, root = name.split("@")[0], m.group("line"), m.group("root")
+        texts = [text for var in sh.info.named(root) if var.storage in ("local", "out", "global")
                  for site in var.assignments if site.kind != "entry" and (line is None or site.line == int(line))
                  for text in [data[site.start:site.end].decode(errors="replace")] if writes(text, path)]
+        texts = [t for text in texts for t in _returned(sh, text, root, path) or [text]]
     bodies = {f.name: f.body for f in sh.info.functions if f.name != "main"}
     called: set[str] = set()
     todo = list(texts)
@@ -166,14 +174,36 @@ def _texts(sh: Shader, name: str) -> list[str]:
     return texts
 
 
+def _returned(sh: Shader, statement: str, root: str, path: str) -> list[str]:
+    """Where `statement` is ``[T] root = helper();`` and the helper returns one local struct (``return s;``): the
+    helper's statements that write `path`'s member of it, the local renamed `root`; else none."""
+    m = re.fullmatch(r"\s*(?:\w+\s+)?(?P<root>\w+)\s*=\s*(?P<helper>\w+)\s*\(\s*\)\s*;?\s*", statement)
+    f = sh.info.function(m.group("helper")) if m is not None and m.group("root") == root and path != root else None
+    if f is None:
+        return []
+    data = sh.info.source.encode()
+    body = data[f.body[0]:f.body[1]].decode(errors="replace")
+    returns = re.findall(r"\breturn\s+(\w+)\s*;", body)
+    if len(returns) != 1 or len(re.findall(r"\breturn\b", body)) != 1:
+        return []
+    local, member = returns[0], path[len(root):]
+    out = [data[site.start:site.end].decode(errors="replace") for var in sh.info.named(local) if var.function == f.name
+           for site in var.assignments if site.kind != "entry"]
+    return [re.sub(rf"(?<![\w.]){local}(?=[.\[])", root, t) for t in out if writes(t, local + member)]
+
+
 def _identifiers(texts: list[str]) -> set[str]:
     return {w for t in texts for w in _IDENTIFIER.findall(t)}
 
 
 def _reads(texts: list[str], operand: str) -> bool:
-    """Whether the statements read `operand`: a name as an identifier, a sub-expression as its text."""
+    """Whether the statements read `operand`: a name as an identifier, a member (``q.l``, not ``q.lambert``) as
+    its path, a sub-expression as its text."""
     if _IDENTIFIER.fullmatch(operand):
         return operand in _identifiers(texts)
+    if _PATH.fullmatch(operand):
+        path = re.compile(rf"(?<![\w.]){re.escape(operand.split('@')[0])}(?!\w)")
+        return any(path.search(t) for t in texts)
     squeeze = "".join(operand.split())
     return any(squeeze in "".join(t.split()) and "".join(t.split()) != squeeze for t in texts)
 

@@ -250,7 +250,7 @@ def copies(trace) -> dict[str, str]:
     that one."""
     out, assigned = {}, {}
     for s in getattr(trace, "trace", trace).plan.sites:
-        if s.kind != "assign" or s.function not in (None, "main") or not s.name:
+        if s.kind != "assign" or s.function not in (None, "main") or not s.name or _sibling(s):
             continue
         assigned[s.name] = assigned.get(s.name, 0) + 1
         m = re.fullmatch(r"\s*(?:[\w\[\]]+\s+)?(?P<target>[A-Za-z_][\w.\[\]]*)\s*=\s*(?P<value>[A-Za-z_][\w.\[\]]*)"

@@ -5,12 +5,17 @@ an exponent fixed to the default shininess (a tight highlight), an alpha fixed t
 from __future__ import annotations
 
 import json
+import re
+
+import numpy as np
 
 import pytest
 
 from shaderdbg import resources
 from shaderdbg.check.steps import bundled_with_papers
-from shaderdbg.check.targets import probe_scenes
+from shaderdbg.check.targets import bundled_stages, probe_scenes
+from shaderdbg.compare import paper as papers
+from shaderdbg.scene.spec import resolve
 from tests.conftest import run_cli
 
 PLANTED = {  # paper: [(name, the bundled line, the student's), the step it changes, the probe that shows it]
@@ -101,3 +106,17 @@ def test_a_specular_term_with_the_diffuse_colour_fails_at_its_own_line(gl, tmp_p
     shader = json.loads(run_cli("check", str(path), "--against", "phong", "--json", code=1).stdout)["shaders"][0]
     line = source.splitlines().index(old.splitlines()[1]) + 1
     assert (shader["first_failure"]["step"], shader["first_failure"]["line"]) == ("specular", line)
+
+
+@pytest.mark.parametrize("paper", [p for p in bundled_with_papers() if bundled_stages(p).vertex is None])
+def test_every_clamp_of_a_dot_product_bites_in_some_probe_scene(paper):      # a pair's inputs are its vertex stage's
+    """A ``max(dot(a, b), 0.0)`` whose dot product is positive in every scene is its dot product there: a clamp
+    left out, or written ``min``/``abs``, would not show, and the bare dot product inside the student's wrong
+    clamp would stand in for the step. Some probe scene makes each one negative."""
+    source = resources.bundled_text(f"{paper}.frag")
+    clamps = re.findall(r"(\w+)\s*=\s*max\(dot\((\w+),\s*(\w+)\),\s*0\.0\);", source)
+    own = bundled_stages(paper).fragment
+    worked = [papers.evaluate(paper, papers.Inputs.of_scene(resolve(own.info, p.spec))) for p in probe_scenes(paper)]
+    for step, a, b in clamps:
+        signs = [np.sum(w.runs(a)[-1].value.value * w.runs(b)[-1].value.value, axis=-1) for w in worked]
+        assert any((s < 0).any() for s in signs), f"{paper}: dot({a}, {b}) of {step} is never below 0"
