@@ -114,6 +114,11 @@ class Carried:
             self.work()
         return found
 
+    def right(self) -> int:
+        """How many steps' variables agree with the paper worked from the student's operands (after ``work``)."""
+        return sum(agrees(self.views[m.stage].frames, m.student, m.paper, self.of_stage(m.stage))
+                   for m in self.corr.steps if m.student is not None and self.views[m.stage].traces)
+
     def failing(self, own: dict[str, Shader]) -> list[Match]:
         """The steps no variable holds that a step reading them (in the bundled shader `own` of their stage)
         disagrees with, given the student's operands, or that another such failing step reads, or that no step

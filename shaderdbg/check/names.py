@@ -39,6 +39,38 @@ def words(name: str) -> list[str]:
     return [_SYNONYMS.get(p, p) for p in parts]
 
 
+def names_say(chosen: dict, paper: dict[str, str]) -> dict | None:
+    """The assignment of inputs the names settle where behaviour chose a swap: a student's input mapped to one
+    paper input whose words hold a word only another paper input has (``eyePositionUniform`` for
+    `u_light_position`, `eye` being `u_eye_position`'s alone), and none of its own, is given that one, and the
+    other's input takes its place. Phong's R·V and Blinn-Phong's H are the same with the light and the eye
+    swapped: a diffuse term written with N·V reproduces the paper under the swap, and only the names tell the
+    mistake. None where the names say nothing against the choice.
+
+    Args:
+        chosen: paper input -> the student's input name (a GLSL 1.x route is left as it is).
+        paper: the paper's inputs -> their types (only inputs of one type swap).
+    """
+    count: dict[str, int] = {}
+    for p in paper:
+        for w in set(words(p)):
+            count[w] = count.get(w, 0) + 1
+    own = {p: {w for w in words(p) if count[w] == 1} for p in paper}
+    of = {s: p for p, s in chosen.items() if isinstance(s, str)}
+    out = dict(chosen)
+    for s, p in of.items():
+        said = [q for q in paper if q != p and own[q] & set(words(s))]
+        if len(said) != 1 or own[p] & set(words(s)) or not isinstance(out.get(said[0]), str) \
+                or paper[said[0]] != paper[p]:
+            continue
+        q = said[0]
+        other = out[q]
+        if own[q] & set(words(other)):
+            continue
+        out[p], out[q] = other, s
+    return out if out != chosen else None
+
+
 def _same_word(a: str, b: str) -> bool:
     short, long_ = sorted((a, b), key=len)
     return short == long_ or (len(short) >= 3 and long_.startswith(short))

@@ -185,10 +185,28 @@ class Checker:
         shaders = {stage: stage_shader(own, stage) for stage in dict.fromkeys(m.stage for m in self._corr.steps)}
         for _ in range(len(self._corr.steps)):
             self._carried.follow()
-            failing = self._carried.failing(shaders)
-            if not any(self._attribute_one(m, stages, own, probes) for m in failing):
+            if not self._attribute_first(self._carried.failing(shaders), stages, own, probes):
                 break
         self._carried.work()
+
+    def _attribute_first(self, failing: list, stages: Stages, own: Stages, probes) -> bool:
+        """Give one failing step a variable (``_attribute_one``): of those that can be given one, the one after which
+        most steps are right given their operands — a factored sum (``kd * (ambient + n_dot_l * light)``) fails
+        given the paper's specular where the student's specular term is wrong; given that term, the sum is right,
+        where giving the sum to the diffuse step leaves it wrong. Returns whether one was given."""
+        best = None
+        for m in failing:
+            if not self._attribute_one(m, stages, own, probes):
+                continue
+            self._carried.work()
+            right = self._carried.right()
+            if best is None or right > best[0]:
+                best = (right, m, m.student, m.line, m.how, m.score)
+            m.student, m.line, m.how, m.score = None, None, "none", 0.0
+        if best is not None:
+            m = best[1]
+            m.student, m.line, m.how, m.score = best[2:]
+        return best is not None
 
     def _attribute_one(self, match, stages: Stages, own: Stages, probes) -> bool:
         """Give one step without a variable the student's variable that computes it — the diagnosis' variable where
