@@ -61,10 +61,17 @@ SLIPS = {
     "fixed_exponent_in_an_arm": ("bump_inline.frag", "0.0), shine)", "0.0), 16.0)", ["spec_power"]),
     "wrong_expansion": ("bump_inline.frag", "vec3 bumped = (texel - 0.5) * 2.0;",
                         "vec3 bumped = texel * 2.0 - 0.5;", ["bump_normal"]),
+    # the eye for the light in the diffuse term: the same as the paper with the two swapped, but for the names
+    "n_dot_v_for_n_dot_l": ("phong_descriptive.frag", "max(dot(unitNormal, towardsLight), 0.0)",
+                            "max(dot(unitNormal, towardsEye), 0.0)", ["n_dot_l"]),
+    # a slip in the one term a factored sum does not fold in
+    "specular_without_light": ("phong_descriptive.frag", "highlight * lightColour * materialSpecular",
+                               "highlight * materialSpecular", ["specular"]),
 }
 AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
            "blinn_own_names.frag": "blinn_phong", "phong_struct_locals.frag": "phong", "phong_terse.frag": "phong",
-           "blinn_vec4_early.frag": "blinn_phong", "spot_copied.frag": "spot_light", "bump_inline.frag": "bump_map"}
+           "blinn_vec4_early.frag": "blinn_phong", "spot_copied.frag": "spot_light", "bump_inline.frag": "bump_map",
+           "phong_descriptive.frag": "phong"}
 
 
 @pytest.fixture(scope="module")
