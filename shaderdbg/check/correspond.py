@@ -29,7 +29,7 @@ from ..scene.spec import SceneSpec, resolve
 from . import behaviour, legacy_inputs
 from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
-from .names import NAME_MATCH, names_say, rename, similarity, translate
+from .names import NAME_MATCH, names_say, rename, similarity, swap_text, translate
 from .targets import ProbeScene, bundled_stages, paper_outputs
 from .values import Frames, agreeing, agrees, candidates, copies, declared
 from .values import width as _width
@@ -224,7 +224,7 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
     chosen, (steps, traces, worked), rivals = best_of(tries, tried)
     named = names_say(chosen, {p: t[0] for p, t in own.items()}) if not given_inputs else None
     if named is not None:       # a swap the names contradict: their mapping, judged
-        ambiguities.append(_swap_text(chosen, named))
+        ambiguities.append(swap_text(chosen, named))
         chosen, (steps, traces, worked) = named, tried(named)[1]
     inside = [e for e in given_steps.values() if isinstance(e, Expression)]
     if inside or _homeless(steps, traces, worked, student):
@@ -387,13 +387,6 @@ def _assignments(free_paper, free_student, own, theirs) -> tuple[list[dict], lis
         return [{}], [f"{', '.join(free_paper)} could each be one of {', '.join(free_student)} ({count} ways, "
                       f"more than {MAX_ASSIGNMENTS} are tried): settle it with --map PAPER=STUDENT."]
     return [dict(item for g in combo for item in g.items()) for combo in itertools.product(*groups)], []
-
-
-def _swap_text(chosen: dict, named: dict) -> str:
-    changed = [p for p in named if named[p] != chosen.get(p)]
-    return ("the names settle " + ", ".join(f"{p} → {named[p]}" for p in changed) + ", though "
-            + ", ".join(f"{p} → {chosen[p]}" for p in changed) + " reproduces the paper better: settle it with "
-            + " ".join(f"--map {p}={chosen[p]}" for p in changed) + " if the values are right.")
 
 
 def _rival_text(chosen: dict, rivals: list[dict]) -> list[str]:

@@ -71,6 +71,14 @@ def names_say(chosen: dict, paper: dict[str, str]) -> dict | None:
     return out if out != chosen else None
 
 
+def swap_text(chosen: dict, named: dict) -> str:
+    """The sentence on a swap the names settled (``names_say``), with the --map that undoes it."""
+    changed = [p for p in named if named[p] != chosen.get(p)]
+    return ("the names settle " + ", ".join(f"{p} → {named[p]}" for p in changed) + ", though "
+            + ", ".join(f"{p} → {chosen[p]}" for p in changed) + " reproduces the paper better: settle it with "
+            + " ".join(f"--map {p}={chosen[p]}" for p in changed) + " if the values are right.")
+
+
 def _same_word(a: str, b: str) -> bool:
     short, long_ = sorted((a, b), key=len)
     return short == long_ or (len(short) >= 3 and long_.startswith(short))
