@@ -58,7 +58,8 @@ def judge(entry: dict, row: dict) -> dict:
     full = row.get("score") == row.get("max_score") and row.get("compiled", False)
     out = {"id": entry["id"], "correct": entry["correct"], "score": row.get("score"),
            "max_score": row.get("max_score"), "full": full, "first_line": first.get("line"),
-           "first_step": first.get("step"), "diagnosis": first.get("diagnosis") or row.get("error"),
+           "first_step": first.get("step"), "first_student": first.get("student"),
+           "diagnosis": first.get("diagnosis") or row.get("error"), "diagnosis_kind": first.get("kind"),
            "lost": sorted(lost_steps(row)), "transforms": entry["transforms"]}
     if not entry["correct"]:
         out["bug"] = entry["bug"]
