@@ -1,13 +1,18 @@
 """What a student's first diverging step looks like beside the paper: a missing normalize, a flipped sign, a clamp…
 
 A step that fails is set beside its paper value transformed the ways a lab's shaders go wrong:
-normalized (the student's is not unit length), negated, clamped at 0 (or not), at (c + 1)/2
-(a texel's expansion forgotten), scaled by a constant, two rows, columns or components exchanged (T and
-B swapped in M_wt), or another paper step altogether (two
-vectors swapped; Phong's R·V for Blinn-Phong's N·H, through the sibling paper); or right in some
-probe scenes only (a constant where the paper reads a uniform that a probe changes). The first
-transform under which a student variable agrees with the paper, loosely (1e-3 relative),
-names the mistake; without one, the nearest variable and its values beside the paper's.
+normalized (the student's is not unit length, or is where the paper's is not), negated, clamped at 0 (or not, or
+another way: abs() or min() for max(), a wrong upper bound), at (c + 1)/2 (a texel's expansion forgotten), scaled
+by a constant, two rows, columns or components exchanged (T and B swapped in M_wt), the paper's operation with one
+operand changed (``slips``: an operand negated, left out, another in its place, an extra factor), or another paper
+step altogether (two vectors swapped; Phong's R·V for Blinn-Phong's N·H, through the sibling paper); or right in
+some probe scenes only (a constant where the paper reads a uniform that a probe changes). The first transform under
+which a student variable agrees with the paper, loosely (1e-3 relative), names the mistake.
+
+A step with the student's own variable at a line is said of that variable, at that line: without a transform,
+NaN where the paper is finite, 0 everywhere, or plainly wrong there (its values beside the paper's) — another
+variable is named only where it holds exactly this step's value. A step without one (inside an expression) is
+set beside the variables in turn; without a transform, the nearest variable and its values beside the paper's.
 """
 
 from __future__ import annotations
@@ -23,6 +28,7 @@ from .correspond import Frames, candidates
 from .inline import expressions_of, tier
 from .legacy_pairs import variable_of
 from .names import NAME_MATCH, similarity
+from .slips import changed_operand, given_operands
 
 #: bundled papers that compute the same scene another way: a student's step may follow the other
 SIBLINGS = {"blinn_phong": "phong", "phong": "blinn_phong"}
@@ -36,9 +42,11 @@ class Diagnosis:
 
     Attributes:
         step: the paper step; student, line: the student's variable it was set beside, and its line.
-        kind: "alpha" (right in rgb only), "normalize", "negated", "unclamped", "clamped", "half_range", "factor",
-            "other_step",
-            "sibling", "probes" (right in some probe scenes only) or "nearest".
+        kind: "alpha" (right in rgb only), "normalize", "normalized", "negated", "unclamped", "clamped",
+            "clamp_differs", "wrong_side", "capped", "half_range", "factor", "swapped", "weights", "exponent",
+            a changed operand (``slips.KINDS``: "negated_operand", "left_out", "wrong_operand", …), "complement",
+            "other_step", "sibling", "probes" (right in some probe scenes only); of the step's own variable
+            "zero", "nonfinite", "elsewhere" (another variable holds the step's value) or "wrong"; else "nearest".
         text: one sentence.
         probe, pixel: where it shows best.
     """
@@ -136,6 +144,49 @@ def _explain(s: _Sample, name: str, step: str) -> tuple[str, str, int | None] | 
     return None
 
 
+def _unlike(s: _Sample, name: str, step: str):
+    """A step's own variable beside transforms no other variable is tried with (each would fit too many of them):
+    normalized where the paper is not, 1 − the paper's value (a condition inverted)."""
+    a, p = s.a, s.p
+    plen = np.linalg.norm(p, axis=-1)
+    if a.shape[-1] > 1 and np.any(np.abs(plen - 1) > 1e-3) and np.all(plen > 0) and s.close(a, p / plen[:, None]):
+        i = int(np.argmax(np.abs(plen - 1)))
+        return ("normalized", f"`{name}` is unit length where the paper's `{step}` is not: length {plen[i]:.3g} on "
+                f"paper at ({s.at(i)[1]}, {s.at(i)[2]}) in probe '{s.at(i)[0]}' — a normalize() too many", i)
+    if np.all((p >= 0) & (p <= 1)) and len(np.unique(np.round(p, 6))) > 1 and s.close(a, 1 - p):
+        return ("complement", f"`{name}` is 1 − the paper's `{step}`: a condition or a factor inverted (`<` for `>`, "
+                f"or 1 − x for x?)", int(np.argmax(np.abs(a - p).max(-1))))
+    return None
+
+
+def _clamps(s: _Sample, name: str, step: str):
+    """A step's own variable clamped another way than the paper's: abs() or min() for max(…, 0.0), capped at a wrong
+    upper bound."""
+    a, p = s.a, s.p
+    flat_a, flat_p = a.ravel(), p.ravel()
+    at0, above = np.abs(flat_p) <= LOOSE[0], flat_p > LOOSE[0]
+    if at0.any() and np.all(flat_a > -LOOSE[0]) and s.close(flat_a[above], flat_p[above]) \
+            and np.any(flat_a[at0] > LOOSE[0]):
+        i = int(np.argmax(np.where(at0.reshape(p.shape), a, 0).max(-1)))
+        return ("clamp_differs", f"`{name}` agrees with the paper's `{step}` where that is above 0, but is "
+                f"{_fmt(a[i])} at ({s.at(i)[1]}, {s.at(i)[2]}) in probe '{s.at(i)[0]}' where the paper clamps it to "
+                f"0 — another clamp (abs() for max(…, 0.0)?)", i)
+    if at0.any() and above.any() and np.all(flat_a < LOOSE[0]) and s.close(flat_a[above], 0 * flat_p[above]) \
+            and np.any(flat_a[at0] < -LOOSE[0]):
+        i = int(np.argmin(a.min(-1)))
+        return ("wrong_side", f"`{name}` is clamped on the wrong side: 0 where the paper's `{step}` is above 0, and "
+                f"{_fmt(a[i])} at ({s.at(i)[1]}, {s.at(i)[2]}) in probe '{s.at(i)[0]}' where the paper clamps it to "
+                f"0 — min(…, 0.0) for max(…, 0.0)?", i)
+    top = float(a.max())
+    if np.any(p > top + LOOSE[0] + LOOSE[1] * abs(top)) and np.any(a < top - LOOSE[0] - LOOSE[1] * abs(top)) \
+            and s.close(a, np.minimum(p, top)):
+        i = int(np.argmax(p.max(-1)))
+        return ("capped", f"`{name}` is capped at {top:.4g} where the paper's `{step}` is not: {_fmt(a[i])} at "
+                f"({s.at(i)[1]}, {s.at(i)[2]}) in probe '{s.at(i)[0]}' where the paper has {_fmt(p[i])} — a clamp's "
+                f"upper bound?", i)
+    return None
+
+
 def diagnose(check, corr) -> Diagnosis | None:
     """The first failing step of a ``ShaderCheck`` explained, from the correspondence's traces.
 
@@ -160,6 +211,10 @@ def diagnose(check, corr) -> Diagnosis | None:
                                              key=lambda n: (tier(n, inside), -similarity(failed.variable, n),
                                                             order[n]))
     step = failed.variable
+    if own is not None and failed.line is not None:
+        found = _own(frames, own, step, corr, check.probes, lines, placed, inside)
+        if found is not None:
+            return found
     for name in ranked:
         s = _Sample(frames, name, step, corr.worked)
         if not s:
@@ -178,6 +233,78 @@ def diagnose(check, corr) -> Diagnosis | None:
             probe, x, y = s.at(i) if i is not None and i < len(s.where) else (None, None, None)
             return Diagnosis(step, name, lines[name], kind, text, probe, None if x is None else (x, y))
     return _nearest(frames, ranked, lines, step, corr)
+
+
+def _own(frames: Frames, name: str, step: str, corr, probes, lines: dict, placed: set, inside) -> Diagnosis | None:
+    """A step's own variable explained at its line: NaN where the paper is finite, a transform of the paper's value,
+    the paper's operation with one operand changed, another paper step, a wrong constant, right in some probes only;
+    else another variable holding exactly this step's value (two values swapped?); else plainly wrong there, beside
+    the paper. None: the variable has no values to set beside the paper's."""
+    s = _Sample(frames, name, step, corr.worked)
+    bad = _nonfinite(frames, name, step, corr.worked)
+    if not s and bad is None:
+        return None
+    tries = (lambda: _zero(s, name, step), lambda: _explain(s, name, step), lambda: _unlike(s, name, step),
+             lambda: _swapped(frames, name, step, corr, s), lambda: changed_operand(name, step, corr, s),
+             lambda: _clamps(s, name, step), lambda: _other_step(frames, name, step, corr),
+             lambda: _fitted(frames, name, step, corr, s),
+             lambda: _some_probes(frames, name, step, corr, probes, vouching=True))
+    for attempt in tries if s else ():
+        found = attempt()
+        if found is not None:
+            kind, text, i = found
+            probe, x, y = s.at(i) if i is not None and i < len(s.where) else (None, None, None)
+            return Diagnosis(step, name, lines[name], kind, text, probe, None if x is None else (x, y))
+    if bad is not None:
+        return Diagnosis(step, name, lines[name], "nonfinite", *bad)
+    order = {n: i for i, n in enumerate(lines)}
+    others = sorted((n for n in lines if n != name and n not in placed),
+                    key=lambda n: (tier(n, inside), -similarity(step, n), order[n]))
+    holder = next((n for n in others if (o := _Sample(frames, n, step, corr.worked)) and o.close(o.a)), None)
+    if holder is not None:
+        return Diagnosis(step, name, lines[name], "elsewhere", f"`{name}` is not the paper's `{step}`, but "
+                         f"`{holder}` (line {lines[holder]}) is: two values swapped?")
+    rel = np.abs(s.a - s.p).max(-1) / (1e-6 + np.abs(s.p).max(-1))
+    i = int(np.argmax(rel))
+    probe, x, y = s.at(i)
+    given = given_operands(step, corr)
+    said = f" worked from your {_and(given)}" if given else ""
+    return Diagnosis(step, name, lines[name], "wrong", f"`{name}` is not the paper's `{step}`{said}: "
+                     f"{_fmt(s.a[i])} on the GPU beside {_fmt(s.p[i])} on paper at ({x}, {y}) in probe '{probe}'",
+                     probe, (x, y))
+
+
+def _zero(s: _Sample, name: str, step: str):
+    """A variable 0 wherever it is compared, where the paper's value is not: said plainly (a 0 would follow any
+    product or guard with a 0 in it, so no transform is read into it)."""
+    if np.any(np.abs(s.a) > LOOSE[0]) or not np.any(np.abs(s.p) > LOOSE[0]):
+        return None
+    i = int(np.argmax(np.abs(s.p).max(-1)))
+    return ("zero", f"`{name}` is 0 at every pixel of every probe scene, where the paper's `{step}` is not: "
+            f"{_fmt(s.p[i])} on paper at ({s.at(i)[1]}, {s.at(i)[2]}) in probe '{s.at(i)[0]}'", i)
+
+
+def _and(names: list[str]) -> str:
+    return ", ".join(names[:-1]) + " and " + names[-1] if len(names) > 1 else names[0]
+
+
+def _nonfinite(frames: Frames, name: str, step: str, worked: dict) -> tuple[str, str, tuple[int, int]] | None:
+    """(text, probe, pixel) where the student's value is NaN or infinite and the paper's is finite."""
+    for probe, steps in worked.items():
+        values, assigned, gtype = frames.get(name, probe, None)
+        want = steps.runs(step)[-1]
+        if gtype is None or values.shape[-1] != want.value.components:
+            continue
+        expected = want.value.expected(values.shape)
+        ran = want.reached == 1 if want.reached is not None else True
+        ys, xs = np.nonzero(assigned & ran & np.isfinite(expected).all(-1) & ~np.isfinite(values).all(-1))
+        if len(xs):
+            x, y = int(xs[0]), int(ys[0])
+            what = "NaN" if np.isnan(values[y, x]).any() else "infinite"
+            return (f"`{name}` is {what} at ({x}, {y}) in probe '{probe}' where the paper's `{step}` is "
+                    f"{_fmt(expected[y, x])}: a normalize of a zero vector, a division by zero, or a pow, sqrt or "
+                    f"log of a negative number?", probe, (x, y))
+    return None
 
 
 def _other_step(frames: Frames, name: str, step: str, corr):
@@ -272,11 +399,12 @@ def _fitted(frames: Frames, name: str, step: str, corr, s: _Sample):
     return None
 
 
-def _some_probes(frames: Frames, name: str, step: str, corr, probes):
+def _some_probes(frames: Frames, name: str, step: str, corr, probes, vouching: bool = False):
     """A variable right in some probe scenes and wrong in others: the probes' notes say what differs
-    there (a constant where the paper reads a uniform the probe changes, a case left out)."""
+    there (a constant where the paper reads a uniform the probe changes, a case left out). `vouching`: a probe
+    where the paper's value is 0 wherever the variable is compared is no probe where it is right (0 = 0·anything)."""
     right = {p: _Sample(frames, name, step, {p: w}) for p, w in corr.worked.items()}
-    good = [p for p, s in right.items() if s and s.close(s.a)]
+    good = [p for p, s in right.items() if s and s.close(s.a) and (not vouching or np.any(np.abs(s.p) > LOOSE[0]))]
     bad = [p for p, s in right.items() if s and not s.close(s.a)]
     if not good or not bad:
         return None
