@@ -39,7 +39,8 @@ KINDS = {
     "ambient_left_out": _LEFT, "ambient_no_material": _LEFT, "light_colour_missing": _LEFT,
     "specular_no_light": _LEFT, "diffuse_colour_missing": _LEFT, "spot_not_applied": _LEFT,
     "half_from_light": _LEFT, "light_pos_as_dir": _LEFT + r"|position", "eye_as_view": _LEFT + r"|position",
-    "diffuse_in_specular": _USED, "n_dot_v_diffuse": _USED, "r_dot_l": _USED, "specular_raw_normal": _USED + "|normaliz",
+    "diffuse_in_specular": _USED, "n_dot_v_diffuse": _USED, "r_dot_l": _USED,
+    "specular_raw_normal": _USED + "|normaliz",
     "exponent_on_n_dot_l": _USED + r"|exponent|power", "smooth_swapped": _USED + r"|swap",
     "ambient_light_colour": r"extra|times|multiplied|too", "specular_diffuse_too": r"extra|times|multiplied|too",
     "alpha_zero": r"alpha", "alpha_one": r"alpha", "alpha_from_length": r"alpha",
@@ -88,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
         counts["no words"] += c["kind"] is None
         counts["misleading"] += c["misleading"]
         if args.details and not (c["own"] and c["kind"] and not c["misleading"]):
-            flags = "".join(f if c[k] else "-" for f, k in (("V", "own"), ("K", "kind"))) + ("M" if c["misleading"] else "")
+            flags = ("V" if c["own"] else "-") + ("K" if c["kind"] else "-") + ("M" if c["misleading"] else "")
             print(f"{flags:4} {r['id']:48} {r['first_step']} ({r.get('first_student')}, line {r['first_line']}): "
                   f"{r.get('diagnosis')}")
     print(f"{args.folder}: {len(read)} one-bug submissions first failing at the bug's line; diagnosis names its "

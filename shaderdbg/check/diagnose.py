@@ -44,7 +44,8 @@ class Diagnosis:
         step: the paper step; student, line: the student's variable it was set beside, and its line.
         kind: "alpha" (right in rgb only), "normalize", "normalized", "negated", "unclamped", "clamped",
             "clamp_differs", "wrong_side", "capped", "half_range", "factor", "swapped", "weights", "exponent",
-            a changed operand (``slips.KINDS``: "negated_operand", "left_out", "wrong_operand", …), "complement",
+            a changed operand (``slips.KINDS``: "negated_operand", "left_out", "wrong_operand", …, and
+            "guard_left_out"), "offset", "complement",
             "other_step", "sibling", "probes" (right in some probe scenes only); of the step's own variable
             "zero", "nonfinite", "elsewhere" (another variable holds the step's value) or "wrong"; else "nearest".
         text: one sentence.
@@ -146,13 +147,17 @@ def _explain(s: _Sample, name: str, step: str) -> tuple[str, str, int | None] | 
 
 def _unlike(s: _Sample, name: str, step: str):
     """A step's own variable beside transforms no other variable is tried with (each would fit too many of them):
-    normalized where the paper is not, 1 − the paper's value (a condition inverted)."""
+    normalized where the paper is not, the paper's value plus a constant, 1 − the paper's value (a condition
+    inverted)."""
     a, p = s.a, s.p
     plen = np.linalg.norm(p, axis=-1)
     if a.shape[-1] > 1 and np.any(np.abs(plen - 1) > 1e-3) and np.all(plen > 0) and s.close(a, p / plen[:, None]):
         i = int(np.argmax(np.abs(plen - 1)))
         return ("normalized", f"`{name}` is unit length where the paper's `{step}` is not: length {plen[i]:.3g} on "
                 f"paper at ({s.at(i)[1]}, {s.at(i)[2]}) in probe '{s.at(i)[0]}' — a normalize() too many", i)
+    offset = np.median(a - p, axis=0)
+    if np.any(np.abs(offset) > LOOSE[0]) and len(np.unique(np.round(p, 6), axis=0)) > 1 and s.close(a, p + offset):
+        return ("offset", f"`{name}` is the paper's `{step}` plus {_fmt(offset)}: a wrong constant (an offset)", 0)
     if np.all((p >= 0) & (p <= 1)) and len(np.unique(np.round(p, 6))) > 1 and s.close(a, 1 - p):
         return ("complement", f"`{name}` is 1 − the paper's `{step}`: a condition or a factor inverted (`<` for `>`, "
                 f"or 1 − x for x?)", int(np.argmax(np.abs(a - p).max(-1))))

@@ -1,10 +1,10 @@
-"""A failing step as the paper's operation on the student's operands with one operand changed the ways a slip changes it.
+"""A failing step as the paper's operation on the student's operands, one of them changed the ways a slip changes it.
 
 The paper is worked again in every probe scene from the values handed to the steps before (the student's, where
 marks are carried forward), with one operand of the step changed: negated (a `-` for a `+`), left out (0: a term;
-1: a factor, or the condition of a guard), another paper step or input in its place (N·V for N·L, the diffuse
-colour in the specular), two of them exchanged, or multiplied by an input (an extra factor). A student's value that follows one of them,
-and not the paper's, names the slip and the operand:
+1: a factor; 1 and 2 alike: read only by a guard's condition), another paper step or input in its place (N·V for
+N·L, the diffuse colour in the specular), two of them exchanged, or multiplied by an input (an extra factor). A
+student's value that follows one of them, and not the paper's, names the slip and the operand:
 
     changed_operand("H", "half_vector", corr, sample)
     # ("negated_operand", "`H` is the paper's `half_vector` with `view_dir` (your `V`) negated: a flipped sign …")
@@ -59,7 +59,7 @@ def changed_operand(name: str, step: str, corr, s):
     ``diagnose._Sample`` of `name` beside `step`) follow, else None.
 
     The paper's operation on the student's operands with one of them changed the ways a slip changes it:
-    negated (a flipped sign), left out (0: a term; 1: a factor, or the condition of a guard), another paper step or
+    negated (a flipped sign), left out (0: a term; 1: a factor; 1 or 2 alike: a guard's condition), another step or
     input in its place (a wrong input), two of them exchanged, multiplied by an input (an extra factor). The paper
     is worked again from the values handed to the steps before, up to this step only; a fragment shader's paper, a
     step that runs once."""
@@ -78,8 +78,12 @@ def changed_operand(name: str, step: str, corr, s):
     for kind in KINDS:
         for o in read:
             for other, changes in _changes(kind, o, read, before + inputs, inputs, width):
-                if _follows(paper, worked, rows, step, changes, s):
-                    return kind, _changed_text(kind, name, step, o, other, corr), None
+                if not _follows(paper, worked, rows, step, changes, s):
+                    continue
+                if kind == "factor_left_out" and _follows(paper, worked, rows, step, {o: lambda _, v: _filled(v, 2.0)},
+                                                          s):
+                    kind = "guard_left_out"     # 2 for 1 changes nothing: the step reads it only in a condition
+                return kind, _changed_text(kind, name, step, o, other, corr), None
     return None
 
 
@@ -149,7 +153,9 @@ def _changed_text(kind: str, name: str, step: str, o: str, other: str | None, co
     return {"negated_operand": f"{head} negated: a flipped sign (a `-` for a `+`, or a subtraction's operands "
                                f"swapped)",
             "left_out": f"{without}, as if it were 0: a term left out",
-            "factor_left_out": f"{without}, as if it were 1: a factor (or a condition on it) left out",
+            "factor_left_out": f"{without}, as if it were 1: a factor left out",
+            "guard_left_out": f"`{name}` is the paper's `{step}` as if its condition on {yours(o)} always held: a "
+                              f"guard left out (`… > 0.0 ? … : 0.0`)",
             "wrong_operand": f"`{name}` is the paper's `{step}` with {yours(other or '')} in place of {yours(o)}: a "
                              f"wrong input used",
             "exchanged": f"`{name}` is the paper's `{step}` with {yours(o)} and {yours(other or '')} exchanged: two "
