@@ -72,4 +72,5 @@ nav:
       - marking.md
       - grading-a-class.md
       - correspondence.md
+      - diagnosis.md
       - development.md

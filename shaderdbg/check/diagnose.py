@@ -147,17 +147,13 @@ def _explain(s: _Sample, name: str, step: str) -> tuple[str, str, int | None] | 
 
 def _unlike(s: _Sample, name: str, step: str):
     """A step's own variable beside transforms no other variable is tried with (each would fit too many of them):
-    normalized where the paper is not, the paper's value plus a constant, 1 − the paper's value (a condition
-    inverted)."""
+    normalized where the paper is not, 1 − the paper's value (a condition inverted)."""
     a, p = s.a, s.p
     plen = np.linalg.norm(p, axis=-1)
     if a.shape[-1] > 1 and np.any(np.abs(plen - 1) > 1e-3) and np.all(plen > 0) and s.close(a, p / plen[:, None]):
         i = int(np.argmax(np.abs(plen - 1)))
         return ("normalized", f"`{name}` is unit length where the paper's `{step}` is not: length {plen[i]:.3g} on "
                 f"paper at ({s.at(i)[1]}, {s.at(i)[2]}) in probe '{s.at(i)[0]}' — a normalize() too many", i)
-    offset = np.median(a - p, axis=0)
-    if np.any(np.abs(offset) > LOOSE[0]) and len(np.unique(np.round(p, 6), axis=0)) > 1 and s.close(a, p + offset):
-        return ("offset", f"`{name}` is the paper's `{step}` plus {_fmt(offset)}: a wrong constant (an offset)", 0)
     if np.all((p >= 0) & (p <= 1)) and len(np.unique(np.round(p, 6))) > 1 and s.close(a, 1 - p):
         return ("complement", f"`{name}` is 1 − the paper's `{step}`: a condition or a factor inverted (`<` for `>`, "
                 f"or 1 − x for x?)", int(np.argmax(np.abs(a - p).max(-1))))
@@ -165,9 +161,12 @@ def _unlike(s: _Sample, name: str, step: str):
 
 
 def _clamps(s: _Sample, name: str, step: str):
-    """A step's own variable clamped another way than the paper's: abs() or min() for max(…, 0.0), capped at a wrong
-    upper bound."""
+    """A step's own variable clamped another way than the paper's (abs() or min() for max(…, 0.0), capped at a wrong
+    upper bound), or the paper's value plus a constant (after the operands changed: a term left out may be one)."""
     a, p = s.a, s.p
+    offset = np.median(a - p, axis=0)
+    if np.any(np.abs(offset) > LOOSE[0]) and len(np.unique(np.round(p, 6), axis=0)) > 1 and s.close(a, p + offset):
+        return ("offset", f"`{name}` is the paper's `{step}` plus {_fmt(offset)}: a wrong constant (an offset)", 0)
     flat_a, flat_p = a.ravel(), p.ravel()
     at0, above = np.abs(flat_p) <= LOOSE[0], flat_p > LOOSE[0]
     if at0.any() and np.all(flat_a > -LOOSE[0]) and s.close(flat_a[above], flat_p[above]) \

@@ -27,6 +27,12 @@ SLIPS = {
     "no_ambient": ("amb + diff + spec", "diff + spec", "color", "total", "left_out",
                    r"^`total` is the paper's `color` without `ambient` \(your `amb`\), as if it were 0: a term left "
                    r"out"),
+    "no_light_colour": ("NdotL * lightColor * Kd", "NdotL * Kd", "diffuse", "diff", "factor_left_out",
+                        r"^`diff` is the paper's `diffuse` without `u_light_color` \(your `lightColor`\), as if it were "
+                        r"1: a factor left out"),
+    "ambient_lit": ("ambient * Kd", "ambient * lightColor * Kd", "ambient", "amb", "extra_factor",
+                    r"^`amb` is the paper's `ambient` with `u_ambient` \(your `ambient`\) multiplied by "
+                    r"`u_light_color` \(your `lightColor`\) too: an extra factor"),
     "min_for_max": ("max(dot(N, L), 0.0)", "min(dot(N, L), 0.0)", "n_dot_l", "NdotL", "wrong_side",
                     r"^`NdotL` is clamped on the wrong side: 0 where the paper's `n_dot_l` is above 0, and -0\.\d+ at "
                     r"\(\d+, \d+\) in probe '\w+' where the paper clamps it to 0"),
