@@ -240,10 +240,11 @@ def diagnose(check, corr) -> Diagnosis | None:
 
 
 def _own(frames: Frames, name: str, step: str, corr, probes, lines: dict, placed: set, inside) -> Diagnosis | None:
-    """A step's own variable explained at its line: NaN where the paper is finite, a transform of the paper's value,
-    the paper's operation with one operand changed, another paper step, a wrong constant, right in some probes only;
-    else another variable holding exactly this step's value (two values swapped?); else plainly wrong there, beside
-    the paper. None: the variable has no values to set beside the paper's."""
+    """A step's own variable explained at its line: 0 everywhere, a transform of the paper's value, the paper's
+    operation with one operand changed, another clamp, another paper step, a wrong constant, right in some probes
+    only; else NaN where the paper is finite; else another variable holding exactly this step's value (two values
+    swapped?); else plainly wrong there, beside the paper. None: the variable has no values to set beside the
+    paper's (nowhere assigned, or of another width)."""
     s = _Sample(frames, name, step, corr.worked)
     bad = _nonfinite(frames, name, step, corr.worked)
     if not s and bad is None:
