@@ -36,7 +36,7 @@ from .inline import expressions_of
 from .interpolation import shading_rate
 from .order import student_order
 from .pairs import correspond_pair, student_pair
-from .steps import bundled_with_papers, line_of, named_steps, stage_shader
+from .steps import bundled_with_papers, helper_at, line_of, named_steps, stage_shader
 from .targets import (ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, paper_outputs,
                       probe_scenes, stages_of)
 from .values import VARIABLE, recorded
@@ -153,6 +153,8 @@ class Checker:
             out.diagnosis = shading_rate(out, self._corr) or diagnose(out, judged)
             if self._carried is None:
                 self._attribute(out, stages, name, paper, probes, evaluated, label)
+        for s in out.steps:
+            s.within = helper_at(stage_shader(stages, s.stage), s.line)
         if self._corr is not None:
             self._corr.forget()     # checked: a report (or a worker's reply) is light
         given = None if self._carried is None else self._carried.worked

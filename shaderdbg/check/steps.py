@@ -72,3 +72,15 @@ def _default_paper(name: str) -> papers.Steps:
 def bundled_with_papers() -> list[str]:
     """The bundled shaders that have a paper, by name."""
     return sorted(n for n in resources.bundled_shaders() if n in papers.PAPERS)
+
+
+def helper_at(sh: Shader, line: int | None) -> str | None:
+    """The function other than main whose body holds `line` of `sh` (a step whose value a helper writes)."""
+    if line is None:
+        return None
+    data = sh.info.source.encode()
+    for f in sh.info.functions:
+        last = data[:f.body[1]].count(b"\n") + 1
+        if f.name != "main" and f.line <= line <= last:
+            return f.name
+    return None

@@ -61,6 +61,7 @@ class StepCheck:
     student: str | None = None  # the checked shader's name for it, where that is another (``correspond``)
     inside: bool = False
     given: tuple[str, ...] = ()
+    within: str | None = None   # the helper its line is in (a value a helper computes), not main
 
     @property
     def name(self) -> str:

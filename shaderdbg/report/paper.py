@@ -35,7 +35,7 @@ def _verdict_json(v: Verdict) -> dict:
 def _step_json(s: StepCheck) -> dict:
     worst = s.worst
     out = {"variable": s.variable, "step": s.variable, "student": s.name if s.line else None, "stage": s.stage,
-           "line": s.line, "type": s.type, "ops": list(s.ops),
+           "line": s.line, "function": s.within, "type": s.type, "ops": list(s.ops),
            "runs": s.runs, "passed": s.passed, "problem": s.problem}
     summary = _verdict_json(worst.verdict) if worst else {}
     for key in ("error_ulp", "error_abs", "tolerance_ulp", "tolerance_abs", "used"):
@@ -62,7 +62,7 @@ def _failure_json(c: ShaderCheck) -> dict | None:
     return {"variable": step.variable, "step": step.variable, "student": step.name if step.line else None,
             "diagnosis": c.diagnosis.text if c.diagnosis else None,
             "stage": step.stage, "source": c.sources.get(step.stage),
-            "line": step.line, "problem": step.problem,
+            "line": step.line, "function": step.within, "problem": step.problem,
             "probe": r.probe if r else None, "hit": r.hit if r else None,
             "pixels": [list(p) for p in r.verdict.failing[:64]] if r else [],
             "pixel_count": len(r.verdict.failing) if r else 0}
@@ -130,7 +130,7 @@ def failure_text(c: ShaderCheck) -> str:
     step = c.first_failure
     if step is None:
         return f"PASS: {c.shader}: every step within its budget in {len(c.probes)} probe scenes."
-    where = f"line {step.line}" if step.line else "no line"
+    where = (f"line {step.line}" + (f", in `{step.within}`" if step.within else "")) if step.line else "no line"
     if step.stage == "vertex":
         where = f"vertex stage, {where} of {c.sources.get('vertex')}"
     named = f"`{step.variable}`" + (f" (`{step.student}`)" if step.student else "")
