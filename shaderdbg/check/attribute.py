@@ -22,7 +22,7 @@ from __future__ import annotations
 import re
 
 from ..pipeline.shader import Shader
-from .correspond import Correspondence, Match, _width, candidates
+from .correspond import Correspondence, Match, _width, agrees, candidates
 from .values import VARIABLE as _PATH
 from .values import writes
 from .names import similarity
@@ -111,7 +111,8 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     if full:
         # the one that reads no other variable of the student's first, then a variable before a sub-expression,
         # the most alike name, the first
-        return min(full, key=lambda n: (len(_identifiers(texts[n]) & names - want - {n}), not _PATH.fullmatch(n),
+        own = {n: _identifiers(_texts(student, n, calls=False)) for n in full}     # a helper's own names aside
+        return min(full, key=lambda n: (len(own[n] & names - want - {n}), not _PATH.fullmatch(n),
                                         -similarity(step, n), full.index(n)))
     others = {m.student for m in corr.steps if m.student and m.stage == stage and m.paper not in need}
     rest = {n: _without(texts[n], want) for n in free}
@@ -147,11 +148,12 @@ def _without(texts: list[str], operands: set[str]) -> list[str]:
     return [pattern.sub(" ", t) for t in texts]
 
 
-def _texts(sh: Shader, name: str) -> list[str]:
+def _texts(sh: Shader, name: str, calls: bool = True) -> list[str]:
     """What computes `name`: the statements that write a variable or member (``geo.l``; ``result@16``: only that
     line's; a member of a struct a helper returns, ``q.r`` of ``Vectors q = vec9();``, the helper's statements
     that write it, in the caller's names: ``q.r = reflect(q.n, -q.l);``), or its own text (a sub-expression), and
-    the bodies of the shader's functions they call (a call reads what its function reads)."""
+    the bodies of the shader's functions they call (a call reads what its function reads; not with `calls`
+    False)."""
     data = sh.info.source.encode()
     m = _PATH.fullmatch(name)
     if m is None:
@@ -162,6 +164,8 @@ def _texts(sh: Shader, name: str) -> list[str]:
                  for site in var.assignments if site.kind != "entry" and (line is None or site.line == int(line))
                  for text in [data[site.start:site.end].decode(errors="replace")] if writes(text, path)]
         texts = [t for text in texts for t in _returned(sh, text, root, path) or [text]]
+    if not calls:
+        return texts
     bodies = {f.name: f.body for f in sh.info.functions if f.name != "main"}
     called: set[str] = set()
     todo = list(texts)
@@ -215,3 +219,35 @@ def _by_position(steps: list[Match], i: int, free: list[str], rank: dict) -> str
     lo, hi = (max(before) if before else -1), (min(after) if after else 1 << 30)
     between = [n for n in free if n in rank and lo < rank[n] < hi]
     return between[0] if len(between) == 1 else None
+
+
+def untangle(corr: Correspondence, student: Shader, own: Shader, stage: str = "fragment") -> list[tuple[str, str]]:
+    """Swap two steps' variables where the other one also holds the first step's value and the swap makes more of
+    the student's statements read the student's values of their steps' operands: a flipped `dir_to_surface` is
+    the paper's `light_dir` to the bit, but the student's N·L reads `L`, and the spot's dot product the flipped
+    one, so `L` is the light direction and the flipped direction the slip. Returns the swaps (paper step pairs).
+    """
+    view = corr.of_stage(stage)
+    if not view.traces:
+        return []
+    steps = [m for m in corr.steps if m.stage == stage and m.student is not None]
+    known = {m.paper for m in corr.rows}
+    needs = {m.paper: operands(own, m.paper, known) for m in steps}
+    swaps = []
+
+    def consistent() -> int:
+        mine = _mine(corr, student)
+        return sum(_reads(_texts(student, m.student), mine[o]) for m in steps for o in needs[m.paper] if o in mine)
+
+    for a in steps:
+        for b in steps:
+            if a is b or a.how not in ("value", "name") or not agrees(view.frames, b.student, a.paper, view.worked):
+                continue
+            before = consistent()
+            a.student, b.student, a.line, b.line = b.student, a.student, b.line, a.line
+            if consistent() > before:
+                swaps.append((a.paper, b.paper))
+                a.how, b.how = "value", "operands"
+            else:
+                a.student, b.student, a.line, b.line = b.student, a.student, b.line, a.line
+    return swaps

@@ -79,6 +79,8 @@ def _written(trace, name: str, line: int, helper: dict, returns: dict) -> int:
     the returned member's last assignment (``return s;`` for ``q.l``: ``s.l = …``), else the return's line."""
     site = next((s for s in trace.plan.sites if s.kind == "assign" and s.name == name and s.line == line), None)
     m = _CALL.match(site.text) if site is not None else None
+    if m is None and site is not None:
+        return _written_out(getattr(trace, "trace", trace).source, site.text, name, line, helper)
     if m is None or len(returns.get(m.group("helper"), ())) != 1 or not writes(site.text, name):
         return line
     f, (at, value) = m.group("helper"), returns[m.group("helper")][0]
@@ -86,6 +88,21 @@ def _written(trace, name: str, line: int, helper: dict, returns: dict) -> int:
     if rest is not None and VARIABLE.fullmatch(value):
         return helper.get((f, value + rest), at)
     return at
+
+
+def _written_out(source: str, statement: str, name: str, line: int, helper: dict) -> int:
+    """Where ``helper(a, b, name);`` writes `name` through an ``out`` or ``inout`` parameter: the helper's last
+    assignment of that parameter; else `line`."""
+    call = re.fullmatch(r"\s*(?P<helper>\w+)\s*\((?P<args>.*)\)\s*;?\s*", statement)
+    if call is None:
+        return line
+    head = re.search(rf"\b\w+\s+{call.group('helper')}\s*\((?P<params>[^)]*)\)\s*\{{", source or "")
+    args = [a.strip() for a in call.group("args").split(",")]
+    params = [p.split() for p in head.group("params").split(",")] if head else []
+    for arg, param in zip(args, params):
+        if arg == name and len(param) >= 2 and param[0] in ("out", "inout"):
+            return helper.get((call.group("helper"), param[-1]), line)
+    return line
 
 
 def _right_hand_sides(trace) -> set[str]:
