@@ -222,7 +222,8 @@ def correspond(inspector, student: Shader, against: str, probes: list[ProbeScene
         likeness = sum(similarity(p, getattr(s, "label", s)) for p, s in assignment.items())
         return (sum(m.how in ("value", "given") for m in steps), likeness), (steps, traces, worked)
     chosen, (steps, traces, worked), rivals = best_of(tries, tried)
-    named = names_say(chosen, {p: t[0] for p, t in own.items()}) if not given_inputs else None
+    structs = {s: v.type for s in theirs for v in student.info.named(s.split(".")[0]) if "." in s}
+    named = names_say(chosen, {p: t[0] for p, t in own.items()}, structs) if not given_inputs else None
     if named is not None:       # a swap the names contradict: their mapping, judged
         ambiguities.append(swap_text(chosen, named))
         chosen, (steps, traces, worked) = named, tried(named)[1]

@@ -39,7 +39,7 @@ def words(name: str) -> list[str]:
     return [_SYNONYMS.get(p, p) for p in parts]
 
 
-def names_say(chosen: dict, paper: dict[str, str]) -> dict | None:
+def names_say(chosen: dict, paper: dict[str, str], types: dict[str, str] | None = None) -> dict | None:
     """The assignment of inputs the names settle where behaviour chose a swap: a student's input mapped to one
     paper input whose words hold a word only another paper input has (``eyePositionUniform`` for
     `u_light_position`, `eye` being `u_eye_position`'s alone), and none of its own, is given that one, and the
@@ -50,6 +50,8 @@ def names_say(chosen: dict, paper: dict[str, str]) -> dict | None:
     Args:
         chosen: paper input -> the student's input name (a GLSL 1.x route is left as it is).
         paper: the paper's inputs -> their types (only inputs of one type swap).
+        types: a student's struct member -> its struct's type, whose words count too (``cu.position`` of a
+            ``Camera``).
     """
     count: dict[str, int] = {}
     for p in paper:
@@ -58,14 +60,18 @@ def names_say(chosen: dict, paper: dict[str, str]) -> dict | None:
     own = {p: {w for w in words(p) if count[w] == 1} for p in paper}
     of = {s: p for p, s in chosen.items() if isinstance(s, str)}
     out = dict(chosen)
+
+    def spelled(s: str) -> set[str]:
+        return set(words(s)) | set(words((types or {}).get(s, "")))
+
     for s, p in of.items():
-        said = [q for q in paper if q != p and own[q] & set(words(s))]
-        if len(said) != 1 or own[p] & set(words(s)) or not isinstance(out.get(said[0]), str) \
+        said = [q for q in paper if q != p and own[q] & spelled(s)]
+        if len(said) != 1 or own[p] & spelled(s) or not isinstance(out.get(said[0]), str) \
                 or paper[said[0]] != paper[p]:
             continue
         q = said[0]
         other = out[q]
-        if own[q] & set(words(other)):
+        if own[q] & spelled(other):
             continue
         out[p], out[q] = other, s
     return out if out != chosen else None

@@ -67,11 +67,18 @@ SLIPS = {
     # a slip in the one term a factored sum does not fold in
     "specular_without_light": ("phong_descriptive.frag", "highlight * lightColour * materialSpecular",
                                "highlight * materialSpecular", ["specular"]),
+    # the flipped ray is the light direction to the bit: which statements read which tells them apart
+    "ray_flipped": ("spot_ray_first.frag", "vec3 ray = normalize(P0 - lamp);", "vec3 ray = normalize(lamp - P0);",
+                    ["dir_to_surface"]),
+    # a value written through a helper's out parameter is at the helper's line
+    "flipped_in_an_out_helper": ("spot_out_helper.frag", "direction = normalize(to - from);",
+                                 "direction = normalize(from - to);", ["light_dir"]),
 }
 AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
            "blinn_own_names.frag": "blinn_phong", "phong_struct_locals.frag": "phong", "phong_terse.frag": "phong",
            "blinn_vec4_early.frag": "blinn_phong", "spot_copied.frag": "spot_light", "bump_inline.frag": "bump_map",
-           "phong_descriptive.frag": "phong"}
+           "phong_descriptive.frag": "phong", "spot_out_helper.frag": "spot_light",
+           "spot_ray_first.frag": "spot_light"}
 
 
 @pytest.fixture(scope="module")
