@@ -100,14 +100,13 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     the one that reads every operand's; else, since a slip may drop or swap an operand (``u_ambient`` alone for
     ``u_ambient * u_diffuse_color``), the one that reads most of them and no other step's value besides them — a
     later step reads values that are not this step's operands."""
-    mine = _mine(corr, student)
-    need = operands(own, step, {m.paper for m in corr.rows})
-    if not need & set(mine):
+    need, theirs = _operand_names(step, corr, student, own)
+    if not theirs:
         return None
-    want = {mine[p] for p in need if p in mine}
+    want = set(theirs.values())
     texts = {n: _texts(student, n) for n in free}
     count = {n: sum(_reads(texts[n], w) for w in want) for n in free}
-    full = [n for n in free if count[n] == len(want)] if need <= set(mine) else []
+    full = [n for n in free if count[n] == len(want)] if len(theirs) == len(need) else []
     if full:
         # the one that reads no other variable of the student's first, then a variable before a sub-expression,
         # the most alike name, the first
@@ -130,12 +129,19 @@ def _mine(corr: Correspondence, student: Shader) -> dict[str, str]:
     return {m.paper: core(m.student) for m in corr.rows if m.student}
 
 
+def _operand_names(step: str, corr: Correspondence, student: Shader, own: Shader) -> tuple[set[str], dict[str, str]]:
+    """The paper step's operands (the bundled shader's statement for it reads them), and the student's names for
+    those the correspondence knows (paper -> student)."""
+    mine = _mine(corr, student)
+    need = operands(own, step, {m.paper for m in corr.rows})
+    return need, {p: mine[p] for p in need if p in mine}
+
+
 def _reads_operands(step: str, corr: Correspondence, student: Shader, own: Shader, name: str) -> bool:
     """Whether `name` reads the student's value of one of the step's operands at least, where any is known: a
     diagnosis that names a value computed from none of them (a zero that is "a weighted sum with weights 0")
     names another step's value, not this one's slip."""
-    mine = _mine(corr, student)
-    want = {mine[p] for p in operands(own, step, {m.paper for m in corr.rows}) if p in mine}
+    want = set(_operand_names(step, corr, student, own)[1].values())
     return not want or any(_reads(_texts(student, name), w) for w in want)
 
 

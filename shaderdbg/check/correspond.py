@@ -31,7 +31,7 @@ from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
 from .names import NAME_MATCH, names_say, rename, similarity, swap_text, translate
 from .targets import ProbeScene, bundled_stages, paper_outputs
-from .values import Frames, agreeing, agrees, candidates, copies, declared
+from .values import Frames, agreeing, agrees, candidates, declared
 from .values import width as _width
 
 #: the most assignments of samplers, whole arrays or a GLSL 1.x shader's fixed-function fields tried (beyond
@@ -63,6 +63,10 @@ class Match:
     score: float = 0.0
     stage: str = "fragment"
     note: str | None = None
+
+    def clear(self) -> None:
+        """No variable: the step is looked for again."""
+        self.student, self.line, self.how, self.score = None, None, "none", 0.0
 
 
 @dataclass
@@ -483,7 +487,7 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
             continue
         taken = {m.student for m in out}        # another step's variable is not this one too
         if output:      # the paper's output is the copy's, right or wrong (what it copies, if a plain copy)
-            copied, home = copies(first), written
+            copied, home = frames.copies, written
             while copied.get(home) in lines and _width(frames, copied[home], worked) == width:
                 home = copied[home]
             out.append(Match(step, "step", home, lines[home], "name", similarity(step, home)))

@@ -3,8 +3,9 @@
 A step's variable ranks where its line (the last that assigns it) first runs at the longest run of
 the stage's first probe trace: a helper's lines where it is called, not where they are written; a
 loop's in its first iteration; a variable copied from a helper (its line the helper's, where the
-value is written) where the copy runs; a sub-expression or a helper's value just before its line first runs. A step no variable holds comes right after the paper's step before it;
-a pair's vertex steps come before its fragment steps.
+value is written) where the copy runs; a sub-expression or a helper's value just before its line
+first runs. A step no variable holds comes right after the paper's step before it; a pair's vertex
+steps come before its fragment steps.
 """
 
 from __future__ import annotations
@@ -12,17 +13,21 @@ from __future__ import annotations
 
 def run_order(trace) -> dict[tuple[str, int], int]:
     """Each (variable, line) a trace assigns, at the place in the trace's longest run where it first runs."""
-    out: dict[tuple[str, int], int] = {}
-    for i, step in enumerate(_longest(trace)):
-        if step.kind == "assign" and step.name:
-            out.setdefault((step.name, step.line), i)
-    return out
+    return _first_runs(trace)[0]
 
 
-def _longest(trace) -> list:
+def _first_runs(trace) -> tuple[dict[tuple[str, int], int], dict[int, int]]:
+    """Where each (variable, line) a trace assigns, and each line (any step: an assignment, a return), first
+    runs in the trace's longest run."""
     trace = getattr(trace, "trace", trace)      # a pair's per-vertex view holds its trace
     row = int(trace.log.counts.argmax())
-    return trace.steps(*trace.pixels[row])
+    assigned: dict[tuple[str, int], int] = {}
+    lines: dict[int, int] = {}
+    for i, step in enumerate(trace.steps(*trace.pixels[row])):
+        lines.setdefault(step.line, i)
+        if step.kind == "assign" and step.name:
+            assigned.setdefault((step.name, step.line), i)
+    return assigned, lines
 
 
 def ranks(corr) -> tuple[dict[tuple[str, str, int], int], dict[tuple[str, int], int]]:
@@ -32,9 +37,9 @@ def ranks(corr) -> tuple[dict[tuple[str, str, int], int], dict[tuple[str, int], 
     for stage, traces in (("fragment", corr.traces), ("vertex", getattr(corr, "vertex_traces", {}))):
         first = next(iter(traces.values()), None)
         if first is not None:
-            out.update({(stage, *k): i for k, i in run_order(first).items()})
-            for i, step in enumerate(_longest(first)):
-                lines.setdefault((stage, step.line), i)
+            assigned, first_lines = _first_runs(first)
+            out.update({(stage, *k): i for k, i in assigned.items()})
+            lines.update({(stage, line): i for line, i in first_lines.items()})
     return out, lines
 
 

@@ -206,7 +206,7 @@ class Checker:
             right = self._carried.right()
             if best is None or right > best[0]:
                 best = (right, m, m.student, m.line, m.how, m.score)
-            m.student, m.line, m.how, m.score = None, None, "none", 0.0
+            m.clear()
         if best is not None:
             m = best[1]
             m.student, m.line, m.how, m.score = best[2:]
@@ -228,7 +228,7 @@ class Checker:
         self._attribute_as(match, stages, own, None)
         if match.how == "operands":
             return True
-        match.student, match.line, match.how, match.score = None, None, "none", 0.0
+        match.clear()
         self._attribute_as(match, stages, own, diagnosis)
         return match.student is not None
 
@@ -236,7 +236,7 @@ class Checker:
         for m in attribute(self._corr, stage_shader(stages, match.stage), stage_shader(own, match.stage),
                            diagnosis, match.stage):
             if m is not match:
-                m.student, m.line, m.how, m.score = None, None, "none", 0.0
+                m.clear()
 
     def _attribute(self, out: ShaderCheck, stages: Stages, name: str, paper, probes, evaluated, label: str) -> None:
         """The steps no variable agrees with, given the student's variable that computes them (``attribute``)

@@ -10,6 +10,7 @@ sub-expressions, each sub-expression and a vec4's rgb.
 
 from __future__ import annotations
 
+import functools
 import re
 
 import numpy as np
@@ -44,7 +45,12 @@ def candidates(trace) -> dict[str, int]:
         elif s.kind == "expression":
             inside.setdefault(s.name, s.line)
     returns = _returns(trace)
-    written = {n: _written(trace, n, line, helper, returns) for n, line in main.items()}
+    sites: dict[tuple[str, int], object] = {}
+    for s in trace.plan.sites:
+        if s.kind == "assign":
+            sites.setdefault((s.name, s.line), s)
+    source = getattr(trace, "trace", trace).source
+    written = {n: _written(sites.get((n, line)), n, line, helper, returns, source) for n, line in main.items()}
     ordered = dict(sorted(written.items(), key=lambda kv: kv[1]))
     ordered |= {f"{n}@{line}": line for n, ls in whole.items() for line in sorted(ls) if line != main[n]}
     ordered |= {n: line for (f, n), line in sorted(helper.items(), key=lambda kv: kv[1]) if n not in main}
@@ -70,20 +76,28 @@ def _returns(trace) -> dict[str, list[tuple[int, str]]]:
     return out
 
 
-#: ``[T] target = helper(…)``: a statement whose value is one call's return
-_CALL = re.compile(r"\s*(?:[\w\[\]]+\s+)?(?P<target>[A-Za-z_][\w.\[\]]*)\s*=\s*(?P<helper>\w+)\s*\(.*\)\s*;?\s*$")
+#: an assignment statement: ``[T] target op= value;`` (``q.l = …``, ``vec3 v = …``, ``s.a[1] += …``)
+_ASSIGNMENT = re.compile(r"\s*(?:[\w\[\]]+\s+)?(?P<target>[A-Za-z_][\w.\[\]]*)\s*(?P<op>[-+*/]?)=(?!=)"
+                         r"\s*(?P<value>.*?)\s*;?\s*$")
 
 
-def _written(trace, name: str, line: int, helper: dict, returns: dict) -> int:
-    """The line that writes `name`'s value after `line`: `line`, or where a helper it is copied from writes it —
-    the returned member's last assignment (``return s;`` for ``q.l``: ``s.l = …``), else the return's line."""
-    site = next((s for s in trace.plan.sites if s.kind == "assign" and s.name == name and s.line == line), None)
-    m = _CALL.match(site.text) if site is not None else None
-    if m is None and site is not None:
-        return _written_out(getattr(trace, "trace", trace).source, site.text, name, line, helper)
-    if m is None or len(returns.get(m.group("helper"), ())) != 1 or not writes(site.text, name):
+def _plain(statement: str) -> re.Match | None:
+    """``[T] target = value;`` (not ``+=``…): the statement's parts, or None."""
+    m = _ASSIGNMENT.match(statement)
+    return m if m is not None and not m.group("op") else None
+
+
+def _written(site, name: str, line: int, helper: dict, returns: dict, source: str) -> int:
+    """The line that writes `name`'s value after `line` (its assignment `site` there): `line`, or where a helper
+    it is copied from writes it — the returned member's last assignment (``return s;`` for ``q.l``: ``s.l = …``),
+    else the return's line."""
+    m = _plain(site.text) if site is not None else None
+    call = re.fullmatch(r"(?P<helper>\w+)\s*\(.*\)", m.group("value")) if m is not None else None
+    if call is None and site is not None:
+        return _written_out(source, site.text, name, line, helper)
+    if call is None or len(returns.get(call.group("helper"), ())) != 1 or not writes(site.text, name):
         return line
-    f, (at, value) = m.group("helper"), returns[m.group("helper")][0]
+    f, (at, value) = call.group("helper"), returns[call.group("helper")][0]
     rest = name[len(m.group("target")):] if name.startswith(m.group("target")) else None
     if rest is not None and VARIABLE.fullmatch(value):
         return helper.get((f, value + rest), at)
@@ -107,7 +121,8 @@ def _written_out(source: str, statement: str, name: str, line: int, helper: dict
 
 def _right_hand_sides(trace) -> set[str]:
     """The sub-expressions that are all of an assignment's right-hand side (``texture(n, uv).rgb`` in
-    ``vec3 b = texture(n, uv).rgb;``): the variable is that value, and the candidate."""
+    ``vec3 b = texture(n, uv).rgb;``): the variable is that value, and the candidate. (Any left-hand side,
+    a declaration list's last one too, where ``_ASSIGNMENT`` reads one target.)"""
     out = set()
     for s in trace.plan.sites:
         if s.kind == "assign" and s.name:
@@ -146,18 +161,15 @@ def _read_as_is(trace, inside: dict[str, int]) -> set[str]:
 def _whole(site) -> bool:
     """Whether an assignment gives its variable a whole value (``v = …``, ``v += …``), not one component or
     member of it (``v.x = …``): only then is the value after its line a candidate of its own."""
-    return re.match(rf"\s*(?:[\w\[\]]+\s+)?{re.escape(site.name)}\s*[-+*/]?=(?!=)", site.text) is not None
-
-
-#: an assignment statement's target: ``q.l = …``, ``vec3 v = …``, ``s.a[1] += …``
-_TARGET = re.compile(r"\s*(?:[\w\[\]]+\s+)?(?P<target>[A-Za-z_][\w.\[\]]*)\s*[-+*/]?=(?!=)")
+    m = _ASSIGNMENT.match(site.text)
+    return m is not None and m.group("target") == site.name
 
 
 def writes(statement: str, path: str) -> bool:
     """Whether a statement may change the variable or member `path`: an assignment to it, to a part of it
     (``q.l.x = …``) or to all that holds it (``q = …``), not to a sibling member (``q.r = …`` leaves ``q.l``);
     any other statement (a call with an ``out`` argument, ``i++``) may."""
-    m = _TARGET.match(statement)
+    m = _ASSIGNMENT.match(statement)
     if m is None:
         return True
     target = m.group("target")
@@ -215,6 +227,11 @@ class Frames:
         self.traces = traces
         self._cache: dict = {}
 
+    @functools.cached_property
+    def copies(self) -> dict[str, str]:
+        """The traced shader's plain copies (``copies``), read once."""
+        return copies(next(iter(self.traces.values())))
+
     def get(self, name: str, probe: str, hit: int | None):
         key = (name, probe, hit)
         if key not in self._cache:
@@ -255,7 +272,7 @@ def agreeing(frames: Frames, ranked: list[str], step: str, worked: dict, output:
     for where_computed in ((False,) if output else (False, True)):
         found = next((n for n in ranked if agree(n, where_computed)), None)
         if found is not None:
-            copied = copies(next(iter(frames.traces.values())))
+            copied = frames.copies
             while found in copied and copied[found] in ranked and agree(copied[found], where_computed):
                 found = copied[found]
             return found
@@ -270,8 +287,7 @@ def copies(trace) -> dict[str, str]:
         if s.kind != "assign" or s.function not in (None, "main") or not s.name or _sibling(s):
             continue
         assigned[s.name] = assigned.get(s.name, 0) + 1
-        m = re.fullmatch(r"\s*(?:[\w\[\]]+\s+)?(?P<target>[A-Za-z_][\w.\[\]]*)\s*=\s*(?P<value>[A-Za-z_][\w.\[\]]*)"
-                         r"\s*;?\s*", s.text)
+        m = _plain(s.text)
         if m is not None and m.group("target") == s.name and VARIABLE.fullmatch(m.group("value")):
             out[s.name] = m.group("value")
     return {n: v for n, v in out.items() if assigned[n] == 1}
