@@ -639,7 +639,7 @@ void main() {
     bugs=[
         dict(kind="alpha_from_lambert", old="frag_color = vec4((NdotL * light * albedo).rgb, 1.0);",
              new="frag_color = NdotL * light * albedo;", steps=["frag_color"]),
-        dict(kind="light_pos_as_dir", old="vec3 toLight = normalize(-u_light_direction);",
+        dict(kind="flipped_light", old="vec3 toLight = normalize(-u_light_direction);",
              new="vec3 toLight = normalize(u_light_direction);", steps=["light_dir"], variant=1,
              note="the light's direction used as the direction to the light"),
     ],
@@ -1105,5 +1105,116 @@ void main()
              new="addSpecular(c, n, normalize(wi + wo), 1.0);", steps=["spec_power"], variant=1),
         dict(kind="diffuse_colour_missing", old="vec3 c = nl * v_color.rgb;", new="vec3 c = vec3(nl);",
              steps=["color"]),
+    ],
+))
+
+# ------------------------------------------------------------------------------- more of each: mix, early returns
+
+TEMPLATES.append(dict(
+    family="blinn_phong",
+    styles=["mix_guard", "max_zero_first", "early_return_raw_dot", "names:long", "swizzle_rgb", "const_global"],
+    text="""
+#version 330 core
+""" + BLINN_UNIFORMS + """
+const vec4 OPAQUE = vec4(0.0, 0.0, 0.0, 1.0);
+
+void main()
+{
+    vec3 ambientTerm = u_ambient.rgb * u_diffuse_color.rgb;
+
+    vec3 surfaceNormal = normalize(v_normal);
+    vec3 lightDirection = normalize(u_light_position - v_position);
+    float lambert = dot(surfaceNormal, lightDirection);
+    if (lambert <= 0.0) {
+        // light is behind the surface: only ambient
+        frag_color = vec4(ambientTerm, 0.0) + OPAQUE;
+        return;
+    }
+
+    vec3 viewDirection = normalize(u_eye_position - v_position);
+    vec3 halfwayDirection = normalize(lightDirection + viewDirection);
+    float specularAngle = max(0.0, dot(surfaceNormal, halfwayDirection));
+    float specularStrength = mix(0.0, pow(specularAngle, u_shininess), float(lambert > 0.0));
+
+    vec3 lighting = ambientTerm;
+    lighting = lighting + lambert * u_light_color * u_diffuse_color;
+    lighting = lighting + specularStrength * u_light_color * u_specular_color;
+    frag_color = vec4(lighting, 1.0);
+}
+""",
+    bugs=[
+        dict(kind="view_from_origin", old="normalize(u_eye_position - v_position)", new="normalize(-v_position)",
+             steps=["view_dir"], note="the eye taken at the origin"),
+        dict(kind="specular_diffuse_too", old="specularStrength * u_light_color * u_specular_color",
+             new="specularStrength * u_light_color * u_specular_color * u_diffuse_color", steps=["specular"],
+             variant=1),
+    ],
+))
+
+TEMPLATES.append(dict(
+    family="spot_light",
+    styles=["mix_for_ternary", "names:abbrev", "helper_vec4", "smooth_as_float", "comments"],
+    text="""
+#version 330 core
+""" + SPOT_UNIFORMS + """
+// returns the lit colour, alpha 1
+vec4 spotLit(vec3 n, vec3 l, float k) {
+    float nl = max(dot(n, l), 0.0);
+    vec3 amb = u_ambient * u_diffuse_color;
+    vec3 dif = k * nl * u_light_color * u_diffuse_color;
+    return vec4(amb + dif, 1.0);
+}
+
+void main() {
+    vec3 n = normalize(v_normal);
+    vec3 l = normalize(u_light_position - v_position);
+
+    vec3 sd = normalize(u_spot_target - u_light_position);      // spot direction
+    vec3 ld = normalize(v_position - u_light_position);         // light -> point
+    float cs = dot(sd, ld);
+
+    float hard = cs < u_spot_arc ? 0.0 : 1.0;
+    float soft = clamp((cs - u_spot_arc) / (1.0 - u_spot_arc), 0.0, 1.0);
+    float k = mix(hard, soft, float(u_smooth));
+
+    frag_color = spotLit(n, l, k);
+}
+""",
+    bugs=[
+        dict(kind="mix_weight_flipped", old="mix(hard, soft, float(u_smooth))", new="mix(soft, hard, float(u_smooth))",
+             steps=["spot_factor"]),
+        dict(kind="spot_on_ambient_too", old="return vec4(amb + dif, 1.0);", new="return vec4(k * (amb + dif), 1.0);",
+             steps=["color"], variant=1, note="the cone darkens the ambient light too"),
+    ],
+))
+
+TEMPLATES.append(dict(
+    family="bump_map",
+    styles=["early_return_raw_dot", "names:long", "swizzle_xyz", "expand_minus_vec3", "max_zero_first"],
+    text="""
+#version 330 core
+""" + BUMP_UNIFORMS + """
+void main()
+{
+    vec3 mapNormal = normalize(texture(u_normal_map, v_uv).xyz * 2.0 - vec3(1.0));
+    vec3 lightDirection = normalize(v_light_dir);
+    float lambert = dot(lightDirection, mapNormal);
+
+    if (lambert <= 0.0) {
+        frag_color = vec4(0.0, 0.0, 0.0, v_color.a);    // unlit
+        return;
+    }
+
+    vec3 eyeDirection = normalize(v_eye_dir);
+    vec3 halfway = normalize(lightDirection + eyeDirection);
+    float highlight = pow(max(0.0, dot(mapNormal, halfway)), u_shininess);
+
+    frag_color = vec4(lambert * v_color.xyz + highlight * u_specular_color, v_color.w);
+}
+""",
+    bugs=[
+        dict(kind="flipped_light", old="normalize(v_light_dir)", new="normalize(-v_light_dir)", steps=["light_vec"]),
+        dict(kind="specular_diffuse_too", old="highlight * u_specular_color", new="highlight * u_specular_color * v_color.xyz",
+             steps=["color"], variant=1),
     ],
 ))
