@@ -31,6 +31,7 @@ import json
 import random
 import re
 import sys
+from collections import Counter
 from pathlib import Path
 
 from class_gen import FAMILIES, SHADERS, Renderer, differs, parse, probe_scenes, scenes, ulps
@@ -146,6 +147,16 @@ def generate(out: Path, ulp_limit: int, seed: int, log=print) -> list[dict]:
     return entries
 
 
+def clear(out: Path, force: bool) -> None:
+    """Refuse a folder that holds anything unless `force`; with it, the class's old .frag files are removed."""
+    if out.exists() and any(out.iterdir()):
+        if not force:
+            sys.exit(f"{out} is not empty: --force replaces the class there")
+        for old in out.glob("*/*.frag"):
+            old.unlink()
+    out.mkdir(parents=True, exist_ok=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path("/work/class-hand"))
@@ -153,19 +164,12 @@ def main() -> None:
     ap.add_argument("--ulp", type=int, default=4, help="the most a correct submission may differ (default 4 ULP)")
     ap.add_argument("--force", action="store_true", help="replace the .frag files and manifest already there")
     args = ap.parse_args()
-    if args.out.exists() and any(args.out.iterdir()) and not args.force:
-        sys.exit(f"{args.out} is not empty: --force replaces the class there")
-    args.out.mkdir(parents=True, exist_ok=True)
-    if args.force:
-        for old in args.out.glob("*/*.frag"):
-            old.unlink()
+    clear(args.out, args.force)
     entries = generate(args.out, args.ulp, args.seed)
     (args.out / "manifest.json").write_text(json.dumps(entries, indent=1) + "\n")
-    by: dict[tuple[str, bool], int] = {}
-    for e in entries:
-        by[(e["family"], e["correct"])] = by.get((e["family"], e["correct"]), 0) + 1
-    for (f, ok), n in sorted(by.items()):
-        print(f"  {f:12s} {'correct' if ok else 'one-bug':8s} {n}")
+    tally = Counter((e["family"], "correct" if e["correct"] else "one-bug") for e in entries)
+    for (f, kind), n in sorted(tally.items()):
+        print(f"  {f:12s} {kind:8s} {n}")
     print(f"manifest: {args.out / 'manifest.json'}")
 
 
