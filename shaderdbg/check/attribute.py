@@ -24,7 +24,7 @@ import re
 from ..pipeline.shader import Shader
 from .correspond import Correspondence, Match, _width, agrees, candidates
 from .values import VARIABLE as _PATH
-from .values import writes
+from .values import passed_in, writes
 from .names import similarity
 from .order import run_order
 
@@ -58,6 +58,7 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
         return []
     trace = next(iter(view.traces.values()))
     every = candidates(trace)        # sub-expressions and vec4s' rgb too: a diagnosis may name one
+    passed = passed_in(trace)        # a helper's parameter holds its caller's value: no step's home
     lines = {n: line for n, line in every.items() if _IDENTIFIER.fullmatch(n)}
     names = set(lines) | {m.student for m in corr.inputs if m.student}
     frames, worked = view.frames, next(iter(view.worked.values()))
@@ -81,9 +82,10 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
             give(m, diagnosis.student, "diagnosis")
             continue
         width = worked.runs(m.paper)[-1].value.components
-        free = [n for n in every if n not in taken and not n.endswith(".rgb")
+        free = [n for n in every if n not in taken and not n.endswith(".rgb") and n not in passed
                 and _width(frames, n, view.worked) == width]
-        found = _by_operands(m.paper, corr, student, own, free, names, stage)
+        found = _by_readers(m.paper, corr, student, own, free, stage) or \
+            _by_operands(m.paper, corr, student, own, free, names, stage)
         if found is not None:
             give(m, found, "operands")
             continue
@@ -121,6 +123,30 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     # reads the variable), then the one that reads fewest other values, the most alike name, the first
     return min(fits, key=lambda n: (-count[n], not _PATH.fullmatch(n), len(_identifiers(rest[n]) & names - {n}),
                                     -similarity(step, n), fits.index(n)), default=None)
+
+
+def _by_readers(step: str, corr: Correspondence, student: Shader, own: Shader, free: list[str],
+                stage: str = "fragment") -> str | None:
+    """The one free variable that the student's statements for the step's readers (the paper's steps whose
+    operands include it, placed) read besides their other operands' values, and that reads one of the step's own
+    operands: the student's N·L reads `L` where `L` is the light's position normalized — `L` is the light
+    direction, slipped, not a like value computed for another step."""
+    known = {m.paper for m in corr.rows}
+    theirs = _operand_names(step, corr, student, own)[1]
+    mine = _mine(corr, student)
+    own_reads = {n: _texts(student, n) for n in free if _PATH.fullmatch(n)}
+    fed = [n for n, texts in own_reads.items() if not theirs or any(_reads(texts, w) for w in theirs.values())]
+    read = set()
+    for m in corr.steps:
+        uses = operands(own, m.paper, known)
+        if m.stage != stage or not m.student or step not in uses:
+            continue
+        others = {mine[o] for o in uses - {step} if o in mine}
+        texts = _texts(student, m.student, calls=False)
+        hits = [n for n in fed if n not in others and _reads(texts, n)]
+        if len(hits) == 1:
+            read.add(hits[0])
+    return read.pop() if len(read) == 1 else None
 
 
 def _mine(corr: Correspondence, student: Shader) -> dict[str, str]:
@@ -242,8 +268,7 @@ def untangle(corr: Correspondence, student: Shader, own: Shader, stage: str = "f
     swaps = []
 
     def consistent() -> int:
-        mine = _mine(corr, student)
-        return sum(_reads(_texts(student, m.student), mine[o]) for m in steps for o in needs[m.paper] if o in mine)
+        return _consistency(corr, student, steps, needs)
 
     for a in steps:
         for b in steps:
@@ -257,3 +282,41 @@ def untangle(corr: Correspondence, student: Shader, own: Shader, stage: str = "f
             else:
                 a.student, b.student, a.line, b.line = b.student, a.student, b.line, a.line
     return swaps
+
+
+def widen(corr: Correspondence, student: Shader, own: Shader, stage: str = "fragment") -> list[str]:
+    """Move a step found inside an expression to the variable its statement assigns, where that variable is no
+    step's, has the step's width, reads no other step's value besides the expression (``vec3 s = X * kd;``: the
+    slip multiplies the step's value by an input) and the move makes more of the student's statements read the
+    student's values of their steps' operands: the student's sum reads `s`, not `X`, so `s` is the specular term,
+    slipped, and `X` only the part of it the slip left right. Returns the steps moved."""
+    view = corr.of_stage(stage)
+    if not view.traces:
+        return []
+    every = candidates(next(iter(view.traces.values())))
+    steps = [m for m in corr.steps if m.stage == stage and m.student is not None]
+    known = {m.paper for m in corr.rows}
+    needs = {m.paper: operands(own, m.paper, known) for m in steps}
+    inputs = {m.student for m in corr.inputs if m.student}
+    moved = []
+    for m in [m for m in steps if m.how == "expression"]:
+        placed = {n.student for n in steps} - inputs - {m.student}
+        width = _width(view.frames, m.student, view.worked)
+        homes = [v for v in every if _PATH.fullmatch(v) and v not in placed and v != m.student
+                 and _reads(_texts(student, v, calls=False), m.student)]
+        if len(homes) != 1 or _width(view.frames, homes[0], view.worked) != width or \
+                _identifiers(_without(_texts(student, homes[0], calls=False), {m.student})) & placed:
+            continue
+        before, was = _consistency(corr, student, steps, needs), (m.student, m.line, m.how)
+        m.student, m.line, m.how = homes[0], every[homes[0]], "operands"
+        if _consistency(corr, student, steps, needs) > before:
+            moved.append(m.paper)
+        else:
+            m.student, m.line, m.how = was
+    return moved
+
+
+def _consistency(corr: Correspondence, student: Shader, steps: list[Match], needs: dict[str, set[str]]) -> int:
+    """How many of the placed steps' operands their student statements read, under the present correspondence."""
+    mine = _mine(corr, student)
+    return sum(_reads(_texts(student, m.student), mine[o]) for m in steps for o in needs[m.paper] if o in mine)

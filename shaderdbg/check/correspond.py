@@ -31,7 +31,7 @@ from .inline import EXPRESSION, expression_at, expressions_of, tier
 from .legacy_inputs import Route
 from .names import NAME_MATCH, names_say, rename, similarity, swap_text, translate
 from .targets import ProbeScene, bundled_stages, paper_outputs
-from .values import Frames, agreeing, agrees, candidates, declared
+from .values import Frames, agreeing, agrees, candidates, declared, passed_in
 from .values import width as _width
 
 #: the most assignments of samplers, whole arrays or a GLSL 1.x shader's fixed-function fields tried (beyond
@@ -456,7 +456,7 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
     for the paper's (``_outputs``) where a value before it agrees and it does not —, else the student's output
     for the paper's, else one with a name alike (to be judged and fail)."""
     first = next(iter(traces.values()))
-    lines = candidates(first)
+    lines, passed = candidates(first), passed_in(first)     # a helper's parameters are their arguments
     inside = expressions_of(first)
     frames = Frames(traces)
     out = []
@@ -469,13 +469,13 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
         width = next(iter(worked.values())).runs(step)[-1].value.components
         written = (outputs or {}).get(step)
         output = written in lines and _width(frames, written, worked) == width
-        if step in lines and _width(frames, step, worked) == width:     # its own name: judged as it is
+        if step in lines and step not in passed and _width(frames, step, worked) == width:  # its own name: as it is
             out.append(Match(step, "step", step, lines[step], "name", 1.0))
             continue
         order = {n: i for i, n in enumerate(lines)}
-        # variables first, the most alike name first; then sub-expressions, outermost first; then vec4s' rgb
-        ranked = sorted(lines, key=lambda n: (n != step, tier(n, inside), 0 if n in inside else -similarity(step, n),
-                                              order[n]))
+        # variables (the most alike name first), sub-expressions (outermost first), vec4s' rgb; passed parameters last
+        ranked = sorted(lines, key=lambda n: (n in passed, n != step, tier(n, inside),
+                                              0 if n in inside else -similarity(step, n), order[n]))
         found = agreeing(frames, ranked, step, worked, output=written is not None)
         if found is not None and output and found != written and not agrees(frames, written, step, worked):
             # a value before the output agrees, the output does not (a wrong alpha written last): the output
@@ -493,7 +493,7 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
             out.append(Match(step, "step", home, lines[home], "name", similarity(step, home)))
             continue
         alike = next((n for n in ranked if tier(n, inside) == 0 and similarity(step, n) >= 0.9
-                      and n not in taken and _width(frames, n, worked) == width), None)
+                      and n not in taken and n not in passed and _width(frames, n, worked) == width), None)
         out.append(Match(step, "step", alike, lines.get(alike), "name" if alike else "none",
                          similarity(step, alike) if alike else 0.0))
     return out

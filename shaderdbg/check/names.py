@@ -30,13 +30,14 @@ _SYNONYMS = {"colour": "color", "col": "color", "clr": "color", "norm": "normal"
 NAME_MATCH = 0.75
 
 
-def words(name: str) -> list[str]:
-    """The words of a name, lower case, its storage prefix dropped: ``uLightPos`` -> [light, pos]."""
+def words(name: str, synonyms: bool = True) -> list[str]:
+    """The words of a name, lower case, its storage prefix dropped: ``uLightPos`` -> [light, pos]; a word that
+    stands for another replaced by it (``eye`` -> ``view``), unless `synonyms` is False."""
     parts = [p.lower() for chunk in re.split(r"[_\W]+", name) if chunk
              for p in re.findall(r"[A-Z]+(?![a-z])|[A-Z]?[a-z]+|\d+", chunk)]
     while len(parts) > 1 and parts[0] in _PREFIXES:
         parts = parts[1:]
-    return [_SYNONYMS.get(p, p) for p in parts]
+    return [_SYNONYMS.get(p, p) for p in parts] if synonyms else parts
 
 
 def names_say(chosen: dict, paper: dict[str, str], types: dict[str, str] | None = None) -> dict | None:
@@ -45,7 +46,8 @@ def names_say(chosen: dict, paper: dict[str, str], types: dict[str, str] | None 
     `u_light_position`, `eye` being `u_eye_position`'s alone), and none of its own, is given that one, and the
     other's input takes its place. Phong's R·V and Blinn-Phong's H are the same with the light and the eye
     swapped: a diffuse term written with N·V reproduces the paper under the swap, and only the names tell the
-    mistake. None where the names say nothing against the choice.
+    mistake. A one-letter name spells the words it starts (``uniform vec3 l, e;``: `e` is the eye's). None where
+    the names say nothing against the choice.
 
     Args:
         chosen: paper input -> the student's input name (a GLSL 1.x route is left as it is).
@@ -54,24 +56,30 @@ def names_say(chosen: dict, paper: dict[str, str], types: dict[str, str] | None 
             ``Camera``).
     """
     count: dict[str, int] = {}
+    every = {p: set(words(p)) | set(words(p, synonyms=False)) for p in paper}
     for p in paper:
-        for w in set(words(p)):
+        for w in every[p]:
             count[w] = count.get(w, 0) + 1
-    own = {p: {w for w in words(p) if count[w] == 1} for p in paper}
+    own = {p: {w for w in every[p] if count[w] == 1} for p in paper}
     of = {s: p for p, s in chosen.items() if isinstance(s, str)}
     out = dict(chosen)
 
     def spelled(s: str) -> set[str]:
+        if len(s) == 1:     # a letter stands for every word it starts (`e`: eye; `d`: diffuse or direction)
+            return {w for q in paper for w in every[q] if w[0] == s.lower()}
         return set(words(s)) | set(words((types or {}).get(s, "")))
 
+    def may_be(s: str, p: str) -> bool:
+        """Whether the name may say `p`: a word only `p` has, or any of its words for a letter."""
+        return bool((every[p] if len(s) == 1 else own[p]) & spelled(s))
+
     for s, p in of.items():
-        said = [q for q in paper if q != p and own[q] & spelled(s)]
-        if len(said) != 1 or own[p] & spelled(s) or not isinstance(out.get(said[0]), str) \
-                or paper[said[0]] != paper[p]:
+        said = [q for q in paper if q != p and paper[q] == paper[p] and own[q] & spelled(s)]
+        if len(said) != 1 or may_be(s, p) or not isinstance(out.get(said[0]), str):
             continue
         q = said[0]
         other = out[q]
-        if own[q] & spelled(other):
+        if may_be(other, q):
             continue
         out[p], out[q] = other, s
     return out if out != chosen else None

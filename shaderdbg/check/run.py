@@ -28,7 +28,7 @@ from ..errors import NotCapturable, NotInScope, UnknownVariable, UsageError
 from ..pipeline.inspector import Inspector
 from ..pipeline.shader import Shader
 from ..render import tracing
-from .attribute import attribute, untangle
+from .attribute import attribute, untangle, widen
 from .carried import Carried, causes, readers
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
@@ -191,6 +191,7 @@ class Checker:
                 break
         for stage, sh in shaders.items():
             untangle(self._corr, stage_shader(stages, stage), sh, stage)
+            widen(self._corr, stage_shader(stages, stage), sh, stage)
         self._carried.work()
 
     def _attribute_first(self, failing: list, stages: Stages, own: Stages, probes) -> bool:

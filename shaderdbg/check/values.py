@@ -66,6 +66,25 @@ def candidates(trace) -> dict[str, int]:
         n: line for n, line in colours.items() if n not in inside}
 
 
+#: a helper's parameter as the trace's site spells it: ``float ndotl``, ``const in vec3 n`` (not ``out``/``inout``)
+_PARAMETER = re.compile(r"\s*(?:(?:const|in|highp|mediump|lowp|precise)\s+)*\w+\s+\w+\s*(?:\[\w*\]\s*)?")
+
+
+def passed_in(trace) -> set[str]:
+    """A helper's parameters that hold only what its caller passes (never assigned in the helper, not ``out``),
+    in the spellings of ``candidates`` (``ndotl``, ``specularFactor:ndotl#1``): a value there is computed where
+    the caller computes the argument, so such a parameter is no step's home even where its name is the step's."""
+    declared_only, assigned = set(), set()
+    for s in trace.plan.sites:
+        if s.kind != "assign" or not s.name or s.function in (None, "main"):
+            continue
+        (declared_only if _PARAMETER.fullmatch(s.text) else assigned).add((s.function, s.name))
+    out = set()
+    for f, n in declared_only - assigned:
+        out |= {n} | {f"{f}:{n}#{k}" for k in range(1, CALLS + 1)}
+    return out
+
+
 def _returns(trace) -> dict[str, list[tuple[int, str]]]:
     """helper -> the (line, returned expression) of each of its return statements."""
     out: dict[str, list[tuple[int, str]]] = {}

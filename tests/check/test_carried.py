@@ -73,12 +73,21 @@ SLIPS = {
     # a value written through a helper's out parameter is at the helper's line
     "flipped_in_an_out_helper": ("spot_out_helper.frag", "direction = normalize(to - from);",
                                  "direction = normalize(from - to);", ["light_dir"]),
+    # a helper's parameter named as the step holds what main passes: main's line is the slip's
+    "unclamped_passed_to_a_helper": ("phong_helper_params.frag", "float lambert = max(dot(N, L), 0.0);",
+                                     "float lambert = dot(N, L);", ["n_dot_l"]),
+    # one letter a name: `e` is the eye's, so N·V is the slip, not the light and the eye swapped
+    "n_dot_v_in_letters": ("blinn_letters.frag", "max(dot(N, L), 0.0)", "max(dot(N, V), 0.0)", ["n_dot_l"]),
+    # the lamp's position as the direction: N·L reads it, not the ray's difference traced inside another step
+    "lamp_position_as_direction": ("spot_inline_normal.frag", "vec3 toLamp = normalize(lamp - P0);",
+                                   "vec3 toLamp = normalize(lamp);", ["light_dir"]),
 }
 AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
            "blinn_own_names.frag": "blinn_phong", "phong_struct_locals.frag": "phong", "phong_terse.frag": "phong",
            "blinn_vec4_early.frag": "blinn_phong", "spot_copied.frag": "spot_light", "bump_inline.frag": "bump_map",
            "phong_descriptive.frag": "phong", "spot_out_helper.frag": "spot_light",
-           "spot_ray_first.frag": "spot_light"}
+           "spot_ray_first.frag": "spot_light", "phong_helper_params.frag": "phong",
+           "blinn_letters.frag": "blinn_phong", "spot_inline_normal.frag": "spot_light"}
 
 
 @pytest.fixture(scope="module")

@@ -12,7 +12,7 @@ import pytest
 from shaderdbg import resources
 from shaderdbg.check.correspond import correspond
 from shaderdbg.check.names import translate
-from shaderdbg.check.names import parse_maps, similarity, words
+from shaderdbg.check.names import names_say, parse_maps, similarity, words
 from shaderdbg.check.targets import probe_scenes
 from shaderdbg.errors import BadValue
 from shaderdbg.pipeline.inspector import Inspector
@@ -51,6 +51,26 @@ def test_names_unlike_score_low():
     assert words("uLightPosition") == ["light", "position"]
     assert similarity("u_light_position", "u_light_color") < 0.75
     assert similarity("normal", "N") < 0.75      # one letter is no name: matched by value
+
+
+PAPER = {"u_light_position": "vec3", "u_light_color": "vec3", "u_eye_position": "vec3", "u_shininess": "float"}
+
+
+@pytest.mark.parametrize("light, eye, settled", [
+    ("e", "l", {"u_light_position": "l", "u_eye_position": "e"}),      # `e` starts only the eye's words
+    ("l", "e", None),                                                  # as the names say already
+    ("eyePos", "lightPos", {"u_light_position": "lightPos", "u_eye_position": "eyePos"}),
+    ("p", "q", None)])                                                 # letters that start no input's own word
+def test_names_settle_a_swap_of_the_light_and_the_eye(light, eye, settled):
+    chosen = {"u_light_position": light, "u_light_color": "c", "u_eye_position": eye, "u_shininess": "s"}
+    named = names_say(chosen, PAPER)
+    assert named == (None if settled is None else {**chosen, **settled})
+
+
+def test_a_letter_that_starts_a_word_of_its_own_input_settles_nothing():
+    """`d` starts `direction` (the light direction's alone) but also `diffuse` (the light's diffuse colour's)."""
+    paper = {"u_light_direction": "vec3", "u_light_diffuse": "vec3", "u_material_diffuse": "vec3"}
+    assert names_say({"u_light_direction": "l", "u_light_diffuse": "d", "u_material_diffuse": "m"}, paper) is None
 
 
 def test_parse_maps_repeats_and_file(tmp_path):

@@ -173,7 +173,8 @@ def test_a_spot_light_with_a_helper_passes_with_the_right_mapping(gl):
     assert found["u_spot_target"] == ("spotTarget", "name") and found["u_diffuse_color"] == ("albedo", "value")
     assert found["spot_dir"] == ("axis", "value") and found["spot_dot"] == ("c", "value")
     assert found["spot_cutoff"] == ("hard", "value") and found["spot_factor"] == ("cone", "value")
-    assert found["dir_to_surface"] == ("toFrag", "value")        # the helper's parameter
+    # computed where main passes it, not at the helper's parameter that holds it
+    assert found["dir_to_surface"] == ("normalize(posEye - lightPos)", "expression")
 
 
 def test_fits_find_the_coefficients_and_only_when_they_differ():
