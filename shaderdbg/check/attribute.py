@@ -29,6 +29,8 @@ from .names import similarity
 from .order import run_order
 
 _IDENTIFIER = re.compile(r"[A-Za-z_]\w*")
+#: a helper's value per call, as ``values.candidates`` spells it: ``lambert:l#2``, ``lambert()#2``
+_HELPER_VALUE = re.compile(r"(?P<function>\w+):(?P<path>[A-Za-z_][\w.\[\]]*)#\d+|(?P<returns>\w+)\(\)#\d+")
 
 
 def reads(sh: Shader, name: str) -> set[str]:
@@ -120,9 +122,13 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     fits = [n for n in free if count[n] and not any(_reads(rest[n], o) for o in others - {n})]
     # the most operands read, then a variable before a sub-expression of its statement (the slip is in the
     # statement: a sub-expression that leaves out the slipped operand agrees better, but the student's next step
-    # reads the variable), then the one that reads fewest other values, the most alike name, the first
-    return min(fits, key=lambda n: (-count[n], not _PATH.fullmatch(n), len(_identifiers(rest[n]) & names - {n}),
-                                    -similarity(step, n), fits.index(n)), default=None)
+    # reads the variable), then the one that reads fewest other variables (an input read instead of an operand is
+    # the slip: ``spec * light * kd``, not its ``spec * light``), the most alike name (a variable's), the first (the
+    # outermost)
+    inputs = {m.student for m in corr.inputs if m.student}
+    return min(fits, key=lambda n: (-count[n], not _PATH.fullmatch(n),
+                                    len(_identifiers(rest[n]) & names - inputs - {n}),
+                                    -similarity(step, n) if _PATH.fullmatch(n) else 0, fits.index(n)), default=None)
 
 
 def _by_readers(step: str, corr: Correspondence, student: Shader, own: Shader, free: list[str],
@@ -188,14 +194,22 @@ def _texts(sh: Shader, name: str, calls: bool = True) -> list[str]:
     False)."""
     data = sh.info.source.encode()
     m = _PATH.fullmatch(name)
-    if m is None:
-        texts = [name]
-    else:
-        path, line, root = name.split("@")[0], m.group("line"), m.group("root")
-        texts = [text for var in sh.info.named(root) if var.storage in ("local", "out", "global")
+    value = _HELPER_VALUE.fullmatch(name)
+    if value is not None and value.group("returns"):        # a helper's return value: its return statements
+        f = sh.info.function(value.group("returns"))
+        texts = re.findall(r"\breturn\b[^;]*;", data[f.body[0]:f.body[1]].decode(errors="replace")) if f else []
+    elif value is not None or m is not None:
+        function = value.group("function") if value is not None else None
+        path = value.group("path") if value is not None else name.split("@")[0]
+        line, root = (None if value is not None else m.group("line")), re.split(r"[.\[]", path)[0]
+        kept = ("local", "out", "global") if function is None else ("local", "param")
+        texts = [text for var in sh.info.named(root) if var.storage in kept
+                 and (function is None or var.function == function)
                  for site in var.assignments if site.kind != "entry" and (line is None or site.line == int(line))
                  for text in [data[site.start:site.end].decode(errors="replace")] if writes(text, path)]
         texts = [t for text in texts for t in _returned(sh, text, root, path) or [text]]
+    else:
+        texts = [name]
     if not calls:
         return texts
     bodies = {f.name: f.body for f in sh.info.functions if f.name != "main"}

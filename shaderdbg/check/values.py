@@ -35,22 +35,24 @@ def candidates(trace) -> dict[str, int]:
     whole: dict[str, set[int]] = {}
     helper: dict[tuple[str, str], int] = {}
     inside: dict[str, int] = {}
+    texts = statements(trace)
     for s in trace.plan.sites:
-        if s.kind == "assign" and s.name and s.function in ("main", None) and not _sibling(s):
+        if s.kind == "assign" and s.name and s.function in ("main", None) and not _sibling(s, texts[s.id]):
             main[s.name] = max(main.get(s.name, 0), s.line)
-            if _whole(s):
+            if _whole(s, texts[s.id]):
                 whole.setdefault(s.name, set()).add(s.line)
-        elif s.kind == "assign" and s.name and not _sibling(s):
+        elif s.kind == "assign" and s.name and not _sibling(s, texts[s.id]):
             helper[(s.function, s.name)] = max(helper.get((s.function, s.name), 0), s.line)
         elif s.kind == "expression":
             inside.setdefault(s.name, s.line)
-    returns = _returns(trace)
+    returns = _returns(trace, texts)
     sites: dict[tuple[str, int], object] = {}
     for s in trace.plan.sites:
         if s.kind == "assign":
             sites.setdefault((s.name, s.line), s)
     source = getattr(trace, "trace", trace).source
-    written = {n: _written(sites.get((n, line)), n, line, helper, returns, source) for n, line in main.items()}
+    written = {n: _written(texts.get(getattr(sites.get((n, line)), "id", None)), n, line, helper, returns, source)
+               for n, line in main.items()}
     ordered = dict(sorted(written.items(), key=lambda kv: kv[1]))
     ordered |= {f"{n}@{line}": line for n, ls in whole.items() for line in sorted(ls) if line != main[n]}
     ordered |= {n: line for (f, n), line in sorted(helper.items(), key=lambda kv: kv[1]) if n not in main}
@@ -61,35 +63,72 @@ def candidates(trace) -> dict[str, int]:
     # with the sub-expressions, last: a vec4 variable's rgb (a GLSL 1.x shader's colours are vec4s)
     colours = {f"{s.name}.rgb": ordered[s.name] for s in trace.plan.sites
                if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
-    same = _read_as_is(trace, inside) | _right_hand_sides(trace)
+    same = _read_as_is(trace, inside) | _right_hand_sides(trace, texts)
     return ordered | {n: line for n, line in inside.items() if n not in ordered and n not in same} | {
         n: line for n, line in colours.items() if n not in inside}
 
 
-#: a helper's parameter as the trace's site spells it: ``float ndotl``, ``const in vec3 n`` (not ``out``/``inout``)
-_PARAMETER = re.compile(r"\s*(?:(?:const|in|highp|mediump|lowp|precise)\s+)*\w+\s+\w+\s*(?:\[\w*\]\s*)?")
-
-
 def passed_in(trace) -> set[str]:
-    """A helper's parameters that hold only what its caller passes (never assigned in the helper, not ``out``),
-    in the spellings of ``candidates`` (``ndotl``, ``specularFactor:ndotl#1``): a value there is computed where
-    the caller computes the argument, so such a parameter is no step's home even where its name is the step's."""
+    """A helper's parameters that hold only what its caller passes (recorded at the helper's first line with no
+    value of their own, never assigned in the helper, not ``out``/``inout``), in the spellings of ``candidates``
+    (``ndotl``, ``specularFactor:ndotl#1``): a value there is computed where the caller computes the argument, so
+    such a parameter is no step's home even where its name is the step's."""
+    heads = {s.function: s for s in trace.plan.sites if s.kind == "call"}
     declared_only, assigned = set(), set()
     for s in trace.plan.sites:
         if s.kind != "assign" or not s.name or s.function in (None, "main"):
             continue
-        (declared_only if _PARAMETER.fullmatch(s.text) else assigned).add((s.function, s.name))
+        head = heads.get(s.function)
+        param = head is not None and s.line == head.line and _ASSIGNMENT.match(s.text) is None and not re.search(
+            rf"\b(?:out|inout)\s+(?:\w+\s+)*?{re.escape(s.name)}\b", head.text)
+        (declared_only if param else assigned).add((s.function, s.name))
     out = set()
     for f, n in declared_only - assigned:
         out |= {n} | {f"{f}:{n}#{k}" for k in range(1, CALLS + 1)}
     return out
 
 
-def _returns(trace) -> dict[str, list[tuple[int, str]]]:
+def statements(trace) -> dict[int, str]:
+    """Each assignment's and return's whole statement, by site id: the trace's text is the user's line (a
+    debugger's view), so a statement split over lines is joined up to its ``;`` and one of several on a line is
+    cut out (the one that assigns the site's variable); a parameter keeps its declaration."""
+    trace = getattr(trace, "trace", trace)
+    lines = (getattr(trace, "source", "") or "").splitlines()
+    out = {}
+    for s in trace.plan.sites:
+        if s.kind in ("assign", "return"):
+            whole = s.text.count(";") == 1 and s.text.rstrip().endswith(";") or "=" not in s.text and s.kind == "assign"
+            out[s.id] = s.text if whole or not 0 < s.line <= len(lines) else _statement(s, lines)
+    return out
+
+
+def _statement(site, lines: list[str]) -> str:
+    """`site`'s statement read from the user's lines from its own on (see ``statements``); its text if none is."""
+    text = ""
+    for line in lines[site.line - 1:site.line + 15]:
+        text += " " + re.sub(r"//.*", "", line)
+        depth, ends = 0, []
+        for i, ch in enumerate(text):
+            depth += (ch in "([") - (ch in ")]")
+            if ch == ";" and depth == 0:
+                ends.append(i)
+        root = re.escape(re.split(r"[.\[]", site.name)[0])
+        head = re.compile(r"\breturn\b" if site.kind == "return" else
+                          r"(?:\b[\w\[\]]+\s+)?(?<![\w.])" + root + r"(?:[.\[][\w.\[\]]*)?\s*[-+*/]?=(?!=)")
+        start = 0
+        for end in ends:
+            m = head.search(text, start, end)
+            if m is not None:
+                return " ".join(text[m.start():end + 1].split())
+            start = end + 1
+    return site.text
+
+
+def _returns(trace, texts: dict[int, str]) -> dict[str, list[tuple[int, str]]]:
     """helper -> the (line, returned expression) of each of its return statements."""
     out: dict[str, list[tuple[int, str]]] = {}
     for s in trace.plan.sites:
-        m = re.match(r"\s*return\s+(?P<value>.*?)\s*;?\s*$", s.text) if s.kind == "return" else None
+        m = re.match(r"\s*return\s+(?P<value>.*?)\s*;?\s*$", texts[s.id]) if s.kind == "return" else None
         if m is not None and s.function not in (None, "main"):
             out.setdefault(s.function, []).append((s.line, m.group("value")))
     return out
@@ -106,15 +145,15 @@ def _plain(statement: str) -> re.Match | None:
     return m if m is not None and not m.group("op") else None
 
 
-def _written(site, name: str, line: int, helper: dict, returns: dict, source: str) -> int:
-    """The line that writes `name`'s value after `line` (its assignment `site` there): `line`, or where a helper
-    it is copied from writes it — the returned member's last assignment (``return s;`` for ``q.l``: ``s.l = …``),
-    else the return's line."""
-    m = _plain(site.text) if site is not None else None
+def _written(text: str | None, name: str, line: int, helper: dict, returns: dict, source: str) -> int:
+    """The line that writes `name`'s value after `line` (its assignment's statement `text` there): `line`, or where
+    a helper it is copied from writes it — the returned member's last assignment (``return s;`` for ``q.l``:
+    ``s.l = …``), else the return's line."""
+    m = _plain(text) if text is not None else None
     call = re.fullmatch(r"(?P<helper>\w+)\s*\(.*\)", m.group("value")) if m is not None else None
-    if call is None and site is not None:
-        return _written_out(source, site.text, name, line, helper)
-    if call is None or len(returns.get(call.group("helper"), ())) != 1 or not writes(site.text, name):
+    if call is None and text is not None:
+        return _written_out(source, text, name, line, helper)
+    if call is None or len(returns.get(call.group("helper"), ())) != 1 or not writes(text, name):
         return line
     f, (at, value) = call.group("helper"), returns[call.group("helper")][0]
     rest = name[len(m.group("target")):] if name.startswith(m.group("target")) else None
@@ -138,14 +177,14 @@ def _written_out(source: str, statement: str, name: str, line: int, helper: dict
     return line
 
 
-def _right_hand_sides(trace) -> set[str]:
+def _right_hand_sides(trace, texts: dict[int, str]) -> set[str]:
     """The sub-expressions that are all of an assignment's right-hand side (``texture(n, uv).rgb`` in
     ``vec3 b = texture(n, uv).rgb;``): the variable is that value, and the candidate. (Any left-hand side,
     a declaration list's last one too, where ``_ASSIGNMENT`` reads one target.)"""
     out = set()
     for s in trace.plan.sites:
         if s.kind == "assign" and s.name:
-            m = re.match(r"[^=]*?[\w\]]\s*=(?!=)(?P<rhs>.*?);?\s*$", s.text)
+            m = re.match(r"[^=]*?[\w\]]\s*=(?!=)(?P<rhs>.*?);?\s*$", texts[s.id])
             if m is not None:
                 out.add("".join(m.group("rhs").split()))
     return {s.name for s in trace.plan.sites if s.kind == "expression" and "".join(s.name.split()) in out}
@@ -177,10 +216,10 @@ def _read_as_is(trace, inside: dict[str, int]) -> set[str]:
     return out
 
 
-def _whole(site) -> bool:
-    """Whether an assignment gives its variable a whole value (``v = …``, ``v += …``), not one component or
-    member of it (``v.x = …``): only then is the value after its line a candidate of its own."""
-    m = _ASSIGNMENT.match(site.text)
+def _whole(site, text: str) -> bool:
+    """Whether an assignment (its statement `text`) gives its variable a whole value (``v = …``, ``v += …``), not
+    one component or member of it (``v.x = …``): only then is the value after its line a candidate of its own."""
+    m = _ASSIGNMENT.match(text)
     return m is not None and m.group("target") == site.name
 
 
@@ -196,10 +235,10 @@ def writes(statement: str, path: str) -> bool:
         target.startswith((path + ".", path + "["))
 
 
-def _sibling(site) -> bool:
-    """Whether an assignment site records a struct's member that its statement does not write: the trace records
-    every member of ``q`` after ``q.r = …``, so ``q.l``'s line is the last that writes ``q.l`` (``writes``)."""
-    return ("." in site.name or "[" in site.name) and not writes(site.text, site.name)
+def _sibling(site, text: str) -> bool:
+    """Whether an assignment site records a struct's member that its statement (`text`) does not write: the trace
+    records every member of ``q`` after ``q.r = …``, so ``q.l``'s line is the last that writes ``q.l``."""
+    return ("." in site.name or "[" in site.name) and not writes(text, site.name)
 
 
 def _calls(trace) -> dict[str, list[int]]:
@@ -302,11 +341,12 @@ def copies(trace) -> dict[str, str]:
     """main's plain copies: a variable assigned once, as another variable or member is (``vec3 bumped = c;``) ->
     that one."""
     out, assigned = {}, {}
+    texts = statements(trace)
     for s in getattr(trace, "trace", trace).plan.sites:
-        if s.kind != "assign" or s.function not in (None, "main") or not s.name or _sibling(s):
+        if s.kind != "assign" or s.function not in (None, "main") or not s.name or _sibling(s, texts[s.id]):
             continue
         assigned[s.name] = assigned.get(s.name, 0) + 1
-        m = _plain(s.text)
+        m = _plain(texts[s.id])
         if m is not None and m.group("target") == s.name and VARIABLE.fullmatch(m.group("value")):
             out[s.name] = m.group("value")
     return {n: v for n, v in out.items() if assigned[n] == 1}

@@ -81,13 +81,20 @@ SLIPS = {
     # the lamp's position as the direction: N·L reads it, not the ray's difference traced inside another step
     "lamp_position_as_direction": ("spot_inline_normal.frag", "vec3 toLamp = normalize(lamp - P0);",
                                    "vec3 toLamp = normalize(lamp);", ["light_dir"]),
+    # a macro, a helper's parameters, two declarations on one line, a sum a term a line: the statement is read
+    # whole, the one of the two on the line that assigns the value
+    "not_normalized_beside_another": ("blinn_macro_helper.frag", "vec3 n = normalize(normalIn);",
+                                      "vec3 n = normalIn;", ["normal"]),
+    "kd_in_a_term_of_a_split_sum": ("blinn_macro_helper.frag", "+ power * lampColor * glossColor;",
+                                    "+ power * lampColor * baseColor;", ["specular"]),
 }
 AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
            "blinn_own_names.frag": "blinn_phong", "phong_struct_locals.frag": "phong", "phong_terse.frag": "phong",
            "blinn_vec4_early.frag": "blinn_phong", "spot_copied.frag": "spot_light", "bump_inline.frag": "bump_map",
            "phong_descriptive.frag": "phong", "spot_out_helper.frag": "spot_light",
            "spot_ray_first.frag": "spot_light", "phong_helper_params.frag": "phong",
-           "blinn_letters.frag": "blinn_phong", "spot_inline_normal.frag": "spot_light"}
+           "blinn_letters.frag": "blinn_phong", "spot_inline_normal.frag": "spot_light",
+           "blinn_macro_helper.frag": "blinn_phong"}
 
 
 @pytest.fixture(scope="module")
