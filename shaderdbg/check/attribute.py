@@ -21,6 +21,8 @@ from __future__ import annotations
 
 import re
 
+import numpy as np
+
 from ..pipeline.shader import Shader
 from .correspond import Correspondence, Match, _width, agrees, candidates
 from .values import VARIABLE as _PATH
@@ -79,15 +81,22 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
     for i, m in enumerate(steps):
         if m.student is not None or corr.inlined(m.paper, stage):
             continue
-        if diagnosis is not None and diagnosis.step == m.paper and diagnosis.student in every \
-                and diagnosis.student not in taken and _reads_operands(m.paper, corr, student, own, diagnosis.student):
-            give(m, diagnosis.student, "diagnosis")
-            continue
         width = worked.runs(m.paper)[-1].value.components
         free = [n for n in every if n not in taken and not n.endswith(".rgb") and n not in passed
                 and _width(frames, n, view.worked) == width]
-        found = _by_readers(m.paper, corr, student, own, free, stage) or \
-            _by_operands(m.paper, corr, student, own, free, names, stage)
+        said = diagnosis.student if diagnosis is not None and diagnosis.step == m.paper and diagnosis.student in \
+            every and diagnosis.student not in taken and _reads_operands(m.paper, corr, student, own,
+                                                                         diagnosis.student) else None
+        found = _by_readers(m.paper, corr, student, own, free, stage) or said   # what the next steps read first
+        if found is not None:
+            give(m, found, "diagnosis" if found == said else "operands")
+            continue
+        in_place = _in_place_of(m.paper, corr, student, own, width, stage)
+        if in_place is not None:     # a reader reads another step's variable in this one's place
+            give(m, in_place[0], "operands")
+            m.line = in_place[1]
+            continue
+        found = _by_operands(m.paper, corr, student, own, free, names, stage)
         if found is not None:
             give(m, found, "operands")
             continue
@@ -119,13 +128,14 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
                                         -similarity(step, n), full.index(n)))
     others = {m.student for m in corr.steps if m.student and m.stage == stage and m.paper not in need}
     rest = {n: _without(texts[n], want) for n in free}
-    fits = [n for n in free if count[n] and not any(_reads(rest[n], o) for o in others - {n})]
+    inputs = {m.student for m in corr.inputs if m.student}
+    copies = _input_copies(student, free, inputs)     # an operand copied as it is computes nothing of the step
+    fits = [n for n in free if count[n] and n not in copies and not any(_reads(rest[n], o) for o in others - {n})]
     # the most operands read, then a variable before a sub-expression of its statement (the slip is in the
     # statement: a sub-expression that leaves out the slipped operand agrees better, but the student's next step
     # reads the variable), then the one that reads fewest other variables (an input read instead of an operand is
     # the slip: ``spec * light * kd``, not its ``spec * light``), the most alike name (a variable's), the first (the
     # outermost)
-    inputs = {m.student for m in corr.inputs if m.student}
     return min(fits, key=lambda n: (-count[n], not _PATH.fullmatch(n),
                                     len(_identifiers(rest[n]) & names - inputs - {n}),
                                     -similarity(step, n) if _PATH.fullmatch(n) else 0, fits.index(n)), default=None)
@@ -135,8 +145,9 @@ def _by_readers(step: str, corr: Correspondence, student: Shader, own: Shader, f
                 stage: str = "fragment") -> str | None:
     """The one free variable that the student's statements for the step's readers (the paper's steps whose
     operands include it, placed) read besides their other operands' values, and that reads one of the step's own
-    operands: the student's N·L reads `L` where `L` is the light's position normalized — `L` is the light
-    direction, slipped, not a like value computed for another step."""
+    operands (else any: it may read them through a copy or a helper's parameter): the student's N·L reads `L`
+    where `L` is the light's position normalized — `L` is the light direction, slipped, not a like value computed
+    for another step."""
     known = {m.paper for m in corr.rows}
     theirs = _operand_names(step, corr, student, own)[1]
     mine = _mine(corr, student)
@@ -149,10 +160,51 @@ def _by_readers(step: str, corr: Correspondence, student: Shader, own: Shader, f
             continue
         others = {mine[o] for o in uses - {step} if o in mine}
         texts = _texts(student, m.student, calls=False)
-        hits = [n for n in fed if n not in others and _reads(texts, n)]
+        hits = [n for n in fed if n not in others and _reads(texts, n)] or \
+            [n for n in own_reads if n not in others and _reads(texts, n)]     # fed through a copy, a parameter
         if len(hits) == 1:
             read.add(hits[0])
     return read.pop() if len(read) == 1 else None
+
+
+def _in_place_of(step: str, corr: Correspondence, student: Shader, own: Shader, width: int,
+                 stage: str = "fragment") -> tuple[str, int] | None:
+    """Where the step's one reader (placed) reads, besides its other operands' values, exactly one other step's
+    variable of the step's width that is none of its operands: the student used that value in the step's place
+    (the spot's cosine ``dot(axis, L)`` with the light direction for the ray from the light), so the step is that
+    variable, slipped at the reader's line — or, where that is the step's own operand (the bump normal for the
+    normal), with the step's operation left out where the operand is written. Returns (variable, line), or None."""
+    view = corr.of_stage(stage)
+    known = {m.paper for m in corr.rows}
+    mine = _mine(corr, student)
+    readers = [m for m in corr.steps if m.stage == stage and m.student and step in operands(own, m.paper, known)]
+    if len(readers) != 1 or readers[0].line is None:
+        return None
+    reader = readers[0]
+    uses = operands(own, reader.paper, known)
+    others = {mine[o] for o in uses - {step} if o in mine}
+    texts = _texts(student, reader.student, calls=False)
+    placed = {m.student: m for m in corr.steps if m.stage == stage and m.student and m.paper not in uses
+              and m is not reader and _PATH.fullmatch(m.student)}
+    hits = [n for n in placed if n not in others and _reads(texts, n) and _width(view.frames, n, view.worked) == width]
+    if len(hits) != 1:
+        return None
+    # the step's own operand, read as it is: the step's operation left out, where that value is written
+    skipped = placed[hits[0]].paper in operands(own, step, known)
+    return hits[0], placed[hits[0]].line if skipped else reader.line
+
+
+def _input_copies(student: Shader, names, inputs: set[str]) -> set[str]:
+    """The variables (and members) whose every assignment copies an input as it is (``light.position = lightPos;``):
+    the input under another name."""
+    out = set()
+    for n in names:
+        texts = _texts(student, n, calls=False) if _PATH.fullmatch(n) else []
+        values = [re.fullmatch(r"\s*(?:[\w\[\]]+\s+)?[A-Za-z_][\w.\[\]]*\s*=\s*(?P<value>[A-Za-z_][\w.\[\]]*)\s*;?\s*", t)
+                  for t in texts]
+        if values and all(v is not None and v.group("value") in inputs for v in values):
+            out.add(n)
+    return out
 
 
 def _mine(corr: Correspondence, student: Shader) -> dict[str, str]:
@@ -203,10 +255,11 @@ def _texts(sh: Shader, name: str, calls: bool = True) -> list[str]:
         path = value.group("path") if value is not None else name.split("@")[0]
         line, root = (None if value is not None else m.group("line")), re.split(r"[.\[]", path)[0]
         kept = ("local", "out", "global") if function is None else ("local", "param")
-        texts = [text for var in sh.info.named(root) if var.storage in kept
+        texts = [said for var in sh.info.named(root) if var.storage in kept
                  and (function is None or var.function == function)
                  for site in var.assignments if site.kind != "entry" and (line is None or site.line == int(line))
-                 for text in [data[site.start:site.end].decode(errors="replace")] if writes(text, path)]
+                 for text in [data[site.start:site.end].decode(errors="replace")] if writes(text, path)
+                 for said in _as_called(sh, var.function, text)]
         texts = [t for text in texts for t in _returned(sh, text, root, path) or [text]]
     else:
         texts = [name]
@@ -222,6 +275,36 @@ def _texts(sh: Shader, name: str, calls: bool = True) -> list[str]:
             todo.append(data[start:end].decode(errors="replace"))
             texts.append(todo[-1])
     return texts
+
+
+def _as_called(sh: Shader, function: str | None, statement: str) -> list[str]:
+    """A helper's statement, and where the helper is called once, the same with its parameters replaced by the
+    call's arguments (``normalize(s.position - s.target)`` of ``coneFactor(spot, p)``: ``spot.position``…): it
+    reads what the caller passes."""
+    f = sh.info.function(function) if function not in (None, "main") else None
+    if f is None or not f.params:
+        return [statement]
+    source = _COMMENTS.sub(" ", sh.info.source)
+    calls = [c for c in re.finditer(rf"(?<![\w.]){re.escape(f.name)}\s*\(", source)
+             if not re.search(r"[\w\]]\s+$", source[:c.start()])]       # not its definition or prototype
+    if len(calls) != 1:
+        return [statement]
+    depth, args, start = 0, [], calls[0].end()
+    for i in range(start, len(source)):
+        depth += (source[i] == "(") - (source[i] == ")")
+        if depth < 0 or source[i] == "," and depth == 0:
+            args.append(source[start:i].strip())
+            start = i + 1
+        if depth < 0:
+            break
+    if len(args) != len(f.params):
+        return [statement]
+    names = {p.name: a if _PATH.fullmatch(a) else f"({a})" for p, a in zip(f.params, args)}
+    renamed = re.sub(r"(?<![\w.])([A-Za-z_]\w*)(?!\w)", lambda w: names.get(w.group(1), w.group(1)), statement)
+    return [statement] if renamed == statement else [statement, renamed]
+
+
+_COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 
 
 def _returned(sh: Shader, statement: str, root: str, path: str) -> list[str]:
@@ -334,3 +417,37 @@ def _consistency(corr: Correspondence, student: Shader, steps: list[Match], need
     """How many of the placed steps' operands their student statements read, under the present correspondence."""
     mine = _mine(corr, student)
     return sum(_reads(_texts(student, m.student), mine[o]) for m in steps for o in needs[m.paper] if o in mine)
+
+
+def normalized_in_place(corr: Correspondence, stage: str, worked: dict) -> list[str]:
+    """A step's variable normalized in place (``l = u_light_direction; l = normalize(l);``, ``l *= inversesqrt(dot(l,
+    l));``) that is wrong given its operands (`worked`: probe -> the paper worked from the student's operands) where
+    its last line normalizes the value before it exactly: the slip is in the direction, so the step's line is that
+    earlier line. Returns the steps moved."""
+    view = corr.of_stage(stage)
+    if not view.traces:
+        return []
+    every = candidates(next(iter(view.traces.values())))
+    moved = []
+    for m in [m for m in corr.steps if m.stage == stage and m.student and re.fullmatch(r"[A-Za-z_]\w*", m.student)]:
+        earlier = [line for n, line in every.items() if n.startswith(m.student + "@") and line < (m.line or 0)]
+        if not earlier or agrees(view.frames, m.student, m.paper, worked):
+            continue
+        before = f"{m.student}@{max(earlier)}"
+        if all(_normalizes(view.frames, m.student, before, probe) for probe in worked):
+            m.line = max(earlier)
+            moved.append(m.paper)
+    return moved
+
+
+def _normalizes(frames, name: str, before: str, probe: str) -> bool:
+    """Whether `name`'s vectors are `before`'s normalized wherever both are assigned (and somewhere they are)."""
+    values, assigned, gtype = frames.get(name, probe, None)
+    prior, there, ptype = frames.get(before, probe, None)
+    if gtype is None or ptype is None or values.shape[-1] < 2 or values.shape != prior.shape:
+        return False
+    both = assigned & there
+    length = np.linalg.norm(prior[both].astype(np.float64), axis=-1, keepdims=True)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        unit = prior[both] / length
+    return bool(both.any()) and bool(np.allclose(values[both], unit, rtol=1e-5, atol=1e-6))

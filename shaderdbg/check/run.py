@@ -28,7 +28,7 @@ from ..errors import NotCapturable, NotInScope, UnknownVariable, UsageError
 from ..pipeline.inspector import Inspector
 from ..pipeline.shader import Shader
 from ..render import tracing
-from .attribute import attribute, untangle, widen
+from .attribute import attribute, normalized_in_place, untangle, widen
 from .carried import Carried, causes, readers
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
@@ -193,6 +193,8 @@ class Checker:
             untangle(self._corr, stage_shader(stages, stage), sh, stage)
             widen(self._corr, stage_shader(stages, stage), sh, stage)
         self._carried.work()
+        for stage in shaders:
+            normalized_in_place(self._corr, stage, self._carried.of_stage(stage))
 
     def _attribute_first(self, failing: list, stages: Stages, own: Stages, probes) -> bool:
         """Give one failing step a variable (``_attribute_one``): of those that can be given one, the one after which

@@ -82,9 +82,10 @@ def passed_in(trace) -> set[str]:
         param = head is not None and s.line == head.line and _ASSIGNMENT.match(s.text) is None and not re.search(
             rf"\b(?:out|inout)\s+(?:\w+\s+)*?{re.escape(s.name)}\b", head.text)
         (declared_only if param else assigned).add((s.function, s.name))
+    mains = {s.name for s in trace.plan.sites if s.kind == "assign" and s.function in (None, "main")}
     out = set()
-    for f, n in declared_only - assigned:
-        out |= {n} | {f"{f}:{n}#{k}" for k in range(1, CALLS + 1)}
+    for f, n in declared_only - assigned:      # as it is only where main has no such name (``candidates``)
+        out |= ({n} - mains) | {f"{f}:{n}#{k}" for k in range(1, CALLS + 1)}
     return out
 
 

@@ -87,6 +87,12 @@ SLIPS = {
                                       "vec3 n = normalIn;", ["normal"]),
     "kd_in_a_term_of_a_split_sum": ("blinn_macro_helper.frag", "+ power * lampColor * glossColor;",
                                     "+ power * lampColor * baseColor;", ["specular"]),
+    # a value copied first and normalized in place: the slip is in the copy's line, the normalize is right
+    "flipped_before_normalized_in_place": ("diffuse_in_place.frag", "vec3 l = -lightDir;", "vec3 l = lightDir;",
+                                           ["light_dir"]),
+    # the bump normal used as the normal (its normalize left out) where a helper's struct parameter has main's name
+    "bump_normal_not_normalized_in_a_helper": ("bump_struct_helpers.frag", "f.n = normalize((texel - 0.5) * 2.0);",
+                                               "f.n = (texel - 0.5) * 2.0;", ["normal"]),
 }
 AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
            "blinn_own_names.frag": "blinn_phong", "phong_struct_locals.frag": "phong", "phong_terse.frag": "phong",
@@ -94,7 +100,8 @@ AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diff
            "phong_descriptive.frag": "phong", "spot_out_helper.frag": "spot_light",
            "spot_ray_first.frag": "spot_light", "phong_helper_params.frag": "phong",
            "blinn_letters.frag": "blinn_phong", "spot_inline_normal.frag": "spot_light",
-           "blinn_macro_helper.frag": "blinn_phong"}
+           "blinn_macro_helper.frag": "blinn_phong", "diffuse_in_place.frag": "diffuse",
+           "bump_struct_helpers.frag": "bump_map"}
 
 
 @pytest.fixture(scope="module")
