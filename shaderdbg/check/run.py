@@ -34,6 +34,7 @@ from .correspond import correspond
 from .diagnose import diagnose, worst_samples
 from .inline import expressions_of
 from .interpolation import shading_rate
+from .live import judged_at
 from .order import student_order
 from .pairs import correspond_pair, student_pair
 from .steps import bundled_with_papers, helper_at, line_of, named_steps, stage_shader
@@ -355,7 +356,8 @@ class Checker:
                 step.ops = tuple(sorted(want[k].ops))
                 values = captured.values[None] if step.stage == "vertex" else captured.values
                 gpu = captured.captured[None] if step.stage == "vertex" else captured.captured
-                reached = None if step.stage == "vertex" else self._where_judged(name, step, want[k].reached, gpu)
+                reached = None if step.stage == "vertex" else self._where_judged(name, step, want[k].reached, gpu,
+                                                                                    captured.source)
                 verdict = judge(values, gpu, want[k].value, reached)
                 if self._carried is None:
                     step.results.append(ProbeResult(probe.name, hit, verdict, worst_samples(values, want[k].value,
@@ -369,13 +371,17 @@ class Checker:
             step.problem = f"not assigned in {stage_shader(stages, step.stage).name}"
 
 
-    def _where_judged(self, name: str, step: StepCheck, reached: np.ndarray, gpu: np.ndarray) -> np.ndarray:
+    def _where_judged(self, name: str, step: StepCheck, reached: np.ndarray, gpu: np.ndarray,
+                      trace=None) -> np.ndarray:
         """Where a step is judged: where the paper runs it; in a copy, only where the copy computed it too
-        (a correct copy skips what cannot matter: an early return, a guarded ternary). The copy's output is
-        judged wherever the paper's runs, so a wrong early return still fails, at the output."""
+        (a correct copy skips what cannot matter: an early return, a guarded ternary) and where its value can
+        matter (``live.judged_at``: not past an early return, and where a later statement reads it). The copy's
+        output is judged wherever the paper's runs, so a wrong early return still fails, at the output."""
         if self._corr is None or step.variable in paper_outputs(name):
             return reached
-        return np.where(gpu, 1 if reached is None else reached, 0).astype(np.int8)
+        keep = judged_at(trace, step.name, step.line) if step.runs == 1 else None
+        judged = np.where(gpu, 1 if reached is None else reached, 0).astype(np.int8)
+        return judged if keep is None else np.where(keep, judged, 2).astype(np.int8)   # 2: not judged
 
 
 def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, sh: Shader) -> str:

@@ -145,3 +145,16 @@ def test_a_step_skipped_where_it_cannot_matter_is_judged_where_it_runs(gl, tmp_p
     out = checked_against([str(wrong)], "diffuse", code=1)
     assert [s["step"] for s in out["steps"] if s["verdict"] == "fail"] == ["frag_color"]
     assert out["first_failure"]["step"] == "frag_color"
+
+
+def test_a_value_no_later_line_reads_is_not_judged_there(gl, tmp_path):
+    """A correct copy leaves its cosine unclamped and returns early wherever it is not positive: the negative
+    values are read by nothing but the guard, so the copy gets full marks; without the guard the sum reads them,
+    and the unclamped cosine fails at its own line."""
+    right = STUDENTS / "guard_blinn_raw_cosine.frag"
+    out = checked_against([str(right)], "blinn_phong")
+    assert out["verdict"] == "pass" and {s["verdict"] for s in out["steps"]} == {"pass"}
+    wrong = tmp_path / "guard_blinn_unguarded.frag"
+    wrong.write_text(right.read_text().replace("if (nDotL <= 0.0) {", "if (false) {"))
+    out = checked_against([str(wrong)], "blinn_phong", code=1)
+    assert (out["first_failure"]["step"], out["first_failure"]["line"]) == ("n_dot_l", 24)
