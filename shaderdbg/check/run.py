@@ -40,7 +40,7 @@ from .pairs import correspond_pair, student_pair
 from .steps import bundled_with_papers, helper_at, line_of, named_steps, stage_shader
 from .targets import (ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, paper_outputs,
                       probe_scenes, stages_of)
-from .values import VARIABLE, recorded
+from .values import VARIABLE, candidates, recorded
 from .verdicts import Captured, NamedStep, ProbeResult, ShaderCheck, StepCheck, Timings
 
 __all__ = ["Checker", "Target", "ProbeScene", "named_steps", "probe_scenes", "paper_name", "bundled_with_papers"]
@@ -204,15 +204,30 @@ class Checker:
         for m in failing:
             if not self._attribute_one(m, stages, own, probes):
                 continue
-            self._carried.work()
-            right = self._carried.right()
-            if best is None or right > best[0]:
-                best = (right, m, m.student, m.line, m.how, m.score)
+            for _ in self._as_read(m):
+                self._carried.work()
+                right = self._carried.right()
+                if best is None or right > best[0]:
+                    best = (right, m, m.student, m.line, m.how, m.score)
             m.clear()
         if best is not None:
             m = best[1]
             m.student, m.line, m.how, m.score = best[2:]
         return best is not None
+
+    def _as_read(self, match):
+        """The variable given to `match` as it is, then, where it is one line's assignment (``d@23``) of a variable
+        assigned again later (``if (d > 0.0) d = 0.0;``), as the later steps read it: its last assignment, the
+        step's value once the student has finished it, and the line of a slip in finishing it."""
+        yield
+        at = VARIABLE.fullmatch(match.student or "")
+        if at is None or at.group("line") is None:
+            return
+        name = match.student.replace(f"@{at.group('line')}", "")
+        line = candidates(next(iter(self._corr.of_stage(match.stage).traces.values()))).get(name)
+        if line is not None and line > int(at.group("line")):
+            match.student, match.line = name, line
+            yield
 
     def _attribute_one(self, match, stages: Stages, own: Stages, probes) -> bool:
         """Give one step without a variable the student's variable that computes it — the diagnosis' variable where

@@ -81,13 +81,16 @@ SLIPS = {
     # the lamp's position as the direction: N·L reads it, not the ray's difference traced inside another step
     "lamp_position_as_direction": ("spot_inline_normal.frag", "vec3 toLamp = normalize(lamp - P0);",
                                    "vec3 toLamp = normalize(lamp);", ["light_dir"]),
+    # a cosine set in place under a guard: the step is its value once finished, the slip at the guarded line
+    "flipped_in_place": ("guard_diffuse_reassigned.frag", "lambert = 0.0;", "lambert = -lambert;", ["n_dot_l"]),
 }
 AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
            "blinn_own_names.frag": "blinn_phong", "phong_struct_locals.frag": "phong", "phong_terse.frag": "phong",
            "blinn_vec4_early.frag": "blinn_phong", "spot_copied.frag": "spot_light", "bump_inline.frag": "bump_map",
            "phong_descriptive.frag": "phong", "spot_out_helper.frag": "spot_light",
            "spot_ray_first.frag": "spot_light", "phong_helper_params.frag": "phong",
-           "blinn_letters.frag": "blinn_phong", "spot_inline_normal.frag": "spot_light"}
+           "blinn_letters.frag": "blinn_phong", "spot_inline_normal.frag": "spot_light",
+           "guard_diffuse_reassigned.frag": "diffuse"}
 
 
 @pytest.fixture(scope="module")
