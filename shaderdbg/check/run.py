@@ -32,6 +32,7 @@ from .attribute import attribute, untangle, widen
 from .carried import Carried, causes, readers
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
+from .guard import at_guard
 from .inline import expressions_of
 from .interpolation import shading_rate
 from .live import judged_at
@@ -152,6 +153,7 @@ class Checker:
         if self._corr is not None and not out.passed:
             judged = self._corr if self._carried is None else _given_view(self._corr, self._carried)
             out.diagnosis = shading_rate(out, self._corr) or diagnose(out, judged)
+            at_guard(out, stages)
             if self._carried is None:
                 self._attribute(out, stages, name, paper, probes, evaluated, label)
         for s in out.steps:
