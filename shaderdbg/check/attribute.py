@@ -21,6 +21,8 @@ from __future__ import annotations
 
 import re
 
+import numpy as np
+
 from ..pipeline.shader import Shader
 from .correspond import Correspondence, Match, _width, agrees, candidates
 from .values import VARIABLE as _PATH
@@ -61,6 +63,8 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
     passed = passed_in(trace)        # a helper's parameter holds its caller's value: no step's home
     lines = {n: line for n, line in every.items() if _IDENTIFIER.fullmatch(n)}
     names = set(lines) | {m.student for m in corr.inputs if m.student}
+    names -= {v.name for v in student.info.variables       # a constant is a number, no step's value
+              if v.storage == "const" or "const" in v.qualifier.split()}
     frames, worked = view.frames, next(iter(view.worked.values()))
     steps = [m for m in corr.steps if m.stage == stage]
     taken = {m.student for m in corr.rows if m.student}
@@ -83,7 +87,7 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
             continue
         width = worked.runs(m.paper)[-1].value.components
         free = [n for n in every if n not in taken and not n.endswith(".rgb") and n not in passed
-                and _width(frames, n, view.worked) == width]
+                and _width(frames, n, view.worked) == width and _may_hold(frames, n, m.paper, view.worked)]
         found = _by_readers(m.paper, corr, student, own, free, stage) or \
             _by_operands(m.paper, corr, student, own, free, names, stage)
         if found is not None:
@@ -93,6 +97,15 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
         if found is not None:
             give(m, found, "position")
     return changed
+
+
+def _may_hold(frames, name: str, step: str, worked: dict) -> bool:
+    """Whether `name` may hold the paper's `step`: a comparison (a bool) holds a yes or a no, so it is the home
+    only of a step that is 0 or 1 wherever the paper runs it (a cutoff), never of a ramp or a cosine."""
+    gtype = next((g for g in (frames.get(name, p, None)[2] for p in worked) if g is not None), None)
+    if gtype is None or gtype.kind != "bool":
+        return True
+    return all(np.isin(r.value.value, (0.0, 1.0)).all() for steps in worked.values() for r in steps.runs(step))
 
 
 def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, free: list[str],

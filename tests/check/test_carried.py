@@ -85,6 +85,9 @@ SLIPS = {
     "flipped_in_place": ("guard_diffuse_reassigned.frag", "lambert = 0.0;", "lambert = -lambert;", ["n_dot_l"]),
     # a guard that is there but lets the highlight through where the surface is unlit: the guard's line
     "guard_lets_through": ("guard_phong_block.frag", "if (lit > 0.0) {", "if (lit >= 0.0) {", ["spec_power"]),
+    # a ramp over a negative width beside a comparison of the same operands and a constant one: the ramp's line
+    "ramp_over_a_negative_width": ("guard_spot_bool.frag", "(one - coneCos), 0.0", "(coneCos - one), 0.0",
+                                   ["spot_ramp"]),
 }
 AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
            "blinn_own_names.frag": "blinn_phong", "phong_struct_locals.frag": "phong", "phong_terse.frag": "phong",
@@ -92,7 +95,8 @@ AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diff
            "phong_descriptive.frag": "phong", "spot_out_helper.frag": "spot_light",
            "spot_ray_first.frag": "spot_light", "phong_helper_params.frag": "phong",
            "blinn_letters.frag": "blinn_phong", "spot_inline_normal.frag": "spot_light",
-           "guard_diffuse_reassigned.frag": "diffuse", "guard_phong_block.frag": "phong"}
+           "guard_diffuse_reassigned.frag": "diffuse", "guard_phong_block.frag": "phong",
+           "guard_spot_bool.frag": "spot_light"}
 
 
 @pytest.fixture(scope="module")
