@@ -130,7 +130,7 @@ class Checker:
     def _check(self, target: Target, stages: Stages, name: str, paper, probes, steps) -> ShaderCheck:
         label = target.label
         evaluated: dict[str, papers.Steps] = {}     # the paper, once per probe scene
-        self._traces, self._corr, self._carried = {}, None, None
+        self._traces, self._corr, self._carried, self._diagnosed = {}, None, None, None
         if target.shader != name and stages.vertex is None:
             self._correspond(target, stages, name, probes, evaluated)
         elif student_pair(target, stages, self.inspector.renderer):
@@ -218,12 +218,14 @@ class Checker:
         return best is not None
 
     def _as_read(self, match):
-        """The variable given to `match` as it is, then, where it is one line's assignment (``d@23``) of a variable
-        assigned again later (``if (d > 0.0) d = 0.0;``), as the later steps read it: its last assignment, the
-        step's value once the student has finished it, and the line of a slip in finishing it."""
+        """The variable given to `match` as it is, then, where the diagnosis found one line's assignment (``d@23``)
+        not clamped where the paper clamps and the variable is assigned again later (``if (d > 0.0) d = 0.0;``), as
+        the later steps read it: its last assignment, the step's value once the student has clamped it in place,
+        and the line of a slip in clamping it. (A sum started at one line and added to later is not finished in
+        place: its start may be the slip, a term left out of it.)"""
         yield
         at = VARIABLE.fullmatch(match.student or "")
-        if at is None or at.group("line") is None:
+        if at is None or at.group("line") is None or getattr(self._diagnosed, "kind", None) != "unclamped":
             return
         name = match.student.replace(f"@{at.group('line')}", "")
         line = candidates(next(iter(self._corr.of_stage(match.stage).traces.values()))).get(name)
@@ -239,7 +241,7 @@ class Checker:
         the diagnosis names, ``dot(n, l)`` "not clamped", may be inside the variable that computes the step
         otherwise, ``abs(dot(n, l))``.)"""
         step = StepCheck(match.paper, None, stage=match.stage)
-        diagnosis = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
+        diagnosis = self._diagnosed = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
         if diagnosis is not None and diagnosis.kind not in WEAK and VARIABLE.fullmatch(diagnosis.student or ""):
             self._attribute_as(match, stages, own, diagnosis)
             if match.student is not None:
