@@ -25,8 +25,8 @@ import numpy as np
 
 #: a step's variable whose reads this module places: a `main` variable, or a vec4's rgb
 _PLAIN = re.compile(r"(?P<root>[A-Za-z_]\w*)(?:\.(?:rgb|xyz))?")
-#: the sites whose statements read what they name
-_USES = ("assign", "call", "return", "statement", "discard", "branch", "expression")
+#: the sites whose statements read what they name (a sub-expression's is its statement's)
+_USES = ("assign", "call", "return", "statement", "discard", "branch")
 
 
 def judged_at(trace, name: str, line: int | None) -> np.ndarray | None:
@@ -59,7 +59,7 @@ def judged_at(trace, name: str, line: int | None) -> np.ndarray | None:
     whole = log.lost > 0                        # a log cut short says nothing of what ran later
     left = ran([s.id for s in sites if s.kind in ("return", "discard") and s.line < line])
     keep = whole | ~left | ran(own)
-    reads = [s for s in sites if s.kind in _USES and s.line != line and _reads(trace.source, s, root)]
+    reads = [s for s in sites if s.kind in _USES and s.id not in own and _reads(trace.source, s, root)]
     if any(s.kind != "branch" or s.name != "if" for s in reads):
         keep &= whole | ran([s.id for s in reads if s.kind != "branch" or s.name != "if"])
     return keep.reshape(h, w)
