@@ -32,14 +32,16 @@ from .attribute import attribute, normalized_in_place, untangle, widen
 from .carried import Carried, causes, readers
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
+from .guard import at_guard
 from .inline import expressions_of
 from .interpolation import shading_rate
+from .live import judged_at
 from .order import student_order
 from .pairs import correspond_pair, student_pair
 from .steps import bundled_with_papers, helper_at, line_of, named_steps, stage_shader
 from .targets import (ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, paper_outputs,
                       probe_scenes, stages_of)
-from .values import VARIABLE, recorded
+from .values import VARIABLE, candidates, recorded
 from .verdicts import Captured, NamedStep, ProbeResult, ShaderCheck, StepCheck, Timings
 
 __all__ = ["Checker", "Target", "ProbeScene", "named_steps", "probe_scenes", "paper_name", "bundled_with_papers"]
@@ -128,7 +130,7 @@ class Checker:
     def _check(self, target: Target, stages: Stages, name: str, paper, probes, steps) -> ShaderCheck:
         label = target.label
         evaluated: dict[str, papers.Steps] = {}     # the paper, once per probe scene
-        self._traces, self._corr, self._carried = {}, None, None
+        self._traces, self._corr, self._carried, self._diagnosed = {}, None, None, None
         if target.shader != name and stages.vertex is None:
             self._correspond(target, stages, name, probes, evaluated)
         elif student_pair(target, stages, self.inspector.renderer):
@@ -151,6 +153,7 @@ class Checker:
         if self._corr is not None and not out.passed:
             judged = self._corr if self._carried is None else _given_view(self._corr, self._carried)
             out.diagnosis = shading_rate(out, self._corr) or diagnose(out, judged)
+            at_guard(out, stages)
             if self._carried is None:
                 self._attribute(out, stages, name, paper, probes, evaluated, label)
         for s in out.steps:
@@ -205,15 +208,32 @@ class Checker:
         for m in failing:
             if not self._attribute_one(m, stages, own, probes):
                 continue
-            self._carried.work()
-            right = self._carried.right()
-            if best is None or right > best[0]:
-                best = (right, m, m.student, m.line, m.how, m.score)
+            for _ in self._as_read(m):
+                self._carried.work()
+                right = self._carried.right()
+                if best is None or right > best[0]:
+                    best = (right, m, m.student, m.line, m.how, m.score)
             m.clear()
         if best is not None:
             m = best[1]
             m.student, m.line, m.how, m.score = best[2:]
         return best is not None
+
+    def _as_read(self, match):
+        """The variable given to `match` as it is, then, where the diagnosis found one line's assignment (``d@23``)
+        not clamped where the paper clamps and the variable is assigned again later (``if (d > 0.0) d = 0.0;``), as
+        the later steps read it: its last assignment, the step's value once the student has clamped it in place,
+        and the line of a slip in clamping it. (A sum started at one line and added to later is not finished in
+        place: its start may be the slip, a term left out of it.)"""
+        yield
+        at = VARIABLE.fullmatch(match.student or "")
+        if at is None or at.group("line") is None or getattr(self._diagnosed, "kind", None) != "unclamped":
+            return
+        name = match.student.replace(f"@{at.group('line')}", "")
+        line = candidates(next(iter(self._corr.of_stage(match.stage).traces.values()))).get(name)
+        if line is not None and line > int(at.group("line")):
+            match.student, match.line = name, line
+            yield
 
     def _attribute_one(self, match, stages: Stages, own: Stages, probes) -> bool:
         """Give one step without a variable the student's variable that computes it — the diagnosis' variable where
@@ -223,7 +243,7 @@ class Checker:
         the diagnosis names, ``dot(n, l)`` "not clamped", may be inside the variable that computes the step
         otherwise, ``abs(dot(n, l))``.)"""
         step = StepCheck(match.paper, None, stage=match.stage)
-        diagnosis = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
+        diagnosis = self._diagnosed = diagnose(_Failing(step, probes), _given_view(self._corr, self._carried))
         if diagnosis is not None and diagnosis.kind not in WEAK and VARIABLE.fullmatch(diagnosis.student or ""):
             self._attribute_as(match, stages, own, diagnosis)
             if match.student is not None:
@@ -357,7 +377,8 @@ class Checker:
                 step.ops = tuple(sorted(want[k].ops))
                 values = captured.values[None] if step.stage == "vertex" else captured.values
                 gpu = captured.captured[None] if step.stage == "vertex" else captured.captured
-                reached = None if step.stage == "vertex" else self._where_judged(name, step, want[k].reached, gpu)
+                reached = None if step.stage == "vertex" else self._where_judged(name, step, want[k].reached, gpu,
+                                                                                    captured.source)
                 verdict = judge(values, gpu, want[k].value, reached)
                 if self._carried is None:
                     step.results.append(ProbeResult(probe.name, hit, verdict, worst_samples(values, want[k].value,
@@ -371,13 +392,17 @@ class Checker:
             step.problem = f"not assigned in {stage_shader(stages, step.stage).name}"
 
 
-    def _where_judged(self, name: str, step: StepCheck, reached: np.ndarray, gpu: np.ndarray) -> np.ndarray:
+    def _where_judged(self, name: str, step: StepCheck, reached: np.ndarray, gpu: np.ndarray,
+                      trace=None) -> np.ndarray:
         """Where a step is judged: where the paper runs it; in a copy, only where the copy computed it too
-        (a correct copy skips what cannot matter: an early return, a guarded ternary). The copy's output is
-        judged wherever the paper's runs, so a wrong early return still fails, at the output."""
+        (a correct copy skips what cannot matter: an early return, a guarded ternary) and where its value can
+        matter (``live.judged_at``: not past an early return, and where a later statement reads it). The copy's
+        output is judged wherever the paper's runs, so a wrong early return still fails, at the output."""
         if self._corr is None or step.variable in paper_outputs(name):
             return reached
-        return np.where(gpu, 1 if reached is None else reached, 0).astype(np.int8)
+        keep = judged_at(trace, step.name, step.line) if step.runs == 1 else None
+        judged = np.where(gpu, 1 if reached is None else reached, 0).astype(np.int8)
+        return judged if keep is None else np.where(keep, judged, 2).astype(np.int8)   # 2: not judged
 
 
 def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, sh: Shader) -> str:

@@ -93,6 +93,13 @@ SLIPS = {
     # the bump normal used as the normal (its normalize left out) where a helper's struct parameter has main's name
     "bump_normal_not_normalized_in_a_helper": ("bump_struct_helpers.frag", "f.n = normalize((texel - 0.5) * 2.0);",
                                                "f.n = (texel - 0.5) * 2.0;", ["normal"]),
+    # a cosine set in place under a guard: the step is its value once finished, the slip at the guarded line
+    "flipped_in_place": ("guard_diffuse_reassigned.frag", "lambert = 0.0;", "lambert = -lambert;", ["n_dot_l"]),
+    # a guard that is there but lets the highlight through where the surface is unlit: the guard's line
+    "guard_lets_through": ("guard_phong_block.frag", "if (lit > 0.0) {", "if (lit >= 0.0) {", ["spec_power"]),
+    # a ramp over a negative width beside a comparison of the same operands and a constant one: the ramp's line
+    "ramp_over_a_negative_width": ("guard_spot_bool.frag", "(one - coneCos), 0.0", "(coneCos - one), 0.0",
+                                   ["spot_ramp"]),
 }
 AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
            "blinn_own_names.frag": "blinn_phong", "phong_struct_locals.frag": "phong", "phong_terse.frag": "phong",
@@ -101,7 +108,9 @@ AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diff
            "spot_ray_first.frag": "spot_light", "phong_helper_params.frag": "phong",
            "blinn_letters.frag": "blinn_phong", "spot_inline_normal.frag": "spot_light",
            "blinn_macro_helper.frag": "blinn_phong", "diffuse_in_place.frag": "diffuse",
-           "bump_struct_helpers.frag": "bump_map"}
+           "bump_struct_helpers.frag": "bump_map",
+           "guard_diffuse_reassigned.frag": "diffuse", "guard_phong_block.frag": "phong",
+           "guard_spot_bool.frag": "spot_light"}
 
 
 @pytest.fixture(scope="module")
@@ -159,3 +168,16 @@ def test_a_step_skipped_where_it_cannot_matter_is_judged_where_it_runs(gl, tmp_p
     out = checked_against([str(wrong)], "diffuse", code=1)
     assert [s["step"] for s in out["steps"] if s["verdict"] == "fail"] == ["frag_color"]
     assert out["first_failure"]["step"] == "frag_color"
+
+
+def test_a_value_no_later_line_reads_is_not_judged_there(gl, tmp_path):
+    """A correct copy leaves its cosine unclamped and returns early wherever it is not positive: the negative
+    values are read by nothing but the guard, so the copy gets full marks; without the guard the sum reads them,
+    and the unclamped cosine fails at its own line."""
+    right = STUDENTS / "guard_blinn_raw_cosine.frag"
+    out = checked_against([str(right)], "blinn_phong")
+    assert out["verdict"] == "pass" and {s["verdict"] for s in out["steps"]} == {"pass"}
+    wrong = tmp_path / "guard_blinn_unguarded.frag"
+    wrong.write_text(right.read_text().replace("if (nDotL <= 0.0) {", "if (false) {"))
+    out = checked_against([str(wrong)], "blinn_phong", code=1)
+    assert (out["first_failure"]["step"], out["first_failure"]["line"]) == ("n_dot_l", 24)
