@@ -2,6 +2,7 @@
 
     .venv/bin/python bench/class_hand.py                         # into /work/class-hand (refuses a non-empty folder)
     .venv/bin/python bench/class_hand.py --out /tmp/hand --force
+    .venv/bin/python bench/class_hand.py --texts class_hand2_texts --out /work/class-hand2   # a second class
     .venv/bin/python bench/grade_class.py /work/class-hand --details
 
 The shaders below (bench/class_hand_texts.py) are written the ways students in a lighting lab write them and
@@ -14,6 +15,8 @@ and expressions split over lines. Each text is one template; a second submission
 uniforms (a few name substitutions). A one-bug submission is a template with one student mistake typed into it
 (a text replaced where it occurs once); its `bug_lines` are the lines of the submission that the replacement
 changed, its `steps_changed` the bundled shader's steps whose operation the mistake alters, chosen by hand.
+`--texts MODULE` takes the templates from another module of bench/ with the same RENAMES and TEMPLATES
+(bench/class_hand2_texts.py: a second class, other students' styles and mistakes), validated the same way.
 
 Validation (class_gen's Renderer, ulps, differs, scenes, probe_scenes): a correct submission must equal the
 bundled shader within `--ulp` ULP (default 4) in the default scene and class_gen's own scenes (and its three
@@ -27,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import importlib
 import json
 import random
 import re
@@ -35,7 +39,6 @@ from collections import Counter
 from pathlib import Path
 
 from class_gen import FAMILIES, SHADERS, Renderer, differs, parse, probe_scenes, scenes, ulps
-from class_hand_texts import RENAMES, TEMPLATES
 
 IDENT = re.compile(r"(?<![.\w])([A-Za-z_]\w*)\b")
 
@@ -57,13 +60,14 @@ def changed_lines(before: str, after: str) -> list[int]:
     return lines
 
 
-def submissions() -> list[dict]:
-    """Every submission the templates make, before validation: text, inputs, and what is planted."""
+def submissions(texts: str = "class_hand_texts") -> list[dict]:
+    """Every submission the templates of the module `texts` make, before validation: text, inputs, what is planted."""
+    module = importlib.import_module(texts)
     out = []
-    for k, t in enumerate(TEMPLATES):
+    for k, t in enumerate(module.TEMPLATES):
         fam = t["family"]
         paper = parse(fam)
-        variants = [("own", {})] + [("renamed", RENAMES[fam])] * (t.get("variants", 2) - 1)
+        variants = [("own", {})] + [("renamed", module.RENAMES[fam])] * (t.get("variants", 2) - 1)
         for v, (naming, names) in enumerate(variants):
             text = renamed(t["text"], names).lstrip("\n")
             inputs = {}
@@ -86,8 +90,9 @@ def submissions() -> list[dict]:
     return out
 
 
-def generate(out: Path, ulp_limit: int, seed: int, log=print) -> list[dict]:
-    """Validate every submission by rendering, write those that pass under `out`, return the manifest."""
+def generate(out: Path, ulp_limit: int, seed: int, log=print, texts: str = "class_hand_texts") -> list[dict]:
+    """Validate every submission of the module `texts` by rendering, write those that pass under `out`, return the
+    manifest."""
     rend = Renderer()
     fam_scenes = {f: scenes(f, random.Random(f"{seed}:{f}")) for f in FAMILIES}
     fam_probes = {f: probe_scenes(f) for f in FAMILIES}
@@ -101,7 +106,7 @@ def generate(out: Path, ulp_limit: int, seed: int, log=print) -> list[dict]:
                         for name, sc in {**fam_scenes[f], **fam_probes[f]}.items()}
     counts = {f: 0 for f in FAMILIES}
     entries, dropped = [], []
-    for sub in submissions():
+    for sub in submissions(texts):
         f, sh = sub["family"], papers[sub["family"]]
         utypes = {n: t for t, n in sh.uniforms}
         what = f"template {sub['template']} ({f}, {sub['naming']}, {sub['bug'] or 'correct'})"
@@ -162,10 +167,18 @@ def main() -> None:
     ap.add_argument("--out", type=Path, default=Path("/work/class-hand"))
     ap.add_argument("--seed", type=int, default=22, help="the seed of class_gen's perturbed scenes")
     ap.add_argument("--ulp", type=int, default=4, help="the most a correct submission may differ (default 4 ULP)")
+    ap.add_argument("--texts", default="class_hand_texts",
+                    help="the module of bench/ that holds the templates (default class_hand_texts)")
     ap.add_argument("--force", action="store_true", help="replace the .frag files and manifest already there")
     args = ap.parse_args()
+    try:
+        module = importlib.import_module(args.texts)
+    except ModuleNotFoundError:
+        sys.exit(f"--texts {args.texts}: no such module in bench/")
+    if not hasattr(module, "TEMPLATES") or not hasattr(module, "RENAMES"):
+        sys.exit(f"--texts {args.texts}: the module has no TEMPLATES and RENAMES")
     clear(args.out, args.force)
-    entries = generate(args.out, args.ulp, args.seed)
+    entries = generate(args.out, args.ulp, args.seed, texts=args.texts)
     (args.out / "manifest.json").write_text(json.dumps(entries, indent=1) + "\n")
     tally = Counter((e["family"], "correct" if e["correct"] else "one-bug") for e in entries)
     for (f, kind), n in sorted(tally.items()):
