@@ -6,7 +6,8 @@ light, `out` parameters for two results, a vec2 of two results, structs returned
 constructor, vec4 swizzle arithmetic, `sqrt(dot(x, x))` and `distance()` lengths, a `switch`, ternary chains,
 a reflection written out by hand (a projection helper), a mat3 of the vectors, globals written in main, a value
 computed twice, nested helper calls, overloaded helpers, function-like macros, a loop over the colour's channels,
-Spanish / Italian / Dutch / Portuguese / Swedish / Polish / Finnish / Japanese names. The mistakes are ones the
+Spanish / Italian / Dutch / Portuguese / Swedish / Polish / Finnish / Japanese / Turkish names,
+bool arithmetic for a choice, an array of the three terms summed in a loop. The mistakes are ones the
 first class does not make: out arguments or a struct's fields swapped, the wrong exponent variable, the light
 colour squared, the specular colour missing, `dot(x, x)` taken for the length, the w of a direction set to 1,
 the cut-off tested against the angle, smoothstep for the linear roll-off, a normal map's channels in the wrong
@@ -973,5 +974,114 @@ void main()
         dict(kind="eye_position_in_half", old="vec3 H = HALF(L, V);", new="vec3 H = HALF(L, u_eye_position);",
              steps=["half_vector"], variant=1, note="the eye's position, not the direction to it"),
         dict(kind="l_dot_h", old="float NH = SAT(dot(N, H));", new="float NH = SAT(dot(L, H));", steps=["n_dot_h"]),
+    ],
+))
+
+TEMPLATES.append(dict(
+    family="spot_light",
+    styles=["names:turkish", "bool_arithmetic_select", "helper:isikYonu", "accumulate:+="],
+    text="""
+#version 330 core
+""" + SPOT_INPUTS + """
+out vec4 frag_color;
+
+vec3 isikYonu(vec3 p) { return normalize(u_light_position - p); }
+
+void main()
+{
+    vec3 n = normalize(v_normal);
+    vec3 l = isikYonu(v_position);
+    vec3 eksen = normalize(u_spot_target - u_light_position);
+    float lambert = max(dot(n, l), 0.0);
+    float kosinus = dot(eksen, normalize(v_position - u_light_position));
+    float keskin = kosinus < u_spot_arc ? 0.0 : 1.0;
+    float yumusak = clamp((kosinus - u_spot_arc) / (1.0 - u_spot_arc), 0.0, 1.0);
+    float koni = float(u_smooth) * yumusak + float(!u_smooth) * keskin;
+    vec3 renk = u_ambient * u_diffuse_color;
+    renk += koni * lambert * u_light_color * u_diffuse_color;
+    frag_color = vec4(renk, 1.0);
+}
+""",
+    bugs=[
+        dict(kind="select_weight_not_negated", old="float(!u_smooth) * keskin", new="float(u_smooth) * keskin",
+             steps=["spot_factor"], note="both edges where smooth, none where hard"),
+        dict(kind="cos_of_cosine", old="kosinus < u_spot_arc ?", new="kosinus < cos(u_spot_arc) ?",
+             steps=["spot_cutoff"], variant=1, note="the cosine taken of what is a cosine already"),
+        dict(kind="spot_axis_for_light", old="float lambert = max(dot(n, l), 0.0);",
+             new="float lambert = max(dot(n, -eksen), 0.0);", steps=["n_dot_l"],
+             note="the spot's axis read where the direction to the light belongs"),
+    ],
+))
+
+TEMPLATES.append(dict(
+    family="bump_map",
+    styles=["names:abbrev", "expansion_scale_dropped", "st_swizzle", "vec3_of_scalar"],
+    text="""
+#version 330 core
+""" + BUMP_INPUTS + """
+out vec4 frag_color;
+
+void main()
+{
+    vec3 nm = texture(u_normal_map, v_uv.st).xyz;
+    vec3 N = normalize(nm - 0.5);   // the * 2 of the expansion goes away in normalize
+    vec3 Ld = normalize(v_light_dir);
+    vec3 Ed = normalize(v_eye_dir);
+    vec3 Hd = normalize(Ld + Ed);
+    float nl = max(dot(Ld, N), 0.0);
+    float nh = max(dot(N, Hd), 0.0);
+    float sp = nl > 0.0 ? pow(nh, u_shininess) : 0.0;
+    vec3 col = vec3(nl) * v_color.rgb + vec3(sp) * u_specular_color;
+    frag_color = vec4(col, v_color.a);
+}
+""",
+    bugs=[
+        dict(kind="uv_t_flipped", old="v_uv.st", new="vec2(v_uv.s, 1.0 - v_uv.t)", steps=["bump_texel"]),
+        dict(kind="normal_half_length", old="vec3 N = normalize(nm - 0.5);", new="vec3 N = nm - 0.5;",
+             steps=["normal"], variant=1, note="the scale dropped and the normalize with it"),
+        dict(kind="reflect_for_half", old="vec3 Hd = normalize(Ld + Ed);", new="vec3 Hd = reflect(-Ld, N);",
+             steps=["half_vec"], note="Phong's reflection where Blinn's half vector belongs"),
+    ],
+))
+
+TEMPLATES.append(dict(
+    family="phong",
+    styles=["names:terse", "const_in_params", "early_return_in_helper", "array_of_terms_summed", "const_int_indices"],
+    text="""
+#version 330 core
+""" + LIT_INPUTS + """
+out vec4 frag_color;
+
+float phongSpec(const in vec3 n, const in vec3 l, const in vec3 v, const in float e)
+{
+    if (dot(n, l) <= 0.0) return 0.0;
+    vec3 r = reflect(-l, n);
+    return pow(max(dot(r, v), 0.0), e);
+}
+
+void main()
+{
+    const int AMB = 0, DIF = 1, SPE = 2;
+    vec3 n = normalize(v_normal);
+    vec3 l = normalize(u_light_position - v_position);
+    vec3 v = normalize(u_eye_position - v_position);
+    vec3 parts[3];
+    parts[AMB] = u_ambient * u_diffuse_color;
+    parts[DIF] = max(dot(n, l), 0.0) * u_light_color * u_diffuse_color;
+    parts[SPE] = phongSpec(n, l, v, u_shininess) * u_light_color * u_specular_color;
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < 3; i++) sum += parts[i];
+    frag_color = vec4(sum, 1.0);
+}
+""",
+    bugs=[
+        dict(kind="loop_starts_at_one", old="for (int i = 0; i < 3; i++)", new="for (int i = 1; i < 3; i++)",
+             steps=["color"], note="the ambient part at index 0 is never added"),
+        dict(kind="light_view_args_swapped", old="phongSpec(n, l, v, u_shininess)",
+             new="phongSpec(n, v, l, u_shininess)",
+             steps=["reflect_dir", "spec_power"], variant=1,
+             note="R.V is symmetric in L and V; the guard tests N.V instead of N.L"),
+        dict(kind="view_from_light", old="vec3 v = normalize(u_eye_position - v_position);",
+             new="vec3 v = normalize(u_eye_position - u_light_position);", steps=["view_dir"]),
     ],
 ))
