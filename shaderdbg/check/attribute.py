@@ -130,15 +130,17 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     want = set(theirs.values())
     texts = {n: _texts(student, n) for n in free}
     count = {n: sum(_reads(texts[n], w) for w in want) for n in free}
-    full = [n for n in free if count[n] == len(want)] if len(theirs) == len(need) else []
+    others = {m.student for m in corr.steps if m.student and m.stage == stage and m.paper not in need}
+    rest = {n: _without(texts[n], want) for n in free}
+    # a value that reads every operand and also another step's (not an operand's) is a later step: a sum
+    full = [n for n in free if count[n] == len(want) and not any(_reads(rest[n], o) for o in others - {n})] \
+        if len(theirs) == len(need) else []
     if full:
         # the one that reads no other variable of the student's first, then a variable before a sub-expression,
         # the most alike name, the first
         own = {n: _identifiers(_texts(student, n, calls=False)) for n in full}     # a helper's own names aside
         return min(full, key=lambda n: (len(own[n] & names - want - {n}), not _PATH.fullmatch(n),
                                         -similarity(step, n), full.index(n)))
-    others = {m.student for m in corr.steps if m.student and m.stage == stage and m.paper not in need}
-    rest = {n: _without(texts[n], want) for n in free}
     inputs = {m.student for m in corr.inputs if m.student}
     copies = _input_copies(student, free, inputs)     # an operand copied as it is computes nothing of the step
     fits = [n for n in free if count[n] and n not in copies and not any(_reads(rest[n], o) for o in others - {n})]
@@ -170,7 +172,7 @@ def _by_readers(step: str, corr: Correspondence, student: Shader, own: Shader, f
         if m.stage != stage or not m.student or step not in uses:
             continue
         others = {mine[o] for o in uses - {step} if o in mine}
-        texts = _texts(student, m.student, calls=False)
+        texts = [_ASSIGNED.sub("", t, count=1) for t in _texts(student, m.student, calls=False)]   # what it reads
         hits = [n for n in fed if n not in others and _reads(texts, n)] or \
             [n for n in own_reads if n not in others and _reads(texts, n)]     # fed through a copy, a parameter
         if len(hits) == 1:
@@ -315,6 +317,8 @@ def _as_called(sh: Shader, function: str | None, statement: str) -> list[str]:
     return [statement] if renamed == statement else [statement, renamed]
 
 
+#: the left-hand side of an assignment statement: ``vec3 c =``, ``s.l +=``
+_ASSIGNED = re.compile(r"^\s*(?:[\w\[\]]+\s+)?[A-Za-z_][\w.\[\]]*\s*[-+*/]?=(?!=)")
 _COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 
 

@@ -87,6 +87,9 @@ SLIPS = {
                                       "vec3 n = normalIn;", ["normal"]),
     "kd_in_a_term_of_a_split_sum": ("blinn_macro_helper.frag", "+ power * lampColor * glossColor;",
                                     "+ power * lampColor * baseColor;", ["specular"]),
+    # the light's colour left out of a term: the term, not the sum that reads every operand and the other terms
+    "light_left_out_of_a_term": ("blinn_macro_helper.frag", "+ power * lampColor * glossColor;",
+                                 "+ power * glossColor;", ["specular"]),
     # a value copied first and normalized in place: the slip is in the copy's line, the normalize is right
     "flipped_before_normalized_in_place": ("diffuse_in_place.frag", "vec3 l = -lightDir;", "vec3 l = lightDir;",
                                            ["light_dir"]),
