@@ -213,8 +213,7 @@ def _input_copies(student: Shader, names, inputs: set[str]) -> set[str]:
     out = set()
     for n in names:
         texts = _texts(student, n, calls=False) if _PATH.fullmatch(n) else []
-        values = [re.fullmatch(r"\s*(?:[\w\[\]]+\s+)?[A-Za-z_][\w.\[\]]*\s*=\s*(?P<value>[A-Za-z_][\w.\[\]]*)\s*;?\s*", t)
-                  for t in texts]
+        values = [_COPY.fullmatch(t) for t in texts]
         if values and all(v is not None and v.group("value") in inputs for v in values):
             out.add(n)
     return out
@@ -317,6 +316,8 @@ def _as_called(sh: Shader, function: str | None, statement: str) -> list[str]:
     return [statement] if renamed == statement else [statement, renamed]
 
 
+#: a plain copy: ``[T] target = name;``
+_COPY = re.compile(r"\s*(?:[\w\[\]]+\s+)?[A-Za-z_][\w.\[\]]*\s*=\s*(?P<value>[A-Za-z_][\w.\[\]]*)\s*;?\s*")
 #: the left-hand side of an assignment statement: ``vec3 c =``, ``s.l +=``
 _ASSIGNED = re.compile(r"^\s*(?:[\w\[\]]+\s+)?[A-Za-z_][\w.\[\]]*\s*[-+*/]?=(?!=)")
 _COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)

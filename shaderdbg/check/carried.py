@@ -27,6 +27,7 @@ from .correspond import Correspondence, Match, _width, agrees, candidates
 from .targets import paper_outputs
 from .values import agreeing
 from .inline import expressions_of, tier
+from .live import judged_at
 from .names import similarity
 
 #: Match.how of a step found by its value given the student's operands
@@ -58,6 +59,7 @@ class Carried:
 
     def _given(self, probe: str):
         students = {(m.stage, m.paper): m.student for m in self.corr.steps if m.student}
+        lines = {(m.stage, m.paper): m.line for m in self.corr.steps if m.student}
         runs = {}
 
         def given(stage: str, name: str, run: int, value: Approx) -> Approx | None:
@@ -73,7 +75,10 @@ class Carried:
                 return None
             if gtype is None or values.shape[-1] != value.components:
                 return None
-            return theirs(value, values, assigned)
+            # where the student's value cannot matter (past an early return, read by nothing), the paper's is handed on
+            trace = self.views[stage].traces.get(probe)
+            keep = judged_at(trace, student, lines[(stage, name)]) if hit is None else None
+            return theirs(value, values, assigned if keep is None else assigned & keep)
         return given
 
     def follow(self) -> list[Match]:

@@ -41,7 +41,8 @@ def judged_at(trace, name: str, line: int | None) -> np.ndarray | None:
         (H, W) bool, or None where the trace places nothing (every pixel is judged).
     """
     plain = _PLAIN.fullmatch(name)
-    if plain is None or line is None or not hasattr(trace, "plan") or trace.shader_stage != "fragment":
+    if plain is None or line is None or getattr(trace, "shader_stage", None) != "fragment" or \
+            not hasattr(trace, "plan"):
         return None
     sites = [s for s in trace.plan.sites if s.function == "main"]
     root = plain.group("root")

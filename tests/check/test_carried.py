@@ -96,6 +96,10 @@ SLIPS = {
     # the bump normal used as the normal (its normalize left out) where a helper's struct parameter has main's name
     "bump_normal_not_normalized_in_a_helper": ("bump_struct_helpers.frag", "f.n = normalize((texel - 0.5) * 2.0);",
                                                "f.n = (texel - 0.5) * 2.0;", ["normal"]),
+    # a flipped light where the copy returns early on its unclamped cosine: past the return the copy's cosine
+    # cannot matter, so the output is not charged for it
+    "flipped_before_an_early_return": ("guard_blinn_raw_cosine.frag", "normalize(lampPos - fragPos)",
+                                       "normalize(fragPos - lampPos)", ["light_dir"]),
     # a cosine set in place under a guard: the step is its value once finished, the slip at the guarded line
     "flipped_in_place": ("guard_diffuse_reassigned.frag", "lambert = 0.0;", "lambert = -lambert;", ["n_dot_l"]),
     # a guard that is there but lets the highlight through where the surface is unlit: the guard's line
@@ -113,7 +117,7 @@ AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diff
            "blinn_macro_helper.frag": "blinn_phong", "diffuse_in_place.frag": "diffuse",
            "bump_struct_helpers.frag": "bump_map",
            "guard_diffuse_reassigned.frag": "diffuse", "guard_phong_block.frag": "phong",
-           "guard_spot_bool.frag": "spot_light"}
+           "guard_spot_bool.frag": "spot_light", "guard_blinn_raw_cosine.frag": "blinn_phong"}
 
 
 @pytest.fixture(scope="module")
