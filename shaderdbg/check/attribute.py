@@ -119,15 +119,16 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     want = set(theirs.values())
     texts = {n: _texts(student, n) for n in free}
     count = {n: sum(_reads(texts[n], w) for w in want) for n in free}
-    full = [n for n in free if count[n] == len(want)] if len(theirs) == len(need) else []
+    others = {m.student for m in corr.steps if m.student and m.stage == stage and m.paper not in need}
+    rest = {n: _without(texts[n], want) for n in free}
+    full = [n for n in free if count[n] == len(want) and not any(_reads(rest[n], o) for o in others - {n})] \
+        if len(theirs) == len(need) else []
     if full:
         # the one that reads no other variable of the student's first, then a variable before a sub-expression,
         # the most alike name, the first
         own = {n: _identifiers(_texts(student, n, calls=False)) for n in full}     # a helper's own names aside
         return min(full, key=lambda n: (len(own[n] & names - want - {n}), not _PATH.fullmatch(n),
                                         -similarity(step, n), full.index(n)))
-    others = {m.student for m in corr.steps if m.student and m.stage == stage and m.paper not in need}
-    rest = {n: _without(texts[n], want) for n in free}
     inputs = {m.student for m in corr.inputs if m.student}
     copies = _input_copies(student, free, inputs)     # an operand copied as it is computes nothing of the step
     fits = [n for n in free if count[n] and n not in copies and not any(_reads(rest[n], o) for o in others - {n})]
@@ -145,13 +146,15 @@ def _by_readers(step: str, corr: Correspondence, student: Shader, own: Shader, f
                 stage: str = "fragment") -> str | None:
     """The one free variable that the student's statements for the step's readers (the paper's steps whose
     operands include it, placed) read besides their other operands' values, and that reads one of the step's own
-    operands (else any: it may read them through a copy or a helper's parameter): the student's N·L reads `L`
-    where `L` is the light's position normalized — `L` is the light direction, slipped, not a like value computed
-    for another step."""
+    operands outside another step's value (else any: it may read them through a copy or a helper's parameter): the
+    student's N·L reads `L` where `L` is the light's position normalized — `L` is the light direction, slipped, not
+    a like value computed for another step; a sum's partial value that reads the material only inside the diffuse
+    term (``c += d * kd;``) is not the ambient term."""
     known = {m.paper for m in corr.rows}
     theirs = _operand_names(step, corr, student, own)[1]
     mine = _mine(corr, student)
-    own_reads = {n: _texts(student, n) for n in free if _PATH.fullmatch(n)}
+    terms = {v for p, v in mine.items() if p not in theirs and not _PATH.fullmatch(v)}
+    own_reads = {n: _without(_texts(student, n), terms) for n in free if _PATH.fullmatch(n)}
     fed = [n for n, texts in own_reads.items() if not theirs or any(_reads(texts, w) for w in theirs.values())]
     read = set()
     for m in corr.steps:

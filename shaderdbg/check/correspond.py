@@ -451,10 +451,10 @@ def _outputs(against: str, student: Shader) -> dict[str, str]:
 
 def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
                  outputs: dict | None = None) -> list[Match]:
-    """Each paper step's variable: given, else one with its name (judged as it is, right or wrong), else the
-    one that agrees (the most alike name first, then the first in source order) — but the student's output
-    for the paper's (``_outputs``) where a value before it agrees and it does not —, else the student's output
-    for the paper's, else one with a name alike (to be judged and fail)."""
+    """Each paper step's variable: given, else one with its name (judged as it is, right or wrong; an output that
+    is a plain copy: what it copies), else the one that agrees (the most alike name first, then the first in
+    source order) — but the student's output for the paper's (``_outputs``) where a value before it agrees and it
+    does not —, else the student's output for the paper's, else one with a name alike (to be judged and fail)."""
     first = next(iter(traces.values()))
     lines, passed = candidates(first), passed_in(first)     # a helper's parameters are their arguments
     inside = expressions_of(first)
@@ -469,8 +469,9 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
         width = next(iter(worked.values())).runs(step)[-1].value.components
         written = (outputs or {}).get(step)
         output = written in lines and _width(frames, written, worked) == width
-        if step in lines and step not in passed and _width(frames, step, worked) == width:  # its own name: as it is
-            out.append(Match(step, "step", step, lines[step], "name", 1.0))
+        if step in lines and step not in passed and _width(frames, step, worked) == width:  # its own name
+            home = frames.home(step, lines, worked) if step == written else step
+            out.append(Match(step, "step", home, lines[home], "name", similarity(step, home)))
             continue
         order = {n: i for i, n in enumerate(lines)}
         # variables (the most alike name first), sub-expressions (outermost first), vec4s' rgb; passed parameters last
@@ -487,9 +488,7 @@ def _match_steps(step_names: list[str], traces: dict, worked: dict, given: dict,
             continue
         taken = {m.student for m in out}        # another step's variable is not this one too
         if output:      # the paper's output is the copy's, right or wrong (what it copies, if a plain copy)
-            copied, home = frames.copies, written
-            while copied.get(home) in lines and _width(frames, copied[home], worked) == width:
-                home = copied[home]
+            home = frames.home(written, lines, worked)
             out.append(Match(step, "step", home, lines[home], "name", similarity(step, home)))
             continue
         alike = next((n for n in ranked if tier(n, inside) == 0 and similarity(step, n) >= 0.9

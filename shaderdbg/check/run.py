@@ -39,7 +39,7 @@ from .pairs import correspond_pair, student_pair
 from .steps import bundled_with_papers, helper_at, line_of, named_steps, stage_shader
 from .targets import (ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, paper_outputs,
                       probe_scenes, stages_of)
-from .values import VARIABLE, recorded
+from .values import VARIABLE, recorded, sum_start
 from .verdicts import Captured, NamedStep, ProbeResult, ShaderCheck, StepCheck, Timings
 
 __all__ = ["Checker", "Target", "ProbeScene", "named_steps", "probe_scenes", "paper_name", "bundled_with_papers"]
@@ -151,6 +151,7 @@ class Checker:
         if self._corr is not None and not out.passed:
             judged = self._corr if self._carried is None else _given_view(self._corr, self._carried)
             out.diagnosis = shading_rate(out, self._corr) or diagnose(out, judged)
+            _sum_started(out, self._corr)
             if self._carried is None:
                 self._attribute(out, stages, name, paper, probes, evaluated, label)
         for s in out.steps:
@@ -450,6 +451,20 @@ class _Failing(NamedTuple):
 
     first_failure: StepCheck
     probes: list
+
+
+def _sum_started(out: ShaderCheck, corr) -> None:
+    """A term left out of a sum built up over lines (``c = vec3(0.0); c += d; c += s;``) is no line's: the sum
+    is one statement written over its lines, so the slip is at the line the sum starts, as a statement split
+    over lines is at its first."""
+    d, failed = out.diagnosis, out.first_failure
+    if d is None or failed is None or d.kind != "left_out" or d.student != failed.name or failed.line is None:
+        return
+    m = VARIABLE.fullmatch(failed.name)
+    trace = next(iter(corr.of_stage(failed.stage).traces.values()), None)
+    start = sum_start(trace, m.group(0).split("@")[0], failed.line) if m is not None and trace is not None else None
+    if start is not None:
+        failed.line = d.line = start
 
 
 def _given_view(corr, carried: Carried):

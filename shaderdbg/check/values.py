@@ -61,7 +61,7 @@ def candidates(trace) -> dict[str, int]:
             ordered |= {f"{f}:{n}#{k}": line for (g, n), line in helper.items() if g == f}
             ordered[f"{f}()#{k}"] = returns[f][0][0] if len(returns.get(f, ())) == 1 else caller
     # with the sub-expressions, last: a vec4 variable's rgb (a GLSL 1.x shader's colours are vec4s)
-    colours = {f"{s.name}.rgb": ordered[s.name] for s in trace.plan.sites
+    colours = {f"{s.name}.rgb": _colour_line(trace, s.name, ordered[s.name]) for s in trace.plan.sites
                if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
     same = _read_as_is(trace, inside) | _right_hand_sides(trace, texts)
     return ordered | {n: line for n, line in inside.items() if n not in ordered and n not in same} | {
@@ -236,6 +236,23 @@ def writes(statement: str, path: str) -> bool:
         target.startswith((path + ".", path + "["))
 
 
+def _colour_line(trace, name: str, line: int) -> int:
+    """The line that writes a vec4's rgb: `line` (its last assignment), or where that only writes its alpha
+    (``frag_color.a = 1.0;`` after ``frag_color.rgb = diff + spc;``), the last line of `main` before it that
+    writes a colour component — an alpha written apart leaves the colour where it was written."""
+    texts = statements(trace)
+    sites = [s for s in trace.plan.sites if s.kind == "assign" and s.name == name and s.function in ("main", None)]
+    if not any(s.line == line and _alpha_only(texts[s.id], name) for s in sites):
+        return line
+    return max((s.line for s in sites if s.line < line and not _alpha_only(texts[s.id], name)), default=line)
+
+
+def _alpha_only(statement: str, name: str) -> bool:
+    """Whether a statement writes only the alpha of vec4 `name` (``name.a = …``, ``name.w = …``)."""
+    m = _ASSIGNMENT.match(statement)
+    return m is not None and re.fullmatch(rf"{re.escape(name)}\.(?:a|w|q)", m.group("target")) is not None
+
+
 def _sibling(site, text: str) -> bool:
     """Whether an assignment site records a struct's member that its statement (`text`) does not write: the trace
     records every member of ``q`` after ``q.r = …``, so ``q.l``'s line is the last that writes ``q.l``."""
@@ -291,6 +308,18 @@ class Frames:
         """The traced shader's plain copies (``copies``), read once."""
         return copies(next(iter(self.traces.values())))
 
+    @functools.cached_property
+    def terms(self) -> dict[str, str]:
+        """The traced shader's accumulations (``terms``), read once."""
+        return terms(next(iter(self.traces.values())))
+
+    def home(self, name: str, lines: dict, worked: dict) -> str:
+        """What `name` is a plain copy of, as far as copies of its width go (``frag_color = c;``: `c`): the value
+        is computed there, so a wrong one is that line's slip, not the copy's."""
+        while self.copies.get(name) in lines and width(self, self.copies[name], worked) == width(self, name, worked):
+            name = self.copies[name]
+        return name
+
     def get(self, name: str, probe: str, hit: int | None):
         key = (name, probe, hit)
         if key not in self._cache:
@@ -324,7 +353,9 @@ def agreeing(frames: Frames, ranked: list[str], step: str, worked: dict, output:
     """The first of `ranked` that agrees with the paper's `step` wherever the paper runs it, else (not the
     output, which is judged wherever the paper's runs) the first that agrees where it is computed; a plain copy
     (``vec3 bumped = c;``) gives way to what it copies where that agrees too: the value is computed there, and the
-    copy may be where a slip left out the next step."""
+    copy may be where a slip left out the next step. So does an accumulation (``col += d;``) to the term it adds
+    where that agrees too: what it held before added nothing (``vec3 col = vec3(0.0);``), the step is the term,
+    and the accumulation is the sum the term is part of."""
     def agree(n: str, where_computed: bool) -> bool:
         return agrees(frames, n, step, worked, where_computed)
 
@@ -334,8 +365,35 @@ def agreeing(frames: Frames, ranked: list[str], step: str, worked: dict, output:
             copied = frames.copies
             while found in copied and copied[found] in ranked and agree(copied[found], where_computed):
                 found = copied[found]
-            return found
+            term = frames.terms.get(found)
+            return term if term in ranked and agree(term, where_computed) else found
     return None
+
+
+def terms(trace) -> dict[str, str]:
+    """main's accumulations: the value after ``x += e;`` or ``x *= e;`` (``x@31``; ``x`` at its last line) -> the
+    term `e` it adds (or multiplies by), as its sub-expression is spelled."""
+    texts = statements(trace)
+    sites = [s for s in getattr(trace, "trace", trace).plan.sites if s.kind == "assign" and s.name
+             and s.function in (None, "main") and not _sibling(s, texts[s.id])]
+    last = {s.name: max(t.line for t in sites if t.name == s.name) for s in sites}
+    out = {}
+    for s in sites:
+        m = _ASSIGNMENT.match(texts[s.id])
+        if m is not None and m.group("target") == s.name and m.group("op") in ("+", "*"):
+            out[s.name if s.line == last[s.name] else f"{s.name}@{s.line}"] = m.group("value")
+    return out
+
+
+def sum_start(trace, name: str, line: int) -> int | None:
+    """Where the sum that `name` holds after `line` starts, where it is built up over lines (``vec3 c = vec3(0.0);
+    c += d; c += s;``, `line` a ``+=``): the line of the last plain assignment of it before; else None."""
+    texts = statements(trace)
+    sites = [s for s in getattr(trace, "trace", trace).plan.sites if s.kind == "assign" and s.name == name
+             and s.function in (None, "main") and _whole(s, texts[s.id])]
+    if not any(s.line == line and _ASSIGNMENT.match(texts[s.id]).group("op") == "+" for s in sites):
+        return None
+    return max((s.line for s in sites if s.line < line and _plain(texts[s.id]) is not None), default=None)
 
 
 def copies(trace) -> dict[str, str]:
