@@ -11,8 +11,10 @@ variable is attributed, in the paper's order, to:
   step, in the same names), e.g. ``n_dot_l = max(dot(normal, light_dir), 0.0)`` reads
   `normal` and `light_dir`, so the student's ``NdotL = max(dot(N, L), 0.0)`` is it when `N`
   and `L` are theirs; of several, the one that reads nothing else, then the most alike name;
-* else the one variable of its width that runs between the variables of the paper's steps
-  before and after it ("position").
+* else the one variable of its width, computed from a value (not a constant) and from no later
+  step's value, that runs between the variables of the paper's steps before and after it
+  ("position"; a value runs where the line that writes it runs: ``c`` after ``c = a; c += d;``
+  at the ``+=``, ``c@7`` at line 7).
 
 A variable already another step's is never attributed again, and no attribution is "value".
 """
@@ -68,9 +70,11 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
     frames, worked = view.frames, next(iter(view.worked.values()))
     steps = [m for m in corr.steps if m.stage == stage]
     taken = {m.student for m in corr.rows if m.student}
-    rank = {}
-    for (n, _line), i in run_order(trace).items():
+    rank, order = {}, run_order(trace)
+    for (n, _line), i in order.items():
         rank.setdefault(n, i)
+    # a variable's value ranks where the line that writes it runs: a sum built up over lines, where its last does
+    rank |= {n: order[n.split("@")[0], line] for n, line in every.items() if (n.split("@")[0], line) in order}
     changed = []
 
     def give(m: Match, name: str, how: str) -> None:
@@ -100,7 +104,10 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
         if found is not None:
             give(m, found, "operands")
             continue
-        found = _by_position(steps, i, free, rank)
+        later = {n.student for n in steps[i + 1:] if n.student} - {None}
+        computed = [n for n in free if _identifiers(_texts(student, n)) & names - {_root(n)}
+                    and not any(_reads(_texts(student, n), o) for o in later - {n})]
+        found = _by_position(steps, i, computed, rank)
         if found is not None:
             give(m, found, "position")
     return changed
@@ -110,9 +117,10 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
                  names: set[str], stage: str = "fragment") -> str | None:
     """The free variable (or sub-expression) that computes the paper's step from the student's names for its
     operands (a variable's name among the identifiers its assignments read, a sub-expression's text in theirs):
-    the one that reads every operand's; else, since a slip may drop or swap an operand (``u_ambient`` alone for
-    ``u_ambient * u_diffuse_color``), the one that reads most of them and no other step's value besides them — a
-    later step reads values that are not this step's operands."""
+    the one that reads every operand's and no other step's value besides them; else, since a slip may drop or
+    swap an operand (``u_ambient`` alone for ``u_ambient * u_diffuse_color``), the one that reads most of them and
+    no other step's value besides them — a later step reads values that are not this step's operands (``c`` after
+    ``c = ka; c += nl * kd;`` reads both the ambient's operands, and N·L: it is the sum, ``c@1`` the ambient)."""
     need, theirs = _operand_names(step, corr, student, own)
     if not theirs:
         return None
@@ -344,8 +352,14 @@ def _reads(texts: list[str], operand: str) -> bool:
     return any(squeeze in "".join(t.split()) and "".join(t.split()) != squeeze for t in texts)
 
 
+def _root(name: str) -> str:
+    return name.split("@")[0].split(".")[0]
+
+
 def _by_position(steps: list[Match], i: int, free: list[str], rank: dict) -> str | None:
-    """The one free variable that runs after the previous placed step's variable and before the next's."""
+    """The one free variable that runs after the previous placed step's variable and before the next's (of those
+    computed from a value, and from no later step's: a constant, ``vec3 c = vec3(0.0);``, is no step's, only where
+    a sum starts; ``c`` after ``c += d;`` is the sum that the later diffuse term ``d`` is part of)."""
     before = [rank[m.student] for m in steps[:i] if m.student in rank]
     after = [rank[m.student] for m in steps[i + 1:] if m.student in rank]
     lo, hi = (max(before) if before else -1), (min(after) if after else 1 << 30)

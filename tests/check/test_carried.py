@@ -93,6 +93,19 @@ SLIPS = {
     # the bump normal used as the normal (its normalize left out) where a helper's struct parameter has main's name
     "bump_normal_not_normalized_in_a_helper": ("bump_struct_helpers.frag", "f.n = normalize((texel - 0.5) * 2.0);",
                                                "f.n = (texel - 0.5) * 2.0;", ["normal"]),
+    # a colour summed one term at a time (`shade += …`): the value after each line is its own, a term the sum adds
+    # is the step, and a term left out of the sum is where the sum starts
+    "ambient_alone_summed": ("acc_blinn_summed.frag", "vec3 shade = ambientTerm * baseColour;",
+                             "vec3 shade = ambientTerm;", ["ambient"]),
+    "diffuse_without_light_summed": ("acc_blinn_summed.frag", "shade += lambert * lampColour * baseColour;",
+                                     "shade += lambert * baseColour;", ["diffuse"]),
+    "sum_started_from_zero": ("acc_blinn_summed.frag", "vec3 shade = ambientTerm * baseColour;",
+                              "vec3 shade = vec3(0.0);", ["color"]),
+    "spot_sum_started_from_zero": ("acc_spot_summed.frag", "vec3 total = u_ambient * u_diffuse_color;",
+                                   "vec3 total = vec3(0.0);", ["color"]),
+    # the output's rgb written on one line, its alpha on the next: the colour's line is the rgb's
+    "ambient_left_out_of_rgb": ("acc_phong_channels.frag", "frag_color.rgb = a + d + s;", "frag_color.rgb = d + s;",
+                                ["color"]),
 }
 AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diffuse",
            "blinn_own_names.frag": "blinn_phong", "phong_struct_locals.frag": "phong", "phong_terse.frag": "phong",
@@ -101,7 +114,9 @@ AGAINST = {"diffuse_no_normalize.frag": "diffuse", "diffuse_flipped.frag": "diff
            "spot_ray_first.frag": "spot_light", "phong_helper_params.frag": "phong",
            "blinn_letters.frag": "blinn_phong", "spot_inline_normal.frag": "spot_light",
            "blinn_macro_helper.frag": "blinn_phong", "diffuse_in_place.frag": "diffuse",
-           "bump_struct_helpers.frag": "bump_map"}
+           "bump_struct_helpers.frag": "bump_map",
+           "acc_blinn_summed.frag": "blinn_phong", "acc_phong_channels.frag": "phong",
+           "acc_spot_summed.frag": "spot_light"}
 
 
 @pytest.fixture(scope="module")
@@ -135,6 +150,18 @@ def test_one_slip_fails_first_at_its_line_and_costs_only_its_steps(gl, slips, na
     assert after, "no step after the slip inherits its error"
     for s in after:     # right only given the slip: said, naming the student's variables
         assert s["given"] and all(isinstance(n, str) for n in s["given"])
+
+
+def test_a_wrong_alpha_set_apart_is_at_its_line_when_the_output_copies_it(gl, tmp_path):
+    """``result.a = cosTheta; frag_color = result;``: the output is a plain copy, so the alpha's line is the slip's,
+    and only the output's step fails (nothing reads it after)."""
+    source = (STUDENTS / "acc_diffuse_alpha_apart.frag").read_text()
+    path = tmp_path / "alpha_from_cosine.frag"
+    path.write_text(source.replace("result.a = 1.0;", "result.a = cosTheta;"))
+    out = checked_against([str(path)], "diffuse", code=1)
+    line = next(i + 1 for i, text in enumerate(path.read_text().splitlines()) if "result.a = cosTheta;" in text)
+    assert (out["first_failure"]["step"], out["first_failure"]["line"]) == ("frag_color", line)
+    assert [s["step"] for s in out["steps"] if s["verdict"] == "fail"] == ["frag_color"]
 
 
 def test_strict_marking_fails_every_step_after_the_slip(gl):
