@@ -11,10 +11,12 @@ variable is attributed, in the paper's order, to:
   step, in the same names), e.g. ``n_dot_l = max(dot(normal, light_dir), 0.0)`` reads
   `normal` and `light_dir`, so the student's ``NdotL = max(dot(N, L), 0.0)`` is it when `N`
   and `L` are theirs; of several, the one that reads nothing else, then the most alike name;
-* else the one variable of its width, computed from a value (not a constant) and from no later
-  step's value, that runs between the variables of the paper's steps before and after it
-  ("position"; a value runs where the line that writes it runs: ``c`` after ``c = a; c += d;``
-  at the ``+=``, ``c@7`` at line 7).
+* else the one variable of its width, computed from no later step's value, that runs between the
+  variables of the paper's steps before and after it ("position"; a value runs where the line
+  that writes it runs: ``c`` after ``c = a; c += d;`` at the ``+=``, ``c@7`` at line 7).
+
+The constant that a variable assigned on several lines starts from (``vec3 c = vec3(0.0);`` before
+``c += d;``) is no step's value: where a term is left out, the sum that starts there is wrong.
 
 A variable already another step's is never attributed again, and no attribution is "value".
 """
@@ -75,6 +77,9 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
         rank.setdefault(n, i)
     # a variable's value ranks where the line that writes it runs: a sum built up over lines, where its last does
     rank |= {n: order[n.split("@")[0], line] for n, line in every.items() if (n.split("@")[0], line) in order}
+    # a constant a variable assigned on several lines starts from (``vec3 c = vec3(0.0);``) is no step's value
+    starts = {n for n in every if "@" in n and _PATH.fullmatch(n)
+              and not _identifiers(_texts(student, n)) & names - {_root(n)}}
     changed = []
 
     def give(m: Match, name: str, how: str) -> None:
@@ -87,7 +92,7 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
             continue
         width = worked.runs(m.paper)[-1].value.components
         free = [n for n in every if n not in taken and not n.endswith(".rgb") and n not in passed
-                and _width(frames, n, view.worked) == width]
+                and n not in starts and _width(frames, n, view.worked) == width]
         said = diagnosis.student if diagnosis is not None and diagnosis.step == m.paper and diagnosis.student in \
             every and diagnosis.student not in taken and _reads_operands(m.paper, corr, student, own,
                                                                          diagnosis.student) else None
@@ -105,9 +110,8 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
             give(m, found, "operands")
             continue
         later = {n.student for n in steps[i + 1:] if n.student} - {None}
-        computed = [n for n in free if _identifiers(_texts(student, n)) & names - {_root(n)}
-                    and not any(_reads(_texts(student, n), o) for o in later - {n})]
-        found = _by_position(steps, i, computed, rank)
+        found = _by_position(steps, i, [n for n in free if not any(_reads(_texts(student, n), o) for o in later - {n})],
+                             rank)
         if found is not None:
             give(m, found, "position")
     return changed
@@ -172,7 +176,8 @@ def _by_readers(step: str, corr: Correspondence, student: Shader, own: Shader, f
         others = {mine[o] for o in uses - {step} if o in mine}
         texts = _texts(student, m.student, calls=False)
         hits = [n for n in fed if n not in others and _reads(texts, n)] or \
-            [n for n in own_reads if n not in others and _reads(texts, n)]     # fed through a copy, a parameter
+            [n for n in own_reads if n not in others and _reads(texts, n)     # fed through a copy, a parameter
+             and _identifiers(own_reads[n]) - {_root(n)}]     # not a sum going on, only adding another's term
         if len(hits) == 1:
             read.add(hits[0])
     return read.pop() if len(read) == 1 else None
@@ -358,8 +363,8 @@ def _root(name: str) -> str:
 
 def _by_position(steps: list[Match], i: int, free: list[str], rank: dict) -> str | None:
     """The one free variable that runs after the previous placed step's variable and before the next's (of those
-    computed from a value, and from no later step's: a constant, ``vec3 c = vec3(0.0);``, is no step's, only where
-    a sum starts; ``c`` after ``c += d;`` is the sum that the later diffuse term ``d`` is part of)."""
+    computed from no later step's value: ``c`` after ``c += d;`` is the sum that the later diffuse term ``d`` is
+    part of)."""
     before = [rank[m.student] for m in steps[:i] if m.student in rank]
     after = [rank[m.student] for m in steps[i + 1:] if m.student in rank]
     lo, hi = (max(before) if before else -1), (min(after) if after else 1 << 30)
