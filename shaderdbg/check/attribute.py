@@ -133,7 +133,8 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     count = {n: sum(_reads(texts[n], w) for w in want) for n in free}
     others = {m.student for m in corr.steps if m.student and m.stage == stage and m.paper not in need}
     rest = {n: _without(texts[n], want) for n in free}
-    full = [n for n in free if count[n] == len(want) and not any(_reads(rest[n], o) for o in others - {n})] \
+    mixed = {o for o in others if _root(o) not in {_root(w) for w in want}}     # an operand's earlier value aside
+    full = [n for n in free if count[n] == len(want) and not any(_reads(rest[n], o) for o in mixed - {n})] \
         if len(theirs) == len(need) else []
     if full:
         # the one that reads no other variable of the student's first, then a variable before a sub-expression,
