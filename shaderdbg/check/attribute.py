@@ -11,8 +11,12 @@ variable is attributed, in the paper's order, to:
   step, in the same names), e.g. ``n_dot_l = max(dot(normal, light_dir), 0.0)`` reads
   `normal` and `light_dir`, so the student's ``NdotL = max(dot(N, L), 0.0)`` is it when `N`
   and `L` are theirs; of several, the one that reads nothing else, then the most alike name;
-* else the one variable of its width that runs between the variables of the paper's steps
-  before and after it ("position").
+* else the one variable of its width, computed from no later step's value, that runs between the
+  variables of the paper's steps before and after it ("position"; a value runs where the line
+  that writes it runs: ``c`` after ``c = a; c += d;`` at the ``+=``, ``c@7`` at line 7).
+
+The constant that a variable assigned on several lines starts from (``vec3 c = vec3(0.0);`` before
+``c += d;``) is no step's value: where a term is left out, the sum that starts there is wrong.
 
 A variable already another step's is never attributed again, and no attribution is "value".
 """
@@ -70,9 +74,14 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
     frames, worked = view.frames, next(iter(view.worked.values()))
     steps = [m for m in corr.steps if m.stage == stage]
     taken = {m.student for m in corr.rows if m.student}
-    rank = {}
-    for (n, _line), i in run_order(trace).items():
+    rank, order = {}, run_order(trace)
+    for (n, _line), i in order.items():
         rank.setdefault(n, i)
+    # a variable's value ranks where the line that writes it runs: a sum built up over lines, where its last does
+    rank |= {n: order[n.split("@")[0], line] for n, line in every.items() if (n.split("@")[0], line) in order}
+    # a constant a variable assigned on several lines starts from (``vec3 c = vec3(0.0);``) is no step's value
+    starts = {n for n in every if "@" in n and _PATH.fullmatch(n)
+              and not _identifiers(_texts(student, n)) & names - {_root(n)}}
     changed = []
 
     def give(m: Match, name: str, how: str) -> None:
@@ -85,7 +94,8 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
             continue
         width = worked.runs(m.paper)[-1].value.components
         free = [n for n in every if n not in taken and not n.endswith(".rgb") and n not in passed
-                and _width(frames, n, view.worked) == width and _may_hold(frames, n, m.paper, view.worked)]
+                and n not in starts and _width(frames, n, view.worked) == width
+                and _may_hold(frames, n, m.paper, view.worked)]
         said = diagnosis.student if diagnosis is not None and diagnosis.step == m.paper and diagnosis.student in \
             every and diagnosis.student not in taken and _reads_operands(m.paper, corr, student, own,
                                                                          diagnosis.student) else None
@@ -102,7 +112,9 @@ def attribute(corr: Correspondence, student: Shader, own: Shader, diagnosis=None
         if found is not None:
             give(m, found, "operands")
             continue
-        found = _by_position(steps, i, free, rank)
+        later = {n.student for n in steps[i + 1:] if n.student} - {None}
+        found = _by_position(steps, i, [n for n in free if not any(_reads(_texts(student, n), o) for o in later - {n})],
+                             rank)
         if found is not None:
             give(m, found, "position")
     return changed
@@ -121,9 +133,10 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
                  names: set[str], stage: str = "fragment") -> str | None:
     """The free variable (or sub-expression) that computes the paper's step from the student's names for its
     operands (a variable's name among the identifiers its assignments read, a sub-expression's text in theirs):
-    the one that reads every operand's; else, since a slip may drop or swap an operand (``u_ambient`` alone for
-    ``u_ambient * u_diffuse_color``), the one that reads most of them and no other step's value besides them — a
-    later step reads values that are not this step's operands."""
+    the one that reads every operand's and no other step's value besides them; else, since a slip may drop or
+    swap an operand (``u_ambient`` alone for ``u_ambient * u_diffuse_color``), the one that reads most of them and
+    no other step's value besides them — a later step reads values that are not this step's operands (``c`` after
+    ``c = ka; c += nl * kd;`` reads both the ambient's operands, and N·L: it is the sum, ``c@1`` the ambient)."""
     need, theirs = _operand_names(step, corr, student, own)
     if not theirs:
         return None
@@ -133,7 +146,8 @@ def _by_operands(step: str, corr: Correspondence, student: Shader, own: Shader, 
     others = {m.student for m in corr.steps if m.student and m.stage == stage and m.paper not in need}
     rest = {n: _without(texts[n], want) for n in free}
     # a value that reads every operand and also another step's (not an operand's) is a later step: a sum
-    full = [n for n in free if count[n] == len(want) and not any(_reads(rest[n], o) for o in others - {n})] \
+    mixed = {o for o in others if _root(o) not in {_root(w) for w in want}}     # an operand's earlier value aside
+    full = [n for n in free if count[n] == len(want) and not any(_reads(rest[n], o) for o in mixed - {n})] \
         if len(theirs) == len(need) else []
     if full:
         # the one that reads no other variable of the student's first, then a variable before a sub-expression,
@@ -158,13 +172,15 @@ def _by_readers(step: str, corr: Correspondence, student: Shader, own: Shader, f
                 stage: str = "fragment") -> str | None:
     """The one free variable that the student's statements for the step's readers (the paper's steps whose
     operands include it, placed) read besides their other operands' values, and that reads one of the step's own
-    operands (else any: it may read them through a copy or a helper's parameter): the student's N·L reads `L`
-    where `L` is the light's position normalized — `L` is the light direction, slipped, not a like value computed
-    for another step."""
+    operands outside another step's value (else any: it may read them through a copy or a helper's parameter): the
+    student's N·L reads `L` where `L` is the light's position normalized — `L` is the light direction, slipped, not
+    a like value computed for another step; a sum's partial value that reads the material only inside the diffuse
+    term (``c += d * kd;``) is not the ambient term."""
     known = {m.paper for m in corr.rows}
     theirs = _operand_names(step, corr, student, own)[1]
     mine = _mine(corr, student)
-    own_reads = {n: _texts(student, n) for n in free if _PATH.fullmatch(n)}
+    terms = {v for p, v in mine.items() if p not in theirs and not _PATH.fullmatch(v)}
+    own_reads = {n: _without(_texts(student, n), terms) for n in free if _PATH.fullmatch(n)}
     fed = [n for n, texts in own_reads.items() if not theirs or any(_reads(texts, w) for w in theirs.values())]
     read = set()
     for m in corr.steps:
@@ -174,7 +190,8 @@ def _by_readers(step: str, corr: Correspondence, student: Shader, own: Shader, f
         others = {mine[o] for o in uses - {step} if o in mine}
         texts = [_ASSIGNED.sub("", t, count=1) for t in _texts(student, m.student, calls=False)]   # what it reads
         hits = [n for n in fed if n not in others and _reads(texts, n)] or \
-            [n for n in own_reads if n not in others and _reads(texts, n)]     # fed through a copy, a parameter
+            [n for n in own_reads if n not in others and _reads(texts, n)     # fed through a copy, a parameter
+             and _identifiers(own_reads[n]) - {_root(n)}]     # not a sum going on, only adding another's term
         if len(hits) == 1:
             read.add(hits[0])
     return read.pop() if len(read) == 1 else None
@@ -357,8 +374,14 @@ def _reads(texts: list[str], operand: str) -> bool:
     return any(squeeze in "".join(t.split()) and "".join(t.split()) != squeeze for t in texts)
 
 
+def _root(name: str) -> str:
+    return name.split("@")[0].split(".")[0]
+
+
 def _by_position(steps: list[Match], i: int, free: list[str], rank: dict) -> str | None:
-    """The one free variable that runs after the previous placed step's variable and before the next's."""
+    """The one free variable that runs after the previous placed step's variable and before the next's (of those
+    computed from no later step's value: ``c`` after ``c += d;`` is the sum that the later diffuse term ``d`` is
+    part of)."""
     before = [rank[m.student] for m in steps[:i] if m.student in rank]
     after = [rank[m.student] for m in steps[i + 1:] if m.student in rank]
     lo, hi = (max(before) if before else -1), (min(after) if after else 1 << 30)

@@ -29,6 +29,7 @@ from .values import agreeing
 from .inline import expressions_of, tier
 from .live import judged_at
 from .names import similarity
+from .steps import stage_shader
 
 #: Match.how of a step found by its value given the student's operands
 CARRIED = "carried"
@@ -167,3 +168,36 @@ def readers(own: Shader, steps: list[str], step: str) -> list[str]:
 def causes(own: Shader, steps: list[str], step: str, wrong: set[str]) -> list[str]:
     """The paper steps among `step`'s operands (its statement in the bundled shader) whose values are wrong."""
     return [s for s in steps if s in wrong and s in operands(own, step, set(steps))]
+
+
+def settle(out, own) -> None:
+    """Each step no variable holds (marks carried forward) is inside the steps that read it in the bundled shader:
+    they are judged, given its paper value, and a slip there costs them (the line of the slip is theirs). One that
+    no step reads fails, and so does one that such a failing step reads (last first: nothing computes them)."""
+    failed: set[tuple[str, str]] = set()
+    for s in reversed(out.steps):
+        if not s.inside:
+            continue
+        names = [t.variable for t in out.steps if t.stage == s.stage]
+        read = readers(stage_shader(own, s.stage), names, s.variable)
+        orphan = next((r for r in read if (r, s.stage) in failed), None)
+        if not read or orphan:
+            failed.add((s.variable, s.stage))
+            s.problem = (f"no variable of {out.sources.get(s.stage, 'the shader')} agrees with it, given its "
+                         f"operands, and " + (f"`{orphan}`, which reads it, has none either" if orphan else
+                                              "none has its name"))
+
+
+def because(out, own) -> None:
+    """Each step right given its operands whose value is not the paper's: the copy's names for the steps among
+    its operands whose values are off (else for the first failure: the error came through an expression)."""
+    first = out.first_failure
+    for s in out.steps:
+        s.given = ()
+        if not s.passed or s.right or not s.results:
+            continue
+        names = [t.variable for t in out.steps if t.stage == s.stage]
+        wrong = {t.variable for t in out.steps if t.stage == s.stage and (not t.right or (t.inside and t.problem))}
+        found = causes(stage_shader(own, s.stage), names, s.variable, wrong)
+        shown = {t.variable: t.name for t in out.steps}
+        s.given = tuple(shown[v] for v in found) or ((first.name,) if first is not None else ())

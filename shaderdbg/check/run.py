@@ -29,7 +29,7 @@ from ..pipeline.inspector import Inspector
 from ..pipeline.shader import Shader
 from ..render import tracing
 from .attribute import attribute, normalized_in_place, untangle, widen
-from .carried import Carried, causes, readers
+from .carried import Carried, because, settle
 from .correspond import correspond
 from .diagnose import diagnose, worst_samples
 from .guard import at_guard
@@ -41,7 +41,7 @@ from .pairs import correspond_pair, student_pair
 from .steps import bundled_with_papers, helper_at, line_of, named_steps, stage_shader
 from .targets import (ProbeScene, Stages, Target, bundled_stages, paper_inputs, paper_name, paper_outputs,
                       probe_scenes, stages_of)
-from .values import VARIABLE, candidates, recorded
+from .values import VARIABLE, candidates, recorded, sum_start
 from .verdicts import Captured, NamedStep, ProbeResult, ShaderCheck, StepCheck, Timings
 
 __all__ = ["Checker", "Target", "ProbeScene", "named_steps", "probe_scenes", "paper_name", "bundled_with_papers"]
@@ -148,12 +148,13 @@ class Checker:
         out = ShaderCheck(label, name, probes, kept, self._renderer, sources, self._corr, marking=target.marking)
         if self._carried is not None:
             own = bundled_stages(name)
-            _settle(out, own)
-            _because(out, own)
+            settle(out, own)
+            because(out, own)
         if self._corr is not None and not out.passed:
             judged = self._corr if self._carried is None else _given_view(self._corr, self._carried)
             out.diagnosis = shading_rate(out, self._corr) or diagnose(out, judged)
             at_guard(out, stages)
+            _sum_started(out, self._corr)
             if self._carried is None:
                 self._attribute(out, stages, name, paper, probes, evaluated, label)
         for s in out.steps:
@@ -421,7 +422,7 @@ def _uncaptured(e, step: StepCheck, probe: ProbeScene, name: str, sh: Shader) ->
 
 def _step_check(stages: Stages, s: NamedStep, corr, carried: bool = False) -> StepCheck:
     """A step to check, under the checked shader's name for it (``correspond``: found by value or name); with
-    marks `carried` forward, one no variable holds is judged through the steps that read it (``_settle``)."""
+    marks `carried` forward, one no variable holds is judged through the steps that read it (``carried.settle``)."""
     sh = stage_shader(stages, s.stage)
     match = corr.step(s.variable, s.stage) if corr is not None else None
     if match is None:
@@ -437,44 +438,25 @@ def _step_check(stages: Stages, s: NamedStep, corr, carried: bool = False) -> St
                      student=None if match.student == s.variable else match.student)
 
 
-def _settle(out: ShaderCheck, own: Stages) -> None:
-    """Each step no variable holds (marks carried forward) is inside the steps that read it in the bundled shader:
-    they are judged, given its paper value, and a slip there costs them (the line of the slip is theirs). One that
-    no step reads fails, and so does one that such a failing step reads (last first: nothing computes them)."""
-    failed: set[tuple[str, str]] = set()
-    for s in reversed(out.steps):
-        if not s.inside:
-            continue
-        names = [t.variable for t in out.steps if t.stage == s.stage]
-        read = readers(stage_shader(own, s.stage), names, s.variable)
-        orphan = next((r for r in read if (r, s.stage) in failed), None)
-        if not read or orphan:
-            failed.add((s.variable, s.stage))
-            s.problem = (f"no variable of {out.sources.get(s.stage, 'the shader')} agrees with it, given its "
-                         f"operands, and " + (f"`{orphan}`, which reads it, has none either" if orphan else
-                                              "none has its name"))
-
-
-def _because(out: ShaderCheck, own: Stages) -> None:
-    """Each step right given its operands whose value is not the paper's: the copy's names for the steps among
-    its operands whose values are off (else for the first failure: the error came through an expression)."""
-    first = out.first_failure
-    for s in out.steps:
-        s.given = ()
-        if not s.passed or s.right or not s.results:
-            continue
-        names = [t.variable for t in out.steps if t.stage == s.stage]
-        wrong = {t.variable for t in out.steps if t.stage == s.stage and (not t.right or (t.inside and t.problem))}
-        found = causes(stage_shader(own, s.stage), names, s.variable, wrong)
-        shown = {t.variable: t.name for t in out.steps}
-        s.given = tuple(shown[v] for v in found) or ((first.name,) if first is not None else ())
-
-
 class _Failing(NamedTuple):
     """What a diagnosis reads of a check: the step to explain and the probe scenes."""
 
     first_failure: StepCheck
     probes: list
+
+
+def _sum_started(out: ShaderCheck, corr) -> None:
+    """A term left out of a sum built up over lines (``c = vec3(0.0); c += d; c += s;``) is no line's: the sum
+    is one statement written over its lines, so the slip is at the line the sum starts, as a statement split
+    over lines is at its first."""
+    d, failed = out.diagnosis, out.first_failure
+    if d is None or failed is None or d.kind != "left_out" or d.student != failed.name or failed.line is None:
+        return
+    m = VARIABLE.fullmatch(failed.name)
+    trace = next(iter(corr.of_stage(failed.stage).traces.values()), None)
+    start = sum_start(trace, m.group(0).split("@")[0], failed.line) if m is not None and trace is not None else None
+    if start is not None:
+        failed.line = d.line = start
 
 
 def _given_view(corr, carried: Carried):
