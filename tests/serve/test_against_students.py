@@ -95,7 +95,8 @@ def test_a_step_whose_name_a_helper_shadows_is_mains_variable_on_the_page(sessio
     doc = session_of("blinn_helpers_accumulated.frag", "blinn_phong", {"variable": "light_dir", "probe": "page",
                                                                        **page})
     step = doc["step"]
-    assert (step["variable"], step["student"], step["line"]) == ("light_dir", "l", 12)
+    # main's `l`, written where the helper computes it: `dirTo`'s return, on line 8
+    assert (step["variable"], step["student"], step["line"]) == ("light_dir", "l", 8)
     assert step["verdict"]["passed"] and step["verdict"]["compared"] == 64
     found = {m["paper"]: (m["student"], m["how"]) for m in doc["check"]["mapping"] if m["kind"] == "step"}
     assert found["half_vector"] == ("h", "value") and found["ambient"] == ("result@17", "value")
