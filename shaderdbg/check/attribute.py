@@ -30,7 +30,7 @@ import numpy as np
 from ..pipeline.shader import Shader
 from .correspond import Correspondence, Match, _width, agrees, candidates
 from .values import VARIABLE as _PATH
-from .values import passed_in, writes
+from .values import COMMENT, LEFT_SIDE, passed_in, writes
 from .names import similarity
 from .order import run_order
 
@@ -188,7 +188,7 @@ def _by_readers(step: str, corr: Correspondence, student: Shader, own: Shader, f
         if m.stage != stage or not m.student or step not in uses:
             continue
         others = {mine[o] for o in uses - {step} if o in mine}
-        texts = [_ASSIGNED.sub("", t, count=1) for t in _texts(student, m.student, calls=False)]   # what it reads
+        texts = [_right_side(t) for t in _texts(student, m.student, calls=False)]     # what it reads
         hits = [n for n in fed if n not in others and _reads(texts, n)] or \
             [n for n in own_reads if n not in others and _reads(texts, n)     # fed through a copy, a parameter
              and _identifiers(own_reads[n]) - {_root(n)}]     # not a sum going on, only adding another's term
@@ -313,7 +313,7 @@ def _as_called(sh: Shader, function: str | None, statement: str) -> list[str]:
     f = sh.info.function(function) if function not in (None, "main") else None
     if f is None or not f.params:
         return [statement]
-    source = _COMMENTS.sub(" ", sh.info.source)
+    source = COMMENT.sub(" ", sh.info.source)
     calls = [c for c in re.finditer(rf"(?<![\w.]){re.escape(f.name)}\s*\(", source)
              if not re.search(r"[\w\]]\s+$", source[:c.start()])]       # not its definition or prototype
     if len(calls) != 1:
@@ -335,9 +335,12 @@ def _as_called(sh: Shader, function: str | None, statement: str) -> list[str]:
 
 #: a plain copy: ``[T] target = name;``
 _COPY = re.compile(r"\s*(?:[\w\[\]]+\s+)?[A-Za-z_][\w.\[\]]*\s*=\s*(?P<value>[A-Za-z_][\w.\[\]]*)\s*;?\s*")
-#: the left-hand side of an assignment statement: ``vec3 c =``, ``s.l +=``
-_ASSIGNED = re.compile(r"^\s*(?:[\w\[\]]+\s+)?[A-Za-z_][\w.\[\]]*\s*[-+*/]?=(?!=)")
-_COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+
+
+def _right_side(statement: str) -> str:
+    """A statement without its left-hand side (``vec3 c =``, ``s.l +=``): what it reads."""
+    m = LEFT_SIDE.match(statement)
+    return statement if m is None else statement[m.end():]
 
 
 def _returned(sh: Shader, statement: str, root: str, path: str) -> list[str]:
@@ -402,17 +405,13 @@ def untangle(corr: Correspondence, student: Shader, own: Shader, stage: str = "f
     known = {m.paper for m in corr.rows}
     needs = {m.paper: operands(own, m.paper, known) for m in steps}
     swaps = []
-
-    def consistent() -> int:
-        return _consistency(corr, student, steps, needs)
-
     for a in steps:
         for b in steps:
             if a is b or a.how not in ("value", "name") or not agrees(view.frames, b.student, a.paper, view.worked):
                 continue
-            before = consistent()
+            before = _consistency(corr, student, steps, needs)
             a.student, b.student, a.line, b.line = b.student, a.student, b.line, a.line
-            if consistent() > before:
+            if _consistency(corr, student, steps, needs) > before:
                 swaps.append((a.paper, b.paper))
                 a.how, b.how = "value", "operands"
             else:
@@ -468,7 +467,7 @@ def normalized_in_place(corr: Correspondence, stage: str, worked: dict) -> list[
         return []
     every = candidates(next(iter(view.traces.values())))
     moved = []
-    for m in [m for m in corr.steps if m.stage == stage and m.student and re.fullmatch(r"[A-Za-z_]\w*", m.student)]:
+    for m in [m for m in corr.steps if m.stage == stage and m.student and _IDENTIFIER.fullmatch(m.student)]:
         earlier = [line for n, line in every.items() if n.startswith(m.student + "@") and line < (m.line or 0)]
         if not earlier or agrees(view.frames, m.student, m.paper, worked):
             continue

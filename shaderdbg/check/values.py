@@ -61,7 +61,7 @@ def candidates(trace) -> dict[str, int]:
             ordered |= {f"{f}:{n}#{k}": line for (g, n), line in helper.items() if g == f}
             ordered[f"{f}()#{k}"] = returns[f][0][0] if len(returns.get(f, ())) == 1 else caller
     # with the sub-expressions, last: a vec4 variable's rgb (a GLSL 1.x shader's colours are vec4s)
-    colours = {f"{s.name}.rgb": _colour_line(trace, s.name, ordered[s.name]) for s in trace.plan.sites
+    colours = {f"{s.name}.rgb": _colour_line(trace, texts, s.name, ordered[s.name]) for s in trace.plan.sites
                if inside and s.kind == "assign" and s.type == "vec4" and s.name in ordered}
     same = _read_as_is(trace, inside) | _right_hand_sides(trace, texts)
     return ordered | {n: line for n, line in inside.items() if n not in ordered and n not in same} | {
@@ -105,6 +105,9 @@ def statements(trace) -> dict[int, str]:
 
 def _statement(site, lines: list[str]) -> str:
     """`site`'s statement read from the user's lines from its own on (see ``statements``); its text if none is."""
+    root = re.escape(re.split(r"[.\[]", site.name)[0])
+    head = re.compile(r"\breturn\b" if site.kind == "return" else
+                      r"(?:\b[\w\[\]]+\s+)?(?<![\w.])" + root + r"(?:[.\[][\w.\[\]]*)?\s*[-+*/]?=(?!=)")
     text = ""
     for line in lines[site.line - 1:site.line + 15]:
         text += " " + re.sub(r"//.*", "", line)
@@ -113,9 +116,6 @@ def _statement(site, lines: list[str]) -> str:
             depth += (ch in "([") - (ch in ")]")
             if ch == ";" and depth == 0:
                 ends.append(i)
-        root = re.escape(re.split(r"[.\[]", site.name)[0])
-        head = re.compile(r"\breturn\b" if site.kind == "return" else
-                          r"(?:\b[\w\[\]]+\s+)?(?<![\w.])" + root + r"(?:[.\[][\w.\[\]]*)?\s*[-+*/]?=(?!=)")
         start = 0
         for end in ends:
             m = head.search(text, start, end)
@@ -135,9 +135,10 @@ def _returns(trace, texts: dict[int, str]) -> dict[str, list[tuple[int, str]]]:
     return out
 
 
-#: an assignment statement: ``[T] target op= value;`` (``q.l = …``, ``vec3 v = …``, ``s.a[1] += …``)
-_ASSIGNMENT = re.compile(r"\s*(?:[\w\[\]]+\s+)?(?P<target>[A-Za-z_][\w.\[\]]*)\s*(?P<op>[-+*/]?)=(?!=)"
-                         r"\s*(?P<value>.*?)\s*;?\s*$")
+#: an assignment's left-hand side: ``[T] target op=`` (``q.l =``, ``vec3 v =``, ``s.a[1] +=``)
+LEFT_SIDE = re.compile(r"\s*(?:[\w\[\]]+\s+)?(?P<target>[A-Za-z_][\w.\[\]]*)\s*(?P<op>[-+*/]?)=(?!=)")
+#: an assignment statement: ``[T] target op= value;``
+_ASSIGNMENT = re.compile(LEFT_SIDE.pattern + r"\s*(?P<value>.*?)\s*;?\s*$")
 
 
 def _plain(statement: str) -> re.Match | None:
@@ -193,7 +194,7 @@ def _right_hand_sides(trace, texts: dict[int, str]) -> set[str]:
 
 #: a sub-expression that negates a variable or member: ``-L``, ``(-geo.l)``
 _NEGATION = re.compile(r"\(?\s*-\s*(?P<var>[A-Za-z_]\w*(?:\.\w+|\[\d+\])*)\s*\)?")
-_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 
 
 def _read_as_is(trace, inside: dict[str, int]) -> set[str]:
@@ -201,7 +202,7 @@ def _read_as_is(trace, inside: dict[str, int]) -> set[str]:
     ``dot(N, L)``): no candidates — the variable is the step, flipped or not, and its negation where the copy
     flips it back would stand in for it. A variable read only negated (``dot(N, -d)`` wherever it is used) keeps
     its negation as a candidate."""
-    source = _COMMENT.sub(" ", getattr(getattr(trace, "trace", trace), "source", "") or "")
+    source = COMMENT.sub(" ", getattr(getattr(trace, "trace", trace), "source", "") or "")
     out = set()
     for text in inside:
         m = _NEGATION.fullmatch(text)
@@ -236,11 +237,11 @@ def writes(statement: str, path: str) -> bool:
         target.startswith((path + ".", path + "["))
 
 
-def _colour_line(trace, name: str, line: int) -> int:
+def _colour_line(trace, texts: dict[int, str], name: str, line: int) -> int:
     """The line that writes a vec4's rgb: `line` (its last assignment), or where that only writes its alpha
     (``frag_color.a = 1.0;`` after ``frag_color.rgb = diff + spc;``), the last line of `main` before it that
-    writes a colour component — an alpha written apart leaves the colour where it was written."""
-    texts = statements(trace)
+    writes a colour component — an alpha written apart leaves the colour where it was written (`texts`:
+    ``statements``)."""
     sites = [s for s in trace.plan.sites if s.kind == "assign" and s.name == name and s.function in ("main", None)]
     if not any(s.line == line and _alpha_only(texts[s.id], name) for s in sites):
         return line
